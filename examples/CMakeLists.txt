@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: MIT
+add_subdirectory(headless)
+
+# Image metrics, image files, child processes and the side-by-side comparison.
+add_library(osgPov_compare STATIC
+    common/Comparison.cpp
+    common/ImageFiles.cpp
+    common/ImageMetrics.cpp
+    common/Process.cpp
+    common/ProcessClock.cpp)
+target_include_directories(osgPov_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(osgPov_compare PUBLIC osgPov_osg nlohmann_json::nlohmann_json)
+
+add_library(osgPov_povviewOptions STATIC povview/PovviewOptions.cpp)
+target_include_directories(osgPov_povviewOptions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/povview)
+target_link_libraries(osgPov_povviewOptions PUBLIC osgPov_headless)
+
+add_executable(povview povview/main.cpp)
+target_link_libraries(povview PRIVATE osgPov_headless osgPov_povviewOptions osgPov_compare
+    osgPov_build osgPov_sdl nlohmann_json::nlohmann_json)
+
+add_executable(povcompare povcompare/main.cpp)
+target_link_libraries(povcompare PRIVATE osgPov_compare)
+add_dependencies(povcompare povview)

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ImageMetrics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace osgPov::compare
+{
+
+/// One side-by-side run: POV-Ray and osgPov render the same scene at the same size.
+struct ComparisonRequest
+{
+    std::string scene;
+    /// What osgPov renders, when it is not `scene` (tests render a deliberately wrong variant).
+    std::string osgScene;
+    int width = 320;
+    int height = 240;
+    std::string outDir = "out";
+    std::vector<std::pair<std::string, double>> declares;
+    std::vector<std::string> libraryPaths;
+    int frames = 10;
+    std::string backend = "osmesa";
+    std::string povrayExecutable = "povray";
+    std::string povviewExecutable; ///< "" finds povview beside the running executable
+    int diffGain = 8;              ///< diff.png shows |a − b| × gain
+};
+
+/// The figures of a run. Times are wall clock of whole processes unless named per frame.
+struct ComparisonReport
+{
+    bool ok = false;
+    std::string error;
+    ImageMetrics metrics;
+    double povrayMs = 0.0;        ///< the whole povray process
+    double osgProcessMs = 0.0;    ///< the whole povview process (cold start to exit)
+    double osgFirstFrameMs = 0.0; ///< povview: process start to first finished frame
+    double osgFrameMs = 0.0;      ///< povview: median steady frame
+    nlohmann::json osgStats;      ///< povview's --stats
+};
+
+/// Runs both renderers and compares their images; writes DIR/pov.png, DIR/osg.png,
+/// DIR/diff.png, DIR/report.json and the two logs.
+ComparisonReport runComparison(const ComparisonRequest& request);
+
+/// The one readable line povcompare prints.
+std::string summaryLine(const ComparisonRequest& request, const ComparisonReport& report);
+
+nlohmann::json reportJson(const ComparisonRequest& request, const ComparisonReport& report);
+
+} // namespace osgPov::compare

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace osgPov::compare
+{
+
+/// How a child process ended and how long it took, wall clock.
+struct ProcessResult
+{
+    bool started = false;
+    int exitCode = -1; ///< -1 when it did not exit normally (signal)
+    double wallMs = 0.0;
+};
+
+/// Runs argv[0] (looked up in PATH) with its arguments, stdout and stderr appended to
+/// `logPath`, stdin from /dev/null, and waits for it.
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath);
+
+/// The folder of the running executable (from /proc/self/exe), "" when unknown.
+std::string executableDirectory();
+
+} // namespace osgPov::compare

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+#include "PovviewOptions.h"
+
+#include <locale>
+#include <sstream>
+
+namespace osgPov::povview
+{
+
+namespace
+{
+
+bool parseNumber(const std::string& text, double& value)
+{
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    in >> value;
+    return in && in.peek() == std::char_traits<char>::eof();
+}
+
+bool parseCount(const std::string& text, int minimum, int& value)
+{
+    double v = 0.0;
+    if (!parseNumber(text, v) || v < minimum || v > 65536 || v != static_cast<int>(v))
+    {
+        return false;
+    }
+    value = static_cast<int>(v);
+    return true;
+}
+
+bool parseDeclare(const std::string& text, PovviewOptions& options, std::string& error)
+{
+    const std::size_t eq = text.find('=');
+    double value = 0.0;
+    if (eq == std::string::npos || eq == 0 || !parseNumber(text.substr(eq + 1), value))
+    {
+        error = "declare expects NAME=NUMBER, not '" + text + "'";
+        return false;
+    }
+    options.declares.emplace_back(text.substr(0, eq), value);
+    return true;
+}
+
+bool startsWith(const std::string& s, const char* prefix)
+{
+    return s.rfind(prefix, 0) == 0;
+}
+
+} // namespace
+
+const char* povviewUsage()
+{
+    return "usage: povview SCENE.pov [-o OUT.png] [-W WIDTH] [-H HEIGHT] [--frames N]\n"
+           "               [--stats STATS.json] [-D NAME=VALUE]... [-L DIR]...\n"
+           "               [--backend osmesa|egl]\n"
+           "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
+}
+
+bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& options,
+                         std::string& error)
+{
+    for (std::size_t i = 0; i < args.size(); ++i)
+    {
+        const std::string& a = args[i];
+        auto value = [&](std::string& out)
+        {
+            if (i + 1 >= args.size())
+            {
+                error = "option " + a + " needs a value";
+                return false;
+            }
+            out = args[++i];
+            return true;
+        };
+        std::string v;
+        if (a == "-h" || a == "--help")
+        {
+            options.help = true;
+        }
+        else if (a == "-o" || a == "--output")
+        {
+            if (!value(options.output))
+                return false;
+        }
+        else if (a == "-W" || a == "-H" || a == "--frames")
+        {
+            if (!value(v))
+                return false;
+            int& target = a == "-W" ? options.width : a == "-H" ? options.height : options.frames;
+            if (!parseCount(v, a == "--frames" ? 0 : 1, target))
+            {
+                error = "option " + a + " expects a whole number, not '" + v + "'";
+                return false;
+            }
+        }
+        else if (a == "--stats")
+        {
+            if (!value(options.statsPath))
+                return false;
+        }
+        else if (a == "-L")
+        {
+            if (!value(v))
+                return false;
+            options.libraryPaths.push_back(v);
+        }
+        else if (a == "--backend")
+        {
+            if (!value(v))
+                return false;
+            if (!headless::parseBackend(v, options.backend))
+            {
+                error = "unknown backend '" + v + "' (osmesa or egl)";
+                return false;
+            }
+        }
+        else if (a == "-D" && i + 1 < args.size() && args[i + 1].find('=') != std::string::npos)
+        {
+            if (!parseDeclare(args[++i], options, error))
+                return false;
+        }
+        else if (a == "-D" || a == "+D" || a == "-V" || a == "+V" || a == "-A" || a == "-GA" ||
+                 startsWith(a, "+FN") || a == "-P")
+        {
+            // POV-Ray switches that mean nothing here: no display, no verbosity, no AA, PNG.
+        }
+        else if (startsWith(a, "Declare="))
+        {
+            if (!parseDeclare(a.substr(8), options, error))
+                return false;
+        }
+        else if (a.size() > 2 && a[0] == '+' && (a[1] == 'W' || a[1] == 'H'))
+        {
+            int& target = a[1] == 'W' ? options.width : options.height;
+            if (!parseCount(a.substr(2), 1, target))
+            {
+                error = "option " + a + " expects a whole number";
+                return false;
+            }
+        }
+        else if (a.size() > 2 && a[0] == '+' && a[1] == 'O')
+        {
+            options.output = a.substr(2);
+        }
+        else if (a.size() > 2 && a[0] == '+' && a[1] == 'L')
+        {
+            options.libraryPaths.push_back(a.substr(2));
+        }
+        else if (a.size() > 2 && a[0] == '+' && a[1] == 'I')
+        {
+            options.scene = a.substr(2);
+        }
+        else if (!a.empty() && a[0] != '-' && a[0] != '+' && options.scene.empty())
+        {
+            options.scene = a;
+        }
+        else
+        {
+            error = "unknown option '" + a + "'";
+            return false;
+        }
+    }
+    if (!options.help && options.scene.empty())
+    {
+        error = "no scene given";
+        return false;
+    }
+    return true;
+}
+
+} // namespace osgPov::povview

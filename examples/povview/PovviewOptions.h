@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "HeadlessContext.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace osgPov::povview
+{
+
+/// povview's command line, in its own spelling and in POV-Ray's (+W320 +H240 +Oout.png +Ldir
+/// Declare=NAME=VALUE +Iscene.pov).
+struct PovviewOptions
+{
+    std::string scene;
+    std::string output = "povview.png";
+    int width = 320;
+    int height = 240;
+    int frames = 10;
+    std::string statsPath;
+    std::vector<std::pair<std::string, double>> declares;
+    std::vector<std::string> libraryPaths;
+    headless::Backend backend = headless::Backend::OSMesa;
+    bool help = false;
+};
+
+/// Parses argv; false with `error` set on a usage error.
+bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& options,
+                         std::string& error);
+
+const char* povviewUsage();
+
+} // namespace osgPov::povview

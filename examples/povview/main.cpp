@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// povview: renders a POV-Ray scene with osgPov, headless, with the scene's own camera.
+// Exit codes: 0 rendered, 1 scene error (file:line:column: error: message), 2 usage error.
+
+#include "HeadlessContext.h"
+#include "OffscreenRenderer.h"
+#include "PovviewOptions.h"
+#include "ProcessClock.h"
+#include "build/SceneBuilder.h"
+#include "sdl/Parse.h"
+
+#include <osgPovMaterial/ProgramStats>
+
+#include <osgDB/FileNameUtils>
+#include <osgDB/WriteFile>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+namespace
+{
+
+using namespace osgPov;
+
+/// Prints every diagnostic to stderr as it arrives.
+class StderrSink : public scene::DiagnosticSink
+{
+public:
+    explicit StderrSink(const scene::SourceManager& sources) : _sources(sources) {}
+    void report(const scene::Diagnostic& d) override
+    {
+        std::cerr << scene::formatDiagnostic(_sources, d) << '\n';
+    }
+
+private:
+    const scene::SourceManager& _sources;
+};
+
+double millisecondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+int run(const povview::PovviewOptions& options)
+{
+    scene::SourceManager sources;
+    StderrSink sink(sources);
+
+    sdl::ParseOptions parseOptions;
+    parseOptions.libraryPaths.push_back(osgDB::getFilePath(options.scene));
+    parseOptions.libraryPaths.insert(parseOptions.libraryPaths.end(), options.libraryPaths.begin(),
+                                     options.libraryPaths.end());
+    parseOptions.declares = options.declares;
+    parseOptions.imageWidth = options.width;
+    parseOptions.imageHeight = options.height;
+
+    const auto parseStart = std::chrono::steady_clock::now();
+    std::optional<scene::Scene> scene =
+        sdl::parseSceneFile(options.scene, parseOptions, sources, sink);
+    const double parseMs = millisecondsSince(parseStart);
+    if (!scene)
+    {
+        return 1;
+    }
+
+    const auto buildStart = std::chrono::steady_clock::now();
+    build::BuildOptions buildOptions;
+    buildOptions.imageWidth = options.width;
+    buildOptions.imageHeight = options.height;
+    build::SceneBuilder builder(buildOptions, sink);
+    build::BuildResult built = builder.build(*scene);
+    const double buildMs = millisecondsSince(buildStart);
+
+    headless::RenderRequest request;
+    request.scene = built.root;
+    request.view = built.camera.view;
+    request.projection = built.camera.projection;
+    request.width = options.width;
+    request.height = options.height;
+    request.frames = options.frames;
+    request.backend = options.backend;
+    double firstFrameMs = 0.0;
+    headless::RenderOutput out = headless::renderOffscreen(
+        request, [&] { firstFrameMs = compare::millisecondsSinceProcessStart(); });
+    if (!out.image)
+    {
+        std::cerr << "povview: " << out.error << '\n';
+        return 1;
+    }
+    if (!osgDB::writeImageFile(*out.image, options.output))
+    {
+        std::cerr << "povview: cannot write " << options.output << '\n';
+        return 1;
+    }
+
+    if (!options.statsPath.empty())
+    {
+        nlohmann::json stats = {
+            {"scene", options.scene},
+            {"width", options.width},
+            {"height", options.height},
+            {"backend", headless::backendName(options.backend)},
+            {"parse_ms", parseMs},
+            {"build_ms", buildMs},
+            {"first_frame_ms", firstFrameMs},
+            {"first_frame_render_ms", out.firstFrameMs},
+            {"frame_ms", out.medianFrameMs},
+            {"frames", options.frames},
+            {"triangles", built.triangles},
+            {"lights", built.lights},
+            {"programs", osgPovMaterial::countProgramVariants(*built.root)},
+        };
+        std::ofstream file(options.statsPath);
+        file << stats.dump(2) << '\n';
+        if (!file)
+        {
+            std::cerr << "povview: cannot write " << options.statsPath << '\n';
+            return 1;
+        }
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    osgPov::headless::applyRendererMallocSettings();
+    osgPov::povview::PovviewOptions options;
+    std::string error;
+    if (!osgPov::povview::parsePovviewOptions(std::vector<std::string>(argv + 1, argv + argc),
+                                              options, error))
+    {
+        std::cerr << "povview: " << error << '\n' << osgPov::povview::povviewUsage();
+        return 2;
+    }
+    if (options.help)
+    {
+        std::cout << osgPov::povview::povviewUsage();
+        return 0;
+    }
+    try
+    {
+        return run(options);
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "povview: internal error: " << e.what() << '\n';
+        return 1;
+    }
+}

@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: MIT
+# osgdb_pov: a thin ReaderWriter over the layers sdl -> scene -> build.
+add_subdirectory(scene)
+add_subdirectory(sdl)
+add_subdirectory(build)
+
+add_library(osgdb_pov MODULE
+    ReaderWriterPOV.cpp
+    ReadOptions.cpp)
+target_link_libraries(osgdb_pov PRIVATE osgPov_build osgPov_sdl)
+set_target_properties(osgdb_pov PROPERTIES
+    PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY ${OSGPOV_PLUGIN_DIR})

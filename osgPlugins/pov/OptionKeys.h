@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The osgDB option keys of osgdb_pov, each registered with supportsOption so that
+// `osgconv --formats` lists them. Give them as `-O "key=value key=value"`.
+
+namespace osgPov::optionKeys
+{
+/// `library_path=DIR`: searched for #include (POV-Ray's +L); may repeat.
+inline constexpr const char* libraryPath = "library_path";
+/// `declare=NAME=VALUE`: a float declared before the scene runs (POV-Ray's Declare=); may repeat.
+inline constexpr const char* declare = "declare";
+/// `image_width=N`, `image_height=N`: what image_width/image_height read (default 320×240).
+inline constexpr const char* imageWidth = "image_width";
+inline constexpr const char* imageHeight = "image_height";
+/// `sphere_segments=N`: tessellation of spheres around the equator (default 96).
+inline constexpr const char* sphereSegments = "sphere_segments";
+} // namespace osgPov::optionKeys

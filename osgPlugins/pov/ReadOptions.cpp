@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#include "ReadOptions.h"
+
+#include "OptionKeys.h"
+
+#include <locale>
+#include <sstream>
+
+namespace osgPov
+{
+
+namespace
+{
+
+bool parseNumber(const std::string& text, double& value)
+{
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    in >> value;
+    return in && in.peek() == std::char_traits<char>::eof();
+}
+
+void warn(scene::DiagnosticSink& diagnostics, const std::string& message)
+{
+    diagnostics.report(scene::Diagnostic{scene::Severity::Warning, {}, message, {}});
+}
+
+} // namespace
+
+ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSink& diagnostics)
+{
+    ReadOptions out;
+    if (!options)
+    {
+        return out;
+    }
+    for (const std::string& dir : options->getDatabasePathList())
+    {
+        out.parse.libraryPaths.push_back(dir);
+    }
+    std::istringstream words(options->getOptionString());
+    std::string word;
+    while (words >> word)
+    {
+        const std::size_t eq = word.find('=');
+        if (eq == std::string::npos)
+        {
+            continue;
+        }
+        const std::string key = word.substr(0, eq);
+        const std::string value = word.substr(eq + 1);
+        double number = 0.0;
+        if (key == optionKeys::libraryPath)
+        {
+            out.parse.libraryPaths.push_back(value);
+        }
+        else if (key == optionKeys::declare)
+        {
+            const std::size_t eq2 = value.find('=');
+            if (eq2 == std::string::npos || !parseNumber(value.substr(eq2 + 1), number))
+            {
+                warn(diagnostics,
+                     "osgdb_pov: ignoring declare=" + value + " (NAME=NUMBER expected)");
+                continue;
+            }
+            out.parse.declares.emplace_back(value.substr(0, eq2), number);
+        }
+        else if (key == optionKeys::imageWidth || key == optionKeys::imageHeight ||
+                 key == optionKeys::sphereSegments)
+        {
+            if (!parseNumber(value, number) || number < 1 || number > 1e6)
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (a positive integer expected)");
+                continue;
+            }
+            const int n = static_cast<int>(number);
+            if (key == optionKeys::imageWidth)
+            {
+                out.parse.imageWidth = out.build.imageWidth = n;
+            }
+            else if (key == optionKeys::imageHeight)
+            {
+                out.parse.imageHeight = out.build.imageHeight = n;
+            }
+            else
+            {
+                out.build.tessellation.sphereSegments = n;
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace osgPov

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+// osgdb_pov: reads POV-Ray scenes (.pov, .inc) into OSG graphs that shade as POV-Ray does.
+// A thin shell: options, sdl::parse, build::SceneBuilder, diagnostics into a ReadResult.
+
+#include "OptionKeys.h"
+#include "ReadOptions.h"
+#include "build/SceneBuilder.h"
+#include "sdl/Parse.h"
+
+#include <osg/Notify>
+#include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
+#include <osgDB/Registry>
+
+#include <iterator>
+#include <sstream>
+
+namespace
+{
+
+using namespace osgPov;
+
+/// Sends warnings and notes to OSG's notify stream; keeps the first error for the ReadResult.
+class NotifySink : public scene::DiagnosticSink
+{
+public:
+    explicit NotifySink(const scene::SourceManager& sources) : _sources(sources) {}
+    void report(const scene::Diagnostic& d) override
+    {
+        const std::string text = scene::formatDiagnostic(_sources, d);
+        if (d.severity == scene::Severity::Error || d.severity == scene::Severity::Fatal)
+        {
+            if (firstError.empty())
+            {
+                firstError = text;
+            }
+            OSG_WARN << text << std::endl;
+        }
+        else
+        {
+            OSG_NOTICE << text << std::endl;
+        }
+    }
+    std::string firstError;
+
+private:
+    const scene::SourceManager& _sources;
+};
+
+class ReaderWriterPOV : public osgDB::ReaderWriter
+{
+public:
+    ReaderWriterPOV()
+    {
+        supportsExtension("pov", "POV-Ray scene");
+        supportsExtension("inc", "POV-Ray include file");
+        supportsOption("library_path=<dir>",
+                       "Folder searched for #include (POV-Ray +L); repeatable");
+        supportsOption("declare=<name>=<value>",
+                       "Declare a float before the scene runs; repeatable");
+        supportsOption("image_width=<n>", "Value of image_width (default 320)");
+        supportsOption("image_height=<n>", "Value of image_height (default 240)");
+        supportsOption("sphere_segments=<n>",
+                       "Sphere tessellation around the equator (default 96)");
+    }
+
+    const char* className() const override { return "POV-Ray scene reader/writer (osgPov)"; }
+
+    ReadResult readObject(const std::string& file, const Options* options) const override
+    {
+        return readNode(file, options);
+    }
+
+    ReadResult readObject(std::istream& in, const Options* options) const override
+    {
+        return readNode(in, options);
+    }
+
+    ReadResult readNode(const std::string& file, const Options* options) const override
+    {
+        if (!acceptsExtension(osgDB::getLowerCaseFileExtension(file)))
+        {
+            return ReadResult::FILE_NOT_HANDLED;
+        }
+        const std::string path = osgDB::findDataFile(file, options);
+        if (path.empty())
+        {
+            return ReadResult::FILE_NOT_FOUND;
+        }
+        // The scene's own folder is searched first for #include.
+        osg::ref_ptr<Options> local = options ? options->cloneOptions() : new Options;
+        local->getDatabasePathList().push_front(osgDB::getFilePath(path));
+
+        scene::SourceManager sources;
+        const std::optional<std::uint32_t> fileId = sources.loadFile(path);
+        if (!fileId)
+        {
+            return ReadResult(ReadResult::ERROR_IN_READING_FILE);
+        }
+        return readScene(*fileId, sources, local.get());
+    }
+
+    ReadResult readNode(std::istream& in, const Options* options) const override
+    {
+        scene::SourceManager sources;
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::uint32_t fileId = sources.addVirtualFile("<stream>", std::move(text));
+        return readScene(fileId, sources, options);
+    }
+
+    WriteResult writeNode(const osg::Node&, const std::string& file, const Options*) const override
+    {
+        if (!acceptsExtension(osgDB::getLowerCaseFileExtension(file)))
+        {
+            return WriteResult::FILE_NOT_HANDLED;
+        }
+        // TODO(export): the POV-Ray writer arrives with the exporter issue (#7).
+        return WriteResult("osgdb_pov: writing POV-Ray scenes is not implemented yet");
+    }
+
+    WriteResult writeNode(const osg::Node&, std::ostream&, const Options*) const override
+    {
+        return WriteResult("osgdb_pov: writing POV-Ray scenes is not implemented yet");
+    }
+
+private:
+    ReadResult readScene(std::uint32_t fileId, scene::SourceManager& sources,
+                         const Options* options) const
+    {
+        NotifySink sink(sources);
+        const ReadOptions readOptions = parseReadOptions(options, sink);
+        scene::SceneCollector collector;
+        if (!sdl::parse(fileId, readOptions.parse, sources, sink, collector))
+        {
+            return ReadResult(sink.firstError.empty() ? "osgdb_pov: parse failed"
+                                                      : sink.firstError);
+        }
+        build::SceneBuilder builder(readOptions.build, sink);
+        build::BuildResult built = builder.build(collector.scene());
+        return ReadResult(built.root.get());
+    }
+};
+
+} // namespace
+
+REGISTER_OSGPLUGIN(pov, ReaderWriterPOV)

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+#include "ShapeGeometry.h"
+
+#include "Convert.h"
+
+#include <glm/geometric.hpp>
+
+#include <osg/PrimitiveSet>
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+
+namespace osgPov::build
+{
+
+namespace
+{
+
+/// Returns a finite box for geometries whose vertices lie at infinity.
+class FixedBoundingBox : public osg::Drawable::ComputeBoundingBoxCallback
+{
+public:
+    explicit FixedBoundingBox(const osg::BoundingBox& box) : _box(box) {}
+    osg::BoundingBox computeBound(const osg::Drawable&) const override { return _box; }
+
+private:
+    osg::BoundingBox _box;
+};
+
+void addIndices(osg::DrawElementsUInt& triangles, std::initializer_list<unsigned> indices)
+{
+    for (unsigned i : indices)
+    {
+        triangles.push_back(i);
+    }
+}
+
+osg::ref_ptr<osg::Geometry> makeGeometry(osg::Array* vertices, osg::Vec3Array* normals,
+                                         osg::PrimitiveSet* primitives)
+{
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+    g->setVertexArray(vertices);
+    g->setNormalArray(normals, osg::Array::BIND_PER_VERTEX);
+    g->addPrimitiveSet(primitives);
+    g->setUseDisplayList(false);
+    g->setUseVertexBufferObjects(true);
+    return g;
+}
+
+} // namespace
+
+osg::ref_ptr<osg::Geometry> createSphereGeometry(const scene::Sphere& sphere,
+                                                 const Tessellation& tessellation)
+{
+    const int segments = std::max(8, tessellation.sphereSegments);
+    const int rings = std::max(4, segments / 2);
+    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
+    vertices->reserve(static_cast<std::size_t>((rings + 1) * (segments + 1)));
+    normals->reserve(vertices->capacity());
+    for (int r = 0; r <= rings; ++r)
+    {
+        const double theta = M_PI * r / rings; // from +y down to −y
+        for (int s = 0; s <= segments; ++s)
+        {
+            const double phi = 2.0 * M_PI * s / segments;
+            const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                               std::sin(theta) * std::sin(phi));
+            vertices->push_back(toOsg(sphere.center + sphere.radius * n));
+            normals->push_back(toOsg(n));
+        }
+    }
+    osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
+    const unsigned stride = static_cast<unsigned>(segments + 1);
+    for (int r = 0; r < rings; ++r)
+    {
+        for (int s = 0; s < segments; ++s)
+        {
+            const unsigned a = static_cast<unsigned>(r) * stride + static_cast<unsigned>(s);
+            const unsigned b = a + stride;
+            if (r > 0) // the top ring's first triangle would be degenerate at the pole
+            {
+                addIndices(*triangles, {a, b, a + 1});
+            }
+            if (r < rings - 1)
+            {
+                addIndices(*triangles, {a + 1, b, b + 1});
+            }
+        }
+    }
+    return makeGeometry(vertices.get(), normals.get(), triangles.get());
+}
+
+osg::ref_ptr<osg::Geometry> createBoxGeometry(const scene::Box& box)
+{
+    const glm::dvec3 lo = glm::min(box.corner1, box.corner2);
+    const glm::dvec3 hi = glm::max(box.corner1, box.corner2);
+    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
+    // One quad per face: the axis it faces, and whether it is the high side.
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        for (int side = 0; side < 2; ++side)
+        {
+            const int u = (axis + 1) % 3;
+            const int v = (axis + 2) % 3;
+            glm::dvec3 n(0.0);
+            n[axis] = side ? 1.0 : -1.0;
+            const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+            for (const auto& c : corners)
+            {
+                glm::dvec3 p;
+                p[axis] = side ? hi[axis] : lo[axis];
+                p[u] = c[0] ? hi[u] : lo[u];
+                p[v] = c[1] ? hi[v] : lo[v];
+                vertices->push_back(toOsg(p));
+                normals->push_back(toOsg(n));
+            }
+        }
+    }
+    osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
+    for (unsigned face = 0; face < 6; ++face)
+    {
+        const unsigned b = face * 4;
+        addIndices(*triangles, {b, b + 1, b + 2, b, b + 2, b + 3});
+    }
+    return makeGeometry(vertices.get(), normals.get(), triangles.get());
+}
+
+osg::ref_ptr<osg::Geometry> createPlaneGeometry(const scene::Plane& plane)
+{
+    const glm::dvec3 n = glm::normalize(plane.normal);
+    const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 u = glm::normalize(glm::cross(n, helper));
+    const glm::dvec3 v = glm::cross(n, u);
+    const glm::dvec3 origin = n * plane.distance;
+
+    osg::ref_ptr<osg::Vec4Array> vertices = new osg::Vec4Array;
+    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
+    vertices->push_back(osg::Vec4(toOsg(origin), 1.0f));
+    const glm::dvec3 directions[4] = {u, v, -u, -v};
+    for (const glm::dvec3& d : directions)
+    {
+        vertices->push_back(osg::Vec4(toOsg(d), 0.0f)); // a point at infinity
+    }
+    for (int i = 0; i < 5; ++i)
+    {
+        normals->push_back(toOsg(n));
+    }
+    osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
+    addIndices(*triangles, {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1});
+    osg::ref_ptr<osg::Geometry> g = makeGeometry(vertices.get(), normals.get(), triangles.get());
+    const osg::Vec3 o = toOsg(origin);
+    const osg::Vec3 e(1.0f, 1.0f, 1.0f);
+    g->setComputeBoundingBoxCallback(new FixedBoundingBox(osg::BoundingBox(o - e, o + e)));
+    g->setCullingActive(false);
+    return g;
+}
+
+unsigned countTriangles(const osg::Geometry& geometry)
+{
+    unsigned count = 0;
+    for (unsigned i = 0; i < geometry.getNumPrimitiveSets(); ++i)
+    {
+        const osg::PrimitiveSet* p = geometry.getPrimitiveSet(i);
+        if (p->getMode() == GL_TRIANGLES)
+        {
+            count += p->getNumIndices() / 3;
+        }
+    }
+    return count;
+}
+
+} // namespace osgPov::build

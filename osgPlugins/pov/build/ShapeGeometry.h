@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "scene/Object.h"
+
+#include <osg/Geometry>
+#include <osg/ref_ptr>
+
+namespace osgPov::build
+{
+
+/// How finely curved shapes are tessellated.
+struct Tessellation
+{
+    /// Segments around a sphere's equator; half as many rings pole to pole. 96 keeps the
+    /// silhouette within r·5.4e-4 of the true sphere.
+    int sphereSegments = 96;
+};
+
+/// Triangles with per-vertex normals, in the shape's own (object) coordinates.
+osg::ref_ptr<osg::Geometry> createSphereGeometry(const scene::Sphere& sphere,
+                                                 const Tessellation& tessellation);
+osg::ref_ptr<osg::Geometry> createBoxGeometry(const scene::Box& box);
+/// An infinite plane: a fan around one point of the plane with four vertices at infinity
+/// (w = 0), so it reaches the horizon exactly. Its bound is a small box at that point, and it
+/// is drawn with culling off, since no finite bound contains it.
+osg::ref_ptr<osg::Geometry> createPlaneGeometry(const scene::Plane& plane);
+
+/// The number of triangles a geometry draws.
+unsigned countTriangles(const osg::Geometry& geometry);
+
+} // namespace osgPov::build

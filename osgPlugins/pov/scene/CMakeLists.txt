@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+# The scene model: plain C++ values, GLM maths, no OSG.
+add_library(osgPov_scene STATIC
+    Camera.cpp
+    Diagnostics.cpp
+    Math.cpp
+    OutputEncoding.cpp
+    SourceManager.cpp)
+target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(osgPov_scene PUBLIC glm::glm)

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#include "Camera.h"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+namespace osgPov::scene
+{
+
+CameraRays resolveCamera(const Camera& camera, bool* skyParallel)
+{
+    CameraRays rays;
+    rays.type = camera.type;
+    rays.location = camera.location;
+    glm::dvec3 direction = camera.direction;
+    glm::dvec3 up = camera.up;
+    glm::dvec3 right = camera.right;
+    if (skyParallel)
+    {
+        *skyParallel = false;
+    }
+
+    if (camera.angle)
+    {
+        const double lengthD = glm::length(direction);
+        const glm::dvec3 unitD = lengthD > 0.0 ? direction / lengthD : glm::dvec3(0, 0, 1);
+        direction =
+            unitD * (glm::length(right) / (2.0 * std::tan(glm::radians(*camera.angle) / 2.0)));
+    }
+
+    if (camera.lookAt)
+    {
+        const double lengthD = glm::length(direction);
+        const double lengthU = glm::length(up);
+        const double lengthR = glm::length(right);
+        // The handedness of the written vectors decides the sign of the new right vector.
+        const double handedness = glm::dot(glm::cross(up, direction), right);
+        const glm::dvec3 toTarget = *camera.lookAt - camera.location;
+        const glm::dvec3 d =
+            glm::length(toTarget) > 0.0 ? glm::normalize(toTarget) : glm::normalize(direction);
+        const glm::dvec3 skyCrossD = glm::cross(camera.sky, d);
+        if (glm::length(skyCrossD) > 1e-12)
+        {
+            const glm::dvec3 r = glm::normalize(skyCrossD);
+            const glm::dvec3 u = glm::cross(d, r);
+            direction = d * lengthD;
+            up = u * lengthU;
+            right = r * lengthR * (handedness > 0.0 ? 1.0 : -1.0);
+        }
+        else
+        {
+            direction = d * lengthD;
+            if (skyParallel)
+            {
+                *skyParallel = true;
+            }
+        }
+    }
+
+    if (camera.type == Camera::Type::Orthographic &&
+        ((!camera.upGiven && !camera.rightGiven) || camera.angle))
+    {
+        // Without look_at, POV-Ray uses its stored default look_at <0,0,1>.
+        const glm::dvec3 lookAt = camera.lookAt.value_or(glm::dvec3(0.0, 0.0, 1.0));
+        const double target = glm::length(lookAt - camera.location);
+        const double scale = target / glm::length(direction);
+        if (std::isfinite(scale) && scale > 0.0)
+        {
+            right *= scale;
+            up *= scale;
+        }
+    }
+
+    rays.location = camera.transform.point(rays.location);
+    rays.direction = camera.transform.direction(direction);
+    rays.up = camera.transform.direction(up);
+    rays.right = camera.transform.direction(right);
+    return rays;
+}
+
+} // namespace osgPov::scene

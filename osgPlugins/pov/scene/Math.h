@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The one place where POV-Ray's maths conventions meet GLM's (shared/docs/pov-model.md §6).
+//
+// POV-Ray uses row vectors (p' = p·M) and applies transforms in the order they are written.
+// GLM uses column vectors (p' = M·p), so each later transform multiplies on the *left*:
+// `translate A rotate B` is rotation(B) * translation(A). The numbers inside each matrix are the
+// usual right-handed formulas; POV-Ray's left-handedness is only a matter of the camera.
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+
+namespace osgPov::scene
+{
+
+/// An affine object-to-world transform with its inverse, kept together so normals and
+/// patterns never invert at use time.
+struct Transform
+{
+    glm::dmat4 matrix{1.0};
+    glm::dmat4 inverse{1.0};
+
+    /// Applies `later` after this transform (POV-Ray's reading order).
+    void append(const Transform& later);
+    bool isIdentity() const;
+
+    glm::dvec3 point(const glm::dvec3& p) const;
+    glm::dvec3 direction(const glm::dvec3& d) const;
+    /// Transforms a surface normal with the inverse transpose; the result is not normalised.
+    glm::dvec3 normal(const glm::dvec3& n) const;
+};
+
+/// `translate <v>`
+Transform translation(const glm::dvec3& v);
+/// `scale <v>`: POV-Ray replaces a zero component by 1 (the parser warns).
+Transform scaling(const glm::dvec3& v);
+/// `rotate <ax, ay, az>` in degrees: about x, then y, then z.
+Transform rotation(const glm::dvec3& degrees);
+/// `matrix <a,b,c, d,e,f, g,h,i, j,k,l>`: rows of POV-Ray's row-vector matrix, translation last.
+/// Returns false in `invertible` when the 3×3 part is singular (the inverse is then identity).
+Transform povMatrix(const std::array<double, 12>& m, bool* invertible = nullptr);
+
+} // namespace osgPov::scene

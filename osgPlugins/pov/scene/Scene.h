@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "Camera.h"
+#include "Color.h"
+#include "Light.h"
+#include "Object.h"
+
+#include <optional>
+#include <vector>
+
+namespace osgPov::scene
+{
+
+/// `global_settings { ... }` (pov-model.md §2.2).
+struct GlobalSettings
+{
+    std::optional<double> assumedGamma; // unset: decided by the language version (§3)
+    bool assumedGammaIsSrgb = false;    // `assumed_gamma srgb`: the working space is sRGB
+    glm::dvec3 ambientLight{1.0};
+    int maxTraceLevel = 5;
+};
+
+/// The language version the scene asked for, as POV-Ray tracks it (pov-model.md §3.3).
+struct LanguageVersion
+{
+    /// Version × 100 (3.7 → 370). POV-Ray uses 362 when no #version was ever executed.
+    int value = 362;
+    bool set = false;
+};
+
+/// Everything a parse produced: the contract between the front end, the builder and the
+/// exporter. Plain values, no OSG.
+struct Scene
+{
+    LanguageVersion version;
+    GlobalSettings globals;
+    std::optional<Camera> camera; // none written: POV-Ray's default camera
+    std::vector<LightSource> lights;
+    std::vector<Object> objects;
+    Color background; // black by default
+};
+
+} // namespace osgPov::scene

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "Color.h"
+
+namespace osgPov::scene
+{
+
+/// `pigment { ... }`. Only solid colours so far; patterns come with the material issue.
+/// The default pigment is black (pov-model.md §2.1).
+struct Pigment
+{
+    Color color;
+
+    bool operator==(const Pigment& o) const { return color == o.color; }
+};
+
+/// `finish { ... }`, stored as POV-Ray stores it after parsing (pov-model.md §1.1, defaults §2.1).
+struct Finish
+{
+    glm::dvec3 ambient{0.1};
+    glm::dvec3 emission{0.0};
+    double diffuse = 0.6;
+    double backDiffuse = 0.0;
+    double brilliance = 1.0;
+    double phong = 0.0;
+    double phongSize = 40.0;
+    double specular = 0.0;
+    /// 1/roughness: POV-Ray stores the exponent, default roughness 0.05.
+    double roughnessExponent = 20.0;
+    double metallic = 0.0;
+
+    bool operator==(const Finish& o) const
+    {
+        return ambient == o.ambient && emission == o.emission && diffuse == o.diffuse &&
+               backDiffuse == o.backDiffuse && brilliance == o.brilliance && phong == o.phong &&
+               phongSize == o.phongSize && specular == o.specular &&
+               roughnessExponent == o.roughnessExponent && metallic == o.metallic;
+    }
+};
+
+/// One plain texture layer: pigment and finish (normal and layers come later).
+struct Texture
+{
+    Pigment pigment;
+    Finish finish;
+
+    bool operator==(const Texture& o) const { return pigment == o.pigment && finish == o.finish; }
+};
+
+} // namespace osgPov::scene

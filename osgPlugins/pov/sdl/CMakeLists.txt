@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# The SDL front end: lexer and interpreter, into the scene model. No OSG.
+add_library(osgPov_sdl STATIC
+    ColorKeywords.cpp
+    Lexer.cpp
+    Parse.cpp
+    Parser.cpp
+    ParserDirectives.cpp
+    ParserExpressions.cpp
+    ParserObjects.cpp
+    ParserStatements.cpp
+    ParserTextures.cpp
+    SymbolTable.cpp
+    TokenStream.cpp)
+target_link_libraries(osgPov_sdl PUBLIC osgPov_scene)

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ParseOptions.h"
+#include "SymbolTable.h"
+#include "TokenStream.h"
+#include "Value.h"
+#include "scene/Diagnostics.h"
+#include "scene/SceneSink.h"
+
+namespace osgPov::sdl
+{
+
+/// The SDL interpreter: runs directives as it reads and hands finished items to a SceneSink.
+/// One function per grammar production, named after it, its syntax in the comment above.
+/// Errors throw scene::FatalError, caught by sdl::parse*() (Parse.h).
+class Parser
+{
+public:
+    Parser(scene::SourceManager& sources, scene::DiagnosticSink& diagnostics,
+           scene::SceneSink& sink, const ParseOptions& options);
+
+    /// Parses the whole file; throws scene::FatalError on the first error.
+    void parseFile(std::uint32_t fileId);
+
+private:
+    // Token access: every fetch first runs pending '#' directives, as POV-Ray does.
+    const Token& peek();
+    Token next();
+    bool accept(TokenKind kind);
+    bool accept(Keyword keyword);
+    Token expect(TokenKind kind, const char* what);
+    [[noreturn]] void fail(const scene::SourceLoc& loc, const std::string& message);
+    [[noreturn]] void unexpected(const Token& token, const std::string& context);
+    void warn(const scene::SourceLoc& loc, const std::string& message);
+
+    // Statements (ParserStatements.cpp)
+    void parseStatement();
+    void parseCamera();
+    void parseLightSource();
+    void parseGlobalSettings();
+    void parseBackground();
+
+    // Directives (ParserDirectives.cpp)
+    void runDirective();
+    void parseVersionDirective();
+    void parseDeclareDirective(bool local);
+
+    // Objects (ParserObjects.cpp)
+    bool startsObject(const Token& token) const;
+    void parseObjectStatement();
+    scene::Object parseSphere();
+    scene::Object parseBox();
+    scene::Object parsePlane();
+    void parseObjectModifiers(scene::Object& object);
+    bool parseTransform(scene::Transform& transform);
+
+    // Textures (ParserTextures.cpp)
+    scene::Pigment parsePigment();
+    scene::Finish parseFinish();
+    scene::Texture parseTexture();
+    scene::Color parseColor();
+    bool startsColor(const Token& token);
+    bool parseColorKeyword(Vector& color);
+
+    // Expressions (ParserExpressions.cpp)
+    Value parseExpression();
+    Value parseTernary(bool allowGreater);
+    Value parseOr(bool allowGreater);
+    Value parseAnd(bool allowGreater);
+    Value parseRelational(bool allowGreater);
+    Value parseAdditive();
+    Value parseMultiplicative();
+    Value parseUnary();
+    Value parsePostfix();
+    Value parsePrimary();
+    Value parseVectorLiteral();
+    Value parseFunctionCall(const Token& name);
+    double parseFloat();
+    glm::dvec3 parseVector3();
+    bool parseOptionalBool();
+    bool startsExpression(const Token& token);
+    double toFloat(const Value& value, const scene::SourceLoc& loc, const char* what);
+    Vector toVector(const Value& value, int size, const scene::SourceLoc& loc, const char* what);
+    scene::Color toColor(const Value& value, const scene::SourceLoc& loc);
+
+    scene::SourceManager& _sources;
+    scene::DiagnosticSink& _diagnostics;
+    scene::SceneSink& _sink;
+    ParseOptions _options;
+    TokenStream _tokens;
+    SymbolTable _symbols;
+    scene::LanguageVersion _version;
+    scene::GlobalSettings _globals;
+    scene::Texture _defaultTexture;
+    int _directiveDepth = 0;
+};
+
+} // namespace osgPov::sdl

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "Parser.h"
+
+#include <cmath>
+
+namespace osgPov::sdl
+{
+
+namespace
+{
+/// Keeps _directiveDepth balanced however the directive ends (an error throws through it).
+class DirectiveScope
+{
+public:
+    explicit DirectiveScope(int& depth) : _depth(depth) { ++_depth; }
+    ~DirectiveScope() { --_depth; }
+    DirectiveScope(const DirectiveScope&) = delete;
+    DirectiveScope& operator=(const DirectiveScope&) = delete;
+
+private:
+    int& _depth;
+};
+} // namespace
+
+/// directive := '#' ( version F [;] | declare NAME = VALUE [;] | local NAME = VALUE [;] |
+///                     undef NAME )
+void Parser::runDirective()
+{
+    DirectiveScope scope(_directiveDepth);
+    const Token hash = _tokens.next();
+    const Token word = _tokens.next();
+    if (word.is(Keyword::Version))
+    {
+        parseVersionDirective();
+    }
+    else if (word.is(Keyword::Declare) || word.is(Keyword::Local))
+    {
+        parseDeclareDirective(word.is(Keyword::Local));
+    }
+    else if (word.is(Keyword::Undef))
+    {
+        const Token name = _tokens.next();
+        if (!name.is(TokenKind::Identifier))
+        {
+            fail(name.loc, "identifier expected after #undef, found " + describeToken(name));
+        }
+        if (!_symbols.undef(std::string(name.text)))
+        {
+            warn(name.loc, "#undef of '" + std::string(name.text) + "', which is not declared");
+        }
+    }
+    else if (word.kind == TokenKind::Keyword)
+    {
+        // TODO(sdl): the remaining directives arrive with the SDL front end (#3).
+        fail(hash.loc, "directive '#" + std::string(word.text) + "' is not supported yet");
+    }
+    else
+    {
+        fail(hash.loc, "directive name expected after '#', found " + describeToken(word));
+    }
+}
+
+/// #version F [;]   sets the language version (POV-Ray keeps it ×100: 3.7 → 370)
+void Parser::parseVersionDirective()
+{
+    const scene::SourceLoc loc = _tokens.peek().loc;
+    const double v = parseFloat();
+    if (!(v >= 1.0 && v < 100.0))
+    {
+        fail(loc, "#version expects a POV-Ray version such as 3.7");
+    }
+    _version.value = static_cast<int>(std::lround(v * 100.0));
+    _version.set = true;
+    accept(TokenKind::Semicolon);
+}
+
+/// #declare NAME = ( EXPRESSION | pigment {...} | finish {...} | texture {...} ) [;]
+/// #local   NAME = ...
+void Parser::parseDeclareDirective(bool local)
+{
+    const Token name = _tokens.next();
+    if (name.kind == TokenKind::Keyword)
+    {
+        fail(name.loc, "cannot declare '" + std::string(name.text) + "': it is a reserved word");
+    }
+    if (!name.is(TokenKind::Identifier))
+    {
+        fail(name.loc, "identifier expected after #declare, found " + describeToken(name));
+    }
+    expect(TokenKind::Equal, "'='");
+    Value value;
+    const Token& t = _tokens.peek();
+    if (t.is(Keyword::Pigment))
+    {
+        value = parsePigment();
+    }
+    else if (t.is(Keyword::Finish))
+    {
+        value = parseFinish();
+    }
+    else if (t.is(Keyword::Texture))
+    {
+        value = parseTexture();
+    }
+    else if (startsObject(t))
+    {
+        // TODO(sdl): declared objects arrive with the SDL front end (#3).
+        fail(t.loc, "declaring objects is not supported yet");
+    }
+    else
+    {
+        value = parseExpression();
+    }
+    accept(TokenKind::Semicolon);
+    const std::string key(name.text);
+    if (local)
+    {
+        _symbols.local(key, std::move(value));
+    }
+    else
+    {
+        _symbols.declare(key, std::move(value));
+    }
+}
+
+} // namespace osgPov::sdl

@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: MIT
+#include "Parser.h"
+
+namespace osgPov::sdl
+{
+
+/// pigment { [PIGMENT_ID] [COLOUR] { TRANSFORM } }   (solid colours; patterns come later)
+scene::Pigment Parser::parsePigment()
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after pigment");
+    scene::Pigment pigment = _defaultTexture.pigment;
+    scene::Transform ignored; // moves the pattern only, which a solid colour does not have
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            return pigment;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'pigment {'");
+        }
+        if (t.is(TokenKind::Identifier))
+        {
+            const Value* v = _symbols.find(std::string(t.text));
+            if (v && std::holds_alternative<scene::Pigment>(*v))
+            {
+                pigment = std::get<scene::Pigment>(*v);
+                next();
+                continue;
+            }
+        }
+        if (parseTransform(ignored))
+        {
+            continue;
+        }
+        if (startsColor(t))
+        {
+            pigment.color = parseColor();
+            continue;
+        }
+        unexpected(t, "pigment");
+    }
+}
+
+/// finish { [FINISH_ID] { ambient COLOUR | emission COLOUR | diffuse F [, F] | brilliance F |
+///          phong F | phong_size F | specular F | roughness F | metallic [F] } }
+scene::Finish Parser::parseFinish()
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after finish");
+    scene::Finish finish = _defaultTexture.finish;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            return finish;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'finish {'");
+        }
+        if (t.is(TokenKind::Identifier))
+        {
+            const Value* v = _symbols.find(std::string(t.text));
+            if (v && std::holds_alternative<scene::Finish>(*v))
+            {
+                finish = std::get<scene::Finish>(*v);
+                next();
+                continue;
+            }
+            unexpected(t, "finish (a finish identifier or keyword was expected)");
+        }
+        if (accept(Keyword::Ambient))
+        {
+            finish.ambient = parseColor().rgb;
+        }
+        else if (accept(Keyword::Emission))
+        {
+            finish.emission = parseColor().rgb;
+        }
+        else if (accept(Keyword::Diffuse))
+        {
+            // `diffuse Kd, Kb`: the optional second value lights the back side.
+            finish.diffuse = parseFloat();
+            if (accept(TokenKind::Comma))
+            {
+                finish.backDiffuse = parseFloat();
+            }
+        }
+        else if (accept(Keyword::Brilliance))
+        {
+            finish.brilliance = parseFloat();
+        }
+        else if (accept(Keyword::Phong))
+        {
+            finish.phong = parseFloat();
+        }
+        else if (accept(Keyword::PhongSize))
+        {
+            finish.phongSize = parseFloat();
+        }
+        else if (accept(Keyword::Specular))
+        {
+            finish.specular = parseFloat();
+        }
+        else if (t.is(Keyword::Roughness))
+        {
+            const scene::SourceLoc loc = next().loc;
+            const double r = parseFloat();
+            if (r == 0.0)
+            {
+                warn(loc, "zero roughness used; the previous roughness is kept");
+            }
+            else
+            {
+                finish.roughnessExponent = 1.0 / r; // POV-Ray stores the exponent
+            }
+        }
+        else if (accept(Keyword::Metallic))
+        {
+            finish.metallic = startsExpression(peek()) ? parseFloat() : 1.0;
+        }
+        else
+        {
+            unexpected(t, "finish");
+        }
+    }
+}
+
+/// texture { [TEXTURE_ID] { pigment {...} | finish {...} | TRANSFORM } }
+scene::Texture Parser::parseTexture()
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after texture");
+    scene::Texture texture = _defaultTexture;
+    scene::Transform ignored; // moves patterns only; solid textures have none yet
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            return texture;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'texture {'");
+        }
+        if (t.is(TokenKind::Identifier))
+        {
+            const Value* v = _symbols.find(std::string(t.text));
+            if (v && std::holds_alternative<scene::Texture>(*v))
+            {
+                texture = std::get<scene::Texture>(*v);
+                next();
+                continue;
+            }
+            unexpected(t, "texture (a texture identifier or keyword was expected)");
+        }
+        if (t.is(Keyword::Pigment))
+        {
+            texture.pigment = parsePigment();
+        }
+        else if (t.is(Keyword::Finish))
+        {
+            texture.finish = parseFinish();
+        }
+        else if (!parseTransform(ignored))
+        {
+            unexpected(t, "texture");
+        }
+    }
+}
+
+/// COLOUR := [color | colour] ( EXPRESSION | COLOUR_KEYWORD F ) { COLOUR_KEYWORD F }
+/// COLOUR_KEYWORD := red | green | blue | filter | transmit | gray   (each sets one channel)
+/// A float is grey; a vector gives rgb, rgbf (4) or rgbft (5).
+scene::Color Parser::parseColor()
+{
+    const scene::SourceLoc loc = peek().loc;
+    const bool colorWord = accept(Keyword::Color) || accept(Keyword::Colour);
+    Vector color;
+    color.size = 5;
+    color.isColor = true;
+    bool any = false;
+    if (startsExpression(peek()))
+    {
+        const Value v = parseExpression();
+        const scene::Color c = toColor(v, loc);
+        color.c = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+        any = true;
+    }
+    while (parseColorKeyword(color))
+    {
+        any = true;
+    }
+    if (!any)
+    {
+        fail(peek().loc, std::string(colorWord ? "colour value" : "colour") + " expected, found " +
+                             describeToken(peek()));
+    }
+    scene::Color out;
+    out.rgb = {color[0], color[1], color[2]};
+    out.filter = color[3];
+    out.transmit = color[4];
+    return out;
+}
+
+bool Parser::startsColor(const Token& token)
+{
+    return startsExpression(token) || token.is(Keyword::Color) || token.is(Keyword::Colour) ||
+           token.is(Keyword::Red) || token.is(Keyword::Green) || token.is(Keyword::Blue) ||
+           token.is(Keyword::Filter) || token.is(Keyword::Transmit) || token.is(Keyword::Gray);
+}
+
+bool Parser::parseColorKeyword(Vector& color)
+{
+    const Token& t = peek();
+    int channel = -1;
+    if (t.is(Keyword::Red))
+    {
+        channel = 0;
+    }
+    else if (t.is(Keyword::Green))
+    {
+        channel = 1;
+    }
+    else if (t.is(Keyword::Blue))
+    {
+        channel = 2;
+    }
+    else if (t.is(Keyword::Filter))
+    {
+        channel = 3;
+    }
+    else if (t.is(Keyword::Transmit))
+    {
+        channel = 4;
+    }
+    else if (t.is(Keyword::Gray))
+    {
+        next();
+        const double g = parseFloat();
+        color[0] = color[1] = color[2] = g;
+        return true;
+    }
+    else
+    {
+        return false;
+    }
+    next();
+    color[channel] = parseFloat();
+    return true;
+}
+
+} // namespace osgPov::sdl

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#include "SymbolTable.h"
+
+namespace osgPov::sdl
+{
+
+const char* valueKindName(const Value& value)
+{
+    switch (value.index())
+    {
+    case 0:
+        return "float";
+    case 1:
+        return std::get<Vector>(value).isColor ? "colour" : "vector";
+    case 2:
+        return "string";
+    case 3:
+        return "pigment";
+    case 4:
+        return "finish";
+    case 5:
+        return "texture";
+    }
+    return "value";
+}
+
+void SymbolTable::declare(const std::string& name, Value value)
+{
+    // A name already local to an enclosing macro or include is overwritten there.
+    for (auto frame = _frames.rbegin(); frame != _frames.rend(); ++frame)
+    {
+        auto it = frame->find(name);
+        if (it != frame->end())
+        {
+            it->second = std::move(value);
+            return;
+        }
+    }
+    _frames.front()[name] = std::move(value);
+}
+
+void SymbolTable::local(const std::string& name, Value value)
+{
+    _frames.back()[name] = std::move(value);
+}
+
+bool SymbolTable::undef(const std::string& name)
+{
+    for (auto frame = _frames.rbegin(); frame != _frames.rend(); ++frame)
+    {
+        if (frame->erase(name) > 0)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+const Value* SymbolTable::find(const std::string& name) const
+{
+    for (auto frame = _frames.rbegin(); frame != _frames.rend(); ++frame)
+    {
+        auto it = frame->find(name);
+        if (it != frame->end())
+        {
+            return &it->second;
+        }
+    }
+    return nullptr;
+}
+
+} // namespace osgPov::sdl

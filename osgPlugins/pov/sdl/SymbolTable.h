@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "Value.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace osgPov::sdl
+{
+
+/// POV-Ray's identifiers. Scoping is dynamic: the global frame at the bottom, then one frame per
+/// include file or macro call. `#declare` writes the global frame (or the innermost frame that
+/// already has the name, as POV-Ray does), `#local` the top one; look-up runs innermost first.
+class SymbolTable
+{
+public:
+    SymbolTable() : _frames(1) {}
+
+    void pushFrame() { _frames.emplace_back(); }
+    void popFrame()
+    {
+        if (_frames.size() > 1)
+        {
+            _frames.pop_back();
+        }
+    }
+
+    void declare(const std::string& name, Value value);
+    void local(const std::string& name, Value value);
+    bool undef(const std::string& name);
+    const Value* find(const std::string& name) const;
+
+private:
+    std::vector<std::map<std::string, Value>> _frames;
+};
+
+} // namespace osgPov::sdl

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# osgPovMaterial: POV-Ray's texture and light models as OSG StateSets, uniforms and GLSL.
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/ShaderSources.h)
+embed_shaders(${generated} ${OSGPOV_SHADER_FILES})
+
+add_library(osgPovMaterial SHARED
+    src/MaterialKey.cpp
+    src/MaterialLibrary.cpp
+    src/MaterialParams.cpp
+    src/ProgramStats.cpp
+    ${generated})
+target_include_directories(osgPovMaterial
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(osgPovMaterial PRIVATE OSGPOVMATERIAL_LIBRARY)
+target_link_libraries(osgPovMaterial PUBLIC osgPov_osg)

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+#include <osgPovMaterial/MaterialLibrary>
+
+#include "ShaderSources.h"
+
+#include <osg/Shader>
+#include <osg/Uniform>
+
+#include <string>
+
+namespace osgPovMaterial
+{
+
+namespace
+{
+
+osg::ref_ptr<osg::Program> createSurfaceProgram()
+{
+    osg::ref_ptr<osg::Program> program = new osg::Program;
+    program->setName("osgPovMaterial surface");
+    program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_surface_vert));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_surface_frag));
+    return program;
+}
+
+void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
+{
+    const unsigned n = static_cast<unsigned>(lights.size());
+    osg::ref_ptr<osg::Uniform> position =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC3, "povLightPosition", n);
+    osg::ref_ptr<osg::Uniform> color =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC3, "povLightColor", n);
+    osg::ref_ptr<osg::Uniform> direction =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC3, "povLightDirection", n);
+    osg::ref_ptr<osg::Uniform> params =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povLightParams", n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const LightParams& l = lights[i];
+        osg::Vec3 axis = l.pointAt - l.position;
+        if (axis.length2() > 0.0f)
+        {
+            axis.normalize();
+        }
+        else
+        {
+            axis.set(0.0f, 0.0f, 1.0f);
+        }
+        position->setElement(i, l.position);
+        color->setElement(i, l.color);
+        direction->setElement(i, axis);
+        params->setElement(i, osg::Vec4(l.parallel ? 1.0f : 0.0f, l.shadowless ? 0.0f : 1.0f,
+                                        l.fadeDistance, l.fadePower));
+    }
+    ss.addUniform(position);
+    ss.addUniform(color);
+    ss.addUniform(direction);
+    ss.addUniform(params);
+}
+
+bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))
+{
+    for (const LightParams& l : lights)
+    {
+        if (test(l))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+MaterialLibrary::MaterialLibrary() : _program(createSurfaceProgram()) {}
+
+osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShading& shading)
+{
+    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+    ss->setAttributeAndModes(_program.get(), osg::StateAttribute::ON);
+    // POV-Ray shades both sides of every surface.
+    ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
+    ss->addUniform(new osg::Uniform("povAmbientLight", shading.ambientLight));
+    ss->addUniform(new osg::Uniform("povWorkingGamma", shading.workingGamma));
+
+    _lightCount = static_cast<int>(shading.lights.size());
+    if (_lightCount > 0)
+    {
+        ss->setDefine("POV_LIGHT_COUNT", std::to_string(_lightCount));
+        addLightUniforms(*ss, shading.lights);
+    }
+    if (anyLight(shading.lights, [](const LightParams& l) { return l.parallel; }))
+    {
+        ss->setDefine("POV_LIGHT_PARALLEL");
+    }
+    if (anyLight(shading.lights, [](const LightParams& l) { return l.fadePower > 0.0f; }))
+    {
+        ss->setDefine("POV_LIGHT_FADE");
+    }
+    if (shading.gammaHandling)
+    {
+        ss->setDefine("POV_GAMMA");
+        if (shading.workingIsSrgb)
+        {
+            ss->setDefine("POV_GAMMA_NEUTRAL");
+        }
+    }
+    if (shading.legacyTransparency)
+    {
+        ss->setDefine("POV_LEGACY_TRANSPARENCY");
+    }
+    return ss;
+}
+
+MaterialKey MaterialLibrary::keyFor(const MaterialParams& params) const
+{
+    return MaterialKey::fromParams(params).forLightCount(_lightCount);
+}
+
+osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams& p)
+{
+    osg::ref_ptr<osg::StateSet>& slot = _materials[p];
+    if (slot)
+    {
+        return slot.get();
+    }
+    slot = new osg::StateSet;
+    for (const std::string& define : keyFor(p).defines())
+    {
+        slot->setDefine(define);
+    }
+    slot->addUniform(new osg::Uniform("povPigment", p.pigment));
+    slot->addUniform(new osg::Uniform("povFilterTransmit", osg::Vec2(p.filter, p.transmit)));
+    slot->addUniform(new osg::Uniform("povAmbient", p.ambient));
+    slot->addUniform(new osg::Uniform("povEmission", p.emission));
+    slot->addUniform(new osg::Uniform("povDiffuse", p.diffuse));
+    slot->addUniform(new osg::Uniform("povBackDiffuse", p.backDiffuse));
+    slot->addUniform(new osg::Uniform("povBrilliance", p.brilliance));
+    slot->addUniform(new osg::Uniform("povPhong", p.phong));
+    slot->addUniform(new osg::Uniform("povPhongSize", p.phongSize));
+    slot->addUniform(new osg::Uniform("povSpecular", p.specular));
+    slot->addUniform(new osg::Uniform("povSpecularExponent", p.specularExponent));
+    slot->addUniform(new osg::Uniform("povMetallic", p.metallic));
+    return slot.get();
+}
+
+} // namespace osgPovMaterial

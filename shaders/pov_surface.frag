@@ -1,0 +1,186 @@
+#version 120
+// osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
+// its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
+// Each #define switches on a term only the materials that use it pay for.
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_FADE, POV_GAMMA, POV_GAMMA_NEUTRAL, POV_LEGACY_TRANSPARENCY, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+
+#ifndef POV_LIGHT_COUNT
+#define POV_LIGHT_COUNT 0
+#endif
+
+uniform mat4 osg_ViewMatrixInverse;
+
+// Scene
+uniform vec3 povAmbientLight;
+uniform float povWorkingGamma;
+
+// Material: pigment and finish, stored as POV-Ray stores them after parsing.
+uniform vec3 povPigment;
+uniform vec2 povFilterTransmit;
+uniform vec3 povAmbient;
+uniform vec3 povEmission;
+uniform float povDiffuse;
+uniform float povBackDiffuse;
+uniform float povBrilliance;
+uniform float povPhong;
+uniform float povPhongSize;
+uniform float povSpecular;
+uniform float povSpecularExponent; // 1 / roughness
+uniform float povMetallic;
+
+#if POV_LIGHT_COUNT > 0
+uniform vec3 povLightPosition[POV_LIGHT_COUNT];
+uniform vec3 povLightColor[POV_LIGHT_COUNT];
+uniform vec3 povLightDirection[POV_LIGHT_COUNT]; // unit (point_at − location)
+// x: 1 for parallel, y: 0 for shadowless (no highlights), z: fade_distance, w: fade_power
+uniform vec4 povLightParams[POV_LIGHT_COUNT];
+#endif
+
+varying vec4 povWorldPosition;
+varying vec3 povWorldNormal;
+
+const float POV_EPSILON = 1e-10;
+
+// The unit direction of the camera ray through this fragment. Perspective: from the eye
+// through the point (computed homogeneously, exact for points at infinity). Orthographic: the
+// viewing axis; its sign follows the projection (POV-Ray's +z forward or OSG's −z).
+vec3 povRayDirection()
+{
+    if (gl_ProjectionMatrix[3][3] == 1.0)
+    {
+        float forward = gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0;
+        return normalize(mat3(osg_ViewMatrixInverse) * vec3(0.0, 0.0, forward));
+    }
+    vec3 eye = osg_ViewMatrixInverse[3].xyz;
+    vec3 toPoint = povWorldPosition.xyz - eye * povWorldPosition.w;
+    return normalize(toPoint * sign(povWorldPosition.w));
+}
+
+#if POV_LIGHT_COUNT > 0
+// metallic: highlights take the pigment colour, fading to white at grazing angles (§1.8a).
+vec3 povHighlightColor(vec3 lightColor, float cosAngle)
+{
+#ifdef POV_METALLIC
+    float x = acos(clamp(cosAngle, -1.0, 1.0)) / 1.5707963267948966;
+    float d = x - 1.12;
+    float f = clamp(0.014567225 / (d * d) - 0.011612903, 0.0, 1.0);
+    return lightColor * (vec3(1.0) + povMetallic * (1.0 - f) * (povPigment - vec3(1.0)));
+#else
+    return lightColor;
+#endif
+}
+
+// One light's contribution (§1.4–§1.7): diffuse with brilliance, phong, specular.
+vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
+{
+    vec3 L;
+    float dist;
+#ifdef POV_LIGHT_PARALLEL
+    if (povLightParams[i].x > 0.5)
+    {
+        L = -povLightDirection[i];
+        dist = dot(L, povLightPosition[i] - P);
+    }
+    else
+#endif
+    {
+        vec3 toLight = povLightPosition[i] - P;
+        dist = length(toLight);
+        if (dist < POV_EPSILON)
+            return vec3(0.0);
+        L = toLight / dist;
+    }
+    vec3 lightColor = povLightColor[i];
+#ifdef POV_LIGHT_FADE
+    float fadeDistance = povLightParams[i].z;
+    float fadePower = povLightParams[i].w;
+    if (fadePower > 0.0 && abs(fadeDistance) > POV_EPSILON)
+        lightColor *= 2.0 / (1.0 + pow(abs(dist / fadeDistance), fadePower));
+#endif
+
+    float NdotL = dot(N, L);
+    bool backside = false;
+#ifndef POV_DOUBLE_ILLUMINATE
+    if (NdotL < POV_EPSILON)
+    {
+#ifdef POV_BACK_DIFFUSE
+        backside = true;
+#else
+        return vec3(0.0);
+#endif
+    }
+#endif
+
+    vec3 result = vec3(0.0);
+#ifdef POV_DIFFUSE
+    float k = backside ? povBackDiffuse : povDiffuse;
+    float c = abs(NdotL);
+#ifdef POV_BRILLIANCE
+    c = pow(c, povBrilliance);
+#endif
+    if (k > 0.0)
+        result += (c * k * att) * povPigment * lightColor;
+#endif
+
+    if (!backside && povLightParams[i].y > 0.5)
+    {
+#ifdef POV_PHONG
+        vec3 R = D - 2.0 * dot(D, N) * N;
+        float cosR = dot(R, L);
+        if (cosR > 0.0 && !(povPhongSize >= 60.0 && cosR <= 0.0008))
+            result += povPhong * pow(cosR, povPhongSize) * povHighlightColor(lightColor, NdotL);
+#endif
+#ifdef POV_SPECULAR
+        vec3 H = 0.5 * (L - D);
+        float lengthH = length(H);
+        if (lengthH > 0.0)
+        {
+            float cosH = dot(H, N) / lengthH;
+            if (cosH > 0.0)
+                result += povSpecular * pow(cosH, povSpecularExponent) *
+                          povHighlightColor(lightColor, NdotL);
+        }
+#endif
+    }
+    return result;
+}
+#endif
+
+float povSrgbEncode(float x)
+{
+    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+}
+
+// Working space → file values, as POV-Ray's default (sRGB) File_Gamma does (§3).
+vec3 povEncodeOutput(vec3 c)
+{
+#if defined(POV_GAMMA) && !defined(POV_GAMMA_NEUTRAL)
+    vec3 linear = pow(max(c, vec3(0.0)), vec3(povWorkingGamma));
+    c = vec3(povSrgbEncode(linear.r), povSrgbEncode(linear.g), povSrgbEncode(linear.b));
+#endif
+    return clamp(c, 0.0, 1.0);
+}
+
+void main()
+{
+    vec3 D = povRayDirection();
+    vec3 N = normalize(povWorldNormal);
+    if (dot(N, D) > 0.0)
+        N = -N; // POV-Ray shades the side that faces the ray
+
+#ifdef POV_LEGACY_TRANSPARENCY
+    float att = 1.0 - (povFilterTransmit.x * max(povPigment.r, max(povPigment.g, povPigment.b)) +
+                       povFilterTransmit.y);
+#else
+    float att = 1.0 - povFilterTransmit.x - povFilterTransmit.y;
+#endif
+    vec3 color = povPigment * (povAmbient * povAmbientLight + povEmission) * att;
+
+#if POV_LIGHT_COUNT > 0
+    vec3 P = povWorldPosition.xyz / povWorldPosition.w;
+    for (int i = 0; i < POV_LIGHT_COUNT; ++i)
+        color += povShadeLight(i, P, N, D, att);
+#endif
+
+    gl_FragColor = vec4(povEncodeOutput(color), 1.0);
+}

@@ -1,0 +1,72 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# osgpov_test(NAME SOURCES... LIBS libs...): one GoogleTest executable per layer.
+function(osgpov_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+        OSGPOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        OSGPOV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name}
+        PROPERTIES ENVIRONMENT "OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib;OSG_NOTIFY_LEVEL=WARN"
+        DISCOVERY_TIMEOUT 60)
+endfunction()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scene/TransformTest.cpp) # TEMPORARY guard
+osgpov_test(osgPov_scene_tests
+    SOURCES scene/CameraTest.cpp scene/OutputEncodingTest.cpp scene/TransformTest.cpp
+    LIBS osgPov_scene)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sdl/ParserTest.cpp) # TEMPORARY guard
+osgpov_test(osgPov_sdl_tests
+    SOURCES sdl/LexerTest.cpp sdl/ParserTest.cpp
+    LIBS osgPov_sdl)
+endif()
+
+osgpov_test(osgPov_build_tests
+    SOURCES build/CameraMatricesTest.cpp build/SceneBuilderTest.cpp
+    LIBS osgPov_build osgPov_sdl)
+
+osgpov_test(osgPov_material_tests
+    SOURCES material/MaterialKeyTest.cpp material/MaterialLibraryTest.cpp
+    LIBS osgPovMaterial)
+
+osgpov_test(osgPov_compare_tests
+    SOURCES compare/ImageMetricsTest.cpp compare/PovviewOptionsTest.cpp
+    LIBS osgPov_compare osgPov_povviewOptions)
+
+osgpov_test(osgPov_plugin_tests
+    SOURCES plugin/ReaderWriterTest.cpp
+    LIBS osgPov_osg)
+add_dependencies(osgPov_plugin_tests osgdb_pov)
+
+# Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
+osgpov_test(osgPov_image_tests
+    SOURCES image/ImageTest.cpp
+    LIBS osgPov_compare)
+add_dependencies(osgPov_image_tests povview)
+target_compile_definitions(osgPov_image_tests PRIVATE
+    OSGPOV_POVVIEW="$<TARGET_FILE:povview>")
+
+# The stock tools with our plugin.
+add_test(NAME osgconv.writesGraph
+    COMMAND ${CMAKE_COMMAND} -E env OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib
+            ${CMAKE_CURRENT_SOURCE_DIR}/plugin/osgconv_test.sh
+            ${PROJECT_SOURCE_DIR}/examples/scenes/showcase.pov ${CMAKE_CURRENT_BINARY_DIR}/osgconv)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/osgviewer_test.sh) # TEMPORARY guard
+add_test(NAME osgviewer.showsSceneUnderXvfb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/osgviewer_test.sh
+            ${PROJECT_BINARY_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR}/viewer/colours.pov
+            ${CMAKE_CURRENT_BINARY_DIR}/osgviewer)
+set_tests_properties(osgviewer.showsSceneUnderXvfb PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endif()
+
+# Layering and formatting rules, checked as tests so CI enforces them.
+add_test(NAME layering.noOsgInSdlOrScene
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/layering.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME format.clangFormatClean
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/format.sh ${PROJECT_SOURCE_DIR})

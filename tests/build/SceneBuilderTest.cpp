@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: MIT
+#include "build/SceneBuilder.h"
+#include "sdl/Parse.h"
+
+#include <osgPovMaterial/ProgramStats>
+
+#include <osg/Geode>
+#include <osg/MatrixTransform>
+#include <osg/Program>
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+
+namespace
+{
+
+struct Built
+{
+    scene::CollectingSink diagnostics;
+    build::BuildResult result;
+};
+
+std::unique_ptr<Built> buildText(const std::string& text)
+{
+    auto built = std::make_unique<Built>();
+    scene::SourceManager sources;
+    std::optional<scene::Scene> s =
+        sdl::parseSceneText("test.pov", text, sdl::ParseOptions{}, sources, built->diagnostics);
+    EXPECT_TRUE(s.has_value());
+    if (!s)
+    {
+        return built;
+    }
+    build::SceneBuilder builder(build::BuildOptions{}, built->diagnostics);
+    built->result = builder.build(*s);
+    return built;
+}
+
+const osg::Geometry* geometryOf(osg::Node* node)
+{
+    if (auto* t = dynamic_cast<osg::MatrixTransform*>(node))
+    {
+        node = t->getChild(0);
+    }
+    auto* geode = dynamic_cast<osg::Geode*>(node);
+    return geode ? geode->getDrawable(0)->asGeometry() : nullptr;
+}
+
+std::string defineValue(const osg::StateSet* ss, const std::string& name)
+{
+    const auto& defines = ss->getDefineList();
+    const auto it = defines.find(name);
+    return it == defines.end() ? "<unset>" : it->second.first;
+}
+
+} // namespace
+
+TEST(SceneBuilder, RootCarriesProgramLightsAndSceneDefines)
+{
+    auto b = buildText("#version 3.7; light_source { <1,2,3> color rgb <1,0.5,0.25> }\n"
+                       "sphere { 0, 1 pigment { rgb 1 } }");
+    osg::StateSet* ss = b->result.root->getStateSet();
+    ASSERT_NE(ss, nullptr);
+    EXPECT_NE(ss->getAttribute(osg::StateAttribute::PROGRAM), nullptr);
+    EXPECT_EQ(defineValue(ss, "POV_LIGHT_COUNT"), "1");
+    EXPECT_EQ(defineValue(ss, "POV_GAMMA"), "");
+    EXPECT_EQ(defineValue(ss, "POV_LEGACY_TRANSPARENCY"), "<unset>");
+    osg::Uniform* position = ss->getUniform("povLightPosition");
+    ASSERT_NE(position, nullptr);
+    osg::Vec3 p;
+    position->getElement(0, p);
+    EXPECT_EQ(p, osg::Vec3(1, 2, 3));
+    EXPECT_EQ(b->result.lights, 1u);
+}
+
+TEST(SceneBuilder, LegacySceneWithoutGammaGetsNoEncoding)
+{
+    auto b = buildText("sphere { 0, 1 pigment { rgb 1 } }"); // no #version: 3.62 rules
+    osg::StateSet* ss = b->result.root->getStateSet();
+    EXPECT_EQ(defineValue(ss, "POV_GAMMA"), "<unset>");
+    EXPECT_EQ(defineValue(ss, "POV_LEGACY_TRANSPARENCY"), "");
+    EXPECT_EQ(defineValue(ss, "POV_LIGHT_COUNT"), "<unset>");
+}
+
+TEST(SceneBuilder, ClearColourIsTheEncodedBackground)
+{
+    auto b = buildText("#version 3.7; background { rgb <0.5, 0, 1> }");
+    const osg::Vec4 c = b->result.root->getClearColor();
+    EXPECT_NEAR(c.r(), 188.0 / 255.0, 1e-6); // sRGB(0.5) = 0.7354 → 188
+    EXPECT_NEAR(c.g(), 0.0, 1e-6);
+    EXPECT_NEAR(c.b(), 1.0, 1e-6);
+}
+
+TEST(SceneBuilder, BackgroundTransmitDarkensIn37Only)
+{
+    auto v37 = buildText("#version 3.7; global_settings { assumed_gamma 1 } "
+                         "background { rgbt <1,1,1,0.5> }");
+    EXPECT_NEAR(v37->result.root->getClearColor().r(), 188.0 / 255.0, 1e-6);
+    auto v36 = buildText("#version 3.6; background { rgbt <1,1,1,0.5> }");
+    EXPECT_NEAR(v36->result.root->getClearColor().r(), 1.0, 1e-6);
+}
+
+TEST(SceneBuilder, EqualMaterialsShareOneStateSet)
+{
+    auto b = buildText("#version 3.7; light_source { <0,5,-5> rgb 1 }\n"
+                       "sphere { 0, 1 pigment { rgb <1,0,0> } finish { phong 1 } }\n"
+                       "sphere { x*3, 1 pigment { rgb <1,0,0> } finish { phong 1 } }\n"
+                       "box { -1, 1 pigment { rgb <0,1,0> } finish { phong 1 } }\n"
+                       "box { -1, 1 pigment { rgb <0,1,0> } }");
+    ASSERT_EQ(b->result.root->getNumChildren(), 4u);
+    const osg::StateSet* s0 = geometryOf(b->result.root->getChild(0))->getStateSet();
+    const osg::StateSet* s1 = geometryOf(b->result.root->getChild(1))->getStateSet();
+    const osg::StateSet* s2 = geometryOf(b->result.root->getChild(2))->getStateSet();
+    const osg::StateSet* s3 = geometryOf(b->result.root->getChild(3))->getStateSet();
+    EXPECT_EQ(s0, s1);
+    EXPECT_NE(s0, s2);
+    EXPECT_EQ(defineValue(s2, "POV_PHONG"), "");
+    EXPECT_EQ(defineValue(s3, "POV_PHONG"), "<unset>");
+    EXPECT_EQ(defineValue(s3, "POV_DIFFUSE"), "");
+    // Two keys (diffuse+phong, diffuse) → two program variants, whatever the colours.
+    EXPECT_EQ(osgPovMaterial::countProgramVariants(*b->result.root), 2u);
+}
+
+TEST(SceneBuilder, WithoutLightsOnlyAmbientCodeIsCompiled)
+{
+    auto b = buildText("#version 3.7; sphere { 0, 1 finish { phong 1 specular 1 } }");
+    const osg::StateSet* ss = geometryOf(b->result.root->getChild(0))->getStateSet();
+    EXPECT_TRUE(ss->getDefineList().empty());
+}
+
+TEST(SceneBuilder, ObjectTransformBecomesMatrixTransform)
+{
+    auto b = buildText("sphere { 0, 1 scale 2 translate <1,2,3> }");
+    auto* t = dynamic_cast<osg::MatrixTransform*>(b->result.root->getChild(0));
+    ASSERT_NE(t, nullptr);
+    const osg::Vec3d p = osg::Vec3d(1, 0, 0) * t->getMatrix(); // OSG row vectors, as POV-Ray
+    EXPECT_NEAR(p.x(), 3.0, 1e-12);
+    EXPECT_NEAR(p.y(), 2.0, 1e-12);
+    EXPECT_NEAR(p.z(), 3.0, 1e-12);
+}
+
+TEST(SceneBuilder, PlaneReachesInfinityAndIsNeverCulled)
+{
+    auto b = buildText("plane { y, -1 }");
+    const osg::Geometry* g = geometryOf(b->result.root->getChild(0));
+    ASSERT_NE(g, nullptr);
+    const auto* vertices = dynamic_cast<const osg::Vec4Array*>(g->getVertexArray());
+    ASSERT_NE(vertices, nullptr);
+    int atInfinity = 0;
+    for (const osg::Vec4& v : *vertices)
+    {
+        atInfinity += v.w() == 0.0f ? 1 : 0;
+        if (v.w() != 0.0f)
+        {
+            EXPECT_FLOAT_EQ(v.y(), -1.0f); // the finite vertex lies on the plane
+        }
+        else
+        {
+            EXPECT_FLOAT_EQ(v.y(), 0.0f); // directions run along the plane
+        }
+    }
+    EXPECT_EQ(atInfinity, 4);
+    EXPECT_FALSE(b->result.root->getChild(0)->getCullingActive());
+    EXPECT_TRUE(g->getBoundingBox().valid());
+}
+
+TEST(SceneBuilder, WarnsOnceAboutShadowsNotRendered)
+{
+    auto b = buildText("light_source { <0,5,0> rgb 1 } light_source { <0,5,1> rgb 1 }");
+    int count = 0;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        count += d.message == "not rendered yet: shadows" ? 1 : 0;
+    }
+    EXPECT_EQ(count, 1);
+    auto shadowless = buildText("light_source { <0,5,0> rgb 1 shadowless }");
+    EXPECT_TRUE(shadowless->diagnostics.diagnostics().empty());
+}
+
+TEST(SceneBuilder, CountsTriangles)
+{
+    auto b = buildText("box { 0, 1 } plane { y, 0 }");
+    EXPECT_EQ(b->result.triangles, 12u + 4u);
+}
+
+TEST(SceneBuilder, GraphCarriesTheExactCameraForOtherApplications)
+{
+    auto b = buildText("camera { location <0,0,-3> look_at 0 }");
+    osg::Matrixd view;
+    ASSERT_TRUE(b->result.root->getUserValue("povViewMatrix", view));
+    EXPECT_EQ(view, b->result.camera.view);
+}

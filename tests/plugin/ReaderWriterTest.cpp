@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// The plugin as OSG applications see it: found through OSG_LIBRARY_PATH (set by CTest).
+#include <osg/ClearNode>
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/Program>
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+#include <osgDB/WriteFile>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+osgDB::ReaderWriter* povPlugin()
+{
+    return osgDB::Registry::instance()->getReaderWriterForExtension("pov");
+}
+
+std::string writeTemp(const std::string& name, const std::string& text)
+{
+    const std::string path = std::string(OSGPOV_BINARY_DIR) + "/tests/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+} // namespace
+
+TEST(ReaderWriterPOV, IsOursAndListsItsOptions)
+{
+    osgDB::ReaderWriter* rw = povPlugin();
+    ASSERT_NE(rw, nullptr);
+    EXPECT_STREQ(rw->className(), "POV-Ray scene reader/writer (osgPov)");
+    EXPECT_TRUE(rw->acceptsExtension("pov"));
+    EXPECT_TRUE(rw->acceptsExtension("inc"));
+    const auto& options = rw->supportedOptions();
+    EXPECT_EQ(options.count("library_path=<dir>"), 1u);
+    EXPECT_EQ(options.count("declare=<name>=<value>"), 1u);
+}
+
+TEST(ReaderWriterPOV, ReadsShowcaseIntoAShadedGraph)
+{
+    osg::ref_ptr<osg::Node> node =
+        osgDB::readRefNodeFile(std::string(OSGPOV_SOURCE_DIR) + "/examples/scenes/showcase.pov");
+    ASSERT_TRUE(node.valid());
+    auto* root = dynamic_cast<osg::ClearNode*>(node.get());
+    ASSERT_NE(root, nullptr);
+    EXPECT_EQ(root->getNumChildren(), 5u);
+    EXPECT_NE(root->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM), nullptr);
+}
+
+TEST(ReaderWriterPOV, ReadObjectWorksForOsgconv)
+{
+    osg::ref_ptr<osg::Object> object =
+        osgDB::readRefObjectFile(std::string(OSGPOV_SOURCE_DIR) + "/examples/scenes/showcase.pov");
+    EXPECT_NE(dynamic_cast<osg::Node*>(object.get()), nullptr);
+}
+
+TEST(ReaderWriterPOV, ReadsStreams)
+{
+    std::istringstream in("#version 3.7; sphere { 0, 1 pigment { rgb 1 } }");
+    osgDB::ReaderWriter::ReadResult r = povPlugin()->readNode(in, nullptr);
+    ASSERT_TRUE(r.validNode()) << r.message();
+}
+
+TEST(ReaderWriterPOV, ErrorsCarryFileLineAndColumn)
+{
+    const std::string path = writeTemp("bad_scene.pov", "#version 3.7;\nsphere { 0, Oops }\n");
+    osgDB::ReaderWriter::ReadResult r = povPlugin()->readNode(path, nullptr);
+    EXPECT_FALSE(r.validNode());
+    EXPECT_NE(r.message().find("bad_scene.pov:2:13: error: undeclared identifier 'Oops'"),
+              std::string::npos)
+        << r.message();
+}
+
+TEST(ReaderWriterPOV, OptionsReachTheScene)
+{
+    const std::string path = writeTemp("declared.pov", "sphere { 0, R }\n");
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options("declare=R=2 sphere_segments=8");
+    osgDB::ReaderWriter::ReadResult r = povPlugin()->readNode(path, options.get());
+    ASSERT_TRUE(r.validNode()) << r.message();
+    auto* root = dynamic_cast<osg::Group*>(r.getNode());
+    ASSERT_NE(root, nullptr);
+    auto* geode = dynamic_cast<osg::Geode*>(root->getChild(0));
+    ASSERT_NE(geode, nullptr);
+    const osg::Geometry* sphere = geode->getDrawable(0)->asGeometry();
+    EXPECT_NEAR(sphere->getBoundingBox().xMax(), 2.0, 1e-5); // R was declared 2
+    // 8 segments × 4 rings, no degenerate triangles at the poles: 8 × 2 × 3 = 48.
+    EXPECT_EQ(sphere->getPrimitiveSet(0)->getNumIndices(), 48u * 3u);
+}
+
+TEST(ReaderWriterPOV, MissingFileAndOtherExtensions)
+{
+    EXPECT_EQ(povPlugin()->readNode("/nonexistent/x.pov", nullptr).status(),
+              osgDB::ReaderWriter::ReadResult::FILE_NOT_FOUND);
+    EXPECT_EQ(povPlugin()->readNode("x.obj", nullptr).status(),
+              osgDB::ReaderWriter::ReadResult::FILE_NOT_HANDLED);
+}
+
+TEST(ReaderWriterPOV, WriterSaysNotImplementedYet)
+{
+    osg::ref_ptr<osg::Node> node = new osg::Node;
+    osgDB::ReaderWriter::WriteResult r = povPlugin()->writeNode(*node, "out.pov", nullptr);
+    EXPECT_FALSE(r.success());
+    EXPECT_NE(r.message().find("not implemented yet"), std::string::npos);
+}
