@@ -116,7 +116,8 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
     float k = backside ? povBackDiffuse : povDiffuse;
     float c = abs(NdotL);
 #ifdef POV_BRILLIANCE
-    c = pow(c, povBrilliance);
+    // pow(0, 0) is undefined in GLSL; POV-Ray's C pow gives 1, which the tiny base keeps.
+    c = pow(max(c, 1e-30), povBrilliance);
 #endif
     if (k > 0.0)
         result += (c * k * att) * povPigment * lightColor;

@@ -2,8 +2,16 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
+#pragma import_defines(POV_VERTEX_W)
+
 uniform mat4 osg_ViewMatrix;
 uniform mat4 osg_ViewMatrixInverse;
+
+#ifdef POV_VERTEX_W
+// Infinite planes: the w of each vertex (0 = a direction, a point at infinity) comes apart from
+// the Vec3 positions, since OSG's intersectors and functors cannot read Vec4 vertex arrays.
+attribute float povVertexW;
+#endif
 
 // Homogeneous: infinite planes have vertices at infinity (w = 0); the fragment stage divides.
 varying vec4 povWorldPosition;
@@ -11,7 +19,12 @@ varying vec3 povWorldNormal;
 
 void main()
 {
-    vec4 eyePosition = gl_ModelViewMatrix * gl_Vertex;
+#ifdef POV_VERTEX_W
+    vec4 vertex = vec4(gl_Vertex.xyz, povVertexW);
+#else
+    vec4 vertex = gl_Vertex;
+#endif
+    vec4 eyePosition = gl_ModelViewMatrix * vertex;
     povWorldPosition = osg_ViewMatrixInverse * eyePosition;
     // The inverse transpose of (viewInverse · modelView) is transpose(view) · gl_NormalMatrix;
     // "v * M" is transpose(M) · v. Exact even when the view matrix is not orthonormal.

@@ -15,17 +15,13 @@ function(osgpov_test name)
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scene/TransformTest.cpp) # TEMPORARY guard
 osgpov_test(osgPov_scene_tests
     SOURCES scene/CameraTest.cpp scene/OutputEncodingTest.cpp scene/TransformTest.cpp
     LIBS osgPov_scene)
-endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sdl/ParserTest.cpp) # TEMPORARY guard
 osgpov_test(osgPov_sdl_tests
     SOURCES sdl/LexerTest.cpp sdl/ParserTest.cpp
     LIBS osgPov_sdl)
-endif()
 
 osgpov_test(osgPov_build_tests
     SOURCES build/CameraMatricesTest.cpp build/SceneBuilderTest.cpp
@@ -52,18 +48,21 @@ add_dependencies(osgPov_image_tests povview)
 target_compile_definitions(osgPov_image_tests PRIVATE
     OSGPOV_POVVIEW="$<TARGET_FILE:povview>")
 
+# povview as a command: exit codes, diagnostics, stats, both option spellings, EGL = OSMesa.
+add_test(NAME povview.commandLine
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/povview_test.sh $<TARGET_FILE:povview>
+            ${CMAKE_CURRENT_SOURCE_DIR}/image/scenes ${CMAKE_CURRENT_BINARY_DIR}/povview)
+
 # The stock tools with our plugin.
 add_test(NAME osgconv.writesGraph
     COMMAND ${CMAKE_COMMAND} -E env OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib
             ${CMAKE_CURRENT_SOURCE_DIR}/plugin/osgconv_test.sh
             ${PROJECT_SOURCE_DIR}/examples/scenes/showcase.pov ${CMAKE_CURRENT_BINARY_DIR}/osgconv)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/osgviewer_test.sh) # TEMPORARY guard
 add_test(NAME osgviewer.showsSceneUnderXvfb
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/osgviewer_test.sh
             ${PROJECT_BINARY_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR}/viewer/colours.pov
             ${CMAKE_CURRENT_BINARY_DIR}/osgviewer)
 set_tests_properties(osgviewer.showsSceneUnderXvfb PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
-endif()
 
 # Layering and formatting rules, checked as tests so CI enforces them.
 add_test(NAME layering.noOsgInSdlOrScene

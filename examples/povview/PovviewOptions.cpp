@@ -47,6 +47,13 @@ bool startsWith(const std::string& s, const char* prefix)
     return s.rfind(prefix, 0) == 0;
 }
 
+/// After "-D", NAME=VALUE is our declare; anything else leaves "-D" as POV-Ray's "no display".
+bool isDeclareValue(const std::string& next)
+{
+    return next.find('=') != std::string::npos && !startsWith(next, "Declare=") &&
+           !startsWith(next, "+") && !startsWith(next, "-");
+}
+
 } // namespace
 
 const char* povviewUsage()
@@ -115,7 +122,7 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
                 return false;
             }
         }
-        else if (a == "-D" && i + 1 < args.size() && args[i + 1].find('=') != std::string::npos)
+        else if (a == "-D" && i + 1 < args.size() && isDeclareValue(args[i + 1]))
         {
             if (!parseDeclare(args[++i], options, error))
                 return false;

@@ -20,6 +20,7 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     program->setName("osgPovMaterial surface");
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_surface_vert));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_surface_frag));
+    program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
     return program;
 }
 
@@ -110,6 +111,16 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
         ss->setDefine("POV_LEGACY_TRANSPARENCY");
     }
     return ss;
+}
+
+osg::StateSet* MaterialLibrary::vertexWStateSet()
+{
+    if (!_vertexW)
+    {
+        _vertexW = new osg::StateSet;
+        _vertexW->setDefine("POV_VERTEX_W");
+    }
+    return _vertexW.get();
 }
 
 MaterialKey MaterialLibrary::keyFor(const MaterialParams& params) const

@@ -143,25 +143,27 @@ TEST(SceneBuilder, ObjectTransformBecomesMatrixTransform)
 TEST(SceneBuilder, PlaneReachesInfinityAndIsNeverCulled)
 {
     auto b = buildText("plane { y, -1 }");
-    const osg::Geometry* g = geometryOf(b->result.root->getChild(0));
+    osg::Node* node = b->result.root->getChild(0);
+    const osg::Geometry* g = geometryOf(node);
     ASSERT_NE(g, nullptr);
-    const auto* vertices = dynamic_cast<const osg::Vec4Array*>(g->getVertexArray());
+    // Vec3 positions (OSG's intersectors read only those), w apart: 1 centre, 0 directions.
+    const auto* vertices = dynamic_cast<const osg::Vec3Array*>(g->getVertexArray());
+    const auto* w =
+        dynamic_cast<const osg::FloatArray*>(g->getVertexAttribArray(build::vertexWAttribute));
     ASSERT_NE(vertices, nullptr);
+    ASSERT_NE(w, nullptr);
+    ASSERT_EQ(vertices->size(), w->size());
     int atInfinity = 0;
-    for (const osg::Vec4& v : *vertices)
+    for (std::size_t i = 0; i < vertices->size(); ++i)
     {
-        atInfinity += v.w() == 0.0f ? 1 : 0;
-        if (v.w() != 0.0f)
-        {
-            EXPECT_FLOAT_EQ(v.y(), -1.0f); // the finite vertex lies on the plane
-        }
-        else
-        {
-            EXPECT_FLOAT_EQ(v.y(), 0.0f); // directions run along the plane
-        }
+        const osg::Vec3& v = (*vertices)[i];
+        atInfinity += (*w)[i] == 0.0f ? 1 : 0;
+        // The finite vertex lies on the plane; the directions run along it.
+        EXPECT_FLOAT_EQ(v.y(), (*w)[i] == 0.0f ? 0.0f : -1.0f);
     }
     EXPECT_EQ(atInfinity, 4);
-    EXPECT_FALSE(b->result.root->getChild(0)->getCullingActive());
+    EXPECT_EQ(defineValue(node->getStateSet(), "POV_VERTEX_W"), "");
+    EXPECT_FALSE(node->getCullingActive());
     EXPECT_TRUE(g->getBoundingBox().valid());
 }
 

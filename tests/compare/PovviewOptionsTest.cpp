@@ -50,6 +50,16 @@ TEST(PovviewOptions, PovRaySpelling)
     EXPECT_EQ(o.declares[0].second, 2.0);
 }
 
+TEST(PovviewOptions, BareMinusDIsPovRaysDisplaySwitch)
+{
+    PovviewOptions o;
+    std::string error;
+    ASSERT_TRUE(parse({"s.pov", "-D", "Declare=A=1", "-D", "+W10"}, o, error)) << error;
+    ASSERT_EQ(o.declares.size(), 1u);
+    EXPECT_EQ(o.declares[0].first, "A");
+    EXPECT_EQ(o.width, 10);
+}
+
 TEST(PovviewOptions, UsageErrors)
 {
     for (const std::vector<std::string>& args :

@@ -7,6 +7,8 @@
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
 #include <osgDB/WriteFile>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
 
 #include <gtest/gtest.h>
 
@@ -97,6 +99,21 @@ TEST(ReaderWriterPOV, MissingFileAndOtherExtensions)
               osgDB::ReaderWriter::ReadResult::FILE_NOT_FOUND);
     EXPECT_EQ(povPlugin()->readNode("x.obj", nullptr).status(),
               osgDB::ReaderWriter::ReadResult::FILE_NOT_HANDLED);
+}
+
+TEST(ReaderWriterPOV, IntersectorsWorkOnInfinitePlanes)
+{
+    // Regression: planes once had Vec4 vertices, which OSG's primitive functors cannot read;
+    // osgviewer's manipulators intersect the scene at start-up and crashed.
+    std::istringstream in("plane { y, 0 } sphere { <0,1,0>, 1 }");
+    osgDB::ReaderWriter::ReadResult r = povPlugin()->readNode(in, nullptr);
+    ASSERT_TRUE(r.validNode()) << r.message();
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> picker =
+        new osgUtil::LineSegmentIntersector(osg::Vec3d(0, 5, 0), osg::Vec3d(0, -5, 0));
+    osgUtil::IntersectionVisitor visitor(picker.get());
+    r.getNode()->accept(visitor);
+    ASSERT_TRUE(picker->containsIntersections());
+    EXPECT_NEAR(picker->getFirstIntersection().getWorldIntersectPoint().y(), 2.0, 0.01);
 }
 
 TEST(ReaderWriterPOV, WriterSaysNotImplementedYet)

@@ -3,6 +3,7 @@
 #include "scene/Math.h"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <gtest/gtest.h>
 

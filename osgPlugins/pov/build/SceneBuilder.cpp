@@ -84,7 +84,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     }
     shading.ambientLight = toOsg(scene.globals.ambientLight);
     shading.gammaHandling = encoding.gammaHandling;
-    shading.workingGamma = static_cast<float>(encoding.workingGamma);
+    shading.workingGamma = static_cast<float>(encoding.powerBeforeSrgb());
     shading.workingIsSrgb = encoding.workingIsSrgb;
     shading.legacyTransparency = encoding.legacyTransparency;
 
@@ -137,6 +137,10 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object)
 
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->addDrawable(geometry.get());
+    if (hasVertexW(*geometry))
+    {
+        geode->setStateSet(_materials->vertexWStateSet());
+    }
     if (!geometry->getCullingActive())
     {
         geode->setCullingActive(false);

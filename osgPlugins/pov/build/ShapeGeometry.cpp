@@ -136,13 +136,18 @@ osg::ref_ptr<osg::Geometry> createPlaneGeometry(const scene::Plane& plane)
     const glm::dvec3 v = glm::cross(n, u);
     const glm::dvec3 origin = n * plane.distance;
 
-    osg::ref_ptr<osg::Vec4Array> vertices = new osg::Vec4Array;
+    // Positions stay Vec3 (OSG's functors and intersectors read only those); the w of each
+    // vertex travels in its own attribute: 1 for the centre, 0 for the four directions.
+    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+    osg::ref_ptr<osg::FloatArray> w = new osg::FloatArray;
     osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
-    vertices->push_back(osg::Vec4(toOsg(origin), 1.0f));
+    vertices->push_back(toOsg(origin));
+    w->push_back(1.0f);
     const glm::dvec3 directions[4] = {u, v, -u, -v};
     for (const glm::dvec3& d : directions)
     {
-        vertices->push_back(osg::Vec4(toOsg(d), 0.0f)); // a point at infinity
+        vertices->push_back(toOsg(d));
+        w->push_back(0.0f); // a point at infinity
     }
     for (int i = 0; i < 5; ++i)
     {
@@ -151,11 +156,17 @@ osg::ref_ptr<osg::Geometry> createPlaneGeometry(const scene::Plane& plane)
     osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
     addIndices(*triangles, {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1});
     osg::ref_ptr<osg::Geometry> g = makeGeometry(vertices.get(), normals.get(), triangles.get());
+    g->setVertexAttribArray(vertexWAttribute, w.get(), osg::Array::BIND_PER_VERTEX);
     const osg::Vec3 o = toOsg(origin);
     const osg::Vec3 e(1.0f, 1.0f, 1.0f);
     g->setComputeBoundingBoxCallback(new FixedBoundingBox(osg::BoundingBox(o - e, o + e)));
     g->setCullingActive(false);
     return g;
+}
+
+bool hasVertexW(const osg::Geometry& geometry)
+{
+    return geometry.getVertexAttribArray(vertexWAttribute) != nullptr;
 }
 
 unsigned countTriangles(const osg::Geometry& geometry)

@@ -13,7 +13,19 @@ double srgbEncode(double x)
 {
     return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
 }
+
+/// POV-Ray replaces a power law within 1 % of linear by the neutral curve
+/// (PowerLawGammaCurve::IsNeutral on the encoding gamma 1/G, colourspace.cpp).
+bool isNeutralGamma(double decodingGamma)
+{
+    return std::abs(1.0 - 1.0 / decodingGamma) <= 0.01;
+}
 } // namespace
+
+double OutputEncoding::powerBeforeSrgb() const
+{
+    return isNeutralGamma(workingGamma) ? 1.0 : workingGamma;
+}
 
 double OutputEncoding::encode(double v) const
 {
@@ -24,7 +36,8 @@ double OutputEncoding::encode(double v) const
     double out = v;
     if (gammaHandling && !workingIsSrgb)
     {
-        const double linear = workingGamma == 1.0 ? v : std::pow(std::max(v, 0.0), workingGamma);
+        const double power = powerBeforeSrgb();
+        const double linear = power == 1.0 ? v : std::pow(std::max(v, 0.0), power);
         out = srgbEncode(std::max(linear, 0.0));
     }
     return std::clamp(out, 0.0, 1.0);

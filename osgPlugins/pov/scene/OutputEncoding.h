@@ -17,6 +17,9 @@ struct OutputEncoding
     /// Layer attenuation by transparency uses the pre-3.7 formula (§1.2).
     bool legacyTransparency = false;
 
+    /// The power applied before the sRGB curve: workingGamma, or exactly 1 where POV-Ray treats
+    /// the power law as neutral (within 1 % of linear).
+    double powerBeforeSrgb() const;
     /// Encodes one channel to [0,1] (clipped), as the file writer does before quantising.
     double encode(double v) const;
     /// The 8-bit value POV-Ray writes: floor(255·clip(encode(v)) + 0.5).

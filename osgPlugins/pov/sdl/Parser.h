@@ -56,8 +56,9 @@ private:
     bool parseTransform(scene::Transform& transform);
 
     // Textures (ParserTextures.cpp)
-    scene::Pigment parsePigment();
-    scene::Finish parseFinish();
+    /// A pigment or finish block edits `base`: the object's current one, or the default.
+    scene::Pigment parsePigment(const scene::Pigment& base);
+    scene::Finish parseFinish(const scene::Finish& base);
     scene::Texture parseTexture();
     scene::Color parseColor();
     bool startsColor(const Token& token);
@@ -74,7 +75,8 @@ private:
     Value parseUnary();
     Value parsePostfix();
     Value parsePrimary();
-    Value parseVectorLiteral();
+    /// After the '<' at `open`.
+    Value parseVectorLiteral(const scene::SourceLoc& open);
     Value parseFunctionCall(const Token& name);
     double parseFloat();
     glm::dvec3 parseVector3();
@@ -94,6 +96,7 @@ private:
     scene::GlobalSettings _globals;
     scene::Texture _defaultTexture;
     int _directiveDepth = 0;
+    int _expressionDepth = 0;
 };
 
 } // namespace osgPov::sdl

@@ -1,32 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "Parser.h"
 
+#include "DepthCounter.h"
+
 #include <cmath>
 
 namespace osgPov::sdl
 {
 
-namespace
-{
-/// Keeps _directiveDepth balanced however the directive ends (an error throws through it).
-class DirectiveScope
-{
-public:
-    explicit DirectiveScope(int& depth) : _depth(depth) { ++_depth; }
-    ~DirectiveScope() { --_depth; }
-    DirectiveScope(const DirectiveScope&) = delete;
-    DirectiveScope& operator=(const DirectiveScope&) = delete;
-
-private:
-    int& _depth;
-};
-} // namespace
-
 /// directive := '#' ( version F [;] | declare NAME = VALUE [;] | local NAME = VALUE [;] |
 ///                     undef NAME )
 void Parser::runDirective()
 {
-    DirectiveScope scope(_directiveDepth);
+    const DepthCounter directive(_directiveDepth);
     const Token hash = _tokens.next();
     const Token word = _tokens.next();
     if (word.is(Keyword::Version))
@@ -92,11 +78,11 @@ void Parser::parseDeclareDirective(bool local)
     const Token& t = _tokens.peek();
     if (t.is(Keyword::Pigment))
     {
-        value = parsePigment();
+        value = parsePigment(_defaultTexture.pigment);
     }
     else if (t.is(Keyword::Finish))
     {
-        value = parseFinish();
+        value = parseFinish(_defaultTexture.finish);
     }
     else if (t.is(Keyword::Texture))
     {

@@ -2,6 +2,7 @@
 #include "Parser.h"
 
 #include "ColorKeywords.h"
+#include "DepthCounter.h"
 
 #include <glm/geometric.hpp>
 
@@ -71,6 +72,12 @@ Vector makeVector(double x, double y, double z)
     return v;
 }
 
+/// Nesting levels (ternaries and unary operands) allowed before a parse fails: deeper input
+/// would overflow the stack. Each '(' costs two levels.
+constexpr int maxExpressionDepth = 512;
+
+const char* const tooDeepMessage = "expression nested too deeply";
+
 } // namespace
 
 Value Parser::parseExpression()
@@ -83,6 +90,11 @@ Value Parser::parseExpression()
 Value Parser::parseTernary(bool allowGreater)
 {
     const scene::SourceLoc loc = peek().loc;
+    const DepthCounter nesting(_expressionDepth);
+    if (nesting.depth() > maxExpressionDepth)
+    {
+        fail(loc, tooDeepMessage);
+    }
     Value condition = parseOr(allowGreater);
     if (!accept(TokenKind::Question))
     {
@@ -234,6 +246,11 @@ Value Parser::parseMultiplicative()
 Value Parser::parseUnary()
 {
     const Token& t = peek();
+    const DepthCounter nesting(_expressionDepth);
+    if (nesting.depth() > maxExpressionDepth)
+    {
+        fail(t.loc, tooDeepMessage);
+    }
     if (t.is(TokenKind::Minus) || t.is(TokenKind::Plus))
     {
         const bool minus = next().is(TokenKind::Minus);
@@ -326,7 +343,7 @@ Value Parser::parsePrimary()
         return v;
     }
     case TokenKind::Less:
-        return parseVectorLiteral();
+        return parseVectorLiteral(t.loc);
     case TokenKind::Identifier:
     {
         const Value* v = _symbols.find(std::string(t.text));
@@ -409,9 +426,8 @@ Value Parser::parsePrimary()
 }
 
 /// vector := '<' ternary { ',' ternary } '>'   with 2 to 5 components
-Value Parser::parseVectorLiteral()
+Value Parser::parseVectorLiteral(const scene::SourceLoc& open)
 {
-    const scene::SourceLoc open = peek().loc;
     Vector v;
     v.size = 0;
     do

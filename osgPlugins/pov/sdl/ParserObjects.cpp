@@ -106,11 +106,11 @@ void Parser::parseObjectModifiers(scene::Object& object)
         }
         if (t.is(Keyword::Pigment))
         {
-            object.texture.pigment = parsePigment();
+            object.texture.pigment = parsePigment(object.texture.pigment);
         }
         else if (t.is(Keyword::Finish))
         {
-            object.texture.finish = parseFinish();
+            object.texture.finish = parseFinish(object.texture.finish);
         }
         else if (t.is(Keyword::Texture))
         {

@@ -5,11 +5,11 @@ namespace osgPov::sdl
 {
 
 /// pigment { [PIGMENT_ID] [COLOUR] { TRANSFORM } }   (solid colours; patterns come later)
-scene::Pigment Parser::parsePigment()
+scene::Pigment Parser::parsePigment(const scene::Pigment& base)
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after pigment");
-    scene::Pigment pigment = _defaultTexture.pigment;
+    scene::Pigment pigment = base;
     scene::Transform ignored; // moves the pattern only, which a solid colour does not have
     for (;;)
     {
@@ -47,11 +47,11 @@ scene::Pigment Parser::parsePigment()
 
 /// finish { [FINISH_ID] { ambient COLOUR | emission COLOUR | diffuse F [, F] | brilliance F |
 ///          phong F | phong_size F | specular F | roughness F | metallic [F] } }
-scene::Finish Parser::parseFinish()
+scene::Finish Parser::parseFinish(const scene::Finish& base)
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after finish");
-    scene::Finish finish = _defaultTexture.finish;
+    scene::Finish finish = base;
     for (;;)
     {
         const Token& t = peek();
@@ -162,11 +162,11 @@ scene::Texture Parser::parseTexture()
         }
         if (t.is(Keyword::Pigment))
         {
-            texture.pigment = parsePigment();
+            texture.pigment = parsePigment(texture.pigment);
         }
         else if (t.is(Keyword::Finish))
         {
-            texture.finish = parseFinish();
+            texture.finish = parseFinish(texture.finish);
         }
         else if (!parseTransform(ignored))
         {

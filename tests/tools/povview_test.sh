@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# povview as a user meets it: exit codes, diagnostics in file:line:column form, the --stats
+# keys, POV-Ray's option spelling, and the EGL backend drawing what OSMesa draws.
+set -uo pipefail
+povview="$1"
+scenes="$2"
+out="$3"
+mkdir -p "$out"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+expect_rc() { # expected-rc description command...
+    local want="$1" what="$2"
+    shift 2
+    "$@" >"$out/stdout" 2>"$out/stderr"
+    local rc=$?
+    [[ $rc == "$want" ]] || fail "$what: exit $rc, expected $want ($(head -c 300 "$out/stderr"))"
+}
+
+printf '#version 3.7;\nsphere { 0, Oops }\n' >"$out/bad.pov"
+expect_rc 1 "scene error" "$povview" "$out/bad.pov" -o "$out/bad.png"
+grep -q "bad.pov:2:13: error: undeclared identifier 'Oops'" "$out/stderr" ||
+    fail "scene error not reported as file:line:column: $(cat "$out/stderr")"
+
+expect_rc 1 "missing scene" "$povview" "$out/none.pov" -o "$out/none.png"
+grep -q "cannot read scene file" "$out/stderr" || fail "missing scene not reported"
+
+expect_rc 2 "no arguments" "$povview"
+expect_rc 2 "bad option" "$povview" "$scenes/lit.pov" --frobnicate
+expect_rc 2 "bad width" "$povview" "$scenes/lit.pov" -W abc
+
+for garbage in '' '#' 'sphere {' '}}}}' '#declare' '<<<<' 'camera { angle 500 }' \
+    "$(printf 'sphere { 0, 1 pigment { rgb <1,2,3,4,5,6> } }')"; do
+    printf '%s' "$garbage" >"$out/garbage.pov"
+    "$povview" "$out/garbage.pov" -o "$out/garbage.png" --frames 0 >/dev/null 2>&1
+    rc=$?
+    [[ $rc == 0 || $rc == 1 ]] || fail "input '$garbage' gave exit $rc (a crash?)"
+done
+
+expect_rc 0 "render with stats" "$povview" "$scenes/lit.pov" -o "$out/osmesa.png" -W 80 -H 60 \
+    --frames 2 --stats "$out/stats.json"
+for key in parse_ms build_ms first_frame_ms frame_ms triangles lights programs; do
+    grep -q "\"$key\"" "$out/stats.json" || fail "stats lack $key"
+done
+
+expect_rc 0 "POV-Ray spelling" "$povview" "+I$scenes/lit.pov" "+O$out/povstyle.png" +W80 +H60 \
+    -D Declare=Unused=1 --frames 0
+differing=$(compare -metric AE "$out/osmesa.png" "$out/povstyle.png" null: 2>&1)
+[[ $differing == 0 ]] || fail "POV-Ray spelling rendered differently ($differing pixels)"
+
+expect_rc 0 "EGL backend" "$povview" "$scenes/lit.pov" -o "$out/egl.png" -W 80 -H 60 --backend egl \
+    --frames 0
+differing=$(compare -metric AE "$out/osmesa.png" "$out/egl.png" null: 2>&1)
+[[ $differing == 0 ]] || fail "EGL and OSMesa images differ in $differing pixels"
+
+if ((failures)); then
+    echo "$failures povview check(s) failed"
+    exit 1
+fi
+echo "povview: exit codes, diagnostics, stats, POV-Ray spelling and EGL all as expected"
