@@ -13,12 +13,12 @@ target_link_libraries(osgPov_compare PUBLIC osgPov_osg nlohmann_json::nlohmann_j
 
 add_library(osgPov_povviewOptions STATIC povview/PovviewOptions.cpp)
 target_include_directories(osgPov_povviewOptions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/povview)
-target_link_libraries(osgPov_povviewOptions PUBLIC osgPov_headless)
+target_link_libraries(osgPov_povviewOptions PUBLIC osgPov_headless osgPov_scene)
 
 add_executable(povview povview/main.cpp)
 target_link_libraries(povview PRIVATE osgPov_headless osgPov_povviewOptions osgPov_compare
     osgPov_build osgPov_sdl nlohmann_json::nlohmann_json)
 
 add_executable(povcompare povcompare/main.cpp)
-target_link_libraries(povcompare PRIVATE osgPov_compare)
+target_link_libraries(povcompare PRIVATE osgPov_compare osgPov_scene)
 add_dependencies(povcompare povview)

@@ -16,7 +16,8 @@ function(osgpov_test name)
 endfunction()
 
 osgpov_test(osgPov_scene_tests
-    SOURCES scene/CameraTest.cpp scene/OutputEncodingTest.cpp scene/TransformTest.cpp
+    SOURCES scene/CameraTest.cpp scene/NumberTextTest.cpp scene/OutputEncodingTest.cpp
+            scene/TransformTest.cpp
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests

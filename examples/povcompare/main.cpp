@@ -3,10 +3,9 @@
 // images and both run times. Exit codes: 0 compared, 1 a renderer failed, 2 usage error.
 
 #include "Comparison.h"
+#include "scene/NumberText.h"
 
 #include <iostream>
-#include <locale>
-#include <sstream>
 
 namespace
 {
@@ -15,14 +14,6 @@ const char* usage()
 {
     return "usage: povcompare SCENE.pov [-W WIDTH] [-H HEIGHT] [--out DIR] [-D NAME=VALUE]...\n"
            "                  [-L DIR]... [--frames N] [--backend osmesa|egl]\n";
-}
-
-bool parseNumber(const std::string& text, double& value)
-{
-    std::istringstream in(text);
-    in.imbue(std::locale::classic());
-    in >> value;
-    return in && in.peek() == std::char_traits<char>::eof();
 }
 
 bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std::string& error)
@@ -35,7 +26,8 @@ bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std
         if ((a == "-W" || a == "-H" || a == "--frames") && hasValue)
         {
             const std::string v = argv[++i];
-            if (!parseNumber(v, number) || number < (a == "--frames" ? 0 : 1) || number > 65536)
+            if (!osgPov::scene::parseNumber(v, number) || number < (a == "--frames" ? 0 : 1) ||
+                number > 65536)
             {
                 error = a + " expects a whole number, not '" + v + "'";
                 return false;
@@ -58,7 +50,8 @@ bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std
         {
             const std::string v = argv[++i];
             const std::size_t eq = v.find('=');
-            if (eq == std::string::npos || eq == 0 || !parseNumber(v.substr(eq + 1), number))
+            if (eq == std::string::npos || eq == 0 ||
+                !osgPov::scene::parseNumber(v.substr(eq + 1), number))
             {
                 error = "-D expects NAME=NUMBER, not '" + v + "'";
                 return false;

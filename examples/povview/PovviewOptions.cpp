@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "PovviewOptions.h"
 
-#include <locale>
-#include <sstream>
+#include "scene/NumberText.h"
 
 namespace osgPov::povview
 {
@@ -10,18 +9,10 @@ namespace osgPov::povview
 namespace
 {
 
-bool parseNumber(const std::string& text, double& value)
-{
-    std::istringstream in(text);
-    in.imbue(std::locale::classic());
-    in >> value;
-    return in && in.peek() == std::char_traits<char>::eof();
-}
-
 bool parseCount(const std::string& text, int minimum, int& value)
 {
     double v = 0.0;
-    if (!parseNumber(text, v) || v < minimum || v > 65536 || v != static_cast<int>(v))
+    if (!scene::parseNumber(text, v) || v < minimum || v > 65536 || v != static_cast<int>(v))
     {
         return false;
     }
@@ -33,7 +24,7 @@ bool parseDeclare(const std::string& text, PovviewOptions& options, std::string&
 {
     const std::size_t eq = text.find('=');
     double value = 0.0;
-    if (eq == std::string::npos || eq == 0 || !parseNumber(text.substr(eq + 1), value))
+    if (eq == std::string::npos || eq == 0 || !scene::parseNumber(text.substr(eq + 1), value))
     {
         error = "declare expects NAME=NUMBER, not '" + text + "'";
         return false;

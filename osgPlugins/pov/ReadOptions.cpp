@@ -2,8 +2,8 @@
 #include "ReadOptions.h"
 
 #include "OptionKeys.h"
+#include "scene/NumberText.h"
 
-#include <locale>
 #include <sstream>
 
 namespace osgPov
@@ -11,14 +11,6 @@ namespace osgPov
 
 namespace
 {
-
-bool parseNumber(const std::string& text, double& value)
-{
-    std::istringstream in(text);
-    in.imbue(std::locale::classic());
-    in >> value;
-    return in && in.peek() == std::char_traits<char>::eof();
-}
 
 void warn(scene::DiagnosticSink& diagnostics, const std::string& message)
 {
@@ -57,7 +49,7 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
         else if (key == optionKeys::declare)
         {
             const std::size_t eq2 = value.find('=');
-            if (eq2 == std::string::npos || !parseNumber(value.substr(eq2 + 1), number))
+            if (eq2 == std::string::npos || !scene::parseNumber(value.substr(eq2 + 1), number))
             {
                 warn(diagnostics,
                      "osgdb_pov: ignoring declare=" + value + " (NAME=NUMBER expected)");
@@ -68,7 +60,7 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
         else if (key == optionKeys::imageWidth || key == optionKeys::imageHeight ||
                  key == optionKeys::sphereSegments)
         {
-            if (!parseNumber(value, number) || number < 1 || number > 1e6)
+            if (!scene::parseNumber(value, number) || number < 1 || number > 1e6)
             {
                 warn(diagnostics, "osgdb_pov: ignoring " + word + " (a positive integer expected)");
                 continue;

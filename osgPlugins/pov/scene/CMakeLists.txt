@@ -4,6 +4,7 @@ add_library(osgPov_scene STATIC
     Camera.cpp
     Diagnostics.cpp
     Math.cpp
+    NumberText.cpp
     OutputEncoding.cpp
     SourceManager.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

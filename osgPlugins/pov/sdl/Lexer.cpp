@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "Lexer.h"
 
+#include "scene/NumberText.h"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
-#include <locale>
 #include <sstream>
 #include <unordered_map>
 
@@ -55,16 +56,6 @@ bool isWordChar(char c)
 bool isDigit(char c)
 {
     return c >= '0' && c <= '9';
-}
-
-/// Locale-independent: OSG applications may set a locale with ',' as the decimal mark.
-double parseDouble(std::string_view text)
-{
-    std::istringstream in{std::string(text)};
-    in.imbue(std::locale::classic());
-    double value = 0.0;
-    in >> value;
-    return value;
 }
 
 } // namespace
@@ -345,7 +336,7 @@ Token Lexer::lexNumber()
         }
     }
     Token t = make(TokenKind::Number, begin);
-    t.number = parseDouble(t.text);
+    scene::parseNumber(t.text, t.number); // the lexer matched only digits, '.' and exponent
     return t;
 }
 
