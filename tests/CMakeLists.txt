@@ -21,7 +21,8 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/LexerTest.cpp sdl/ParserTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/GenericStatementTest.cpp
+            sdl/LexerTest.cpp sdl/ParserTest.cpp
     LIBS osgPov_sdl)
 
 osgpov_test(osgPov_build_tests

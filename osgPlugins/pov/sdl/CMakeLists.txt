@@ -7,6 +7,8 @@ add_library(osgPov_sdl STATIC
     Parser.cpp
     ParserDirectives.cpp
     ParserExpressions.cpp
+    ParserGeneric.cpp
+    ParserMacros.cpp
     ParserObjects.cpp
     ParserStatements.cpp
     ParserTextures.cpp

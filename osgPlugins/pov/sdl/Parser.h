@@ -41,10 +41,20 @@ private:
     void parseGlobalSettings();
     void parseBackground();
 
-    // Directives (ParserDirectives.cpp)
+    // Directives (ParserDirectives.cpp) and control flow (ParserControl.cpp)
     void runDirective();
     void parseVersionDirective();
     void parseDeclareDirective(bool local);
+
+    // Identifiers: plain values, array elements, macro calls (ParserMacros.cpp)
+    /// The value of identifier `name` (already consumed) in an expression; a macro call
+    /// substitutes the macro's body and parses the expression it makes.
+    Value parseIdentifierValue(const Token& name);
+
+    // Generic statements (ParserGeneric.cpp): everything without a typed scene model yet
+    /// After '#declare NAME =' when no expression starts: pigment, finish, texture, an object,
+    /// or any other declarable item.
+    Value parseItemForDeclare();
 
     // Objects (ParserObjects.cpp)
     bool startsObject(const Token& token) const;

@@ -74,38 +74,16 @@ void Parser::parseDeclareDirective(bool local)
         fail(name.loc, "identifier expected after #declare, found " + describeToken(name));
     }
     expect(TokenKind::Equal, "'='");
-    Value value;
-    const Token& t = _tokens.peek();
-    if (t.is(Keyword::Pigment))
-    {
-        value = parsePigment(_defaultTexture.pigment);
-    }
-    else if (t.is(Keyword::Finish))
-    {
-        value = parseFinish(_defaultTexture.finish);
-    }
-    else if (t.is(Keyword::Texture))
-    {
-        value = parseTexture();
-    }
-    else if (startsObject(t))
-    {
-        // TODO(sdl): declared objects arrive with the SDL front end (#3).
-        fail(t.loc, "declaring objects is not supported yet");
-    }
-    else
-    {
-        value = parseExpression();
-    }
+    const Value value = startsExpression(peek()) ? parseExpression() : parseItemForDeclare();
     accept(TokenKind::Semicolon);
     const std::string key(name.text);
     if (local)
     {
-        _symbols.local(key, std::move(value));
+        _symbols.local(key, value);
     }
     else
     {
-        _symbols.declare(key, std::move(value));
+        _symbols.declare(key, value);
     }
 }
 

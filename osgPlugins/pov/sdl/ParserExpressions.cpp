@@ -345,14 +345,7 @@ Value Parser::parsePrimary()
     case TokenKind::Less:
         return parseVectorLiteral(t.loc);
     case TokenKind::Identifier:
-    {
-        const Value* v = _symbols.find(std::string(t.text));
-        if (!v)
-        {
-            fail(t.loc, "undeclared identifier '" + std::string(t.text) + "'");
-        }
-        return *v;
-    }
+        return parseIdentifierValue(t);
     case TokenKind::Keyword:
         break;
     default:

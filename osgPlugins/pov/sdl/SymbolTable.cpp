@@ -20,6 +20,12 @@ const char* valueKindName(const Value& value)
         return "finish";
     case 5:
         return "texture";
+    case 6:
+        return "array";
+    case 7:
+        return "statement";
+    case 8:
+        return "object";
     }
     return "value";
 }

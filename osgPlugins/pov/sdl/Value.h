@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "scene/GenericItem.h"
+#include "scene/Object.h"
 #include "scene/Texture.h"
 
 #include <array>
+#include <memory>
+#include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace osgPov::sdl
 {
@@ -22,9 +27,23 @@ struct Vector
     double& operator[](int i) { return c[static_cast<std::size_t>(i)]; }
 };
 
-/// Everything an SDL identifier or expression can hold so far.
-using Value =
-    std::variant<double, Vector, std::string, scene::Pigment, scene::Finish, scene::Texture>;
+struct ArrayValue;
+/// Arrays are shared while read and copied when assigned (#declare B = A copies, as POV-Ray).
+using ArrayRef = std::shared_ptr<ArrayValue>;
+/// A statement kept generically (see scene::GenericItem).
+using ItemRef = std::shared_ptr<const scene::GenericItem>;
+
+/// Everything an SDL identifier or expression can hold.
+using Value = std::variant<double, Vector, std::string, scene::Pigment, scene::Finish,
+                           scene::Texture, ArrayRef, ItemRef, scene::Object>;
+
+/// `array[N][M]...`: dimensions and the elements in row-major order; an element that was never
+/// assigned is empty (`defined(A[i])` is false).
+struct ArrayValue
+{
+    std::vector<std::size_t> dimensions;
+    std::vector<std::optional<Value>> elements;
+};
 
 /// "float", "vector", "colour", "string", "pigment", ... for messages.
 const char* valueKindName(const Value& value);

@@ -1,0 +1,2 @@
+// SPDX-License-Identifier: MIT
+// Tests for the SDL front end (#3); being written.
