@@ -18,9 +18,30 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
 
+option(OSGPOV_FRONTEND_ONLY "Build only the OSG-free layers (scene, sdl) and their tests" OFF)
+option(OSGPOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OSGPOV_FUZZ "Also build the libFuzzer target of the SDL front end (needs clang)" OFF)
+if(OSGPOV_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(OSGPOV_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+find_package(glm REQUIRED)
+
+if(OSGPOV_FRONTEND_ONLY)
+    add_subdirectory(osgPlugins/pov)
+    include(CTest)
+    if(BUILD_TESTING)
+        add_subdirectory(tests)
+    endif()
+    return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgViewer osgGA)
-find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # OSMesa must come before any libGL on the link line (shared/docs/headless.md).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -13,7 +13,7 @@ target_link_libraries(osgPov_compare PUBLIC osgPov_osg nlohmann_json::nlohmann_j
 
 add_library(osgPov_povviewOptions STATIC povview/PovviewOptions.cpp)
 target_include_directories(osgPov_povviewOptions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/povview)
-target_link_libraries(osgPov_povviewOptions PUBLIC osgPov_headless osgPov_scene)
+target_link_libraries(osgPov_povviewOptions PUBLIC osgPov_headless osgPov_sdl)
 
 add_executable(povview povview/main.cpp)
 target_link_libraries(povview PRIVATE osgPov_headless osgPov_povviewOptions osgPov_compare

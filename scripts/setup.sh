@@ -11,6 +11,7 @@ packages=(
     libgtest-dev nlohmann-json3-dev
     povray povray-includes povray-examples
     xvfb xauth xdotool imagemagick
+    clang libclang-rt-14-dev
 )
 
 missing=()

@@ -21,9 +21,21 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/GenericStatementTest.cpp
-            sdl/LexerTest.cpp sdl/ParserTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
+            sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/ParserTest.cpp
     LIBS osgPov_sdl)
+
+# A libFuzzer target for the front end; seeds in fuzz/seeds, crashes found become files in
+# fuzz/regressions, which the sdl tests parse (FuzzRegressions).
+if(OSGPOV_FUZZ)
+    add_executable(osgPov_sdl_fuzzer fuzz/SdlFuzzer.cpp)
+    target_link_libraries(osgPov_sdl_fuzzer PRIVATE osgPov_sdl)
+    target_link_options(osgPov_sdl_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()
+
+if(OSGPOV_FRONTEND_ONLY)
+    return()
+endif()
 
 osgpov_test(osgPov_build_tests
     SOURCES build/CameraMatricesTest.cpp build/SceneBuilderTest.cpp
@@ -65,6 +77,12 @@ add_test(NAME osgviewer.showsSceneUnderXvfb
             ${PROJECT_BINARY_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR}/viewer/colours.pov
             ${CMAKE_CURRENT_BINARY_DIR}/osgviewer)
 set_tests_properties(osgviewer.showsSceneUnderXvfb PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+# Every sample scene of povray-examples parses completely or stops with a diagnostic.
+add_test(NAME corpus.sampleScenesParseOrStopWithADiagnostic
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/corpus_test.sh $<TARGET_FILE:povview>
+            ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+set_tests_properties(corpus.sampleScenesParseOrStopWithADiagnostic PROPERTIES TIMEOUT 900)
 
 # Layering and formatting rules, checked as tests so CI enforces them.
 add_test(NAME layering.noOsgInSdlOrScene

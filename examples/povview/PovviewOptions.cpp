@@ -2,6 +2,7 @@
 #include "PovviewOptions.h"
 
 #include "scene/NumberText.h"
+#include "sdl/ParseLimits.h"
 
 namespace osgPov::povview
 {
@@ -51,7 +52,7 @@ const char* povviewUsage()
 {
     return "usage: povview SCENE.pov [-o OUT.png] [-W WIDTH] [-H HEIGHT] [--frames N]\n"
            "               [--stats STATS.json] [-D NAME=VALUE]... [-L DIR]...\n"
-           "               [--backend osmesa|egl]\n"
+           "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
 }
 
@@ -75,6 +76,24 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
         if (a == "-h" || a == "--help")
         {
             options.help = true;
+        }
+        else if (a == "--limit")
+        {
+            if (!value(v))
+                return false;
+            const std::size_t eq = v.find('=');
+            double number = 0.0;
+            if (eq == std::string::npos || !scene::parseNumber(v.substr(eq + 1), number) ||
+                !sdl::setParseLimit(options.limits, v.substr(0, eq), number))
+            {
+                error = std::string("--limit expects NAME=NUMBER with NAME one of ") +
+                        sdl::parseLimitNames();
+                return false;
+            }
+        }
+        else if (a == "--parse-only")
+        {
+            options.parseOnly = true;
         }
         else if (a == "-o" || a == "--output")
         {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "HeadlessContext.h"
+#include "sdl/ParseLimits.h"
 
 #include <string>
 #include <utility>
@@ -23,6 +24,9 @@ struct PovviewOptions
     std::vector<std::pair<std::string, double>> declares;
     std::vector<std::string> libraryPaths;
     headless::Backend backend = headless::Backend::OSMesa;
+    /// Parse and build the scene model only (no GL): print counts and parse_ms.
+    bool parseOnly = false;
+    sdl::ParseLimits limits;
     bool help = false;
 };
 

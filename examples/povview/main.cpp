@@ -18,6 +18,8 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
+#include <set>
 #include <iostream>
 
 namespace
@@ -45,15 +47,54 @@ double millisecondsSince(std::chrono::steady_clock::time_point start)
         .count();
 }
 
+/// --parse-only: what the scene model holds, by kind, and how long the parse took.
+int reportParse(const povview::PovviewOptions& options, const scene::Scene& scene, double parseMs)
+{
+    std::map<std::string, int> objects;
+    for (const scene::Object& o : scene.objects)
+    {
+        const char* names[] = {"sphere", "box", "plane"};
+        ++objects[names[o.shape.index()]];
+    }
+    std::map<std::string, int> unrendered;
+    for (const scene::GenericItemRef& item : scene.unrendered)
+    {
+        ++unrendered[item->keyword];
+    }
+    nlohmann::json stats = {{"scene", options.scene},
+                            {"parse_ms", parseMs},
+                            {"objects", objects},
+                            {"unrendered", unrendered},
+                            {"lights", scene.lights.size()},
+                            {"camera", scene.camera.has_value()}};
+    std::cout << "parsed " << options.scene << " in " << parseMs << " ms: ";
+    for (const auto& [kind, n] : objects)
+    {
+        std::cout << n << ' ' << kind << ", ";
+    }
+    std::cout << scene.lights.size() << " lights, " << scene.unrendered.size()
+              << " statements not rendered yet";
+    for (const auto& [kind, n] : unrendered)
+    {
+        std::cout << (kind == unrendered.begin()->first ? " (" : ", ") << n << ' ' << kind;
+    }
+    std::cout << (unrendered.empty() ? "" : ")") << '\n';
+    if (!options.statsPath.empty())
+    {
+        std::ofstream(options.statsPath) << stats.dump(2) << '\n';
+    }
+    return 0;
+}
+
 int run(const povview::PovviewOptions& options)
 {
     scene::SourceManager sources;
     StderrSink sink(sources);
 
     sdl::ParseOptions parseOptions;
-    parseOptions.libraryPaths.push_back(osgDB::getFilePath(options.scene));
-    parseOptions.libraryPaths.insert(parseOptions.libraryPaths.end(), options.libraryPaths.begin(),
-                                     options.libraryPaths.end());
+    parseOptions.sceneFolder = osgDB::getFilePath(options.scene);
+    parseOptions.libraryPaths = options.libraryPaths;
+    parseOptions.limits = options.limits;
     parseOptions.declares = options.declares;
     parseOptions.imageWidth = options.width;
     parseOptions.imageHeight = options.height;
@@ -65,6 +106,10 @@ int run(const povview::PovviewOptions& options)
     if (!scene)
     {
         return 1;
+    }
+    if (options.parseOnly)
+    {
+        return reportParse(options, *scene, parseMs);
     }
 
     const auto buildStart = std::chrono::steady_clock::now();

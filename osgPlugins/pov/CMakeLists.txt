@@ -2,6 +2,9 @@
 # osgdb_pov: a thin ReaderWriter over the layers sdl -> scene -> build.
 add_subdirectory(scene)
 add_subdirectory(sdl)
+if(OSGPOV_FRONTEND_ONLY)
+    return()
+endif()
 add_subdirectory(build)
 
 add_library(osgdb_pov MODULE

@@ -10,6 +10,9 @@ namespace osgPov::optionKeys
 inline constexpr const char* libraryPath = "library_path";
 /// `declare=NAME=VALUE`: a float declared before the scene runs (POV-Ray's Declare=); may repeat.
 inline constexpr const char* declare = "declare";
+/// `limit=NAME=VALUE`: raises a parse limit (loop_iterations, macro_depth, include_depth,
+/// array_elements, parse_seconds); may repeat.
+inline constexpr const char* limit = "limit";
 /// `image_width=N`, `image_height=N`: what image_width/image_height read (default 320×240).
 inline constexpr const char* imageWidth = "image_width";
 inline constexpr const char* imageHeight = "image_height";

@@ -3,6 +3,7 @@
 
 #include "OptionKeys.h"
 #include "scene/NumberText.h"
+#include "sdl/ParseLimits.h"
 
 #include <sstream>
 
@@ -56,6 +57,17 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
                 continue;
             }
             out.parse.declares.emplace_back(value.substr(0, eq2), number);
+        }
+        else if (key == optionKeys::limit)
+        {
+            const std::size_t eq2 = value.find('=');
+            if (eq2 == std::string::npos || !scene::parseNumber(value.substr(eq2 + 1), number) ||
+                !sdl::setParseLimit(out.parse.limits, value.substr(0, eq2), number))
+            {
+                warn(diagnostics, "osgdb_pov: ignoring limit=" + value +
+                                      " (NAME=NUMBER with NAME one of " + sdl::parseLimitNames() +
+                                      ")");
+            }
         }
         else if (key == optionKeys::imageWidth || key == optionKeys::imageHeight ||
                  key == optionKeys::sphereSegments)

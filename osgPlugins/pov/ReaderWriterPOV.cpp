@@ -58,6 +58,9 @@ public:
                        "Folder searched for #include (POV-Ray +L); repeatable");
         supportsOption("declare=<name>=<value>",
                        "Declare a float before the scene runs; repeatable");
+        supportsOption("limit=<name>=<value>",
+                       "Raise a parse limit: loop_iterations, macro_depth, include_depth, "
+                       "array_elements, parse_seconds");
         supportsOption("image_width=<n>", "Value of image_width (default 320)");
         supportsOption("image_height=<n>", "Value of image_height (default 240)");
         supportsOption("sphere_segments=<n>",

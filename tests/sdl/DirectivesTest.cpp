@@ -1,2 +1,287 @@
 // SPDX-License-Identifier: MIT
-// Tests for the SDL front end (#3); being written.
+// The directives that make SDL a language: #include, conditionals, loops, #switch, macros,
+// arrays, messages and the limits that stop runaway scenes. Expected behaviour was checked
+// against POV-Ray 3.7.0.10 where noted (`povray -D +W1 +H1` with #debug output).
+#include "sdl/Parse.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace osgPov;
+
+namespace
+{
+
+struct Result
+{
+    scene::SourceManager sources;
+    scene::CollectingSink sink;
+    std::optional<scene::Scene> scene;
+
+    std::string firstError() const
+    {
+        const scene::Diagnostic* d = sink.firstError();
+        return d ? scene::formatDiagnostic(sources, *d) : std::string();
+    }
+    /// The #debug lines, in order.
+    std::vector<std::string> debug() const
+    {
+        std::vector<std::string> out;
+        for (const scene::Diagnostic& d : sink.diagnostics())
+        {
+            if (d.severity == scene::Severity::Note && d.message.rfind("#debug: ", 0) == 0)
+            {
+                out.push_back(d.message.substr(8));
+            }
+        }
+        return out;
+    }
+    /// The x of each sphere centre, a simple way to read values out of a scene.
+    std::vector<double> sphereXs() const
+    {
+        std::vector<double> xs;
+        for (const scene::Object& o : scene->objects)
+        {
+            if (const auto* s = std::get_if<scene::Sphere>(&o.shape))
+            {
+                xs.push_back(s->center.x);
+            }
+        }
+        return xs;
+    }
+};
+
+std::unique_ptr<Result> run(const std::string& text, sdl::ParseOptions options = {})
+{
+    auto r = std::make_unique<Result>();
+    r->scene = sdl::parseSceneText("test.pov", text, options, r->sources, r->sink);
+    return r;
+}
+
+void expectSpheres(const std::string& text, const std::vector<double>& xs)
+{
+    auto r = run(text);
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->sphereXs(), xs);
+}
+
+} // namespace
+
+TEST(Directives, IfElseifElse)
+{
+    expectSpheres("#declare A = 2;\n"
+                  "#if (A = 1) sphere { 1*x, 1 } #elseif (A = 2) sphere { 2*x, 1 }\n"
+                  "#else sphere { 3*x, 1 } #end\n"
+                  "#if (0) sphere { 4*x, 1 } #else sphere { 5*x, 1 } #end\n"
+                  "#if (1) #if (0) sphere { 6*x, 1 } #end sphere { 7*x, 1 } #end",
+                  {2, 5, 7});
+}
+
+TEST(Directives, IfdefAndIfndef)
+{
+    expectSpheres("#declare D = 1;\n"
+                  "#ifdef (D) sphere { 1*x, 1 } #end\n"
+                  "#ifdef (U) sphere { 2*x, 1 } #else sphere { 3*x, 1 } #end\n"
+                  "#ifndef (U) sphere { 4*x, 1 } #end\n"
+                  "#undef D\n"
+                  "#ifdef (D) sphere { 5*x, 1 } #end",
+                  {1, 3, 4});
+}
+
+TEST(Directives, WhileLoops)
+{
+    expectSpheres("#declare I = 0;\n#while (I < 4) sphere { I*x, 1 } #declare I = I + 1; #end",
+                  {0, 1, 2, 3});
+    // A missing ';' before #end ends the expression, as in POV-Ray.
+    expectSpheres("#declare I = 0;\n#while (I < 2) sphere { I*x, 1 } #declare I = I + 1 #end",
+                  {0, 1});
+}
+
+TEST(Directives, NestedLoops)
+{
+    expectSpheres("#declare I = 0; #while (I < 2) #declare J = 0; #while (J < 2)\n"
+                  "sphere { (I*10 + J)*x, 1 } #declare J = J + 1; #end #declare I = I + 1; #end",
+                  {0, 1, 10, 11});
+}
+
+TEST(Directives, ForCountsUpAndDownAndLeavesTheVariableOneStepPast)
+{
+    // POV-Ray: #for (J, 0, 1, 0.25) runs 0 .. 1 and leaves J = 1.25.
+    expectSpheres("#for (J, 0, 1, 0.25) sphere { J*x, 1 } #end sphere { J*x, 1 }",
+                  {0, 0.25, 0.5, 0.75, 1.0, 1.25});
+    expectSpheres("#for (K, 3, 1, -1) sphere { K*x, 1 } #end", {3, 2, 1});
+    expectSpheres("#for (K, 1, 0) sphere { K*x, 1 } #end", {});
+}
+
+TEST(Directives, BreakLeavesTheLoopFromInsideAnIf)
+{
+    // POV-Ray prints w0 w1 for this loop.
+    expectSpheres("#declare I = 0; #while (I < 5) #if (I = 2) #break #end sphere { I*x, 1 }\n"
+                  "#declare I = I + 1; #end sphere { 9*x, 1 }",
+                  {0, 1, 9});
+}
+
+TEST(Directives, SwitchFallsThroughUntilBreak)
+{
+    // POV-Ray prints case1 case2 for V = 1.
+    const char* scene = "#switch (V)\n"
+                        "#case (1) sphere { 1*x, 1 }\n"
+                        "#case (2) sphere { 2*x, 1 } #break\n"
+                        "#range (3, 5) sphere { 3*x, 1 } #break\n"
+                        "#else sphere { 4*x, 1 }\n"
+                        "#end";
+    expectSpheres(std::string("#declare V = 1;") + scene, {1, 2});
+    expectSpheres(std::string("#declare V = 2;") + scene, {2});
+    expectSpheres(std::string("#declare V = 4.5;") + scene, {3});
+    expectSpheres(std::string("#declare V = 7;") + scene, {4});
+}
+
+TEST(Directives, MacroAsStatementsWithLocalScope)
+{
+    expectSpheres("#macro Row(N, X0) #local I = 0; #while (I < N) sphere { (X0 + I)*x, 1 }\n"
+                  "#local I = I + 1; #end #end\n"
+                  "#declare I = 100; Row(2, 5) Row(1, 0) sphere { I*x, 1 }",
+                  {5, 6, 0, 100});
+}
+
+TEST(Directives, MacroAsExpressionAndRecursion)
+{
+    expectSpheres("#macro Twice(A) (2*A) #end\n"
+                  "#macro Fact(N) #if (N <= 1) 1 #else N*Fact(N - 1) #end #end\n"
+                  "sphere { Twice(3)*x, 1 } sphere { Fact(5)*x, 1 }\n"
+                  "#declare F = Fact(4); sphere { F*x, 1 }",
+                  {6, 120, 24});
+}
+
+TEST(Directives, MacroOptionalParameters)
+{
+    expectSpheres("#macro M(A, optional B) #ifdef (B) sphere { B*x, 1 } #else sphere { A*x, 1 }"
+                  " #end #end\n"
+                  "M(1) M(1, 7) M(2, )",
+                  {1, 7, 2});
+}
+
+TEST(Directives, MacroArgumentErrors)
+{
+    auto few = run("#macro M(A, B) #end M(1)");
+    EXPECT_FALSE(few->scene);
+    EXPECT_NE(few->firstError().find("needs its argument 'B'"), std::string::npos);
+    auto many = run("#macro M(A) #end M(1, 2)");
+    EXPECT_NE(many->firstError().find("takes 1 arguments, not 2"), std::string::npos);
+}
+
+TEST(Directives, ArraysWithInitialisersAndElementAssignment)
+{
+    expectSpheres("#declare A = array[3] { 1, 2, 3 };\n"
+                  "#declare A[1] = 20;\n"
+                  "#declare M = array[2][2] { {1, 2}, {3, 4} };\n"
+                  "sphere { A[0]*x, 1 } sphere { A[1]*x, 1 } sphere { M[1][0]*x, 1 }\n"
+                  "#declare B = A; #declare B[0] = 9; sphere { A[0]*x, 1 }",
+                  {1, 20, 3, 1});
+}
+
+TEST(Directives, ArrayErrors)
+{
+    EXPECT_NE(run("#declare A = array[2]; sphere { A[5]*x, 1 }")->firstError().find("out of range"),
+              std::string::npos);
+    EXPECT_NE(run("#declare A = array[2]; sphere { A[1]*x, 1 }")->firstError().find("before it"),
+              std::string::npos);
+    EXPECT_NE(run("#declare A = array[2] {1, 2, 3};")->firstError().find("more elements"),
+              std::string::npos);
+    auto defined = run("#declare A = array[2]; #declare A[0] = 1;\n"
+                       "#ifdef (A[0]) sphere { x, 1 } #end #ifdef (A[1]) sphere { y, 1 } #end");
+    ASSERT_TRUE(defined->scene) << defined->firstError();
+    EXPECT_EQ(defined->sphereXs(), std::vector<double>{1.0});
+}
+
+TEST(Directives, DebugWarningAndError)
+{
+    auto r = run("#debug \"hello\\n\" #warning \"careful\" sphere { 0, 1 }");
+    ASSERT_TRUE(r->scene);
+    EXPECT_EQ(r->debug(), std::vector<std::string>{"hello"});
+    bool warned = false;
+    for (const scene::Diagnostic& d : r->sink.diagnostics())
+    {
+        warned = warned || (d.severity == scene::Severity::Warning && d.message == "careful");
+    }
+    EXPECT_TRUE(warned);
+    auto e = run("sphere { 0, 1 }\n  #error \"stop here\"\n");
+    EXPECT_FALSE(e->scene);
+    EXPECT_EQ(e->firstError(), "test.pov:2:3: error: #error: stop here");
+}
+
+TEST(Directives, UnbalancedBlocksNameTheirOpening)
+{
+    EXPECT_EQ(run("sphere { 0, 1 }\n#if (1)\nsphere { 0, 1 }\n")->firstError(),
+              "test.pov:2:1: error: this directive has no matching #end");
+    EXPECT_EQ(run("#if (0)\nsphere { 0, 1 }\n")->firstError(),
+              "test.pov:1:1: error: #if has no matching #end");
+    EXPECT_EQ(run("sphere { 0, 1 } #end")->firstError().substr(0, 22), "test.pov:1:17: error: ");
+    EXPECT_NE(run("#else")->firstError().find("#else without #if"), std::string::npos);
+    EXPECT_NE(run("#break")->firstError().find("#break outside"), std::string::npos);
+}
+
+TEST(Directives, EndlessLoopStopsAtTheLimit)
+{
+    sdl::ParseOptions options;
+    options.limits.loopIterations = 1000;
+    auto r = run("#while (1) #end", options);
+    EXPECT_FALSE(r->scene);
+    EXPECT_NE(r->firstError().find("loop ran more than 1000 times"), std::string::npos);
+}
+
+TEST(Directives, RunawayRecursionStopsAtTheLimit)
+{
+    auto r = run("#macro R(N) R(N + 1) #end R(0)");
+    EXPECT_FALSE(r->scene);
+    EXPECT_NE(r->firstError().find("macro calls nested more than 200 deep"), std::string::npos);
+}
+
+TEST(Directives, IncludeSearchesTheIncludingFilesFolderFirst)
+{
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(OSGPOV_BINARY_DIR) / "tests" / "include-test";
+    fs::create_directories(dir / "sub");
+    std::ofstream(dir / "sub" / "inner.inc") << "#declare Inner = 3;\n";
+    std::ofstream(dir / "sub" / "outer.inc")
+        << "#include \"inner.inc\"\n#local L = 1; #declare Outer = Inner + 1;\n";
+    std::ofstream(dir / "scene.pov") << "#include \"sub/outer.inc\"\nsphere { Outer*x, 1 }\n"
+                                        "#ifdef (L) sphere { 99*x, 1 } #end\n";
+    auto r = std::make_unique<Result>();
+    r->scene =
+        sdl::parseSceneFile((dir / "scene.pov").string(), sdl::ParseOptions{}, r->sources, r->sink);
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->sphereXs(), std::vector<double>{4.0}); // #local L stayed in outer.inc
+}
+
+TEST(Directives, IncludeErrorsCarryTheIncludeTrail)
+{
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(OSGPOV_BINARY_DIR) / "tests" / "include-trail";
+    fs::create_directories(dir);
+    std::ofstream(dir / "bad.inc") << "\n#declare X = Nope;\n";
+    std::ofstream(dir / "scene.pov") << "sphere { 0, 1 }\n#include \"bad.inc\"\n";
+    auto r = std::make_unique<Result>();
+    r->scene =
+        sdl::parseSceneFile((dir / "scene.pov").string(), sdl::ParseOptions{}, r->sources, r->sink);
+    EXPECT_FALSE(r->scene);
+    const std::string text = r->firstError();
+    EXPECT_NE(text.find("bad.inc:2:14: error: undeclared identifier 'Nope'"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("scene.pov:2:1: note:"), std::string::npos) << text;
+    EXPECT_NE(run("#include \"no-such-file.inc\"")->firstError().find("cannot find include"),
+              std::string::npos);
+}
+
+TEST(Directives, ColorsIncParses)
+{
+    auto r = run("#include \"colors.inc\"\nsphere { 0, 1 pigment { color Red } }");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->scene->objects.at(0).texture.pigment.color.rgb, glm::dvec3(1, 0, 0));
+    // colors.inc switches to #version 3.5 and restores the version it found.
+    EXPECT_TRUE(r->scene->version.set);
+    EXPECT_EQ(r->scene->version.value, 370);
+}

@@ -1,2 +1,591 @@
 // SPDX-License-Identifier: MIT
-// Tests for the SDL front end (#3); being written.
+// The generic grammar (sdl #3): statements without a typed scene model are kept as
+// scene::GenericItem trees with every value evaluated. Several snippets come from POV-Ray 3.7's
+// own sample scenes (the file is named above each).
+#include "sdl/Parse.h"
+#include "sdl/Token.h"
+
+#include "scene/Diagnostics.h"
+#include "scene/GenericItem.h"
+#include "scene/Object.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+using namespace osgPov;
+
+namespace
+{
+
+struct Parsed
+{
+    scene::SourceManager sources;
+    scene::CollectingSink sink;
+    std::optional<scene::Scene> scene;
+
+    explicit Parsed(std::string text)
+    {
+        scene = sdl::parseSceneText("scene.pov", std::move(text), {}, sources, sink);
+    }
+
+    std::string diagnostics() const
+    {
+        std::string out;
+        for (const scene::Diagnostic& d : sink.diagnostics())
+        {
+            out += scene::formatDiagnostic(sources, d) + "\n";
+        }
+        return out;
+    }
+
+    std::string firstError() const
+    {
+        const scene::Diagnostic* d = sink.firstError();
+        return d ? scene::formatDiagnostic(sources, *d) : std::string("(no error)");
+    }
+
+    const scene::GenericItem& item(std::size_t i) const { return *scene->unrendered.at(i); }
+};
+
+/// The nested block of `entry`, failing the test when it is none.
+const scene::GenericItem& blockOf(const scene::GenericEntry& entry)
+{
+    const scene::GenericItem* block = entry.block();
+    EXPECT_NE(block, nullptr) << entry.keyword;
+    static const scene::GenericItem empty;
+    return block ? *block : empty;
+}
+
+double floatAt(const scene::GenericEntry& entry, std::size_t i)
+{
+    const double* f = std::get_if<double>(&entry.values.at(i));
+    EXPECT_NE(f, nullptr) << entry.keyword << " value " << i;
+    return f ? *f : -999.0;
+}
+
+scene::GenericVector vectorAt(const scene::GenericEntry& entry, std::size_t i)
+{
+    const scene::GenericVector* v = std::get_if<scene::GenericVector>(&entry.values.at(i));
+    EXPECT_NE(v, nullptr) << entry.keyword << " value " << i;
+    return v ? *v : scene::GenericVector{};
+}
+
+std::string stringAt(const scene::GenericEntry& entry, std::size_t i)
+{
+    const std::string* s = std::get_if<std::string>(&entry.values.at(i));
+    EXPECT_NE(s, nullptr) << entry.keyword << " value " << i;
+    return s ? *s : std::string();
+}
+
+void expectError(const Parsed& p, const std::string& place, const std::string& inMessage)
+{
+    EXPECT_FALSE(p.scene.has_value());
+    const std::string text = p.firstError();
+    EXPECT_EQ(text.rfind("scene.pov:" + place + ": error:", 0), 0u) << text;
+    EXPECT_NE(text.find(inMessage), std::string::npos) << text;
+}
+
+} // namespace
+
+TEST(GenericStatement, UnionKeepsChildrenAndModifiersInOrder)
+{
+    const Parsed p("union {\n"
+                   "  sphere { <0, 1, 0>, 0.5 }\n"
+                   "  cylinder { 0, y, 0.2 open }\n"
+                   "  translate <1, 2, 3> hollow\n"
+                   "}\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    EXPECT_TRUE(p.scene->objects.empty());
+    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    const scene::GenericItem& u = p.item(0);
+    EXPECT_EQ(u.keyword, "union");
+    EXPECT_FALSE(u.supplementsTyped);
+    EXPECT_EQ(u.loc.line, 1u);
+    EXPECT_EQ(u.loc.column, 1u);
+    ASSERT_EQ(u.entries.size(), 4u);
+    EXPECT_EQ(u.entries[0].keyword, "sphere");
+    EXPECT_EQ(u.entries[0].loc.line, 2u);
+    const scene::GenericItem& s = blockOf(u.entries[0]);
+    ASSERT_EQ(s.entries.size(), 1u);
+    EXPECT_EQ(s.entries[0].keyword, "");
+    ASSERT_EQ(s.entries[0].values.size(), 2u);
+    EXPECT_EQ(vectorAt(s.entries[0], 0)[1], 1.0);
+    EXPECT_EQ(floatAt(s.entries[0], 1), 0.5);
+    const scene::GenericItem& c = blockOf(u.entries[1]);
+    ASSERT_EQ(c.entries.size(), 2u);
+    EXPECT_EQ(c.entries[0].values.size(), 3u);
+    EXPECT_EQ(c.entries[1].keyword, "open");
+    EXPECT_TRUE(c.entries[1].values.empty());
+    EXPECT_EQ(u.entries[2].keyword, "translate");
+    EXPECT_EQ(vectorAt(u.entries[2], 0)[2], 3.0);
+    EXPECT_EQ(u.entries[3].keyword, "hollow");
+}
+
+TEST(GenericStatement, DifferenceAndIntersectionNest)
+{
+    const Parsed p("difference { box { -1, 1 } intersection { sphere { 0, 1.2 } "
+                   "cylinder { -2*x, 2*x, 0.5 } } rotate y*45 }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& d = p.item(0);
+    EXPECT_EQ(d.keyword, "difference");
+    ASSERT_EQ(d.entries.size(), 3u);
+    EXPECT_EQ(d.entries[0].keyword, "box");
+    const scene::GenericItem& i = blockOf(d.entries[1]);
+    EXPECT_EQ(i.keyword, "intersection");
+    ASSERT_EQ(i.entries.size(), 2u);
+    const scene::GenericItem& cyl = blockOf(i.entries[1]);
+    EXPECT_EQ(vectorAt(cyl.entries[0], 0)[0], -2.0);
+    EXPECT_EQ(vectorAt(d.entries[2], 0)[1], 45.0);
+}
+
+// objects/mesh2.pov
+TEST(GenericStatement, Mesh2FromSampleScene)
+{
+    const Parsed p("mesh2{\n"
+                   "  vertex_vectors{\n"
+                   "    14\n"
+                   "    <-1, -1, -1>, < 1, -1, -1>,\n"
+                   "    <-1,  1, -1>, < 1,  1, -1>,\n"
+                   "    <-1, -1,  1>, < 1, -1,  1>,\n"
+                   "    <-1,  1,  1>, < 1,  1,  1>,\n"
+                   "    -1.5*x, 1.5*x,\n"
+                   "    -1.5*y, 1.5*y,\n"
+                   "    -1.5*z, 1.5*z,\n"
+                   "  }\n"
+                   "  uv_vectors{\n"
+                   "    3\n"
+                   "    <0.0, 0.0>,\n"
+                   "    < 1.0,  1.0>, < 1.0, -1.0>\n"
+                   "  }\n"
+                   "  face_indices { 2, <0, 1, 2>, <1, 3, 2> }\n"
+                   "  pigment { color rgb <1, 0.8, 0.6> }\n"
+                   "}\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& m = p.item(0);
+    EXPECT_EQ(m.keyword, "mesh2");
+    ASSERT_EQ(m.entries.size(), 4u);
+    const scene::GenericItem& vv = blockOf(m.entries[0]);
+    EXPECT_EQ(vv.keyword, "vertex_vectors");
+    ASSERT_EQ(vv.entries.size(), 1u); // one run of values; commas are optional separators
+    ASSERT_EQ(vv.entries[0].values.size(), 15u);
+    EXPECT_EQ(floatAt(vv.entries[0], 0), 14.0);
+    EXPECT_EQ(vectorAt(vv.entries[0], 14)[2], 1.5);
+    const scene::GenericItem& uv = blockOf(m.entries[1]);
+    ASSERT_EQ(uv.entries[0].values.size(), 4u);
+    EXPECT_EQ(vectorAt(uv.entries[0], 3).size, 2);
+    const scene::GenericItem& pigment = blockOf(m.entries[3]);
+    ASSERT_EQ(pigment.entries.size(), 1u);
+    EXPECT_EQ(pigment.entries[0].keyword, "color");
+    const scene::GenericVector colour = vectorAt(pigment.entries[0], 0);
+    EXPECT_TRUE(colour.isColor);
+    EXPECT_DOUBLE_EQ(colour[1], 0.8);
+}
+
+TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
+{
+    const Parsed p("lathe { linear_spline 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> sturm }\n"
+                   "prism { conic_sweep linear_spline 0, 1, 3, <0,0>, <1,0>, <0,1> }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& lathe = p.item(0);
+    ASSERT_EQ(lathe.entries.size(), 3u);
+    EXPECT_EQ(lathe.entries[0].keyword, "linear_spline");
+    EXPECT_TRUE(lathe.entries[0].values.empty());
+    EXPECT_EQ(lathe.entries[1].keyword, "");
+    EXPECT_EQ(lathe.entries[1].values.size(), 5u);
+    EXPECT_EQ(lathe.entries[2].keyword, "sturm");
+    const scene::GenericItem& prism = p.item(1);
+    ASSERT_EQ(prism.entries.size(), 3u);
+    EXPECT_EQ(prism.entries[2].values.size(), 6u);
+}
+
+TEST(GenericStatement, TextTakesFontThenStringAndNumbers)
+{
+    const Parsed p("text { ttf \"timrom.ttf\" \"POV-Ray\" 0.25, 0 pigment { rgb 1 } }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& t = p.item(0);
+    ASSERT_EQ(t.entries.size(), 3u);
+    EXPECT_EQ(t.entries[0].keyword, "ttf");
+    ASSERT_EQ(t.entries[0].values.size(), 1u);
+    EXPECT_EQ(stringAt(t.entries[0], 0), "timrom.ttf");
+    EXPECT_EQ(stringAt(t.entries[1], 0), "POV-Ray");
+    EXPECT_EQ(floatAt(t.entries[1], 1), 0.25);
+    EXPECT_EQ(floatAt(t.entries[1], 2), 0.0);
+}
+
+TEST(GenericStatement, IsosurfaceFunctionIsKeptAsText)
+{
+    const Parsed p("#declare R = 0.75;\n"
+                   "isosurface {\n"
+                   "  function { sqrt(x*x + y*y + z*z) - R + f_noise3d(x, y, z) * 0.1 }\n"
+                   "  contained_by { box { -1, 1 } }\n"
+                   "  max_gradient 2.5\n"
+                   "}\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& iso = p.item(0);
+    ASSERT_EQ(iso.entries.size(), 3u);
+    const scene::GenericItem& f = blockOf(iso.entries[0]);
+    EXPECT_EQ(f.keyword, "function");
+    EXPECT_EQ(f.text, "sqrt ( x * x + y * y + z * z ) - 0.75 + f_noise3d ( x , y , z ) * 0.1");
+    EXPECT_EQ(blockOf(iso.entries[1]).entries[0].keyword, "box");
+    EXPECT_EQ(floatAt(iso.entries[2], 0), 2.5);
+}
+
+TEST(GenericStatement, DeclaredFunctionKeepsItsParameters)
+{
+    if (sdl::lookupKeyword("function") == sdl::Keyword::None)
+    {
+        GTEST_SKIP() << "'function' is not a keyword yet (Keywords.def is being completed)";
+    }
+    const Parsed p("#declare F = function(a, b) { a * b + max(a, 0) }\n"
+                   "isosurface { function { F(x, y) } }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+}
+
+// subsurface/subsurface.pov and qtvr/qtvrpanorama.pov
+TEST(GenericStatement, SkySphereWithMapsFromSampleScenes)
+{
+    const Parsed p("sky_sphere {\n"
+                   "  pigment {\n"
+                   "    gradient y\n"
+                   "    color_map {\n"
+                   "      [0.0 rgb <0.6,0.7,1.0>]\n"
+                   "      [0.7 rgb <0.0,0.1,0.8>]\n"
+                   "    }\n"
+                   "  }\n"
+                   "}\n"
+                   "sky_sphere\n"
+                   "{\n"
+                   "  pigment\n"
+                   "  {\n"
+                   "    average\n"
+                   "    pigment_map\n"
+                   "    {\n"
+                   "      [ gradient y  // gradient sky\n"
+                   "        color_map { [0.0 color blue 0.2] [1.0 color rgb 1] } ]\n"
+                   "      [ bozo turbulence 0.7 scale <0.5,0.1,0.5>  // and clouds\n"
+                   "        color_map { [0.7 rgbf <0.8,0.8,1,1>] [0.8 color rgbf "
+                   "<0.5,0.5,0.5,0.8>] [1.0 rgb 1]} ]\n"
+                   "    }\n"
+                   "  }\n"
+                   "}\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->unrendered.size(), 2u);
+    const scene::GenericItem& pigment = blockOf(p.item(0).entries.at(0));
+    ASSERT_EQ(pigment.entries.size(), 2u);
+    EXPECT_EQ(pigment.entries[0].keyword, "gradient");
+    EXPECT_EQ(vectorAt(pigment.entries[0], 0)[1], 1.0);
+    const scene::GenericItem& map = blockOf(pigment.entries[1]);
+    ASSERT_EQ(map.entries.size(), 2u);
+    EXPECT_EQ(map.entries[1].keyword, "[");
+    const scene::GenericItem& second = blockOf(map.entries[1]);
+    ASSERT_EQ(second.entries.size(), 1u);
+    EXPECT_EQ(floatAt(second.entries[0], 0), 0.7);
+    EXPECT_TRUE(vectorAt(second.entries[0], 1).isColor);
+
+    const scene::GenericItem& average = blockOf(p.item(1).entries.at(0));
+    ASSERT_EQ(average.entries.size(), 2u);
+    const scene::GenericItem& pigmentMap = blockOf(average.entries[1]);
+    ASSERT_EQ(pigmentMap.entries.size(), 2u);
+    const scene::GenericItem& clouds = blockOf(pigmentMap.entries[1]);
+    ASSERT_EQ(clouds.entries.size(), 4u);
+    EXPECT_EQ(clouds.entries[0].keyword, "bozo");
+    EXPECT_EQ(floatAt(clouds.entries[1], 0), 0.7);
+}
+
+TEST(GenericStatement, FogRainbowAndAtmosphericMedia)
+{
+    const Parsed p("fog { distance 150 color rgb <0.3, 0.5, 0.2> fog_type 2 fog_offset 25 "
+                   "fog_alt 1 turbulence <0.5, 0.5, 1> }\n"
+                   "rainbow { angle 42.5 width 5 distance 1.0e7 direction <-0.2, -0.2, 1> "
+                   "jitter 0.01 color_map { [0.000 color rgbt <1, 0, 0, 1>] [1.0 color rgbt "
+                   "<1, 0, 1, 1>] } }\n"
+                   "media { scattering { 1, rgb 0.01 extinction 0.5 } samples 1, 10 "
+                   "method 3 intervals 1 }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->unrendered.size(), 3u);
+    EXPECT_EQ(p.item(0).keyword, "fog");
+    EXPECT_EQ(p.item(0).entries.size(), 6u);
+    const scene::GenericEntry* type = p.item(0).find("fog_type");
+    ASSERT_NE(type, nullptr);
+    EXPECT_EQ(floatAt(*type, 0), 2.0);
+    EXPECT_EQ(p.item(1).keyword, "rainbow");
+    EXPECT_EQ(floatAt(*p.item(1).find("distance"), 0), 1.0e7);
+    const scene::GenericItem& media = p.item(2);
+    const scene::GenericEntry* samples = media.find("samples");
+    ASSERT_NE(samples, nullptr);
+    EXPECT_EQ(samples->values.size(), 2u);
+    const scene::GenericItem& scattering = blockOf(*media.find("scattering"));
+    ASSERT_EQ(scattering.entries.size(), 2u);
+    EXPECT_EQ(scattering.entries[0].values.size(), 2u);
+    EXPECT_EQ(scattering.entries[1].keyword, "extinction");
+}
+
+TEST(GenericStatement, TypedObjectKeepsRenderingWithUntypedModifiers)
+{
+    const Parsed p("sphere { 0, 1 pigment { rgb <1, 0, 0> }\n"
+                   "  interior { ior 1.5 fade_distance 2 }\n"
+                   "  normal { bumps 0.4 scale 0.2 }\n"
+                   "  translate x photons { target reflection on } }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->objects.size(), 1u);
+    const scene::Object& o = p.scene->objects[0];
+    EXPECT_EQ(o.texture.pigment.color.rgb.r, 1.0);
+    EXPECT_DOUBLE_EQ(o.transform.point(glm::dvec3(0.0)).x, 1.0);
+    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    const scene::GenericItem& rest = p.item(0);
+    EXPECT_TRUE(rest.supplementsTyped);
+    EXPECT_EQ(rest.keyword, "sphere");
+    ASSERT_EQ(rest.entries.size(), 3u);
+    EXPECT_EQ(rest.entries[0].keyword, "interior");
+    EXPECT_EQ(floatAt(*blockOf(rest.entries[0]).find("ior"), 0), 1.5);
+    EXPECT_EQ(rest.entries[1].keyword, "normal");
+    const scene::GenericItem& photons = blockOf(rest.entries[2]);
+    ASSERT_EQ(photons.entries.size(), 2u);
+    EXPECT_EQ(floatAt(photons.entries[1], 0), 1.0); // reflection on
+}
+
+TEST(GenericStatement, ObjectOfDeclaredTypedObjectStaysTyped)
+{
+    const Parsed p("#declare S = sphere { 0, 2 pigment { rgb 1 } }\n"
+                   "object { S translate <0, 3, 0> no_shadow }\n"
+                   "object { S }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    EXPECT_TRUE(p.scene->unrendered.empty());
+    ASSERT_EQ(p.scene->objects.size(), 2u);
+    const scene::Object& o = p.scene->objects[0];
+    EXPECT_EQ(std::get<scene::Sphere>(o.shape).radius, 2.0);
+    EXPECT_DOUBLE_EQ(o.transform.point(glm::dvec3(0.0)).y, 3.0);
+    EXPECT_TRUE(o.noShadow);
+    EXPECT_EQ(o.loc.line, 2u);
+    EXPECT_FALSE(p.scene->objects[1].noShadow);
+}
+
+TEST(GenericStatement, DeclaredTypedObjectWithUntypedModifiers)
+{
+    const Parsed p("#declare Glass = sphere { 0, 1 interior { ior 1.5 } }\n"
+                   "object { Glass scale 2 }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->objects.size(), 1u);
+    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    EXPECT_TRUE(p.item(0).supplementsTyped);
+    EXPECT_EQ(p.item(0).entries.at(0).keyword, "interior");
+}
+
+TEST(GenericStatement, DeclaredGenericItemsAreCopiedAndExtended)
+{
+    if (sdl::lookupKeyword("normal") == sdl::Keyword::None)
+    {
+        GTEST_SKIP() << "'normal' is not a keyword yet (Keywords.def is being completed)";
+    }
+    const Parsed p("#declare C = cylinder { 0, y, 0.5 open }\n"
+                   "#declare N = normal { bumps 0.4 }\n"
+                   "#declare P = pigment { rgb <0, 1, 0> }\n"
+                   "object { C translate x normal { N } pigment { P } }\n"
+                   "object { C }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->unrendered.size(), 2u);
+    const scene::GenericItem& moved = p.item(0);
+    EXPECT_EQ(moved.keyword, "cylinder");
+    EXPECT_EQ(moved.loc.line, 4u);
+    ASSERT_EQ(moved.entries.size(), 5u);
+    EXPECT_EQ(moved.entries[2].keyword, "translate");
+    const scene::GenericItem& normal = blockOf(moved.entries[3]);
+    ASSERT_EQ(normal.entries.size(), 1u);
+    const auto* declared = std::get_if<scene::GenericItemRef>(&normal.entries[0].values.at(0));
+    ASSERT_NE(declared, nullptr);
+    EXPECT_EQ((*declared)->keyword, "normal");
+    const scene::GenericItem& pigment = blockOf(moved.entries[4]);
+    const auto* typed =
+        std::get_if<std::shared_ptr<const scene::Pigment>>(&pigment.entries.at(0).values.at(0));
+    ASSERT_NE(typed, nullptr);
+    EXPECT_EQ((*typed)->color.rgb.g, 1.0);
+    EXPECT_EQ(p.item(1).entries.size(), 2u); // the declared item itself is unchanged
+}
+
+TEST(GenericStatement, TypedObjectsInsideCsgAreReferencedByValue)
+{
+    const Parsed p("#declare S = sphere { 0, 1 }\n"
+                   "union { object { S } object { S translate x } }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    const scene::GenericItem& u = p.item(0);
+    ASSERT_EQ(u.entries.size(), 2u);
+    const scene::GenericItem& second = blockOf(u.entries[1]);
+    EXPECT_EQ(second.keyword, "object");
+    EXPECT_NE(second.entries.size(), 0u);
+}
+
+TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
+{
+    const Parsed p("#declare T = texture { pigment { rgb 1 } finish { phong 1 } }\n"
+                   "torus { 1, 0.25\n"
+                   "  texture { T }\n"
+                   "  texture { pigment { checker color rgb 1 color rgbt <0, 0, 0, 1> "
+                   "scale 0.1 } }\n"
+                   "  texture { pigment { granite color_map { [0 rgbt 1] [1 rgbt 0] } } "
+                   "normal { granite 0.3 } finish { reflection { 0.1, 0.5 fresnel on } "
+                   "conserve_energy } }\n"
+                   "}\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& torus = p.item(0);
+    ASSERT_EQ(torus.entries.size(), 4u);
+    const scene::GenericItem& first = blockOf(torus.entries[1]);
+    EXPECT_TRUE(std::holds_alternative<std::shared_ptr<const scene::Texture>>(
+        first.entries.at(0).values.at(0)));
+    const scene::GenericItem& checker = blockOf(blockOf(torus.entries[2]).entries.at(0));
+    ASSERT_EQ(checker.entries.size(), 4u);
+    EXPECT_EQ(checker.entries[0].keyword, "checker");
+    EXPECT_EQ(checker.entries[2].keyword, "color");
+    EXPECT_EQ(vectorAt(checker.entries[2], 0)[4], 1.0);
+    const scene::GenericItem& third = blockOf(torus.entries[3]);
+    const scene::GenericItem& finish = blockOf(*third.find("finish"));
+    const scene::GenericItem& reflection = blockOf(finish.entries.at(0));
+    EXPECT_EQ(reflection.entries.at(0).values.size(), 2u);
+    EXPECT_EQ(finish.entries.at(1).keyword, "conserve_energy");
+}
+
+TEST(GenericStatement, MatrixKeepsTwelveNumbers)
+{
+    const Parsed p("blob { threshold 0.6 sphere { <0.75, 0, 0>, 1, 1 } "
+                   "cylinder { -x, x, 0.5, -1 } matrix <1, 0, 0, 0, 1, 0, 0.5, 0, 1, 0, 0, 0> "
+                   "}\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericEntry* m = p.item(0).find("matrix");
+    ASSERT_NE(m, nullptr);
+    ASSERT_EQ(m->values.size(), 12u);
+    EXPECT_EQ(floatAt(*m, 6), 0.5);
+    const scene::GenericItem& component = blockOf(p.item(0).entries.at(1));
+    EXPECT_EQ(component.entries.at(0).values.size(), 3u);
+}
+
+TEST(GenericStatement, HeightFieldJuliaAndBicubicPatch)
+{
+    const Parsed p("height_field { png \"plasma3.png\" smooth water_level 0.1 scale <10, 1, 10> }\n"
+                   "julia_fractal { <-0.083, 0.0, -0.83, -0.025> quaternion sqr "
+                   "max_iteration 8 precision 15 }\n"
+                   "bicubic_patch { type 1 flatness 0.01 u_steps 4 v_steps 4\n"
+                   "  <0, 0, 2>, <1, 0, 0>, <2, 0, 0>, <3, 0, -2> }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->unrendered.size(), 3u);
+    EXPECT_EQ(stringAt(*p.item(0).find("png"), 0), "plasma3.png");
+    EXPECT_EQ(vectorAt(p.item(1).entries.at(0), 0).size, 4);
+    const scene::GenericItem& patch = p.item(2);
+    const scene::GenericEntry* vSteps = patch.find("v_steps");
+    ASSERT_NE(vSteps, nullptr);
+    EXPECT_EQ(vSteps->values.size(), 1u);
+    EXPECT_EQ(patch.entries.back().values.size(), 4u);
+}
+
+TEST(GenericStatement, TypedStatementsKeepTheirUntypedParts)
+{
+    const Parsed p("global_settings { assumed_gamma 1 max_trace_level 10\n"
+                   "  radiosity { pretrace_start 0.08 pretrace_end 0.04 count 35 } }\n"
+                   "camera { location <0, 1, -5> look_at 0 aperture 0.4 blur_samples 20 "
+                   "focal_point <0, 1, 0> }\n"
+                   "light_source { <10, 10, -10> color rgb 1 spotlight radius 10 falloff 15 "
+                   "point_at 0 area_light <5, 0, 0>, <0, 0, 5>, 5, 5 adaptive 1 jitter }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    EXPECT_EQ(p.scene->globals.maxTraceLevel, 10);
+    ASSERT_TRUE(p.scene->camera);
+    ASSERT_EQ(p.scene->lights.size(), 1u);
+    ASSERT_EQ(p.scene->unrendered.size(), 3u);
+    EXPECT_EQ(p.item(0).keyword, "global_settings");
+    EXPECT_TRUE(p.item(0).supplementsTyped);
+    EXPECT_EQ(p.item(0).entries.at(0).keyword, "radiosity");
+    EXPECT_EQ(p.item(1).keyword, "camera");
+    EXPECT_EQ(p.item(1).entries.size(), 3u);
+    EXPECT_EQ(p.item(2).keyword, "light_source");
+    const scene::GenericEntry* area = p.item(2).find("area_light");
+    ASSERT_NE(area, nullptr);
+    EXPECT_EQ(area->values.size(), 4u);
+}
+
+// bsp/Tango.pov, textures/patterns/fractals3.pov, radiosity/cornell.pov
+TEST(GenericStatement, SampleSceneQuirks)
+{
+    const Parsed p("light_source {0*x color rgb 2.9 area_light <8,0,0> <0,0,8> 8, 8 adaptive 2 "
+                   "jitter circular orient translate <100,0,-100>}\n"
+                   "box { <-2,-2,0><2,2,.1> }\n"
+                   "#declare Patch = light_source { <0, 10, 0> rgb 1 area_light x, z, 2, 2 }\n"
+                   "light_source { Patch translate <1, 0, 0> }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    ASSERT_EQ(p.scene->lights.size(), 1u);
+    EXPECT_DOUBLE_EQ(p.scene->lights[0].position.x, 100.0);
+    ASSERT_EQ(p.scene->unrendered.size(), 2u);
+    EXPECT_EQ(p.item(0).find("area_light")->values.size(), 4u);
+    EXPECT_EQ(p.item(0).entries.size(), 5u);
+    EXPECT_EQ(std::get<scene::Box>(p.scene->objects.at(0).shape).corner2.z, 0.1);
+    EXPECT_FALSE(p.item(1).supplementsTyped);
+    EXPECT_EQ(p.item(1).entries.back().keyword, "translate");
+}
+
+TEST(GenericStatement, DirectivesRunInsideGenericBlocks)
+{
+    const Parsed p("union { sphere { 0, 1 }\n#declare R = 2;\n sphere { 0, R } }\n");
+    ASSERT_TRUE(p.scene) << p.diagnostics();
+    const scene::GenericItem& second = blockOf(p.item(0).entries.at(1));
+    EXPECT_EQ(floatAt(second.entries.at(0), 1), 2.0);
+}
+
+TEST(GenericStatement, UnclosedBlocksNameTheirOpening)
+{
+    expectError(Parsed("union {\n  sphere { 0, 1 }\n"), "1:7", "'}' expected to close 'union {'");
+    expectError(Parsed("fog { color_map { [0 rgb 1\n"), "1:19", "']'");
+    expectError(Parsed("isosurface { function { x + \n"), "1:23", "'function {'");
+}
+
+TEST(GenericStatement, BadEntriesAreErrorsWithTheirPlace)
+{
+    expectError(Parsed("union { sphere { 0, 1 } ) }\n"), "1:25", "union");
+    expectError(Parsed("#declare A = array[2]\nunion { A }\n"), "2:9", "array");
+    expectError(Parsed("object { Missing }\n"), "1:10", "undeclared");
+    expectError(Parsed("#declare F = 1;\nobject { F }\n"), "2:10", "object identifier");
+    expectError(Parsed("blob { matrix <1, 2, 3> }\n"), "1:23", "matrix");
+    expectError(Parsed("sphere { 0, 1 sky y }\n"), "1:15", "sky"); // still an error
+}
+
+TEST(GenericStatement, DeepNestingFailsCleanly)
+{
+    std::string text;
+    for (int i = 0; i < 2000; ++i)
+    {
+        text += "union { ";
+    }
+    const Parsed p(text);
+    EXPECT_FALSE(p.scene.has_value());
+    EXPECT_NE(p.firstError().find("nested too deeply"), std::string::npos) << p.firstError();
+
+    std::string brackets = "fog { color_map { ";
+    for (int i = 0; i < 2000; ++i)
+    {
+        brackets += "[ ";
+    }
+    const Parsed q(brackets);
+    EXPECT_FALSE(q.scene.has_value());
+    EXPECT_NE(q.firstError().find("nested too deeply"), std::string::npos) << q.firstError();
+}
+
+TEST(GenericStatement, EveryPrefixFailsCleanly)
+{
+    const std::string scene =
+        "#declare S = sphere { 0, 1 }\n"
+        "union { object { S } cylinder { 0, y, 0.5 open }\n"
+        "  texture { pigment { checker color rgb 1 color rgb 0 } }\n"
+        "  interior { ior 1.3 } }\n"
+        "fog { distance 10 color_map { [0 rgb 1] [1, 2 rgb 0] } }\n"
+        "isosurface { function { x*x - y } matrix <1,0,0,0,1,0,0,0,1,0,0,0> }\n";
+    ASSERT_TRUE(Parsed(scene).scene.has_value()) << Parsed(scene).diagnostics();
+    for (std::size_t n = 0; n < scene.size(); ++n)
+    {
+        SCOPED_TRACE("prefix of " + std::to_string(n) + " characters");
+        const Parsed p(scene.substr(0, n));
+        if (!p.scene)
+        {
+            ASSERT_TRUE(p.sink.hasErrors());
+            EXPECT_TRUE(p.sink.firstError()->loc.valid());
+        }
+    }
+}

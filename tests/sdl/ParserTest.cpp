@@ -807,8 +807,7 @@ TEST(Parser, DivisionByZeroIsAnError)
 
 TEST(Parser, UnsupportedDirectiveIsAnError)
 {
-    expectErrorAt(Parsed("sphere { 0, 1 }\n#include \"colors.inc\"\n"), "2:1", "include");
-    expectErrorAt(Parsed("  #macro M() #end\n"), "1:3", "macro");
+    expectErrorAt(Parsed("sphere { 0, 1 }\n#fopen F \"x.txt\" read\n"), "2:1", "fopen");
 }
 
 TEST(Parser, UnknownDirectiveNameIsAnError)

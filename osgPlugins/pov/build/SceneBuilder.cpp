@@ -103,6 +103,19 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     {
         result.root->addChild(createObject(object));
     }
+    // One warning per keyword the scene model has no typed form for yet (sdl #3).
+    for (const scene::GenericItemRef& item : scene.unrendered)
+    {
+        if (!item->supplementsTyped)
+        {
+            warnNotRendered(item->keyword, item->loc);
+            continue;
+        }
+        for (const scene::GenericEntry& entry : item->entries)
+        {
+            warnNotRendered(item->keyword + " " + entry.keyword, entry.loc);
+        }
+    }
     result.camera = createCamera(scene);
     result.triangles = _triangles;
     result.lights = static_cast<unsigned>(scene.lights.size());

@@ -3,6 +3,7 @@
 add_library(osgPov_scene STATIC
     Camera.cpp
     Diagnostics.cpp
+    GenericItem.cpp
     Math.cpp
     NumberText.cpp
     OutputEncoding.cpp

@@ -3,6 +3,7 @@
 
 #include "Camera.h"
 #include "Color.h"
+#include "GenericItem.h"
 #include "Light.h"
 #include "Object.h"
 
@@ -39,6 +40,9 @@ struct Scene
     std::vector<LightSource> lights;
     std::vector<Object> objects;
     Color background; // black by default
+    /// What has no typed form yet, in the order written: whole statements (union, mesh2, fog,
+    /// ...) and the untyped parts of typed ones (GenericItem::supplementsTyped).
+    std::vector<GenericItemRef> unrendered;
 };
 
 } // namespace osgPov::scene

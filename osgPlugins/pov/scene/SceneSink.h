@@ -19,6 +19,8 @@ public:
     virtual void setBackground(const Color& color) = 0;
     virtual void addLight(const LightSource& light) = 0;
     virtual void addObject(const Object& object) = 0;
+    /// A statement, or the untyped part of one, that the scene model has no typed form for yet.
+    virtual void addGenericItem(const GenericItemRef& item) = 0;
 };
 
 /// Collects the items into a Scene value. A later camera or background replaces an earlier one,
@@ -32,6 +34,7 @@ public:
     void setBackground(const Color& color) override { _scene.background = color; }
     void addLight(const LightSource& light) override { _scene.lights.push_back(light); }
     void addObject(const Object& object) override { _scene.objects.push_back(object); }
+    void addGenericItem(const GenericItemRef& item) override { _scene.unrendered.push_back(item); }
 
     const Scene& scene() const { return _scene; }
     Scene takeScene() { return std::move(_scene); }

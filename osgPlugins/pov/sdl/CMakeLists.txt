@@ -3,11 +3,13 @@
 add_library(osgPov_sdl STATIC
     ColorKeywords.cpp
     Lexer.cpp
+    ParseLimits.cpp
     Parse.cpp
     Parser.cpp
     ParserDirectives.cpp
     ParserExpressions.cpp
     ParserGeneric.cpp
+    ParserControl.cpp
     ParserMacros.cpp
     ParserObjects.cpp
     ParserStatements.cpp

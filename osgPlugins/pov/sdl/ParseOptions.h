@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "ParseLimits.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +21,12 @@ struct ParseOptions
     int imageWidth = 320;
     int imageHeight = 240;
     double clock = 0.0;
+    /// Bounds on loops, recursion, includes, arrays and time.
+    ParseLimits limits;
+    /// The folder of the scene file (searched for #include after the including file's own).
+    std::string sceneFolder;
+    /// POV-Ray's standard include folder (povray-includes), searched last.
+    std::string systemIncludeFolder = "/usr/share/povray-3.7/include";
 };
 
 } // namespace osgPov::sdl

@@ -14,16 +14,22 @@ Parser::Parser(scene::SourceManager& sources, scene::DiagnosticSink& diagnostics
     {
         _symbols.declare(name, value);
     }
+    _tokens.onPop = [this](TokenStream::FrameKind kind) { onFramePopped(kind); };
 }
 
 void Parser::parseFile(std::uint32_t fileId)
 {
     Lexer lexer(_sources, fileId, _diagnostics);
     auto tokens = std::make_shared<const std::vector<Token>>(lexer.tokenize());
-    _tokens.push(tokens);
+    _fileTokens[_sources.name(fileId)] = tokens;
+    _tokens.pushFile(tokens, TokenStream::FrameKind::File, {});
     while (!peek().is(TokenKind::End))
     {
         parseStatement();
+    }
+    if (!_controls.empty())
+    {
+        fail(_controls.back().loc, "this directive has no matching #end");
     }
     _sink.setVersion(_version);
     _sink.setGlobalSettings(_globals);
@@ -31,13 +37,22 @@ void Parser::parseFile(std::uint32_t fileId)
 
 const Token& Parser::peek()
 {
-    // Directives run wherever they appear, even inside a statement. Inside a directive's own
-    // expression a '#' is left for that directive to reject.
-    while (_directiveDepth == 0 && _tokens.peek().is(TokenKind::Hash))
+    for (;;)
     {
-        runDirective();
+        const Token& t = _tokens.peek();
+        if (t.is(TokenKind::Hash) && directivesAllowed())
+        {
+            runDirective();
+        }
+        else if (t.is(TokenKind::Identifier) && isMacroCall())
+        {
+            invokeMacro();
+        }
+        else
+        {
+            return t;
+        }
     }
-    return _tokens.peek();
 }
 
 Token Parser::next()

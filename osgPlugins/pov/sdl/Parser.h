@@ -8,6 +8,13 @@
 #include "scene/Diagnostics.h"
 #include "scene/SceneSink.h"
 
+#include <chrono>
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace osgPov::sdl
 {
 
@@ -41,20 +48,127 @@ private:
     void parseGlobalSettings();
     void parseBackground();
 
-    // Directives (ParserDirectives.cpp) and control flow (ParserControl.cpp)
+    // Directives (ParserDirectives.cpp)
     void runDirective();
+    /// Directives run wherever they appear, except that a '#' ends the expression of the
+    /// directive being read (`#declare A = 1 #end`), unless it comes from a macro called there.
+    bool directivesAllowed() const;
     void parseVersionDirective();
     void parseDeclareDirective(bool local);
+    /// What #declare, macro arguments and array elements hold: an expression (identifiers of any
+    /// kind included) or an item such as a texture or an object.
+    Value parseDeclarableValue();
+    void parseUndefDirective();
+    void parseIncludeDirective(const Token& hash);
+    void parseMessageDirective(const Token& hash, const Token& word);
+    void parseDefaultDirective();
+    /// `name` searched from the folder of file `fromFile` on (see parseIncludeDirective).
+    std::string findIncludeFile(const std::string& name, std::uint32_t fromFile) const;
+    void onFramePopped(TokenStream::FrameKind kind);
+    void checkParseTime(const scene::SourceLoc& loc);
+
+    // Control flow (ParserControl.cpp): #if #ifdef #ifndef #elseif #else #end #while #for
+    // #switch #case #range #break
+    struct Control
+    {
+        enum class Kind
+        {
+            If,
+            While,
+            For,
+            Switch
+        };
+        Kind kind = Kind::If;
+        std::size_t frameDepth = 0;
+        std::size_t resumeAt = 0; ///< #while: its condition; #for: its body
+        std::string forName;
+        double forEnd = 0.0;
+        double forStep = 1.0;
+        double switchValue = 0.0;
+        std::size_t iterations = 0;
+        scene::SourceLoc loc;
+    };
+    void parseIfDirective(const Token& hash);
+    void parseIfdefDirective(const Token& hash, bool wantDefined);
+    void parseElseDirective(const Token& hash, const Token& word);
+    void parseEndDirective(const Token& hash);
+    void parseWhileDirective(const Token& hash);
+    void parseForDirective(const Token& hash);
+    void parseSwitchDirective(const Token& hash);
+    void parseCaseDirective(const Token& hash, const Token& word);
+    void parseBreakDirective(const Token& hash);
+    bool parseCondition(const char* directive);
+    /// Takes the branch of an #if whose condition held, or skips to the next #elseif, #else or
+    /// #end that decides.
+    void enterIfBranch(bool condition, const scene::SourceLoc& loc);
+    /// Skips tokens of the current frame up to the directive, among `stops`, that closes
+    /// `levels` open blocks (1: the block we are in), and consumes it; returns its keyword.
+    std::string skipToDirective(std::initializer_list<const char*> stops, int levels,
+                                const scene::SourceLoc& from, const char* what);
+    /// Finds and enters the first #case/#range/#else of the open #switch that matches.
+    void seekSwitchClause();
+    Control& openControl(Control::Kind kind, const scene::SourceLoc& loc);
 
     // Identifiers: plain values, array elements, macro calls (ParserMacros.cpp)
     /// The value of identifier `name` (already consumed) in an expression; a macro call
     /// substitutes the macro's body and parses the expression it makes.
     Value parseIdentifierValue(const Token& name);
+    struct Macro
+    {
+        struct Parameter
+        {
+            std::string name;
+            bool optional = false;
+        };
+        std::vector<Parameter> parameters;
+        std::shared_ptr<const std::vector<Token>> tokens;
+        std::size_t bodyBegin = 0;
+        std::size_t bodyEnd = 0; ///< the '#' of the macro's #end
+        scene::SourceLoc loc;
+    };
+    void parseMacroDirective(const Token& hash);
+    /// At a macro name followed by '(': reads the arguments and enters the body.
+    void invokeMacro();
+    bool isMacroCall();
+    /// `array[N]...[M] [{ ... }]` after #declare NAME =.
+    Value parseArrayLiteral();
+    void parseArrayInitializer(ArrayValue& array, std::size_t dimension, std::size_t& next);
+    /// `[i][j]...`: the flat element index into `array`.
+    std::size_t parseArrayIndex(const ArrayValue& array);
 
     // Generic statements (ParserGeneric.cpp): everything without a typed scene model yet
     /// After '#declare NAME =' when no expression starts: pigment, finish, texture, an object,
     /// or any other declarable item.
     Value parseItemForDeclare();
+    /// union, mesh2, fog, ...: a statement kept generically (also any object keyword).
+    bool startsGenericStatement(const Token& token);
+    void parseGenericStatement();
+    /// The word that begins a block entry at `token` (a keyword that starts no expression);
+    /// "" when it begins none.
+    std::string genericWord(const Token& token);
+    /// WORD '{' ENTRIES '}' or function(...) { TEXT }, the WORD already read.
+    scene::GenericItemRef parseGenericBlock(const Token& word);
+    void parseGenericEntries(scene::GenericItem& item, TokenKind close, const Token& open);
+    void parseGenericEntry(scene::GenericItem& item);
+    void parseMatrixValues(scene::GenericEntry& entry);
+    void parseFunctionBody(scene::GenericItem& item);
+    bool startsGenericValue(const Token& token);
+    scene::GenericValue parseGenericValue();
+    scene::GenericValue toGenericValue(const Value& value, const scene::SourceLoc& loc);
+    // ... and their use by objects and typed statements (ParserObjects.cpp, ParserStatements.cpp)
+    /// Any object: a scene::Object when all of it has a typed form, else an ItemRef.
+    Value parseObject();
+    /// object { (IDENTIFIER | OBJECT) OBJECT_MODIFIERS }
+    Value parseObjectReference();
+    /// Typed modifiers edit `object`; the others are kept, in order, in `untyped`.
+    void parseMixedObjectModifiers(scene::Object& object, scene::GenericItem& untyped);
+    /// Hands a parsed object statement to the sink.
+    void emitObject(const Value& object);
+    /// An entry of a typed statement that has no typed form yet, when `token` begins one of
+    /// `words`: parsed into `untyped`; false otherwise.
+    bool parseUntypedEntry(const Token& token, scene::GenericItem& untyped,
+                           std::initializer_list<std::string_view> words);
+    void emitUntyped(scene::GenericItem untyped);
 
     // Objects (ParserObjects.cpp)
     bool startsObject(const Token& token) const;
@@ -105,8 +219,17 @@ private:
     scene::LanguageVersion _version;
     scene::GlobalSettings _globals;
     scene::Texture _defaultTexture;
-    int _directiveDepth = 0;
     int _expressionDepth = 0;
+    /// Token-frame depth of each directive being read (see directivesAllowed()).
+    std::vector<std::size_t> _directiveFrames;
+    std::vector<Control> _controls;
+    std::map<std::string, Macro> _macros;
+    int _macroDepth = 0;
+    int _includeDepth = 0;
+    /// Each file tokenized once, by path: includes inside loops are read once.
+    std::map<std::string, std::shared_ptr<const std::vector<Token>>> _fileTokens;
+    std::chrono::steady_clock::time_point _startTime = std::chrono::steady_clock::now();
+    std::size_t _directiveCount = 0;
 };
 
 } // namespace osgPov::sdl

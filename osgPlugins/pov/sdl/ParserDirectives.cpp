@@ -1,55 +1,113 @@
 // SPDX-License-Identifier: MIT
 #include "Parser.h"
 
-#include "DepthCounter.h"
+#include "Lexer.h"
 
 #include <cmath>
+#include <filesystem>
 
 namespace osgPov::sdl
 {
 
-/// directive := '#' ( version F [;] | declare NAME = VALUE [;] | local NAME = VALUE [;] |
-///                     undef NAME )
+namespace
+{
+
+/// Keeps the directive-frame stack balanced however the directive ends.
+class DirectiveFrame
+{
+public:
+    DirectiveFrame(std::vector<std::size_t>& frames, std::size_t depth) : _frames(frames)
+    {
+        _frames.push_back(depth);
+    }
+    ~DirectiveFrame() { _frames.pop_back(); }
+    DirectiveFrame(const DirectiveFrame&) = delete;
+    DirectiveFrame& operator=(const DirectiveFrame&) = delete;
+
+private:
+    std::vector<std::size_t>& _frames;
+};
+
+bool isWord(const Token& t, std::string_view word)
+{
+    return (t.kind == TokenKind::Keyword || t.kind == TokenKind::Identifier) && t.text == word;
+}
+
+} // namespace
+
+bool Parser::directivesAllowed() const
+{
+    return _directiveFrames.empty() || _tokens.depth() > _directiveFrames.back();
+}
+
+/// directive := '#' NAME ...   (one function per directive, below and in ParserControl.cpp)
 void Parser::runDirective()
 {
-    const DepthCounter directive(_directiveDepth);
+    const DirectiveFrame frame(_directiveFrames, _tokens.depth());
     const Token hash = _tokens.next();
     const Token word = _tokens.next();
-    if (word.is(Keyword::Version))
-    {
-        parseVersionDirective();
-    }
-    else if (word.is(Keyword::Declare) || word.is(Keyword::Local))
-    {
-        parseDeclareDirective(word.is(Keyword::Local));
-    }
-    else if (word.is(Keyword::Undef))
-    {
-        const Token name = _tokens.next();
-        if (!name.is(TokenKind::Identifier))
-        {
-            fail(name.loc, "identifier expected after #undef, found " + describeToken(name));
-        }
-        if (!_symbols.undef(std::string(name.text)))
-        {
-            warn(name.loc, "#undef of '" + std::string(name.text) + "', which is not declared");
-        }
-    }
-    else if (word.kind == TokenKind::Keyword)
-    {
-        // TODO(sdl): the remaining directives arrive with the SDL front end (#3).
-        fail(hash.loc, "directive '#" + std::string(word.text) + "' is not supported yet");
-    }
-    else
+    if (word.kind != TokenKind::Keyword && word.kind != TokenKind::Identifier)
     {
         fail(hash.loc, "directive name expected after '#', found " + describeToken(word));
+    }
+    checkParseTime(hash.loc);
+    const std::string_view name = word.text;
+    if (name == "version")
+        parseVersionDirective();
+    else if (name == "declare" || name == "local")
+        parseDeclareDirective(name == "local");
+    else if (name == "undef")
+        parseUndefDirective();
+    else if (name == "include")
+        parseIncludeDirective(hash);
+    else if (name == "if")
+        parseIfDirective(hash);
+    else if (name == "ifdef" || name == "ifndef")
+        parseIfdefDirective(hash, name == "ifdef");
+    else if (name == "elseif" || name == "else")
+        parseElseDirective(hash, word);
+    else if (name == "end")
+        parseEndDirective(hash);
+    else if (name == "while")
+        parseWhileDirective(hash);
+    else if (name == "for")
+        parseForDirective(hash);
+    else if (name == "switch")
+        parseSwitchDirective(hash);
+    else if (name == "case" || name == "range")
+        parseCaseDirective(hash, word);
+    else if (name == "break")
+        parseBreakDirective(hash);
+    else if (name == "macro")
+        parseMacroDirective(hash);
+    else if (name == "debug" || name == "warning" || name == "error")
+        parseMessageDirective(hash, word);
+    else if (name == "default")
+        parseDefaultDirective();
+    else
+        // TODO(sdl): #fopen, #read, #write, #fclose with the file sandbox (#3).
+        fail(hash.loc, "directive '#" + std::string(name) + "' is not supported yet");
+}
+
+void Parser::checkParseTime(const scene::SourceLoc& loc)
+{
+    if (++_directiveCount % 4096 != 0)
+    {
+        return;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - _startTime).count();
+    if (seconds > _options.limits.seconds)
+    {
+        fail(loc, "parse time limit of " + std::to_string(_options.limits.seconds) +
+                      " s reached (raise limit parse_seconds)");
     }
 }
 
 /// #version F [;]   sets the language version (POV-Ray keeps it ×100: 3.7 → 370)
 void Parser::parseVersionDirective()
 {
-    const scene::SourceLoc loc = _tokens.peek().loc;
+    const scene::SourceLoc loc = peek().loc;
     const double v = parseFloat();
     if (!(v >= 1.0 && v < 100.0))
     {
@@ -60,8 +118,8 @@ void Parser::parseVersionDirective()
     accept(TokenKind::Semicolon);
 }
 
-/// #declare NAME = ( EXPRESSION | pigment {...} | finish {...} | texture {...} ) [;]
-/// #local   NAME = ...
+/// #declare NAME [ '[' I ']' ... ] = ( EXPRESSION | array[...] {...} | ITEM ) [;]
+/// #local   ...   (the same, in the innermost include or macro scope)
 void Parser::parseDeclareDirective(bool local)
 {
     const Token name = _tokens.next();
@@ -73,17 +131,232 @@ void Parser::parseDeclareDirective(bool local)
     {
         fail(name.loc, "identifier expected after #declare, found " + describeToken(name));
     }
-    expect(TokenKind::Equal, "'='");
-    const Value value = startsExpression(peek()) ? parseExpression() : parseItemForDeclare();
-    accept(TokenKind::Semicolon);
     const std::string key(name.text);
-    if (local)
+
+    // An element of an existing array: #declare A[i][j] = value;
+    if (_tokens.peek().is(TokenKind::LBracket))
     {
-        _symbols.local(key, value);
+        const Value* existing = _symbols.find(key);
+        const ArrayRef* array = existing ? std::get_if<ArrayRef>(existing) : nullptr;
+        if (!array || !*array)
+        {
+            fail(name.loc, "'" + key + "' is not an array");
+        }
+        const std::size_t index = parseArrayIndex(**array);
+        expect(TokenKind::Equal, "'='");
+        (*array)->elements[index] = parseDeclarableValue();
+        accept(TokenKind::Semicolon);
+        return;
+    }
+
+    expect(TokenKind::Equal, "'='");
+    Value value;
+    if (isWord(peek(), "array"))
+    {
+        value = parseArrayLiteral();
     }
     else
     {
-        _symbols.declare(key, value);
+        value = parseDeclarableValue();
+        // Assigning an array copies it, as in POV-Ray.
+        if (ArrayRef* array = std::get_if<ArrayRef>(&value); array && *array)
+        {
+            value = std::make_shared<ArrayValue>(**array);
+        }
+    }
+    accept(TokenKind::Semicolon);
+    if (local)
+    {
+        _symbols.local(key, std::move(value));
+    }
+    else
+    {
+        _symbols.declare(key, std::move(value));
+    }
+}
+
+Value Parser::parseDeclarableValue()
+{
+    const Token& t = peek();
+    if (t.is(TokenKind::Identifier) || startsExpression(t))
+    {
+        return parseExpression();
+    }
+    if (startsColor(t)) // `color red 1`, `colour Gray50 filter 0.5`
+    {
+        const scene::Color c = parseColor();
+        Vector v;
+        v.c = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+        v.size = 5;
+        v.isColor = true;
+        return v;
+    }
+    return parseItemForDeclare();
+}
+
+/// #undef NAME
+void Parser::parseUndefDirective()
+{
+    const Token name = _tokens.next();
+    if (!name.is(TokenKind::Identifier))
+    {
+        fail(name.loc, "identifier expected after #undef, found " + describeToken(name));
+    }
+    const std::string key(name.text);
+    if (!_symbols.undef(key) && _macros.erase(key) == 0)
+    {
+        warn(name.loc, "#undef of '" + key + "', which is not declared");
+    }
+}
+
+std::string Parser::findIncludeFile(const std::string& name, std::uint32_t fromFile) const
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::path(name).is_absolute())
+    {
+        return fs::is_regular_file(name, ec) ? name : std::string();
+    }
+    std::vector<fs::path> folders;
+    folders.push_back(fs::path(_sources.name(fromFile)).parent_path());
+    if (!_options.sceneFolder.empty())
+    {
+        folders.emplace_back(_options.sceneFolder);
+    }
+    for (const std::string& dir : _options.libraryPaths)
+    {
+        folders.emplace_back(dir);
+    }
+    if (!_options.systemIncludeFolder.empty())
+    {
+        folders.emplace_back(_options.systemIncludeFolder);
+    }
+    for (const fs::path& folder : folders)
+    {
+        const fs::path candidate = folder / name;
+        if (fs::is_regular_file(candidate, ec))
+        {
+            return candidate.lexically_normal().string();
+        }
+    }
+    return {};
+}
+
+/// #include "FILE"   (searched in the including file's folder, the scene's folder, the
+/// library paths, then POV-Ray's include folder)
+void Parser::parseIncludeDirective(const Token& hash)
+{
+    const scene::SourceLoc loc = peek().loc;
+    const Value nameValue = parseExpression();
+    const std::string* name = std::get_if<std::string>(&nameValue);
+    if (!name)
+    {
+        fail(loc, "#include expects a file name string");
+    }
+    if (_includeDepth >= _options.limits.includeDepth)
+    {
+        fail(hash.loc, "#include nested more than " + std::to_string(_options.limits.includeDepth) +
+                           " deep (raise limit include_depth)");
+    }
+    const std::string path = findIncludeFile(*name, hash.loc.fileId);
+    if (path.empty())
+    {
+        fail(loc, "cannot find include file \"" + *name + "\"");
+    }
+    std::shared_ptr<const std::vector<Token>>& tokens = _fileTokens[path];
+    if (!tokens)
+    {
+        const std::optional<std::uint32_t> fileId = _sources.loadFile(path);
+        if (!fileId)
+        {
+            fail(loc, "cannot read include file \"" + path + "\"");
+        }
+        Lexer lexer(_sources, *fileId, _diagnostics);
+        tokens = std::make_shared<const std::vector<Token>>(lexer.tokenize());
+    }
+    ++_includeDepth;
+    _symbols.pushFrame();
+    _tokens.pushFile(tokens, TokenStream::FrameKind::Include, hash.loc);
+}
+
+void Parser::onFramePopped(TokenStream::FrameKind kind)
+{
+    if (!_controls.empty() && _controls.back().frameDepth > _tokens.depth())
+    {
+        const scene::SourceLoc loc = _controls.back().loc;
+        _controls.clear(); // one report; the parse stops here
+        fail(loc, "this directive has no matching #end in its file or macro");
+    }
+    if (kind == TokenStream::FrameKind::Include)
+    {
+        --_includeDepth;
+        _symbols.popFrame();
+    }
+    else if (kind == TokenStream::FrameKind::Macro)
+    {
+        --_macroDepth;
+        _symbols.popFrame();
+    }
+}
+
+/// #debug STRING | #warning STRING | #error STRING
+void Parser::parseMessageDirective(const Token& hash, const Token& word)
+{
+    const scene::SourceLoc loc = peek().loc;
+    const Value v = parseExpression();
+    const std::string* text = std::get_if<std::string>(&v);
+    if (!text)
+    {
+        fail(loc, "#" + std::string(word.text) + " expects a string");
+    }
+    if (word.text == "error")
+    {
+        fail(hash.loc, "#error: " + *text);
+    }
+    std::string message = *text;
+    while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+    {
+        message.pop_back();
+    }
+    const scene::Severity severity =
+        word.text == "warning" ? scene::Severity::Warning : scene::Severity::Note;
+    _diagnostics.report(scene::Diagnostic{
+        severity, hash.loc, (word.text == "debug" ? "#debug: " : "") + message, _tokens.trail()});
+}
+
+/// #default { texture {...} | pigment {...} | finish {...} }
+void Parser::parseDefaultDirective()
+{
+    const Token open = expect(TokenKind::LBrace, "'{' after #default");
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            return;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close '#default {'");
+        }
+        if (t.is(Keyword::Texture))
+        {
+            _defaultTexture = parseTexture();
+        }
+        else if (t.is(Keyword::Pigment))
+        {
+            _defaultTexture.pigment = parsePigment(_defaultTexture.pigment);
+        }
+        else if (t.is(Keyword::Finish))
+        {
+            _defaultTexture.finish = parseFinish(_defaultTexture.finish);
+        }
+        else
+        {
+            // TODO(sdl): normal {} and the other defaults arrive with textures (#5).
+            parseItemForDeclare();
+            warn(t.loc, "#default of " + describeToken(t) + " is not applied yet");
+        }
     }
 }
 

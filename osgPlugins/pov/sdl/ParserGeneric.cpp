@@ -1,9 +1,394 @@
 // SPDX-License-Identifier: MIT
+// The generic grammar: a statement keyword and a `{ ... }` block of entries, kept as a
+// scene::GenericItem tree for everything the scene model has no typed form for yet.
 #include "Parser.h"
+
+#include "DepthCounter.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <string_view>
 
 namespace osgPov::sdl
 {
 
+namespace
+{
+
+/// Blocks nested deeper than this fail with a clear error rather than overflow the stack. Each
+/// block level also counts against the expression nesting limit it shares.
+constexpr int maxBlockDepth = 128;
+
+/// Statements kept generically at the top level and in CSG: POV-Ray 3.7's finite, infinite
+/// and CSG objects, and the atmospheric items.
+constexpr std::array<std::string_view, 41> statementWords = {"bicubic_patch",
+                                                             "blob",
+                                                             "box",
+                                                             "cone",
+                                                             "cubic",
+                                                             "cylinder",
+                                                             "difference",
+                                                             "disc",
+                                                             "fog",
+                                                             "height_field",
+                                                             "intersection",
+                                                             "isosurface",
+                                                             "julia_fractal",
+                                                             "lathe",
+                                                             "light_group",
+                                                             "light_source",
+                                                             "media",
+                                                             "merge",
+                                                             "mesh",
+                                                             "mesh2",
+                                                             "object",
+                                                             "ovus",
+                                                             "parametric",
+                                                             "plane",
+                                                             "poly",
+                                                             "polygon",
+                                                             "polynomial",
+                                                             "prism",
+                                                             "quadric",
+                                                             "quartic",
+                                                             "rainbow",
+                                                             "sky_sphere",
+                                                             "smooth_triangle",
+                                                             "sor",
+                                                             "sphere",
+                                                             "sphere_sweep",
+                                                             "superellipsoid",
+                                                             "text",
+                                                             "torus",
+                                                             "triangle",
+                                                             "union"};
+
+/// Keywords that take no value, so the positional values after them belong to the block:
+/// `lathe { linear_spline 4, <...> }`, `prism { conic_sweep ... }`.
+constexpr std::array<std::string_view, 8> flagWords = {
+    "b_spline",      "bezier_spline", "conic_sweep",      "cubic_spline",
+    "linear_spline", "linear_sweep",  "quadratic_spline", "open"};
+
+template <std::size_t N>
+bool contains(const std::array<std::string_view, N>& words, std::string_view word)
+{
+    return std::find(words.begin(), words.end(), word) != words.end();
+}
+
+scene::GenericVector toGenericVector(const Vector& v)
+{
+    scene::GenericVector out;
+    out.c = v.c;
+    out.size = v.size;
+    out.isColor = v.isColor;
+    return out;
+}
+
+/// Shortest text that reads back as `v`, whatever the process locale.
+std::string formatNumber(double v)
+{
+    std::array<char, 32> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+    return std::string(buffer.data(), result.ptr);
+}
+
+} // namespace
+
+bool Parser::startsGenericStatement(const Token& token)
+{
+    return (token.is(TokenKind::Keyword) || token.is(TokenKind::Identifier)) &&
+           contains(statementWords, genericWord(token));
+}
+
+std::string Parser::genericWord(const Token& token)
+{
+    if (token.is(TokenKind::Keyword))
+    {
+        return startsExpression(token) ? std::string() : std::string(token.text);
+    }
+    // TODO(sdl #3): once Keywords.def lists every POV-Ray word, an undeclared identifier is an
+    // error here; until then words such as `union` still arrive as identifiers.
+    if (token.is(TokenKind::Identifier) && !_symbols.find(std::string(token.text)) &&
+        _macros.count(std::string(token.text)) == 0)
+    {
+        return std::string(token.text);
+    }
+    return {};
+}
+
+/// generic_statement := WORD '{' ENTRIES '}'   (union, mesh2, fog, sky_sphere, ...)
+void Parser::parseGenericStatement()
+{
+    emitObject(parseObject());
+}
+
+/// generic_block := WORD '{' { ENTRY } '}'   with WORD already read
+scene::GenericItemRef Parser::parseGenericBlock(const Token& word)
+{
+    const DepthCounter nesting(_expressionDepth);
+    if (nesting.depth() > maxBlockDepth)
+    {
+        fail(word.loc, "blocks nested too deeply");
+    }
+    auto item = std::make_shared<scene::GenericItem>();
+    item->keyword = std::string(word.text);
+    item->loc = word.loc;
+    if (item->keyword == "function")
+    {
+        parseFunctionBody(*item);
+        return item;
+    }
+    const Token open = expect(TokenKind::LBrace, ("'{' after " + item->keyword).c_str());
+    parseGenericEntries(*item, TokenKind::RBrace, open);
+    return item;
+}
+
+/// ENTRIES up to `close` ('}' of a block or ']' of a map entry), which is consumed.
+void Parser::parseGenericEntries(scene::GenericItem& item, TokenKind close, const Token& open)
+{
+    for (;;)
+    {
+        const Token& t = peek();
+        if (t.is(close))
+        {
+            next();
+            return;
+        }
+        if (t.is(TokenKind::End))
+        {
+            const bool brace = close == TokenKind::RBrace;
+            fail(open.loc, std::string(brace ? "'}'" : "']'") + " expected to close '" +
+                               (brace ? item.keyword + " {" : std::string("[")) + "'");
+        }
+        parseGenericEntry(item);
+    }
+}
+
+/// ENTRY := '[' { ENTRY } ']'                       a map entry: [0.5 color Red]
+///        | WORD '{' { ENTRY } '}'                   a nested block
+///        | function [ '(' PARAMS ')' ] '{' TEXT '}'
+///        | (color | colour | red | green | blue | gray) COLOUR
+///        | matrix '<' F x 12 '>'
+///        | WORD [ VALUE { ',' VALUE } ]             a keyword and its values
+///        | VALUE { [','] VALUE }                    values without a keyword
+///        | MACRO '(' ARGUMENTS ')'                  its body is read as entries
+void Parser::parseGenericEntry(scene::GenericItem& item)
+{
+    const Token& t = peek();
+    if (accept(TokenKind::Comma))
+    {
+        return; // a separator between values that another entry interrupted
+    }
+    if (t.is(TokenKind::LBracket))
+    {
+        const Token open = next();
+        const DepthCounter nesting(_expressionDepth);
+        if (nesting.depth() > maxBlockDepth)
+        {
+            fail(open.loc, "blocks nested too deeply");
+        }
+        auto entry = std::make_shared<scene::GenericItem>();
+        entry->keyword = "[";
+        entry->loc = open.loc;
+        parseGenericEntries(*entry, TokenKind::RBracket, open);
+        item.entries.push_back({"[", {scene::GenericItemRef(entry)}, open.loc});
+        return;
+    }
+    if (t.is(TokenKind::Identifier) && isMacroCall())
+    {
+        invokeMacro();
+        return;
+    }
+    if (t.is(Keyword::Color) || t.is(Keyword::Colour) || t.is(Keyword::Red) ||
+        t.is(Keyword::Green) || t.is(Keyword::Blue) || t.is(Keyword::Gray))
+    {
+        const scene::SourceLoc loc = t.loc;
+        const scene::Color c = parseColor();
+        scene::GenericVector v;
+        v.c = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+        v.size = 5;
+        v.isColor = true;
+        item.entries.push_back({"color", {v}, loc});
+        return;
+    }
+    const std::string word = genericWord(t);
+    if (!word.empty())
+    {
+        const Token w = next();
+        scene::GenericEntry entry{word, {}, w.loc};
+        if (word == "function" || peek().is(TokenKind::LBrace))
+        {
+            entry.values.emplace_back(parseGenericBlock(w));
+        }
+        else if (word == "matrix")
+        {
+            parseMatrixValues(entry);
+        }
+        else if (!contains(flagWords, word) && startsGenericValue(peek()))
+        {
+            // `area_light <8,0,0> <0,0,8> 8, 8`: its values need no commas between them.
+            const bool greedy = word == "area_light";
+            entry.values.push_back(parseGenericValue());
+            for (;;)
+            {
+                if (peek().is(TokenKind::Comma) && startsGenericValue(_tokens.peekSecond()))
+                {
+                    next();
+                }
+                else if (!greedy || !startsGenericValue(peek()) || !genericWord(peek()).empty())
+                {
+                    break;
+                }
+                entry.values.push_back(parseGenericValue());
+            }
+        }
+        item.entries.push_back(std::move(entry));
+        return;
+    }
+    if (startsGenericValue(t))
+    {
+        scene::GenericEntry entry{"", {}, t.loc};
+        do
+        {
+            entry.values.push_back(parseGenericValue());
+            if (peek().is(TokenKind::Comma) && startsGenericValue(_tokens.peekSecond()))
+            {
+                next();
+            }
+        } while (startsGenericValue(peek()) && genericWord(peek()).empty());
+        item.entries.push_back(std::move(entry));
+        return;
+    }
+    unexpected(t, "'" + item.keyword + (item.keyword == "[" ? "' entry" : " {'"));
+}
+
+/// matrix '<' F x 12 '>'   kept as 12 float values
+void Parser::parseMatrixValues(scene::GenericEntry& entry)
+{
+    expect(TokenKind::Less, "'<' after matrix");
+    for (int i = 0; i < 12; ++i)
+    {
+        if (i > 0)
+        {
+            expect(TokenKind::Comma, "',' between the 12 matrix values");
+        }
+        entry.values.emplace_back(toFloat(parseTernary(false), peek().loc, "matrix value"));
+    }
+    expect(TokenKind::Greater, "'>' to close the matrix");
+}
+
+/// function [ '(' NAME { ',' NAME } ')' ] '{' TEXT '}'   (after `function`)
+/// A function body is not an SDL expression: it is kept as text, with #declared floats
+/// replaced by their values since later stages have no symbol table.
+void Parser::parseFunctionBody(scene::GenericItem& item)
+{
+    if (accept(TokenKind::LParen))
+    {
+        if (!accept(TokenKind::RParen))
+        {
+            do
+            {
+                const Token p = next();
+                if (!p.is(TokenKind::Identifier) && !p.is(TokenKind::Keyword))
+                {
+                    fail(p.loc, "parameter name expected, found " + describeToken(p));
+                }
+                item.parameters.emplace_back(p.text);
+            } while (accept(TokenKind::Comma));
+            expect(TokenKind::RParen, "')' to close the function's parameters");
+        }
+    }
+    const Token open = expect(TokenKind::LBrace, "'{' after function");
+    int depth = 1;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'function {'");
+        }
+        const Token token = next();
+        if (token.is(TokenKind::LBrace))
+        {
+            ++depth;
+        }
+        else if (token.is(TokenKind::RBrace) && --depth == 0)
+        {
+            return;
+        }
+        if (!item.text.empty())
+        {
+            item.text += ' ';
+        }
+        const Value* v =
+            token.is(TokenKind::Identifier) ? _symbols.find(std::string(token.text)) : nullptr;
+        if (v && std::holds_alternative<double>(*v))
+        {
+            item.text += formatNumber(std::get<double>(*v));
+        }
+        else if (token.is(TokenKind::String))
+        {
+            item.text += '"' + token.string + '"';
+        }
+        else
+        {
+            item.text += token.text;
+        }
+    }
+}
+
+bool Parser::startsGenericValue(const Token& token)
+{
+    if (token.is(TokenKind::Identifier))
+    {
+        if (_macros.count(std::string(token.text)) > 0)
+        {
+            return true;
+        }
+        return _symbols.find(std::string(token.text)) != nullptr;
+    }
+    return startsExpression(token);
+}
+
+/// VALUE := ADDITIVE_EXPRESSION | IDENTIFIER   (an identifier may hold any declared item)
+/// Comparisons, '&', '|' and '?:' need parentheses here, as in POV-Ray: in `14 <-1, 0, 1>`
+/// the '<' opens the next value.
+scene::GenericValue Parser::parseGenericValue()
+{
+    const scene::SourceLoc loc = peek().loc;
+    return toGenericValue(parseAdditive(), loc);
+}
+
+scene::GenericValue Parser::toGenericValue(const Value& value, const scene::SourceLoc& loc)
+{
+    return std::visit(
+        [&](const auto& v) -> scene::GenericValue
+        {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::string> ||
+                          std::is_same_v<T, ItemRef>)
+            {
+                return v;
+            }
+            else if constexpr (std::is_same_v<T, Vector>)
+            {
+                return toGenericVector(v);
+            }
+            else if constexpr (std::is_same_v<T, ArrayRef>)
+            {
+                fail(loc, "an array cannot be used here");
+            }
+            else
+            {
+                return std::make_shared<const T>(v);
+            }
+        },
+        value);
+}
+
+/// After '#declare NAME =' when no expression starts: pigment, finish, texture, an object, or
+/// any other declarable item (normal, interior, material, color_map, function, transform, ...).
 Value Parser::parseItemForDeclare()
 {
     const Token& t = peek();
@@ -19,7 +404,20 @@ Value Parser::parseItemForDeclare()
     {
         return parseTexture();
     }
-    unexpected(t, "#declare (a value or item was expected)");
+    if (startsGenericStatement(t))
+    {
+        return parseObject();
+    }
+    if (genericWord(t).empty())
+    {
+        unexpected(t, "#declare (a value or item was expected)");
+    }
+    const Token word = next();
+    if (word.text != "function" && !peek().is(TokenKind::LBrace))
+    {
+        unexpected(peek(), "#declare ('{' after " + std::string(word.text) + " was expected)");
+    }
+    return ItemRef(parseGenericBlock(word));
 }
 
 } // namespace osgPov::sdl

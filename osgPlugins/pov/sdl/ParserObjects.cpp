@@ -8,32 +8,148 @@
 namespace osgPov::sdl
 {
 
+namespace
+{
+
+/// Modifiers every object accepts that have no typed form yet.
+const std::initializer_list<std::string_view> untypedModifiers = {
+    "bounded_by", "clipped_by",       "cutaway_textures", "hierarchy",
+    "interior",   "interior_texture", "inverse",          "material",
+    "no_image",   "no_radiosity",     "no_reflection",    "normal",
+    "photons",    "radiosity",        "split_union",      "sturm",
+    "transform",  "uv_mapping"};
+
+const char* shapeKeyword(const scene::Shape& shape)
+{
+    return std::holds_alternative<scene::Sphere>(shape) ? "sphere"
+           : std::holds_alternative<scene::Box>(shape)  ? "box"
+                                                        : "plane";
+}
+
+} // namespace
+
 bool Parser::startsObject(const Token& token) const
 {
     return token.is(Keyword::Sphere) || token.is(Keyword::Box) || token.is(Keyword::Plane);
 }
 
-/// object_statement := sphere {...} | box {...} | plane {...}
+/// object_statement := OBJECT
 void Parser::parseObjectStatement()
 {
+    emitObject(parseObject());
+}
+
+/// OBJECT := (sphere | box | plane) {...}    typed, unless a modifier has no typed form
+///         | object { ... }
+///         | union {...} | mesh2 {...} | ...   generic
+Value Parser::parseObject()
+{
     const Token& t = peek();
-    scene::Object object;
-    if (t.is(Keyword::Sphere))
+    if (!startsObject(t))
     {
-        object = parseSphere();
+        if (t.text == "object")
+        {
+            return parseObjectReference();
+        }
+        const Token word = next();
+        return ItemRef(parseGenericBlock(word));
     }
-    else if (t.is(Keyword::Box))
+    scene::Object object = t.is(Keyword::Sphere) ? parseSphere()
+                           : t.is(Keyword::Box)  ? parseBox()
+                                                 : parsePlane();
+    scene::GenericItem untyped;
+    parseMixedObjectModifiers(object, untyped);
+    if (untyped.entries.empty())
     {
-        object = parseBox();
+        return object;
+    }
+    // object { <the typed part> <the rest> }: what `object { S modifiers }` also gives.
+    auto item = std::make_shared<scene::GenericItem>(std::move(untyped));
+    item->keyword = "object";
+    item->loc = object.loc;
+    item->entries.insert(item->entries.begin(),
+                         scene::GenericEntry{"", {toGenericValue(object, object.loc)}, object.loc});
+    return ItemRef(item);
+}
+
+/// object { (IDENTIFIER | OBJECT) OBJECT_MODIFIERS }
+/// A typed object stays typed as far as its modifiers allow; a generic one gets the modifiers
+/// appended to a copy of its entries, as POV-Ray copies the object and then applies them.
+Value Parser::parseObjectReference()
+{
+    const Token keyword = next();
+    const Token open = expect(TokenKind::LBrace, "'{' after object");
+    const Token& t = peek();
+    Value base;
+    if (t.is(TokenKind::Identifier) && !isMacroCall())
+    {
+        const Value* v = _symbols.find(std::string(t.text));
+        if (!v)
+        {
+            fail(t.loc, "undeclared identifier '" + std::string(t.text) + "'");
+        }
+        if (!std::holds_alternative<scene::Object>(*v) && !std::holds_alternative<ItemRef>(*v))
+        {
+            fail(t.loc, "object identifier expected, found a " + std::string(valueKindName(*v)));
+        }
+        base = *v;
+        next();
+    }
+    else if (startsGenericStatement(t))
+    {
+        base = parseObject();
     }
     else
     {
-        object = parsePlane();
+        unexpected(t, "object (an object identifier or object was expected)");
     }
-    _sink.addObject(object);
+    if (scene::Object* object = std::get_if<scene::Object>(&base))
+    {
+        object->loc = keyword.loc;
+        scene::GenericItem untyped;
+        parseMixedObjectModifiers(*object, untyped);
+        if (untyped.entries.empty())
+        {
+            return *object;
+        }
+        auto item = std::make_shared<scene::GenericItem>(std::move(untyped));
+        item->keyword = "object";
+        item->loc = keyword.loc;
+        item->entries.insert(item->entries.begin(),
+                             scene::GenericEntry{"", {toGenericValue(*object, t.loc)}, t.loc});
+        return ItemRef(item);
+    }
+    auto item = std::make_shared<scene::GenericItem>(*std::get<ItemRef>(base));
+    item->loc = keyword.loc;
+    item->supplementsTyped = false;
+    parseGenericEntries(*item, TokenKind::RBrace, open);
+    return ItemRef(item);
 }
 
-/// sphere { V [,] F OBJECT_MODIFIERS }
+void Parser::emitObject(const Value& value)
+{
+    if (const scene::Object* object = std::get_if<scene::Object>(&value))
+    {
+        _sink.addObject(*object);
+        return;
+    }
+    const ItemRef& item = std::get<ItemRef>(value);
+    const scene::Object* base = item->typedBase();
+    if (!base)
+    {
+        _sink.addGenericItem(item);
+        return;
+    }
+    // The typed part renders; what it has no typed form for goes beside it.
+    _sink.addObject(*base);
+    auto rest = std::make_shared<scene::GenericItem>(*item);
+    rest->keyword = shapeKeyword(base->shape);
+    rest->entries.erase(rest->entries.begin());
+    rest->supplementsTyped = true;
+    _sink.addGenericItem(rest);
+}
+
+/// sphere { V [,] F OBJECT_MODIFIERS }   (this reads up to the modifiers)
 scene::Object Parser::parseSphere()
 {
     scene::Object object;
@@ -45,11 +161,10 @@ scene::Object Parser::parseSphere()
     accept(TokenKind::Comma);
     sphere.radius = parseFloat();
     object.shape = sphere;
-    parseObjectModifiers(object);
     return object;
 }
 
-/// box { V [,] V OBJECT_MODIFIERS }
+/// box { V [,] V OBJECT_MODIFIERS }   (this reads up to the modifiers)
 scene::Object Parser::parseBox()
 {
     scene::Object object;
@@ -57,15 +172,18 @@ scene::Object Parser::parseBox()
     object.texture = _defaultTexture;
     expect(TokenKind::LBrace, "'{' after box");
     scene::Box box;
-    box.corner1 = parseVector3();
+    // `<-2,-2,0><2,2,.1>`: the second '<' opens the other corner, as in POV-Ray.
+    const scene::SourceLoc loc = peek().loc;
+    const Vector corner1 = toVector(parseAdditive(), 3, loc, "vector");
+    box.corner1 = {corner1[0], corner1[1], corner1[2]};
     accept(TokenKind::Comma);
     box.corner2 = parseVector3();
     object.shape = box;
-    parseObjectModifiers(object);
     return object;
 }
 
-/// plane { V [,] F OBJECT_MODIFIERS }   the points p with p·V = F
+/// plane { V [,] F OBJECT_MODIFIERS }   the points p with p·V = F (this reads up to the
+/// modifiers)
 scene::Object Parser::parsePlane()
 {
     scene::Object object;
@@ -85,13 +203,28 @@ scene::Object Parser::parsePlane()
     plane.normal = normal / length;
     plane.distance = distance / length;
     object.shape = plane;
-    parseObjectModifiers(object);
     return object;
 }
 
-/// OBJECT_MODIFIERS := { pigment {...} | finish {...} | texture {...} | TRANSFORM | no_shadow |
-///                      hollow [BOOL] | double_illuminate [BOOL] } '}'
+/// Typed modifiers only (an untyped one is an error).
 void Parser::parseObjectModifiers(scene::Object& object)
+{
+    scene::GenericItem untyped;
+    parseMixedObjectModifiers(object, untyped);
+    if (!untyped.entries.empty())
+    {
+        fail(untyped.entries.front().loc,
+             "'" + untyped.entries.front().keyword + "' has no typed form yet");
+    }
+}
+
+/// OBJECT_MODIFIERS := { pigment {...} | finish {...} | texture {...} | TRANSFORM | no_shadow |
+///                      hollow [BOOL] | double_illuminate [BOOL] | UNTYPED_MODIFIER } '}'
+/// UNTYPED_MODIFIER := interior {...} | normal {...} | material {...} | photons {...} |
+///                     bounded_by {...} | clipped_by {...} | inverse | no_image | ...
+/// The untyped ones are kept in `untyped`, in order (TODO(sdl #3): with the transforms they
+/// follow, once a typed form needs them).
+void Parser::parseMixedObjectModifiers(scene::Object& object, scene::GenericItem& untyped)
 {
     for (;;)
     {
@@ -128,7 +261,8 @@ void Parser::parseObjectModifiers(scene::Object& object)
         {
             object.doubleIlluminate = parseOptionalBool();
         }
-        else if (!parseTransform(object.transform))
+        else if (!parseTransform(object.transform) &&
+                 !parseUntypedEntry(t, untyped, untypedModifiers))
         {
             unexpected(t, "object");
         }

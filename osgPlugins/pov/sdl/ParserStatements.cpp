@@ -3,10 +3,44 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+
 namespace osgPov::sdl
 {
 
-/// statement := camera | light_source | global_settings | background | object
+namespace
+{
+
+/// What POV-Ray 3.7 accepts in these statements beyond what their typed form holds.
+const std::initializer_list<std::string_view> untypedCameraWords = {
+    "aperture",         "blur_samples", "bokeh",    "confidence", "cylinder",  "fisheye",
+    "focal_point",      "mesh_camera",  "normal",   "omnimax",    "panoramic", "spherical",
+    "ultra_wide_angle", "user_defined", "variance", "h_angle",    "v_angle"};
+const std::initializer_list<std::string_view> untypedLightWords = {"adaptive",
+                                                                   "area_illumination",
+                                                                   "area_light",
+                                                                   "circular",
+                                                                   "cylinder",
+                                                                   "falloff",
+                                                                   "jitter",
+                                                                   "looks_like",
+                                                                   "media_attenuation",
+                                                                   "media_interaction",
+                                                                   "orient",
+                                                                   "photons",
+                                                                   "projected_through",
+                                                                   "radius",
+                                                                   "spotlight",
+                                                                   "tightness"};
+const std::initializer_list<std::string_view> untypedGlobalWords = {
+    "adc_bailout",       "charset",     "hf_gray_16",      "irid_wavelength",
+    "max_intersections", "mm_per_unit", "noise_generator", "number_of_waves",
+    "photons",           "radiosity",   "subsurface"};
+
+} // namespace
+
+/// statement := camera | light_source | global_settings | background | OBJECT | fog |
+///              sky_sphere | rainbow | media | MACRO_CALL
 void Parser::parseStatement()
 {
     const Token& t = peek();
@@ -30,6 +64,14 @@ void Parser::parseStatement()
     {
         parseObjectStatement();
     }
+    else if (startsGenericStatement(t))
+    {
+        parseGenericStatement();
+    }
+    else if (t.is(TokenKind::Identifier) && isMacroCall())
+    {
+        invokeMacro(); // its body is read as statements
+    }
     else if (t.is(TokenKind::Semicolon))
     {
         next(); // a stray ';' after a declaration is harmless
@@ -46,6 +88,9 @@ void Parser::parseCamera()
 {
     scene::Camera camera;
     camera.loc = next().loc;
+    scene::GenericItem untyped;
+    untyped.keyword = "camera";
+    untyped.loc = camera.loc;
     const Token open = expect(TokenKind::LBrace, "'{' after camera");
     for (;;)
     {
@@ -102,7 +147,8 @@ void Parser::parseCamera()
         {
             camera.direction = parseVector3();
         }
-        else if (!parseTransform(camera.transform))
+        else if (!parseTransform(camera.transform) &&
+                 !parseUntypedEntry(t, untyped, untypedCameraWords))
         {
             unexpected(t, "camera");
         }
@@ -115,6 +161,7 @@ void Parser::parseCamera()
                          "vector is kept as written");
     }
     _sink.setCamera(camera);
+    emitUntyped(std::move(untyped));
 }
 
 /// light_source { V [,] COLOUR { shadowless | parallel | point_at V | fade_distance F |
@@ -123,7 +170,25 @@ void Parser::parseLightSource()
 {
     scene::LightSource light;
     light.loc = next().loc;
+    scene::GenericItem untyped;
+    untyped.keyword = "light_source";
+    untyped.loc = light.loc;
     const Token open = expect(TokenKind::LBrace, "'{' after light_source");
+    if (peek().is(TokenKind::Identifier))
+    {
+        // light_source { L modifiers } of a light declared generically: a copy, extended.
+        const Value* v = _symbols.find(std::string(peek().text));
+        const ItemRef* declared = v ? std::get_if<ItemRef>(v) : nullptr;
+        if (declared && (*declared)->keyword == "light_source")
+        {
+            auto item = std::make_shared<scene::GenericItem>(**declared);
+            item->loc = light.loc;
+            next();
+            parseGenericEntries(*item, TokenKind::RBrace, open);
+            _sink.addGenericItem(item);
+            return;
+        }
+    }
     light.position = parseVector3();
     accept(TokenKind::Comma);
     if (startsColor(peek()))
@@ -162,7 +227,7 @@ void Parser::parseLightSource()
         {
             light.fadePower = parseFloat();
         }
-        else if (!parseTransform(transform))
+        else if (!parseTransform(transform) && !parseUntypedEntry(t, untyped, untypedLightWords))
         {
             unexpected(t, "light_source");
         }
@@ -171,12 +236,15 @@ void Parser::parseLightSource()
     light.position = transform.point(light.position);
     light.pointAt = transform.point(light.pointAt);
     _sink.addLight(light);
+    emitUntyped(std::move(untyped));
 }
 
 /// global_settings { assumed_gamma (F | srgb) | ambient_light COLOUR | max_trace_level F }
 void Parser::parseGlobalSettings()
 {
-    next();
+    scene::GenericItem untyped;
+    untyped.keyword = "global_settings";
+    untyped.loc = next().loc;
     const Token open = expect(TokenKind::LBrace, "'{' after global_settings");
     for (;;)
     {
@@ -218,11 +286,12 @@ void Parser::parseGlobalSettings()
             const double level = parseFloat();
             _globals.maxTraceLevel = level < 1 ? 1 : level > 256 ? 256 : static_cast<int>(level);
         }
-        else
+        else if (!parseUntypedEntry(t, untyped, untypedGlobalWords))
         {
             unexpected(t, "global_settings");
         }
     }
+    emitUntyped(std::move(untyped));
 }
 
 /// background { COLOUR }
@@ -233,6 +302,27 @@ void Parser::parseBackground()
     const scene::Color color = parseColor();
     expect(TokenKind::RBrace, "'}' to close 'background {'");
     _sink.setBackground(color);
+}
+
+bool Parser::parseUntypedEntry(const Token& token, scene::GenericItem& untyped,
+                               std::initializer_list<std::string_view> words)
+{
+    const std::string word = genericWord(token);
+    if (word.empty() || std::find(words.begin(), words.end(), word) == words.end())
+    {
+        return false;
+    }
+    parseGenericEntry(untyped);
+    return true;
+}
+
+void Parser::emitUntyped(scene::GenericItem untyped)
+{
+    if (!untyped.entries.empty())
+    {
+        untyped.supplementsTyped = true;
+        _sink.addGenericItem(std::make_shared<const scene::GenericItem>(std::move(untyped)));
+    }
 }
 
 } // namespace osgPov::sdl

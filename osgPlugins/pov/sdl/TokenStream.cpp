@@ -4,24 +4,41 @@
 namespace osgPov::sdl
 {
 
-void TokenStream::push(std::shared_ptr<const std::vector<Token>> tokens)
+void TokenStream::push(std::shared_ptr<const std::vector<Token>> tokens, std::size_t begin,
+                       std::size_t end, FrameKind kind, const scene::SourceLoc& enteredFrom)
+{
+    if (tokens && begin <= end && end <= tokens->size())
+    {
+        _frames.push_back(Frame{std::move(tokens), begin, end, kind, enteredFrom});
+    }
+}
+
+void TokenStream::pushFile(std::shared_ptr<const std::vector<Token>> tokens, FrameKind kind,
+                           const scene::SourceLoc& enteredFrom)
 {
     if (tokens && !tokens->empty())
     {
-        _frames.push_back(Frame{std::move(tokens), 0});
+        const std::size_t end = tokens->size() - 1; // the End token stays outside the range
+        push(std::move(tokens), 0, end, kind, enteredFrom);
     }
+}
+
+bool TokenStream::exhausted(const Frame& frame) const
+{
+    return frame.index >= frame.end;
 }
 
 void TokenStream::popFinishedFrames()
 {
-    while (_frames.size() > 1)
+    // The scene file's frame stays, so its End token marks the end of everything.
+    while (_frames.size() > 1 && exhausted(_frames.back()))
     {
-        const Frame& top = _frames.back();
-        if ((*top.tokens)[top.index].kind != TokenKind::End)
-        {
-            return;
-        }
+        const FrameKind kind = _frames.back().kind;
         _frames.pop_back();
+        if (onPop)
+        {
+            onPop(kind);
+        }
     }
 }
 
@@ -33,17 +50,46 @@ const Token& TokenStream::peek()
         return _end;
     }
     const Frame& top = _frames.back();
+    if (exhausted(top))
+    {
+        _end.loc = top.end < top.tokens->size() ? (*top.tokens)[top.end].loc : _end.loc;
+        return _end;
+    }
     return (*top.tokens)[top.index];
+}
+
+const Token& TokenStream::peekSecond()
+{
+    peek();
+    if (_frames.empty())
+    {
+        return _end;
+    }
+    const Frame& top = _frames.back();
+    return top.index + 1 < top.end ? (*top.tokens)[top.index + 1] : _end;
 }
 
 Token TokenStream::next()
 {
     Token t = peek();
-    if (!_frames.empty() && t.kind != TokenKind::End)
+    if (!_frames.empty() && !exhausted(_frames.back()))
     {
         ++_frames.back().index;
     }
     return t;
+}
+
+std::size_t TokenStream::position() const
+{
+    return _frames.empty() ? 0 : _frames.back().index;
+}
+
+void TokenStream::seek(std::size_t index)
+{
+    if (!_frames.empty() && index <= _frames.back().end)
+    {
+        _frames.back().index = index;
+    }
 }
 
 std::vector<scene::SourceLoc> TokenStream::trail() const
@@ -51,9 +97,7 @@ std::vector<scene::SourceLoc> TokenStream::trail() const
     std::vector<scene::SourceLoc> locs;
     for (std::size_t i = _frames.size(); i-- > 1;)
     {
-        const Frame& below = _frames[i - 1];
-        const std::size_t at = below.index > 0 ? below.index - 1 : 0;
-        locs.push_back((*below.tokens)[at].loc);
+        locs.push_back(_frames[i].enteredFrom);
     }
     return locs;
 }
