@@ -5,7 +5,7 @@
 # OUTDIR/corpus.tsv (scene, outcome, milliseconds, first error).
 #   usage: corpus_test.sh POVVIEW OUTDIR [SCENES_DIR]
 set -uo pipefail
-povview="$1"
+povview="$(realpath "$1")"
 out="$2"
 source_dir="${3:-/usr/share/povray-3.7/scenes}"
 per_scene_timeout=60

@@ -285,3 +285,34 @@ TEST(Directives, ColorsIncParses)
     EXPECT_TRUE(r->scene->version.set);
     EXPECT_EQ(r->scene->version.value, 370);
 }
+
+TEST(Directives, WrittenFilesAreReadBackFromTheSandbox)
+{
+    // The disk is never written: the file lives in memory for the rest of the parse.
+    const std::string name = "osgpov-sandbox-test.txt";
+    auto r =
+        run("#fopen Out \"" + name +
+            "\" write\n"
+            "#write (Out, 3, \",\", <4, 5, 6>, \",\\\"seven\\\"\\n\")\n"
+            "#fclose Out\n"
+            "#fopen In \"" +
+            name +
+            "\" read\n"
+            "#read (In, A, V, S)\n"
+            "sphere { A*x, 1 } sphere { V, 1 } #if (strcmp(S, \"seven\") = 0) sphere { 9*x, 1 }"
+            " #end\n"
+            "#read (In, B)\n"
+            "#ifndef (In) sphere { 10*x, 1 } #end\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->sphereXs(), (std::vector<double>{3, 4, 9, 10}));
+    EXPECT_FALSE(std::filesystem::exists(name));
+}
+
+TEST(Directives, WriteWithoutCommasAsPovRayAllows)
+{
+    auto r = run("#fopen F \"f.txt\" write #write (F \"a\" 1) #fclose F\n"
+                 "#fopen G \"f.txt\" read #read (G, X) sphere { 0, 1 }");
+    EXPECT_FALSE(r->scene); // "a1" is no number: the error says where
+    EXPECT_NE(r->firstError().find("#read: number expected in \"f.txt\""), std::string::npos)
+        << r->firstError();
+}

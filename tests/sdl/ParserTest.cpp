@@ -805,9 +805,10 @@ TEST(Parser, DivisionByZeroIsAnError)
     expectErrorAt(Parsed("sphere { <1, 2, 3> / <1, 0, 1>, 1 }\n"), "1:20", "division by zero");
 }
 
-TEST(Parser, UnsupportedDirectiveIsAnError)
+TEST(Parser, FilesOutsideTheSceneFolderCannotBeRead)
 {
-    expectErrorAt(Parsed("sphere { 0, 1 }\n#fopen F \"x.txt\" read\n"), "2:1", "fopen");
+    expectErrorAt(Parsed("sphere { 0, 1 }\n#fopen F \"/etc/passwd\" read\n"), "2:10",
+                  "cannot open");
 }
 
 TEST(Parser, UnknownDirectiveNameIsAnError)

@@ -137,8 +137,26 @@ CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene)
     return cameraMatrices(rays, nearDistance, farDistance);
 }
 
+void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped)
+{
+    if (!untyped)
+    {
+        return;
+    }
+    for (const scene::GenericEntry& entry : untyped->entries)
+    {
+        if (!entry.keyword.empty())
+        {
+            warnNotRendered(untyped->keyword + " " + entry.keyword, entry.loc);
+        }
+    }
+}
+
 osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object)
 {
+    warnUntyped(object.texture.unrendered);
+    warnUntyped(object.texture.pigment.unrendered);
+    warnUntyped(object.texture.finish.unrendered);
     const scene::Color& pigment = object.texture.pigment.color;
     if (pigment.filter != 0.0 || pigment.transmit != 0.0)
     {

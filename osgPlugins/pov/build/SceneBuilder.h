@@ -54,6 +54,8 @@ protected:
 
     /// Warns once per feature the renderer does not show yet, at the first place it is used.
     void warnNotRendered(const std::string& feature, const scene::SourceLoc& loc);
+    /// One warning per keyword of an untyped part of a texture.
+    void warnUntyped(const scene::GenericItemRef& untyped);
 
 private:
     CameraMatrices createCamera(const scene::Scene& scene);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Color.h"
+#include "GenericItem.h"
 
 namespace osgPov::scene
 {
@@ -11,8 +12,14 @@ namespace osgPov::scene
 struct Pigment
 {
     Color color;
+    /// What the typed form does not hold yet (patterns, maps, warps), in order; from the first
+    /// pattern word on, the rest of the block. Null when there is none.
+    GenericItemRef unrendered;
 
-    bool operator==(const Pigment& o) const { return color == o.color; }
+    bool operator==(const Pigment& o) const
+    {
+        return color == o.color && unrendered == o.unrendered;
+    }
 };
 
 /// `finish { ... }`, stored as POV-Ray stores it after parsing (pov-model.md §1.1, defaults §2.1).
@@ -29,12 +36,14 @@ struct Finish
     /// 1/roughness: POV-Ray stores the exponent, default roughness 0.05.
     double roughnessExponent = 20.0;
     double metallic = 0.0;
+    /// Finish terms without a typed form yet (reflection, irid, crand, conserve_energy, ...).
+    GenericItemRef unrendered;
 
     bool operator==(const Finish& o) const
     {
-        return ambient == o.ambient && emission == o.emission && diffuse == o.diffuse &&
-               backDiffuse == o.backDiffuse && brilliance == o.brilliance && phong == o.phong &&
-               phongSize == o.phongSize && specular == o.specular &&
+        return unrendered == o.unrendered && ambient == o.ambient && emission == o.emission &&
+               diffuse == o.diffuse && backDiffuse == o.backDiffuse && brilliance == o.brilliance &&
+               phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
                roughnessExponent == o.roughnessExponent && metallic == o.metallic;
     }
 };
@@ -44,8 +53,13 @@ struct Texture
 {
     Pigment pigment;
     Finish finish;
+    /// Texture parts without a typed form yet (normal, layers, maps, ...).
+    GenericItemRef unrendered;
 
-    bool operator==(const Texture& o) const { return pigment == o.pigment && finish == o.finish; }
+    bool operator==(const Texture& o) const
+    {
+        return pigment == o.pigment && finish == o.finish && unrendered == o.unrendered;
+    }
 };
 
 } // namespace osgPov::scene

@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: MIT
 # The SDL front end: lexer and interpreter, into the scene model. No OSG.
 add_library(osgPov_sdl STATIC
+    BuiltinFunctions.cpp
     ColorKeywords.cpp
     Lexer.cpp
     ParseLimits.cpp
     Parse.cpp
     Parser.cpp
     ParserDirectives.cpp
+    ParserFiles.cpp
     ParserExpressions.cpp
     ParserGeneric.cpp
     ParserControl.cpp

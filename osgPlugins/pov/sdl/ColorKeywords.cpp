@@ -18,7 +18,8 @@ double srgbDecode(double v)
 bool isColorKeyword(Keyword keyword)
 {
     return keyword == Keyword::Rgb || keyword == Keyword::Rgbf || keyword == Keyword::Rgbt ||
-           keyword == Keyword::Rgbft || keyword == Keyword::Srgb;
+           keyword == Keyword::Rgbft || keyword == Keyword::Srgb || keyword == Keyword::Srgbf ||
+           keyword == Keyword::Srgbt || keyword == Keyword::Srgbft;
 }
 
 int colorKeywordArity(Keyword keyword)
@@ -26,16 +27,20 @@ int colorKeywordArity(Keyword keyword)
     switch (keyword)
     {
     case Keyword::Rgbft:
+    case Keyword::Srgbft:
         return 5;
     case Keyword::Rgbf:
     case Keyword::Rgbt:
+    case Keyword::Srgbf:
+    case Keyword::Srgbt:
         return 4;
     default:
         return 3;
     }
 }
 
-/// Applies a colour keyword's promotion: rgb F → <F,F,F>, rgbf needs 4 values, srgb decodes.
+/// Applies a colour keyword's promotion: rgb F → <F,F,F>, rgbf needs 4 values, the srgb forms
+/// decode the colour (not filter and transmit) from sRGB.
 Vector makeColorFromKeyword(Keyword keyword, const Vector& v, double workingGamma)
 {
     Vector out;
@@ -46,12 +51,13 @@ Vector makeColorFromKeyword(Keyword keyword, const Vector& v, double workingGamm
     {
         out[i] = v[i];
     }
-    if (keyword == Keyword::Rgbt)
+    if (keyword == Keyword::Rgbt || keyword == Keyword::Srgbt)
     {
         out[4] = v[3];
         out[3] = 0.0;
     }
-    if (keyword == Keyword::Srgb)
+    if (keyword == Keyword::Srgb || keyword == Keyword::Srgbf || keyword == Keyword::Srgbt ||
+        keyword == Keyword::Srgbft)
     {
         for (int i = 0; i < 3; ++i)
         {

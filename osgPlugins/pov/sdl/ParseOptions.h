@@ -20,7 +20,20 @@ struct ParseOptions
     /// What image_width / image_height read (the output size).
     int imageWidth = 320;
     int imageHeight = 240;
+    /// What `clock` reads (+K).
     double clock = 0.0;
+    /// Animation (+KFI/+KFF/+KI/+KF): what clock_on, clock_delta, frame_number, initial_frame,
+    /// final_frame, initial_clock and final_clock read. POV-Ray reads 0 for all of them when it
+    /// renders a single frame, and so do these defaults.
+    bool clockOn = false;
+    double clockDelta = 0.0;
+    int frameNumber = 0;
+    int initialFrame = 0;
+    int finalFrame = 0;
+    double initialClock = 0.0;
+    double finalClock = 0.0;
+    /// What input_file_name reads; empty: the name of the scene file being parsed.
+    std::string inputFileName;
     /// Bounds on loops, recursion, includes, arrays and time.
     ParseLimits limits;
     /// The folder of the scene file (searched for #include after the including file's own).

@@ -44,7 +44,7 @@ const Token& Parser::peek()
         {
             runDirective();
         }
-        else if (t.is(TokenKind::Identifier) && isMacroCall())
+        else if (t.is(TokenKind::Identifier) && directivesAllowed() && isMacroCall())
         {
             invokeMacro();
         }

@@ -50,8 +50,10 @@ private:
 
     // Directives (ParserDirectives.cpp)
     void runDirective();
-    /// Directives run wherever they appear, except that a '#' ends the expression of the
-    /// directive being read (`#declare A = 1 #end`), unless it comes from a macro called there.
+    /// Directives and macro calls run wherever they appear, except within the expression of the
+    /// directive being read: there a '#' ends it (`#declare A = 1 #end`) and a macro name is
+    /// expanded only where a value starts. Inside a macro called there, or inside an item's
+    /// block (`#declare U = union { #local ... }`), they run again.
     bool directivesAllowed() const;
     void parseVersionDirective();
     void parseDeclareDirective(bool local);
@@ -109,6 +111,24 @@ private:
     void seekSwitchClause();
     Control& openControl(Control::Kind kind, const scene::SourceLoc& loc);
 
+    // Files (ParserFiles.cpp): #fopen #read #write #fclose, sandboxed
+    struct OpenFile
+    {
+        std::string path;
+        bool reading = false;
+        std::shared_ptr<const std::vector<Token>> tokens; ///< what #read reads
+        std::size_t index = 0;
+    };
+    void parseFopenDirective(const Token& hash);
+    void parseFcloseDirective();
+    void parseReadDirective(const Token& hash);
+    void parseWriteDirective();
+    /// The text of `name` for #fopen read: the sandbox's version, or a file inside the scene's
+    /// folder or a library path. False when there is none or it lies elsewhere.
+    bool readableFile(const std::string& name, std::uint32_t fromFile, std::string& text) const;
+    OpenFile& openFile(const Token& handle);
+    Value readFileValue(OpenFile& file, const scene::SourceLoc& loc);
+
     // Identifiers: plain values, array elements, macro calls (ParserMacros.cpp)
     /// The value of identifier `name` (already consumed) in an expression; a macro call
     /// substitutes the macro's body and parses the expression it makes.
@@ -129,6 +149,7 @@ private:
     void parseMacroDirective(const Token& hash);
     /// At a macro name followed by '(': reads the arguments and enters the body.
     void invokeMacro();
+    void invokeMacroAfterName(const Token& name);
     bool isMacroCall();
     /// `array[N]...[M] [{ ... }]` after #declare NAME =.
     Value parseArrayLiteral();
@@ -184,6 +205,10 @@ private:
     scene::Pigment parsePigment(const scene::Pigment& base);
     scene::Finish parseFinish(const scene::Finish& base);
     scene::Texture parseTexture();
+    /// Puts `layer` on top of `base` (kept untyped until layered textures render, #5).
+    void addTextureLayer(scene::Texture& base, const scene::Texture& layer);
+    /// Parses the entry at `at` generically into `untyped` (made for `block` when null).
+    void addUntypedEntry(scene::GenericItemRef& untyped, const char* block, const Token& at);
     scene::Color parseColor();
     bool startsColor(const Token& token);
     bool parseColorKeyword(Vector& color);
@@ -203,12 +228,26 @@ private:
     Value parseVectorLiteral(const scene::SourceLoc& open);
     Value parseFunctionCall(const Token& name);
     double parseFloat();
+    /// A float inside '<...>', where a bare '>' closes the vector.
+    double parseFloatInVector();
     glm::dvec3 parseVector3();
     bool parseOptionalBool();
     bool startsExpression(const Token& token);
     double toFloat(const Value& value, const scene::SourceLoc& loc, const char* what);
     Vector toVector(const Value& value, int size, const scene::SourceLoc& loc, const char* what);
     scene::Color toColor(const Value& value, const scene::SourceLoc& loc);
+
+    // Builtins (BuiltinFunctions.cpp; the parsing of calls in ParserExpressions.cpp)
+    /// defined(IDENTIFIER) | defined(ARRAY[i]...), after the name.
+    Value parseDefinedCall(const Token& name);
+    /// dimensions(ARRAY) | dimension_size(ARRAY, N), after the name.
+    Value parseArrayQuery(const Token& name);
+    /// The value of a name POV-Ray 3.7 predeclares but lets a scene redeclare (clock_delta,
+    /// frame_number, initial_clock, final_clock, initial_frame, final_frame, input_file_name;
+    /// also tau, 2π, from later versions); nullopt for any other name.
+    std::optional<Value> predeclaredValue(std::string_view name, const scene::SourceLoc& loc);
+    /// One state per seed() call; a seed value is an index here (POV-Ray's stream handle).
+    std::vector<std::uint32_t> _randomStreams;
 
     scene::SourceManager& _sources;
     scene::DiagnosticSink& _diagnostics;
@@ -230,6 +269,9 @@ private:
     std::map<std::string, std::shared_ptr<const std::vector<Token>>> _fileTokens;
     std::chrono::steady_clock::time_point _startTime = std::chrono::steady_clock::now();
     std::size_t _directiveCount = 0;
+    std::map<std::string, OpenFile> _openFiles;
+    /// Files #write made, by name: later #fopen read sees them; the disk is never written.
+    std::map<std::string, std::string> _writtenFiles;
 };
 
 } // namespace osgPov::sdl

@@ -84,8 +84,15 @@ void Parser::runDirective()
         parseMessageDirective(hash, word);
     else if (name == "default")
         parseDefaultDirective();
+    else if (name == "fopen")
+        parseFopenDirective(hash);
+    else if (name == "fclose")
+        parseFcloseDirective();
+    else if (name == "read")
+        parseReadDirective(hash);
+    else if (name == "write")
+        parseWriteDirective();
     else
-        // TODO(sdl): #fopen, #read, #write, #fclose with the file sandbox (#3).
         fail(hash.loc, "directive '#" + std::string(name) + "' is not supported yet");
 }
 
@@ -122,7 +129,20 @@ void Parser::parseVersionDirective()
 /// #local   ...   (the same, in the innermost include or macro scope)
 void Parser::parseDeclareDirective(bool local)
 {
-    const Token name = _tokens.next();
+    Token name = _tokens.next();
+    // #declare deprecated [once] ["MESSAGE"] NAME = ...: a later use warns (not yet: #3).
+    if (name.text == "deprecated")
+    {
+        name = _tokens.next();
+        if (name.text == "once")
+        {
+            name = _tokens.next();
+        }
+        if (name.is(TokenKind::String))
+        {
+            name = _tokens.next();
+        }
+    }
     if (name.kind == TokenKind::Keyword)
     {
         fail(name.loc, "cannot declare '" + std::string(name.text) + "': it is a reserved word");
@@ -177,6 +197,10 @@ void Parser::parseDeclareDirective(bool local)
 
 Value Parser::parseDeclarableValue()
 {
+    while (_tokens.peek().is(TokenKind::Identifier) && isMacroCall())
+    {
+        invokeMacro(); // its body decides what kind of value this is
+    }
     const Token& t = peek();
     if (t.is(TokenKind::Identifier) || startsExpression(t))
     {
@@ -191,6 +215,8 @@ Value Parser::parseDeclarableValue()
         v.isColor = true;
         return v;
     }
+    // Inside an item's block, directives and macro calls run as anywhere else.
+    const DirectiveFrame open(_directiveFrames, 0);
     return parseItemForDeclare();
 }
 

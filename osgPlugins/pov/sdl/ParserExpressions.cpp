@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Parser.h"
 
+#include "BuiltinFunctions.h"
 #include "ColorKeywords.h"
 #include "DepthCounter.h"
 
@@ -136,6 +137,8 @@ Value Parser::parseAnd(bool allowGreater)
 }
 
 /// relational := additive { ('<' | '<=' | '=' | '!=' | '>=' | '>') additive }
+/// Two strings compare as C's strcmp orders them (POV-Ray 3.7: `"a" < "b"` is 1); a string and
+/// a number do not compare.
 Value Parser::parseRelational(bool allowGreater)
 {
     const scene::SourceLoc loc = peek().loc;
@@ -152,8 +155,28 @@ Value Parser::parseRelational(bool allowGreater)
             return left;
         }
         next();
-        const double a = toFloat(left, loc, "operand of a comparison");
-        const double b = toFloat(parseAdditive(), loc, "operand of a comparison");
+        const scene::SourceLoc rightLoc = peek().loc;
+        const Value right = parseAdditive();
+        double a = 0.0;
+        double b = 0.0;
+        const std::string* leftText = std::get_if<std::string>(&left);
+        const std::string* rightText = std::get_if<std::string>(&right);
+        if (leftText || rightText)
+        {
+            if (!leftText || !rightText)
+            {
+                fail(leftText ? rightLoc : loc,
+                     std::string("a string compares only with a string, not a ") +
+                         valueKindName(leftText ? right : left));
+            }
+            BuiltinContext context{_options, _randomStreams, {}, {}};
+            a = std::get<double>(callBuiltin(Keyword::Strcmp, {left, right}, context));
+        }
+        else
+        {
+            a = toFloat(left, loc, "operand of a comparison");
+            b = toFloat(right, rightLoc, "operand of a comparison");
+        }
         bool r = false;
         switch (k)
         {
@@ -324,9 +347,12 @@ Value Parser::parsePostfix()
 }
 
 /// primary := NUMBER | STRING | IDENTIFIER | '(' expression ')' | '<' vector '>' |
-///            x | y | z | t | u | v | pi | true | false | yes | no | on | off | clock |
-///            image_width | image_height | version | (rgb | rgbf | rgbt | rgbft | srgb) additive |
-///            FUNCTION '(' arguments ')'
+///            x | y | z | t | u | v | version | CONSTANT | PREDECLARED |
+///            (rgb | rgbf | rgbt | rgbft | srgb) additive | FUNCTION
+/// CONSTANT := pi | true | false | yes | no | on | off | clock | clock_on | now | image_width |
+///             image_height
+/// PREDECLARED := clock_delta | frame_number | initial_frame | final_frame | initial_clock |
+///                final_clock | input_file_name | tau   (identifiers until a scene declares them)
 Value Parser::parsePrimary()
 {
     const Token t = next();
@@ -345,6 +371,13 @@ Value Parser::parsePrimary()
     case TokenKind::Less:
         return parseVectorLiteral(t.loc);
     case TokenKind::Identifier:
+        if (!_symbols.find(std::string(t.text)) && _macros.count(std::string(t.text)) == 0)
+        {
+            if (std::optional<Value> v = predeclaredValue(t.text, t.loc))
+            {
+                return *v;
+            }
+        }
         return parseIdentifierValue(t);
     case TokenKind::Keyword:
         break;
@@ -393,27 +426,15 @@ Value Parser::parsePrimary()
         v[3] = 1.0;
         return v;
     }
-    case Keyword::Pi:
-        return M_PI;
-    case Keyword::True:
-    case Keyword::Yes:
-    case Keyword::On:
-        return 1.0;
-    case Keyword::False:
-    case Keyword::No:
-    case Keyword::Off:
-        return 0.0;
-    case Keyword::Clock:
-        return _options.clock;
-    case Keyword::ImageWidth:
-        return static_cast<double>(_options.imageWidth);
-    case Keyword::ImageHeight:
-        return static_cast<double>(_options.imageHeight);
     case Keyword::Version:
         // Reads 3.7 until a #version sets it (pov-model.md §3.3).
         return _version.set ? _version.value / 100.0 : 3.7;
     default:
         break;
+    }
+    if (isBuiltinConstant(t.keyword))
+    {
+        return builtinConstant(t.keyword, _options);
     }
     return parseFunctionCall(t);
 }
@@ -431,7 +452,10 @@ Value Parser::parseVectorLiteral(const scene::SourceLoc& open)
         }
         const scene::SourceLoc loc = peek().loc;
         v[v.size++] = toFloat(parseTernary(false), loc, "vector component");
-    } while (accept(TokenKind::Comma));
+        // Commas between components are optional in POV-Ray: `< -1 0 0 >` is a vector.
+        // ... and a trailing one is allowed: `rgb <0.2, 0.1, 0.5,>`.
+    } while ((accept(TokenKind::Comma) || startsExpression(peek())) &&
+             !peek().is(TokenKind::Greater));
     if (!peek().is(TokenKind::Greater))
     {
         fail(peek().loc, "'>' expected to close the vector, found " + describeToken(peek()));
@@ -444,115 +468,175 @@ Value Parser::parseVectorLiteral(const scene::SourceLoc& open)
     return v;
 }
 
-/// FUNCTION := abs | cos | sin | tan | sqrt | pow | min | max | radians | degrees | vlength |
-///             vnormalize | vdot | vcross
+/// FUNCTION := BUILTIN '(' [ expression { ',' expression } ] ')'   (BuiltinFunctions.h)
+///           | defined '(' IDENTIFIER [ '[' i ']' ... ] ')'
+///           | dimensions '(' ARRAY ')' | dimension_size '(' ARRAY ',' N ')'
 Value Parser::parseFunctionCall(const Token& name)
 {
     const Keyword k = name.keyword;
-    const bool known = k == Keyword::Abs || k == Keyword::Cos || k == Keyword::Sin ||
-                       k == Keyword::Tan || k == Keyword::Sqrt || k == Keyword::Pow ||
-                       k == Keyword::Min || k == Keyword::Max || k == Keyword::Radians ||
-                       k == Keyword::Degrees || k == Keyword::VLength || k == Keyword::VNormalize ||
-                       k == Keyword::VDot || k == Keyword::VCross;
-    if (!known)
+    const std::string fname(name.text);
+    switch (k)
+    {
+    case Keyword::Defined:
+        return parseDefinedCall(name);
+    case Keyword::Dimensions:
+    case Keyword::DimensionSize:
+        return parseArrayQuery(name);
+    case Keyword::Inside:
+    case Keyword::Trace:
+    case Keyword::MinExtent:
+    case Keyword::MaxExtent:
+        fail(name.loc, fname + " needs ray intersection, not supported yet");
+    case Keyword::VTurbulence:
+        fail(name.loc, "vturbulence needs POV-Ray's noise generator, not supported yet");
+    default:
+        break;
+    }
+    if (!isBuiltinFunction(k))
     {
         fail(name.loc, "expression expected, found " + describeToken(name));
     }
-    expect(TokenKind::LParen, "'(' after a function name");
-    std::vector<std::pair<Value, scene::SourceLoc>> args;
+    expect(TokenKind::LParen, ("'(' after " + fname).c_str());
+    std::vector<Value> args;
+    std::vector<scene::SourceLoc> locs;
     if (!peek().is(TokenKind::RParen))
     {
         do
         {
-            const scene::SourceLoc loc = peek().loc;
-            args.emplace_back(parseExpression(), loc);
+            locs.push_back(peek().loc);
+            args.push_back(parseExpression());
         } while (accept(TokenKind::Comma));
     }
-    expect(TokenKind::RParen, "')' to close the function call");
+    expect(TokenKind::RParen, ("')' to close " + fname + "(").c_str());
+    const auto [least, most] = builtinArity(k);
+    const int count = static_cast<int>(args.size());
+    if (count < least || (most >= 0 && count > most))
+    {
+        const std::string wanted = most < 0 ? std::to_string(least) + " or more"
+                                   : least == most
+                                       ? std::to_string(least)
+                                       : std::to_string(least) + " or " + std::to_string(most);
+        fail(name.loc, fname + " takes " + wanted + " argument" + (most == 1 ? "" : "s") +
+                           ", not " + std::to_string(count));
+    }
+    BuiltinContext context{_options,
+                           _randomStreams,
+                           [this, &name](const std::string& file)
+                           { return !findIncludeFile(file, name.loc.fileId).empty(); },
+                           {}};
+    auto placeOf = [&](int argument)
+    { return argument >= 0 && argument < count ? locs[argument] : name.loc; };
+    try
+    {
+        Value result = callBuiltin(k, args, context);
+        for (const auto& [argument, message] : context.warnings)
+        {
+            warn(placeOf(argument), message);
+        }
+        return result;
+    }
+    catch (const BuiltinError& e)
+    {
+        fail(placeOf(e.argument), e.what());
+    }
+}
+
+/// defined '(' IDENTIFIER [ '[' i ']' ... ] ')'   1 when the identifier (or the array element)
+/// has a value or names a macro; reserved words are never defined.
+Value Parser::parseDefinedCall(const Token& name)
+{
+    expect(TokenKind::LParen, "'(' after defined");
+    const Token id = next();
+    if (!id.is(TokenKind::Identifier) && !id.is(TokenKind::Keyword))
+    {
+        fail(id.loc, "identifier expected in defined(), found " + describeToken(id));
+    }
+    double result = 0.0;
+    if (id.is(TokenKind::Identifier))
+    {
+        const std::string key(id.text);
+        const Value* v = _symbols.find(key);
+        result = v || _macros.count(key) > 0 ? 1.0 : 0.0;
+        const ArrayRef* array = v ? std::get_if<ArrayRef>(v) : nullptr;
+        if (array && *array && peek().is(TokenKind::LBracket))
+        {
+            const ArrayRef keep = *array;
+            result = keep->elements[parseArrayIndex(*keep)].has_value() ? 1.0 : 0.0;
+        }
+    }
+    expect(TokenKind::RParen, "')' to close defined(");
+    (void)name;
+    return result;
+}
+
+/// dimensions '(' ARRAY ')'            the number of dimensions
+/// dimension_size '(' ARRAY ',' N ')'  the size of dimension N (from 1); 0 when there is none
+Value Parser::parseArrayQuery(const Token& name)
+{
     const std::string fname(name.text);
-    auto need = [&](std::size_t n)
+    expect(TokenKind::LParen, ("'(' after " + fname).c_str());
+    const scene::SourceLoc at = peek().loc;
+    const Value v = parseExpression();
+    const ArrayRef* array = std::get_if<ArrayRef>(&v);
+    if (!array || !*array)
     {
-        if (args.size() != n && !((k == Keyword::Min || k == Keyword::Max) && args.size() >= 2))
+        fail(at, fname + " needs an array, not a " + valueKindName(v));
+    }
+    double result = static_cast<double>((*array)->dimensions.size());
+    if (name.is(Keyword::DimensionSize))
+    {
+        expect(TokenKind::Comma, "',' before the dimension of dimension_size");
+        const int d = truncateToInt(parseFloat());
+        const std::size_t count = (*array)->dimensions.size();
+        result = d >= 1 && static_cast<std::size_t>(d) <= count
+                     ? static_cast<double>((*array)->dimensions[static_cast<std::size_t>(d - 1)])
+                     : 0.0;
+    }
+    expect(TokenKind::RParen, ("')' to close " + fname + "(").c_str());
+    return result;
+}
+
+std::optional<Value> Parser::predeclaredValue(std::string_view name, const scene::SourceLoc& loc)
+{
+    if (name == "clock_delta")
+    {
+        return _options.clockDelta;
+    }
+    if (name == "frame_number")
+    {
+        return static_cast<double>(_options.frameNumber);
+    }
+    if (name == "initial_frame")
+    {
+        return static_cast<double>(_options.initialFrame);
+    }
+    if (name == "final_frame")
+    {
+        return static_cast<double>(_options.finalFrame);
+    }
+    if (name == "initial_clock")
+    {
+        return _options.initialClock;
+    }
+    if (name == "final_clock")
+    {
+        return _options.finalClock;
+    }
+    if (name == "tau")
+    {
+        return 2.0 * M_PI;
+    }
+    if (name == "input_file_name")
+    {
+        if (!_options.inputFileName.empty())
         {
-            fail(name.loc, fname + " takes " + std::to_string(n) + " argument" +
-                               (n == 1 ? "" : "s") + ", not " + std::to_string(args.size()));
+            return _options.inputFileName;
         }
-    };
-    auto f = [&](std::size_t i) { return toFloat(args[i].first, args[i].second, "argument"); };
-    auto vec3 = [&](std::size_t i)
-    {
-        const Vector v = toVector(args[i].first, 3, args[i].second, "argument");
-        return glm::dvec3(v[0], v[1], v[2]);
-    };
-    switch (k)
-    {
-    case Keyword::Abs:
-        need(1);
-        return std::abs(f(0));
-    case Keyword::Cos:
-        need(1);
-        return std::cos(f(0));
-    case Keyword::Sin:
-        need(1);
-        return std::sin(f(0));
-    case Keyword::Tan:
-        need(1);
-        return std::tan(f(0));
-    case Keyword::Sqrt:
-    {
-        need(1);
-        const double a = f(0);
-        if (a < 0.0)
-        {
-            fail(args[0].second, "sqrt of a negative number");
-        }
-        return std::sqrt(a);
+        // The scene file: where the outermost include or macro call was written, if any.
+        const std::vector<scene::SourceLoc> trail = _tokens.trail();
+        return _sources.name(trail.empty() ? loc.fileId : trail.back().fileId);
     }
-    case Keyword::Pow:
-        need(2);
-        return std::pow(f(0), f(1));
-    case Keyword::Min:
-    case Keyword::Max:
-    {
-        need(2);
-        double r = f(0);
-        for (std::size_t i = 1; i < args.size(); ++i)
-        {
-            r = k == Keyword::Min ? std::min(r, f(i)) : std::max(r, f(i));
-        }
-        return r;
-    }
-    case Keyword::Radians:
-        need(1);
-        return f(0) * M_PI / 180.0;
-    case Keyword::Degrees:
-        need(1);
-        return f(0) * 180.0 / M_PI;
-    case Keyword::VLength:
-        need(1);
-        return glm::length(vec3(0));
-    case Keyword::VNormalize:
-    {
-        need(1);
-        const glm::dvec3 a = vec3(0);
-        const double len = glm::length(a);
-        if (len == 0.0)
-        {
-            warn(args[0].second, "vnormalize of a zero vector gives <0,0,0>");
-            return makeVector(0, 0, 0);
-        }
-        return makeVector(a.x / len, a.y / len, a.z / len);
-    }
-    case Keyword::VDot:
-        need(2);
-        return glm::dot(vec3(0), vec3(1));
-    default:
-    {
-        need(2);
-        const glm::dvec3 c = glm::cross(vec3(0), vec3(1));
-        return makeVector(c.x, c.y, c.z);
-    }
-    }
+    return std::nullopt;
 }
 
 double Parser::parseFloat()
@@ -595,7 +679,8 @@ bool Parser::startsExpression(const Token& token)
     default:
         return false;
     }
-    if (isColorKeyword(token.keyword))
+    if (isColorKeyword(token.keyword) || isBuiltinFunction(token.keyword) ||
+        isBuiltinConstant(token.keyword))
     {
         return true;
     }
@@ -607,31 +692,15 @@ bool Parser::startsExpression(const Token& token)
     case Keyword::T:
     case Keyword::U:
     case Keyword::V:
-    case Keyword::Pi:
-    case Keyword::True:
-    case Keyword::False:
-    case Keyword::Yes:
-    case Keyword::No:
-    case Keyword::On:
-    case Keyword::Off:
-    case Keyword::Clock:
-    case Keyword::ImageWidth:
-    case Keyword::ImageHeight:
     case Keyword::Version:
-    case Keyword::Abs:
-    case Keyword::Cos:
-    case Keyword::Sin:
-    case Keyword::Tan:
-    case Keyword::Sqrt:
-    case Keyword::Pow:
-    case Keyword::Min:
-    case Keyword::Max:
-    case Keyword::Radians:
-    case Keyword::Degrees:
-    case Keyword::VLength:
-    case Keyword::VNormalize:
-    case Keyword::VDot:
-    case Keyword::VCross:
+    case Keyword::Defined:
+    case Keyword::Dimensions:
+    case Keyword::DimensionSize:
+    case Keyword::Inside:
+    case Keyword::Trace:
+    case Keyword::MinExtent:
+    case Keyword::MaxExtent:
+    case Keyword::VTurbulence:
         return true;
     default:
         return false;

@@ -246,6 +246,21 @@ void Parser::parseGenericEntry(scene::GenericItem& item)
         item.entries.push_back(std::move(entry));
         return;
     }
+    if (t.is(TokenKind::Less) &&
+        (item.keyword == "quartic" || item.keyword == "cubic" || item.keyword == "poly"))
+    {
+        // The coefficients of a polynomial surface: more numbers than a vector holds
+        // (quartic has 35), kept as floats in order.
+        const Token open = next();
+        scene::GenericEntry entry{"coefficients", {}, open.loc};
+        do
+        {
+            entry.values.emplace_back(parseFloatInVector());
+        } while (accept(TokenKind::Comma) || startsExpression(peek()));
+        expect(TokenKind::Greater, "'>' to close the coefficients");
+        item.entries.push_back(std::move(entry));
+        return;
+    }
     if (startsGenericValue(t))
     {
         scene::GenericEntry entry{"", {}, t.loc};
@@ -261,6 +276,12 @@ void Parser::parseGenericEntry(scene::GenericItem& item)
         return;
     }
     unexpected(t, "'" + item.keyword + (item.keyword == "[" ? "' entry" : " {'"));
+}
+
+double Parser::parseFloatInVector()
+{
+    const scene::SourceLoc loc = peek().loc;
+    return toFloat(parseTernary(false), loc, "number");
 }
 
 /// matrix '<' F x 12 '>'   kept as 12 float values
@@ -402,7 +423,13 @@ Value Parser::parseItemForDeclare()
     }
     if (t.is(Keyword::Texture))
     {
-        return parseTexture();
+        // `#declare T = texture {...} texture {...}`: a layered texture, the last on top.
+        scene::Texture texture = parseTexture();
+        while (peek().is(Keyword::Texture))
+        {
+            addTextureLayer(texture, parseTexture());
+        }
+        return texture;
     }
     if (startsGenericStatement(t))
     {

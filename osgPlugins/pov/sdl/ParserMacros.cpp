@@ -20,6 +20,11 @@ bool isWord(const Token& t, std::string_view word)
 Value Parser::parseIdentifierValue(const Token& name)
 {
     const std::string key(name.text);
+    if (_macros.count(key) && _tokens.peek().is(TokenKind::LParen))
+    {
+        invokeMacroAfterName(name);
+        return parsePrimary(); // the body's tokens continue the expression
+    }
     const Value* v = _symbols.find(key);
     if (!v)
     {
@@ -192,7 +197,11 @@ void Parser::parseMacroDirective(const Token& hash)
 
 void Parser::invokeMacro()
 {
-    const Token name = _tokens.next();
+    invokeMacroAfterName(_tokens.next());
+}
+
+void Parser::invokeMacroAfterName(const Token& name)
+{
     _tokens.next();                                         // '('
     const Macro macro = _macros.at(std::string(name.text)); // arguments may redefine it
     std::vector<std::optional<Value>> args;

@@ -226,6 +226,7 @@ void Parser::parseObjectModifiers(scene::Object& object)
 /// follow, once a typed form needs them).
 void Parser::parseMixedObjectModifiers(scene::Object& object, scene::GenericItem& untyped)
 {
+    bool textured = false;
     for (;;)
     {
         const Token& t = peek();
@@ -247,7 +248,16 @@ void Parser::parseMixedObjectModifiers(scene::Object& object, scene::GenericItem
         }
         else if (t.is(Keyword::Texture))
         {
-            object.texture = parseTexture();
+            // Each further texture is a layer on top of the ones before (the last is on top).
+            if (textured)
+            {
+                addTextureLayer(object.texture, parseTexture());
+            }
+            else
+            {
+                object.texture = parseTexture();
+                textured = true;
+            }
         }
         else if (accept(Keyword::NoShadow))
         {

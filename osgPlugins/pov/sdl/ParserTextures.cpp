@@ -41,7 +41,18 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
             pigment.color = parseColor();
             continue;
         }
-        unexpected(t, "pigment");
+        // A pattern, map or warp: from here on the block is kept as written, since the colours
+        // that follow belong to the pattern.
+        auto untyped = std::make_shared<scene::GenericItem>();
+        untyped->keyword = "pigment";
+        untyped->loc = t.loc;
+        if (pigment.unrendered)
+        {
+            untyped->entries = pigment.unrendered->entries;
+        }
+        parseGenericEntries(*untyped, TokenKind::RBrace, open);
+        pigment.unrendered = untyped;
+        return pigment;
     }
 }
 
@@ -72,7 +83,8 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
                 next();
                 continue;
             }
-            unexpected(t, "finish (a finish identifier or keyword was expected)");
+            addUntypedEntry(finish.unrendered, "finish", t);
+            continue;
         }
         if (accept(Keyword::Ambient))
         {
@@ -126,9 +138,40 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         }
         else
         {
-            unexpected(t, "finish");
+            addUntypedEntry(finish.unrendered, "finish", t);
         }
     }
+}
+
+void Parser::addUntypedEntry(scene::GenericItemRef& untyped, const char* block, const Token& at)
+{
+    auto item = std::make_shared<scene::GenericItem>();
+    if (untyped)
+    {
+        *item = *untyped;
+    }
+    else
+    {
+        item->keyword = block;
+        item->loc = at.loc;
+    }
+    parseGenericEntry(*item);
+    untyped = item;
+}
+
+void Parser::addTextureLayer(scene::Texture& base, const scene::Texture& layer)
+{
+    auto item = std::make_shared<scene::GenericItem>();
+    if (base.unrendered)
+    {
+        *item = *base.unrendered;
+    }
+    else
+    {
+        item->keyword = "texture";
+    }
+    item->entries.push_back({"layer", {std::make_shared<const scene::Texture>(layer)}, item->loc});
+    base.unrendered = item;
 }
 
 /// texture { [TEXTURE_ID] { pigment {...} | finish {...} | TRANSFORM } }
@@ -158,7 +201,8 @@ scene::Texture Parser::parseTexture()
                 next();
                 continue;
             }
-            unexpected(t, "texture (a texture identifier or keyword was expected)");
+            addUntypedEntry(texture.unrendered, "texture", t);
+            continue;
         }
         if (t.is(Keyword::Pigment))
         {
@@ -170,7 +214,7 @@ scene::Texture Parser::parseTexture()
         }
         else if (!parseTransform(ignored))
         {
-            unexpected(t, "texture");
+            addUntypedEntry(texture.unrendered, "texture", t);
         }
     }
 }
