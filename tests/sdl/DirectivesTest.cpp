@@ -316,3 +316,20 @@ TEST(Directives, WriteWithoutCommasAsPovRayAllows)
     EXPECT_NE(r->firstError().find("#read: number expected in \"f.txt\""), std::string::npos)
         << r->firstError();
 }
+
+TEST(Directives, DeclaredCamerasAreUsedByName)
+{
+    auto r = run("#declare Cam = camera { location <0, 0, -5> look_at 0 angle 40 }\n"
+                 "camera { Cam translate y }");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    ASSERT_TRUE(r->scene->camera);
+    EXPECT_EQ(r->scene->camera->location, glm::dvec3(0, 0, -5));
+    EXPECT_EQ(*r->scene->camera->angle, 40.0);
+    EXPECT_EQ(r->scene->camera->transform.point(glm::dvec3(0)), glm::dvec3(0, 1, 0));
+}
+
+TEST(Directives, WideAnglesOnlyForNonPlanarCameras)
+{
+    EXPECT_TRUE(run("camera { fisheye angle 270 }")->scene);
+    EXPECT_NE(run("camera { angle 200 }")->firstError().find("less than 180"), std::string::npos);
+}

@@ -44,6 +44,8 @@ private:
     // Statements (ParserStatements.cpp)
     void parseStatement();
     void parseCamera();
+    /// camera { ... } after the word: typed parts returned, the rest added to `untyped`.
+    scene::Camera parseCameraBlock(scene::GenericItem& untyped);
     void parseLightSource();
     void parseGlobalSettings();
     void parseBackground();

@@ -400,6 +400,10 @@ scene::GenericValue Parser::toGenericValue(const Value& value, const scene::Sour
             {
                 fail(loc, "an array cannot be used here");
             }
+            else if constexpr (std::is_same_v<T, scene::Camera>)
+            {
+                fail(loc, "a camera cannot be used here");
+            }
             else
             {
                 return std::make_shared<const T>(v);
@@ -430,6 +434,12 @@ Value Parser::parseItemForDeclare()
             addTextureLayer(texture, parseTexture());
         }
         return texture;
+    }
+    if (t.is(Keyword::Camera))
+    {
+        // The camera's untyped parts (focal blur, ...) are not kept in a declared camera.
+        scene::GenericItem untyped;
+        return parseCameraBlock(untyped);
     }
     if (startsGenericStatement(t))
     {

@@ -83,17 +83,13 @@ Value Parser::parseObjectReference()
     Value base;
     if (t.is(TokenKind::Identifier) && !isMacroCall())
     {
-        const Value* v = _symbols.find(std::string(t.text));
-        if (!v)
+        const Token name = next();
+        base = parseIdentifierValue(name); // an element too: object { Parts[i] }
+        if (!std::holds_alternative<scene::Object>(base) && !std::holds_alternative<ItemRef>(base))
         {
-            fail(t.loc, "undeclared identifier '" + std::string(t.text) + "'");
+            fail(name.loc,
+                 "object identifier expected, found a " + std::string(valueKindName(base)));
         }
-        if (!std::holds_alternative<scene::Object>(*v) && !std::holds_alternative<ItemRef>(*v))
-        {
-            fail(t.loc, "object identifier expected, found a " + std::string(valueKindName(*v)));
-        }
-        base = *v;
-        next();
     }
     else if (startsGenericStatement(t))
     {

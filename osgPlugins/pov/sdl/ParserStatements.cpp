@@ -82,16 +82,24 @@ void Parser::parseStatement()
     }
 }
 
-/// camera { [perspective | orthographic] { location V | look_at V | angle F | right V | up V |
-///          sky V | direction V | translate V | rotate V | scale V | matrix <..> } }
+/// camera { [CAMERA_ID] [perspective | orthographic | TYPE] { location V | look_at V | angle F |
+///          right V | up V | sky V | direction V | TRANSFORM | UNTYPED_ENTRY } }
 void Parser::parseCamera()
+{
+    scene::GenericItem untyped;
+    const scene::Camera camera = parseCameraBlock(untyped);
+    _sink.setCamera(camera);
+    emitUntyped(std::move(untyped));
+}
+
+scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
 {
     scene::Camera camera;
     camera.loc = next().loc;
-    scene::GenericItem untyped;
     untyped.keyword = "camera";
     untyped.loc = camera.loc;
     const Token open = expect(TokenKind::LBrace, "'{' after camera");
+    scene::SourceLoc angleLoc;
     for (;;)
     {
         const Token& t = peek();
@@ -102,6 +110,18 @@ void Parser::parseCamera()
         if (t.is(TokenKind::End))
         {
             fail(open.loc, "'}' expected to close 'camera {'");
+        }
+        if (t.is(TokenKind::Identifier))
+        {
+            const Value* v = _symbols.find(std::string(t.text));
+            if (v && std::holds_alternative<scene::Camera>(*v))
+            {
+                const scene::SourceLoc loc = camera.loc;
+                camera = std::get<scene::Camera>(*v);
+                camera.loc = loc;
+                next();
+                continue;
+            }
         }
         if (accept(Keyword::Perspective))
         {
@@ -121,13 +141,14 @@ void Parser::parseCamera()
         }
         else if (t.is(Keyword::Angle))
         {
-            const scene::SourceLoc loc = next().loc;
-            const double angle = parseFloat();
-            if (!(angle > 0.0 && angle < 180.0))
+            angleLoc = next().loc;
+            camera.angle = parseFloat();
+            // `angle H, V` (spherical cameras): the vertical angle has no typed form yet.
+            if (peek().is(TokenKind::Comma) && startsExpression(_tokens.peekSecond()))
             {
-                fail(loc, "camera angle must be more than 0 and less than 180 degrees");
+                next();
+                parseFloat();
             }
-            camera.angle = angle;
         }
         else if (accept(Keyword::Right))
         {
@@ -153,6 +174,24 @@ void Parser::parseCamera()
             unexpected(t, "camera");
         }
     }
+    // Fisheye, spherical and the other untyped projections take angles up to 360.
+    const bool planarProjection =
+        std::none_of(untyped.entries.begin(), untyped.entries.end(),
+                     [](const scene::GenericEntry& e)
+                     {
+                         return e.keyword == "fisheye" || e.keyword == "ultra_wide_angle" ||
+                                e.keyword == "omnimax" || e.keyword == "panoramic" ||
+                                e.keyword == "spherical" || e.keyword == "cylinder" ||
+                                e.keyword == "mesh_camera" || e.keyword == "user_defined";
+                     });
+    if (camera.angle && planarProjection && !(*camera.angle > 0.0 && *camera.angle < 180.0))
+    {
+        fail(angleLoc, "camera angle must be more than 0 and less than 180 degrees");
+    }
+    if (camera.angle && !(*camera.angle > 0.0))
+    {
+        fail(angleLoc, "camera angle must be more than 0 degrees");
+    }
     bool skyParallel = false;
     scene::resolveCamera(camera, &skyParallel);
     if (skyParallel)
@@ -160,8 +199,7 @@ void Parser::parseCamera()
         warn(camera.loc, "camera sky vector is parallel to the viewing direction; the right "
                          "vector is kept as written");
     }
-    _sink.setCamera(camera);
-    emitUntyped(std::move(untyped));
+    return camera;
 }
 
 /// light_source { V [,] COLOUR { shadowless | parallel | point_at V | fade_distance F |

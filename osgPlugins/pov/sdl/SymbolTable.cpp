@@ -26,6 +26,8 @@ const char* valueKindName(const Value& value)
         return "statement";
     case 8:
         return "object";
+    case 9:
+        return "camera";
     }
     return "value";
 }

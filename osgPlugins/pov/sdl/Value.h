@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "scene/Camera.h"
 #include "scene/GenericItem.h"
 #include "scene/Object.h"
 #include "scene/Texture.h"
@@ -35,7 +36,7 @@ using ItemRef = std::shared_ptr<const scene::GenericItem>;
 
 /// Everything an SDL identifier or expression can hold.
 using Value = std::variant<double, Vector, std::string, scene::Pigment, scene::Finish,
-                           scene::Texture, ArrayRef, ItemRef, scene::Object>;
+                           scene::Texture, ArrayRef, ItemRef, scene::Object, scene::Camera>;
 
 /// `array[N][M]...`: dimensions and the elements in row-major order; an element that was never
 /// assigned is empty (`defined(A[i])` is false).
