@@ -333,3 +333,23 @@ TEST(Directives, WideAnglesOnlyForNonPlanarCameras)
     EXPECT_TRUE(run("camera { fisheye angle 270 }")->scene);
     EXPECT_NE(run("camera { angle 200 }")->firstError().find("less than 180"), std::string::npos);
 }
+
+TEST(Directives, LookingPastADeclaredItemRunsNoDirective)
+{
+    // After a texture the parser looks for another layer; the #declare and #ifdef that follow
+    // must still run in order (woods.inc's layered T_Wood textures).
+    auto r = run("#declare T1 = texture { pigment { rgb 1 } }\n texture { pigment { rgb 0.5 } }\n"
+                 "#declare T2 = texture { pigment { rgb 1 } }\n"
+                 "#ifdef (T1) sphere { 1*x, 1 } #end #ifdef (T2) sphere { 2*x, 1 } #end");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->sphereXs(), (std::vector<double>{1, 2}));
+}
+
+TEST(Directives, DirectivesRunInsideADeclaredItemsBraces)
+{
+    auto r = run("#declare U = union { #local R = 2; sphere { R*x, 1 } }\n"
+                 "object { U } sphere { 5*x, 1 }");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->sphereXs(), (std::vector<double>{5}));
+    EXPECT_EQ(r->scene->unrendered.size(), 1u); // the union, kept generically
+}

@@ -58,7 +58,16 @@ const Token& Parser::peek()
 Token Parser::next()
 {
     peek();
-    return _tokens.next();
+    Token t = _tokens.next();
+    if (t.is(TokenKind::LBrace))
+    {
+        ++_braceDepth;
+    }
+    else if (t.is(TokenKind::RBrace))
+    {
+        --_braceDepth;
+    }
+    return t;
 }
 
 bool Parser::accept(TokenKind kind)

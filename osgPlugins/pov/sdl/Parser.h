@@ -52,10 +52,11 @@ private:
 
     // Directives (ParserDirectives.cpp)
     void runDirective();
-    /// Directives and macro calls run wherever they appear, except within the expression of the
-    /// directive being read: there a '#' ends it (`#declare A = 1 #end`) and a macro name is
-    /// expanded only where a value starts. Inside a macro called there, or inside an item's
-    /// block (`#declare U = union { #local ... }`), they run again.
+    /// Directives and macro calls run wherever they appear, except at the level of the directive
+    /// being read: there a '#' ends its expression (`#declare A = 1 #end`), a macro name is
+    /// expanded only where a value starts, and looking past the item it declares runs nothing.
+    /// Inside a macro called there, or inside the braces of an item
+    /// (`#declare U = union { #local ... }`), they run again.
     bool directivesAllowed() const;
     void parseVersionDirective();
     void parseDeclareDirective(bool local);
@@ -230,6 +231,8 @@ private:
     Value parseVectorLiteral(const scene::SourceLoc& open);
     Value parseFunctionCall(const Token& name);
     double parseFloat();
+    /// quartic, cubic, poly: their '<...>' holds more coefficients than a vector.
+    static bool isPolynomial(const scene::GenericItem& item);
     /// A float inside '<...>', where a bare '>' closes the vector.
     double parseFloatInVector();
     glm::dvec3 parseVector3();
@@ -261,8 +264,11 @@ private:
     scene::GlobalSettings _globals;
     scene::Texture _defaultTexture;
     int _expressionDepth = 0;
-    /// Token-frame depth of each directive being read (see directivesAllowed()).
-    std::vector<std::size_t> _directiveFrames;
+    /// Token-frame depth and brace depth where each directive being read began (see
+    /// directivesAllowed()).
+    std::vector<std::pair<std::size_t, int>> _directiveFrames;
+    /// '{' minus '}' consumed so far: inside an item's braces directives run again.
+    int _braceDepth = 0;
     std::vector<Control> _controls;
     std::map<std::string, Macro> _macros;
     int _macroDepth = 0;

@@ -16,16 +16,17 @@ namespace
 class DirectiveFrame
 {
 public:
-    DirectiveFrame(std::vector<std::size_t>& frames, std::size_t depth) : _frames(frames)
+    DirectiveFrame(std::vector<std::pair<std::size_t, int>>& frames, std::size_t depth, int braces)
+        : _frames(frames)
     {
-        _frames.push_back(depth);
+        _frames.emplace_back(depth, braces);
     }
     ~DirectiveFrame() { _frames.pop_back(); }
     DirectiveFrame(const DirectiveFrame&) = delete;
     DirectiveFrame& operator=(const DirectiveFrame&) = delete;
 
 private:
-    std::vector<std::size_t>& _frames;
+    std::vector<std::pair<std::size_t, int>>& _frames;
 };
 
 bool isWord(const Token& t, std::string_view word)
@@ -37,13 +38,14 @@ bool isWord(const Token& t, std::string_view word)
 
 bool Parser::directivesAllowed() const
 {
-    return _directiveFrames.empty() || _tokens.depth() > _directiveFrames.back();
+    return _directiveFrames.empty() || _tokens.depth() > _directiveFrames.back().first ||
+           _braceDepth > _directiveFrames.back().second;
 }
 
 /// directive := '#' NAME ...   (one function per directive, below and in ParserControl.cpp)
 void Parser::runDirective()
 {
-    const DirectiveFrame frame(_directiveFrames, _tokens.depth());
+    const DirectiveFrame frame(_directiveFrames, _tokens.depth(), _braceDepth);
     const Token hash = _tokens.next();
     const Token word = _tokens.next();
     if (word.kind != TokenKind::Keyword && word.kind != TokenKind::Identifier)
@@ -215,8 +217,6 @@ Value Parser::parseDeclarableValue()
         v.isColor = true;
         return v;
     }
-    // Inside an item's block, directives and macro calls run as anywhere else.
-    const DirectiveFrame open(_directiveFrames, 0);
     return parseItemForDeclare();
 }
 

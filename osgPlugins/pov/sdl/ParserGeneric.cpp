@@ -246,8 +246,7 @@ void Parser::parseGenericEntry(scene::GenericItem& item)
         item.entries.push_back(std::move(entry));
         return;
     }
-    if (t.is(TokenKind::Less) &&
-        (item.keyword == "quartic" || item.keyword == "cubic" || item.keyword == "poly"))
+    if (t.is(TokenKind::Less) && isPolynomial(item))
     {
         // The coefficients of a polynomial surface: more numbers than a vector holds
         // (quartic has 35), kept as floats in order.
@@ -271,11 +270,17 @@ void Parser::parseGenericEntry(scene::GenericItem& item)
             {
                 next();
             }
-        } while (startsGenericValue(peek()) && genericWord(peek()).empty());
+        } while (startsGenericValue(peek()) && genericWord(peek()).empty() &&
+                 !(isPolynomial(item) && peek().is(TokenKind::Less)));
         item.entries.push_back(std::move(entry));
         return;
     }
     unexpected(t, "'" + item.keyword + (item.keyword == "[" ? "' entry" : " {'"));
+}
+
+bool Parser::isPolynomial(const scene::GenericItem& item)
+{
+    return item.keyword == "quartic" || item.keyword == "cubic" || item.keyword == "poly";
 }
 
 double Parser::parseFloatInVector()

@@ -60,6 +60,11 @@ void Parser::parseStatement()
     {
         parseBackground();
     }
+    else if (t.is(Keyword::Default))
+    {
+        next(); // `default { ... }`: the old spelling of #default
+        parseDefaultDirective();
+    }
     else if (startsObject(t))
     {
         parseObjectStatement();
