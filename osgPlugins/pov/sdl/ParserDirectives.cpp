@@ -47,6 +47,12 @@ void Parser::runDirective()
 {
     const DirectiveFrame frame(_directiveFrames, _tokens.depth(), _braceDepth);
     const Token hash = _tokens.next();
+    if (_tokens.peek().is(TokenKind::RBrace))
+    {
+        // A stray '#' before '}' (`look_at <0,2,0>#`): POV-Ray renders such scenes.
+        warn(hash.loc, "'#' without a directive name ignored");
+        return;
+    }
     const Token word = _tokens.next();
     if (word.kind != TokenKind::Keyword && word.kind != TokenKind::Identifier)
     {
@@ -199,6 +205,12 @@ void Parser::parseDeclareDirective(bool local)
 
 Value Parser::parseDeclarableValue()
 {
+    // Before the value's first token nothing is looked past, so directives may run here:
+    // `#declare Shape = #ifdef (Simple) box {...} #else union {...} #end`.
+    while (_tokens.peek().is(TokenKind::Hash))
+    {
+        runDirective();
+    }
     while (_tokens.peek().is(TokenKind::Identifier) && isMacroCall())
     {
         invokeMacro(); // its body decides what kind of value this is

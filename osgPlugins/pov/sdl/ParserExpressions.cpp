@@ -672,7 +672,9 @@ bool Parser::startsExpression(const Token& token)
     case TokenKind::Identifier:
     {
         const Value* v = _symbols.find(std::string(token.text));
-        return !v || isNumeric(*v) || std::holds_alternative<std::string>(*v);
+        // An array starts an expression: its element does (`color Colours[i]`).
+        return !v || isNumeric(*v) || std::holds_alternative<std::string>(*v) ||
+               std::holds_alternative<ArrayRef>(*v);
     }
     case TokenKind::Keyword:
         break;

@@ -309,6 +309,19 @@ void Parser::parseMatrixValues(scene::GenericEntry& entry)
 /// replaced by their values since later stages have no symbol table.
 void Parser::parseFunctionBody(scene::GenericItem& item)
 {
+    // `function W, H { pigment {...} }` in image_map: an image of W×H pixels made from SDL,
+    // kept as entries (the size first), not as function text.
+    if (!peek().is(TokenKind::LParen) && !peek().is(TokenKind::LBrace) && startsExpression(peek()))
+    {
+        scene::GenericEntry size{"size", {}, peek().loc};
+        size.values.emplace_back(parseFloat());
+        accept(TokenKind::Comma);
+        size.values.emplace_back(parseFloat());
+        item.entries.push_back(std::move(size));
+        const Token open = expect(TokenKind::LBrace, "'{' after the image function's size");
+        parseGenericEntries(item, TokenKind::RBrace, open);
+        return;
+    }
     if (accept(TokenKind::LParen))
     {
         if (!accept(TokenKind::RParen))

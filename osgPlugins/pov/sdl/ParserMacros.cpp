@@ -113,7 +113,7 @@ void Parser::parseArrayInitializer(ArrayValue& array, std::size_t dimension, std
     {
         if (i > 0)
         {
-            expect(TokenKind::Comma, "',' between array elements");
+            accept(TokenKind::Comma); // optional, as between POV-Ray's other values
         }
         if (dimension + 1 < array.dimensions.size())
         {

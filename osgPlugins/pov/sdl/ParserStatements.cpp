@@ -15,7 +15,7 @@ namespace
 const std::initializer_list<std::string_view> untypedCameraWords = {
     "aperture",         "blur_samples", "bokeh",    "confidence", "cylinder",  "fisheye",
     "focal_point",      "mesh_camera",  "normal",   "omnimax",    "panoramic", "spherical",
-    "ultra_wide_angle", "user_defined", "variance", "h_angle",    "v_angle"};
+    "ultra_wide_angle", "user_defined", "variance", "h_angle",    "v_angle",   "transform"};
 const std::initializer_list<std::string_view> untypedLightWords = {"adaptive",
                                                                    "area_illumination",
                                                                    "area_light",
@@ -32,10 +32,20 @@ const std::initializer_list<std::string_view> untypedLightWords = {"adaptive",
                                                                    "radius",
                                                                    "spotlight",
                                                                    "tightness"};
-const std::initializer_list<std::string_view> untypedGlobalWords = {
-    "adc_bailout",       "charset",     "hf_gray_16",      "irid_wavelength",
-    "max_intersections", "mm_per_unit", "noise_generator", "number_of_waves",
-    "photons",           "radiosity",   "subsurface"};
+const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout",
+                                                                    "charset",
+                                                                    "hf_gray_16",
+                                                                    "irid_wavelength",
+                                                                    "max_intersections",
+                                                                    "mm_per_unit",
+                                                                    "noise_generator",
+                                                                    "number_of_waves",
+                                                                    "photons",
+                                                                    "radiosity",
+                                                                    "subsurface",
+                                                                    "ascii",
+                                                                    "sys",
+                                                                    "utf8"};
 
 } // namespace
 
