@@ -40,6 +40,10 @@ const Token& Parser::peek()
     for (;;)
     {
         const Token& t = _tokens.peek();
+        if (t.kind != TokenKind::Hash && t.kind != TokenKind::Identifier)
+        {
+            return t; // the common case: nothing to run or expand
+        }
         if (t.is(TokenKind::Hash) && directivesAllowed())
         {
             runDirective();
@@ -55,10 +59,10 @@ const Token& Parser::peek()
     }
 }
 
-Token Parser::next()
+const Token& Parser::next()
 {
     peek();
-    Token t = _tokens.next();
+    const Token& t = _tokens.next();
     if (t.is(TokenKind::LBrace))
     {
         ++_braceDepth;

@@ -33,7 +33,8 @@ public:
 private:
     // Token access: every fetch first runs pending '#' directives, as POV-Ray does.
     const Token& peek();
-    Token next();
+    /// The next token, consumed; valid for the whole parse (see TokenStream::next()).
+    const Token& next();
     bool accept(TokenKind kind);
     bool accept(Keyword keyword);
     Token expect(TokenKind kind, const char* what);
@@ -270,7 +271,7 @@ private:
     /// '{' minus '}' consumed so far: inside an item's braces directives run again.
     int _braceDepth = 0;
     std::vector<Control> _controls;
-    std::map<std::string, Macro> _macros;
+    std::map<std::string, Macro, std::less<>> _macros;
     int _macroDepth = 0;
     int _includeDepth = 0;
     /// Each file tokenized once, by path: includes inside loops are read once.

@@ -46,62 +46,70 @@ bool Parser::directivesAllowed() const
 void Parser::runDirective()
 {
     const DirectiveFrame frame(_directiveFrames, _tokens.depth(), _braceDepth);
-    const Token hash = _tokens.next();
+    const Token& hash = _tokens.next();
     if (_tokens.peek().is(TokenKind::RBrace))
     {
         // A stray '#' before '}' (`look_at <0,2,0>#`): POV-Ray renders such scenes.
         warn(hash.loc, "'#' without a directive name ignored");
         return;
     }
-    const Token word = _tokens.next();
+    const Token& word = _tokens.next();
     if (word.kind != TokenKind::Keyword && word.kind != TokenKind::Identifier)
     {
         fail(hash.loc, "directive name expected after '#', found " + describeToken(word));
     }
     checkParseTime(hash.loc);
-    const std::string_view name = word.text;
-    if (name == "version")
-        parseVersionDirective();
-    else if (name == "declare" || name == "local")
-        parseDeclareDirective(name == "local");
-    else if (name == "undef")
-        parseUndefDirective();
-    else if (name == "include")
-        parseIncludeDirective(hash);
-    else if (name == "if")
-        parseIfDirective(hash);
-    else if (name == "ifdef" || name == "ifndef")
-        parseIfdefDirective(hash, name == "ifdef");
-    else if (name == "elseif" || name == "else")
-        parseElseDirective(hash, word);
-    else if (name == "end")
-        parseEndDirective(hash);
-    else if (name == "while")
-        parseWhileDirective(hash);
-    else if (name == "for")
-        parseForDirective(hash);
-    else if (name == "switch")
-        parseSwitchDirective(hash);
-    else if (name == "case" || name == "range")
-        parseCaseDirective(hash, word);
-    else if (name == "break")
-        parseBreakDirective(hash);
-    else if (name == "macro")
-        parseMacroDirective(hash);
-    else if (name == "debug" || name == "warning" || name == "error")
-        parseMessageDirective(hash, word);
-    else if (name == "default")
-        parseDefaultDirective();
-    else if (name == "fopen")
-        parseFopenDirective(hash);
-    else if (name == "fclose")
-        parseFcloseDirective();
-    else if (name == "read")
-        parseReadDirective(hash);
-    else if (name == "write")
-        parseWriteDirective();
-    else
-        fail(hash.loc, "directive '#" + std::string(name) + "' is not supported yet");
+    switch (word.keyword)
+    {
+    case Keyword::Version:
+        return parseVersionDirective();
+    case Keyword::Declare:
+    case Keyword::Local:
+        return parseDeclareDirective(word.keyword == Keyword::Local);
+    case Keyword::Undef:
+        return parseUndefDirective();
+    case Keyword::Include:
+        return parseIncludeDirective(hash);
+    case Keyword::If:
+        return parseIfDirective(hash);
+    case Keyword::Ifdef:
+    case Keyword::Ifndef:
+        return parseIfdefDirective(hash, word.keyword == Keyword::Ifdef);
+    case Keyword::Elseif:
+    case Keyword::Else:
+        return parseElseDirective(hash, word);
+    case Keyword::End:
+        return parseEndDirective(hash);
+    case Keyword::While:
+        return parseWhileDirective(hash);
+    case Keyword::For:
+        return parseForDirective(hash);
+    case Keyword::Switch:
+        return parseSwitchDirective(hash);
+    case Keyword::Case:
+    case Keyword::Range:
+        return parseCaseDirective(hash, word);
+    case Keyword::Break:
+        return parseBreakDirective(hash);
+    case Keyword::Macro:
+        return parseMacroDirective(hash);
+    case Keyword::Debug:
+    case Keyword::Warning:
+    case Keyword::Error:
+        return parseMessageDirective(hash, word);
+    case Keyword::Default:
+        return parseDefaultDirective();
+    case Keyword::Fopen:
+        return parseFopenDirective(hash);
+    case Keyword::Fclose:
+        return parseFcloseDirective();
+    case Keyword::Read:
+        return parseReadDirective(hash);
+    case Keyword::Write:
+        return parseWriteDirective();
+    default:
+        fail(hash.loc, "directive '#" + std::string(word.text) + "' is not supported yet");
+    }
 }
 
 void Parser::checkParseTime(const scene::SourceLoc& loc)

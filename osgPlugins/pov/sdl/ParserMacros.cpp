@@ -137,7 +137,8 @@ void Parser::parseArrayInitializer(ArrayValue& array, std::size_t dimension, std
 bool Parser::isMacroCall()
 {
     const Token& t = _tokens.peek();
-    return _macros.count(std::string(t.text)) > 0 && _tokens.peekSecond().is(TokenKind::LParen);
+    return !_macros.empty() && _macros.find(t.text) != _macros.end() &&
+           _tokens.peekSecond().is(TokenKind::LParen);
 }
 
 /// #macro NAME ( [optional] PARAM { , [optional] PARAM } ) BODY #end

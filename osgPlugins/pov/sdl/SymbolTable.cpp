@@ -64,7 +64,7 @@ bool SymbolTable::undef(const std::string& name)
     return false;
 }
 
-const Value* SymbolTable::find(const std::string& name) const
+const Value* SymbolTable::find(std::string_view name) const
 {
     for (auto frame = _frames.rbegin(); frame != _frames.rend(); ++frame)
     {

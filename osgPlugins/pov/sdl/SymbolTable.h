@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace osgPov::sdl
@@ -30,10 +31,10 @@ public:
     void declare(const std::string& name, Value value);
     void local(const std::string& name, Value value);
     bool undef(const std::string& name);
-    const Value* find(const std::string& name) const;
+    const Value* find(std::string_view name) const;
 
 private:
-    std::vector<std::map<std::string, Value>> _frames;
+    std::vector<std::map<std::string, Value, std::less<>>> _frames;
 };
 
 } // namespace osgPov::sdl

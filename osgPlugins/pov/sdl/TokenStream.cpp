@@ -42,7 +42,7 @@ void TokenStream::popFinishedFrames()
     }
 }
 
-const Token& TokenStream::peek()
+const Token& TokenStream::peekAcrossFrames()
 {
     popFinishedFrames();
     if (_frames.empty())
@@ -67,16 +67,6 @@ const Token& TokenStream::peekSecond()
     }
     const Frame& top = _frames.back();
     return top.index + 1 < top.end ? (*top.tokens)[top.index + 1] : _end;
-}
-
-Token TokenStream::next()
-{
-    Token t = peek();
-    if (!_frames.empty() && !exhausted(_frames.back()))
-    {
-        ++_frames.back().index;
-    }
-    return t;
 }
 
 std::size_t TokenStream::position() const

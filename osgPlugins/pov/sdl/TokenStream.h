@@ -33,10 +33,31 @@ public:
                   const scene::SourceLoc& enteredFrom);
 
     /// The next token; TokenKind::End only when every frame is exhausted.
-    const Token& peek();
+    const Token& peek()
+    {
+        if (!_frames.empty())
+        {
+            const Frame& top = _frames.back();
+            if (top.index < top.end)
+            {
+                return (*top.tokens)[top.index]; // the common case: no frame to close
+            }
+        }
+        return peekAcrossFrames();
+    }
     /// The token after the next one in the same frame (End when there is none).
     const Token& peekSecond();
-    Token next();
+    /// The next token, consumed. The reference stays valid for the whole parse: every token
+    /// vector is kept by the parser until it ends.
+    const Token& next()
+    {
+        const Token& t = peek();
+        if (!_frames.empty() && _frames.back().index < _frames.back().end)
+        {
+            ++_frames.back().index;
+        }
+        return t;
+    }
 
     /// Frames open now (1 while reading the scene file itself).
     std::size_t depth() const { return _frames.size(); }
@@ -68,6 +89,7 @@ private:
         scene::SourceLoc enteredFrom;
     };
     void popFinishedFrames();
+    const Token& peekAcrossFrames();
     bool exhausted(const Frame& frame) const;
 
     std::vector<Frame> _frames;
