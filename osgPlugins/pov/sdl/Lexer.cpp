@@ -100,6 +100,8 @@ Lexer::Lexer(const scene::SourceManager& sources, std::uint32_t fileId, scene::D
 std::vector<Token> Lexer::tokenize()
 {
     std::vector<Token> tokens;
+    // At most about one token per two characters; untouched reserve costs no memory.
+    tokens.reserve(_text.size() / 2 + 16);
     for (;;)
     {
         tokens.push_back(next());
