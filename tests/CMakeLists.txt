@@ -23,6 +23,7 @@ osgpov_test(osgPov_scene_tests
 osgpov_test(osgPov_sdl_tests
     SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/ParserTest.cpp
+            sdl/UserFunctionTest.cpp
     LIBS osgPov_sdl)
 
 # A libFuzzer target for the front end; seeds in fuzz/seeds, crashes found become files in

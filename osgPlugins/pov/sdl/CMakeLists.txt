@@ -9,6 +9,7 @@ add_library(osgPov_sdl STATIC
     Parser.cpp
     ParserDirectives.cpp
     ParserFiles.cpp
+    ParserFunctions.cpp
     ParserExpressions.cpp
     ParserGeneric.cpp
     ParserControl.cpp
@@ -17,5 +18,6 @@ add_library(osgPov_sdl STATIC
     ParserStatements.cpp
     ParserTextures.cpp
     SymbolTable.cpp
-    TokenStream.cpp)
+    TokenStream.cpp
+    UserFunction.cpp)
 target_link_libraries(osgPov_sdl PUBLIC osgPov_scene)

@@ -4,6 +4,7 @@
 #include "ParseOptions.h"
 #include "SymbolTable.h"
 #include "TokenStream.h"
+#include "UserFunction.h"
 #include "Value.h"
 #include "scene/Diagnostics.h"
 #include "scene/SceneSink.h"
@@ -114,6 +115,15 @@ private:
     /// Finds and enters the first #case/#range/#else of the open #switch that matches.
     void seekSwitchClause();
     Control& openControl(Control::Kind kind, const scene::SourceLoc& loc);
+
+    // User functions (ParserFunctions.cpp): `F(a, b)` of a declared function { ... }
+    /// The compiled form of a declared function item (compiled once); nullptr when `item` is
+    /// no function, or a kind not supported yet (with `why` set).
+    std::shared_ptr<const UserFunction> compiledFunction(const scene::GenericItem& item,
+                                                         std::string& why);
+    /// After the name of a declared function: '(' ARGUMENTS ')', evaluated.
+    Value parseUserFunctionCall(const Token& name, const scene::GenericItem& item);
+    std::map<const scene::GenericItem*, std::shared_ptr<const UserFunction>> _functions;
 
     // Files (ParserFiles.cpp): #fopen #read #write #fclose, sandboxed
     struct OpenFile

@@ -34,6 +34,12 @@ Value Parser::parseIdentifierValue(const Token& name)
         }
         fail(name.loc, "undeclared identifier '" + key + "'");
     }
+    if (const ItemRef* item = std::get_if<ItemRef>(v);
+        item && *item && (*item)->keyword == "function" && _tokens.peek().is(TokenKind::LParen))
+    {
+        const ItemRef keep = *item;
+        return parseUserFunctionCall(name, *keep);
+    }
     const ArrayRef* array = std::get_if<ArrayRef>(v);
     if (!array || !*array || !_tokens.peek().is(TokenKind::LBracket))
     {

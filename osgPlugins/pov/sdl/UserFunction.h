@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "Token.h"
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace osgPov::sdl
+{
+
+/// A compile or evaluation error of a user function: the message, and the place in the
+/// function's text (a virtual file) where it arose.
+class UserFunctionError : public std::runtime_error
+{
+public:
+    UserFunctionError(const scene::SourceLoc& where, const std::string& message)
+        : std::runtime_error(message), loc(where)
+    {
+    }
+    scene::SourceLoc loc;
+};
+
+/// `function { ... }` / `function(a, b) { ... }` compiled once into an expression tree, then
+/// evaluated as often as called (from SDL now; by isosurfaces and function patterns later).
+/// Float-valued: numbers, the parameters (x, y, z by default), + - * /, comparisons, & | !,
+/// built-in float functions and calls of other user functions (POV-Ray's functions have no ?:).
+class UserFunction
+{
+public:
+    /// What evaluation needs from outside: built-ins, and other user functions by name.
+    struct Environment
+    {
+        std::function<double(Keyword, const std::vector<double>&)> builtin;
+        /// nullptr when `name` is no function.
+        std::function<std::shared_ptr<const UserFunction>(const std::string& name)> function;
+    };
+
+    /// Compiles `tokens` (the body, ending with an End token) for `parameters`.
+    UserFunction(const std::vector<Token>& tokens, std::vector<std::string> parameters);
+    ~UserFunction();
+    UserFunction(const UserFunction&) = delete;
+    UserFunction& operator=(const UserFunction&) = delete;
+
+    std::size_t parameterCount() const { return _parameters.size(); }
+    /// `depth`: calls already open (recursion stops with an error past 200).
+    double evaluate(const std::vector<double>& args, const Environment& env, int depth = 0) const;
+
+    struct Node;
+
+private:
+    std::vector<std::string> _parameters;
+    std::unique_ptr<Node> _root;
+};
+
+} // namespace osgPov::sdl
