@@ -474,7 +474,8 @@ Value Parser::parseVectorLiteral(const scene::SourceLoc& open)
 Value Parser::parseFunctionCall(const Token& name)
 {
     const Keyword k = name.keyword;
-    const std::string fname(name.text);
+    // The name as text, made only for messages.
+    auto fnameText = [&] { return std::string(name.text); };
     switch (k)
     {
     case Keyword::Defined:
@@ -486,7 +487,7 @@ Value Parser::parseFunctionCall(const Token& name)
     case Keyword::Trace:
     case Keyword::MinExtent:
     case Keyword::MaxExtent:
-        fail(name.loc, fname + " needs ray intersection, not supported yet");
+        fail(name.loc, fnameText() + " needs ray intersection, not supported yet");
     case Keyword::VTurbulence:
         fail(name.loc, "vturbulence needs POV-Ray's noise generator, not supported yet");
     default:
@@ -496,9 +497,15 @@ Value Parser::parseFunctionCall(const Token& name)
     {
         fail(name.loc, "expression expected, found " + describeToken(name));
     }
-    expect(TokenKind::LParen, ("'(' after " + fname).c_str());
+    // Messages are built only on failure: calls run in the innermost loops of scenes.
+    if (!accept(TokenKind::LParen))
+    {
+        fail(peek().loc, "'(' after " + fnameText() + " expected, found " + describeToken(peek()));
+    }
     std::vector<Value> args;
     std::vector<scene::SourceLoc> locs;
+    args.reserve(4);
+    locs.reserve(4);
     if (!peek().is(TokenKind::RParen))
     {
         do
@@ -507,7 +514,11 @@ Value Parser::parseFunctionCall(const Token& name)
             args.push_back(parseExpression());
         } while (accept(TokenKind::Comma));
     }
-    expect(TokenKind::RParen, ("')' to close " + fname + "(").c_str());
+    if (!accept(TokenKind::RParen))
+    {
+        fail(peek().loc,
+             "')' to close " + fnameText() + "( expected, found " + describeToken(peek()));
+    }
     const auto [least, most] = builtinArity(k);
     const int count = static_cast<int>(args.size());
     if (count < least || (most >= 0 && count > most))
@@ -516,7 +527,7 @@ Value Parser::parseFunctionCall(const Token& name)
                                    : least == most
                                        ? std::to_string(least)
                                        : std::to_string(least) + " or " + std::to_string(most);
-        fail(name.loc, fname + " takes " + wanted + " argument" + (most == 1 ? "" : "s") +
+        fail(name.loc, fnameText() + " takes " + wanted + " argument" + (most == 1 ? "" : "s") +
                            ", not " + std::to_string(count));
     }
     BuiltinContext context{_options,

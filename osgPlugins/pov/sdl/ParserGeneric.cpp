@@ -418,13 +418,13 @@ scene::GenericValue Parser::toGenericValue(const Value& value, const scene::Sour
             {
                 fail(loc, "an array cannot be used here");
             }
-            else if constexpr (std::is_same_v<T, scene::Camera>)
+            else if constexpr (std::is_same_v<T, Boxed<scene::Camera>>)
             {
                 fail(loc, "a camera cannot be used here");
             }
             else
             {
-                return std::make_shared<const T>(v);
+                return v.pointer; // a boxed pigment, finish, texture or object, shared
             }
         },
         value);

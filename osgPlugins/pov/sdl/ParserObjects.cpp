@@ -85,7 +85,8 @@ Value Parser::parseObjectReference()
     {
         const Token name = next();
         base = parseIdentifierValue(name); // an element too: object { Parts[i] }
-        if (!std::holds_alternative<scene::Object>(base) && !std::holds_alternative<ItemRef>(base))
+        if (!std::holds_alternative<Boxed<scene::Object>>(base) &&
+            !std::holds_alternative<ItemRef>(base))
         {
             fail(name.loc,
                  "object identifier expected, found a " + std::string(valueKindName(base)));
@@ -99,8 +100,10 @@ Value Parser::parseObjectReference()
     {
         unexpected(t, "object (an object identifier or object was expected)");
     }
-    if (scene::Object* object = std::get_if<scene::Object>(&base))
+    if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&base))
     {
+        scene::Object copy = boxed->get(); // POV-Ray copies the object, then modifies it
+        scene::Object* object = &copy;
         object->loc = keyword.loc;
         scene::GenericItem untyped;
         parseMixedObjectModifiers(*object, untyped);
@@ -124,9 +127,9 @@ Value Parser::parseObjectReference()
 
 void Parser::emitObject(const Value& value)
 {
-    if (const scene::Object* object = std::get_if<scene::Object>(&value))
+    if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&value))
     {
-        _sink.addObject(*object);
+        _sink.addObject(boxed->get());
         return;
     }
     const ItemRef& item = std::get<ItemRef>(value);

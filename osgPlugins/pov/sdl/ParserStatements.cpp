@@ -129,10 +129,10 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
-            if (v && std::holds_alternative<scene::Camera>(*v))
+            if (v && std::holds_alternative<Boxed<scene::Camera>>(*v))
             {
                 const scene::SourceLoc loc = camera.loc;
-                camera = std::get<scene::Camera>(*v);
+                camera = std::get<Boxed<scene::Camera>>(*v).get();
                 camera.loc = loc;
                 next();
                 continue;

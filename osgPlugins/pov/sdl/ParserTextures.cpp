@@ -25,9 +25,9 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
-            if (v && std::holds_alternative<scene::Pigment>(*v))
+            if (v && std::holds_alternative<Boxed<scene::Pigment>>(*v))
             {
-                pigment = std::get<scene::Pigment>(*v);
+                pigment = std::get<Boxed<scene::Pigment>>(*v).get();
                 next();
                 continue;
             }
@@ -77,9 +77,9 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
-            if (v && std::holds_alternative<scene::Finish>(*v))
+            if (v && std::holds_alternative<Boxed<scene::Finish>>(*v))
             {
-                finish = std::get<scene::Finish>(*v);
+                finish = std::get<Boxed<scene::Finish>>(*v).get();
                 next();
                 continue;
             }
@@ -195,9 +195,9 @@ scene::Texture Parser::parseTexture()
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
-            if (v && std::holds_alternative<scene::Texture>(*v))
+            if (v && std::holds_alternative<Boxed<scene::Texture>>(*v))
             {
-                texture = std::get<scene::Texture>(*v);
+                texture = std::get<Boxed<scene::Texture>>(*v).get();
                 next();
                 continue;
             }

@@ -28,6 +28,17 @@ struct Vector
     double& operator[](int i) { return c[static_cast<std::size_t>(i)]; }
 };
 
+/// A large immutable value kept behind a shared pointer, so that sdl::Value stays small (every
+/// float of every expression is a Value) and copying a declared object copies a pointer.
+template <class T> struct Boxed
+{
+    std::shared_ptr<const T> pointer;
+
+    Boxed(T value) : pointer(std::make_shared<const T>(std::move(value))) {}
+    explicit Boxed(std::shared_ptr<const T> p) : pointer(std::move(p)) {}
+    const T& get() const { return *pointer; }
+};
+
 struct ArrayValue;
 /// Arrays are shared while read and copied when assigned (#declare B = A copies, as POV-Ray).
 using ArrayRef = std::shared_ptr<ArrayValue>;
@@ -35,8 +46,9 @@ using ArrayRef = std::shared_ptr<ArrayValue>;
 using ItemRef = std::shared_ptr<const scene::GenericItem>;
 
 /// Everything an SDL identifier or expression can hold.
-using Value = std::variant<double, Vector, std::string, scene::Pigment, scene::Finish,
-                           scene::Texture, ArrayRef, ItemRef, scene::Object, scene::Camera>;
+using Value = std::variant<double, Vector, std::string, Boxed<scene::Pigment>, Boxed<scene::Finish>,
+                           Boxed<scene::Texture>, ArrayRef, ItemRef, Boxed<scene::Object>,
+                           Boxed<scene::Camera>>;
 
 /// `array[N][M]...`: dimensions and the elements in row-major order; an element that was never
 /// assigned is empty (`defined(A[i])` is false).
