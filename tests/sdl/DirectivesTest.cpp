@@ -353,3 +353,29 @@ TEST(Directives, DirectivesRunInsideADeclaredItemsBraces)
     EXPECT_EQ(r->sphereXs(), (std::vector<double>{5}));
     EXPECT_EQ(r->scene->unrendered.size(), 1u); // the union, kept generically
 }
+
+TEST(Directives, CachedLoopExpressionsFollowChangingTypes)
+{
+    // The second round finds V a vector: the cache declines and the parser reads it as usual.
+    auto r = run("#declare V = 1;\n"
+                 "#for (I, 0, 1) #declare W = V * 2; sphere { W, 1 } #declare V = <1, 2, 3>; #end");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    ASSERT_EQ(r->scene->objects.size(), 2u);
+    EXPECT_EQ(std::get<scene::Sphere>(r->scene->objects[0].shape).center, glm::dvec3(2, 2, 2));
+    EXPECT_EQ(std::get<scene::Sphere>(r->scene->objects[1].shape).center, glm::dvec3(2, 4, 6));
+}
+
+TEST(Directives, CachedLoopExpressionsStillReportErrors)
+{
+    auto r =
+        run("#declare D = 2;\n#while (D > -1)\n  #declare Q = 1 / D;\n  #declare D = D - 1;\n#end");
+    EXPECT_FALSE(r->scene);
+    EXPECT_EQ(r->firstError(), "test.pov:3:18: error: division by zero");
+}
+
+TEST(Directives, MacroBodiesThatEndInAnExpressionGoOnAfterTheCall)
+{
+    expectSpheres("#macro Twice(A) (2*A) #end\n#for (I, 1, 2) #declare Q = Twice(I)*10;"
+                  " sphere { Q*x, 1 } #end",
+                  {20, 40});
+}

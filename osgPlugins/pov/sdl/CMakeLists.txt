@@ -8,6 +8,7 @@ add_library(osgPov_sdl STATIC
     Parse.cpp
     Parser.cpp
     ParserDirectives.cpp
+    FloatCache.cpp
     ParserFiles.cpp
     ParserFunctions.cpp
     ParserExpressions.cpp

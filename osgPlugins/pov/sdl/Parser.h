@@ -3,6 +3,7 @@
 
 #include "ParseOptions.h"
 #include "SymbolTable.h"
+#include "FloatCache.h"
 #include "TokenStream.h"
 #include "UserFunction.h"
 #include "Value.h"
@@ -115,6 +116,12 @@ private:
     /// Finds and enters the first #case/#range/#else of the open #switch that matches.
     void seekSwitchClause();
     Control& openControl(Control::Kind kind, const scene::SourceLoc& loc);
+
+    // Cached float expressions (ParserFunctions.cpp; see FloatCache.h)
+    /// The float expression that starts at the next token, from the cache, the tokens
+    /// consumed; nullopt when it does not qualify (nothing consumed).
+    std::optional<double> cachedFloat();
+    FloatCache _floatCache;
 
     // User functions (ParserFunctions.cpp): `F(a, b)` of a declared function { ... }
     /// The compiled form of a declared function item (compiled once); nullptr when `item` is

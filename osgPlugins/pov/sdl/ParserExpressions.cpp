@@ -83,6 +83,10 @@ const char* const tooDeepMessage = "expression nested too deeply";
 
 Value Parser::parseExpression()
 {
+    if (const std::optional<double> cached = cachedFloat())
+    {
+        return *cached;
+    }
     return parseTernary(true);
 }
 

@@ -9,6 +9,50 @@
 namespace osgPov::sdl
 {
 
+std::optional<double> Parser::cachedFloat()
+{
+    const Token& first = _tokens.peek(); // closes finished frames: the top frame is current
+    if (first.is(TokenKind::Hash) || first.is(TokenKind::End) || _tokens.depth() == 0)
+    {
+        return std::nullopt;
+    }
+    const auto lookup = [this](std::string_view name) -> std::optional<double>
+    {
+        const Value* v = _symbols.find(name);
+        const double* d = v ? std::get_if<double>(v) : nullptr;
+        return d ? std::optional<double>(*d) : std::nullopt;
+    };
+    const auto isMacro = [this](std::string_view name)
+    { return _macros.find(name) != _macros.end(); };
+    const auto builtin = [this](Keyword k, const double* args,
+                                std::size_t count) -> std::optional<double>
+    {
+        try
+        {
+            BuiltinContext context{_options, _randomStreams, {}, {}};
+            const Value r = callBuiltin(k, std::vector<Value>(args, args + count), context);
+            const double* d = std::get_if<double>(&r);
+            if (!d || !context.warnings.empty())
+            {
+                return std::nullopt; // the parser gives the warning where it belongs
+            }
+            return *d;
+        }
+        catch (const std::exception&)
+        {
+            return std::nullopt;
+        }
+    };
+    const auto result = _floatCache.evaluate(_tokens.topTokensShared(), _tokens.position(),
+                                             _tokens.topEnd(), lookup, isMacro, builtin);
+    if (!result)
+    {
+        return std::nullopt;
+    }
+    _tokens.seek(result->second);
+    return result->first;
+}
+
 std::shared_ptr<const UserFunction> Parser::compiledFunction(const scene::GenericItem& item,
                                                              std::string& why)
 {
