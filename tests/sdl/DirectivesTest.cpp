@@ -379,3 +379,20 @@ TEST(Directives, MacroBodiesThatEndInAnExpressionGoOnAfterTheCall)
                   " sphere { Q*x, 1 } #end",
                   {20, 40});
 }
+
+TEST(Directives, MacroReturnsTheValueOfItsLastLocal)
+{
+    // The value is read before the macro's scope closes (it was once read after).
+    expectSpheres("#macro Make() #local A = array[2] { 3, 4 }; A #end\n"
+                  "#macro Half(X) #local H = X / 2; H #end\n"
+                  "#declare B = Make(); sphere { B[1]*x, 1 } sphere { Half(10)*x, 1 }",
+                  {4, 5});
+}
+
+TEST(Directives, VectorsWithoutCommasInAnArray)
+{
+    // lemon.inc writes its array of 2-D points this way; POV-Ray reads it.
+    auto r = run("#declare P = array[3] { <1, 2>, <3, 4>\n <5, 6> }\nsphere { <P[2].x, 0, 0>, 1 }");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->sphereXs(), std::vector<double>{5});
+}

@@ -178,9 +178,11 @@ void Parser::parseDeclareDirective(bool local)
         {
             fail(name.loc, "'" + key + "' is not an array");
         }
-        const std::size_t index = parseArrayIndex(**array);
+        // Held by value: the index and the value may call macros that change the scopes.
+        const ArrayRef target = *array;
+        const std::size_t index = parseArrayIndex(*target);
         expect(TokenKind::Equal, "'='");
-        (*array)->elements[index] = parseDeclarableValue();
+        target->elements[index] = parseDeclarableValue();
         accept(TokenKind::Semicolon);
         return;
     }

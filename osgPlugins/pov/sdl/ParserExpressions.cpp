@@ -154,7 +154,9 @@ Value Parser::parseRelational(bool allowGreater)
                                   k == TokenKind::Equal || k == TokenKind::NotEqual ||
                                   k == TokenKind::GreaterEq ||
                                   (k == TokenKind::Greater && allowGreater);
-        if (!isRelational)
+        // Comparisons take floats (and strings): after a vector, '<' begins the next value,
+        // as in an array of vectors written without commas (POV-Ray reads those).
+        if (!isRelational || std::holds_alternative<Vector>(left))
         {
             return left;
         }

@@ -34,16 +34,18 @@ Value Parser::parseIdentifierValue(const Token& name)
         }
         fail(name.loc, "undeclared identifier '" + key + "'");
     }
-    if (const ItemRef* item = std::get_if<ItemRef>(v);
+    // Copied before looking at the next token: that look may close the macro or include
+    // whose scope holds the value (`#macro M() #local A = ...; A #end`).
+    const Value value = *v;
+    if (const ItemRef* item = std::get_if<ItemRef>(&value);
         item && *item && (*item)->keyword == "function" && _tokens.peek().is(TokenKind::LParen))
     {
-        const ItemRef keep = *item;
-        return parseUserFunctionCall(name, *keep);
+        return parseUserFunctionCall(name, **item);
     }
-    const ArrayRef* array = std::get_if<ArrayRef>(v);
+    const ArrayRef* array = std::get_if<ArrayRef>(&value);
     if (!array || !*array || !_tokens.peek().is(TokenKind::LBracket))
     {
-        return *v;
+        return value;
     }
     const ArrayRef keep = *array; // the element read may run code that redeclares the name
     const std::size_t index = parseArrayIndex(*keep);
