@@ -31,6 +31,12 @@ const std::string& SourceManager::name(std::uint32_t fileId) const
     return fileId == 0 || fileId > _files.size() ? unknown : _files[fileId - 1].name;
 }
 
+std::string_view SourceManager::keep(std::string text)
+{
+    _kept.push_back(std::move(text));
+    return _kept.back();
+}
+
 const std::string& SourceManager::text(std::uint32_t fileId) const
 {
     static const std::string empty;

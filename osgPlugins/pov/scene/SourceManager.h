@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,9 @@ public:
 
     const std::string& name(std::uint32_t fileId) const;
     const std::string& text(std::uint32_t fileId) const;
+    /// Keeps `text` for as long as the manager lives and returns a view of it (string
+    /// literals whose escapes made them differ from their source text).
+    std::string_view keep(std::string text);
 
 private:
     struct File
@@ -40,6 +45,7 @@ private:
         std::string text;
     };
     std::vector<File> _files;
+    std::deque<std::string> _kept; // a deque never moves its elements
 };
 
 } // namespace osgPov::scene

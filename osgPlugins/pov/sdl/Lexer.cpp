@@ -86,14 +86,14 @@ std::string describeToken(const Token& token)
     case TokenKind::End:
         return "end of file";
     case TokenKind::String:
-        return "string \"" + token.string + "\"";
+        return "string \"" + std::string(token.string) + "\"";
     default:
         return "'" + std::string(token.text) + "'";
     }
 }
 
-Lexer::Lexer(const scene::SourceManager& sources, std::uint32_t fileId, scene::DiagnosticSink& sink)
-    : _text(sources.text(fileId)), _fileId(fileId), _sink(sink)
+Lexer::Lexer(scene::SourceManager& sources, std::uint32_t fileId, scene::DiagnosticSink& sink)
+    : _sources(sources), _text(sources.text(fileId)), _fileId(fileId), _sink(sink)
 {
 }
 
@@ -432,7 +432,9 @@ Token Lexer::lexString()
         advance();
     }
     Token t = make(TokenKind::String, begin);
-    t.string = std::move(value);
+    // Without escapes the value is the text between the quotes: no copy.
+    const std::string_view inner = t.text.substr(1, t.text.size() - (closed ? 2 : 1));
+    t.string = inner == value ? inner : _sources.keep(std::move(value));
     if (!closed)
     {
         error(t.loc, "unterminated string");

@@ -15,7 +15,7 @@ namespace osgPov::sdl
 class Lexer
 {
 public:
-    Lexer(const scene::SourceManager& sources, std::uint32_t fileId, scene::DiagnosticSink& sink);
+    Lexer(scene::SourceManager& sources, std::uint32_t fileId, scene::DiagnosticSink& sink);
 
     /// All tokens of the file; the last one is TokenKind::End.
     std::vector<Token> tokenize();
@@ -32,6 +32,7 @@ private:
     void advance();
     void error(const scene::SourceLoc& loc, std::string message);
 
+    scene::SourceManager& _sources;
     std::string_view _text;
     std::uint32_t _fileId;
     scene::DiagnosticSink& _sink;

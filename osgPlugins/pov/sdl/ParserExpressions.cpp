@@ -367,7 +367,7 @@ Value Parser::parsePrimary()
     case TokenKind::Number:
         return t.number;
     case TokenKind::String:
-        return t.string;
+        return std::string(t.string);
     case TokenKind::LParen:
     {
         Value v = parseExpression();

@@ -175,7 +175,7 @@ Value Parser::readFileValue(OpenFile& file, const scene::SourceLoc& loc)
     };
     if (at().is(TokenKind::String))
     {
-        return tokens[file.index++].string;
+        return std::string(tokens[file.index++].string);
     }
     if (at().is(TokenKind::Less))
     {

@@ -368,7 +368,7 @@ void Parser::parseFunctionBody(scene::GenericItem& item)
         }
         else if (token.is(TokenKind::String))
         {
-            item.text += '"' + token.string + '"';
+            item.text += '"' + std::string(token.string) + '"';
         }
         else
         {

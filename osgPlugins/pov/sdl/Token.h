@@ -60,7 +60,9 @@ struct Token
     Keyword keyword = Keyword::None;
     std::string_view text;
     double number = 0.0;
-    std::string string; ///< a string literal's value, escapes resolved
+    /// A string literal's value, escapes resolved: a view of the source text, or of a copy the
+    /// SourceManager keeps when escapes changed it.
+    std::string_view string;
     scene::SourceLoc loc;
 
     bool is(TokenKind k) const { return kind == k; }
