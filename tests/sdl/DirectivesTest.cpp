@@ -396,3 +396,12 @@ TEST(Directives, VectorsWithoutCommasInAnArray)
     ASSERT_TRUE(r->scene) << r->firstError();
     EXPECT_EQ(r->sphereXs(), std::vector<double>{5});
 }
+
+TEST(Directives, ADirectivesParenthesesEndItsValue)
+{
+    // cloth.inc: a vector right after `#if (...)` is the branch's first value, not a comparison.
+    auto r = run("#declare V = array[1];\n#if ((1 < 2) & (2 < 3))\n<4, 5>\n#end\n");
+    EXPECT_FALSE(r->scene); // the bare vector is no statement: the error is at the vector
+    EXPECT_EQ(r->firstError().substr(0, 17), "test.pov:3:1: err");
+    expectSpheres("#declare S = 2;\n#switch (S) #case (2) sphere { x, 1 } #end", {1});
+}

@@ -106,6 +106,8 @@ private:
     void parseCaseDirective(const Token& hash, const Token& word);
     void parseBreakDirective(const Token& hash);
     bool parseCondition(const char* directive);
+    /// `( FLOAT )` after #if, #while, #switch, #case: the parentheses end it.
+    double parseDirectiveFloat(const char* directive);
     /// Takes the branch of an #if whose condition held, or skips to the next #elseif, #else or
     /// #end that decides.
     void enterIfBranch(bool condition, const scene::SourceLoc& loc);

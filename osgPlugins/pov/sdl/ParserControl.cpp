@@ -74,9 +74,25 @@ std::string Parser::skipToDirective(std::initializer_list<const char*> stops, in
 
 bool Parser::parseCondition(const char* directive)
 {
+    return parseDirectiveFloat(directive) != 0.0;
+}
+
+double Parser::parseDirectiveFloat(const char* directive)
+{
+    // `#if (A) <1, 2>`: the parentheses end the value, as POV-Ray reads a directive's argument;
+    // whatever follows belongs to the block.
     const scene::SourceLoc loc = peek().loc;
-    const Value v = parseExpression();
-    return toFloat(v, loc, (std::string("condition of ") + directive).c_str()) != 0.0;
+    Value v;
+    if (accept(TokenKind::LParen))
+    {
+        v = parseExpression();
+        expect(TokenKind::RParen, ("')' to close the value of " + std::string(directive)).c_str());
+    }
+    else
+    {
+        v = parseExpression();
+    }
+    return toFloat(v, loc, (std::string("value of ") + directive).c_str());
 }
 
 void Parser::enterIfBranch(bool condition, const scene::SourceLoc& loc)
@@ -263,7 +279,7 @@ void Parser::parseForDirective(const Token& hash)
 /// A clause without #break falls through into the next one, as in POV-Ray.
 void Parser::parseSwitchDirective(const Token& hash)
 {
-    const double value = parseFloat();
+    const double value = parseDirectiveFloat("#switch");
     Control& c = openControl(Control::Kind::Switch, hash.loc);
     c.switchValue = value;
     seekSwitchClause();
@@ -286,7 +302,7 @@ void Parser::seekSwitchClause()
         }
         if (stop == "case")
         {
-            if (parseFloat() == c.switchValue)
+            if (parseDirectiveFloat("#case") == c.switchValue)
             {
                 return;
             }
@@ -323,7 +339,7 @@ void Parser::parseCaseDirective(const Token& hash, const Token& word)
     }
     else
     {
-        parseFloat();
+        parseDirectiveFloat("#case");
     }
 }
 
