@@ -25,7 +25,7 @@ crashes="$build/fuzz-crashes"
 mkdir -p "$corpus" "$crashes"
 cp -n "$root"/tests/fuzz/seeds/* "$corpus"/ 2>/dev/null || true
 "$build/bin/osgPov_sdl_fuzzer" "$corpus" -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$crashes/" \
+    -seed=1 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$crashes/" \
     2>"$build/fuzz.log" || {
     tail -40 "$build/fuzz.log"
     echo "FAIL: the fuzzer found a crash; its input is in $crashes"

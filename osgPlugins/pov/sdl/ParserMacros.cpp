@@ -5,6 +5,7 @@
 #include "Parser.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace osgPov::sdl
 {
@@ -67,8 +68,11 @@ std::size_t Parser::parseArrayIndex(const ArrayValue& array)
         expect(TokenKind::RBracket, "']'");
         if (!(i >= 0.0) || i >= static_cast<double>(array.dimensions[d]))
         {
-            fail(at, "array index " + std::to_string(static_cast<long long>(std::trunc(i))) +
-                         " out of range 0.." + std::to_string(array.dimensions[d] - 1));
+            // Formatted as a float: an infinite or huge index has no integer form.
+            char index[64];
+            std::snprintf(index, sizeof(index), "%.15g", std::isfinite(i) ? std::trunc(i) : i);
+            fail(at, std::string("array index ") + index + " out of range 0.." +
+                         std::to_string(array.dimensions[d] - 1));
         }
         flat = flat * array.dimensions[d] + static_cast<std::size_t>(i);
     }

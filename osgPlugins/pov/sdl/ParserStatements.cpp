@@ -337,7 +337,9 @@ void Parser::parseGlobalSettings()
         {
             next();
             const double level = parseFloat();
-            _globals.maxTraceLevel = level < 1 ? 1 : level > 256 ? 256 : static_cast<int>(level);
+            _globals.maxTraceLevel = !(level >= 1) ? 1
+                                     : level > 256 ? 256
+                                                   : static_cast<int>(level);
         }
         else if (!parseUntypedEntry(t, untyped, untypedGlobalWords))
         {
