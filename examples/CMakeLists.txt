@@ -17,7 +17,7 @@ target_link_libraries(osgPov_povviewOptions PUBLIC osgPov_headless osgPov_sdl)
 
 add_executable(povview povview/main.cpp)
 target_link_libraries(povview PRIVATE osgPov_headless osgPov_povviewOptions osgPov_compare
-    osgPov_build osgPov_sdl nlohmann_json::nlohmann_json)
+    osgPov_builder osgPov_sdl nlohmann_json::nlohmann_json)
 
 add_executable(povcompare povcompare/main.cpp)
 target_link_libraries(povcompare PRIVATE osgPov_compare osgPov_scene)

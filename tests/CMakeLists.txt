@@ -38,9 +38,9 @@ if(OSGPOV_FRONTEND_ONLY)
     return()
 endif()
 
-osgpov_test(osgPov_build_tests
-    SOURCES build/CameraMatricesTest.cpp build/SceneBuilderTest.cpp
-    LIBS osgPov_build osgPov_sdl)
+osgpov_test(osgPov_builder_tests
+    SOURCES builder/CameraMatricesTest.cpp builder/SceneBuilderTest.cpp
+    LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests
     SOURCES material/MaterialKeyTest.cpp material/MaterialLibraryTest.cpp

@@ -6,7 +6,7 @@
 #include "OffscreenRenderer.h"
 #include "PovviewOptions.h"
 #include "ProcessClock.h"
-#include "build/SceneBuilder.h"
+#include "builder/SceneBuilder.h"
 #include "sdl/Parse.h"
 
 #include <osgPovMaterial/ProgramStats>
@@ -113,11 +113,11 @@ int run(const povview::PovviewOptions& options)
     }
 
     const auto buildStart = std::chrono::steady_clock::now();
-    build::BuildOptions buildOptions;
+    builder::BuildOptions buildOptions;
     buildOptions.imageWidth = options.width;
     buildOptions.imageHeight = options.height;
-    build::SceneBuilder builder(buildOptions, sink);
-    build::BuildResult built = builder.build(*scene);
+    builder::SceneBuilder builder(buildOptions, sink);
+    builder::BuildResult built = builder.build(*scene);
     const double buildMs = millisecondsSince(buildStart);
 
     headless::RenderRequest request;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "build/SceneBuilder.h"
+#include "builder/SceneBuilder.h"
 #include "scene/Diagnostics.h"
 #include "sdl/ParseOptions.h"
 
@@ -13,8 +13,8 @@ namespace osgPov
 /// Everything osgdb_pov reads from osgDB::Options, parsed once.
 struct ReadOptions
 {
-    sdl::ParseOptions parse;   ///< library_path, declare, image_width, image_height
-    build::BuildOptions build; ///< sphere_segments, and the image size again
+    sdl::ParseOptions parse;     ///< library_path, declare, image_width, image_height
+    builder::BuildOptions build; ///< sphere_segments, and the image size again
 };
 
 /// Parses the option string (space-separated `key=value`) and the database path list. Unknown

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // osgdb_pov: reads POV-Ray scenes (.pov, .inc) into OSG graphs that shade as POV-Ray does.
-// A thin shell: options, sdl::parse, build::SceneBuilder, diagnostics into a ReadResult.
+// A thin shell: options, sdl::parse, builder::SceneBuilder, diagnostics into a ReadResult.
 
 #include "OptionKeys.h"
 #include "ReadOptions.h"
-#include "build/SceneBuilder.h"
+#include "builder/SceneBuilder.h"
 #include "sdl/Parse.h"
 
 #include <osg/Notify>
@@ -138,8 +138,8 @@ private:
             return ReadResult(sink.firstError.empty() ? "osgdb_pov: parse failed"
                                                       : sink.firstError);
         }
-        build::SceneBuilder builder(readOptions.build, sink);
-        build::BuildResult built = builder.build(collector.scene());
+        builder::SceneBuilder builder(readOptions.build, sink);
+        builder::BuildResult built = builder.build(collector.scene());
         return ReadResult(built.root.get());
     }
 };

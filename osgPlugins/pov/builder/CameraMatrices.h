@@ -5,7 +5,7 @@
 
 #include <osg/Matrixd>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 /// OSG view and projection that make pixel (i, j) of a W×H viewport see exactly POV-Ray's ray
@@ -30,4 +30,4 @@ CameraMatrices cameraMatrices(const scene::CameraRays& camera, double nearDistan
 /// precision holds when the camera sits inside it.
 double chooseNearDistance(const scene::CameraRays& camera, const glm::dvec3& center, double radius);
 
-} // namespace osgPov::build
+} // namespace osgPov::builder

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 namespace
@@ -66,4 +66,4 @@ double chooseNearDistance(const scene::CameraRays& camera, const glm::dvec3& cen
     return std::max(0.5 * gap, 1e-4 * size);
 }
 
-} // namespace osgPov::build
+} // namespace osgPov::builder

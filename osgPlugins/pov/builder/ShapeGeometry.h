@@ -8,7 +8,7 @@
 #include <osg/Geometry>
 #include <osg/ref_ptr>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 /// How finely curved shapes are tessellated.
@@ -38,4 +38,4 @@ bool hasVertexW(const osg::Geometry& geometry);
 /// The number of triangles a geometry draws.
 unsigned countTriangles(const osg::Geometry& geometry);
 
-} // namespace osgPov::build
+} // namespace osgPov::builder

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "build/CameraMatrices.h"
+#include "builder/CameraMatrices.h"
 #include "scene/Camera.h"
 
 #include <glm/geometric.hpp>
@@ -12,7 +12,7 @@ namespace
 {
 
 /// The window position (pixels, GL's bottom-left origin) where the matrices put world point p.
-osg::Vec3d project(const build::CameraMatrices& m, const glm::dvec3& p, int w, int h)
+osg::Vec3d project(const builder::CameraMatrices& m, const glm::dvec3& p, int w, int h)
 {
     const osg::Vec4d clip = osg::Vec4d(p.x, p.y, p.z, 1.0) * m.view * m.projection;
     return osg::Vec3d((clip.x() / clip.w() + 1.0) * 0.5 * w, (clip.y() / clip.w() + 1.0) * 0.5 * h,
@@ -29,7 +29,7 @@ glm::dvec3 rayDirection(const scene::CameraRays& c, int i, int j, int w, int h)
 
 void expectPixelCentresMatch(const scene::CameraRays& rays, int w, int h)
 {
-    const build::CameraMatrices m = build::cameraMatrices(rays, 0.01, 1000.0);
+    const builder::CameraMatrices m = builder::cameraMatrices(rays, 0.01, 1000.0);
     for (int j = 0; j < h; j += 7)
     {
         for (int i = 0; i < w; i += 11)
@@ -88,7 +88,7 @@ TEST(CameraMatrices, PointsAtInfinityInFrontStayInsideTheDepthRange)
     scene::Camera c;
     c.location = {0, 1, -5};
     c.lookAt = glm::dvec3(0, 0, 0);
-    const build::CameraMatrices m = build::cameraMatrices(scene::resolveCamera(c), 0.01, 100.0);
+    const builder::CameraMatrices m = builder::cameraMatrices(scene::resolveCamera(c), 0.01, 100.0);
     // The horizon direction of a ground plane: w = 0.
     const osg::Vec4d clip = osg::Vec4d(0.0, 0.0, 1.0, 0.0) * m.view * m.projection;
     EXPECT_GT(clip.w(), 0.0);
@@ -101,7 +101,7 @@ TEST(CameraMatrices, NearPlaneMapsToDepthMinusOne)
     scene::Camera c;
     c.lookAt = glm::dvec3(0, 0, 1);
     const scene::CameraRays rays = scene::resolveCamera(c);
-    const build::CameraMatrices m = build::cameraMatrices(rays, 0.25, 100.0);
+    const builder::CameraMatrices m = builder::cameraMatrices(rays, 0.25, 100.0);
     const osg::Vec4d clip = osg::Vec4d(0.0, 0.0, 0.25, 1.0) * m.view * m.projection;
     EXPECT_NEAR(clip.z() / clip.w(), -1.0, 1e-9);
 }
@@ -110,7 +110,7 @@ TEST(CameraMatrices, NearDistanceIsHalfTheGapToTheScene)
 {
     scene::CameraRays rays;
     rays.location = {0, 0, -10};
-    EXPECT_NEAR(build::chooseNearDistance(rays, {0, 0, 0}, 2.0), 4.0, 1e-12);
+    EXPECT_NEAR(builder::chooseNearDistance(rays, {0, 0, 0}, 2.0), 4.0, 1e-12);
     // Inside the scene's sphere: a small fraction of its size, never zero.
-    EXPECT_NEAR(build::chooseNearDistance(rays, {0, 0, 0}, 100.0), 1e-2, 1e-12);
+    EXPECT_NEAR(builder::chooseNearDistance(rays, {0, 0, 0}, 100.0), 1e-2, 1e-12);
 }

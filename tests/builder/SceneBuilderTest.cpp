@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "build/SceneBuilder.h"
+#include "builder/SceneBuilder.h"
 #include "sdl/Parse.h"
 
 #include <osgPovMaterial/ProgramStats>
@@ -18,7 +18,7 @@ namespace
 struct Built
 {
     scene::CollectingSink diagnostics;
-    build::BuildResult result;
+    builder::BuildResult result;
 };
 
 std::unique_ptr<Built> buildText(const std::string& text)
@@ -32,7 +32,7 @@ std::unique_ptr<Built> buildText(const std::string& text)
     {
         return built;
     }
-    build::SceneBuilder builder(build::BuildOptions{}, built->diagnostics);
+    builder::SceneBuilder builder(builder::BuildOptions{}, built->diagnostics);
     built->result = builder.build(*s);
     return built;
 }
@@ -149,7 +149,7 @@ TEST(SceneBuilder, PlaneReachesInfinityAndIsNeverCulled)
     // Vec3 positions (OSG's intersectors read only those), w apart: 1 centre, 0 directions.
     const auto* vertices = dynamic_cast<const osg::Vec3Array*>(g->getVertexArray());
     const auto* w =
-        dynamic_cast<const osg::FloatArray*>(g->getVertexAttribArray(build::vertexWAttribute));
+        dynamic_cast<const osg::FloatArray*>(g->getVertexAttribArray(builder::vertexWAttribute));
     ASSERT_NE(vertices, nullptr);
     ASSERT_NE(w, nullptr);
     ASSERT_EQ(vertices->size(), w->size());

@@ -14,7 +14,7 @@
 #include <set>
 #include <string>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 /// Options of the scene model → OSG step.
@@ -67,4 +67,4 @@ private:
     unsigned _triangles = 0;
 };
 
-} // namespace osgPov::build
+} // namespace osgPov::builder

@@ -14,7 +14,7 @@
 #include <limits>
 #include <variant>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 namespace
@@ -246,4 +246,4 @@ void SceneBuilder::warnNotRendered(const std::string& feature, const scene::Sour
     }
 }
 
-} // namespace osgPov::build
+} // namespace osgPov::builder

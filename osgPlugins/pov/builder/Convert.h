@@ -11,7 +11,7 @@
 #include <osg/Vec3>
 #include <osg/Vec3d>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 inline osg::Vec3 toOsg(const glm::dvec3& v)
@@ -31,4 +31,4 @@ inline osg::Matrixd toOsg(const glm::dmat4& m)
     return osg::Matrixd(glm::value_ptr(m));
 }
 
-} // namespace osgPov::build
+} // namespace osgPov::builder

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <initializer_list>
 
-namespace osgPov::build
+namespace osgPov::builder
 {
 
 namespace
@@ -183,4 +183,4 @@ unsigned countTriangles(const osg::Geometry& geometry)
     return count;
 }
 
-} // namespace osgPov::build
+} // namespace osgPov::builder
