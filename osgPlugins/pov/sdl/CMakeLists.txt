@@ -9,6 +9,7 @@ add_library(osgPov_sdl STATIC
     Parser.cpp
     ParserDirectives.cpp
     FloatCache.cpp
+    FloatExpression.cpp
     ParserFiles.cpp
     ParserFunctions.cpp
     ParserExpressions.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "FloatExpression.h"
 #include "Token.h"
 
 #include <functional>
@@ -24,7 +25,6 @@ namespace osgPov::sdl
 class FloatCache
 {
 public:
-    struct Node;
     /// An identifier's float value, or nullopt when it holds something else (or nothing).
     using Lookup = std::function<std::optional<double>(std::string_view name)>;
     using IsMacro = std::function<bool(std::string_view name)>;
@@ -38,12 +38,10 @@ public:
     evaluate(const std::shared_ptr<const std::vector<Token>>& tokens, std::size_t index,
              std::size_t end, const Lookup& lookup, const IsMacro& isMacro, const Builtin& builtin);
 
-    ~FloatCache();
-
 private:
     struct Entry
     {
-        std::shared_ptr<const Node> root; ///< null: this place does not qualify
+        std::shared_ptr<const FloatNode> root; ///< null: this place does not qualify
         std::size_t after = 0;
     };
     std::map<std::pair<const std::vector<Token>*, std::size_t>, Entry> _entries;

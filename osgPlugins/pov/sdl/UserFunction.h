@@ -1,28 +1,19 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "FloatExpression.h"
 #include "Token.h"
 
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace osgPov::sdl
 {
 
-/// A compile or evaluation error of a user function: the message, and the place in the
-/// function's text (a virtual file) where it arose.
-class UserFunctionError : public std::runtime_error
-{
-public:
-    UserFunctionError(const scene::SourceLoc& where, const std::string& message)
-        : std::runtime_error(message), loc(where)
-    {
-    }
-    scene::SourceLoc loc;
-};
+/// A compile or evaluation error of a user function, and where in its text it arose.
+using UserFunctionError = FloatExpressionError;
 
 /// `function { ... }` / `function(a, b) { ... }` compiled once into an expression tree, then
 /// evaluated as often as called (from SDL now; by isosurfaces and function patterns later).
@@ -41,19 +32,14 @@ public:
 
     /// Compiles `tokens` (the body, ending with an End token) for `parameters`.
     UserFunction(const std::vector<Token>& tokens, std::vector<std::string> parameters);
-    ~UserFunction();
-    UserFunction(const UserFunction&) = delete;
-    UserFunction& operator=(const UserFunction&) = delete;
 
     std::size_t parameterCount() const { return _parameters.size(); }
     /// `depth`: calls already open (recursion stops with an error past 200).
     double evaluate(const std::vector<double>& args, const Environment& env, int depth = 0) const;
 
-    struct Node;
-
 private:
     std::vector<std::string> _parameters;
-    std::unique_ptr<Node> _root;
+    std::unique_ptr<const FloatNode> _root;
 };
 
 } // namespace osgPov::sdl
