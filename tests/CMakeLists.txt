@@ -16,14 +16,14 @@ function(osgpov_test name)
 endfunction()
 
 osgpov_test(osgPov_scene_tests
-    SOURCES scene/CameraTest.cpp scene/NumberTextTest.cpp scene/OutputEncodingTest.cpp
-            scene/TransformTest.cpp
+    SOURCES scene/CameraTest.cpp scene/IntersectTest.cpp scene/NumberTextTest.cpp
+            scene/OutputEncodingTest.cpp scene/PolynomialTest.cpp scene/TransformTest.cpp
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
     SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
-            sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/ParserTest.cpp
-            sdl/UserFunctionTest.cpp
+            sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/ObjectStatementTest.cpp
+            sdl/ParserTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
     LIBS osgPov_sdl)
 
 # A libFuzzer target for the front end; seeds in fuzz/seeds, crashes found become files in
@@ -39,7 +39,8 @@ if(OSGPOV_FRONTEND_ONLY)
 endif()
 
 osgpov_test(osgPov_builder_tests
-    SOURCES builder/CameraMatricesTest.cpp builder/SceneBuilderTest.cpp
+    SOURCES builder/CameraMatricesTest.cpp builder/CsgMeshTest.cpp builder/SceneBuilderTest.cpp
+            builder/TessellateTest.cpp
     LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests
@@ -57,7 +58,7 @@ add_dependencies(osgPov_plugin_tests osgdb_pov)
 
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
-    SOURCES image/ImageTest.cpp
+    SOURCES image/ImageTest.cpp image/ShapeMaskTest.cpp
     LIBS osgPov_compare)
 add_dependencies(osgPov_image_tests povview)
 target_compile_definitions(osgPov_image_tests PRIVATE

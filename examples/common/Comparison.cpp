@@ -137,6 +137,7 @@ ComparisonReport runComparison(const ComparisonRequest& r)
     try
     {
         report.metrics = compareImages(*a, *b);
+        report.coverageDifference = coverageDifference(*a, *b);
         writeRgbImage(differenceImage(*a, *b, r.diffGain), r.outDir + "/diff.png");
     }
     catch (const std::exception& e)
@@ -162,6 +163,7 @@ nlohmann::json reportJson(const ComparisonRequest& r, const ComparisonReport& re
         {"mean_abs_error", m.meanAbsError},
         {"max_abs_error", m.maxAbsError},
         {"share_over_8", m.shareOver8},
+        {"coverage_difference", report.coverageDifference},
         {"error_units", "8-bit levels (0-255), RGB"},
         {"povray_ms", report.povrayMs},
         {"osgpov_process_ms", report.osgProcessMs},
@@ -181,12 +183,13 @@ std::string summaryLine(const ComparisonRequest& r, const ComparisonReport& repo
     std::snprintf(line, sizeof(line),
                   "%s %dx%d: PSNR %.2f dB, RMSE %.2f, MAE %.2f, max %d, >8/255 %.2f%% | "
                   "POV-Ray %.0f ms | osgPov process %.0f ms, first frame %.0f ms, frame %.2f ms | "
-                  "speed-up %.1fx cold, %.0fx per frame",
+                  "speed-up %.1fx cold, %.0fx per frame | coverage differs on %.4f%%",
                   std::filesystem::path(r.scene).filename().c_str(), r.width, r.height, m.psnr,
                   m.rmse, m.meanAbsError, m.maxAbsError, 100.0 * m.shareOver8, report.povrayMs,
                   report.osgProcessMs, report.osgFirstFrameMs, report.osgFrameMs,
                   report.osgProcessMs > 0 ? report.povrayMs / report.osgProcessMs : 0.0,
-                  report.osgFrameMs > 0 ? report.povrayMs / report.osgFrameMs : 0.0);
+                  report.osgFrameMs > 0 ? report.povrayMs / report.osgFrameMs : 0.0,
+                  100.0 * report.coverageDifference);
     return line;
 }
 

@@ -36,6 +36,8 @@ struct ComparisonReport
     bool ok = false;
     std::string error;
     ImageMetrics metrics;
+    /// coverageDifference() of the two images: the silhouette error, for flat-colour scenes.
+    double coverageDifference = 0.0;
     double povrayMs = 0.0;        ///< the whole povray process
     double osgProcessMs = 0.0;    ///< the whole povview process (cold start to exit)
     double osgFirstFrameMs = 0.0; ///< povview: process start to first finished frame

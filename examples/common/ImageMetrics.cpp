@@ -62,6 +62,27 @@ ImageMetrics compareImages(const RgbImage& a, const RgbImage& b)
     return m;
 }
 
+double coverageDifference(const RgbImage& a, const RgbImage& b, int threshold)
+{
+    requireSameSize(a, b);
+    const std::size_t pixelCount = static_cast<std::size_t>(a.width) * a.height;
+    if (pixelCount == 0)
+    {
+        return 0.0;
+    }
+    auto covered = [threshold](const RgbImage& image, std::size_t p)
+    {
+        const std::uint8_t* rgb = &image.pixels[p * 3];
+        return std::max({rgb[0], rgb[1], rgb[2]}) > threshold;
+    };
+    std::size_t differing = 0;
+    for (std::size_t p = 0; p < pixelCount; ++p)
+    {
+        differing += covered(a, p) != covered(b, p) ? 1 : 0;
+    }
+    return double(differing) / double(pixelCount);
+}
+
 RgbImage differenceImage(const RgbImage& a, const RgbImage& b, int gain)
 {
     requireSameSize(a, b);

@@ -39,6 +39,11 @@ struct ImageMetrics
 /// Compares every channel of every pixel. Sizes must match (throws std::invalid_argument).
 ImageMetrics compareImages(const RgbImage& a, const RgbImage& b);
 
+/// Coverage masks: a pixel is covered when some channel exceeds `threshold`. The share (0–1)
+/// of pixels covered in one image and not in the other: the silhouette error of shapes drawn
+/// in a flat colour on black.
+double coverageDifference(const RgbImage& a, const RgbImage& b, int threshold = 127);
+
 /// |a − b| per channel, multiplied by `gain` and clipped to 255, so small errors show.
 RgbImage differenceImage(const RgbImage& a, const RgbImage& b, int gain);
 

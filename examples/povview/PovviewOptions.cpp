@@ -83,11 +83,16 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
                 return false;
             const std::size_t eq = v.find('=');
             double number = 0.0;
-            if (eq == std::string::npos || !scene::parseNumber(v.substr(eq + 1), number) ||
-                !sdl::setParseLimit(options.limits, v.substr(0, eq), number))
+            const bool isNumber =
+                eq != std::string::npos && scene::parseNumber(v.substr(eq + 1), number);
+            if (isNumber && v.substr(0, eq) == "csg_seconds" && number > 0.0)
+            {
+                options.csgSeconds = number; // a build limit, not a parse limit
+            }
+            else if (!isNumber || !sdl::setParseLimit(options.limits, v.substr(0, eq), number))
             {
                 error = std::string("--limit expects NAME=NUMBER with NAME one of ") +
-                        sdl::parseLimitNames();
+                        sdl::parseLimitNames() + ", csg_seconds";
                 return false;
             }
         }

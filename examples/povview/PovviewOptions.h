@@ -27,6 +27,7 @@ struct PovviewOptions
     /// Parse and build the scene model only (no GL): print counts and parse_ms.
     bool parseOnly = false;
     sdl::ParseLimits limits;
+    double csgSeconds = 30.0; ///< --limit csg_seconds=N: the builder's CSG time limit
     bool help = false;
 };
 

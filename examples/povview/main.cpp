@@ -53,8 +53,7 @@ int reportParse(const povview::PovviewOptions& options, const scene::Scene& scen
     std::map<std::string, int> objects;
     for (const scene::Object& o : scene.objects)
     {
-        const char* names[] = {"sphere", "box", "plane"};
-        ++objects[names[o.shape.index()]];
+        ++objects[scene::shapeKeyword(o.shape)];
     }
     std::map<std::string, int> unrendered;
     for (const scene::GenericItemRef& item : scene.unrendered)
@@ -116,6 +115,7 @@ int run(const povview::PovviewOptions& options)
     builder::BuildOptions buildOptions;
     buildOptions.imageWidth = options.width;
     buildOptions.imageHeight = options.height;
+    buildOptions.csgSeconds = options.csgSeconds;
     builder::SceneBuilder builder(buildOptions, sink);
     builder::BuildResult built = builder.build(*scene);
     const double buildMs = millisecondsSince(buildStart);

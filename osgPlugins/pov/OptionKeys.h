@@ -18,4 +18,6 @@ inline constexpr const char* imageWidth = "image_width";
 inline constexpr const char* imageHeight = "image_height";
 /// `sphere_segments=N`: tessellation of spheres around the equator (default 96).
 inline constexpr const char* sphereSegments = "sphere_segments";
+/// `csg_seconds=S`: how long the CSG booleans of one build may take (default 30).
+inline constexpr const char* csgSeconds = "csg_seconds";
 } // namespace osgPov::optionKeys

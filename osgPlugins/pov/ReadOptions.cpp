@@ -69,6 +69,15 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
                                       ")");
             }
         }
+        else if (key == optionKeys::csgSeconds)
+        {
+            if (!scene::parseNumber(value, number) || !(number > 0.0))
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (a positive number expected)");
+                continue;
+            }
+            out.build.csgSeconds = number;
+        }
         else if (key == optionKeys::imageWidth || key == optionKeys::imageHeight ||
                  key == optionKeys::sphereSegments)
         {

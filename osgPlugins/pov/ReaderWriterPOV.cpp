@@ -65,6 +65,8 @@ public:
         supportsOption("image_height=<n>", "Value of image_height (default 240)");
         supportsOption("sphere_segments=<n>",
                        "Sphere tessellation around the equator (default 96)");
+        supportsOption("csg_seconds=<s>",
+                       "Time limit of the CSG booleans of one scene (default 30)");
     }
 
     const char* className() const override { return "POV-Ray scene reader/writer (osgPov)"; }

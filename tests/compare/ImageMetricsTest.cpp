@@ -77,6 +77,19 @@ TEST(ImageMetrics, SizeMismatchIsAnError)
     EXPECT_THROW(compareImages(filled(2, 2, 0), truncated), std::invalid_argument);
 }
 
+TEST(CoverageDifference, CountsPixelsCoveredInOnlyOneImage)
+{
+    RgbImage a = filled(4, 2, 0);
+    RgbImage b = filled(4, 2, 0);
+    EXPECT_EQ(coverageDifference(a, b), 0.0);
+    a.pixels[0] = 200;         // pixel 0 covered in a only (by its red channel)
+    b.pixels[3 * 5 + 2] = 128; // pixel 5 covered in b only (by its blue channel)
+    a.pixels[3 * 6 + 1] = 127; // pixel 6: 127 is not above the threshold
+    EXPECT_DOUBLE_EQ(coverageDifference(a, b), 2.0 / 8.0);
+    EXPECT_DOUBLE_EQ(coverageDifference(b, a), 2.0 / 8.0);
+    EXPECT_DOUBLE_EQ(coverageDifference(a, b, 100), 3.0 / 8.0);
+}
+
 TEST(DifferenceImage, ScalesAndClips)
 {
     RgbImage a = filled(2, 1, 100);

@@ -3,12 +3,18 @@
 # its folder (some scenes write files): a scene either parses completely or stops with a
 # diagnostic; none may crash or hang. Prints the counts, the commonest first errors, and writes
 # OUTDIR/corpus.tsv (scene, outcome, milliseconds, first error).
-#   usage: corpus_test.sh POVVIEW OUTDIR [SCENES_DIR]
+# With CORPUS_RENDER=1 each scene is also built and drawn (one 160x120 frame), which covers the
+# builder and the CSG booleans too (slower: a check to run by hand, not part of the suite).
+#   usage: [CORPUS_RENDER=1] corpus_test.sh POVVIEW OUTDIR [SCENES_DIR]
 set -uo pipefail
 povview="$(realpath "$1")"
 out="$2"
 source_dir="${3:-/usr/share/povray-3.7/scenes}"
 per_scene_timeout=60
+mode=(--parse-only -W 320 -H 240)
+if [[ "${CORPUS_RENDER:-0}" == 1 ]]; then
+    mode=(-W 160 -H 120 --frames 1)
+fi
 
 if [[ ! -d "$source_dir" ]]; then
     echo "FAIL: no sample scenes at $source_dir (package povray-examples)"
@@ -23,8 +29,9 @@ run_one() {
     dir="$(dirname "$scene")"
     base="$(basename "$scene")"
     start=$(date +%s%N)
-    (cd "$dir" && timeout -k 5 "$per_scene_timeout" "$povview" "$base" --parse-only -W 320 -H 240 \
-        >"$base.parse.out" 2>"$base.parse.err")
+    # shellcheck disable=SC2086 # the mode is a word list
+    (cd "$dir" && timeout -k 5 "$per_scene_timeout" "$povview" "$base" $mode_words \
+        -o "$base.osgpov.png" >"$base.parse.out" 2>"$base.parse.err")
     rc=$?
     ms=$(( ($(date +%s%N) - start) / 1000000 ))
     first="$(grep -m1 -E ': (error|fatal error): ' "$dir/$base.parse.err" | sed 's/\t/ /g')"
@@ -40,7 +47,8 @@ run_one() {
     printf '%s\t%s\t%d\t%s\n' "${scene#"$out/scenes/"}" "$outcome" "$ms" "$first"
 }
 export -f run_one
-export povview out per_scene_timeout
+mode_words="${mode[*]}"
+export povview out per_scene_timeout mode_words
 
 find "$out/scenes" -name '*.pov' | sort |
     xargs -P "$(nproc 2>/dev/null || echo 2)" -I{} bash -c 'run_one "$@"' _ {} >"$out/corpus.tsv"

@@ -70,6 +70,8 @@ ComparisonReport compareMutated(const std::string& scene, const std::string& fro
 constexpr double ambientBound = 52.0;
 constexpr double litBound = 47.5;
 constexpr double cameraBound = 53.5;
+// csg_lit.pov 41.85 dB, >8/255 0.10 %: the silhouettes of tessellated curves and CSG cuts.
+constexpr double csgLitBound = 39.5;
 constexpr double maxShareOver8 = 0.002;
 
 } // namespace
@@ -95,6 +97,14 @@ TEST(ImageTest, CameraWithRightUpSkyAndAngle)
     const ComparisonReport r = compare("camera.pov", "camera");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, cameraBound);
+    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
+}
+
+TEST(ImageTest, LitShapesAndCsgNormals)
+{
+    const ComparisonReport r = compare("csg_lit.pov", "csg_lit");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, csgLitBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 

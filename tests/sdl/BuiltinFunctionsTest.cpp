@@ -5,7 +5,7 @@
 // (`povray -D +W1 +H1 +Itest.pov` with `#debug concat(...)` lines); the others come from the
 // formulas in the comments.
 #include "sdl/BuiltinFunctions.h"
-#include "sdl/Parse.h"
+#include "TestScene.h"
 
 #include <gtest/gtest.h>
 
@@ -21,31 +21,9 @@ using namespace osgPov;
 namespace
 {
 
-struct Result
+struct Result : sdltest::TestScene
 {
-    scene::SourceManager sources;
-    scene::CollectingSink sink;
-    std::optional<scene::Scene> scene;
-
-    std::string firstError() const
-    {
-        const scene::Diagnostic* d = sink.firstError();
-        return d ? scene::formatDiagnostic(sources, *d) : std::string("(no error)");
-    }
-
-    /// The #debug lines, in order.
-    std::vector<std::string> debug() const
-    {
-        std::vector<std::string> out;
-        for (const scene::Diagnostic& d : sink.diagnostics())
-        {
-            if (d.severity == scene::Severity::Note && d.message.rfind("#debug: ", 0) == 0)
-            {
-                out.push_back(d.message.substr(8));
-            }
-        }
-        return out;
-    }
+    using TestScene::TestScene;
 
     std::vector<std::string> warnings() const
     {
@@ -77,9 +55,7 @@ struct Result
 
 std::unique_ptr<Result> run(const std::string& text, const sdl::ParseOptions& options = {})
 {
-    auto r = std::make_unique<Result>();
-    r->scene = sdl::parseSceneText("test.pov", text, options, r->sources, r->sink);
-    return r;
+    return std::make_unique<Result>(text, options);
 }
 
 /// Each expression as the x of a sphere centre: `sphere { <E, 0, 0>, 1 }`.
@@ -433,13 +409,9 @@ TEST(BuiltinFunctions, ErrorsPointAtTheCallOrArgument)
     expectError("#declare A = datetime(0, \"\");", "1:26", "empty format string");
 }
 
-TEST(BuiltinFunctions, GeometryQueriesAreReportedAsUnsupported)
+// trace, inside, min_extent and max_extent have their own tests (TraceTest.cpp).
+TEST(BuiltinFunctions, VturbulenceIsReportedAsUnsupported)
 {
-    expectError("#declare O = sphere { 0, 1 }\n#declare A = inside(O, <0, 0, 0>);", "2:14",
-                "inside needs ray intersection, not supported yet");
-    expectError("#declare A = trace(O, 0, x);", "1:14", "trace needs ray intersection");
-    expectError("#declare A = min_extent(O);", "1:14", "min_extent needs ray intersection");
-    expectError("#declare A = max_extent(O);", "1:14", "max_extent needs ray intersection");
     expectError("#declare A = vturbulence(2, 0.5, 6, <0, 0, 0>);", "1:14", "not supported yet");
 }
 

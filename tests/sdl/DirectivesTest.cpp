@@ -2,7 +2,7 @@
 // The directives that make SDL a language: #include, conditionals, loops, #switch, macros,
 // arrays, messages and the limits that stop runaway scenes. Expected behaviour was checked
 // against POV-Ray 3.7.0.10 where noted (`povray -D +W1 +H1` with #debug output).
-#include "sdl/Parse.h"
+#include "TestScene.h"
 
 #include <gtest/gtest.h>
 
@@ -15,30 +15,10 @@ using namespace osgPov;
 namespace
 {
 
-struct Result
+struct Result : sdltest::TestScene
 {
-    scene::SourceManager sources;
-    scene::CollectingSink sink;
-    std::optional<scene::Scene> scene;
+    using TestScene::TestScene;
 
-    std::string firstError() const
-    {
-        const scene::Diagnostic* d = sink.firstError();
-        return d ? scene::formatDiagnostic(sources, *d) : std::string();
-    }
-    /// The #debug lines, in order.
-    std::vector<std::string> debug() const
-    {
-        std::vector<std::string> out;
-        for (const scene::Diagnostic& d : sink.diagnostics())
-        {
-            if (d.severity == scene::Severity::Note && d.message.rfind("#debug: ", 0) == 0)
-            {
-                out.push_back(d.message.substr(8));
-            }
-        }
-        return out;
-    }
     /// The x of each sphere centre, a simple way to read values out of a scene.
     std::vector<double> sphereXs() const
     {
@@ -56,9 +36,7 @@ struct Result
 
 std::unique_ptr<Result> run(const std::string& text, sdl::ParseOptions options = {})
 {
-    auto r = std::make_unique<Result>();
-    r->scene = sdl::parseSceneText("test.pov", text, options, r->sources, r->sink);
-    return r;
+    return std::make_unique<Result>(text, options);
 }
 
 void expectSpheres(const std::string& text, const std::vector<double>& xs)
@@ -250,9 +228,7 @@ TEST(Directives, IncludeSearchesTheIncludingFilesFolderFirst)
         << "#include \"inner.inc\"\n#local L = 1; #declare Outer = Inner + 1;\n";
     std::ofstream(dir / "scene.pov") << "#include \"sub/outer.inc\"\nsphere { Outer*x, 1 }\n"
                                         "#ifdef (L) sphere { 99*x, 1 } #end\n";
-    auto r = std::make_unique<Result>();
-    r->scene =
-        sdl::parseSceneFile((dir / "scene.pov").string(), sdl::ParseOptions{}, r->sources, r->sink);
+    auto r = std::make_unique<Result>(sdltest::fromFile, (dir / "scene.pov").string());
     ASSERT_TRUE(r->scene) << r->firstError();
     EXPECT_EQ(r->sphereXs(), std::vector<double>{4.0}); // #local L stayed in outer.inc
 }
@@ -264,9 +240,7 @@ TEST(Directives, IncludeErrorsCarryTheIncludeTrail)
     fs::create_directories(dir);
     std::ofstream(dir / "bad.inc") << "\n#declare X = Nope;\n";
     std::ofstream(dir / "scene.pov") << "sphere { 0, 1 }\n#include \"bad.inc\"\n";
-    auto r = std::make_unique<Result>();
-    r->scene =
-        sdl::parseSceneFile((dir / "scene.pov").string(), sdl::ParseOptions{}, r->sources, r->sink);
+    auto r = std::make_unique<Result>(sdltest::fromFile, (dir / "scene.pov").string());
     EXPECT_FALSE(r->scene);
     const std::string text = r->firstError();
     EXPECT_NE(text.find("bad.inc:2:14: error: undeclared identifier 'Nope'"), std::string::npos)
@@ -351,7 +325,10 @@ TEST(Directives, DirectivesRunInsideADeclaredItemsBraces)
                  "object { U } sphere { 5*x, 1 }");
     ASSERT_TRUE(r->scene) << r->firstError();
     EXPECT_EQ(r->sphereXs(), (std::vector<double>{5}));
-    EXPECT_EQ(r->scene->unrendered.size(), 1u); // the union, kept generically
+    ASSERT_EQ(r->scene->objects.size(), 2u);
+    const auto& u = std::get<scene::Csg>(r->scene->objects[0].shape);
+    ASSERT_EQ(u.children->size(), 1u);
+    EXPECT_EQ(std::get<scene::Sphere>(u.children->at(0).shape).center.x, 2.0);
 }
 
 TEST(Directives, CachedLoopExpressionsFollowChangingTypes)
@@ -404,4 +381,15 @@ TEST(Directives, ADirectivesParenthesesEndItsValue)
     EXPECT_FALSE(r->scene); // the bare vector is no statement: the error is at the vector
     EXPECT_EQ(r->firstError().substr(0, 17), "test.pov:3:1: err");
     expectSpheres("#declare S = 2;\n#switch (S) #case (2) sphere { x, 1 } #end", {1});
+}
+
+TEST(Directives, LocalLandsInTheScopeItWasWrittenIn)
+{
+    // advanced/tracevines: the macro giving the value is still open when the value ends, since
+    // its body ends in an #if; POV-Ray still declares R in G, where #local was written.
+    expectSpheres("#macro F(A) #local Q = A + 1; #if (1) Q #end #end\n"
+                  "#macro G() #local R = F(1); sphere { R*x, 1 } #end\n"
+                  "G()\n"
+                  "#ifdef (R) sphere { 9*x, 1 } #end\n",
+                  {2});
 }

@@ -2,7 +2,8 @@
 // The generic grammar (sdl #3): statements without a typed scene model are kept as
 // scene::GenericItem trees with every value evaluated. Several snippets come from POV-Ray 3.7's
 // own sample scenes (the file is named above each).
-#include "sdl/Parse.h"
+#include "TestScene.h"
+
 #include "sdl/Token.h"
 
 #include "scene/Diagnostics.h"
@@ -19,34 +20,32 @@ using namespace osgPov;
 namespace
 {
 
-struct Parsed
+struct Parsed : sdltest::TestScene
 {
-    scene::SourceManager sources;
-    scene::CollectingSink sink;
-    std::optional<scene::Scene> scene;
+    explicit Parsed(const std::string& text) : TestScene(text, {}, "scene.pov") {}
 
-    explicit Parsed(std::string text)
+    /// The generic items, objects' first: an unrendered shape's item, or the untyped modifiers
+    /// of a typed object; then the other statements (fog, sky_sphere, ...).
+    std::vector<scene::GenericItemRef> items() const
     {
-        scene = sdl::parseSceneText("scene.pov", std::move(text), {}, sources, sink);
-    }
-
-    std::string diagnostics() const
-    {
-        std::string out;
-        for (const scene::Diagnostic& d : sink.diagnostics())
+        std::vector<scene::GenericItemRef> out;
+        for (const scene::Object& o : scene->objects)
         {
-            out += scene::formatDiagnostic(sources, d) + "\n";
+            if (const auto* u = std::get_if<scene::UnrenderedShape>(&o.shape))
+            {
+                out.push_back(u->item);
+            }
+            else if (o.unrendered)
+            {
+                out.push_back(o.unrendered);
+            }
         }
+        out.insert(out.end(), scene->unrendered.begin(), scene->unrendered.end());
         return out;
     }
 
-    std::string firstError() const
-    {
-        const scene::Diagnostic* d = sink.firstError();
-        return d ? scene::formatDiagnostic(sources, *d) : std::string("(no error)");
-    }
-
-    const scene::GenericItem& item(std::size_t i) const { return *scene->unrendered.at(i); }
+    /// The scene owns the item, so the reference outlives the vector.
+    const scene::GenericItem& item(std::size_t i) const { return *items().at(i); }
 };
 
 /// The nested block of `entry`, failing the test when it is none.
@@ -89,18 +88,19 @@ void expectError(const Parsed& p, const std::string& place, const std::string& i
 
 } // namespace
 
-TEST(GenericStatement, UnionKeepsChildrenAndModifiersInOrder)
+TEST(GenericStatement, GenericShapeKeepsEntriesAndModifiersInOrder)
 {
-    const Parsed p("union {\n"
-                   "  sphere { <0, 1, 0>, 0.5 }\n"
-                   "  cylinder { 0, y, 0.2 open }\n"
+    const Parsed p("blob {\n"
+                   "  sphere { <0, 1, 0>, 0.5, 1 }\n"
+                   "  cylinder { 0, y, 0.2, 1 }\n"
                    "  translate <1, 2, 3> hollow\n"
                    "}\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    EXPECT_TRUE(p.scene->objects.empty());
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    ASSERT_EQ(p.scene->objects.size(), 1u);
+    EXPECT_TRUE(p.scene->unrendered.empty());
+    ASSERT_EQ(p.items().size(), 1u);
     const scene::GenericItem& u = p.item(0);
-    EXPECT_EQ(u.keyword, "union");
+    EXPECT_EQ(u.keyword, "blob");
     EXPECT_FALSE(u.supplementsTyped);
     EXPECT_EQ(u.loc.line, 1u);
     EXPECT_EQ(u.loc.column, 1u);
@@ -110,37 +110,34 @@ TEST(GenericStatement, UnionKeepsChildrenAndModifiersInOrder)
     const scene::GenericItem& s = blockOf(u.entries[0]);
     ASSERT_EQ(s.entries.size(), 1u);
     EXPECT_EQ(s.entries[0].keyword, "");
-    ASSERT_EQ(s.entries[0].values.size(), 2u);
+    ASSERT_EQ(s.entries[0].values.size(), 3u);
     EXPECT_EQ(vectorAt(s.entries[0], 0)[1], 1.0);
     EXPECT_EQ(floatAt(s.entries[0], 1), 0.5);
     const scene::GenericItem& c = blockOf(u.entries[1]);
-    ASSERT_EQ(c.entries.size(), 2u);
-    EXPECT_EQ(c.entries[0].values.size(), 3u);
-    EXPECT_EQ(c.entries[1].keyword, "open");
-    EXPECT_TRUE(c.entries[1].values.empty());
+    ASSERT_EQ(c.entries.size(), 1u);
+    EXPECT_EQ(c.entries[0].values.size(), 4u);
     EXPECT_EQ(u.entries[2].keyword, "translate");
     EXPECT_EQ(vectorAt(u.entries[2], 0)[2], 3.0);
     EXPECT_EQ(u.entries[3].keyword, "hollow");
 }
 
-TEST(GenericStatement, DifferenceAndIntersectionNest)
+TEST(GenericStatement, GenericShapesNestInTypedCsg)
 {
     const Parsed p("difference { box { -1, 1 } intersection { sphere { 0, 1.2 } "
-                   "cylinder { -2*x, 2*x, 0.5 } } rotate y*45 }\n");
+                   "lathe { linear_spline 2, <1, 0>, <1, 1> } } rotate y*45 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& d = p.item(0);
-    EXPECT_EQ(d.keyword, "difference");
-    ASSERT_EQ(d.entries.size(), 3u);
-    EXPECT_EQ(d.entries[0].keyword, "box");
-    const scene::GenericItem& i = blockOf(d.entries[1]);
-    EXPECT_EQ(i.keyword, "intersection");
-    ASSERT_EQ(i.entries.size(), 2u);
-    const scene::GenericItem& cyl = blockOf(i.entries[1]);
-    EXPECT_EQ(vectorAt(cyl.entries[0], 0)[0], -2.0);
-    EXPECT_EQ(vectorAt(d.entries[2], 0)[1], 45.0);
+    ASSERT_EQ(p.scene->objects.size(), 1u);
+    const auto& d = std::get<scene::Csg>(p.scene->objects[0].shape);
+    EXPECT_EQ(d.kind, scene::CsgKind::Difference);
+    ASSERT_EQ(d.children->size(), 2u);
+    const auto& i = std::get<scene::Csg>(d.children->at(1).shape);
+    EXPECT_EQ(i.kind, scene::CsgKind::Intersection);
+    ASSERT_EQ(i.children->size(), 2u);
+    const auto& lathe = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
+    EXPECT_EQ(lathe.item->keyword, "lathe");
+    EXPECT_EQ(vectorAt(lathe.item->entries.at(1), 1)[0], 1.0);
 }
 
-// objects/mesh2.pov
 TEST(GenericStatement, Mesh2FromSampleScene)
 {
     const Parsed p("mesh2{\n"
@@ -241,7 +238,7 @@ TEST(GenericStatement, DeclaredFunctionKeepsItsParameters)
     const Parsed p("#declare F = function(a, b) { a * b + max(a, 0) }\n"
                    "isosurface { function { F(x, y) } }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    ASSERT_EQ(p.items().size(), 1u);
 }
 
 // subsurface/subsurface.pov and qtvr/qtvrpanorama.pov
@@ -334,7 +331,7 @@ TEST(GenericStatement, TypedObjectKeepsRenderingWithUntypedModifiers)
     const scene::Object& o = p.scene->objects[0];
     EXPECT_EQ(o.texture.pigment.color.rgb.r, 1.0);
     EXPECT_DOUBLE_EQ(o.transform.point(glm::dvec3(0.0)).x, 1.0);
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    ASSERT_EQ(p.items().size(), 1u);
     const scene::GenericItem& rest = p.item(0);
     EXPECT_TRUE(rest.supplementsTyped);
     EXPECT_EQ(rest.keyword, "sphere");
@@ -369,59 +366,55 @@ TEST(GenericStatement, DeclaredTypedObjectWithUntypedModifiers)
                    "object { Glass scale 2 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
     ASSERT_EQ(p.scene->objects.size(), 1u);
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    ASSERT_EQ(p.items().size(), 1u);
     EXPECT_TRUE(p.item(0).supplementsTyped);
     EXPECT_EQ(p.item(0).entries.at(0).keyword, "interior");
 }
 
-TEST(GenericStatement, DeclaredGenericItemsAreCopiedAndExtended)
+TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
 {
-    if (sdl::lookupKeyword("normal") == sdl::Keyword::None)
-    {
-        GTEST_SKIP() << "'normal' is not a keyword yet (Keywords.def is being completed)";
-    }
-    const Parsed p("#declare C = cylinder { 0, y, 0.5 open }\n"
+    const Parsed p("#declare C = lathe { linear_spline 2, <1, 0>, <1, 1> }\n"
                    "#declare N = normal { bumps 0.4 }\n"
                    "#declare P = pigment { rgb <0, 1, 0> }\n"
                    "object { C translate x normal { N } pigment { P } }\n"
                    "object { C }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->unrendered.size(), 2u);
-    const scene::GenericItem& moved = p.item(0);
-    EXPECT_EQ(moved.keyword, "cylinder");
+    ASSERT_EQ(p.scene->objects.size(), 2u);
+    const scene::Object& moved = p.scene->objects[0];
     EXPECT_EQ(moved.loc.line, 4u);
-    ASSERT_EQ(moved.entries.size(), 5u);
-    EXPECT_EQ(moved.entries[2].keyword, "translate");
-    const scene::GenericItem& normal = blockOf(moved.entries[3]);
+    const auto& lathe = std::get<scene::UnrenderedShape>(moved.shape);
+    EXPECT_EQ(lathe.item->keyword, "lathe");
+    EXPECT_EQ(lathe.item->entries.size(), 2u); // the declared item itself is unchanged
+    EXPECT_DOUBLE_EQ(moved.transform.point(glm::dvec3(0.0)).x, 1.0);
+    EXPECT_EQ(moved.texture.pigment.color.rgb.g, 1.0);
+    ASSERT_TRUE(moved.unrendered);
+    ASSERT_EQ(moved.unrendered->entries.size(), 1u);
+    const scene::GenericItem& normal = blockOf(moved.unrendered->entries[0]);
     ASSERT_EQ(normal.entries.size(), 1u);
     const auto* declared = std::get_if<scene::GenericItemRef>(&normal.entries[0].values.at(0));
     ASSERT_NE(declared, nullptr);
     EXPECT_EQ((*declared)->keyword, "normal");
-    const scene::GenericItem& pigment = blockOf(moved.entries[4]);
-    const auto* typed =
-        std::get_if<std::shared_ptr<const scene::Pigment>>(&pigment.entries.at(0).values.at(0));
-    ASSERT_NE(typed, nullptr);
-    EXPECT_EQ((*typed)->color.rgb.g, 1.0);
-    EXPECT_EQ(p.item(1).entries.size(), 2u); // the declared item itself is unchanged
+    const scene::Object& plain = p.scene->objects[1];
+    EXPECT_EQ(std::get<scene::UnrenderedShape>(plain.shape).item, lathe.item); // shared
+    EXPECT_FALSE(plain.unrendered);
 }
 
-TEST(GenericStatement, TypedObjectsInsideCsgAreReferencedByValue)
+TEST(GenericStatement, TypedObjectsInsideCsgAreCopiedWithTheirModifiers)
 {
     const Parsed p("#declare S = sphere { 0, 1 }\n"
                    "union { object { S } object { S translate x } }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
-    const scene::GenericItem& u = p.item(0);
-    ASSERT_EQ(u.entries.size(), 2u);
-    const scene::GenericItem& second = blockOf(u.entries[1]);
-    EXPECT_EQ(second.keyword, "object");
-    EXPECT_NE(second.entries.size(), 0u);
+    ASSERT_EQ(p.scene->objects.size(), 1u);
+    const auto& u = std::get<scene::Csg>(p.scene->objects[0].shape);
+    ASSERT_EQ(u.children->size(), 2u);
+    EXPECT_TRUE(u.children->at(0).transform.isIdentity());
+    EXPECT_DOUBLE_EQ(u.children->at(1).transform.point(glm::dvec3(0.0)).x, 1.0);
 }
 
 TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
 {
     const Parsed p("#declare T = texture { pigment { rgb 1 } finish { phong 1 } }\n"
-                   "torus { 1, 0.25\n"
+                   "superellipsoid { <1, 0.25>\n"
                    "  texture { T }\n"
                    "  texture { pigment { checker color rgb 1 color rgbt <0, 0, 0, 1> "
                    "scale 0.1 } }\n"
@@ -430,17 +423,17 @@ TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
                    "conserve_energy } }\n"
                    "}\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& torus = p.item(0);
-    ASSERT_EQ(torus.entries.size(), 4u);
-    const scene::GenericItem& first = blockOf(torus.entries[1]);
+    const scene::GenericItem& shape = p.item(0);
+    ASSERT_EQ(shape.entries.size(), 4u);
+    const scene::GenericItem& first = blockOf(shape.entries[1]);
     EXPECT_TRUE(std::holds_alternative<std::shared_ptr<const scene::Texture>>(
         first.entries.at(0).values.at(0)));
-    const scene::GenericItem& checker = blockOf(blockOf(torus.entries[2]).entries.at(0));
+    const scene::GenericItem& checker = blockOf(blockOf(shape.entries[2]).entries.at(0));
     ASSERT_EQ(checker.entries.size(), 4u);
     EXPECT_EQ(checker.entries[0].keyword, "checker");
     EXPECT_EQ(checker.entries[2].keyword, "color");
     EXPECT_EQ(vectorAt(checker.entries[2], 0)[4], 1.0);
-    const scene::GenericItem& third = blockOf(torus.entries[3]);
+    const scene::GenericItem& third = blockOf(shape.entries[3]);
     const scene::GenericItem& finish = blockOf(*third.find("finish"));
     const scene::GenericItem& reflection = blockOf(finish.entries.at(0));
     EXPECT_EQ(reflection.entries.at(0).values.size(), 2u);
@@ -469,7 +462,7 @@ TEST(GenericStatement, HeightFieldJuliaAndBicubicPatch)
                    "bicubic_patch { type 1 flatness 0.01 u_steps 4 v_steps 4\n"
                    "  <0, 0, 2>, <1, 0, 0>, <2, 0, 0>, <3, 0, -2> }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->unrendered.size(), 3u);
+    ASSERT_EQ(p.items().size(), 3u);
     EXPECT_EQ(stringAt(*p.item(0).find("png"), 0), "plasma3.png");
     EXPECT_EQ(vectorAt(p.item(1).entries.at(0), 0).size, 4);
     const scene::GenericItem& patch = p.item(2);
@@ -524,7 +517,7 @@ TEST(GenericStatement, SampleSceneQuirks)
 
 TEST(GenericStatement, DirectivesRunInsideGenericBlocks)
 {
-    const Parsed p("union { sphere { 0, 1 }\n#declare R = 2;\n sphere { 0, R } }\n");
+    const Parsed p("blob { sphere { 0, 1, 1 }\n#declare R = 2;\n sphere { 0, R, 1 } }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
     const scene::GenericItem& second = blockOf(p.item(0).entries.at(1));
     EXPECT_EQ(floatAt(second.entries.at(0), 1), 2.0);

@@ -2,6 +2,11 @@
 # The builder: scene model -> OSG graph, with osgPovMaterial's StateSets.
 add_library(osgPov_builder STATIC
     CameraMatrices.cpp
+    CsgMesh.cpp
     SceneBuilder.cpp
-    ShapeGeometry.cpp)
+    ShapeGeometry.cpp
+    Tessellate.cpp)
 target_link_libraries(osgPov_builder PUBLIC osgPov_scene osgPovMaterial osgPov_osg)
+# CGAL (header-only) computes the exact CSG booleans; only CsgMesh.cpp includes it.
+find_package(CGAL REQUIRED)
+target_link_libraries(osgPov_builder PRIVATE CGAL::CGAL)

@@ -2,6 +2,7 @@
 #include "SceneBuilder.h"
 
 #include "Convert.h"
+#include "CsgMesh.h"
 #include "scene/OutputEncoding.h"
 
 #include <osg/Geode>
@@ -26,45 +27,6 @@ template <class... Ts> struct Overloaded : Ts...
 };
 template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
-/// A sphere around every finite object (infinite planes are left out), in world space.
-void finiteBounds(const scene::Scene& scene, glm::dvec3& center, double& radius)
-{
-    glm::dvec3 lo(std::numeric_limits<double>::max());
-    glm::dvec3 hi(-std::numeric_limits<double>::max());
-    auto add = [&](const scene::Transform& t, const glm::dvec3& a, const glm::dvec3& b)
-    {
-        for (int i = 0; i < 8; ++i)
-        {
-            const glm::dvec3 corner(i & 1 ? b.x : a.x, i & 2 ? b.y : a.y, i & 4 ? b.z : a.z);
-            const glm::dvec3 p = t.point(corner);
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-    };
-    for (const scene::Object& o : scene.objects)
-    {
-        std::visit(Overloaded{[&](const scene::Sphere& s) {
-                                  add(o.transform, s.center - glm::dvec3(s.radius),
-                                      s.center + glm::dvec3(s.radius));
-                              },
-                              [&](const scene::Box& b) { add(o.transform, b.corner1, b.corner2); },
-                              [&](const scene::Plane& p)
-                              {
-                                  const glm::dvec3 point = p.normal * p.distance;
-                                  add(o.transform, point, point);
-                              }},
-                   o.shape);
-    }
-    if (lo.x > hi.x)
-    {
-        center = glm::dvec3(0.0);
-        radius = 1.0;
-        return;
-    }
-    center = 0.5 * (lo + hi);
-    radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
-}
-
 } // namespace
 
 SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& diagnostics)
@@ -75,6 +37,9 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
+    _csgDeadline = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(_options.csgSeconds));
     const scene::OutputEncoding encoding = scene::outputEncodingFor(scene);
 
     osgPovMaterial::SceneShading shading;
@@ -101,7 +66,10 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
 
     for (const scene::Object& object : scene.objects)
     {
-        result.root->addChild(createObject(object));
+        if (osg::ref_ptr<osg::Node> node = createObject(object, nullptr))
+        {
+            result.root->addChild(node.get());
+        }
     }
     // One warning per keyword the scene model has no typed form for yet (sdl #3).
     for (const scene::GenericItemRef& item : scene.unrendered)
@@ -116,7 +84,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             warnNotRendered(item->keyword + " " + entry.keyword, entry.loc);
         }
     }
-    result.camera = createCamera(scene);
+    result.camera = createCamera(scene, *result.root);
     result.triangles = _triangles;
     result.lights = static_cast<unsigned>(scene.lights.size());
 
@@ -126,18 +94,22 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     return result;
 }
 
-CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene)
+CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::Node& root)
 {
     const scene::CameraRays rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
-    glm::dvec3 center;
-    double radius = 1.0;
-    finiteBounds(scene, center, radius);
+    // What was built is what the near and far planes must hold (planes count with the small
+    // box at their centre point).
+    const osg::BoundingSphere bound = root.getBound();
+    const glm::dvec3 center =
+        bound.valid() ? glm::dvec3(bound.center().x(), bound.center().y(), bound.center().z())
+                      : glm::dvec3(0.0);
+    const double radius = bound.valid() ? std::max(double(bound.radius()), 1e-6) : 1.0;
     const double nearDistance = chooseNearDistance(rays, center, radius);
     const double farDistance = glm::length(center - rays.location) + radius * 1e3;
     return cameraMatrices(rays, nearDistance, farDistance);
 }
 
-void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped)
+void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifiersOnly)
 {
     if (!untyped)
     {
@@ -145,26 +117,133 @@ void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped)
     }
     for (const scene::GenericEntry& entry : untyped->entries)
     {
-        if (!entry.keyword.empty())
+        // The modifiers of an unrendered shape: only those it would share with typed shapes.
+        const bool modifier = entry.keyword == "interior" || entry.keyword == "normal" ||
+                              entry.keyword == "photons" || entry.keyword == "material";
+        if (!entry.keyword.empty() && (!modifiersOnly || modifier))
         {
             warnNotRendered(untyped->keyword + " " + entry.keyword, entry.loc);
         }
     }
 }
 
-osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object)
+osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
+                                                   const scene::Texture* inherited)
 {
-    warnUntyped(object.texture.unrendered);
-    warnUntyped(object.texture.pigment.unrendered);
-    warnUntyped(object.texture.finish.unrendered);
-    const scene::Color& pigment = object.texture.pigment.color;
-    if (pigment.filter != 0.0 || pigment.transmit != 0.0)
+    if (object.noImage)
     {
-        warnNotRendered("transparency (filter/transmit) of what lies behind", object.loc);
+        return nullptr; // camera rays pass through it (it would still cast shadows, #6)
     }
+    warnUntyped(object.unrendered);
+    // Inside CSG, a child without a texture of its own wears its parent's.
+    const scene::Texture& texture = object.textured || !inherited ? object.texture : *inherited;
+    osg::ref_ptr<osg::Node> node;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        // `object { Declared }` instances of one CSG share its children: build them once per
+        // texture they inherit, in the CSG's own coordinates, and share the node.
+        bool cached = false;
+        for (const SharedCsg& shared : _csgs)
+        {
+            if (shared.children == csg->children.get() && shared.texture == texture)
+            {
+                node = shared.node;
+                cached = true;
+                break;
+            }
+        }
+        if (!cached)
+        {
+            node = csg->kind == scene::CsgKind::Union || csg->kind == scene::CsgKind::Merge
+                       ? createGroup(object, *csg, texture)
+                       : createSolidCsg(object, texture);
+            _csgs.push_back({csg->children.get(), texture, node});
+        }
+    }
+    else if (const auto* unrendered = std::get_if<scene::UnrenderedShape>(&object.shape))
+    {
+        warnNotRendered(unrendered->item->keyword, object.loc);
+        warnUntyped(unrendered->item, true);
+        return nullptr;
+    }
+    else
+    {
+        node = createLeaf(object, texture);
+    }
+    if (!node)
+    {
+        return nullptr;
+    }
+    if (object.transform.isIdentity())
+    {
+        return node;
+    }
+    osg::ref_ptr<osg::MatrixTransform> transform =
+        new osg::MatrixTransform(toOsg(object.transform.matrix));
+    transform->addChild(node.get());
+    if (!node->getCullingActive())
+    {
+        transform->setCullingActive(false);
+    }
+    return transform;
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createGroup(const scene::Object& object,
+                                                  const scene::Csg& csg,
+                                                  const scene::Texture& texture)
+{
+    osg::ref_ptr<osg::Group> group = new osg::Group;
+    group->setName(scene::shapeKeyword(object.shape));
+    for (const scene::Object& child : *csg.children)
+    {
+        if (osg::ref_ptr<osg::Node> node = createObject(child, &texture))
+        {
+            group->addChild(node.get());
+            if (!node->getCullingActive())
+            {
+                group->setCullingActive(false);
+            }
+        }
+    }
+    return group;
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object,
+                                                     const scene::Texture& texture)
+{
+    const CsgResult csg = evaluateCsg(object, texture, _options.tessellation, _csgDeadline);
+    for (const auto& [feature, loc] : csg.problems)
+    {
+        warnNotRendered(feature, loc);
+    }
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->setName(scene::shapeKeyword(object.shape));
+    for (const CsgPart& part : csg.parts)
+    {
+        if (part.mesh.triangles.empty())
+        {
+            continue;
+        }
+        osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
+        _triangles += countTriangles(*geometry);
+        geometry->setStateSet(
+            _materials->getOrCreateMaterialStateSet(createMaterial(*part.object, *part.texture)));
+        geode->addDrawable(geometry.get());
+    }
+    return geode->getNumDrawables() > 0 ? geode : nullptr;
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
+                                                 const scene::Texture& texture)
+{
     osg::ref_ptr<osg::Geometry> geometry = createShape(object.shape);
+    if (!geometry)
+    {
+        warnNotRendered(std::string("degenerate ") + scene::shapeKeyword(object.shape), object.loc);
+        return nullptr;
+    }
     _triangles += countTriangles(*geometry);
-    geometry->setStateSet(_materials->getOrCreateMaterialStateSet(createMaterial(object)));
+    geometry->setStateSet(_materials->getOrCreateMaterialStateSet(createMaterial(object, texture)));
 
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->addDrawable(geometry.get());
@@ -176,32 +255,34 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object)
     {
         geode->setCullingActive(false);
     }
-    if (object.transform.isIdentity())
-    {
-        return geode;
-    }
-    osg::ref_ptr<osg::MatrixTransform> transform =
-        new osg::MatrixTransform(toOsg(object.transform.matrix));
-    transform->addChild(geode.get());
-    if (!geode->getCullingActive())
-    {
-        transform->setCullingActive(false);
-    }
-    return transform;
+    return geode;
 }
 
 osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape)
 {
-    return std::visit(Overloaded{[&](const scene::Sphere& s)
-                                 { return createSphereGeometry(s, _options.tessellation); },
-                                 [&](const scene::Box& b) { return createBoxGeometry(b); },
-                                 [&](const scene::Plane& p) { return createPlaneGeometry(p); }},
-                      shape);
+    if (const auto* plane = std::get_if<scene::Plane>(&shape))
+    {
+        return createPlaneGeometry(*plane);
+    }
+    const TriangleMesh mesh = tessellate(shape, _options.tessellation);
+    if (mesh.triangles.empty())
+    {
+        return nullptr;
+    }
+    return createMeshGeometry(mesh);
 }
 
-osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object& object)
+osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object& object,
+                                                            const scene::Texture& t)
 {
-    const scene::Texture& t = object.texture;
+    warnUntyped(t.unrendered);
+    warnUntyped(t.pigment.unrendered);
+    warnUntyped(t.finish.unrendered);
+    const scene::Color& pigment = t.pigment.color;
+    if (pigment.filter != 0.0 || pigment.transmit != 0.0)
+    {
+        warnNotRendered("transparency (filter/transmit) of what lies behind", object.loc);
+    }
     osgPovMaterial::MaterialParams m;
     m.pigment = toOsg(t.pigment.color.rgb);
     m.filter = static_cast<float>(t.pigment.color.filter);

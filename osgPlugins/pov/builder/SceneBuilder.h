@@ -11,8 +11,10 @@
 #include <osg/ClearNode>
 #include <osg/ref_ptr>
 
+#include <chrono>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace osgPov::builder
 {
@@ -24,6 +26,9 @@ struct BuildOptions
     /// The viewport POV-Ray's camera is matched to (only its shape matters, see CameraMatrices).
     int imageWidth = 320;
     int imageHeight = 240;
+    /// The CSG booleans of one build stop after this long (the rest is drawn approximately,
+    /// with a warning): an upper bound on the build time of any scene.
+    double csgSeconds = 30.0;
 };
 
 /// What a build produces: the graph, which carries its own programs, uniforms, lights and
@@ -47,18 +52,44 @@ public:
     BuildResult build(const scene::Scene& scene);
 
 protected:
-    virtual osg::ref_ptr<osg::Node> createObject(const scene::Object& object);
+    /// One object and what it contains; nullptr when nothing of it is drawn. `inherited` is
+    /// the texture of the CSG it is part of, for children without one.
+    virtual osg::ref_ptr<osg::Node> createObject(const scene::Object& object,
+                                                 const scene::Texture* inherited);
+    /// Union and merge: a group of the children (merge drops the inner surfaces, which only
+    /// show through transparency, #5).
+    virtual osg::ref_ptr<osg::Node> createGroup(const scene::Object& object, const scene::Csg& csg,
+                                                const scene::Texture& texture);
+    /// Intersection and difference: exact mesh booleans (CsgMesh), a drawable per child.
+    virtual osg::ref_ptr<osg::Node> createSolidCsg(const scene::Object& object,
+                                                   const scene::Texture& texture);
+    virtual osg::ref_ptr<osg::Node> createLeaf(const scene::Object& object,
+                                               const scene::Texture& texture);
+    /// The geometry of a sphere, box, plane ...; nullptr for a degenerate one.
     virtual osg::ref_ptr<osg::Geometry> createShape(const scene::Shape& shape);
-    virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object);
+    virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object,
+                                                          const scene::Texture& texture);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
 
     /// Warns once per feature the renderer does not show yet, at the first place it is used.
     void warnNotRendered(const std::string& feature, const scene::SourceLoc& loc);
-    /// One warning per keyword of an untyped part of a texture.
-    void warnUntyped(const scene::GenericItemRef& untyped);
+    /// One warning per keyword of an untyped part of a texture or object (`modifiersOnly`: the
+    /// entries of an unrendered shape that would matter to typed shapes, too).
+    void warnUntyped(const scene::GenericItemRef& untyped, bool modifiersOnly = false);
 
 private:
-    CameraMatrices createCamera(const scene::Scene& scene);
+    CameraMatrices createCamera(const scene::Scene& scene, const osg::Node& root);
+
+    /// A built CSG (null when nothing of it is drawn), for the instances that share its
+    /// children and texture.
+    struct SharedCsg
+    {
+        const void* children;
+        scene::Texture texture;
+        osg::ref_ptr<osg::Node> node;
+    };
+    std::vector<SharedCsg> _csgs;
+    std::chrono::steady_clock::time_point _csgDeadline;
 
     BuildOptions _options;
     scene::DiagnosticSink& _diagnostics;

@@ -7,7 +7,6 @@
 
 #include <osg/PrimitiveSet>
 
-#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -50,80 +49,22 @@ osg::ref_ptr<osg::Geometry> makeGeometry(osg::Array* vertices, osg::Vec3Array* n
 
 } // namespace
 
-osg::ref_ptr<osg::Geometry> createSphereGeometry(const scene::Sphere& sphere,
-                                                 const Tessellation& tessellation)
+osg::ref_ptr<osg::Geometry> createMeshGeometry(const TriangleMesh& mesh)
 {
-    const int segments = std::max(8, tessellation.sphereSegments);
-    const int rings = std::max(4, segments / 2);
     osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
     osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
-    vertices->reserve(static_cast<std::size_t>((rings + 1) * (segments + 1)));
-    normals->reserve(vertices->capacity());
-    for (int r = 0; r <= rings; ++r)
+    vertices->reserve(mesh.positions.size());
+    normals->reserve(mesh.normals.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
     {
-        const double theta = M_PI * r / rings; // from +y down to −y
-        for (int s = 0; s <= segments; ++s)
-        {
-            const double phi = 2.0 * M_PI * s / segments;
-            const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
-                               std::sin(theta) * std::sin(phi));
-            vertices->push_back(toOsg(sphere.center + sphere.radius * n));
-            normals->push_back(toOsg(n));
-        }
+        vertices->push_back(toOsg(mesh.positions[i]));
+        normals->push_back(toOsg(mesh.normals[i]));
     }
     osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
-    const unsigned stride = static_cast<unsigned>(segments + 1);
-    for (int r = 0; r < rings; ++r)
+    triangles->reserve(mesh.triangles.size() * 3);
+    for (const auto& t : mesh.triangles)
     {
-        for (int s = 0; s < segments; ++s)
-        {
-            const unsigned a = static_cast<unsigned>(r) * stride + static_cast<unsigned>(s);
-            const unsigned b = a + stride;
-            if (r > 0) // the top ring's first triangle would be degenerate at the pole
-            {
-                addIndices(*triangles, {a, b, a + 1});
-            }
-            if (r < rings - 1)
-            {
-                addIndices(*triangles, {a + 1, b, b + 1});
-            }
-        }
-    }
-    return makeGeometry(vertices.get(), normals.get(), triangles.get());
-}
-
-osg::ref_ptr<osg::Geometry> createBoxGeometry(const scene::Box& box)
-{
-    const glm::dvec3 lo = glm::min(box.corner1, box.corner2);
-    const glm::dvec3 hi = glm::max(box.corner1, box.corner2);
-    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
-    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
-    // One quad per face: the axis it faces, and whether it is the high side.
-    for (int axis = 0; axis < 3; ++axis)
-    {
-        for (int side = 0; side < 2; ++side)
-        {
-            const int u = (axis + 1) % 3;
-            const int v = (axis + 2) % 3;
-            glm::dvec3 n(0.0);
-            n[axis] = side ? 1.0 : -1.0;
-            const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-            for (const auto& c : corners)
-            {
-                glm::dvec3 p;
-                p[axis] = side ? hi[axis] : lo[axis];
-                p[u] = c[0] ? hi[u] : lo[u];
-                p[v] = c[1] ? hi[v] : lo[v];
-                vertices->push_back(toOsg(p));
-                normals->push_back(toOsg(n));
-            }
-        }
-    }
-    osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
-    for (unsigned face = 0; face < 6; ++face)
-    {
-        const unsigned b = face * 4;
-        addIndices(*triangles, {b, b + 1, b + 2, b, b + 2, b + 3});
+        addIndices(*triangles, {t[0], t[1], t[2]});
     }
     return makeGeometry(vertices.get(), normals.get(), triangles.get());
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "Tessellate.h"
+
 #include "scene/Object.h"
 
 #include <osgPovMaterial/MaterialLibrary>
@@ -11,18 +13,8 @@
 namespace osgPov::builder
 {
 
-/// How finely curved shapes are tessellated.
-struct Tessellation
-{
-    /// Segments around a sphere's equator; half as many rings pole to pole. 96 keeps the
-    /// silhouette within r·5.4e-4 of the true sphere.
-    int sphereSegments = 96;
-};
-
-/// Triangles with per-vertex normals, in the shape's own (object) coordinates.
-osg::ref_ptr<osg::Geometry> createSphereGeometry(const scene::Sphere& sphere,
-                                                 const Tessellation& tessellation);
-osg::ref_ptr<osg::Geometry> createBoxGeometry(const scene::Box& box);
+/// A tessellated shape as drawable geometry (float positions and normals, indexed triangles).
+osg::ref_ptr<osg::Geometry> createMeshGeometry(const TriangleMesh& mesh);
 /// An infinite plane: a fan around one point of the plane with four vertices at infinity
 /// (w = 0), so it reaches the horizon exactly. The w values are vertex attribute
 /// `vertexWAttribute`; draw it under a StateSet with the define POV_VERTEX_W. Its bound is a

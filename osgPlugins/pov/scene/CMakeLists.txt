@@ -4,9 +4,13 @@ add_library(osgPov_scene STATIC
     Camera.cpp
     Diagnostics.cpp
     GenericItem.cpp
+    Intersect.cpp
     Math.cpp
+    Object.cpp
+    ObjectBounds.cpp
     NumberText.cpp
     OutputEncoding.cpp
+    Polynomial.cpp
     SourceManager.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(osgPov_scene PUBLIC glm::glm)

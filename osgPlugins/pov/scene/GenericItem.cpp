@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "GenericItem.h"
 
-#include "Object.h"
-
 namespace osgPov::scene
 {
 
@@ -26,17 +24,6 @@ const GenericEntry* GenericItem::find(std::string_view name) const
         }
     }
     return nullptr;
-}
-
-const Object* GenericItem::typedBase() const
-{
-    if (keyword != "object" || entries.empty() || !entries.front().keyword.empty() ||
-        entries.front().values.size() != 1)
-    {
-        return nullptr;
-    }
-    const auto* object = std::get_if<std::shared_ptr<const Object>>(&entries.front().values[0]);
-    return object ? object->get() : nullptr;
 }
 
 } // namespace osgPov::scene

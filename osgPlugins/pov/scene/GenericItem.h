@@ -66,15 +66,13 @@ struct GenericItem
     std::string text;
     std::vector<std::string> parameters;
     /// Only the parts of a typed statement that have no typed form (`sphere { ... normal {...} }`,
-    /// `global_settings { radiosity {...} }`): the typed part is in Scene::objects, lights,
+    /// `global_settings { radiosity {...} }`): the typed part is the object, or Scene's lights,
     /// camera or globals. Otherwise the whole statement is here.
     bool supplementsTyped = false;
     SourceLoc loc;
 
     /// The first entry with `keyword`; nullptr when there is none.
     const GenericEntry* find(std::string_view keyword) const;
-    /// `object { S ... }` of a declared typed object S: S; nullptr otherwise.
-    const Object* typedBase() const;
 };
 
 } // namespace osgPov::scene

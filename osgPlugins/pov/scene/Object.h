@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "GenericItem.h"
 #include "Math.h"
 #include "SourceManager.h"
 #include "Texture.h"
 
 #include <glm/vec3.hpp>
 
+#include <array>
+#include <memory>
 #include <variant>
+#include <vector>
 
 namespace osgPov::scene
 {
+
+struct Object;
 
 /// `sphere { <center>, radius }`
 struct Sphere
@@ -26,16 +32,88 @@ struct Box
     glm::dvec3 corner2{1.0};
 };
 
-/// `plane { <n>, d }`: the points p with p·n = d. Stored as POV-Ray stores it: the normal made
-/// unit length and the distance divided by |n|, so p·normal = distance.
+/// `plane { <n>, d }`: the points p with p·n/|n| = d, i.e. d is measured along the unit normal
+/// (POV-Ray renders `plane { <0, 2, 0>, 1 }` exactly as `plane { y, 1 }`). Stored with the
+/// normal made unit length, so p·normal = distance.
 struct Plane
 {
     glm::dvec3 normal{0.0, 1.0, 0.0};
     double distance = 0.0;
 };
 
+/// `cylinder { <base>, <cap>, radius [open] }`: `open` drops the two end discs.
+struct Cylinder
+{
+    glm::dvec3 base{0.0};
+    glm::dvec3 cap{0.0, 1.0, 0.0};
+    double radius = 1.0;
+    bool open = false;
+};
+
+/// `cone { <base>, base_radius, <cap>, cap_radius [open] }`: either radius may be 0.
+struct Cone
+{
+    glm::dvec3 base{0.0};
+    double baseRadius = 1.0;
+    glm::dvec3 cap{0.0, 1.0, 0.0};
+    double capRadius = 0.0;
+    bool open = false;
+};
+
+/// `torus { major, minor }`: around the y axis, its centre circle in the x-z plane.
+struct Torus
+{
+    double major = 1.0;
+    double minor = 0.25;
+};
+
+/// `disc { <center>, <normal>, radius [, hole_radius] }`: an infinitely thin annulus.
+struct Disc
+{
+    glm::dvec3 center{0.0};
+    glm::dvec3 normal{0.0, 1.0, 0.0}; // unit length
+    double radius = 1.0;
+    double holeRadius = 0.0;
+};
+
+/// `triangle { p0, p1, p2 }` and `smooth_triangle { p0, n0, p1, n1, p2, n2 }`: a triangle
+/// has no normals of its own (`smooth` false), a smooth one interpolates the three given.
+struct Triangle
+{
+    std::array<glm::dvec3, 3> points{};
+    std::array<glm::dvec3, 3> normals{}; // unit length; meaningful only when `smooth`
+    bool smooth = false;
+};
+
+/// The four CSG operations. Union is a group; merge a union without the inner surfaces;
+/// intersection keeps what lies inside every child; difference the first child less the rest.
+enum class CsgKind
+{
+    Union,
+    Merge,
+    Intersection,
+    Difference
+};
+
+/// `union | merge | intersection | difference { OBJECT... modifiers }`. The children are
+/// immutable and shared: `object { Declared }` copies a pointer, and the builder draws shared
+/// children from one geometry.
+struct Csg
+{
+    CsgKind kind = CsgKind::Union;
+    std::shared_ptr<const std::vector<Object>> children;
+};
+
+/// A shape without a typed form yet (text, isosurface, lathe, ...), kept as written so the
+/// builder can say "not rendered yet" and the writer can still export it.
+struct UnrenderedShape
+{
+    GenericItemRef item;
+};
+
 /// The closed set of shapes: std::visit makes every layer handle each one.
-using Shape = std::variant<Sphere, Box, Plane>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Csg, UnrenderedShape>;
 
 /// A finite or infinite object with its texture and transform, in POV-Ray's coordinates.
 struct Object
@@ -44,9 +122,22 @@ struct Object
     Texture texture;
     /// Object space → world space, in the order the modifiers were written.
     Transform transform;
+    /// A pigment, finish or texture was written on this object: inside CSG, a child without one
+    /// takes its parent's texture, as in POV-Ray.
+    bool textured = false;
     bool noShadow = false;
+    bool noImage = false;
+    bool noReflection = false;
     bool doubleIlluminate = false;
+    /// `inverse`: inside and outside swap (it matters to CSG only).
+    bool inverse = false;
+    /// The modifiers with no typed form yet (interior, normal, photons ...), in order; null when
+    /// there are none.
+    GenericItemRef unrendered;
     SourceLoc loc;
 };
+
+/// The keyword that writes the shape: "sphere", "union", ... (the item's own for unrendered).
+const char* shapeKeyword(const Shape& shape);
 
 } // namespace osgPov::scene

@@ -40,8 +40,9 @@ struct Scene
     std::vector<LightSource> lights;
     std::vector<Object> objects;
     Color background; // black by default
-    /// What has no typed form yet, in the order written: whole statements (union, mesh2, fog,
-    /// ...) and the untyped parts of typed ones (GenericItem::supplementsTyped).
+    /// Statements other than objects that have no typed form yet, in the order written (fog,
+    /// sky_sphere, ...), and the untyped parts of typed ones (GenericItem::supplementsTyped).
+    /// An object's untyped parts stay with it (Object::unrendered, UnrenderedShape).
     std::vector<GenericItemRef> unrendered;
 };
 

@@ -14,9 +14,11 @@ add_library(osgPov_sdl STATIC
     ParserFunctions.cpp
     ParserExpressions.cpp
     ParserGeneric.cpp
+    ParserGeometry.cpp
     ParserControl.cpp
     ParserMacros.cpp
     ParserObjects.cpp
+    ParserShapes.cpp
     ParserStatements.cpp
     ParserTextures.cpp
     SymbolTable.cpp

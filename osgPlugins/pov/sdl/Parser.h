@@ -200,12 +200,18 @@ private:
     scene::GenericValue parseGenericValue();
     scene::GenericValue toGenericValue(const Value& value, const scene::SourceLoc& loc);
     // ... and their use by objects and typed statements (ParserObjects.cpp, ParserStatements.cpp)
-    /// Any object: a scene::Object when all of it has a typed form, else an ItemRef.
+    /// Any object (a scene::Object, an UnrenderedShape for shapes without a typed form), or
+    /// an ItemRef for the other generic statements (fog, sky_sphere, ...).
     Value parseObject();
     /// object { (IDENTIFIER | OBJECT) OBJECT_MODIFIERS }
     Value parseObjectReference();
-    /// Typed modifiers edit `object`; the others are kept, in order, in `untyped`.
-    void parseMixedObjectModifiers(scene::Object& object, scene::GenericItem& untyped);
+    /// union, merge, intersection, difference { OBJECT... OBJECT_MODIFIERS }
+    Value parseCsg();
+    /// One modifier: typed ones edit `object`, the others are kept, in order, in `untyped`.
+    /// False when the next token starts none.
+    bool parseObjectModifier(scene::Object& object, scene::GenericItem& untyped);
+    /// Appends `untyped`'s entries to object.unrendered.
+    void addUntypedModifiers(scene::Object& object, scene::GenericItem untyped);
     /// Hands a parsed object statement to the sink.
     void emitObject(const Value& object);
     /// An entry of a typed statement that has no typed form yet, when `token` begins one of
@@ -214,14 +220,26 @@ private:
                            std::initializer_list<std::string_view> words);
     void emitUntyped(scene::GenericItem untyped);
 
-    // Objects (ParserObjects.cpp)
+    // Objects (ParserObjects.cpp, ParserShapes.cpp)
     bool startsObject(const Token& token) const;
     void parseObjectStatement();
-    scene::Object parseSphere();
-    scene::Object parseBox();
-    scene::Object parsePlane();
+    /// OBJECT_MODIFIERS up to and including the object's '}'.
     void parseObjectModifiers(scene::Object& object);
     bool parseTransform(scene::Transform& transform);
+    /// After `transform`: a block or a declared transform.
+    scene::Transform parseTransformBlock();
+    scene::Transform declaredTransform(const Token& name);
+    static bool transformFromGeneric(const scene::GenericItem& item, scene::Transform& out,
+                                     std::string& error);
+    scene::Object parseShapeParameters();
+    scene::Sphere parseSphere();
+    scene::Box parseBox();
+    scene::Plane parsePlane();
+    scene::Cylinder parseCylinder(const Token& keyword);
+    scene::Cone parseCone(const Token& keyword);
+    scene::Torus parseTorus();
+    scene::Disc parseDisc();
+    scene::Triangle parseTriangle(bool smooth);
 
     // Textures (ParserTextures.cpp)
     /// A pigment or finish block edits `base`: the object's current one, or the default.
@@ -267,6 +285,9 @@ private:
     Value parseDefinedCall(const Token& name);
     /// dimensions(ARRAY) | dimension_size(ARRAY, N), after the name.
     Value parseArrayQuery(const Token& name);
+    /// trace(...) | inside(...) | min_extent(...) | max_extent(...), after the name
+    /// (ParserGeometry.cpp).
+    Value parseGeometryQuery(const Token& name);
     /// The value of a name POV-Ray 3.7 predeclares but lets a scene redeclare (clock_delta,
     /// frame_number, initial_clock, final_clock, initial_frame, final_frame, input_file_name;
     /// also tau, 2π, from later versions); nullopt for any other name.

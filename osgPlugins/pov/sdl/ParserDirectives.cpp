@@ -188,6 +188,9 @@ void Parser::parseDeclareDirective(bool local)
     }
 
     expect(TokenKind::Equal, "'='");
+    // The scope is the one #local was written in: a macro that gives the value may still be
+    // open when the value ends (`#local R = F(1)` where F ends in `#if (1) Q #end`).
+    const std::size_t scope = _symbols.depth();
     Value value;
     if (isWord(peek(), "array"))
     {
@@ -205,7 +208,7 @@ void Parser::parseDeclareDirective(bool local)
     accept(TokenKind::Semicolon);
     if (local)
     {
-        _symbols.local(key, std::move(value));
+        _symbols.localIn(scope, key, std::move(value));
     }
     else
     {

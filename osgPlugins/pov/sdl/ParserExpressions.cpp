@@ -477,6 +477,7 @@ Value Parser::parseVectorLiteral(const scene::SourceLoc& open)
 /// FUNCTION := BUILTIN '(' [ expression { ',' expression } ] ')'   (BuiltinFunctions.h)
 ///           | defined '(' IDENTIFIER [ '[' i ']' ... ] ')'
 ///           | dimensions '(' ARRAY ')' | dimension_size '(' ARRAY ',' N ')'
+///           | trace | inside | min_extent | max_extent '(' OBJECT ... ')'  (ParserGeometry.cpp)
 Value Parser::parseFunctionCall(const Token& name)
 {
     const Keyword k = name.keyword;
@@ -493,7 +494,7 @@ Value Parser::parseFunctionCall(const Token& name)
     case Keyword::Trace:
     case Keyword::MinExtent:
     case Keyword::MaxExtent:
-        fail(name.loc, fnameText() + " needs ray intersection, not supported yet");
+        return parseGeometryQuery(name);
     case Keyword::VTurbulence:
         fail(name.loc, "vturbulence needs POV-Ray's noise generator, not supported yet");
     default:

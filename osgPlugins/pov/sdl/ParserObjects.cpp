@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
+// Object statements: the common frame (object references, modifiers, transforms, CSG). The
+// shapes' own parameters are read in ParserShapes.cpp.
 #include "Parser.h"
 
-#include <glm/geometric.hpp>
+#include "DepthCounter.h"
 
-#include <variant>
+#include <algorithm>
+#include <array>
+#include <string_view>
 
 namespace osgPov::sdl
 {
@@ -13,24 +17,50 @@ namespace
 
 /// Modifiers every object accepts that have no typed form yet.
 const std::initializer_list<std::string_view> untypedModifiers = {
-    "bounded_by", "clipped_by",       "cutaway_textures", "hierarchy",
-    "interior",   "interior_texture", "inverse",          "material",
-    "no_image",   "no_radiosity",     "no_reflection",    "normal",
-    "photons",    "radiosity",        "split_union",      "sturm",
-    "transform",  "uv_mapping"};
+    "bounded_by",       "clipped_by",  "cutaway_textures", "hierarchy", "interior",
+    "interior_texture", "material",    "no_radiosity",     "normal",    "photons",
+    "radiosity",        "split_union", "uv_mapping"};
 
-const char* shapeKeyword(const scene::Shape& shape)
+/// Statement words that make an object without a typed form yet; the other generic
+/// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
+constexpr std::array<std::string_view, 21> untypedShapeWords = {
+    "bicubic_patch", "blob",         "cubic",         "height_field", "isosurface", "julia_fractal",
+    "lathe",         "light_group",  "mesh",          "mesh2",        "ovus",       "poly",
+    "parametric",    "polygon",      "polynomial",    "prism",        "quadric",    "quartic",
+    "sor",           "sphere_sweep", "superellipsoid"};
+
+/// CSG nested deeper than this fails with a clear error rather than overflow the stack.
+constexpr int maxObjectDepth = 128;
+
+bool isUntypedShapeWord(std::string_view word)
 {
-    return std::holds_alternative<scene::Sphere>(shape) ? "sphere"
-           : std::holds_alternative<scene::Box>(shape)  ? "box"
-                                                        : "plane";
+    return word == "text" || std::find(untypedShapeWords.begin(), untypedShapeWords.end(), word) !=
+                                 untypedShapeWords.end();
 }
 
 } // namespace
 
 bool Parser::startsObject(const Token& token) const
 {
-    return token.is(Keyword::Sphere) || token.is(Keyword::Box) || token.is(Keyword::Plane);
+    switch (token.keyword)
+    {
+    case Keyword::Sphere:
+    case Keyword::Box:
+    case Keyword::Plane:
+    case Keyword::Cylinder:
+    case Keyword::Cone:
+    case Keyword::Torus:
+    case Keyword::Disc:
+    case Keyword::Triangle:
+    case Keyword::SmoothTriangle:
+    case Keyword::Union:
+    case Keyword::Merge:
+    case Keyword::Intersection:
+    case Keyword::Difference:
+        return token.is(TokenKind::Keyword);
+    default:
+        return false;
+    }
 }
 
 /// object_statement := OBJECT
@@ -39,42 +69,49 @@ void Parser::parseObjectStatement()
     emitObject(parseObject());
 }
 
-/// OBJECT := (sphere | box | plane) {...}    typed, unless a modifier has no typed form
-///         | object { ... }
-///         | union {...} | mesh2 {...} | ...   generic
+/// OBJECT := SHAPE {...} | CSG {...} | object {...}         typed (scene::Object)
+///         | text {...} | mesh2 {...} | ...                  an object with an UnrenderedShape
+/// Anything else a generic statement starts (fog, sky_sphere, ...) is returned as an ItemRef.
 Value Parser::parseObject()
 {
     const Token& t = peek();
+    if (t.text == "object")
+    {
+        return parseObjectReference();
+    }
     if (!startsObject(t))
     {
-        if (t.text == "object")
-        {
-            return parseObjectReference();
-        }
         const Token word = next();
-        return ItemRef(parseGenericBlock(word));
-    }
-    scene::Object object = t.is(Keyword::Sphere) ? parseSphere()
-                           : t.is(Keyword::Box)  ? parseBox()
-                                                 : parsePlane();
-    scene::GenericItem untyped;
-    parseMixedObjectModifiers(object, untyped);
-    if (untyped.entries.empty())
-    {
+        scene::GenericItemRef item = parseGenericBlock(word);
+        if (!isUntypedShapeWord(item->keyword))
+        {
+            return ItemRef(item);
+        }
+        // Its modifiers stay inside the item: nothing typed reads them yet.
+        scene::Object object;
+        object.loc = word.loc;
+        object.texture = _defaultTexture;
+        object.shape = scene::UnrenderedShape{item};
         return object;
     }
-    // object { <the typed part> <the rest> }: what `object { S modifiers }` also gives.
-    auto item = std::make_shared<scene::GenericItem>(std::move(untyped));
-    item->keyword = "object";
-    item->loc = object.loc;
-    item->entries.insert(item->entries.begin(),
-                         scene::GenericEntry{"", {toGenericValue(object, object.loc)}, object.loc});
-    return ItemRef(item);
+    scene::Object object;
+    switch (t.keyword)
+    {
+    case Keyword::Union:
+    case Keyword::Merge:
+    case Keyword::Intersection:
+    case Keyword::Difference:
+        return parseCsg();
+    default:
+        object = parseShapeParameters();
+        break;
+    }
+    parseObjectModifiers(object);
+    return object;
 }
 
 /// object { (IDENTIFIER | OBJECT) OBJECT_MODIFIERS }
-/// A typed object stays typed as far as its modifiers allow; a generic one gets the modifiers
-/// appended to a copy of its entries, as POV-Ray copies the object and then applies them.
+/// POV-Ray copies the object, then applies the modifiers to the copy.
 Value Parser::parseObjectReference()
 {
     const Token keyword = next();
@@ -85,14 +122,8 @@ Value Parser::parseObjectReference()
     {
         const Token name = next();
         base = parseIdentifierValue(name); // an element too: object { Parts[i] }
-        if (!std::holds_alternative<Boxed<scene::Object>>(base) &&
-            !std::holds_alternative<ItemRef>(base))
-        {
-            fail(name.loc,
-                 "object identifier expected, found a " + std::string(valueKindName(base)));
-        }
     }
-    else if (startsGenericStatement(t))
+    else if (startsObject(t) || startsGenericStatement(t))
     {
         base = parseObject();
     }
@@ -100,29 +131,24 @@ Value Parser::parseObjectReference()
     {
         unexpected(t, "object (an object identifier or object was expected)");
     }
-    if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&base))
+    const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&base);
+    const ItemRef* light = std::get_if<ItemRef>(&base);
+    if (light && (*light)->keyword == "light_source")
     {
-        scene::Object copy = boxed->get(); // POV-Ray copies the object, then modifies it
-        scene::Object* object = &copy;
-        object->loc = keyword.loc;
-        scene::GenericItem untyped;
-        parseMixedObjectModifiers(*object, untyped);
-        if (untyped.entries.empty())
-        {
-            return *object;
-        }
-        auto item = std::make_shared<scene::GenericItem>(std::move(untyped));
-        item->keyword = "object";
+        // object { L modifiers } of a declared light: a copy, extended (as light_source { L }).
+        auto item = std::make_shared<scene::GenericItem>(**light);
         item->loc = keyword.loc;
-        item->entries.insert(item->entries.begin(),
-                             scene::GenericEntry{"", {toGenericValue(*object, t.loc)}, t.loc});
+        parseGenericEntries(*item, TokenKind::RBrace, open);
         return ItemRef(item);
     }
-    auto item = std::make_shared<scene::GenericItem>(*std::get<ItemRef>(base));
-    item->loc = keyword.loc;
-    item->supplementsTyped = false;
-    parseGenericEntries(*item, TokenKind::RBrace, open);
-    return ItemRef(item);
+    if (!boxed)
+    {
+        fail(t.loc, "object identifier expected, found a " + std::string(valueKindName(base)));
+    }
+    scene::Object copy = boxed->get();
+    copy.loc = keyword.loc;
+    parseObjectModifiers(copy);
+    return copy;
 }
 
 void Parser::emitObject(const Value& value)
@@ -132,153 +158,220 @@ void Parser::emitObject(const Value& value)
         _sink.addObject(boxed->get());
         return;
     }
-    const ItemRef& item = std::get<ItemRef>(value);
-    const scene::Object* base = item->typedBase();
-    if (!base)
+    _sink.addGenericItem(std::get<ItemRef>(value));
+}
+
+/// CSG := (union | merge | intersection | difference) '{' { OBJECT } OBJECT_MODIFIERS '}'
+/// Children and modifiers may interleave, as POV-Ray reads them.
+Value Parser::parseCsg()
+{
+    const DepthCounter nesting(_expressionDepth);
+    const Token keyword = next();
+    if (nesting.depth() > maxObjectDepth)
     {
-        _sink.addGenericItem(item);
-        return;
+        fail(keyword.loc, "objects nested too deeply");
     }
-    // The typed part renders; what it has no typed form for goes beside it.
-    _sink.addObject(*base);
-    auto rest = std::make_shared<scene::GenericItem>(*item);
-    rest->keyword = shapeKeyword(base->shape);
-    rest->entries.erase(rest->entries.begin());
-    rest->supplementsTyped = true;
-    _sink.addGenericItem(rest);
-}
-
-/// sphere { V [,] F OBJECT_MODIFIERS }   (this reads up to the modifiers)
-scene::Object Parser::parseSphere()
-{
     scene::Object object;
-    object.loc = next().loc;
+    object.loc = keyword.loc;
     object.texture = _defaultTexture;
-    expect(TokenKind::LBrace, "'{' after sphere");
-    scene::Sphere sphere;
-    sphere.center = parseVector3();
-    accept(TokenKind::Comma);
-    sphere.radius = parseFloat();
-    object.shape = sphere;
-    return object;
-}
-
-/// box { V [,] V OBJECT_MODIFIERS }   (this reads up to the modifiers)
-scene::Object Parser::parseBox()
-{
-    scene::Object object;
-    object.loc = next().loc;
-    object.texture = _defaultTexture;
-    expect(TokenKind::LBrace, "'{' after box");
-    scene::Box box;
-    // `<-2,-2,0><2,2,.1>`: the second '<' opens the other corner, as in POV-Ray.
-    const scene::SourceLoc loc = peek().loc;
-    const Vector corner1 = toVector(parseAdditive(), 3, loc, "vector");
-    box.corner1 = {corner1[0], corner1[1], corner1[2]};
-    accept(TokenKind::Comma);
-    box.corner2 = parseVector3();
-    object.shape = box;
-    return object;
-}
-
-/// plane { V [,] F OBJECT_MODIFIERS }   the points p with p·V = F (this reads up to the
-/// modifiers)
-scene::Object Parser::parsePlane()
-{
-    scene::Object object;
-    object.loc = next().loc;
-    object.texture = _defaultTexture;
-    expect(TokenKind::LBrace, "'{' after plane");
-    const scene::SourceLoc normalLoc = peek().loc;
-    scene::Plane plane;
-    const glm::dvec3 normal = parseVector3();
-    accept(TokenKind::Comma);
-    const double distance = parseFloat();
-    const double length = glm::length(normal);
-    if (!(length > 0.0))
+    scene::Csg csg;
+    csg.kind = keyword.is(Keyword::Union)          ? scene::CsgKind::Union
+               : keyword.is(Keyword::Merge)        ? scene::CsgKind::Merge
+               : keyword.is(Keyword::Intersection) ? scene::CsgKind::Intersection
+                                                   : scene::CsgKind::Difference;
+    const Token open =
+        expect(TokenKind::LBrace, ("'{' after " + std::string(keyword.text)).c_str());
+    std::vector<scene::Object> children;
+    scene::GenericItem untyped;
+    for (;;)
     {
-        fail(normalLoc, "plane normal must not be the zero vector");
+        const Token& t = peek();
+        if (t.is(TokenKind::RBrace))
+        {
+            break;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close '" + std::string(keyword.text) + " {'");
+        }
+        if (startsObject(t) || startsGenericStatement(t))
+        {
+            const scene::SourceLoc childLoc = t.loc;
+            Value child = parseObject();
+            if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&child))
+            {
+                children.push_back(boxed->get());
+                continue;
+            }
+            const ItemRef& item = std::get<ItemRef>(child);
+            if (item->keyword != "light_source")
+            {
+                fail(childLoc, "'" + item->keyword + "' is not an object and cannot be part of " +
+                                   std::string(keyword.text));
+            }
+            // A light that moves with the CSG: kept, not lit yet.
+            scene::Object light;
+            light.loc = childLoc;
+            light.shape = scene::UnrenderedShape{item};
+            children.push_back(std::move(light));
+            continue;
+        }
+        if (t.is(TokenKind::Identifier) && !isMacroCall())
+        {
+            if (const Value* v = _symbols.find(std::string(t.text)))
+            {
+                fail(t.loc, "'" + std::string(t.text) + "' is a " + valueKindName(*v) +
+                                "; an object or a modifier was expected in " +
+                                std::string(keyword.text) + " (objects are written object { " +
+                                std::string(t.text) + " })");
+            }
+        }
+        if (!parseObjectModifier(object, untyped))
+        {
+            unexpected(t, std::string(keyword.text) + " (an object or a modifier was expected)");
+        }
     }
-    plane.normal = normal / length;
-    plane.distance = distance / length;
-    object.shape = plane;
+    next();
+    if (children.empty())
+    {
+        warn(object.loc, std::string(keyword.text) + " has no objects");
+    }
+    csg.children = std::make_shared<const std::vector<scene::Object>>(std::move(children));
+    object.shape = std::move(csg);
+    addUntypedModifiers(object, std::move(untyped));
     return object;
 }
 
-/// Typed modifiers only (an untyped one is an error).
+/// OBJECT_MODIFIERS '}'
 void Parser::parseObjectModifiers(scene::Object& object)
 {
     scene::GenericItem untyped;
-    parseMixedObjectModifiers(object, untyped);
-    if (!untyped.entries.empty())
-    {
-        fail(untyped.entries.front().loc,
-             "'" + untyped.entries.front().keyword + "' has no typed form yet");
-    }
-}
-
-/// OBJECT_MODIFIERS := { pigment {...} | finish {...} | texture {...} | TRANSFORM | no_shadow |
-///                      hollow [BOOL] | double_illuminate [BOOL] | UNTYPED_MODIFIER } '}'
-/// UNTYPED_MODIFIER := interior {...} | normal {...} | material {...} | photons {...} |
-///                     bounded_by {...} | clipped_by {...} | inverse | no_image | ...
-/// The untyped ones are kept in `untyped`, in order (TODO(sdl #3): with the transforms they
-/// follow, once a typed form needs them).
-void Parser::parseMixedObjectModifiers(scene::Object& object, scene::GenericItem& untyped)
-{
-    bool textured = false;
     for (;;)
     {
         const Token& t = peek();
         if (accept(TokenKind::RBrace))
         {
-            return;
+            break;
         }
         if (t.is(TokenKind::End))
         {
             fail(object.loc, "'}' expected to close this object");
         }
-        if (t.is(Keyword::Pigment))
-        {
-            object.texture.pigment = parsePigment(object.texture.pigment);
-        }
-        else if (t.is(Keyword::Finish))
-        {
-            object.texture.finish = parseFinish(object.texture.finish);
-        }
-        else if (t.is(Keyword::Texture))
-        {
-            // Each further texture is a layer on top of the ones before (the last is on top).
-            if (textured)
-            {
-                addTextureLayer(object.texture, parseTexture());
-            }
-            else
-            {
-                object.texture = parseTexture();
-                textured = true;
-            }
-        }
-        else if (accept(Keyword::NoShadow))
-        {
-            object.noShadow = true;
-        }
-        else if (accept(Keyword::Hollow))
-        {
-            parseOptionalBool(); // no effect without media and fog
-        }
-        else if (accept(Keyword::DoubleIlluminate))
-        {
-            object.doubleIlluminate = parseOptionalBool();
-        }
-        else if (!parseTransform(object.transform) &&
-                 !parseUntypedEntry(t, untyped, untypedModifiers))
+        if (!parseObjectModifier(object, untyped))
         {
             unexpected(t, "object");
         }
     }
+    addUntypedModifiers(object, std::move(untyped));
 }
 
-/// TRANSFORM := translate V | rotate V | scale V | matrix <F x 12>
+void Parser::addUntypedModifiers(scene::Object& object, scene::GenericItem untyped)
+{
+    if (untyped.entries.empty())
+    {
+        return;
+    }
+    auto item = std::make_shared<scene::GenericItem>();
+    if (object.unrendered)
+    {
+        *item = *object.unrendered; // a copy's earlier modifiers come first
+    }
+    else
+    {
+        item->keyword = scene::shapeKeyword(object.shape);
+        item->loc = object.loc;
+        item->supplementsTyped = true;
+    }
+    for (scene::GenericEntry& entry : untyped.entries)
+    {
+        item->entries.push_back(std::move(entry));
+    }
+    object.unrendered = item;
+}
+
+/// OBJECT_MODIFIER := pigment {...} | finish {...} | texture {...} | TRANSFORM | open | sturm |
+///                    no_shadow | no_image [BOOL] | no_reflection [BOOL] | inverse |
+///                    hollow [BOOL] | double_illuminate [BOOL] | UNTYPED_MODIFIER
+/// UNTYPED_MODIFIER := interior {...} | normal {...} | material {...} | photons {...} |
+///                     bounded_by {...} | clipped_by {...} | ...   (kept in `untyped`)
+/// Returns false, consuming nothing, when the next token begins none of these.
+bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& untyped)
+{
+    const Token& t = peek();
+    if (t.is(Keyword::Pigment))
+    {
+        object.texture.pigment = parsePigment(object.texture.pigment);
+        object.textured = true;
+    }
+    else if (t.is(Keyword::Finish))
+    {
+        object.texture.finish = parseFinish(object.texture.finish);
+        object.textured = true;
+    }
+    else if (t.is(Keyword::Texture))
+    {
+        // Each further texture is a layer on top of the ones before (the last is on top).
+        if (object.textured)
+        {
+            addTextureLayer(object.texture, parseTexture());
+        }
+        else
+        {
+            object.texture = parseTexture();
+            object.textured = true;
+        }
+    }
+    else if (accept(Keyword::NoShadow))
+    {
+        object.noShadow = true;
+    }
+    else if (accept(Keyword::NoImage))
+    {
+        object.noImage = parseOptionalBool();
+    }
+    else if (accept(Keyword::NoReflection))
+    {
+        object.noReflection = parseOptionalBool();
+    }
+    else if (accept(Keyword::Inverse))
+    {
+        object.inverse = !object.inverse;
+    }
+    else if (accept(Keyword::Hollow))
+    {
+        parseOptionalBool(); // no effect without media and fog
+    }
+    else if (accept(Keyword::DoubleIlluminate))
+    {
+        object.doubleIlluminate = parseOptionalBool();
+    }
+    else if (t.is(Keyword::Open) && (std::holds_alternative<scene::Cylinder>(object.shape) ||
+                                     std::holds_alternative<scene::Cone>(object.shape)))
+    {
+        next();
+        if (auto* c = std::get_if<scene::Cylinder>(&object.shape))
+        {
+            c->open = true;
+        }
+        else
+        {
+            std::get<scene::Cone>(object.shape).open = true;
+        }
+    }
+    else if (accept(Keyword::Sturm))
+    {
+        // A more careful root solver for POV-Ray's polynomial shapes (CSG passes it on to
+        // them); it changes nothing in a tessellation.
+        parseOptionalBool();
+    }
+    else if (!parseTransform(object.transform) && !parseUntypedEntry(t, untyped, untypedModifiers))
+    {
+        return false;
+    }
+    return true;
+}
+
+/// TRANSFORM := translate V | rotate V | scale V | matrix <F x 12> | transform TRANSFORM_BLOCK
 /// Returns false (and consumes nothing) when the next token is none of these.
 bool Parser::parseTransform(scene::Transform& transform)
 {
@@ -322,6 +415,11 @@ bool Parser::parseTransform(scene::Transform& transform)
             fail(loc, "matrix is singular (it has no inverse)");
         }
         transform.append(mt);
+    }
+    else if (t.is(Keyword::Transform))
+    {
+        next();
+        transform.append(parseTransformBlock());
     }
     else
     {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "SymbolTable.h"
 
+#include <algorithm>
+
 namespace osgPov::sdl
 {
 
@@ -50,6 +52,12 @@ void SymbolTable::declare(const std::string& name, Value value)
 void SymbolTable::local(const std::string& name, Value value)
 {
     _frames.back()[name] = std::move(value);
+}
+
+void SymbolTable::localIn(std::size_t depth, const std::string& name, Value value)
+{
+    const std::size_t frame = std::min(depth, _frames.size());
+    _frames[frame == 0 ? 0 : frame - 1][name] = std::move(value);
 }
 
 bool SymbolTable::undef(const std::string& name)

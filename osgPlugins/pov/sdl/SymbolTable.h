@@ -30,6 +30,10 @@ public:
 
     void declare(const std::string& name, Value value);
     void local(const std::string& name, Value value);
+    /// The number of frames: where a `#local` started, for localIn().
+    std::size_t depth() const { return _frames.size(); }
+    /// #local into the frame that was innermost at `depth` (or the innermost, if that has gone).
+    void localIn(std::size_t depth, const std::string& name, Value value);
     bool undef(const std::string& name);
     const Value* find(std::string_view name) const;
 

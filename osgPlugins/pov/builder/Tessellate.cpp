@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: MIT
+#include "Tessellate.h"
+
+#include "scene/Intersect.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace osgPov::builder
+{
+
+namespace
+{
+
+template <class... Ts> struct Overloaded : Ts...
+{
+    using Ts::operator()...;
+};
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+
+class MeshWriter
+{
+public:
+    explicit MeshWriter(TriangleMesh& mesh) : _mesh(mesh) {}
+
+    std::uint32_t vertex(const glm::dvec3& p, const glm::dvec3& n)
+    {
+        _mesh.positions.push_back(p);
+        _mesh.normals.push_back(n);
+        return static_cast<std::uint32_t>(_mesh.positions.size() - 1);
+    }
+    void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c)
+    {
+        _mesh.triangles.push_back({a, b, c});
+    }
+    void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d)
+    {
+        triangle(a, b, c);
+        triangle(a, c, d);
+    }
+
+private:
+    TriangleMesh& _mesh;
+};
+
+int segmentsOf(const Tessellation& t)
+{
+    return std::max(8, t.sphereSegments);
+}
+
+/// Two unit vectors that make a right-handed frame (u, v, axis) with `axis`.
+void frameAround(const glm::dvec3& axis, glm::dvec3& u, glm::dvec3& v)
+{
+    const glm::dvec3 helper =
+        std::abs(axis.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    u = glm::normalize(glm::cross(helper, axis));
+    v = glm::cross(axis, u);
+}
+
+TriangleMesh sphereMesh(const scene::Sphere& sphere, const Tessellation& t)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const int segments = segmentsOf(t);
+    const int rings = std::max(4, segments / 2);
+    const double r = std::abs(sphere.radius);
+    const std::uint32_t top = w.vertex(sphere.center + glm::dvec3(0, r, 0), {0, 1, 0});
+    for (int i = 1; i < rings; ++i)
+    {
+        const double theta = M_PI * i / rings; // from +y down to −y
+        for (int s = 0; s < segments; ++s)
+        {
+            const double phi = 2.0 * M_PI * s / segments;
+            const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                               -std::sin(theta) * std::sin(phi));
+            w.vertex(sphere.center + r * n, n);
+        }
+    }
+    const std::uint32_t bottom = w.vertex(sphere.center - glm::dvec3(0, r, 0), {0, -1, 0});
+    auto at = [&](int ring, int s)
+    { return static_cast<std::uint32_t>(1 + (ring - 1) * segments + (s % segments)); };
+    for (int s = 0; s < segments; ++s)
+    {
+        w.triangle(top, at(1, s), at(1, s + 1));
+        w.triangle(bottom, at(rings - 1, s + 1), at(rings - 1, s));
+        for (int i = 1; i < rings - 1; ++i)
+        {
+            w.quad(at(i, s), at(i + 1, s), at(i + 1, s + 1), at(i, s + 1));
+        }
+    }
+    mesh.solid = true;
+    return mesh;
+}
+
+/// A cylinder or cone between two circles, closed by discs unless `open`. A radius of 0 makes
+/// an apex, one shared vertex.
+TriangleMesh frustumMesh(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap,
+                         double capRadius, bool open, const Tessellation& t)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const int segments = segmentsOf(t);
+    const glm::dvec3 axisVector = cap - base;
+    const double height = glm::length(axisVector);
+    const glm::dvec3 axis = axisVector / height;
+    glm::dvec3 u, v;
+    frameAround(axis, u, v);
+    const double r0 = std::abs(baseRadius);
+    const double r1 = std::abs(capRadius);
+    // The side's normal leans towards the narrow end by the slope (r0 − r1) / height.
+    const double slope = (r0 - r1) / height;
+    std::vector<std::uint32_t> ring0, ring1;
+    for (int s = 0; s < segments; ++s)
+    {
+        const double phi = 2.0 * M_PI * s / segments;
+        const glm::dvec3 radial = std::cos(phi) * u + std::sin(phi) * v;
+        const glm::dvec3 n = glm::normalize(radial + slope * axis);
+        ring0.push_back(w.vertex(base + r0 * radial, n));
+        ring1.push_back(w.vertex(cap + r1 * radial, n));
+    }
+    for (int s = 0; s < segments; ++s)
+    {
+        const std::size_t a = static_cast<std::size_t>(s);
+        const std::size_t b = static_cast<std::size_t>((s + 1) % segments);
+        if (r0 > 0.0)
+        {
+            w.triangle(ring0[a], ring0[b], ring1[r1 > 0.0 ? b : a]);
+        }
+        if (r1 > 0.0)
+        {
+            w.triangle(ring0[r0 > 0.0 ? a : b], ring1[b], ring1[a]);
+        }
+    }
+    if (!open)
+    {
+        // End discs: their own vertices (a flat normal) at the same positions as the rim.
+        auto disc = [&](const glm::dvec3& centre, double r, const glm::dvec3& n, bool flip)
+        {
+            if (r <= 0.0)
+            {
+                return;
+            }
+            const std::uint32_t c = w.vertex(centre, n);
+            std::vector<std::uint32_t> rim;
+            for (int s = 0; s < segments; ++s)
+            {
+                const double phi = 2.0 * M_PI * s / segments;
+                rim.push_back(w.vertex(centre + r * (std::cos(phi) * u + std::sin(phi) * v), n));
+            }
+            for (int s = 0; s < segments; ++s)
+            {
+                const std::uint32_t a = rim[static_cast<std::size_t>(s)];
+                const std::uint32_t b = rim[static_cast<std::size_t>((s + 1) % segments)];
+                flip ? w.triangle(c, b, a) : w.triangle(c, a, b);
+            }
+        };
+        disc(base, r0, -axis, true);
+        disc(cap, r1, axis, false);
+    }
+    mesh.solid = !open;
+    return mesh;
+}
+
+TriangleMesh torusMesh(const scene::Torus& torus, const Tessellation& t)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const int around = segmentsOf(t);
+    const int tube = std::max(8, around / 2);
+    const double major = torus.major;
+    const double minor = std::abs(torus.minor);
+    for (int i = 0; i < around; ++i)
+    {
+        const double phi = 2.0 * M_PI * i / around;
+        const glm::dvec3 radial(std::cos(phi), 0.0, -std::sin(phi));
+        for (int j = 0; j < tube; ++j)
+        {
+            const double theta = 2.0 * M_PI * j / tube;
+            const glm::dvec3 n = std::cos(theta) * radial + std::sin(theta) * glm::dvec3(0, 1, 0);
+            w.vertex(major * radial + minor * n, n);
+        }
+    }
+    auto at = [&](int i, int j)
+    { return static_cast<std::uint32_t>((i % around) * tube + (j % tube)); };
+    for (int i = 0; i < around; ++i)
+    {
+        for (int j = 0; j < tube; ++j)
+        {
+            w.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+        }
+    }
+    mesh.solid = true;
+    return mesh;
+}
+
+TriangleMesh discMesh(const scene::Disc& disc, const Tessellation& t)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const int segments = segmentsOf(t);
+    glm::dvec3 u, v;
+    frameAround(disc.normal, u, v);
+    const double outer = std::abs(disc.radius);
+    const double hole = std::min(std::abs(disc.holeRadius), outer);
+    std::vector<std::uint32_t> rimOuter, rimInner;
+    const std::uint32_t centre = hole > 0.0 ? 0 : w.vertex(disc.center, disc.normal);
+    for (int s = 0; s < segments; ++s)
+    {
+        const double phi = 2.0 * M_PI * s / segments;
+        const glm::dvec3 radial = std::cos(phi) * u + std::sin(phi) * v;
+        rimOuter.push_back(w.vertex(disc.center + outer * radial, disc.normal));
+        if (hole > 0.0)
+        {
+            rimInner.push_back(w.vertex(disc.center + hole * radial, disc.normal));
+        }
+    }
+    for (int s = 0; s < segments; ++s)
+    {
+        const std::size_t a = static_cast<std::size_t>(s);
+        const std::size_t b = static_cast<std::size_t>((s + 1) % segments);
+        if (hole > 0.0)
+        {
+            w.quad(rimInner[a], rimOuter[a], rimOuter[b], rimInner[b]);
+        }
+        else
+        {
+            w.triangle(centre, rimOuter[a], rimOuter[b]);
+        }
+    }
+    return mesh;
+}
+
+TriangleMesh triangleMesh(const scene::Triangle& triangle)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const auto& p = triangle.points;
+    if (scene::isDegenerate(triangle))
+    {
+        return mesh; // POV-Ray drops it too ("Degenerate triangle. Please remove.")
+    }
+    const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const glm::dvec3 flat = cross / glm::length(cross);
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        w.vertex(p[i], triangle.smooth ? triangle.normals[i] : flat);
+    }
+    w.triangle(0, 1, 2);
+    return mesh;
+}
+
+} // namespace
+
+TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const glm::dvec3 lo = glm::min(corner1, corner2);
+    const glm::dvec3 hi = glm::max(corner1, corner2);
+    // One quad per face: the axis it faces, and whether it is the high side.
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        for (int side = 0; side < 2; ++side)
+        {
+            const int a = (axis + 1) % 3;
+            const int b = (axis + 2) % 3;
+            glm::dvec3 n(0.0);
+            n[axis] = side ? 1.0 : -1.0;
+            const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+            std::uint32_t index[4];
+            for (int c = 0; c < 4; ++c)
+            {
+                glm::dvec3 p;
+                p[axis] = side ? hi[axis] : lo[axis];
+                p[a] = corners[c][0] ? hi[a] : lo[a];
+                p[b] = corners[c][1] ? hi[b] : lo[b];
+                index[c] = w.vertex(p, n);
+            }
+            // (a, b, axis) is right-handed, so this order faces +axis; flip for the low side.
+            side ? w.quad(index[0], index[1], index[2], index[3])
+                 : w.quad(index[0], index[3], index[2], index[1]);
+        }
+    }
+    mesh.solid = true;
+    return mesh;
+}
+
+TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellation)
+{
+    return std::visit(
+        Overloaded{[&](const scene::Sphere& s) { return sphereMesh(s, tessellation); },
+                   [&](const scene::Box& b) { return tessellateBox(b.corner1, b.corner2); },
+                   [&](const scene::Cylinder& c)
+                   { return frustumMesh(c.base, c.radius, c.cap, c.radius, c.open, tessellation); },
+                   [&](const scene::Cone& c) {
+                       return frustumMesh(c.base, c.baseRadius, c.cap, c.capRadius, c.open,
+                                          tessellation);
+                   },
+                   [&](const scene::Torus& t) { return torusMesh(t, tessellation); },
+                   [&](const scene::Disc& d) { return discMesh(d, tessellation); },
+                   [&](const scene::Triangle& t) { return triangleMesh(t); },
+                   [](const auto&) { return TriangleMesh{}; }},
+        shape);
+}
+
+} // namespace osgPov::builder

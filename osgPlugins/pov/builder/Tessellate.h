@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Shapes as triangle meshes, in plain GLM: what both the drawn geometry (MeshGeometry) and the
+// CSG booleans (CsgMesh) start from.
+
+#include "scene/Object.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace osgPov::builder
+{
+
+/// How finely curved shapes are tessellated.
+struct Tessellation
+{
+    /// Segments around a sphere's equator (half as many rings pole to pole), and around
+    /// cylinders, cones, discs and both circles of a torus (the tube gets half as many). 96
+    /// keeps a silhouette within r·5.4e-4 of the true circle.
+    int sphereSegments = 96;
+};
+
+/// Triangles with a normal per vertex, counter-clockwise seen from outside. Vertices are split
+/// where the surface has an edge (a cylinder's rim, a box's corners), so each carries the
+/// normal of its own face; `solid` meshes still close up exactly when the vertices with equal
+/// positions are welded, which is what CSG needs.
+struct TriangleMesh
+{
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> normals; // unit length, one per position
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    /// The mesh bounds a volume (a sphere, a closed cylinder ...), not only a surface (a disc, a
+    /// triangle, an open cylinder).
+    bool solid = false;
+};
+
+/// The finite shapes in their own coordinates. Returns an empty mesh for a plane, CSG and an
+/// unrendered shape, which are not a single triangle mesh.
+TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellation);
+
+/// A box with the given corners (any order), as `box {}` tessellates.
+TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2);
+
+} // namespace osgPov::builder

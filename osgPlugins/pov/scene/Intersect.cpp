@@ -1,0 +1,642 @@
+// SPDX-License-Identifier: MIT
+// Ray intersection and inside tests of the typed shapes. Every hit is found in the object's own
+// space, the ray mapped there by the inverse transform: the ray's parameter t is the same in
+// every space, so hits of CSG children compare directly and a hit point in any space is its
+// ray's origin + t * direction there. Each surface's normal goes to world space by its
+// object-to-world transform (the inverse transpose) where it is found.
+#include "Intersect.h"
+
+#include "Polynomial.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+template <class... Ts> struct Overloaded : Ts...
+{
+    using Ts::operator()...;
+};
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+
+/// Hits nearer than this to the ray's origin (world units) are not reported, so that a ray
+/// started on a surface leaves it.
+constexpr double minDistance = 1e-6;
+
+/// A surface crossing: the ray parameter and the normal (a primitive's own space until
+/// collectHits() takes it to world space).
+struct RayHit
+{
+    double t = 0.0;
+    glm::dvec3 normal{0.0};
+};
+
+/// A ray in some object's space: o + t * d, d not normalised (t is the world distance).
+struct LocalRay
+{
+    glm::dvec3 o{0.0};
+    glm::dvec3 d{0.0};
+
+    glm::dvec3 at(double t) const { return o + t * d; }
+};
+
+void addHit(std::vector<RayHit>& out, double t, const glm::dvec3& normal)
+{
+    if (t > minDistance)
+    {
+        out.push_back({t, normal});
+    }
+}
+
+void sphereHits(const Sphere& s, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const glm::dvec3 oc = r.o - s.center;
+    double t[2];
+    const int n = solveQuadratic(glm::dot(r.d, r.d), 2.0 * glm::dot(r.d, oc),
+                                 glm::dot(oc, oc) - s.radius * s.radius, t);
+    for (int i = 0; i < n; ++i)
+    {
+        addHit(out, t[i], glm::normalize(r.at(t[i]) - s.center));
+    }
+}
+
+void boxHits(const Box& box, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const glm::dvec3 lo = glm::min(box.corner1, box.corner2);
+    const glm::dvec3 hi = glm::max(box.corner1, box.corner2);
+    double tNear = -HUGE_VAL;
+    double tFar = HUGE_VAL;
+    glm::dvec3 nNear(0.0);
+    glm::dvec3 nFar(0.0);
+    for (int i = 0; i < 3; ++i)
+    {
+        if (r.d[i] == 0.0)
+        {
+            if (r.o[i] < lo[i] || r.o[i] > hi[i])
+            {
+                return;
+            }
+            continue;
+        }
+        double t0 = (lo[i] - r.o[i]) / r.d[i];
+        double t1 = (hi[i] - r.o[i]) / r.d[i];
+        glm::dvec3 n0(0.0);
+        n0[i] = -1.0;
+        glm::dvec3 n1(0.0);
+        n1[i] = 1.0;
+        if (t0 > t1)
+        {
+            std::swap(t0, t1);
+            std::swap(n0, n1);
+        }
+        if (t0 > tNear)
+        {
+            tNear = t0;
+            nNear = n0;
+        }
+        if (t1 < tFar)
+        {
+            tFar = t1;
+            nFar = n1;
+        }
+    }
+    if (tNear > tFar)
+    {
+        return;
+    }
+    addHit(out, tNear, nNear);
+    addHit(out, tFar, nFar);
+}
+
+void planeHits(const Plane& p, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const double dn = glm::dot(p.normal, r.d);
+    if (dn != 0.0)
+    {
+        addHit(out, (p.distance - glm::dot(p.normal, r.o)) / dn, p.normal);
+    }
+}
+
+/// The ray against the end disc of a cylinder or cone: the plane through `center` across
+/// `axis`, within `radius`; `normal` is the disc's outward one.
+void capHit(const glm::dvec3& center, const glm::dvec3& axis, double radius,
+            const glm::dvec3& normal, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const double dn = glm::dot(axis, r.d);
+    if (dn == 0.0 || radius <= 0.0)
+    {
+        return;
+    }
+    const double t = glm::dot(axis, center - r.o) / dn;
+    const glm::dvec3 q = r.at(t) - center;
+    if (glm::dot(q, q) <= radius * radius)
+    {
+        addHit(out, t, normal);
+    }
+}
+
+/// Cylinders and cones in one: the radius runs linearly from base to cap.
+void coneHits(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap, double capRadius,
+              bool open, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const glm::dvec3 axisVector = cap - base;
+    const double length = glm::length(axisVector);
+    const glm::dvec3 a = axisVector / length;
+    const double k = (capRadius - baseRadius) / length; // radius change per unit of axis
+    const glm::dvec3 w = r.o - base;
+    const double s0 = glm::dot(w, a);
+    const double sd = glm::dot(r.d, a);
+    const glm::dvec3 wp = w - s0 * a; // the parts across the axis
+    const glm::dvec3 dp = r.d - sd * a;
+    // |wp + t dp|² = (baseRadius + k (s0 + t sd))²
+    const double rho0 = baseRadius + k * s0;
+    double t[2];
+    const int n =
+        solveQuadratic(glm::dot(dp, dp) - k * k * sd * sd, 2.0 * (glm::dot(dp, wp) - k * sd * rho0),
+                       glm::dot(wp, wp) - rho0 * rho0, t);
+    for (int i = 0; i < n; ++i)
+    {
+        const double s = s0 + t[i] * sd;
+        const double radiusThere = baseRadius + k * s;
+        if (s < 0.0 || s > length || radiusThere < 0.0)
+        {
+            continue; // outside the ends, or on the mirrored nappe of a cone
+        }
+        const glm::dvec3 q = wp + t[i] * dp;
+        const double ql = glm::length(q);
+        if (ql == 0.0)
+        {
+            continue; // the apex: no normal there
+        }
+        addHit(out, t[i], glm::normalize(q / ql - k * a));
+    }
+    if (!open)
+    {
+        capHit(base, a, baseRadius, -a, r, out);
+        capHit(cap, a, capRadius, a, r, out);
+    }
+}
+
+void torusHits(const Torus& torus, const LocalRay& r, std::vector<RayHit>& out)
+{
+    // Solved along the unit direction from the point of the line nearest the centre, which
+    // keeps the quartic's coefficients small wherever the ray starts.
+    const double scale = glm::length(r.d);
+    const glm::dvec3 d = r.d / scale;
+    const double tc = -glm::dot(r.o, d);
+    const glm::dvec3 p = r.o + tc * d;
+    const double outer = torus.major + std::abs(torus.minor);
+    const double reach2 = outer * outer - glm::dot(p, p);
+    if (reach2 < 0.0)
+    {
+        return;
+    }
+    const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-12;
+    // (|x|² + R² - r²)² = 4 R² (x.x² + x.z²) at x = p + u d, with p·d = 0 and |d| = 1.
+    const double R2 = torus.major * torus.major;
+    const double k = glm::dot(p, p) + R2 - torus.minor * torus.minor;
+    const double dxz = d.x * d.x + d.z * d.z;
+    const double pdxz = p.x * d.x + p.z * d.z;
+    const double pxz = p.x * p.x + p.z * p.z;
+    const std::vector<double> c{k * k - 4.0 * R2 * pxz, -8.0 * R2 * pdxz, 2.0 * k - 4.0 * R2 * dxz,
+                                0.0, 1.0};
+    for (double u : realRootsIn(c, -reach, reach))
+    {
+        const glm::dvec3 x = p + u * d;
+        const glm::dvec3 radial(x.x, 0.0, x.z);
+        const double rl = glm::length(radial);
+        const glm::dvec3 centre = rl > 0.0 ? radial * (torus.major / rl) : glm::dvec3(0.0);
+        addHit(out, (tc + u) / scale, glm::normalize(x - centre));
+    }
+}
+
+void discHits(const Disc& disc, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const double dn = glm::dot(disc.normal, r.d);
+    if (dn == 0.0)
+    {
+        return;
+    }
+    const double t = glm::dot(disc.normal, disc.center - r.o) / dn;
+    const glm::dvec3 q = r.at(t) - disc.center;
+    const double q2 = glm::dot(q, q);
+    if (q2 <= disc.radius * disc.radius && q2 >= disc.holeRadius * disc.holeRadius)
+    {
+        addHit(out, t, disc.normal);
+    }
+}
+
+/// Whether a smooth triangle's three normals lie on one side of its plane, `normal` being
+/// POV-Ray's geometric one; POV-Ray drops a triangle where they do not.
+bool normalsAgree(const std::array<glm::dvec3, 3>& normals, const glm::dvec3& normal)
+{
+    int above = 0;
+    int below = 0;
+    for (const glm::dvec3& n : normals)
+    {
+        const double d = glm::dot(n, normal);
+        above += d > 0.0;
+        below += d < 0.0;
+    }
+    return above == 3 || below == 3;
+}
+
+/// A triangle's hit, its normal in world space (`toWorld`: the triangle's object-to-world
+/// transform). POV-Ray moves a triangle's points and its normals (each made unit length)
+/// into place and works there: its normal is e2 × e1 of the moved points, a smooth one's the
+/// blend of the moved normals, and a smooth one whose moved normals disagree is dropped.
+void triangleHits(const Triangle& tri, const LocalRay& r, const Transform& toWorld,
+                  std::vector<RayHit>& out)
+{
+    const glm::dvec3 e1 = tri.points[1] - tri.points[0];
+    const glm::dvec3 e2 = tri.points[2] - tri.points[0];
+    const glm::dvec3 pv = glm::cross(r.d, e2);
+    const double det = glm::dot(e1, pv);
+    if (det == 0.0)
+    {
+        return;
+    }
+    const glm::dvec3 tv = r.o - tri.points[0];
+    const double u = glm::dot(tv, pv) / det;
+    if (u < 0.0 || u > 1.0)
+    {
+        return;
+    }
+    const glm::dvec3 qv = glm::cross(tv, e1);
+    const double v = glm::dot(r.d, qv) / det;
+    if (v < 0.0 || u + v > 1.0)
+    {
+        return;
+    }
+    const double t = glm::dot(e2, qv) / det;
+    const glm::dvec3 p0 = toWorld.point(tri.points[0]);
+    const glm::dvec3 normal = glm::normalize(
+        glm::cross(toWorld.point(tri.points[2]) - p0, toWorld.point(tri.points[1]) - p0));
+    if (!tri.smooth)
+    {
+        addHit(out, t, normal);
+        return;
+    }
+    std::array<glm::dvec3, 3> normals;
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        normals[i] = glm::normalize(toWorld.normal(tri.normals[i]));
+    }
+    if (!normalsAgree(normals, normal))
+    {
+        return;
+    }
+    const glm::dvec3 n = (1.0 - u - v) * normals[0] + u * normals[1] + v * normals[2];
+    addHit(out, t, glm::dot(n, n) > 0.0 ? glm::normalize(n) : normal);
+}
+
+/// A light source inside a CSG: POV-Ray's queries pass through it and find no inside.
+bool isLightSource(const Object& object)
+{
+    const UnrenderedShape* u = std::get_if<UnrenderedShape>(&object.shape);
+    return u && u->item && u->item->keyword == "light_source";
+}
+
+/// The parts POV-Ray gives no inside, inverted or not: triangles and light sources.
+bool isPatch(const Object& object)
+{
+    return std::holds_alternative<Triangle>(object.shape) || isLightSource(object);
+}
+
+bool insideFlipped(const Object& object, const glm::dvec3& point, bool flip);
+
+/// What a CSG keeps of its children's surfaces once the inversions above it are pushed down
+/// to its children, as POV-Ray does: an inverted union becomes an intersection of inverted
+/// children, an inverted intersection a merge of them, and a difference is an intersection
+/// with the subtracted children inverted. For solids these are the usual De Morgan rules; they
+/// differ for triangles, which `inverse` leaves as they are.
+struct CsgRule
+{
+    enum class Keep
+    {
+        All,           ///< union
+        OutsideOthers, ///< merge: surfaces not inside any other child
+        InsideOthers   ///< intersection: surfaces inside all other children
+    };
+    Keep keep = Keep::All;
+    bool flipFirst = false; ///< child 0 is inverted
+    bool flipRest = false;  ///< the other children are inverted
+};
+
+CsgRule csgRule(CsgKind kind, bool inverted)
+{
+    using Keep = CsgRule::Keep;
+    switch (kind)
+    {
+    case CsgKind::Union:
+        return inverted ? CsgRule{Keep::InsideOthers, true, true}
+                        : CsgRule{Keep::All, false, false};
+    case CsgKind::Merge:
+        return inverted ? CsgRule{Keep::InsideOthers, true, true}
+                        : CsgRule{Keep::OutsideOthers, false, false};
+    case CsgKind::Intersection:
+        return inverted ? CsgRule{Keep::OutsideOthers, true, true}
+                        : CsgRule{Keep::InsideOthers, false, false};
+    case CsgKind::Difference:
+        break;
+    }
+    return inverted ? CsgRule{Keep::OutsideOthers, true, false}
+                    : CsgRule{Keep::InsideOthers, false, true};
+}
+
+void collectHits(const Object& object, const LocalRay& outer, const Transform& parentToWorld,
+                 bool flip, std::vector<RayHit>& out);
+
+/// The surfaces of a CSG: each child's hits, kept where the operation leaves them exposed.
+void csgHits(const Csg& csg, bool inverted, const LocalRay& r, const Transform& toWorld,
+             std::vector<RayHit>& out)
+{
+    if (!csg.children)
+    {
+        return;
+    }
+    const std::vector<Object>& children = *csg.children;
+    const CsgRule rule = csgRule(csg.kind, inverted);
+    auto flipOf = [&](std::size_t i) { return i == 0 ? rule.flipFirst : rule.flipRest; };
+    std::vector<RayHit> hits;
+    for (std::size_t i = 0; i < children.size(); ++i)
+    {
+        hits.clear();
+        collectHits(children[i], r, toWorld, flipOf(i), hits);
+        for (const RayHit& h : hits)
+        {
+            bool keep = true;
+            const glm::dvec3 p = r.at(h.t);
+            for (std::size_t j = 0; keep && j < children.size(); ++j)
+            {
+                if (j == i || rule.keep == CsgRule::Keep::All)
+                {
+                    continue;
+                }
+                const bool in = insideFlipped(children[j], p, flipOf(j));
+                keep = rule.keep == CsgRule::Keep::InsideOthers ? in : !in;
+            }
+            if (keep)
+            {
+                out.push_back(h);
+            }
+        }
+    }
+}
+
+/// Whether the ray meets the box lo..hi at some t ≥ 0.
+bool meetsBox(const glm::dvec3& lo, const glm::dvec3& hi, const LocalRay& r)
+{
+    double t0 = 0.0;
+    double t1 = HUGE_VAL;
+    for (int i = 0; i < 3; ++i)
+    {
+        if (r.d[i] == 0.0)
+        {
+            if (r.o[i] < lo[i] || r.o[i] > hi[i])
+            {
+                return false;
+            }
+            continue;
+        }
+        double a = (lo[i] - r.o[i]) / r.d[i];
+        double b = (hi[i] - r.o[i]) / r.d[i];
+        if (a > b)
+        {
+            std::swap(a, b);
+        }
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    return t0 <= t1;
+}
+
+/// All hits of `object` along `outer` (a ray in its parent's space), normals in world space
+/// (`parentToWorld` takes the parent's space there); `flip`: the object is inverted by the
+/// CSG above it.
+void collectHits(const Object& object, const LocalRay& outer, const Transform& parentToWorld,
+                 bool flip, std::vector<RayHit>& out)
+{
+    // POV-Ray skips a CSG whose bounding box the ray misses. That matters where the box does
+    // not hold all of its surface: an intersection with a union that has inverted members.
+    if (std::holds_alternative<Csg>(object.shape))
+    {
+        const Bounds b = worldBounds(object);
+        if (!meetsBox(b.min, b.max, outer))
+        {
+            return;
+        }
+    }
+    const bool inverted = object.inverse != flip;
+    Transform toWorld = object.transform;
+    toWorld.append(parentToWorld);
+    const glm::dmat4& inv = object.transform.inverse;
+    const LocalRay r{glm::dvec3(inv * glm::dvec4(outer.o, 1.0)),
+                     glm::dvec3(inv * glm::dvec4(outer.d, 0.0))};
+    const std::size_t first = out.size();
+    bool inWorld = false; // normals already in world space (and flipped as they should be)
+    std::visit(Overloaded{[&](const Sphere& s) { sphereHits(s, r, out); },
+                          [&](const Box& b) { boxHits(b, r, out); },
+                          [&](const Plane& p) { planeHits(p, r, out); },
+                          [&](const Cylinder& c)
+                          { coneHits(c.base, c.radius, c.cap, c.radius, c.open, r, out); },
+                          [&](const Cone& c)
+                          { coneHits(c.base, c.baseRadius, c.cap, c.capRadius, c.open, r, out); },
+                          [&](const Torus& t) { torusHits(t, r, out); },
+                          [&](const Disc& d) { discHits(d, r, out); },
+                          [&](const Triangle& t)
+                          {
+                              // `inverse` changes nothing on a triangle.
+                              if (!isDegenerate(t))
+                              {
+                                  triangleHits(t, r, toWorld, out);
+                              }
+                              inWorld = true;
+                          },
+                          [&](const Csg& c)
+                          {
+                              csgHits(c, inverted, r, toWorld, out);
+                              inWorld = true;
+                          },
+                          [&](const UnrenderedShape&) {}},
+               object.shape);
+    if (inWorld)
+    {
+        return;
+    }
+    for (std::size_t i = first; i < out.size(); ++i)
+    {
+        // An inverted solid's normals point into it.
+        const glm::dvec3 n = glm::normalize(toWorld.normal(out[i].normal));
+        out[i].normal = inverted ? -n : n;
+    }
+}
+
+bool insideCone(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap, double capRadius,
+                const glm::dvec3& p)
+{
+    const glm::dvec3 axisVector = cap - base;
+    const double length = glm::length(axisVector);
+    const glm::dvec3 a = axisVector / length;
+    const glm::dvec3 w = p - base;
+    const double s = glm::dot(w, a);
+    if (!(s > 0.0 && s < length))
+    {
+        return false;
+    }
+    const glm::dvec3 q = w - s * a;
+    const double radius = baseRadius + (capRadius - baseRadius) * s / length;
+    return glm::dot(q, q) < radius * radius;
+}
+
+/// The inside test of a primitive in its own space, before any inversion.
+bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
+{
+    return std::visit(
+        Overloaded{
+            [&](const Sphere& s)
+            {
+                const glm::dvec3 q = p - s.center;
+                return glm::dot(q, q) < s.radius * s.radius;
+            },
+            [&](const Box& b)
+            {
+                // On the faces counts as inside, as POV-Ray's test has it.
+                const glm::dvec3 lo = glm::min(b.corner1, b.corner2);
+                const glm::dvec3 hi = glm::max(b.corner1, b.corner2);
+                return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z &&
+                       p.z <= hi.z;
+            },
+            [&](const Plane& pl) { return glm::dot(pl.normal, p) <= pl.distance; },
+            [&](const Cylinder& c) { return insideCone(c.base, c.radius, c.cap, c.radius, p); },
+            [&](const Cone& c) { return insideCone(c.base, c.baseRadius, c.cap, c.capRadius, p); },
+            [&](const Torus& t)
+            {
+                const double radial = std::sqrt(p.x * p.x + p.z * p.z) - t.major;
+                return radial * radial + p.y * p.y <= t.minor * t.minor;
+            },
+            [&](const Disc& d)
+            {
+                // POV-Ray's disc is inside like a plane: behind its normal, strictly.
+                return glm::dot(d.normal, p - d.center) < 0.0;
+            },
+            [&](const Triangle&) { return false; }, [&](const Csg&) { return false; },
+            [&](const UnrenderedShape&) { return false; }},
+        shape);
+}
+
+/// POV-Ray's inside test of `object`, inverted once more when `flip` (by a CSG above it).
+/// `inverse` leaves a triangle without an inside; a CSG pushes its inversion down to its
+/// children (see CsgRule).
+bool insideFlipped(const Object& object, const glm::dvec3& point, bool flip)
+{
+    if (isPatch(object))
+    {
+        return false;
+    }
+    const bool inverted = object.inverse != flip;
+    const glm::dvec3 p(object.transform.inverse * glm::dvec4(point, 1.0));
+    const Csg* csg = std::get_if<Csg>(&object.shape);
+    if (!csg)
+    {
+        return insidePrimitive(object.shape, p) != inverted;
+    }
+    static const std::vector<Object> none;
+    const std::vector<Object>& children = csg->children ? *csg->children : none;
+    const CsgRule rule = csgRule(csg->kind, inverted);
+    // A union (merge) is inside any child, an intersection inside all; as rules go,
+    // OutsideOthers is a merge and All a union.
+    const bool any = rule.keep != CsgRule::Keep::InsideOthers;
+    for (std::size_t i = 0; i < children.size(); ++i)
+    {
+        const bool in = insideFlipped(children[i], p, i == 0 ? rule.flipFirst : rule.flipRest);
+        if (in == any)
+        {
+            return any;
+        }
+    }
+    return !any;
+}
+
+template <class Predicate> const Object* findPart(const Object& object, Predicate is)
+{
+    if (is(object))
+    {
+        return &object;
+    }
+    if (const Csg* csg = std::get_if<Csg>(&object.shape); csg && csg->children)
+    {
+        for (const Object& child : *csg->children)
+        {
+            if (const Object* found = findPart(child, is))
+            {
+                return found;
+            }
+        }
+    }
+    return nullptr;
+}
+
+} // namespace
+
+const Object* unsupportedPart(const Object& object)
+{
+    return findPart(object,
+                    [](const Object& o)
+                    {
+                        const bool untyped = std::holds_alternative<UnrenderedShape>(o.shape);
+                        return (untyped && !isLightSource(o)) ||
+                               (o.unrendered && o.unrendered->find("clipped_by"));
+                    });
+}
+
+const Object* patchPart(const Object& object)
+{
+    return findPart(object, [](const Object& o) { return isPatch(o); });
+}
+
+std::optional<Hit> intersect(const Object& object, const Ray& ray)
+{
+    const double length = glm::length(ray.direction);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+        return std::nullopt;
+    }
+    const LocalRay r{ray.origin, ray.direction / length};
+    std::vector<RayHit> hits;
+    collectHits(object, r, Transform{}, false, hits);
+    const auto nearest = std::min_element(
+        hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) { return a.t < b.t; });
+    if (nearest == hits.end())
+    {
+        return std::nullopt;
+    }
+    return Hit{nearest->t, r.at(nearest->t), nearest->normal};
+}
+
+bool inside(const Object& object, const glm::dvec3& point)
+{
+    return insideFlipped(object, point, false);
+}
+
+bool isDegenerate(const Triangle& triangle)
+{
+    const glm::dvec3 normal = glm::cross(triangle.points[2] - triangle.points[0],
+                                         triangle.points[1] - triangle.points[0]);
+    if (!(glm::length(normal) > 1e-10))
+    {
+        return true; // no area
+    }
+    return triangle.smooth && !normalsAgree(triangle.normals, normal);
+}
+
+} // namespace osgPov::scene

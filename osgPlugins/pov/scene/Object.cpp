@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#include "Object.h"
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+template <class... Ts> struct Overloaded : Ts...
+{
+    using Ts::operator()...;
+};
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+
+} // namespace
+
+const char* shapeKeyword(const Shape& shape)
+{
+    return std::visit(
+        Overloaded{[](const Sphere&) { return "sphere"; }, [](const Box&) { return "box"; },
+                   [](const Plane&) { return "plane"; }, [](const Cylinder&) { return "cylinder"; },
+                   [](const Cone&) { return "cone"; }, [](const Torus&) { return "torus"; },
+                   [](const Disc&) { return "disc"; },
+                   [](const Triangle& t) { return t.smooth ? "smooth_triangle" : "triangle"; },
+                   [](const Csg& c)
+                   {
+                       switch (c.kind)
+                       {
+                       case CsgKind::Union:
+                           return "union";
+                       case CsgKind::Merge:
+                           return "merge";
+                       case CsgKind::Intersection:
+                           return "intersection";
+                       default:
+                           return "difference";
+                       }
+                   },
+                   [](const UnrenderedShape& u)
+                   { return u.item ? u.item->keyword.c_str() : "object"; }},
+        shape);
+}
+
+} // namespace osgPov::scene

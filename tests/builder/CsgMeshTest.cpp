@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// CSG booleans (geometry #4): which child each surface comes from, where it lies, and which way
+// its normals face.
+#include "builder/CsgMesh.h"
+#include "sdl/Parse.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+
+namespace
+{
+
+struct Evaluated
+{
+    scene::SourceManager sources;
+    scene::CollectingSink sink;
+    std::optional<scene::Scene> scene;
+    builder::CsgResult result;
+
+    explicit Evaluated(const std::string& text)
+    {
+        scene = sdl::parseSceneText("csg.pov", text, {}, sources, sink);
+        EXPECT_TRUE(scene.has_value());
+        if (scene)
+        {
+            const scene::Object& o = scene->objects.at(0);
+            result = builder::evaluateCsg(o, o.texture, builder::Tessellation{32});
+        }
+    }
+
+    const builder::CsgPart* partOf(const std::string& keyword) const
+    {
+        for (const builder::CsgPart& p : result.parts)
+        {
+            if (scene::shapeKeyword(p.object->shape) == keyword)
+            {
+                return &p;
+            }
+        }
+        return nullptr;
+    }
+};
+
+} // namespace
+
+TEST(CsgMesh, DifferenceKeepsTheBoxOutsideAndTheSphereInsideFacingIn)
+{
+    const Evaluated e("difference { box { -1, 1 pigment { rgb x } } sphere { <1, 1, 1>, 1 } }");
+    EXPECT_TRUE(e.result.problems.empty());
+    ASSERT_EQ(e.result.parts.size(), 2u);
+    const builder::CsgPart* box = e.partOf("box");
+    const builder::CsgPart* sphere = e.partOf("sphere");
+    ASSERT_TRUE(box && sphere);
+    EXPECT_EQ(box->texture->pigment.color.rgb.r, 1.0);
+    for (const glm::dvec3& p : box->mesh.positions)
+    {
+        EXPECT_GE(glm::length(p - glm::dvec3(1, 1, 1)), 1.0 - 1e-3); // outside the sphere
+    }
+    for (std::size_t i = 0; i < sphere->mesh.positions.size(); ++i)
+    {
+        const glm::dvec3 p = sphere->mesh.positions[i];
+        EXPECT_LE(glm::max(glm::abs(p).x, glm::max(glm::abs(p).y, glm::abs(p).z)), 1.0 + 1e-9);
+        // The cut surface faces out of what is left: towards the sphere's centre.
+        EXPECT_GT(glm::dot(sphere->mesh.normals[i], glm::dvec3(1, 1, 1) - p), 0.0);
+    }
+}
+
+TEST(CsgMesh, IntersectionWithAPlaneCutsAtThePlane)
+{
+    const Evaluated e("intersection { sphere { 0, 1 } plane { <0, 2, 0>, 0.5 } }");
+    EXPECT_TRUE(e.result.problems.empty());
+    const builder::CsgPart* sphere = e.partOf("sphere");
+    const builder::CsgPart* plane = e.partOf("plane");
+    ASSERT_TRUE(sphere && plane);
+    for (const glm::dvec3& p : sphere->mesh.positions)
+    {
+        EXPECT_LE(p.y, 0.5 + 1e-9);
+    }
+    ASSERT_FALSE(plane->mesh.positions.empty());
+    for (std::size_t i = 0; i < plane->mesh.positions.size(); ++i)
+    {
+        EXPECT_NEAR(plane->mesh.positions[i].y, 0.5, 1e-9);
+        EXPECT_NEAR(plane->mesh.normals[i].y, 1.0, 1e-9);
+    }
+}
+
+TEST(CsgMesh, InverseChildIsSubtractedAndTransformsApply)
+{
+    const Evaluated e("intersection { box { -1, 1 } sphere { 0, 1 inverse scale 1.2 } "
+                      "translate 5*x }");
+    const builder::CsgPart* sphere = e.partOf("sphere");
+    ASSERT_TRUE(sphere);
+    for (const glm::dvec3& p : sphere->mesh.positions)
+    {
+        EXPECT_NEAR(glm::length(p), 1.2, 0.02); // the object's own translate is left to OSG
+    }
+}
+
+TEST(CsgMesh, ChildrenWithoutInsideAreReported)
+{
+    const Evaluated e("intersection { sphere { 0, 1 } disc { 0, y, 2 } }");
+    ASSERT_EQ(e.result.problems.size(), 1u);
+    EXPECT_NE(e.result.problems[0].first.find("disc"), std::string::npos);
+    EXPECT_EQ(e.result.problems[0].second.line, 1u);
+    EXPECT_NE(e.partOf("sphere"), nullptr); // the rest is still drawn
+}
+
+TEST(CsgMesh, DisjointIntersectionIsEmpty)
+{
+    const Evaluated e("intersection { sphere { 0, 1 } sphere { 5*x, 1 } }");
+    EXPECT_TRUE(e.result.problems.empty());
+    EXPECT_TRUE(e.result.parts.empty());
+}

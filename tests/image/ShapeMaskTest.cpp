@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+// Shape mask tests (geometry #4): POV-Ray and osgPov render each shape of tests/image/shapes/
+// flat white on black at 320×240; the share of pixels covered in one image and not in the other
+// must stay under a bound. Each bound is the share measured on the project's machine (llvmpipe,
+// POV-Ray 3.7.0.10) with a margin, written next to it. The Mistake tests render a shape with
+// one geometric mistake (a radius 5 % off, a wrong rotation order ...) and must exceed it.
+
+#include "Comparison.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace osgPov::compare;
+
+namespace
+{
+
+const std::string shapeDir = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/shapes/";
+
+struct MaskResult
+{
+    bool ok = false;
+    std::string error;
+    double share = 1.0;
+};
+
+MaskResult compareMasks(const std::string& scene, const std::string& name,
+                        const std::string& osgScene = {})
+{
+    ComparisonRequest r;
+    r.scene = shapeDir + scene;
+    r.osgScene = osgScene;
+    r.width = 320;
+    r.height = 240;
+    r.frames = 1;
+    r.outDir = std::string(OSGPOV_BINARY_DIR) + "/tests/image/shapes/" + name;
+    r.libraryPaths = {shapeDir};
+    r.povviewExecutable = OSGPOV_POVVIEW;
+    const ComparisonReport report = runComparison(r);
+    MaskResult out;
+    if (!report.ok)
+    {
+        out.error = report.error;
+        return out;
+    }
+    out.ok = true;
+    out.share = report.coverageDifference;
+    std::cout << scene << ": coverage differs on " << out.share * 100.0 << " % of pixels\n";
+    return out;
+}
+
+struct Shape
+{
+    const char* scene;
+    /// Measured share of differing pixels (the bound is measured × 1.5 + 0.02 %: silhouette
+    /// pixels flip with the tessellation's chords, a few per hundred thousand).
+    double measured;
+};
+
+void PrintTo(const Shape& s, std::ostream* os)
+{
+    *os << s.scene;
+}
+
+double boundOf(const Shape& s)
+{
+    return s.measured * 1.5 + 0.0002;
+}
+
+class ShapeMask : public testing::TestWithParam<Shape>
+{
+};
+
+TEST_P(ShapeMask, CoverageMatchesPovRay)
+{
+    const Shape& s = GetParam();
+    const MaskResult r = compareMasks(s.scene, std::filesystem::path(s.scene).stem().string());
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_LE(r.share, boundOf(s)) << s.scene;
+}
+
+// Measured with `build/bin/osgPov_image_tests --gtest_filter='Shapes/ShapeMask.*'` (the
+// figures it prints), 96 segments per circle.
+const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
+                        {"cylinder.pov", 0.000039},   {"cylinder_open.pov", 0.000208},
+                        {"cone.pov", 0.000091},       {"cone_open.pov", 0.000117},
+                        {"torus.pov", 0.000534},      {"disc.pov", 0.000365},
+                        {"triangle.pov", 0.000013},   {"smooth_triangle.pov", 0.0},
+                        {"plane.pov", 0.0},           {"union.pov", 0.000065},
+                        {"merge.pov", 0.000247},      {"intersection.pov", 0.000234},
+                        {"difference.pov", 0.000482}, {"halfspace.pov", 0.000156},
+                        {"inverse.pov", 0.000391},    {"nested.pov", 0.000026},
+                        {"matrix.pov", 0.000013}};
+
+INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
+
+struct Mistake
+{
+    const char* scene;
+    const char* from;
+    const char* to;
+    const char* what; // the geometric mistake this stands for; its measured share
+};
+
+void PrintTo(const Mistake& m, std::ostream* os)
+{
+    *os << m.what;
+}
+
+class MaskCatches : public testing::TestWithParam<Mistake>
+{
+};
+
+TEST_P(MaskCatches, WrongGeometry)
+{
+    const Mistake& m = GetParam();
+    std::ifstream in(shapeDir + m.scene);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string source = text.str();
+    const std::size_t at = source.find(m.from);
+    ASSERT_NE(at, std::string::npos) << "'" << m.from << "' not in " << m.scene;
+    source.replace(at, std::string(m.from).size(), m.to);
+    const std::string dir = std::string(OSGPOV_BINARY_DIR) + "/tests/image/shapes/wrong-" + m.what;
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/mutated.pov") << source;
+    const MaskResult r =
+        compareMasks(m.scene, std::string("wrong-") + m.what, dir + "/mutated.pov");
+    ASSERT_TRUE(r.ok) << r.error;
+    for (const Shape& s : shapes)
+    {
+        if (std::string(s.scene) == m.scene)
+        {
+            EXPECT_GT(r.share, boundOf(s)) << m.what;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, MaskCatches,
+    testing::Values(
+        Mistake{"torus.pov", "1.2, 0.35", "1.2, 0.37", "torusMinorRadius"},
+        Mistake{"box.pov", "rotate <20, 35, 0>", "rotate 35*y rotate 20*x", "rotationOrder"},
+        Mistake{"cone.pov", "1.2, <0, 1.1, 0>, 0", "1.14, <0, 1.1, 0>, 0", "coneRadius"},
+        Mistake{"difference.pov", "sphere { 0, 1.25 }", "sphere { 0, 1.2 }", "cutRadius"},
+        Mistake{"halfspace.pov", "<1, 1, -0.5>, 0.3", "<1, 1, -0.5>, 0.2", "planeDistance"},
+        Mistake{"disc.pov", "1.5, 0.6", "1.5", "holeIgnored"},
+        Mistake{"inverse.pov", "1.2 inverse", "1.2", "inverseIgnored"}));
+
+} // namespace

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: MIT
+// The SDL's geometry queries trace(), inside(), min_extent() and max_extent()
+// (sdl/ParserGeometry.cpp over scene/Intersect.h), read back through #debug lines. Expected
+// values marked "povray" are what POV-Ray 3.7.0.10 printed for the same SDL
+// (`povray +W1 +H1 -D -F test.pov` with the same #debug lines), as were the error cases that
+// POV-Ray rejects (a float or colour normal variable, an undeclared one, an inline object).
+#include "TestScene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace osgPov;
+
+namespace
+{
+
+using Result = sdltest::TestScene;
+
+std::unique_ptr<Result> run(const std::string& text)
+{
+    return std::make_unique<Result>(text);
+}
+
+/// `Show(V)` prints a vector as POV-Ray's vstr(3, V, ", ", 0, 9) does.
+const std::string prelude =
+    "#macro Show(V) #debug concat(vstr(3, V, \", \", 0, 9), \"\\n\") #end\n";
+
+/// The #debug lines of `text` (after the prelude) as vectors, each compared with `expected`
+/// to POV-Ray's nine printed decimals.
+void expectVectors(const std::string& text, const std::vector<glm::dvec3>& expected)
+{
+    auto r = run(prelude + text);
+    ASSERT_TRUE(r->scene) << r->firstError();
+    const std::vector<std::string> lines = r->debug();
+    ASSERT_EQ(lines.size(), expected.size());
+    for (std::size_t i = 0; i < lines.size(); ++i)
+    {
+        glm::dvec3 v(0.0);
+        ASSERT_EQ(std::sscanf(lines[i].c_str(), "%lf, %lf, %lf", &v.x, &v.y, &v.z), 3) << lines[i];
+        EXPECT_NEAR(v.x, expected[i].x, 2e-9) << "line " << i << ": " << lines[i];
+        EXPECT_NEAR(v.y, expected[i].y, 2e-9) << "line " << i << ": " << lines[i];
+        EXPECT_NEAR(v.z, expected[i].z, 2e-9) << "line " << i << ": " << lines[i];
+    }
+}
+
+/// Expects the parse to fail with its first error at `place` ("line:column") naming `text`.
+void expectError(const std::string& scene, const std::string& place, const std::string& text)
+{
+    auto r = run(scene);
+    EXPECT_FALSE(r->scene);
+    const std::string e = r->firstError();
+    EXPECT_EQ(e.rfind("test.pov:" + place + ": error:", 0), 0u) << e;
+    EXPECT_NE(e.find(text), std::string::npos) << e;
+}
+
+} // namespace
+
+TEST(Trace, ReturnsThePointAndSetsTheNormal)
+{
+    // povray: <1,4,3> and <0,1,0>; a miss gives <0,0,0> for both
+    expectVectors("#declare O = sphere { <1,2,3>, 2 }\n"
+                  "#declare N = <9,9,9>;\n"
+                  "#declare P = trace(O, <1,10,3>, -y, N);\n"
+                  "Show(P) Show(N)\n"
+                  "#declare P = trace(O, <10,10,10>, x, N);\n"
+                  "Show(P) Show(N)\n"
+                  "Show(trace(O, <1,10,3>, -y) + 1)\n",
+                  {{1, 4, 3}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}, {2, 5, 4}});
+}
+
+TEST(Trace, WorksOnEveryTypedShapeAsPovRay)
+{
+    // povray: every value below
+    expectVectors(
+        "#declare N = <0,0,0>;\n"
+        "#declare C = cylinder { <1,1,1>, <3,4,5>, 0.5 }\n"
+        "#declare P = trace(C, <7,2.5,3>, -x, N); Show(P) Show(N)\n"
+        "#declare D = difference { sphere { 0, 1 } box { 0, <3,0.5,0.5> } rotate 90*y "
+        "translate <1,2,3> }\n"
+        "#declare P = trace(D, <1.25,2.25,-10>, z, N); Show(P) Show(N)\n"
+        "#declare M = merge { sphere { 0, 1 } box { 0, <3,0.5,0.5> } scale <2,1,1> }\n"
+        "#declare P = trace(M, <0,0.25,0.25>, x, N); Show(P) Show(N)\n"
+        "#declare T = torus { 2, 0.5 rotate 90*x translate <1,2,3> }\n"
+        "#declare P = trace(T, <1,12,3>, -y, N); Show(P) Show(N)\n"
+        "#declare S = smooth_triangle { <0,0,0>, <0,1,0>, <2,0,0>, <1,1,0>, <0,0,2>, <0,1,1> "
+        "scale <1,3,1> }\n"
+        "#declare P = trace(S, <0.5,10,0.5>, -y, N); Show(P) Show(N)\n",
+        {{2.538516481, 2.5, 3},
+         {0.928476691, -0.222834406, -0.297112541},
+         {1.25, 2.25, 3},
+         {0, 0, -1},
+         {6, 0.25, 0.25},
+         {1, 0, 0},
+         {1, 4.5, 3},
+         {0, 1, 0},
+         {0.5, 0, 0.5},
+         {0.321083921, 0.890960286, 0.321083921}});
+}
+
+TEST(Trace, NormalVariableIsAssignedWhereItLives)
+{
+    // povray: the macro's local gets the normal and does not leak, a global set from inside
+    // a macro changes, and so does an array element
+    auto r = run("#declare S = sphere { 0, 1 }\n"
+                 "#macro M() #local NN = x; #local P = trace(S, <0,5,0>, -y, NN); NN #end\n"
+                 "#declare R = M();\n"
+                 "#declare G = x;\n"
+                 "#macro M2() #local P = trace(S, <0,5,0>, -y, G); #end\n"
+                 "M2()\n"
+                 "#declare A = array[2] { x, x };\n"
+                 "#declare P = trace(S, <0,5,0>, -y, A[1]);\n"
+                 "#debug concat(vstr(3, R, \",\", 0, 0), \" \", str(defined(NN), 0, 0), \" \",\n"
+                 "  vstr(3, A[0], \",\", 0, 0), \" \", vstr(3, A[1], \",\", 0, 0), \" \",\n"
+                 "  vstr(3, G, \",\", 0, 0), \"\\n\")\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    ASSERT_EQ(r->debug().size(), 1u);
+    EXPECT_EQ(r->debug()[0], "0,1,0 0 1,0,0 0,1,0 0,1,0");
+}
+
+TEST(Trace, ObjectMayComeFromAnArrayAndPointsArePromoted)
+{
+    // povray: trace(Q[1], ...) hits the radius-2 sphere; a float start is <5,5,5> and misses
+    expectVectors("#declare S = sphere { 0, 1 }\n"
+                  "#declare Q = array[2] { S, sphere { 0, 2 } }\n"
+                  "Show(trace(Q[1], <0,5,0>, -y))\n"
+                  "Show(min_extent(Q[1]))\n"
+                  "Show(trace(S, 5, -y))\n"
+                  "Show(trace(S, <0,5>, -y))\n"
+                  "Show(trace(S, <0,5,0>, 0))\n",
+                  {{0, 2, 0}, {-2, -2, -2}, {0, 0, 0}, {0, 1, 0}, {0, 0, 0}});
+}
+
+TEST(Trace, InsideIsOneOrZero)
+{
+    // povray: "10" for the difference and "10" for the disc (inside behind its normal)
+    auto r = run("#declare O = sphere { <1,2,3>, 2 }\n"
+                 "#declare D = difference { sphere { 0, 1 } box { 0, <3,0.5,0.5> } rotate 90*y "
+                 "translate <1,2,3> }\n"
+                 "#declare Di = disc { <1,2,3>, <1,1,1>, 2 }\n"
+                 "#declare C = cylinder { 0, y, 1 open }\n"
+                 "#debug concat(str(inside(O, <1,2,3>), 0, 0), str(inside(O, <1,4.5,3>), 0, 0),\n"
+                 "  \" \", str(inside(D, <0.75,2.25,3.25>), 0, 0), str(inside(D, <1.5,2,3>), 0, "
+                 "0),\n"
+                 "  \" \", str(inside(Di, <0,0,0>), 0, 0), str(inside(Di, <5,5,5>), 0, 0),\n"
+                 "  \" \", str(inside(C, <0,0.5,0>), 0, 0), \"\\n\")\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    ASSERT_EQ(r->debug().size(), 1u);
+    EXPECT_EQ(r->debug()[0], "10 10 10 1");
+}
+
+TEST(Trace, ExtentsArePovRaysBoundingBox)
+{
+    // povray: all of them, single precision digits included
+    expectVectors("#declare C = cylinder { <1,1,1>, <3,4,5>, 0.5 }\n"
+                  "Show(min_extent(C)) Show(max_extent(C))\n"
+                  "#declare T = torus { 2, 0.5 rotate 90*x translate <1,2,3> }\n"
+                  "Show(min_extent(T)) Show(max_extent(T))\n"
+                  "#declare P = plane { <1,1,0>, 1 }\n"
+                  "Show(min_extent(P)) Show(max_extent(P))\n"
+                  "#declare X = intersection { plane { y, 0.5 } sphere { 0, 1 } }\n"
+                  "Show(min_extent(X)) Show(max_extent(X))\n"
+                  "#declare K = cone { <1,1,1>, 0.5, <3,4,5>, 1 }\n"
+                  "Show(min_extent(K)) Show(max_extent(K))\n"
+                  "#declare D = disc { <1,2,3>, <1,1,1>, 2 }\n"
+                  "Show(min_extent(D)) Show(max_extent(D))\n",
+                  {{0.365939885, 0.494549215, 0.535761654},
+                   {3.634060144, 4.505450726, 5.464238644},
+                   {-1.5, -0.5, 2.5},
+                   {3.5, 4.5, 3.5},
+                   glm::dvec3(-1e10),
+                   glm::dvec3(1e10),
+                   {-1, -1, -1},
+                   {1, 0.5, 1},
+                   {-0.039572101, 0.059358150, 0.071523309},
+                   {4.039571762, 4.940641880, 5.928476334},
+                   {-1.000577331, -0.000577350, 0.690021574},
+                   {3.000577450, 4.000577450, 5.309978485}});
+}
+
+TEST(Trace, ArgumentsPovRayRejectsAreErrors)
+{
+    const std::string s = "#declare S = sphere { 0, 1 }\n";
+    // povray: "Object identifier expected." for an object written in place
+    expectError("#declare P = trace(sphere { 0, 1 }, <0,5,0>, -y);", "1:20",
+                "trace needs an object identifier");
+    expectError("#declare P = inside(5, x);", "1:21",
+                "inside: object identifier expected, found a float");
+    // povray: the normal variable must be a declared vector: not new, a float or a colour
+    expectError(s + "#declare P = trace(S, <0,5,0>, -y, Undeclared);", "2:36",
+                "a declared vector identifier expected for the normal");
+    expectError(s + "#declare F = 2;\n#declare P = trace(S, <0,5,0>, -y, F);", "3:36",
+                "the normal variable 'F' must be a vector, not a float");
+    expectError(s + "#declare C = rgb <1,0,0>;\n#declare P = trace(S, <0,5,0>, -y, C);", "3:36",
+                "must be a vector, not a colour");
+    expectError(s + "#declare P = trace(S, <0,5,0>, -y, 7);", "2:36",
+                "a declared vector identifier expected");
+    // povray: "Solid object identifier expected." for a triangle, alone or in a CSG
+    expectError("#declare T = union { sphere { 0, 1 } triangle { 0, x, y } }\n"
+                "#declare A = inside(T, 0);",
+                "2:21", "inside: a triangle has no inside");
+}
+
+TEST(Trace, ShapesWithoutATypedFormAreReported)
+{
+    const std::string iso = "#declare I = isosurface { function { x*x + y*y + z*z - 1 } }\n";
+    expectError(iso + "#declare P = trace(I, <0,5,0>, -y);", "2:20",
+                "trace: 'isosurface' has no ray intersection yet");
+    expectError(iso + "#declare U = union { sphere { 0, 1 } object { I } }\n"
+                      "#declare A = inside(U, 0);",
+                "3:21", "inside: 'isosurface' has no inside test yet");
+    expectError(iso + "#declare A = max_extent(I);", "2:25",
+                "max_extent: 'isosurface' has no bounding box yet");
+    expectError("#declare C = sphere { 0, 1 clipped_by { plane { y, 0 } } }\n"
+                "#declare A = min_extent(C);",
+                "2:25", "min_extent: clipped_by is not applied by min_extent yet");
+}
+
+TEST(Trace, LightSourcesInsideCsgArePassedThrough)
+{
+    // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it
+    const std::string u = "#declare U = union { sphere { 0, 1 } light_source { <0,5,0> rgb 1 } }\n";
+    expectVectors(u + "Show(trace(U, <0,10,0>, -y)) Show(min_extent(U)) Show(max_extent(U))\n",
+                  {{0, 1, 0}, glm::dvec3(-1e10), glm::dvec3(1e10)});
+    expectError(u + "#declare A = inside(U, 0);", "2:21", "inside: a light_source has no inside");
+}
