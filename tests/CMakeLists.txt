@@ -22,7 +22,8 @@ osgpov_test(osgPov_scene_tests
 
 osgpov_test(osgPov_sdl_tests
     SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
-            sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/ObjectStatementTest.cpp
+            sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
+            sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
     LIBS osgPov_sdl)
 
@@ -40,7 +41,7 @@ endif()
 
 osgpov_test(osgPov_builder_tests
     SOURCES builder/CameraMatricesTest.cpp builder/CsgMeshTest.cpp builder/SceneBuilderTest.cpp
-            builder/TessellateTest.cpp
+            builder/TessellateTest.cpp builder/TextMeshTest.cpp
     LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests

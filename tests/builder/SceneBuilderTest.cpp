@@ -193,3 +193,41 @@ TEST(SceneBuilder, GraphCarriesTheExactCameraForOtherApplications)
     ASSERT_TRUE(b->result.root->getUserValue("povViewMatrix", view));
     EXPECT_EQ(view, b->result.camera.view);
 }
+
+TEST(SceneBuilder, MeshDrawsOneGeometryPerTextureAndSharesDeclaredCopies)
+{
+    auto b = buildText("#version 3.7;\n"
+                       "#declare R = texture { pigment { rgb x } }\n"
+                       "#declare M = mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> texture { R } }\n"
+                       "  triangle { <0,0,0>, <1,0,0>, <0,-1,0> } pigment { rgb 1 } }\n"
+                       "object { M } object { M translate x }");
+    ASSERT_EQ(b->result.root->getNumChildren(), 2u);
+    auto* geode = dynamic_cast<osg::Geode*>(b->result.root->getChild(0));
+    ASSERT_NE(geode, nullptr);
+    ASSERT_EQ(geode->getNumDrawables(), 2u);
+    EXPECT_NE(geode->getDrawable(0)->getStateSet(), geode->getDrawable(1)->getStateSet());
+    auto* moved = dynamic_cast<osg::MatrixTransform*>(b->result.root->getChild(1));
+    ASSERT_NE(moved, nullptr);
+    EXPECT_EQ(moved->getChild(0), geode);
+    EXPECT_EQ(b->result.triangles, 2u);
+    EXPECT_TRUE(b->diagnostics.diagnostics().empty());
+}
+
+TEST(SceneBuilder, Mesh2PerCornerTexturesWarnOnce)
+{
+    auto b = buildText("#version 3.7;\n"
+                       "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                       "  texture_list { 2, texture { pigment { rgb x } } texture { pigment { rgb y"
+                       " } } }\n"
+                       "  face_indices { 2, <0,1,2>, 0, 1, 1, <0,2,1>, 1, 0, 0 } }");
+    std::size_t warnings = 0;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        warnings +=
+            d.message == "not rendered yet: mesh2 per-vertex textures (drawn with the first)";
+    }
+    EXPECT_EQ(warnings, 1u);
+    auto* geode = dynamic_cast<osg::Geode*>(b->result.root->getChild(0));
+    ASSERT_NE(geode, nullptr);
+    EXPECT_EQ(geode->getNumDrawables(), 2u); // by each face's first corner
+}

@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "MeshChecks.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -17,32 +19,7 @@ namespace
 
 const builder::Tessellation coarse{16};
 
-/// Every edge of a solid, with equal positions welded, is used once in each direction.
-bool closesUp(const TriangleMesh& mesh)
-{
-    std::map<std::array<double, 3>, int> ids;
-    auto id = [&](std::uint32_t i)
-    {
-        const glm::dvec3& p = mesh.positions[i];
-        return ids.try_emplace({p.x, p.y, p.z}, int(ids.size())).first->second;
-    };
-    std::map<std::pair<int, int>, int> edges;
-    for (const auto& t : mesh.triangles)
-    {
-        for (int k = 0; k < 3; ++k)
-        {
-            ++edges[{id(t[k]), id(t[(k + 1) % 3])}];
-        }
-    }
-    for (const auto& [edge, count] : edges)
-    {
-        if (count != 1 || edges.count({edge.second, edge.first}) == 0)
-        {
-            return false;
-        }
-    }
-    return !edges.empty();
-}
+using buildertest::closesUp;
 
 /// The signed volume (positive when the triangles face outwards).
 double volume(const TriangleMesh& mesh)
@@ -152,4 +129,72 @@ TEST(Tessellate, DiscTriangleAndDegenerates)
     t.points[2] = glm::dvec3(2, 0, 0); // collinear: nothing to draw
     EXPECT_TRUE(builder::tessellate(t, coarse).triangles.empty());
     EXPECT_TRUE(builder::tessellate(scene::Plane{}, coarse).triangles.empty());
+}
+
+namespace
+{
+
+scene::MeshData quadMesh(bool smooth)
+{
+    scene::MeshData m;
+    m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    m.normals = {{0, 0, -1}};
+    scene::MeshTriangle a;
+    a.vertices = {0, 1, 2};
+    scene::MeshTriangle b;
+    b.vertices = {0, 2, 3};
+    if (smooth)
+    {
+        a.smooth = b.smooth = true;
+        a.normals = b.normals = {0, 0, 0};
+    }
+    m.triangles = {a, b};
+    return m;
+}
+
+} // namespace
+
+TEST(Tessellate, FlatMeshFacesGetTheirOwnVerticesAndFaceNormals)
+{
+    const auto data = std::make_shared<scene::MeshData>(quadMesh(false));
+    const TriangleMesh mesh = builder::tessellate(scene::Mesh{data}, coarse);
+    ASSERT_EQ(mesh.triangles.size(), 2u);
+    EXPECT_EQ(mesh.positions.size(), 6u); // split: each corner carries its face's normal
+    for (const glm::dvec3& n : mesh.normals)
+    {
+        EXPECT_EQ(n, glm::dvec3(0, 0, 1)); // (p1 - p0) × (p2 - p0)
+    }
+    EXPECT_FALSE(mesh.solid); // no inside_vector: only a surface, as for POV-Ray's CSG
+}
+
+TEST(Tessellate, SmoothMeshFacesShareVerticesAndKeepTheGivenNormals)
+{
+    auto data = std::make_shared<scene::MeshData>(quadMesh(true));
+    data->insideVector = glm::dvec3(0, 0, 1);
+    const TriangleMesh mesh = builder::tessellate(scene::Mesh{data}, coarse);
+    ASSERT_EQ(mesh.triangles.size(), 2u);
+    EXPECT_EQ(mesh.positions.size(), 4u);
+    EXPECT_EQ(mesh.normals[0], glm::dvec3(0, 0, -1));
+    EXPECT_TRUE(mesh.solid);
+}
+
+TEST(Tessellate, MeshPartsSplitByTextureAndSkipDegenerateFaces)
+{
+    scene::MeshData data = quadMesh(false);
+    data.textures.resize(1);
+    data.triangles[1].textures = {0, 0, 0};
+    scene::MeshTriangle degenerate;
+    degenerate.vertices = {0, 1, 1};
+    data.triangles.push_back(degenerate);
+    bool perCorner = true;
+    const std::vector<builder::MeshPart> parts = builder::tessellateMeshParts(data, &perCorner);
+    ASSERT_EQ(parts.size(), 2u);
+    EXPECT_EQ(parts[0].texture, -1);
+    EXPECT_EQ(parts[0].mesh.triangles.size(), 1u); // the degenerate face is not drawn
+    EXPECT_EQ(parts[1].texture, 0);
+    EXPECT_EQ(parts[1].mesh.triangles.size(), 1u);
+    EXPECT_FALSE(perCorner);
+    data.triangles[1].textures = {0, -1, 0};
+    builder::tessellateMeshParts(data, &perCorner);
+    EXPECT_TRUE(perCorner);
 }

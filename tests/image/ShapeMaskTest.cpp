@@ -93,7 +93,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"merge.pov", 0.000247},      {"intersection.pov", 0.000234},
                         {"difference.pov", 0.000482}, {"halfspace.pov", 0.000156},
                         {"inverse.pov", 0.000391},    {"nested.pov", 0.000026},
-                        {"matrix.pov", 0.000013}};
+                        {"matrix.pov", 0.000013},     {"mesh.pov", 0.0},
+                        {"mesh2.pov", 0.000026},      {"text.pov", 0.000091}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -148,6 +149,8 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"difference.pov", "sphere { 0, 1.25 }", "sphere { 0, 1.2 }", "cutRadius"},
         Mistake{"halfspace.pov", "<1, 1, -0.5>, 0.3", "<1, 1, -0.5>, 0.2", "planeDistance"},
         Mistake{"disc.pov", "1.5, 0.6", "1.5", "holeIgnored"},
-        Mistake{"inverse.pov", "1.2 inverse", "1.2", "inverseIgnored"}));
+        Mistake{"text.pov", "<0.05, 0.02, 0>", "0", "textOffsetIgnored"},
+        Mistake{"inverse.pov", "1.2 inverse", "1.2", "inverseIgnored"},
+        Mistake{"mesh2.pov", "<6, 7, 8> }", "<6, 7, 5> }", "mesh2FaceIndex"}));
 
 } // namespace

@@ -138,48 +138,6 @@ TEST(GenericStatement, GenericShapesNestInTypedCsg)
     EXPECT_EQ(vectorAt(lathe.item->entries.at(1), 1)[0], 1.0);
 }
 
-TEST(GenericStatement, Mesh2FromSampleScene)
-{
-    const Parsed p("mesh2{\n"
-                   "  vertex_vectors{\n"
-                   "    14\n"
-                   "    <-1, -1, -1>, < 1, -1, -1>,\n"
-                   "    <-1,  1, -1>, < 1,  1, -1>,\n"
-                   "    <-1, -1,  1>, < 1, -1,  1>,\n"
-                   "    <-1,  1,  1>, < 1,  1,  1>,\n"
-                   "    -1.5*x, 1.5*x,\n"
-                   "    -1.5*y, 1.5*y,\n"
-                   "    -1.5*z, 1.5*z,\n"
-                   "  }\n"
-                   "  uv_vectors{\n"
-                   "    3\n"
-                   "    <0.0, 0.0>,\n"
-                   "    < 1.0,  1.0>, < 1.0, -1.0>\n"
-                   "  }\n"
-                   "  face_indices { 2, <0, 1, 2>, <1, 3, 2> }\n"
-                   "  pigment { color rgb <1, 0.8, 0.6> }\n"
-                   "}\n");
-    ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& m = p.item(0);
-    EXPECT_EQ(m.keyword, "mesh2");
-    ASSERT_EQ(m.entries.size(), 4u);
-    const scene::GenericItem& vv = blockOf(m.entries[0]);
-    EXPECT_EQ(vv.keyword, "vertex_vectors");
-    ASSERT_EQ(vv.entries.size(), 1u); // one run of values; commas are optional separators
-    ASSERT_EQ(vv.entries[0].values.size(), 15u);
-    EXPECT_EQ(floatAt(vv.entries[0], 0), 14.0);
-    EXPECT_EQ(vectorAt(vv.entries[0], 14)[2], 1.5);
-    const scene::GenericItem& uv = blockOf(m.entries[1]);
-    ASSERT_EQ(uv.entries[0].values.size(), 4u);
-    EXPECT_EQ(vectorAt(uv.entries[0], 3).size, 2);
-    const scene::GenericItem& pigment = blockOf(m.entries[3]);
-    ASSERT_EQ(pigment.entries.size(), 1u);
-    EXPECT_EQ(pigment.entries[0].keyword, "color");
-    const scene::GenericVector colour = vectorAt(pigment.entries[0], 0);
-    EXPECT_TRUE(colour.isColor);
-    EXPECT_DOUBLE_EQ(colour[1], 0.8);
-}
-
 TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
 {
     const Parsed p("lathe { linear_spline 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> sturm }\n"
@@ -195,20 +153,6 @@ TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
     const scene::GenericItem& prism = p.item(1);
     ASSERT_EQ(prism.entries.size(), 3u);
     EXPECT_EQ(prism.entries[2].values.size(), 6u);
-}
-
-TEST(GenericStatement, TextTakesFontThenStringAndNumbers)
-{
-    const Parsed p("text { ttf \"timrom.ttf\" \"POV-Ray\" 0.25, 0 pigment { rgb 1 } }\n");
-    ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& t = p.item(0);
-    ASSERT_EQ(t.entries.size(), 3u);
-    EXPECT_EQ(t.entries[0].keyword, "ttf");
-    ASSERT_EQ(t.entries[0].values.size(), 1u);
-    EXPECT_EQ(stringAt(t.entries[0], 0), "timrom.ttf");
-    EXPECT_EQ(stringAt(t.entries[1], 0), "POV-Ray");
-    EXPECT_EQ(floatAt(t.entries[1], 1), 0.25);
-    EXPECT_EQ(floatAt(t.entries[1], 2), 0.0);
 }
 
 TEST(GenericStatement, IsosurfaceFunctionIsKeptAsText)

@@ -147,3 +147,31 @@ TEST(ObjectStatement, ObjectOfADeclaredLightIsThatLight)
     EXPECT_EQ(p.scene->unrendered[0]->keyword, "light_source");
     EXPECT_EQ(p.scene->unrendered[0]->entries.back().keyword, "translate");
 }
+
+TEST(ObjectStatement, TextFindsItsFontAndReadsItsParameters)
+{
+    const Parsed p("#declare S = \"Hi\";\n"
+                   "text { ttf \"timrom.ttf\" concat(S, \"!\") 0.25, <0.1, 0, 0> scale 2 }\n");
+    ASSERT_TRUE(p.scene) << p.firstError();
+    const auto& text = std::get<scene::Text>(p.object(0).shape);
+    EXPECT_EQ(text.font, "timrom.ttf");
+    EXPECT_NE(text.fontPath.find("timrom.ttf"), std::string::npos); // POV-Ray's include folder
+    EXPECT_EQ(text.string, "Hi!");
+    EXPECT_EQ(text.thickness, 0.25);
+    EXPECT_EQ(text.offset, glm::dvec3(0.1, 0, 0));
+    const Parsed missing("text { ttf \"nofont.ttf\" \"x\" 1, 0 }");
+    EXPECT_NE(missing.firstError().find("scene.pov:1:12: error: cannot find font file"),
+              std::string::npos)
+        << missing.firstError();
+}
+
+TEST(ObjectStatement, InternalFontsAreTheFontsPovRayShips)
+{
+    // povray's max_extent of text { internal N "A" 1, 0 } equals that of these files.
+    const Parsed p("text { internal 0 \"A\" 1, 0 }\ntext { internal 3 \"A\" 1, 0 }\n");
+    ASSERT_TRUE(p.scene) << p.firstError();
+    EXPECT_EQ(std::get<scene::Text>(p.object(0).shape).font, "povlogo.ttf");
+    EXPECT_EQ(std::get<scene::Text>(p.object(1).shape).font, "crystal.ttf");
+    EXPECT_NE(Parsed("text { internal 7 \"A\" 1, 0 }").firstError().find("internal font 7"),
+              std::string::npos);
+}

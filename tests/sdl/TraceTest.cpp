@@ -226,3 +226,25 @@ TEST(Trace, LightSourcesInsideCsgArePassedThrough)
                   {{0, 1, 0}, glm::dvec3(-1e10), glm::dvec3(1e10)});
     expectError(u + "#declare A = inside(U, 0);", "2:21", "inside: a light_source has no inside");
 }
+
+TEST(Trace, TextExtentsAreTheGlyphBoxesAsPovRayLaysThemOut)
+{
+    // povray 3.7.0.10 printed (to 1e-5, its own margin): kerning in "AV", the offset added per
+    // glyph after the first, the first glyph's left side bearing taken off ("oV").
+    auto r = run("#declare A = text { ttf \"timrom.ttf\" \"AV\" 1, 0 }\n"
+                 "#declare B = text { ttf \"timrom.ttf\" \"AAA\" 0.3, <0.5, 0.25, 0> }\n"
+                 "#declare C = text { ttf \"timrom.ttf\" \"oV\" 1, 0 translate x }\n"
+                 "#debug vstr(3, max_extent(A), \" \", 0, 4)\n"
+                 "#debug vstr(3, max_extent(B), \" \", 0, 4)\n"
+                 "#debug vstr(3, min_extent(C), \" \", 0, 4)\n"
+                 "#debug vstr(3, max_extent(C), \" \", 0, 4)\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->debug(),
+              (std::vector<std::string>{"1.2780 0.6960 1.0000", "3.2360 1.1960 0.3000",
+                                        "1.0000 -0.0160 0.0000", "2.1950 0.6800 1.0000"}));
+    // Rays through text are not answered yet: a clear error, not a wrong point.
+    auto t = run("#declare A = text { ttf \"timrom.ttf\" \"A\" 1, 0 }\n"
+                 "#declare P = trace(A, <0.3, 0.3, -5>, z);\n");
+    EXPECT_NE(t->firstError().find("trace: 'text' has no ray intersection yet"), std::string::npos)
+        << t->firstError();
+}

@@ -5,7 +5,8 @@ add_library(osgPov_builder STATIC
     CsgMesh.cpp
     SceneBuilder.cpp
     ShapeGeometry.cpp
-    Tessellate.cpp)
+    Tessellate.cpp
+    TextMesh.cpp)
 target_link_libraries(osgPov_builder PUBLIC osgPov_scene osgPovMaterial osgPov_osg)
 # CGAL (header-only) computes the exact CSG booleans; only CsgMesh.cpp includes it.
 find_package(CGAL REQUIRED)

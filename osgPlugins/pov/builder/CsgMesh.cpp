@@ -107,6 +107,11 @@ public:
             return leafSolid(object, halfSpaceBox(*plane, matrix, bounds), glm::dmat4(1.0),
                              texture);
         }
+        if (const auto* unrendered = std::get_if<scene::UnrenderedShape>(&object.shape))
+        {
+            problem(unrendered->item->keyword, object.loc); // a shape with no mesh yet
+            return {};
+        }
         TriangleMesh mesh = tessellate(object.shape, _tessellation);
         if (!mesh.solid)
         {
@@ -450,7 +455,13 @@ public:
             Solids solids = evaluate(child, matrix, texture, bounds);
             if (solids.empty() && _result.problems.size() > problemsBefore)
             {
-                continue; // said already; leaving it out is the nearest to what was meant
+                // Said already; leaving it out is the nearest to what was meant, except for a
+                // difference's first child, without which nothing is left.
+                if (csg.kind == scene::CsgKind::Difference && i == 0)
+                {
+                    return {};
+                }
+                continue;
             }
             bool keep = csg.kind != scene::CsgKind::Difference || i == 0;
             if (child.inverse)

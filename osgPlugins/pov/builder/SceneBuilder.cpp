@@ -166,6 +166,10 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
         warnUntyped(unrendered->item, true);
         return nullptr;
     }
+    else if (const auto* mesh = std::get_if<scene::Mesh>(&object.shape))
+    {
+        node = createMesh(object, *mesh, texture);
+    }
     else
     {
         node = createLeaf(object, texture);
@@ -256,6 +260,49 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         geode->setCullingActive(false);
     }
     return geode;
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
+                                                 const scene::Mesh& mesh,
+                                                 const scene::Texture& texture)
+{
+    for (const SharedCsg& shared : _meshes)
+    {
+        if (shared.children == mesh.data.get() && shared.texture == texture)
+        {
+            return shared.node;
+        }
+    }
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->setName(scene::shapeKeyword(object.shape));
+    bool perCorner = false;
+    const std::vector<MeshPart> parts =
+        mesh.data ? tessellateMeshParts(*mesh.data, &perCorner) : std::vector<MeshPart>{};
+    if (perCorner)
+    {
+        warnNotRendered("mesh2 per-vertex textures (drawn with the first)", object.loc);
+    }
+    for (const MeshPart& part : parts)
+    {
+        if (part.mesh.triangles.empty())
+        {
+            continue;
+        }
+        const scene::Texture& faceTexture =
+            part.texture < 0 ? texture : mesh.data->textures[std::size_t(part.texture)];
+        osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
+        _triangles += countTriangles(*geometry);
+        geometry->setStateSet(
+            _materials->getOrCreateMaterialStateSet(createMaterial(object, faceTexture)));
+        geode->addDrawable(geometry.get());
+    }
+    osg::ref_ptr<osg::Node> node;
+    if (geode->getNumDrawables() > 0)
+    {
+        node = geode;
+    }
+    _meshes.push_back({mesh.data.get(), texture, node});
+    return node;
 }
 
 osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape)

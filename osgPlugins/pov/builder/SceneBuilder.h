@@ -65,6 +65,9 @@ protected:
                                                    const scene::Texture& texture);
     virtual osg::ref_ptr<osg::Node> createLeaf(const scene::Object& object,
                                                const scene::Texture& texture);
+    /// mesh and mesh2: one drawable per texture its faces wear.
+    virtual osg::ref_ptr<osg::Node> createMesh(const scene::Object& object, const scene::Mesh& mesh,
+                                               const scene::Texture& texture);
     /// The geometry of a sphere, box, plane ...; nullptr for a degenerate one.
     virtual osg::ref_ptr<osg::Geometry> createShape(const scene::Shape& shape);
     virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object,
@@ -89,6 +92,8 @@ private:
         osg::ref_ptr<osg::Node> node;
     };
     std::vector<SharedCsg> _csgs;
+    /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
+    std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;
 
     BuildOptions _options;

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "Tessellate.h"
 
+#include "TextMesh.h"
+
 #include "scene/Intersect.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace osgPov::builder
 {
@@ -251,7 +254,92 @@ TriangleMesh triangleMesh(const scene::Triangle& triangle)
     return mesh;
 }
 
+/// Appends the faces of `mesh` whose first corner wears `texture` (all when `anyTexture`).
+/// Smooth corners that share a vertex and a normal share one output vertex; a flat face gets
+/// three of its own, so each carries the face normal.
+void addMeshFaces(const scene::MeshData& mesh, bool anyTexture, int texture, TriangleMesh& out)
+{
+    MeshWriter w(out);
+    std::unordered_map<std::uint64_t, std::uint32_t> shared;
+    for (const scene::MeshTriangle& face : mesh.triangles)
+    {
+        if (!anyTexture && face.textures[0] != texture)
+        {
+            continue;
+        }
+        const glm::dvec3& p0 = mesh.vertices[face.vertices[0]];
+        const glm::dvec3 cross =
+            glm::cross(mesh.vertices[face.vertices[1]] - p0, mesh.vertices[face.vertices[2]] - p0);
+        const double area = glm::length(cross);
+        if (!(area > 1e-10))
+        {
+            continue; // never seen in POV-Ray either
+        }
+        const glm::dvec3 flat = cross / area;
+        std::array<std::uint32_t, 3> index{};
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+            const glm::dvec3& p = mesh.vertices[face.vertices[k]];
+            if (!face.smooth)
+            {
+                index[k] = w.vertex(p, flat);
+                continue;
+            }
+            const glm::dvec3& n = mesh.normals[face.normals[k]];
+            const std::uint64_t key = (std::uint64_t(face.vertices[k]) << 32) | face.normals[k];
+            const auto [it, inserted] = shared.try_emplace(key, 0u);
+            if (inserted)
+            {
+                // A zero normal, which POV-Ray cannot shade either, takes the face's.
+                it->second = w.vertex(p, glm::dot(n, n) > 0.0 ? n : flat);
+            }
+            index[k] = it->second;
+        }
+        w.triangle(index[0], index[1], index[2]);
+    }
+}
+
+TriangleMesh meshMesh(const scene::Mesh& mesh)
+{
+    TriangleMesh out;
+    if (mesh.data)
+    {
+        addMeshFaces(*mesh.data, true, -1, out);
+        // POV-Ray gives a mesh an inside only through inside_vector.
+        out.solid = mesh.data->insideVector.has_value();
+    }
+    return out;
+}
+
 } // namespace
+
+std::vector<MeshPart> tessellateMeshParts(const scene::MeshData& mesh, bool* perCornerTextures)
+{
+    std::vector<MeshPart> parts;
+    bool perCorner = false;
+    for (const scene::MeshTriangle& face : mesh.triangles)
+    {
+        perCorner = perCorner || face.textures[1] != face.textures[0] ||
+                    face.textures[2] != face.textures[0];
+        const bool known =
+            std::any_of(parts.begin(), parts.end(),
+                        [&](const MeshPart& p) { return p.texture == face.textures[0]; });
+        if (!known)
+        {
+            parts.push_back({face.textures[0], {}});
+        }
+    }
+    for (MeshPart& part : parts)
+    {
+        addMeshFaces(mesh, parts.size() == 1, part.texture, part.mesh);
+        part.mesh.solid = mesh.insideVector.has_value();
+    }
+    if (perCornerTextures)
+    {
+        *perCornerTextures = perCorner;
+    }
+    return parts;
+}
 
 TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2)
 {
@@ -301,6 +389,15 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
                    [&](const scene::Torus& t) { return torusMesh(t, tessellation); },
                    [&](const scene::Disc& d) { return discMesh(d, tessellation); },
                    [&](const scene::Triangle& t) { return triangleMesh(t); },
+                   [&](const scene::Mesh& m) { return meshMesh(m); },
+                   [&](const scene::Text& t)
+                   {
+                       // The parser found the font; one it cannot read draws nothing.
+                       TriangleMesh mesh;
+                       std::string error;
+                       tessellateText(t, tessellation, mesh, error);
+                       return mesh;
+                   },
                    [](const auto&) { return TriangleMesh{}; }},
         shape);
 }

@@ -41,6 +41,20 @@ struct TriangleMesh
 /// unrendered shape, which are not a single triangle mesh.
 TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellation);
 
+/// The faces of a mesh that wear one texture.
+struct MeshPart
+{
+    /// Into MeshData::textures; -1 for the object's own texture.
+    int texture = -1;
+    TriangleMesh mesh;
+};
+
+/// A mesh split by the texture of its faces, in the order each texture first appears. A mesh2
+/// face with a texture per corner goes with its first corner's (`perCornerTextures` is then
+/// set, when given). Degenerate faces are left out.
+std::vector<MeshPart> tessellateMeshParts(const scene::MeshData& mesh,
+                                          bool* perCornerTextures = nullptr);
+
 /// A box with the given corners (any order), as `box {}` tessellates.
 TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2);
 

@@ -11,6 +11,11 @@ add_library(osgPov_scene STATIC
     NumberText.cpp
     OutputEncoding.cpp
     Polynomial.cpp
-    SourceManager.cpp)
+    SourceManager.cpp
+    TextLayout.cpp
+    Utf8.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(osgPov_scene PUBLIC glm::glm)
+# FreeType reads the glyphs of text {} (TextLayout.cpp).
+find_package(Freetype REQUIRED)
+target_link_libraries(osgPov_scene PRIVATE Freetype::Freetype)

@@ -299,6 +299,53 @@ void triangleHits(const Triangle& tri, const LocalRay& r, const Transform& toWor
     addHit(out, t, glm::dot(n, n) > 0.0 ? glm::normalize(n) : normal);
 }
 
+/// A face of a mesh as a triangle, in the mesh's space.
+Triangle meshFace(const MeshData& mesh, const MeshTriangle& face)
+{
+    Triangle tri;
+    tri.smooth = face.smooth;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        tri.points[k] = mesh.vertices[face.vertices[k]];
+        if (face.smooth)
+        {
+            tri.normals[k] = mesh.normals[face.normals[k]];
+        }
+    }
+    return tri;
+}
+
+/// Every face of a mesh is tested: no hierarchy of boxes yet, as the queries are few.
+void meshHits(const Mesh& mesh, const LocalRay& r, const Transform& toWorld,
+              std::vector<RayHit>& out)
+{
+    if (!mesh.data)
+    {
+        return;
+    }
+    for (const MeshTriangle& face : mesh.data->triangles)
+    {
+        const Triangle tri = meshFace(*mesh.data, face);
+        if (!isDegenerate(tri))
+        {
+            triangleHits(tri, r, toWorld, out);
+        }
+    }
+}
+
+/// POV-Ray's inside test of a mesh with an inside_vector: a point is inside when a ray from
+/// it along that vector crosses the surface an odd number of times.
+bool insideMesh(const Mesh& mesh, const glm::dvec3& p)
+{
+    if (!mesh.data || !mesh.data->insideVector)
+    {
+        return false;
+    }
+    std::vector<RayHit> hits;
+    meshHits(mesh, LocalRay{p, *mesh.data->insideVector}, Transform{}, hits);
+    return hits.size() % 2 == 1;
+}
+
 /// A light source inside a CSG: POV-Ray's queries pass through it and find no inside.
 bool isLightSource(const Object& object)
 {
@@ -309,7 +356,9 @@ bool isLightSource(const Object& object)
 /// The parts POV-Ray gives no inside, inverted or not: triangles and light sources.
 bool isPatch(const Object& object)
 {
-    return std::holds_alternative<Triangle>(object.shape) || isLightSource(object);
+    const Mesh* mesh = std::get_if<Mesh>(&object.shape);
+    return std::holds_alternative<Triangle>(object.shape) || isLightSource(object) ||
+           (mesh && !(mesh->data && mesh->data->insideVector));
 }
 
 bool insideFlipped(const Object& object, const glm::dvec3& point, bool flip);
@@ -467,6 +516,13 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                               csgHits(c, inverted, r, toWorld, out);
                               inWorld = true;
                           },
+                          [&](const Text&) {},
+                          [&](const Mesh& m)
+                          {
+                              // A mesh's normals are its faces', inverted or not.
+                              meshHits(m, r, toWorld, out);
+                              inWorld = true;
+                          },
                           [&](const UnrenderedShape&) {}},
                object.shape);
     if (inWorld)
@@ -530,6 +586,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
                 return glm::dot(d.normal, p - d.center) < 0.0;
             },
             [&](const Triangle&) { return false; }, [&](const Csg&) { return false; },
+            [&](const Text&) { return false; }, [&](const Mesh& m) { return insideMesh(m, p); },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }
@@ -588,12 +645,14 @@ template <class Predicate> const Object* findPart(const Object& object, Predicat
 
 } // namespace
 
-const Object* unsupportedPart(const Object& object)
+const Object* unsupportedPart(const Object& object, bool boundsOnly)
 {
     return findPart(object,
-                    [](const Object& o)
+                    [boundsOnly](const Object& o)
                     {
-                        const bool untyped = std::holds_alternative<UnrenderedShape>(o.shape);
+                        // Text has its bounds (TextLayout), not its rays yet.
+                        const bool untyped = std::holds_alternative<UnrenderedShape>(o.shape) ||
+                                             (std::holds_alternative<Text>(o.shape) && !boundsOnly);
                         return (untyped && !isLightSource(o)) ||
                                (o.unrendered && o.unrendered->find("clipped_by"));
                     });

@@ -47,7 +47,8 @@ constexpr double infiniteBound = 1e10;
 /// for: an UnrenderedShape (a light_source aside: POV-Ray's queries pass through those), or
 /// an object that keeps a `clipped_by` they do not apply. Null when there is none; the queries
 /// treat such a part as empty, so check this first and report.
-const Object* unsupportedPart(const Object& object);
+/// `boundsOnly`: for worldBounds() alone, which answers for more shapes (text).
+const Object* unsupportedPart(const Object& object, bool boundsOnly = false);
 
 /// The first part of `object` POV-Ray's inside() refuses ("solid object expected"): a
 /// triangle, smooth_triangle or light_source, which has no inside. Null when there is none.

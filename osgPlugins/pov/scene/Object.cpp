@@ -23,6 +23,7 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Cone&) { return "cone"; }, [](const Torus&) { return "torus"; },
                    [](const Disc&) { return "disc"; },
                    [](const Triangle& t) { return t.smooth ? "smooth_triangle" : "triangle"; },
+                   [](const Text&) { return "text"; },
                    [](const Csg& c)
                    {
                        switch (c.kind)
@@ -37,6 +38,7 @@ const char* shapeKeyword(const Shape& shape)
                            return "difference";
                        }
                    },
+                   [](const Mesh& m) { return m.data && m.data->mesh2 ? "mesh2" : "mesh"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

@@ -3,6 +3,7 @@
 
 #include "GenericItem.h"
 #include "Math.h"
+#include "Mesh.h"
 #include "SourceManager.h"
 #include "Texture.h"
 
@@ -10,6 +11,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -85,6 +87,18 @@ struct Triangle
     bool smooth = false;
 };
 
+/// `text { ttf "font.ttf" "string" thickness, <offset> }`: the glyphs' outlines in the x-y
+/// plane, one unit to the font's em, the baseline on y = 0, extruded from z = 0 to z = thickness;
+/// each glyph starts where the previous one's advance ends, moved by `offset`.
+struct Text
+{
+    std::string font;     // as written
+    std::string fontPath; // where the parser found it
+    std::string string;
+    double thickness = 1.0;
+    glm::dvec3 offset{0.0};
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -112,8 +126,8 @@ struct UnrenderedShape
 };
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
-using Shape =
-    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Csg, UnrenderedShape>;
+using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
+                           Mesh, UnrenderedShape>;
 
 /// A finite or infinite object with its texture and transform, in POV-Ray's coordinates.
 struct Object

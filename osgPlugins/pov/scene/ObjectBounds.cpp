@@ -5,6 +5,7 @@
 // precision, and has rules of its own for CSG and for very large boxes. Each rule here was
 // matched against what POV-Ray 3.7.0.10 printed (tests/scene/IntersectTest.cpp).
 #include "Intersect.h"
+#include "TextLayout.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -264,6 +265,29 @@ StoredBox triangleBox(const Triangle& t, const glm::dmat4& m)
     return store(lo - triangleMargin, hi + triangleMargin);
 }
 
+/// POV-Ray bounds a mesh by the box of its faces' vertices, moved as a box.
+StoredBox meshBox(const Mesh& mesh, const glm::dmat4& m)
+{
+    glm::dvec3 lo(HUGE_VAL);
+    glm::dvec3 hi(-HUGE_VAL);
+    if (mesh.data)
+    {
+        for (const MeshTriangle& face : mesh.data->triangles)
+        {
+            for (std::uint32_t v : face.vertices)
+            {
+                lo = glm::min(lo, mesh.data->vertices[v]);
+                hi = glm::max(hi, mesh.data->vertices[v]);
+            }
+        }
+    }
+    if (!(lo.x <= hi.x))
+    {
+        return infinite();
+    }
+    return transformed(store(lo, hi), m);
+}
+
 StoredBox boxInParent(const Object& object);
 
 StoredBox unionBox(const std::vector<Object>& children)
@@ -356,6 +380,21 @@ StoredBox csgBox(const Csg& csg, const Transform& transform)
     return transform.isIdentity() ? b : transformed(b, transform.matrix);
 }
 
+/// The glyphs' control boxes from z = 0 to the thickness; nothing readable is infinite.
+StoredBox textBox(const Text& text, const glm::dmat4& m)
+{
+    TextLayout layout;
+    std::string error;
+    if (!layoutText(text, 1, layout, error) || layout.empty)
+    {
+        return infinite();
+    }
+    Box box;
+    box.corner1 = glm::dvec3(layout.min, 0.0);
+    box.corner2 = glm::dvec3(layout.max, text.thickness);
+    return boxBox(box, m);
+}
+
 /// The box of `object` in its parent's space.
 StoredBox boxInParent(const Object& object)
 {
@@ -369,7 +408,9 @@ StoredBox boxInParent(const Object& object)
                                  [&](const Torus& t) { return torusBox(t, m); },
                                  [&](const Disc& d) { return discBox(d, m); },
                                  [&](const Triangle& t) { return triangleBox(t, m); },
+                                 [&](const Text& t) { return textBox(t, m); },
                                  [&](const Csg& c) { return csgBox(c, object.transform); },
+                                 [&](const Mesh& mesh) { return meshBox(mesh, m); },
                                  [&](const UnrenderedShape&) { return infinite(); }},
                       object.shape);
 }

@@ -17,8 +17,10 @@ add_library(osgPov_sdl STATIC
     ParserGeometry.cpp
     ParserControl.cpp
     ParserMacros.cpp
+    ParserMesh.cpp
     ParserObjects.cpp
     ParserShapes.cpp
+    ParserText.cpp
     ParserStatements.cpp
     ParserTextures.cpp
     SymbolTable.cpp

@@ -240,6 +240,24 @@ private:
     scene::Torus parseTorus();
     scene::Disc parseDisc();
     scene::Triangle parseTriangle(bool smooth);
+    scene::Text parseText(const Token& keyword); // ParserText.cpp
+
+    // Meshes (ParserMesh.cpp): the whole statement, modifiers included
+    scene::Object parseMesh();
+    scene::Object parseMesh2();
+    bool parseMeshTriangle(scene::MeshData& mesh);
+    void parseMesh2Vectors(std::vector<glm::dvec3>& out, const char* block);
+    void parseMesh2Faces(scene::MeshData& mesh);
+    void parseMesh2Indices(scene::MeshData& mesh, bool hasNormals,
+                           const scene::SourceLoc& facesLoc);
+    std::size_t parseMeshCount(const char* block);
+    void closeMeshBlock(const char* block, std::size_t count);
+    std::uint32_t meshIndex(double value, std::size_t size, const scene::SourceLoc& loc,
+                            const char* what);
+    /// A vector of `size` plain numbers read straight from the tokens; false, consuming
+    /// nothing, when they are not that simple.
+    bool parseFastVector(int size, double* out);
+    glm::dvec3 parseMeshVector();
 
     // Textures (ParserTextures.cpp)
     /// A pigment or finish block edits `base`: the object's current one, or the default.

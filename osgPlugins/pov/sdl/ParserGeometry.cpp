@@ -28,7 +28,8 @@ Vector vectorValue(const glm::dvec3& v)
 std::string unsupportedMessage(const std::string& function, const scene::Object& part,
                                const char* missing)
 {
-    if (!std::holds_alternative<scene::UnrenderedShape>(part.shape))
+    const bool clipped = part.unrendered && part.unrendered->find("clipped_by");
+    if (clipped)
     {
         return function + ": clipped_by is not applied by " + function + " yet";
     }
@@ -65,7 +66,8 @@ Value Parser::parseGeometryQuery(const Token& name)
     const char* missing = tracing                    ? "ray intersection"
                           : name.is(Keyword::Inside) ? "inside test"
                                                      : "bounding box";
-    if (const scene::Object* part = scene::unsupportedPart(*object))
+    const bool boundsOnly = name.is(Keyword::MinExtent) || name.is(Keyword::MaxExtent);
+    if (const scene::Object* part = scene::unsupportedPart(*object, boundsOnly))
     {
         fail(objectLoc, unsupportedMessage(function, *part, missing));
     }

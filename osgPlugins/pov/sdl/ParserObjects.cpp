@@ -23,11 +23,10 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 21> untypedShapeWords = {
-    "bicubic_patch", "blob",         "cubic",         "height_field", "isosurface", "julia_fractal",
-    "lathe",         "light_group",  "mesh",          "mesh2",        "ovus",       "poly",
-    "parametric",    "polygon",      "polynomial",    "prism",        "quadric",    "quartic",
-    "sor",           "sphere_sweep", "superellipsoid"};
+constexpr std::array<std::string_view, 19> untypedShapeWords = {
+    "bicubic_patch", "blob",    "cubic", "height_field", "isosurface",    "julia_fractal", "lathe",
+    "light_group",   "ovus",    "poly",  "parametric",   "polygon",       "polynomial",    "prism",
+    "quadric",       "quartic", "sor",   "sphere_sweep", "superellipsoid"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -53,6 +52,9 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Disc:
     case Keyword::Triangle:
     case Keyword::SmoothTriangle:
+    case Keyword::Text:
+    case Keyword::Mesh:
+    case Keyword::Mesh2:
     case Keyword::Union:
     case Keyword::Merge:
     case Keyword::Intersection:
@@ -102,6 +104,10 @@ Value Parser::parseObject()
     case Keyword::Intersection:
     case Keyword::Difference:
         return parseCsg();
+    case Keyword::Mesh:
+        return parseMesh();
+    case Keyword::Mesh2:
+        return parseMesh2();
     default:
         object = parseShapeParameters();
         break;

@@ -39,6 +39,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Disc:
         object.shape = parseDisc();
         break;
+    case Keyword::Text:
+        object.shape = parseText(keyword);
+        break;
     default:
         object.shape = parseTriangle(keyword.is(Keyword::SmoothTriangle));
         break;
