@@ -393,3 +393,19 @@ TEST(Directives, LocalLandsInTheScopeItWasWrittenIn)
                   "#ifdef (R) sphere { 9*x, 1 } #end\n",
                   {2});
 }
+
+TEST(Directives, BareIdentifierArgumentsArePassedByReference)
+{
+    // povray 3.7.0.10 prints "2 6": a macro that reassigns its parameter (by #local or
+    // #declare) changes the caller's identifier; an expression argument stays a copy.
+    auto r = run("#macro Inc(A) #local A = A + 1; #end\n"
+                 "#macro Set(A, B) #declare A = B * 2; #end\n"
+                 "#declare X = 1;\n"
+                 "Inc(X)\n"
+                 "Inc(X + 0)\n"
+                 "#local Y = 5;\n"
+                 "Set(Y, 3)\n"
+                 "#debug concat(str(X, 0, 0), \" \", str(Y, 0, 0))\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->debug(), std::vector<std::string>{"2 6"});
+}

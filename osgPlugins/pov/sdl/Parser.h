@@ -331,6 +331,10 @@ private:
     std::vector<Control> _controls;
     std::map<std::string, Macro, std::less<>> _macros;
     int _macroDepth = 0;
+    /// Per macro call in progress: (parameter, the caller's identifier) for each argument that
+    /// was a bare identifier. POV-Ray passes those by reference: what the macro leaves in the
+    /// parameter is the identifier's value after the call.
+    std::vector<std::vector<std::pair<std::string, std::string>>> _macroReferences;
     int _includeDepth = 0;
     /// Each file tokenized once, by path: includes inside loops are read once.
     std::map<std::string, std::shared_ptr<const std::vector<Token>>> _fileTokens;

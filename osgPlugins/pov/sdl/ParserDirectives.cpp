@@ -346,7 +346,25 @@ void Parser::onFramePopped(TokenStream::FrameKind kind)
     else if (kind == TokenStream::FrameKind::Macro)
     {
         --_macroDepth;
+        // Copy-out of the by-reference arguments: `Grow(NewRoot, ...)` that reassigns its
+        // parameter leaves the caller's NewRoot changed (language/tracevines.pov relies on it).
+        std::vector<std::pair<std::string, Value>> results;
+        if (!_macroReferences.empty())
+        {
+            for (const auto& [parameter, identifier] : _macroReferences.back())
+            {
+                if (const Value* v = _symbols.findInnermost(parameter))
+                {
+                    results.emplace_back(identifier, *v);
+                }
+            }
+            _macroReferences.pop_back();
+        }
         _symbols.popFrame();
+        for (auto& [identifier, value] : results)
+        {
+            _symbols.assignVisible(identifier, std::move(value));
+        }
     }
 }
 

@@ -218,6 +218,7 @@ void Parser::invokeMacroAfterName(const Token& name)
     _tokens.next();                                         // '('
     const Macro macro = _macros.at(std::string(name.text)); // arguments may redefine it
     std::vector<std::optional<Value>> args;
+    std::vector<std::string> byReference; // per argument: the identifier it is, or ""
     if (!peek().is(TokenKind::RParen))
     {
         for (;;)
@@ -226,9 +227,15 @@ void Parser::invokeMacroAfterName(const Token& name)
             if (t.is(TokenKind::Comma) || t.is(TokenKind::RParen))
             {
                 args.emplace_back(); // an omitted optional argument
+                byReference.emplace_back();
             }
             else
             {
+                const Token& after = _tokens.peekSecond();
+                const bool bare = t.is(TokenKind::Identifier) &&
+                                  (after.is(TokenKind::Comma) || after.is(TokenKind::RParen)) &&
+                                  _symbols.find(std::string(t.text)) != nullptr;
+                byReference.push_back(bare ? std::string(t.text) : std::string());
                 args.emplace_back(parseDeclarableValue());
             }
             if (!accept(TokenKind::Comma))
@@ -259,13 +266,19 @@ void Parser::invokeMacroAfterName(const Token& name)
                            " deep (runaway recursion? raise limit macro_depth)");
     }
     _symbols.pushFrame();
+    std::vector<std::pair<std::string, std::string>> references;
     for (std::size_t i = 0; i < args.size(); ++i)
     {
         if (args[i])
         {
             _symbols.local(macro.parameters[i].name, std::move(*args[i]));
+            if (!byReference[i].empty())
+            {
+                references.emplace_back(macro.parameters[i].name, byReference[i]);
+            }
         }
     }
+    _macroReferences.push_back(std::move(references));
     ++_macroDepth;
     _tokens.push(macro.tokens, macro.bodyBegin, macro.bodyEnd, TokenStream::FrameKind::Macro,
                  name.loc);

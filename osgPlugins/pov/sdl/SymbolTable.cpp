@@ -85,4 +85,24 @@ const Value* SymbolTable::find(std::string_view name) const
     return nullptr;
 }
 
+const Value* SymbolTable::findInnermost(std::string_view name) const
+{
+    auto it = _frames.back().find(name);
+    return it == _frames.back().end() ? nullptr : &it->second;
+}
+
+bool SymbolTable::assignVisible(std::string_view name, Value value)
+{
+    for (auto frame = _frames.rbegin(); frame != _frames.rend(); ++frame)
+    {
+        auto it = frame->find(name);
+        if (it != frame->end())
+        {
+            it->second = std::move(value);
+            return true;
+        }
+    }
+    return false;
+}
+
 } // namespace osgPov::sdl

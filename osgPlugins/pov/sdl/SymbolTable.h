@@ -36,6 +36,10 @@ public:
     void localIn(std::size_t depth, const std::string& name, Value value);
     bool undef(const std::string& name);
     const Value* find(std::string_view name) const;
+    /// `name` in the innermost frame only; nullptr when it is not declared there.
+    const Value* findInnermost(std::string_view name) const;
+    /// Assigns to the innermost visible `name`; false (nothing assigned) when there is none.
+    bool assignVisible(std::string_view name, Value value);
 
 private:
     std::vector<std::map<std::string, Value, std::less<>>> _frames;
