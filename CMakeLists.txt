@@ -30,10 +30,12 @@ if(OSGPOV_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 find_package(glm REQUIRED)
+# Before any find_package of a subdirectory: CGAL's package declares BUILD_TESTING OFF, which would
+# otherwise win on a fresh build tree and leave the suite unbuilt.
+include(CTest)
 
 if(OSGPOV_FRONTEND_ONLY)
     add_subdirectory(osgPlugins/pov)
-    include(CTest)
     if(BUILD_TESTING)
         add_subdirectory(tests)
     endif()
@@ -60,7 +62,6 @@ add_subdirectory(osgShadowExt)
 add_subdirectory(osgPlugins/pov)
 add_subdirectory(examples)
 
-include(CTest)
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()

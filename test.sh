@@ -8,4 +8,5 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 "$root/scripts/sanitized.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cd "$root/build"
-ctest --output-on-failure -j "$jobs" "$@"
+# --no-tests=error: a build that registered no test is a failure, not a pass.
+ctest --output-on-failure --no-tests=error -j "$jobs" "$@"
