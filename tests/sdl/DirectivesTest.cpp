@@ -409,3 +409,17 @@ TEST(Directives, BareIdentifierArgumentsArePassedByReference)
     ASSERT_TRUE(r->scene) << r->firstError();
     EXPECT_EQ(r->debug(), std::vector<std::string>{"2 6"});
 }
+
+TEST(Directives, CommaAfterAnObjectArgumentIsOptional)
+{
+    // povray 3.7.0.10 prints B=2.0 and B=-3.0 (incdemo/shapes.pov writes such a call).
+    auto r = run("#macro M(A, B) #debug str(B, 0, 1) #end\n"
+                 "#declare S = sphere { 0, 1 }\n"
+                 "M(S 2)\n"
+                 "M(sphere { 0, 1 } -3)\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->debug(), (std::vector<std::string>{"2.0", "-3.0"}));
+    // After a number the next token continues its expression: 1 -3 is one argument.
+    EXPECT_NE(run("#macro N(A, B) #end\nN(1 -3)\n")->firstError().find("needs its argument 'B'"),
+              std::string::npos);
+}

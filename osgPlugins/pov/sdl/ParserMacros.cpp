@@ -240,6 +240,16 @@ void Parser::invokeMacroAfterName(const Token& name)
             }
             if (!accept(TokenKind::Comma))
             {
+                // After an object (or another item) the comma may be left out, as POV-Ray
+                // reads `Align_Object(Center_Object(T, x) -y, 0)` (incdemo/shapes.pov); after a
+                // number the next token would have continued its expression.
+                const bool item = args.back() && !std::holds_alternative<double>(*args.back()) &&
+                                  !std::holds_alternative<Vector>(*args.back()) &&
+                                  !std::holds_alternative<std::string>(*args.back());
+                if (item && !peek().is(TokenKind::RParen) && !peek().is(TokenKind::End))
+                {
+                    continue;
+                }
                 break;
             }
         }
