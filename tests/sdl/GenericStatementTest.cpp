@@ -80,10 +80,7 @@ std::string stringAt(const scene::GenericEntry& entry, std::size_t i)
 
 void expectError(const Parsed& p, const std::string& place, const std::string& inMessage)
 {
-    EXPECT_FALSE(p.scene.has_value());
-    const std::string text = p.firstError();
-    EXPECT_EQ(text.rfind("scene.pov:" + place + ": error:", 0), 0u) << text;
-    EXPECT_NE(text.find(inMessage), std::string::npos) << text;
+    p.expectFirstError(place, inMessage);
 }
 
 } // namespace

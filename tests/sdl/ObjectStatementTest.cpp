@@ -119,13 +119,7 @@ TEST(ObjectStatement, BadShapesAreErrorsWithTheirPlace)
 {
     const auto expectError =
         [](const std::string& text, const std::string& place, const std::string& inMessage)
-    {
-        const Parsed p(text);
-        EXPECT_FALSE(p.scene.has_value()) << text;
-        const std::string e = p.firstError();
-        EXPECT_EQ(e.rfind("scene.pov:" + place + ": error:", 0), 0u) << e;
-        EXPECT_NE(e.find(inMessage), std::string::npos) << e;
-    };
+    { Parsed(text).expectFirstError(place, inMessage); };
     // POV-Ray stops on both as well ("Degenerate cylinder/cone").
     expectError("cylinder { y, y, 1 }", "1:1", "degenerate cylinder");
     expectError("\n  cone { 0, 1, 0, 0.5 }", "2:3", "degenerate cone");

@@ -8,6 +8,8 @@
 #include "scene/Diagnostics.h"
 #include "scene/Scene.h"
 
+#include <gtest/gtest.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ inline constexpr FromFile fromFile{};
 
 struct TestScene
 {
+    std::string name;
     scene::SourceManager sources;
     scene::CollectingSink sink;
     std::optional<scene::Scene> scene;
@@ -30,11 +33,12 @@ struct TestScene
     /// Parses `text` as the file `name` (the name diagnostics start with).
     explicit TestScene(const std::string& text, const sdl::ParseOptions& options = {},
                        const std::string& name = "test.pov")
+        : name(name)
     {
         scene = sdl::parseSceneText(name, text, options, sources, sink);
     }
     /// Parses the file at `path`, as a reader would.
-    TestScene(FromFile, const std::string& path, const sdl::ParseOptions& options = {})
+    TestScene(FromFile, const std::string& path, const sdl::ParseOptions& options = {}) : name(path)
     {
         scene = sdl::parseSceneFile(path, options, sources, sink);
     }
@@ -74,6 +78,16 @@ struct TestScene
     }
 
     const scene::Object& object(std::size_t i) const { return scene->objects.at(i); }
+
+    /// Expects the parse to have failed with its first error at `place` ("line:column") and
+    /// `inMessage` in its text.
+    void expectFirstError(const std::string& place, const std::string& inMessage) const
+    {
+        EXPECT_FALSE(scene.has_value());
+        const std::string e = firstError();
+        EXPECT_EQ(e.rfind(name + ":" + place + ": error:", 0), 0u) << e;
+        EXPECT_NE(e.find(inMessage), std::string::npos) << e;
+    }
 };
 
 } // namespace osgPov::sdltest

@@ -49,11 +49,7 @@ void expectVectors(const std::string& text, const std::vector<glm::dvec3>& expec
 /// Expects the parse to fail with its first error at `place` ("line:column") naming `text`.
 void expectError(const std::string& scene, const std::string& place, const std::string& text)
 {
-    auto r = run(scene);
-    EXPECT_FALSE(r->scene);
-    const std::string e = r->firstError();
-    EXPECT_EQ(e.rfind("test.pov:" + place + ": error:", 0), 0u) << e;
-    EXPECT_NE(e.find(text), std::string::npos) << e;
+    run(scene)->expectFirstError(place, text);
 }
 
 } // namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "CsgMesh.h"
 
+#include "scene/Intersect.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -11,6 +13,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -192,8 +195,10 @@ public:
     }
 
     /// The finite children's bounds in root coordinates (`matrix` takes the CSG's own
-    /// coordinates there); for a difference, the first child's.
-    Box3 childrenBounds(const scene::Csg& csg, const glm::dmat4& matrix)
+    /// coordinates there); for a difference, the first child's. POV-Ray's boxes (the SDL's
+    /// min_extent) serve: they hold each shape without tessellating it; an infinite one is
+    /// left out.
+    static Box3 childrenBounds(const scene::Csg& csg, const glm::dmat4& matrix)
     {
         Box3 box;
         const auto& children = *csg.children;
@@ -203,28 +208,20 @@ public:
             {
                 break;
             }
-            const Box3 b = finiteBounds(children[i], matrix);
-            if (!b.empty())
+            const scene::Bounds b = scene::worldBounds(children[i]);
+            if (glm::any(glm::greaterThanEqual(glm::abs(b.min),
+                                               glm::dvec3(0.5 * scene::infiniteBound))) ||
+                glm::any(
+                    glm::greaterThanEqual(glm::abs(b.max), glm::dvec3(0.5 * scene::infiniteBound))))
             {
-                box.add(b.lo);
-                box.add(b.hi);
+                continue;
             }
-        }
-        return box;
-    }
-
-    Box3 finiteBounds(const scene::Object& object, const glm::dmat4& toRoot)
-    {
-        const glm::dmat4 matrix = toRoot * object.transform.matrix;
-        if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
-        {
-            return childrenBounds(*csg, matrix);
-        }
-        Box3 box;
-        const TriangleMesh mesh = tessellate(object.shape, _tessellation);
-        for (const glm::dvec3& p : mesh.positions)
-        {
-            box.add(glm::dvec3(matrix * glm::dvec4(p, 1.0)));
+            for (int corner = 0; corner < 8; ++corner)
+            {
+                const glm::dvec3 p(corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
+                                   corner & 4 ? b.max.z : b.min.z);
+                box.add(glm::dvec3(matrix * glm::dvec4(p, 1.0)));
+            }
         }
         return box;
     }
