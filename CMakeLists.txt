@@ -43,7 +43,7 @@ if(OSGPOV_FRONTEND_ONLY)
 endif()
 
 find_package(PkgConfig REQUIRED)
-find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgViewer osgGA)
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgViewer osgGA osgShadow)
 find_package(nlohmann_json 3 REQUIRED)
 # OSMesa must come before any libGL on the link line (shared/docs/headless.md).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

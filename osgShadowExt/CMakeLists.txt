@@ -1,5 +1,13 @@
 # SPDX-License-Identifier: MIT
-# osgShadowExt: shadows for POV-Ray's lights (techniques arrive with issue #6).
-add_library(osgShadowExt SHARED src/ShadowSettings.cpp)
-target_include_directories(osgShadowExt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# osgShadowExt: shadows for POV-Ray's lights, as an osgShadow technique (shadow-map atlas).
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/ShadowShaderSources.h)
+embed_shaders(${generated} ${OSGPOV_SHADOW_SHADER_FILES})
+add_library(osgShadowExt SHARED
+    src/AreaSamples.cpp
+    src/ShadowAtlas.cpp
+    src/ShadowSettings.cpp
+    ${generated})
+target_include_directories(osgShadowExt
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(osgShadowExt PUBLIC osgPov_osg)

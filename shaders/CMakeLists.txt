@@ -3,3 +3,8 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.frag
     PARENT_SCOPE)
+set(OSGPOV_SHADOW_SHADER_FILES
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.frag
+    PARENT_SCOPE)

@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_FADE, POV_GAMMA, POV_GAMMA_NEUTRAL, POV_LEGACY_TRANSPARENCY, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_GAMMA, POV_GAMMA_NEUTRAL, POV_LEGACY_TRANSPARENCY, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -34,6 +34,17 @@ uniform vec3 povLightColor[POV_LIGHT_COUNT];
 uniform vec3 povLightDirection[POV_LIGHT_COUNT]; // unit (point_at − location)
 // x: 1 for parallel, y: 0 for shadowless (no highlights), z: fade_distance, w: fade_power
 uniform vec4 povLightParams[POV_LIGHT_COUNT];
+#if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
+// x: 0 none, 1 spotlight, 2 cylinder; y, z: radius and falloff (cosines for a spotlight);
+// w: tightness
+uniform vec4 povLightCone[POV_LIGHT_COUNT];
+#endif
+#endif
+
+#ifdef POV_SHADOWS
+// osgShadowExt's pov_shadow.frag: the share of light i that reaches P (per channel), the
+// average of POV-Ray's shadow rays to every sample of the light.
+vec3 povShadowTransmittance(int light, vec3 P, vec3 N);
 #endif
 
 varying vec4 povWorldPosition;
@@ -57,6 +68,52 @@ vec3 povRayDirection()
 }
 
 #if POV_LIGHT_COUNT > 0
+#if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
+// smooth(lo, hi, x) of pov-model.md §4.3; lo ≥ hi gives a hard step at hi.
+float povSmooth(float lo, float hi, float x)
+{
+    if (x < lo)
+        return 0.0;
+    if (x >= hi)
+        return 1.0;
+    float s = (x - lo) / (hi - lo);
+    return s * s * (3.0 - 2.0 * s);
+}
+
+// The cone of a spotlight (§4.3) or a cylinder light (§4.4): 0 outside, up to 1 inside.
+float povConeAttenuation(int i, vec3 P, vec3 L)
+{
+    vec4 cone = povLightCone[i];
+    vec3 axis = povLightDirection[i];
+    if (cone.x > 1.5)
+    {
+        vec3 V = P - povLightPosition[i];
+        float s = dot(V, axis);
+        if (s <= 0.0)
+            return 0.0;
+        float rho = length(V - s * axis);
+        if (rho >= cone.z)
+            return 0.0;
+        float u = 1.0 - rho / cone.z;
+        float a = pow(u, cone.w);
+        if (cone.y > 0.0 && rho > cone.y)
+            a *= povSmooth(0.0, 1.0 - cone.y / cone.z, u);
+        return a;
+    }
+    if (cone.x > 0.5)
+    {
+        float c = dot(-L, axis);
+        if (c <= 0.0)
+            return 0.0;
+        float a = pow(c, cone.w);
+        if (cone.y > 0.0 && c < cone.y)
+            a *= povSmooth(cone.z, cone.y, c);
+        return a;
+    }
+    return 1.0;
+}
+#endif
+
 // metallic: highlights take the pigment colour, fading to white at grazing angles (§1.8a).
 vec3 povHighlightColor(vec3 lightColor, float cosAngle)
 {
@@ -91,6 +148,12 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
         L = toLight / dist;
     }
     vec3 lightColor = povLightColor[i];
+#if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
+    float cone = povConeAttenuation(i, P, L);
+    if (cone <= 0.0)
+        return vec3(0.0);
+    lightColor *= cone;
+#endif
 #ifdef POV_LIGHT_FADE
     float fadeDistance = povLightParams[i].z;
     float fadePower = povLightParams[i].w;
@@ -109,6 +172,14 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
         return vec3(0.0);
 #endif
     }
+#endif
+
+#ifdef POV_SHADOWS
+    // A blocked light gives nothing, highlights included (§5). Ambient is never shadowed.
+    lightColor *= povShadowTransmittance(i, P, N);
+    if (max(lightColor.r, max(lightColor.g, lightColor.b)) <= 0.0 &&
+        min(lightColor.r, min(lightColor.g, lightColor.b)) >= 0.0)
+        return vec3(0.0);
 #endif
 
     vec3 result = vec3(0.0);
@@ -165,6 +236,11 @@ vec3 povEncodeOutput(vec3 c)
 void main()
 {
     vec3 D = povRayDirection();
+    vec3 P = povWorldPosition.xyz / povWorldPosition.w;
+    // POV-Ray ignores every intersection farther than 10^7 along the ray (its MAX_DISTANCE;
+    // checked with povray): huge scenes and planes end there, showing the background.
+    if (!(dot(P - osg_ViewMatrixInverse[3].xyz, D) <= 1e7))
+        discard;
     vec3 N = normalize(povWorldNormal);
     if (dot(N, D) > 0.0)
         N = -N; // POV-Ray shades the side that faces the ray
@@ -178,7 +254,6 @@ void main()
     vec3 color = povPigment * (povAmbient * povAmbientLight + povEmission) * att;
 
 #if POV_LIGHT_COUNT > 0
-    vec3 P = povWorldPosition.xyz / povWorldPosition.w;
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)
         color += povShadeLight(i, P, N, D, att);
 #endif

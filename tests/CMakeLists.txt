@@ -23,7 +23,7 @@ osgpov_test(osgPov_scene_tests
 osgpov_test(osgPov_sdl_tests
     SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
-            sdl/ObjectStatementTest.cpp
+            sdl/LightSourceTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
     LIBS osgPov_sdl)
 
@@ -59,7 +59,7 @@ add_dependencies(osgPov_plugin_tests osgdb_pov)
 
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
-    SOURCES image/ImageTest.cpp image/ShapeMaskTest.cpp
+    SOURCES image/ImageTest.cpp image/ShadowImageTest.cpp image/ShapeMaskTest.cpp
     LIBS osgPov_compare)
 add_dependencies(osgPov_image_tests povview)
 target_compile_definitions(osgPov_image_tests PRIVATE
@@ -92,3 +92,8 @@ add_test(NAME layering.noOsgInSdlOrScene
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/layering.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME format.clangFormatClean
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/format.sh ${PROJECT_SOURCE_DIR})
+
+# osgShadowExt: area grids, and the atlas technique rendered headless.
+osgpov_test(osgPov_shadow_tests
+    SOURCES shadow/AreaSamplesTest.cpp shadow/ShadowAtlasTest.cpp
+    LIBS osgShadowExt osgPov_builder osgPov_sdl osgPov_headless)

@@ -81,6 +81,7 @@ ProcessResult runPovview(const ComparisonRequest& r, const std::string& image,
     {
         argv.insert(argv.end(), {"-D", name + "=" + numberText(value)});
     }
+    argv.insert(argv.end(), r.povviewArgs.begin(), r.povviewArgs.end());
     const std::string log = r.outDir + "/povview.log";
     std::remove(log.c_str());
     return runProcess(argv, log);

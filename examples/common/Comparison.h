@@ -26,8 +26,9 @@ struct ComparisonRequest
     int frames = 10;
     std::string backend = "osmesa";
     std::string povrayExecutable = "povray";
-    std::string povviewExecutable; ///< "" finds povview beside the running executable
-    int diffGain = 8;              ///< diff.png shows |a − b| × gain
+    std::string povviewExecutable;        ///< "" finds povview beside the running executable
+    std::vector<std::string> povviewArgs; ///< more options for povview (--shadows off ...)
+    int diffGain = 8;                     ///< diff.png shows |a − b| × gain
 };
 
 /// The figures of a run. Times are wall clock of whole processes unless named per frame.

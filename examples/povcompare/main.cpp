@@ -13,7 +13,9 @@ namespace
 const char* usage()
 {
     return "usage: povcompare SCENE.pov [-W WIDTH] [-H HEIGHT] [--out DIR] [-D NAME=VALUE]...\n"
-           "                  [-L DIR]... [--frames N] [--backend osmesa|egl]\n";
+           "                  [-L DIR]... [--frames N] [--backend osmesa|egl]\n"
+           "                  [--shadows on|off|dynamic] [--shadow-map-size N] "
+           "[--shadow-area-samples N]\n";
 }
 
 bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std::string& error)
@@ -41,6 +43,11 @@ bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std
         else if (a == "-L" && hasValue)
         {
             r.libraryPaths.push_back(argv[++i]);
+        }
+        else if ((a == "--shadows" || a == "--shadow-map-size" || a == "--shadow-area-samples") &&
+                 hasValue)
+        {
+            r.povviewArgs.insert(r.povviewArgs.end(), {a, argv[++i]});
         }
         else if (a == "--backend" && hasValue)
         {

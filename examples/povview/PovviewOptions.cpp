@@ -53,6 +53,8 @@ const char* povviewUsage()
     return "usage: povview SCENE.pov [-o OUT.png] [-W WIDTH] [-H HEIGHT] [--frames N]\n"
            "               [--stats STATS.json] [-D NAME=VALUE]... [-L DIR]...\n"
            "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
+           "               [--shadows on|off|dynamic] [--shadow-map-size N] [--shadow-area-samples "
+           "N]\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
 }
 
@@ -95,6 +97,35 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
                         sdl::parseLimitNames() + ", csg_seconds";
                 return false;
             }
+        }
+        else if (a == "--shadows")
+        {
+            if (!value(v))
+                return false;
+            if (v != "on" && v != "off" && v != "dynamic")
+            {
+                error = "--shadows expects on, off or dynamic";
+                return false;
+            }
+            options.shadows = v != "off";
+            options.shadowsEveryFrame = v == "dynamic";
+        }
+        else if (a == "--shadow-map-size" || a == "--shadow-area-samples")
+        {
+            if (!value(v))
+                return false;
+            const bool mapSize = a == "--shadow-map-size";
+            const double lo = mapSize ? 64 : 1;
+            const double hi = mapSize ? 16384 : 4096;
+            double number = 0.0;
+            if (!scene::parseNumber(v, number) || number < lo || number > hi)
+            {
+                error =
+                    a + " expects " + std::to_string(int(lo)) + " to " + std::to_string(int(hi));
+                return false;
+            }
+            (mapSize ? options.shadowMapSize : options.shadowAreaSamples) =
+                static_cast<unsigned>(number);
         }
         else if (a == "--parse-only")
         {

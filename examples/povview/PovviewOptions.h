@@ -27,7 +27,11 @@ struct PovviewOptions
     /// Parse and build the scene model only (no GL): print counts and parse_ms.
     bool parseOnly = false;
     sdl::ParseLimits limits;
-    double csgSeconds = 30.0; ///< --limit csg_seconds=N: the builder's CSG time limit
+    double csgSeconds = 30.0;        ///< --limit csg_seconds=N: the builder's CSG time limit
+    bool shadows = true;             ///< --shadows on|off|dynamic
+    bool shadowsEveryFrame = false;  ///< --shadows dynamic: maps rendered every frame (benchmarks)
+    unsigned shadowMapSize = 2048;   ///< --shadow-map-size N: the largest shadow map edge
+    unsigned shadowAreaSamples = 64; ///< --shadow-area-samples N: exact area grids up to N
     bool help = false;
 };
 

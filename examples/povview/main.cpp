@@ -116,6 +116,10 @@ int run(const povview::PovviewOptions& options)
     buildOptions.imageWidth = options.width;
     buildOptions.imageHeight = options.height;
     buildOptions.csgSeconds = options.csgSeconds;
+    buildOptions.shadows = options.shadows;
+    buildOptions.shadowsEveryFrame = options.shadowsEveryFrame;
+    buildOptions.shadowMapSize = options.shadowMapSize;
+    buildOptions.maxAreaSamples = options.shadowAreaSamples;
     builder::SceneBuilder builder(buildOptions, sink);
     builder::BuildResult built = builder.build(*scene);
     const double buildMs = millisecondsSince(buildStart);

@@ -20,4 +20,10 @@ inline constexpr const char* imageHeight = "image_height";
 inline constexpr const char* sphereSegments = "sphere_segments";
 /// `csg_seconds=S`: how long the CSG booleans of one build may take (default 30).
 inline constexpr const char* csgSeconds = "csg_seconds";
+/// `shadows=on|off`: shadow maps for the lights that cast shadows (default on).
+inline constexpr const char* shadows = "shadows";
+/// `shadow_map_size=N`: the largest edge of one shadow map in texels (default 2048).
+inline constexpr const char* shadowMapSize = "shadow_map_size";
+/// `shadow_area_samples=N`: area lights with more samples get a coarser grid (default 64).
+inline constexpr const char* shadowAreaSamples = "shadow_area_samples";
 } // namespace osgPov::optionKeys

@@ -78,6 +78,33 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
             }
             out.build.csgSeconds = number;
         }
+        else if (key == optionKeys::shadows)
+        {
+            if (value != "on" && value != "off")
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (on or off expected)");
+                continue;
+            }
+            out.build.shadows = value == "on";
+        }
+        else if (key == optionKeys::shadowMapSize)
+        {
+            if (!scene::parseNumber(value, number) || number < 64 || number > 16384)
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (64 to 16384 expected)");
+                continue;
+            }
+            out.build.shadowMapSize = static_cast<unsigned>(number);
+        }
+        else if (key == optionKeys::shadowAreaSamples)
+        {
+            if (!scene::parseNumber(value, number) || number < 1 || number > 4096)
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (1 to 4096 expected)");
+                continue;
+            }
+            out.build.maxAreaSamples = static_cast<unsigned>(number);
+        }
         else if (key == optionKeys::imageWidth || key == optionKeys::imageHeight ||
                  key == optionKeys::sphereSegments)
         {

@@ -67,6 +67,12 @@ public:
                        "Sphere tessellation around the equator (default 96)");
         supportsOption("csg_seconds=<s>",
                        "Time limit of the CSG booleans of one scene (default 30)");
+        supportsOption("shadows=<on|off>", "Shadow maps for every light that casts shadows "
+                                           "(default on)");
+        supportsOption("shadow_map_size=<n>",
+                       "Largest edge of one shadow map in texels (default 2048)");
+        supportsOption("shadow_area_samples=<n>",
+                       "Area lights with more samples get a coarser grid of maps (default 64)");
     }
 
     const char* className() const override { return "POV-Ray scene reader/writer (osgPov)"; }

@@ -35,6 +35,7 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
         new osg::Uniform(osg::Uniform::FLOAT_VEC3, "povLightDirection", n);
     osg::ref_ptr<osg::Uniform> params =
         new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povLightParams", n);
+    osg::ref_ptr<osg::Uniform> cone = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povLightCone", n);
     for (unsigned i = 0; i < n; ++i)
     {
         const LightParams& l = lights[i];
@@ -50,13 +51,20 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
         position->setElement(i, l.position);
         color->setElement(i, l.color);
         direction->setElement(i, axis);
-        params->setElement(i, osg::Vec4(l.parallel ? 1.0f : 0.0f, l.shadowless ? 0.0f : 1.0f,
+        const bool parallel = l.parallel || l.cone == LightParams::Cone::Cylinder;
+        params->setElement(i, osg::Vec4(parallel ? 1.0f : 0.0f, l.shadowless ? 0.0f : 1.0f,
                                         l.fadeDistance, l.fadePower));
+        // A spotlight made parallel has no cone (pov-model.md §4.2).
+        const float kind = l.cone == LightParams::Cone::Cylinder              ? 2.0f
+                           : l.cone == LightParams::Cone::Spot && !l.parallel ? 1.0f
+                                                                              : 0.0f;
+        cone->setElement(i, osg::Vec4(kind, l.radius, l.falloff, l.tightness));
     }
     ss.addUniform(position);
     ss.addUniform(color);
     ss.addUniform(direction);
     ss.addUniform(params);
+    ss.addUniform(cone);
 }
 
 bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))
@@ -90,9 +98,20 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
         ss->setDefine("POV_LIGHT_COUNT", std::to_string(_lightCount));
         addLightUniforms(*ss, shading.lights);
     }
-    if (anyLight(shading.lights, [](const LightParams& l) { return l.parallel; }))
+    if (anyLight(shading.lights, [](const LightParams& l)
+                 { return l.parallel || l.cone == LightParams::Cone::Cylinder; }))
     {
         ss->setDefine("POV_LIGHT_PARALLEL");
+    }
+    if (anyLight(shading.lights, [](const LightParams& l)
+                 { return l.cone == LightParams::Cone::Spot && !l.parallel; }))
+    {
+        ss->setDefine("POV_LIGHT_SPOT");
+    }
+    if (anyLight(shading.lights,
+                 [](const LightParams& l) { return l.cone == LightParams::Cone::Cylinder; }))
+    {
+        ss->setDefine("POV_LIGHT_CYLINDER");
     }
     if (anyLight(shading.lights, [](const LightParams& l) { return l.fadePower > 0.0f; }))
     {

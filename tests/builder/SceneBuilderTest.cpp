@@ -7,6 +7,7 @@
 #include <osg/Geode>
 #include <osg/MatrixTransform>
 #include <osg/Program>
+#include <osgShadow/ShadowedScene>
 
 #include <gtest/gtest.h>
 
@@ -108,11 +109,11 @@ TEST(SceneBuilder, EqualMaterialsShareOneStateSet)
                        "sphere { x*3, 1 pigment { rgb <1,0,0> } finish { phong 1 } }\n"
                        "box { -1, 1 pigment { rgb <0,1,0> } finish { phong 1 } }\n"
                        "box { -1, 1 pigment { rgb <0,1,0> } }");
-    ASSERT_EQ(b->result.root->getNumChildren(), 4u);
-    const osg::StateSet* s0 = geometryOf(b->result.root->getChild(0))->getStateSet();
-    const osg::StateSet* s1 = geometryOf(b->result.root->getChild(1))->getStateSet();
-    const osg::StateSet* s2 = geometryOf(b->result.root->getChild(2))->getStateSet();
-    const osg::StateSet* s3 = geometryOf(b->result.root->getChild(3))->getStateSet();
+    ASSERT_EQ(b->result.objects->getNumChildren(), 4u);
+    const osg::StateSet* s0 = geometryOf(b->result.objects->getChild(0))->getStateSet();
+    const osg::StateSet* s1 = geometryOf(b->result.objects->getChild(1))->getStateSet();
+    const osg::StateSet* s2 = geometryOf(b->result.objects->getChild(2))->getStateSet();
+    const osg::StateSet* s3 = geometryOf(b->result.objects->getChild(3))->getStateSet();
     EXPECT_EQ(s0, s1);
     EXPECT_NE(s0, s2);
     EXPECT_EQ(defineValue(s2, "POV_PHONG"), "");
@@ -125,14 +126,14 @@ TEST(SceneBuilder, EqualMaterialsShareOneStateSet)
 TEST(SceneBuilder, WithoutLightsOnlyAmbientCodeIsCompiled)
 {
     auto b = buildText("#version 3.7; sphere { 0, 1 finish { phong 1 specular 1 } }");
-    const osg::StateSet* ss = geometryOf(b->result.root->getChild(0))->getStateSet();
+    const osg::StateSet* ss = geometryOf(b->result.objects->getChild(0))->getStateSet();
     EXPECT_TRUE(ss->getDefineList().empty());
 }
 
 TEST(SceneBuilder, ObjectTransformBecomesMatrixTransform)
 {
     auto b = buildText("sphere { 0, 1 scale 2 translate <1,2,3> }");
-    auto* t = dynamic_cast<osg::MatrixTransform*>(b->result.root->getChild(0));
+    auto* t = dynamic_cast<osg::MatrixTransform*>(b->result.objects->getChild(0));
     ASSERT_NE(t, nullptr);
     const osg::Vec3d p = osg::Vec3d(1, 0, 0) * t->getMatrix(); // OSG row vectors, as POV-Ray
     EXPECT_NEAR(p.x(), 3.0, 1e-12);
@@ -143,7 +144,7 @@ TEST(SceneBuilder, ObjectTransformBecomesMatrixTransform)
 TEST(SceneBuilder, PlaneReachesInfinityAndIsNeverCulled)
 {
     auto b = buildText("plane { y, -1 }");
-    osg::Node* node = b->result.root->getChild(0);
+    osg::Node* node = b->result.objects->getChild(0);
     const osg::Geometry* g = geometryOf(node);
     ASSERT_NE(g, nullptr);
     // Vec3 positions (OSG's intersectors read only those), w apart: 1 centre, 0 directions.
@@ -167,16 +168,32 @@ TEST(SceneBuilder, PlaneReachesInfinityAndIsNeverCulled)
     EXPECT_TRUE(g->getBoundingBox().valid());
 }
 
-TEST(SceneBuilder, WarnsOnceAboutShadowsNotRendered)
+TEST(SceneBuilder, ShadowCastingLightsPutTheObjectsUnderAShadowedScene)
 {
-    auto b = buildText("light_source { <0,5,0> rgb 1 } light_source { <0,5,1> rgb 1 }");
-    int count = 0;
+    auto b = buildText("light_source { <0,5,0> rgb 1 } light_source { <0,5,1> rgb 1 shadowless }\n"
+                       "sphere { 0, 1 } sphere { <0, 3, 0>, 1 no_shadow }\n"
+                       "sphere { <0, -3, 0>, 1 no_image }");
+    auto* shadowed = dynamic_cast<osgShadow::ShadowedScene*>(b->result.objects);
+    ASSERT_NE(shadowed, nullptr);
+    EXPECT_EQ(b->result.root->getChild(0), shadowed);
+    ASSERT_EQ(shadowed->getNumChildren(), 3u);
+    const unsigned casts = shadowed->getCastsShadowTraversalMask();
+    const unsigned receives = shadowed->getReceivesShadowTraversalMask();
+    EXPECT_EQ(casts & receives, 0u);
+    // A plain object casts and is seen; no_shadow is only seen; no_image only casts.
+    EXPECT_NE(shadowed->getChild(0)->getNodeMask() & casts, 0u);
+    EXPECT_NE(shadowed->getChild(0)->getNodeMask() & receives, 0u);
+    EXPECT_EQ(shadowed->getChild(1)->getNodeMask() & casts, 0u);
+    EXPECT_NE(shadowed->getChild(1)->getNodeMask() & receives, 0u);
+    EXPECT_NE(shadowed->getChild(2)->getNodeMask() & casts, 0u);
+    EXPECT_EQ(shadowed->getChild(2)->getNodeMask() & receives, 0u);
     for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
     {
-        count += d.message == "not rendered yet: shadows" ? 1 : 0;
+        EXPECT_EQ(d.message.find("shadows"), std::string::npos) << d.message;
     }
-    EXPECT_EQ(count, 1);
-    auto shadowless = buildText("light_source { <0,5,0> rgb 1 shadowless }");
+
+    auto shadowless = buildText("light_source { <0,5,0> rgb 1 shadowless } sphere { 0, 1 }");
+    EXPECT_EQ(shadowless->result.objects, shadowless->result.root.get());
     EXPECT_TRUE(shadowless->diagnostics.diagnostics().empty());
 }
 
@@ -201,12 +218,12 @@ TEST(SceneBuilder, MeshDrawsOneGeometryPerTextureAndSharesDeclaredCopies)
                        "#declare M = mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> texture { R } }\n"
                        "  triangle { <0,0,0>, <1,0,0>, <0,-1,0> } pigment { rgb 1 } }\n"
                        "object { M } object { M translate x }");
-    ASSERT_EQ(b->result.root->getNumChildren(), 2u);
-    auto* geode = dynamic_cast<osg::Geode*>(b->result.root->getChild(0));
+    ASSERT_EQ(b->result.objects->getNumChildren(), 2u);
+    auto* geode = dynamic_cast<osg::Geode*>(b->result.objects->getChild(0));
     ASSERT_NE(geode, nullptr);
     ASSERT_EQ(geode->getNumDrawables(), 2u);
     EXPECT_NE(geode->getDrawable(0)->getStateSet(), geode->getDrawable(1)->getStateSet());
-    auto* moved = dynamic_cast<osg::MatrixTransform*>(b->result.root->getChild(1));
+    auto* moved = dynamic_cast<osg::MatrixTransform*>(b->result.objects->getChild(1));
     ASSERT_NE(moved, nullptr);
     EXPECT_EQ(moved->getChild(0), geode);
     EXPECT_EQ(b->result.triangles, 2u);
@@ -227,7 +244,7 @@ TEST(SceneBuilder, Mesh2PerCornerTexturesWarnOnce)
             d.message == "not rendered yet: mesh2 per-vertex textures (drawn with the first)";
     }
     EXPECT_EQ(warnings, 1u);
-    auto* geode = dynamic_cast<osg::Geode*>(b->result.root->getChild(0));
+    auto* geode = dynamic_cast<osg::Geode*>(b->result.objects->getChild(0));
     ASSERT_NE(geode, nullptr);
     EXPECT_EQ(geode->getNumDrawables(), 2u); // by each face's first corner
 }

@@ -79,3 +79,24 @@ TEST(PovviewOptions, UsageErrors)
         EXPECT_FALSE(error.empty());
     }
 }
+
+TEST(PovviewOptions, ShadowOptions)
+{
+    PovviewOptions o;
+    std::string error;
+    ASSERT_TRUE(parse(
+        {"s.pov", "--shadows", "dynamic", "--shadow-map-size", "512", "--shadow-area-samples", "9"},
+        o, error))
+        << error;
+    EXPECT_TRUE(o.shadows);
+    EXPECT_TRUE(o.shadowsEveryFrame);
+    EXPECT_EQ(o.shadowMapSize, 512u);
+    EXPECT_EQ(o.shadowAreaSamples, 9u);
+    PovviewOptions off;
+    ASSERT_TRUE(parse({"s.pov", "--shadows", "off"}, off, error)) << error;
+    EXPECT_FALSE(off.shadows);
+    PovviewOptions bad;
+    EXPECT_FALSE(parse({"s.pov", "--shadows", "maybe"}, bad, error));
+    EXPECT_FALSE(parse({"s.pov", "--shadow-map-size", "32"}, bad, error));
+    EXPECT_EQ(error, "--shadow-map-size expects 64 to 16384");
+}

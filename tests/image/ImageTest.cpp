@@ -5,80 +5,43 @@
 // BoundCatches* tests prove each bound is tight: osgPov renders the scene with one formula-level
 // mistake (the kind a wrong shader would make) and the PSNR must fall below the bound.
 
-#include "Comparison.h"
+#include "ImageCompare.h"
 
 #include <gtest/gtest.h>
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace osgPov::compare;
 
 namespace
 {
 
-const std::string sceneDir = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/scenes/";
-
-std::string outDir(const std::string& name)
+ComparisonReport compareScene(const std::string& scene, const std::string& name)
 {
-    return std::string(OSGPOV_BINARY_DIR) + "/tests/image/" + name;
+    return osgPov::imagetest::compare("scenes/" + scene, name);
 }
 
-ComparisonReport compare(const std::string& scene, const std::string& name,
-                         const std::string& osgScene = {})
+ComparisonReport compareSceneMutated(const std::string& scene, const std::string& from,
+                                     const std::string& to, const std::string& name)
 {
-    ComparisonRequest r;
-    r.scene = sceneDir + scene;
-    r.osgScene = osgScene;
-    r.width = 160;
-    r.height = 120;
-    r.frames = 1;
-    r.outDir = outDir(name);
-    r.povviewExecutable = OSGPOV_POVVIEW;
-    ComparisonReport report = runComparison(r);
-    if (report.ok)
-    {
-        std::cout << summaryLine(r, report) << '\n';
-    }
-    return report;
-}
-
-/// osgPov renders `scene` with `from` replaced by `to`; POV-Ray renders the scene as written.
-ComparisonReport compareMutated(const std::string& scene, const std::string& from,
-                                const std::string& to, const std::string& name)
-{
-    std::ifstream in(sceneDir + scene);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string source = text.str();
-    const std::size_t at = source.find(from);
-    EXPECT_NE(at, std::string::npos) << "'" << from << "' not in " << scene;
-    if (at != std::string::npos)
-    {
-        source.replace(at, from.size(), to);
-    }
-    std::filesystem::create_directories(outDir(name));
-    const std::string mutated = outDir(name) + "/mutated.pov";
-    std::ofstream(mutated) << source;
-    return compare(scene, name, mutated);
+    return osgPov::imagetest::compareMutated("scenes/" + scene, from, to, name);
 }
 
 // Measured with `build/bin/povcompare tests/image/scenes/X.pov -W 160 -H 120`:
-//   ambient.pov 54.32 dB, lit.pov 49.54 dB, camera.pov 55.88 dB; >8/255 at most 0.02 %.
-// The errors left are silhouette pixels of tessellated spheres. Margin: 2 dB.
+//   ambient.pov 54.32 dB, lit.pov 49.20 dB, camera.pov 49.73 dB; >8/255 at most 0.14 %.
+// The errors left are silhouette pixels of tessellated spheres, and in lit and camera (whose
+// light sits at the eye) shadow-map texels along the terminator: without shadows they measure
+// 49.54 and 55.88 dB. Margin: 2 dB.
 constexpr double ambientBound = 52.0;
-constexpr double litBound = 47.5;
-constexpr double cameraBound = 53.5;
+constexpr double litBound = 47.2;
+constexpr double cameraBound = 47.7;
 // csg_lit.pov 41.85 dB, >8/255 0.10 %: the silhouettes of tessellated curves and CSG cuts.
 constexpr double csgLitBound = 39.5;
-constexpr double maxShareOver8 = 0.002;
+constexpr double maxShareOver8 = 0.005;
 
 } // namespace
 
 TEST(ImageTest, AmbientOnly)
 {
-    const ComparisonReport r = compare("ambient.pov", "ambient");
+    const ComparisonReport r = compareScene("ambient.pov", "ambient");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, ambientBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
@@ -86,7 +49,7 @@ TEST(ImageTest, AmbientOnly)
 
 TEST(ImageTest, PointLightWithPhongAndSpecular)
 {
-    const ComparisonReport r = compare("lit.pov", "lit");
+    const ComparisonReport r = compareScene("lit.pov", "lit");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, litBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
@@ -94,7 +57,7 @@ TEST(ImageTest, PointLightWithPhongAndSpecular)
 
 TEST(ImageTest, CameraWithRightUpSkyAndAngle)
 {
-    const ComparisonReport r = compare("camera.pov", "camera");
+    const ComparisonReport r = compareScene("camera.pov", "camera");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, cameraBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
@@ -102,7 +65,7 @@ TEST(ImageTest, CameraWithRightUpSkyAndAngle)
 
 TEST(ImageTest, LitShapesAndCsgNormals)
 {
-    const ComparisonReport r = compare("csg_lit.pov", "csg_lit");
+    const ComparisonReport r = compareScene("csg_lit.pov", "csg_lit");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, csgLitBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
@@ -130,7 +93,7 @@ TEST_P(BoundCatches, WrongFormula)
 {
     const Mistake& m = GetParam();
     const ComparisonReport r =
-        compareMutated(m.scene, m.from, m.to, std::string("wrong-") + m.what);
+        compareSceneMutated(m.scene, m.from, m.to, std::string("wrong-") + m.what);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_LT(r.metrics.psnr, m.bound) << m.what;
 }

@@ -49,7 +49,12 @@ TEST(ReaderWriterPOV, ReadsShowcaseIntoAShadedGraph)
     ASSERT_TRUE(node.valid());
     auto* root = dynamic_cast<osg::ClearNode*>(node.get());
     ASSERT_NE(root, nullptr);
-    EXPECT_EQ(root->getNumChildren(), 5u);
+    // The showcase's light casts shadows: the objects sit under an osgShadow::ShadowedScene.
+    ASSERT_EQ(root->getNumChildren(), 1u);
+    const osg::Group* objects = root->getChild(0)->asGroup();
+    ASSERT_NE(objects, nullptr);
+    EXPECT_STREQ(objects->className(), "ShadowedScene");
+    EXPECT_EQ(objects->getNumChildren(), 5u);
     EXPECT_NE(root->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM), nullptr);
 }
 
@@ -122,4 +127,17 @@ TEST(ReaderWriterPOV, WriterSaysNotImplementedYet)
     osgDB::ReaderWriter::WriteResult r = povPlugin()->writeNode(*node, "out.pov", nullptr);
     EXPECT_FALSE(r.success());
     EXPECT_NE(r.message().find("not implemented yet"), std::string::npos);
+}
+
+TEST(ReaderWriterPOV, ShadowOptionsReachTheBuilder)
+{
+    const std::string path =
+        writeTemp("lit.pov", "light_source { <0, 5, 0> rgb 1 }\nsphere { 0, 1 }\n");
+    osgDB::ReaderWriter::ReadResult on = povPlugin()->readNode(path, nullptr);
+    ASSERT_TRUE(on.validNode()) << on.message();
+    EXPECT_STREQ(on.getNode()->asGroup()->getChild(0)->className(), "ShadowedScene");
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options("shadows=off");
+    osgDB::ReaderWriter::ReadResult off = povPlugin()->readNode(path, options.get());
+    ASSERT_TRUE(off.validNode()) << off.message();
+    EXPECT_STREQ(off.getNode()->asGroup()->getChild(0)->className(), "Geode");
 }

@@ -425,16 +425,14 @@ TEST(GenericStatement, TypedStatementsKeepTheirUntypedParts)
     EXPECT_EQ(p.scene->globals.maxTraceLevel, 10);
     ASSERT_TRUE(p.scene->camera);
     ASSERT_EQ(p.scene->lights.size(), 1u);
-    ASSERT_EQ(p.scene->unrendered.size(), 3u);
+    // The light's spotlight and area_light are typed now (LightSourceTest).
+    ASSERT_EQ(p.scene->unrendered.size(), 2u);
     EXPECT_EQ(p.item(0).keyword, "global_settings");
     EXPECT_TRUE(p.item(0).supplementsTyped);
     EXPECT_EQ(p.item(0).entries.at(0).keyword, "radiosity");
     EXPECT_EQ(p.item(1).keyword, "camera");
     EXPECT_EQ(p.item(1).entries.size(), 3u);
-    EXPECT_EQ(p.item(2).keyword, "light_source");
-    const scene::GenericEntry* area = p.item(2).find("area_light");
-    ASSERT_NE(area, nullptr);
-    EXPECT_EQ(area->values.size(), 4u);
+    EXPECT_EQ(p.scene->lights[0].area.size1, 5);
 }
 
 // bsp/Tango.pov, textures/patterns/fractals3.pov, radiosity/cornell.pov
@@ -448,12 +446,16 @@ TEST(GenericStatement, SampleSceneQuirks)
     ASSERT_TRUE(p.scene) << p.diagnostics();
     ASSERT_EQ(p.scene->lights.size(), 1u);
     EXPECT_DOUBLE_EQ(p.scene->lights[0].position.x, 100.0);
-    ASSERT_EQ(p.scene->unrendered.size(), 2u);
-    EXPECT_EQ(p.item(0).find("area_light")->values.size(), 4u);
-    EXPECT_EQ(p.item(0).entries.size(), 5u);
+    // Axes without a comma between them; the typed light holds the whole grid.
+    const scene::AreaLight& area = p.scene->lights[0].area;
+    EXPECT_EQ(area.axis2, glm::dvec3(0, 0, 8));
+    EXPECT_EQ(area.size2, 8);
+    EXPECT_EQ(area.adaptive, 2);
+    EXPECT_TRUE(area.jitter && area.circular && area.orient);
     EXPECT_EQ(std::get<scene::Box>(p.scene->objects.at(0).shape).corner2.z, 0.1);
-    EXPECT_FALSE(p.item(1).supplementsTyped);
-    EXPECT_EQ(p.item(1).entries.back().keyword, "translate");
+    ASSERT_EQ(p.scene->unrendered.size(), 1u);
+    EXPECT_FALSE(p.item(0).supplementsTyped);
+    EXPECT_EQ(p.item(0).entries.back().keyword, "translate");
 }
 
 TEST(GenericStatement, DirectivesRunInsideGenericBlocks)

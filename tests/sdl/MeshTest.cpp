@@ -26,7 +26,7 @@ const std::string triangle3 = "vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n
 TEST(Mesh, ReadsTrianglesSmoothTrianglesAndInsideVector)
 {
     TestScene t("mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> }\n"
-                "  smooth_triangle { <0,0,0>, -z, <1,0,0>, -z, <0,-1,0>, <0,0,-2> }\n"
+                "  smooth_triangle { <0,0,0>, <0,0.2,-1>, <1,0,0>, -z, <0,-1,0>, <0,0,-2> }\n"
                 "  inside_vector y pigment { rgb 1 } translate x }");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     const scene::MeshData& m = meshOf(t);
@@ -43,6 +43,19 @@ TEST(Mesh, ReadsTrianglesSmoothTrianglesAndInsideVector)
     EXPECT_FALSE(t.object(0).transform.isIdentity());
     EXPECT_STREQ(scene::shapeKeyword(t.object(0).shape), "mesh");
     EXPECT_TRUE(t.scene->unrendered.empty());
+}
+
+TEST(Mesh, FacesWithThreeEqualNormalsAreFlat)
+{
+    // As POV-Ray draws them (checked with povray), the normals compared once made unit length.
+    TestScene t("mesh { smooth_triangle { 0, y, x, y, z, 2*y }\n"
+                "       smooth_triangle { 0, y, x, y, z, <0, 1, 0.001> } }\n"
+                "mesh2 { vertex_vectors { 3, 0, x, z } normal_vectors { 2, y, 3*y }\n"
+                "        face_indices { 1, <0, 1, 2> } normal_indices { 1, <0, 1, 0> } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_FALSE(meshOf(t, 0).triangles[0].smooth);
+    EXPECT_TRUE(meshOf(t, 0).triangles[1].smooth);
+    EXPECT_FALSE(meshOf(t, 1).triangles[0].smooth);
 }
 
 TEST(Mesh, TriangleTexturesAreDeclaredOnesSharedByEqualTextures)

@@ -7,7 +7,7 @@ add_library(osgPov_builder STATIC
     ShapeGeometry.cpp
     Tessellate.cpp
     TextMesh.cpp)
-target_link_libraries(osgPov_builder PUBLIC osgPov_scene osgPovMaterial osgPov_osg)
+target_link_libraries(osgPov_builder PUBLIC osgPov_scene osgPovMaterial osgShadowExt osgPov_osg)
 # CGAL (header-only) computes the exact CSG booleans; only CsgMesh.cpp includes it.
 find_package(CGAL REQUIRED)
 target_link_libraries(osgPov_builder PRIVATE CGAL::CGAL)

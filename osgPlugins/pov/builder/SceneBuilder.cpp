@@ -3,11 +3,16 @@
 
 #include "Convert.h"
 #include "CsgMesh.h"
+#include "scene/Intersect.h"
 #include "scene/OutputEncoding.h"
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>
 #include <osg/ValueObject>
+#include <osgShadow/ShadowedScene>
+#include <osgShadowExt/ShadowAtlas>
+
+#include <glm/trigonometric.hpp>
 
 #include <glm/geometric.hpp>
 
@@ -26,6 +31,11 @@ template <class... Ts> struct Overloaded : Ts...
     using Ts::operator()...;
 };
 template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+
+/// Node mask bits: the camera draws what has receivesShadowMask, shadow maps what has
+/// castsShadowMask (osgShadow's convention). Nodes default to every bit.
+constexpr unsigned receivesShadowMask = 0x1;
+constexpr unsigned castsShadowMask = 0x2;
 
 } // namespace
 
@@ -64,11 +74,22 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
                                          encoding.encode8(bg.b) / 255.0f, 1.0f));
     result.root->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+    // With shadows the objects sit under an osgShadow::ShadowedScene, else under the root.
+    osg::ref_ptr<osg::Group> objects = createShadowedScene(scene);
+    if (objects)
+    {
+        result.root->addChild(objects.get());
+    }
+    else
+    {
+        objects = result.root;
+    }
+    result.objects = objects.get();
     for (const scene::Object& object : scene.objects)
     {
         if (osg::ref_ptr<osg::Node> node = createObject(object, nullptr))
         {
-            result.root->addChild(node.get());
+            objects->addChild(node.get());
         }
     }
     // One warning per keyword the scene model has no typed form for yet (sdl #3).
@@ -130,9 +151,9 @@ void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifi
 osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
                                                    const scene::Texture* inherited)
 {
-    if (object.noImage)
+    if (object.noImage && (object.noShadow || !_shadows))
     {
-        return nullptr; // camera rays pass through it (it would still cast shadows, #6)
+        return nullptr; // neither seen nor casting
     }
     warnUntyped(object.unrendered);
     // Inside CSG, a child without a texture of its own wears its parent's.
@@ -178,18 +199,37 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     {
         return nullptr;
     }
-    if (object.transform.isIdentity())
+    osg::ref_ptr<osg::Group> parent;
+    if (!object.transform.isIdentity())
+    {
+        parent = new osg::MatrixTransform(toOsg(object.transform.matrix));
+    }
+    else if ((object.noImage || object.noShadow) && _shadows)
+    {
+        parent = new osg::Group; // the mask must not reach other users of a shared node
+    }
+    if (!parent)
     {
         return node;
     }
-    osg::ref_ptr<osg::MatrixTransform> transform =
-        new osg::MatrixTransform(toOsg(object.transform.matrix));
-    transform->addChild(node.get());
+    parent->addChild(node.get());
     if (!node->getCullingActive())
     {
-        transform->setCullingActive(false);
+        parent->setCullingActive(false);
     }
-    return transform;
+    if (_shadows)
+    {
+        // no_image: only shadow cameras see it; no_shadow: only the camera (§5).
+        if (object.noImage)
+        {
+            parent->setNodeMask(castsShadowMask);
+        }
+        else if (object.noShadow)
+        {
+            parent->setNodeMask(receivesShadowMask);
+        }
+    }
+    return parent;
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createGroup(const scene::Object& object,
@@ -348,11 +388,115 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     return m;
 }
 
+osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& scene)
+{
+    std::vector<osgShadowExt::ShadowLight> lights;
+    bool anyShadow = false;
+    for (const scene::LightSource& light : scene.lights)
+    {
+        lights.push_back(createShadowLight(light));
+        anyShadow = anyShadow || lights.back().kind != osgShadowExt::ShadowLight::Kind::None;
+    }
+    _shadows = _options.shadows && anyShadow;
+    if (!_shadows)
+    {
+        return nullptr;
+    }
+    // What casts: every finite object that is not no_shadow (infinite ones would give the
+    // orthographic maps an infinite window).
+    osg::BoundingBox casters;
+    for (const scene::Object& object : scene.objects)
+    {
+        if (object.noShadow || std::holds_alternative<scene::UnrenderedShape>(object.shape))
+        {
+            continue;
+        }
+        const scene::Bounds b = scene::worldBounds(object);
+        if (glm::length(b.max - b.min) <= 0.0 || b.min.x <= -scene::infiniteBound ||
+            b.min.y <= -scene::infiniteBound || b.min.z <= -scene::infiniteBound ||
+            b.max.x >= scene::infiniteBound || b.max.y >= scene::infiniteBound ||
+            b.max.z >= scene::infiniteBound)
+        {
+            continue;
+        }
+        casters.expandBy(toOsg(b.min));
+        casters.expandBy(toOsg(b.max));
+    }
+    osg::ref_ptr<osgShadow::ShadowedScene> shadowed = new osgShadow::ShadowedScene;
+    shadowed->setName("povShadows");
+    shadowed->getShadowSettings()->setCastsShadowTraversalMask(castsShadowMask);
+    shadowed->getShadowSettings()->setReceivesShadowTraversalMask(receivesShadowMask);
+    osg::ref_ptr<osgShadowExt::ShadowAtlas> atlas = new osgShadowExt::ShadowAtlas;
+    atlas->getSettings()->setMapSize(_options.shadowMapSize);
+    atlas->getSettings()->setMaxAreaSamples(_options.maxAreaSamples);
+    atlas->getSettings()->setStaticScene(!_options.shadowsEveryFrame);
+    atlas->setLights(lights);
+    atlas->setCasterBounds(casters);
+    shadowed->setShadowTechnique(atlas.get());
+    osgShadowExt::ShadowAtlas::addReceiverShader(*_materials->program());
+    return shadowed;
+}
+
+osgShadowExt::ShadowLight SceneBuilder::createShadowLight(const scene::LightSource& light)
+{
+    using Kind = osgShadowExt::ShadowLight::Kind;
+    osgShadowExt::ShadowLight s;
+    s.position = osg::Vec3d(light.position.x, light.position.y, light.position.z);
+    glm::dvec3 axis = light.pointAt - light.position;
+    if (glm::length(axis) > 0.0)
+    {
+        axis = glm::normalize(axis);
+    }
+    else
+    {
+        axis = glm::dvec3(0.0, 0.0, 1.0);
+    }
+    s.direction = osg::Vec3d(axis.x, axis.y, axis.z);
+    if (light.shadowless)
+    {
+        s.kind = Kind::None;
+        return s;
+    }
+    if (light.parallel || light.type == scene::LightSource::Type::Cylinder)
+    {
+        s.kind = Kind::Parallel;
+        if (light.type == scene::LightSource::Type::Cylinder)
+        {
+            s.cylinderRadius = std::max(light.falloff, 0.0);
+        }
+    }
+    else if (light.type == scene::LightSource::Type::Spot)
+    {
+        s.kind = Kind::Spot;
+        // No light arrives beyond the falloff angle, or the radius when falloff < radius;
+        // cosR ≤ 0 (radius ≥ 90°) leaves only the forward hemisphere (pov-model.md §4.3).
+        const double edge = light.radius >= 90.0 ? 90.0 : std::max(light.radius, light.falloff);
+        s.spotHalfAngle = std::min(edge, 90.0);
+    }
+    if (light.isArea)
+    {
+        if (light.area.jitter)
+        {
+            warnNotRendered("area_light jitter (the regular grid is used)", light.loc);
+        }
+        if (light.area.orient)
+        {
+            warnNotRendered("area_light orient (the grid keeps its axes)", light.loc);
+        }
+        s.axis1 = toOsgd(light.area.axis1);
+        s.axis2 = toOsgd(light.area.axis2);
+        s.size1 = light.area.size1;
+        s.size2 = light.area.size2;
+        s.circular = light.area.circular;
+    }
+    return s;
+}
+
 osgPovMaterial::LightParams SceneBuilder::createLight(const scene::LightSource& light)
 {
-    if (!light.shadowless)
+    if (light.isArea && light.area.areaIllumination)
     {
-        warnNotRendered("shadows", light.loc);
+        warnNotRendered("area_illumination (shading from the centre)", light.loc);
     }
     osgPovMaterial::LightParams l;
     l.position = toOsg(light.position);
@@ -362,6 +506,19 @@ osgPovMaterial::LightParams SceneBuilder::createLight(const scene::LightSource& 
     l.shadowless = light.shadowless;
     l.fadeDistance = static_cast<float>(light.fadeDistance);
     l.fadePower = static_cast<float>(light.fadePower);
+    l.tightness = static_cast<float>(light.tightness);
+    if (light.type == scene::LightSource::Type::Spot)
+    {
+        l.cone = osgPovMaterial::LightParams::Cone::Spot;
+        l.radius = static_cast<float>(std::cos(glm::radians(light.radius)));
+        l.falloff = static_cast<float>(std::cos(glm::radians(light.falloff)));
+    }
+    else if (light.type == scene::LightSource::Type::Cylinder)
+    {
+        l.cone = osgPovMaterial::LightParams::Cone::Cylinder;
+        l.radius = static_cast<float>(light.radius);
+        l.falloff = static_cast<float>(light.falloff);
+    }
     return l;
 }
 

@@ -7,6 +7,7 @@
 #include "scene/Scene.h"
 
 #include <osgPovMaterial/MaterialLibrary>
+#include <osgShadowExt/ShadowLight>
 
 #include <osg/ClearNode>
 #include <osg/ref_ptr>
@@ -22,6 +23,14 @@ namespace osgPov::builder
 /// Options of the scene model → OSG step.
 struct BuildOptions
 {
+    /// Shadows of every light that is not shadowless (osgShadowExt); false draws none.
+    bool shadows = true;
+    /// Render the maps every frame, as for an animated scene (ShadowSettings::setStaticScene).
+    bool shadowsEveryFrame = false;
+    /// The largest shadow map edge in texels (ShadowSettings::setMapSize).
+    unsigned shadowMapSize = 2048;
+    /// Area lights with more samples get a coarser grid of maps (ShadowSettings).
+    unsigned maxAreaSamples = 64;
     Tessellation tessellation;
     /// The viewport POV-Ray's camera is matched to (only its shape matters, see CameraMatrices).
     int imageWidth = 320;
@@ -37,6 +46,8 @@ struct BuildResult
 {
     /// The root clears to the scene's background and holds the scene StateSet.
     osg::ref_ptr<osg::ClearNode> root;
+    /// Where the objects are: the root, or the ShadowedScene under it when lights cast shadows.
+    osg::Group* objects = nullptr;
     CameraMatrices camera;
     unsigned triangles = 0;
     unsigned lights = 0;
@@ -73,6 +84,10 @@ protected:
     virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object,
                                                           const scene::Texture& texture);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
+    /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
+    virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
+    /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.
+    osg::ref_ptr<osg::Group> createShadowedScene(const scene::Scene& scene);
 
     /// Warns once per feature the renderer does not show yet, at the first place it is used.
     void warnNotRendered(const std::string& feature, const scene::SourceLoc& loc);
@@ -92,6 +107,7 @@ private:
         osg::ref_ptr<osg::Node> node;
     };
     std::vector<SharedCsg> _csgs;
+    bool _shadows = false;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

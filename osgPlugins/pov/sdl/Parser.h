@@ -50,6 +50,7 @@ private:
     /// camera { ... } after the word: typed parts returned, the rest added to `untyped`.
     scene::Camera parseCameraBlock(scene::GenericItem& untyped);
     void parseLightSource();
+    void parseAreaLight(scene::LightSource& light);
     void parseGlobalSettings();
     void parseBackground();
 

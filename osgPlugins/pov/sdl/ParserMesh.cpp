@@ -23,6 +23,20 @@ bool endsListVector(TokenKind kind)
            kind == TokenKind::Number;
 }
 
+/// POV-Ray draws a mesh face whose three normals are equal as a flat triangle, with its own
+/// geometric normal (checked with povray: mesh and mesh2; a lone smooth_triangle keeps them).
+void flattenEqualNormals(scene::MeshData& mesh)
+{
+    for (scene::MeshTriangle& face : mesh.triangles)
+    {
+        if (face.smooth && mesh.normals[face.normals[0]] == mesh.normals[face.normals[1]] &&
+            mesh.normals[face.normals[1]] == mesh.normals[face.normals[2]])
+        {
+            face.smooth = false;
+        }
+    }
+}
+
 glm::dvec3 unitOrZero(const glm::dvec3& n)
 {
     const double length = glm::length(n);
@@ -187,6 +201,7 @@ scene::Object Parser::parseMesh()
         warn(keyword.loc, "mesh: " + std::to_string(degenerate) + " degenerate triangle" +
                               (degenerate > 1 ? "s" : "") + " dropped");
     }
+    flattenEqualNormals(*data);
     object.shape = scene::Mesh{data};
     parseObjectModifiers(object);
     dropHierarchy(object);
@@ -363,6 +378,7 @@ scene::Object Parser::parseMesh2()
         warn(keyword.loc, "mesh2: " + std::to_string(degenerate) + " degenerate triangle" +
                               (degenerate > 1 ? "s" : "") + " (not drawn)");
     }
+    flattenEqualNormals(*data);
     object.shape = scene::Mesh{data};
     parseObjectModifiers(object);
     dropHierarchy(object);

@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <optional>
 
 namespace osgPov::sdl
 {
@@ -16,22 +17,8 @@ const std::initializer_list<std::string_view> untypedCameraWords = {
     "aperture",         "blur_samples", "bokeh",    "confidence", "cylinder",  "fisheye",
     "focal_point",      "mesh_camera",  "normal",   "omnimax",    "panoramic", "spherical",
     "ultra_wide_angle", "user_defined", "variance", "h_angle",    "v_angle",   "transform"};
-const std::initializer_list<std::string_view> untypedLightWords = {"adaptive",
-                                                                   "area_illumination",
-                                                                   "area_light",
-                                                                   "circular",
-                                                                   "cylinder",
-                                                                   "falloff",
-                                                                   "jitter",
-                                                                   "looks_like",
-                                                                   "media_attenuation",
-                                                                   "media_interaction",
-                                                                   "orient",
-                                                                   "photons",
-                                                                   "projected_through",
-                                                                   "radius",
-                                                                   "spotlight",
-                                                                   "tightness"};
+const std::initializer_list<std::string_view> untypedLightWords = {
+    "media_attenuation", "media_interaction", "photons", "projected_through"};
 const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout",
                                                                     "charset",
                                                                     "hf_gray_16",
@@ -218,7 +205,12 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
 }
 
 /// light_source { V [,] COLOUR { shadowless | parallel | point_at V | fade_distance F |
-///                fade_power F | translate V | rotate V | scale V | matrix <..> } }
+///                fade_power F | spotlight | cylinder | radius F | falloff F | tightness F |
+///                area_light V, V, F, F | adaptive F | jitter | circular | orient |
+///                area_illumination [BOOL] | looks_like { OBJECT } | TRANSFORM } }
+/// POV-Ray's keyword order rules hold: radius, falloff, tightness and point_at need the light's
+/// type (spotlight, cylinder or parallel) first, and shadowless sets the type back to a point
+/// light (pov-model.md §4.8).
 void Parser::parseLightSource()
 {
     scene::LightSource light;
@@ -249,6 +241,17 @@ void Parser::parseLightSource()
         light.color = parseColor().rgb; // filter and transmit of a light colour are dropped
     }
     scene::Transform transform;
+    std::optional<scene::Object> looksLike;
+    scene::Transform beforeLooksLike;
+    auto needType = [&](const Token& t, bool allowed)
+    {
+        if (!allowed)
+        {
+            fail(t.loc, "'" + std::string(t.text) +
+                            "' cannot be used with a standard light source: write spotlight, "
+                            "cylinder or parallel before it");
+        }
+    };
     for (;;)
     {
         const Token& t = peek();
@@ -260,17 +263,49 @@ void Parser::parseLightSource()
         {
             fail(open.loc, "'}' expected to close 'light_source {'");
         }
+        const Token word = t;
         if (accept(Keyword::Shadowless))
         {
             light.shadowless = true;
+            light.type = scene::LightSource::Type::Point;
         }
         else if (accept(Keyword::Parallel))
         {
             light.parallel = true;
         }
+        else if (accept(Keyword::Spotlight))
+        {
+            light.type = scene::LightSource::Type::Spot;
+            light.radius = 30.0;
+            light.falloff = 45.0;
+            light.tightness = 0.0;
+        }
+        else if (accept(Keyword::Cylinder))
+        {
+            light.type = scene::LightSource::Type::Cylinder;
+            light.radius = 0.75;
+            light.falloff = 1.0;
+            light.tightness = 0.0;
+        }
         else if (accept(Keyword::PointAt))
         {
+            needType(word, light.type != scene::LightSource::Type::Point || light.parallel);
             light.pointAt = parseVector3();
+        }
+        else if (accept(Keyword::Radius))
+        {
+            needType(word, light.type != scene::LightSource::Type::Point);
+            light.radius = parseFloat();
+        }
+        else if (accept(Keyword::Falloff))
+        {
+            needType(word, light.type != scene::LightSource::Type::Point);
+            light.falloff = parseFloat();
+        }
+        else if (accept(Keyword::Tightness))
+        {
+            needType(word, light.type != scene::LightSource::Type::Point);
+            light.tightness = parseFloat();
         }
         else if (accept(Keyword::FadeDistance))
         {
@@ -280,16 +315,97 @@ void Parser::parseLightSource()
         {
             light.fadePower = parseFloat();
         }
+        else if (accept(Keyword::AreaLight))
+        {
+            parseAreaLight(light);
+        }
+        else if (accept(Keyword::Adaptive))
+        {
+            light.area.adaptive = std::max(0, static_cast<int>(parseFloat()));
+        }
+        else if (accept(Keyword::Jitter))
+        {
+            light.area.jitter = true;
+        }
+        else if (accept(Keyword::Circular))
+        {
+            light.area.circular = true;
+        }
+        else if (accept(Keyword::Orient))
+        {
+            light.area.orient = true;
+        }
+        else if (accept(Keyword::AreaIllumination))
+        {
+            light.area.areaIllumination = startsExpression(peek()) ? parseFloat() != 0.0 : true;
+        }
+        else if (accept(Keyword::LooksLike))
+        {
+            expect(TokenKind::LBrace, "'{' after looks_like");
+            const Value object = parseObject();
+            const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&object);
+            if (!boxed)
+            {
+                fail(word.loc, "looks_like needs an object");
+            }
+            expect(TokenKind::RBrace, "'}' to close 'looks_like {'");
+            looksLike = boxed->get();
+            beforeLooksLike = transform;
+        }
         else if (!parseTransform(transform) && !parseUntypedEntry(t, untyped, untypedLightWords))
         {
             unexpected(t, "light_source");
         }
     }
-    // Transforms move the light's points (pov-model.md §4).
+    if (light.area.orient &&
+        !(light.area.circular && light.area.size1 == light.area.size2 && light.area.size1 > 1))
+    {
+        // As POV-Ray: orient needs a circular light with a square grid.
+        warn(light.loc, "orient needs circular and equal area_light sizes; it is ignored");
+        light.area.orient = false;
+    }
+    if (light.area.circular && (light.area.size1 < 2 || light.area.size2 < 2))
+    {
+        light.area.circular = false;
+    }
+    if (looksLike)
+    {
+        // Moved to where the light is when looks_like is read; the light's later transforms
+        // move it further (pov-model.md §4.8). It never blocks the light.
+        scene::Transform after{beforeLooksLike.inverse, beforeLooksLike.matrix};
+        after.append(transform);
+        looksLike->transform.append(scene::translation(beforeLooksLike.point(light.position)));
+        looksLike->transform.append(after);
+        looksLike->noShadow = true;
+        _sink.addObject(*looksLike);
+    }
+    // Transforms move the light's points and turn its area axes (pov-model.md §4).
     light.position = transform.point(light.position);
     light.pointAt = transform.point(light.pointAt);
+    light.area.axis1 = transform.direction(light.area.axis1);
+    light.area.axis2 = transform.direction(light.area.axis2);
     _sink.addLight(light);
     emitUntyped(std::move(untyped));
+}
+
+/// area_light V [,] V [,] F [,] F: the axes and the sample counts (at least 1 each).
+void Parser::parseAreaLight(scene::LightSource& light)
+{
+    light.isArea = true;
+    light.area.axis1 = parseVector3();
+    accept(TokenKind::Comma);
+    light.area.axis2 = parseVector3();
+    accept(TokenKind::Comma);
+    const scene::SourceLoc loc = peek().loc;
+    const double n1 = parseFloat();
+    accept(TokenKind::Comma);
+    const double n2 = parseFloat();
+    if (!(n1 >= 1.0 && n2 >= 1.0 && n1 < 1e4 && n2 < 1e4))
+    {
+        fail(loc, "area_light sizes must be between 1 and 10000");
+    }
+    light.area.size1 = static_cast<int>(n1);
+    light.area.size2 = static_cast<int>(n2);
 }
 
 /// global_settings { assumed_gamma (F | srgb) | ambient_light COLOUR | max_trace_level F }

@@ -1,0 +1,591 @@
+// SPDX-License-Identifier: MIT
+#include <osgShadowExt/ShadowAtlas>
+
+#include "ShadowShaderSources.h"
+
+#include <osg/BlendEquation>
+#include <osg/BlendFunc>
+#include <osg/Texture>
+#include <osgShadow/ShadowedScene>
+#include <osgUtil/CullVisitor>
+
+#include <algorithm>
+#include <optional>
+#include <cfloat>
+#include <cmath>
+#include <string>
+
+namespace osgShadowExt
+{
+
+namespace
+{
+
+/// The cube faces: forward and up of each, in the order pov_shadow.frag's povCubeFace numbers
+/// them (+x, −x, +y, −y, +z, −z); right is forward × up, as in osg::Matrix::lookAt.
+struct CubeFace
+{
+    osg::Vec3d forward;
+    osg::Vec3d up;
+};
+const CubeFace cubeFaces[6] = {{{1, 0, 0}, {0, 1, 0}}, {{-1, 0, 0}, {0, 1, 0}},
+                               {{0, 1, 0}, {0, 0, 1}}, {{0, -1, 0}, {0, 0, 1}},
+                               {{0, 0, 1}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}}};
+
+/// Beyond this half-angle one perspective map wastes more texels than a cube.
+constexpr double maxSpotHalfAngle = 80.0;
+
+/// One perspective map: its axis and half-angle in degrees.
+struct PerspectiveFrame
+{
+    osg::Vec3d forward;
+    double halfAngle;
+};
+
+osg::Vec3d perpendicular(const osg::Vec3d& d)
+{
+    const osg::Vec3d helper = std::abs(d.y()) < 0.9 ? osg::Vec3d(0, 1, 0) : osg::Vec3d(1, 0, 0);
+    osg::Vec3d up = helper - d * (helper * d);
+    up.normalize();
+    return up;
+}
+
+/// The narrowest cone from the light's samples that holds every caster: aimed from the
+/// light's position at the casters' bounding sphere. None when a sample is inside that sphere
+/// or the cone is too wide for one map.
+std::optional<PerspectiveFrame> casterCone(const osg::Vec3d& position,
+                                           const std::vector<osg::Vec4d>& samples,
+                                           const osg::BoundingBox& box)
+{
+    const osg::Vec3d centre = box.center();
+    const double radius = box.radius();
+    osg::Vec3d forward = centre - position;
+    if (forward.normalize() <= 0.0)
+    {
+        return std::nullopt;
+    }
+    double half = 0.0;
+    for (const osg::Vec4d& sample : samples)
+    {
+        const osg::Vec3d v = centre - (position + osg::Vec3d(sample.x(), sample.y(), sample.z()));
+        const double d = v.length();
+        if (d <= radius * 1.001)
+        {
+            return std::nullopt;
+        }
+        const double off = std::acos(std::clamp((v / d) * forward, -1.0, 1.0));
+        half = std::max(half, off + std::asin(radius / d));
+    }
+    half = osg::RadiansToDegrees(half) * 1.01;
+    if (half > maxSpotHalfAngle)
+    {
+        return std::nullopt;
+    }
+    return PerspectiveFrame{forward, half};
+}
+
+/// The perspective map of a point or spot light, or none for a cube: the narrower of the
+/// spotlight's cone and the cone that holds the casters.
+std::optional<PerspectiveFrame> perspectiveFor(const ShadowLight& light,
+                                               const std::vector<osg::Vec4d>& samples,
+                                               const osg::BoundingBox& box)
+{
+    std::optional<PerspectiveFrame> fit;
+    if (box.valid())
+    {
+        fit = casterCone(light.position, samples, box);
+    }
+    if (light.kind == ShadowLight::Kind::Spot && light.spotHalfAngle <= maxSpotHalfAngle)
+    {
+        osg::Vec3d axis = light.direction;
+        axis.normalize();
+        const PerspectiveFrame cone{axis, std::max(light.spotHalfAngle, 0.5)};
+        if (!fit || cone.halfAngle < fit->halfAngle)
+        {
+            return cone;
+        }
+    }
+    return fit;
+}
+
+/// Every map covers its inner window plus one texel on each side, so the shader's 2×2 filter
+/// stays inside its tile: the camera's extent is the window's × n / (n − 2).
+double borderScale(unsigned n)
+{
+    return double(n) / double(n - 2);
+}
+
+unsigned nextPowerOfTwo(unsigned v)
+{
+    unsigned p = 1;
+    while (p < v)
+    {
+        p <<= 1;
+    }
+    return p;
+}
+
+void setVec4(osg::StateSet& ss, const char* name, unsigned index, const osg::Vec4& v)
+{
+    ss.getUniform(name)->setElement(index, v);
+}
+
+} // namespace
+
+ShadowAtlas::ShadowAtlas() : _settings(new ShadowSettings) {}
+
+ShadowAtlas::ShadowAtlas(const ShadowAtlas& other, const osg::CopyOp& copyop)
+    : osgShadow::ShadowTechnique(other, copyop), _lights(other._lights),
+      _casterBounds(other._casterBounds), _settings(other._settings)
+{
+}
+
+ShadowAtlas::~ShadowAtlas() = default;
+
+void ShadowAtlas::addReceiverShader(osg::Program& program)
+{
+    for (unsigned i = 0; i < program.getNumShaders(); ++i)
+    {
+        if (program.getShader(i)->getName() == "osgShadowExt receiver")
+        {
+            return;
+        }
+    }
+    osg::ref_ptr<osg::Shader> shader =
+        new osg::Shader(osg::Shader::FRAGMENT, osgPovMaterial::shaders::pov_shadow_frag);
+    shader->setName("osgShadowExt receiver");
+    program.addShader(shader.get());
+}
+
+void ShadowAtlas::setLights(const std::vector<ShadowLight>& lights)
+{
+    _lights = lights;
+    dirty();
+}
+
+void ShadowAtlas::setCasterBounds(const osg::BoundingBox& box)
+{
+    _casterBounds = box;
+    dirty();
+}
+
+void ShadowAtlas::setSettings(ShadowSettings* settings)
+{
+    _settings = settings ? settings : new ShadowSettings;
+    dirty();
+}
+
+osg::BoundingBox ShadowAtlas::casterBounds() const
+{
+    if (_casterBounds.valid() || !_shadowedScene)
+    {
+        return _casterBounds;
+    }
+    osg::BoundingBox box;
+    box.expandBy(_shadowedScene->getBound());
+    return box;
+}
+
+void ShadowAtlas::init()
+{
+    _dirty = false;
+    _mapsValid = false;
+    _requestedEdge = 0; // the first cull lays the atlas out for its viewport
+    if (!_shadowedScene)
+    {
+        return;
+    }
+    if (!_casterProgram)
+    {
+        _casterProgram = new osg::Program;
+        _casterProgram->setName("osgShadowExt caster");
+        _casterProgram->addShader(
+            new osg::Shader(osg::Shader::VERTEX, osgPovMaterial::shaders::pov_shadow_caster_vert));
+        _casterProgram->addShader(new osg::Shader(osg::Shader::FRAGMENT,
+                                                  osgPovMaterial::shaders::pov_shadow_caster_frag));
+        // The same attribute slot as osgPovMaterial's surface program (infinite planes).
+        _casterProgram->addBindAttribLocation("povVertexW", 6);
+        for (int ortho = 0; ortho < 2; ++ortho)
+        {
+            osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+            const auto force = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE |
+                               osg::StateAttribute::PROTECTED;
+            ss->setAttributeAndModes(_casterProgram.get(), force);
+            // The nearest caster wins by a MIN blend of exact float distances: no depth buffer,
+            // so no depth precision limit at any near/far ratio.
+            ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE |
+                                           osg::StateAttribute::PROTECTED);
+            ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::RGBA_MIN), force);
+            ss->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE), force);
+            ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+            ss->addUniform(new osg::Uniform("povCasterOrthographic", ortho ? 1.0f : 0.0f));
+            _casterState[ortho] = ss;
+        }
+    }
+
+    const unsigned n = static_cast<unsigned>(_lights.size());
+    unsigned samples = 0;
+    bool any = false;
+    _samples.clear();
+    for (const ShadowLight& l : _lights)
+    {
+        _samples.push_back(shadowSamples(l, _settings->getMaxAreaSamples()));
+        samples += static_cast<unsigned>(_samples.back().size());
+        any = any || l.kind != ShadowLight::Kind::None;
+    }
+    osg::StateSet* ss = _shadowedScene->getOrCreateStateSet();
+    ss->removeDefine("POV_SHADOWS");
+    ss->removeDefine("POV_SHADOW_SAMPLES");
+    if (!any || n == 0 || samples == 0)
+    {
+        return;
+    }
+    ss->setDefine("POV_SHADOWS");
+    ss->setDefine("POV_SHADOW_SAMPLES", std::to_string(samples));
+    auto array = [&](const char* name, osg::Uniform::Type type, unsigned count)
+    {
+        ss->removeUniform(name);
+        osg::ref_ptr<osg::Uniform> u = new osg::Uniform(type, name, static_cast<int>(count));
+        u->setDataVariance(osg::Object::DYNAMIC);
+        ss->addUniform(u.get());
+    };
+    array("povShadowLight", osg::Uniform::FLOAT_VEC4, n);
+    array("povShadowRight", osg::Uniform::FLOAT_VEC4, n);
+    array("povShadowUp", osg::Uniform::FLOAT_VEC4, n);
+    array("povShadowForward", osg::Uniform::FLOAT_VEC4, n);
+    array("povShadowCentre", osg::Uniform::FLOAT_VEC2, n);
+    array("povShadowSample", osg::Uniform::FLOAT_VEC4, samples);
+    ss->removeUniform("povShadowLayout");
+    osg::ref_ptr<osg::Uniform> layoutUniform = new osg::Uniform("povShadowLayout", osg::Vec4());
+    layoutUniform->setDataVariance(osg::Object::DYNAMIC);
+    ss->addUniform(layoutUniform.get());
+    ss->removeUniform("povShadowAtlas");
+    ss->addUniform(new osg::Uniform("povShadowAtlas", static_cast<int>(atlasUnit)));
+}
+
+void ShadowAtlas::addLightTiles(const ShadowLight& light, unsigned index, std::vector<Tile>& tiles)
+{
+    const std::vector<osg::Vec4d>& samples = _samples[index];
+    osg::StateSet& ss = *_shadowedScene->getStateSet();
+    const osg::BoundingBox box = casterBounds();
+    const float tolerance = static_cast<float>(_settings->getTolerance());
+    const double k = borderScale(_tileSize);
+    unsigned firstSample = 0;
+    for (unsigned i = 0; i < index; ++i)
+    {
+        firstSample += static_cast<unsigned>(_samples[i].size());
+    }
+    for (unsigned s = 0; s < samples.size(); ++s)
+    {
+        const osg::Vec4d& sample = samples[s];
+        const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+        ss.getUniform("povShadowSample")
+            ->setElement(firstSample + s, osg::Vec4(osg::Vec3(p), static_cast<float>(sample.w())));
+    }
+    auto disable = [&] { setVec4(ss, "povShadowLight", index, osg::Vec4(0, 0, 0, 0)); };
+    if (light.kind == ShadowLight::Kind::None || !box.valid())
+    {
+        disable();
+        return;
+    }
+
+    // The farthest caster from any sample bounds every depth range.
+    double farthest = 0.0;
+    for (const osg::Vec4d& sample : samples)
+    {
+        const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+        for (unsigned c = 0; c < 8; ++c)
+        {
+            farthest = std::max(farthest, (osg::Vec3d(box.corner(c)) - p).length());
+        }
+    }
+    const double nearPlane = std::max(double(tolerance), farthest * 1e-7);
+    const double farPlane = std::max(farthest * 1.01, nearPlane * 2.0);
+    const float firstTile = static_cast<float>(tiles.size());
+
+    if (light.kind != ShadowLight::Kind::Parallel)
+    {
+        const std::optional<PerspectiveFrame> frame = perspectiveFor(light, samples, box);
+        if (!frame)
+        {
+            for (const osg::Vec4d& sample : samples)
+            {
+                const osg::Vec3d p =
+                    light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+                for (const CubeFace& face : cubeFaces)
+                {
+                    Tile t;
+                    t.view = osg::Matrixd::lookAt(p, p + face.forward, face.up);
+                    const double e = k * nearPlane;
+                    t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
+                    tiles.push_back(t);
+                }
+            }
+            setVec4(ss, "povShadowLight", index,
+                    osg::Vec4(1.0f, float(firstSample), float(samples.size()), firstTile));
+            setVec4(ss, "povShadowForward", index, osg::Vec4(0, 0, 1, tolerance));
+            return;
+        }
+        // One map per sample, all aimed alike: a receiver outside it has no caster in front.
+        const osg::Vec3d forward = frame->forward;
+        const osg::Vec3d up = perpendicular(forward);
+        const osg::Vec3d right = forward ^ up;
+        const double tanHalf = std::tan(osg::DegreesToRadians(frame->halfAngle));
+        for (const osg::Vec4d& sample : samples)
+        {
+            const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+            Tile t;
+            t.view = osg::Matrixd::lookAt(p, p + forward, up);
+            const double e = k * tanHalf * nearPlane;
+            t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
+            tiles.push_back(t);
+        }
+        setVec4(ss, "povShadowLight", index,
+                osg::Vec4(2.0f, float(firstSample), float(samples.size()), firstTile));
+        setVec4(ss, "povShadowRight", index, osg::Vec4(osg::Vec3(right), float(tanHalf)));
+        setVec4(ss, "povShadowUp", index, osg::Vec4(osg::Vec3(up), float(tanHalf)));
+        setVec4(ss, "povShadowForward", index, osg::Vec4(osg::Vec3(forward), tolerance));
+        return;
+    }
+
+    osg::Vec3d forward = light.direction;
+    forward.normalize();
+    const osg::Vec3d up = perpendicular(forward);
+    const osg::Vec3d right = forward ^ up;
+    // Parallel and cylinder lights: the window is what the casters cover seen along the axis
+    // (a receiver outside it has no caster in front), cut to the cylinder's radius. Casters
+    // behind the light's plane cast nothing, as POV-Ray's shadow ray stops there (§4.2).
+    const osg::Vec3d& p = light.position; // an area grid does not soften a parallel light
+    double lo[2] = {DBL_MAX, DBL_MAX};
+    double hi[2] = {-DBL_MAX, -DBL_MAX};
+    double deepest = 0.0;
+    for (unsigned c = 0; c < 8; ++c)
+    {
+        const osg::Vec3d v = osg::Vec3d(box.corner(c)) - p;
+        const double a[2] = {v * right, v * up};
+        for (int i = 0; i < 2; ++i)
+        {
+            lo[i] = std::min(lo[i], a[i]);
+            hi[i] = std::max(hi[i], a[i]);
+        }
+        deepest = std::max(deepest, v * forward);
+    }
+    if (light.cylinderRadius > 0.0)
+    {
+        for (int i = 0; i < 2; ++i)
+        {
+            lo[i] = std::max(lo[i], -light.cylinderRadius);
+            hi[i] = std::min(hi[i], light.cylinderRadius);
+        }
+    }
+    if (deepest <= 0.0 || lo[0] > hi[0] || lo[1] > hi[1])
+    {
+        disable(); // no caster in front of the light
+        return;
+    }
+    const double cx = 0.5 * (lo[0] + hi[0]);
+    const double cy = 0.5 * (lo[1] + hi[1]);
+    const double half = std::max({0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]), 1e-9}) * 1.001;
+    Tile t;
+    t.orthographic = true;
+    const osg::Vec3d eye = p + right * cx + up * cy;
+    t.view = osg::Matrixd::lookAt(eye, eye + forward, up);
+    t.projection =
+        osg::Matrixd::ortho(-k * half, k * half, -k * half, k * half, 0.0, deepest * 1.01);
+    tiles.push_back(t);
+    // The parallel light's sample is its location, whatever the area grid.
+    ss.getUniform("povShadowSample")->setElement(firstSample, osg::Vec4(osg::Vec3(p), 1.0f));
+    for (unsigned s = 1; s < samples.size(); ++s)
+    {
+        ss.getUniform("povShadowSample")
+            ->setElement(firstSample + s, osg::Vec4(osg::Vec3(p), 0.0f));
+    }
+    setVec4(ss, "povShadowLight", index, osg::Vec4(3.0f, float(firstSample), 1.0f, firstTile));
+    setVec4(ss, "povShadowRight", index, osg::Vec4(osg::Vec3(right), float(half)));
+    setVec4(ss, "povShadowUp", index, osg::Vec4(osg::Vec3(up), float(half)));
+    setVec4(ss, "povShadowForward", index, osg::Vec4(osg::Vec3(forward), tolerance));
+    ss.getUniform("povShadowCentre")->setElement(index, osg::Vec2(float(cx), float(cy)));
+}
+
+void ShadowAtlas::layout(unsigned tileEdge)
+{
+    _cameras.clear();
+    _mapsValid = false;
+    _tileSize = tileEdge;
+    _tileCount = 0;
+    if (!_shadowedScene || !_shadowedScene->getStateSet() ||
+        !_shadowedScene->getStateSet()->getUniform("povShadowLight"))
+    {
+        return;
+    }
+    // Count the tiles first: the atlas decides the edge, the edge decides the projections.
+    unsigned count = 0;
+    for (unsigned i = 0; i < _lights.size(); ++i)
+    {
+        const ShadowLight& l = _lights[i];
+        const bool cube = l.kind != ShadowLight::Kind::Parallel &&
+                          !perspectiveFor(l, _samples[i], casterBounds());
+        count += l.kind == ShadowLight::Kind::None ? 0u
+                 : l.kind == ShadowLight::Kind::Parallel
+                     ? 1u
+                     : static_cast<unsigned>(_samples[i].size()) * (cube ? 6u : 1u);
+    }
+    const unsigned maxEdge = 8192;
+    const auto budget = _settings->getMaxAtlasTexels();
+    auto columnsFor = [&](unsigned c)
+    { return std::max(1u, static_cast<unsigned>(std::ceil(std::sqrt(double(c))))); };
+    while (_tileSize > 16 && (double(_tileSize) * _tileSize * count > double(budget) ||
+                              columnsFor(count) * _tileSize > maxEdge))
+    {
+        _tileSize /= 2;
+    }
+
+    std::vector<Tile> tiles;
+    for (unsigned i = 0; i < _lights.size(); ++i)
+    {
+        addLightTiles(_lights[i], i, tiles);
+    }
+    _tileCount = static_cast<unsigned>(tiles.size());
+    osg::StateSet& ss = *_shadowedScene->getStateSet();
+    if (tiles.empty())
+    {
+        ss.getUniform("povShadowLayout")->set(osg::Vec4(float(_tileSize), 1.0f, 1.0f, 1.0f));
+        return;
+    }
+    const unsigned columns = columnsFor(_tileCount);
+    const unsigned rows = (_tileCount + columns - 1) / columns;
+    const unsigned width = columns * _tileSize;
+    const unsigned height = rows * _tileSize;
+    ss.getUniform("povShadowLayout")
+        ->set(
+            osg::Vec4(float(_tileSize), float(columns), 1.0f / float(width), 1.0f / float(height)));
+
+    _atlas = new osg::Texture2D;
+    _atlas->setName("osgShadowExt atlas");
+    _atlas->setTextureSize(static_cast<int>(width), static_cast<int>(height));
+    _atlas->setInternalFormat(GL_R32F);
+    _atlas->setSourceFormat(GL_RED);
+    _atlas->setSourceType(GL_FLOAT);
+    _atlas->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    _atlas->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    _atlas->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    _atlas->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    _atlas->setUseHardwareMipMapGeneration(false);
+    _atlas->setResizeNonPowerOfTwoHint(false);
+    ss.setTextureAttribute(atlasUnit, _atlas.get(), osg::StateAttribute::ON);
+
+    const unsigned mask = _shadowedScene->getCastsShadowTraversalMask();
+    for (int ortho = 0; ortho < 2; ++ortho)
+    {
+        osg::ref_ptr<osg::Group> casters = new osg::Group;
+        casters->setStateSet(_casterState[ortho].get());
+        for (unsigned c = 0; c < _shadowedScene->getNumChildren(); ++c)
+        {
+            casters->addChild(_shadowedScene->getChild(c));
+        }
+        (ortho ? _orthographicCasters : _perspectiveCasters) = casters;
+    }
+    for (unsigned i = 0; i < _tileCount; ++i)
+    {
+        const Tile& t = tiles[i];
+        osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+        camera->setName("osgShadowExt tile " + std::to_string(i));
+        camera->setRenderOrder(osg::Camera::PRE_RENDER);
+        camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+        camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+        camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+        camera->setCullingMode(osg::CullSettings::VIEW_FRUSTUM_CULLING);
+        camera->setCullMask(mask);
+        camera->setClearMask(GL_COLOR_BUFFER_BIT);
+        camera->setClearColor(osg::Vec4(FLT_MAX, 0.0f, 0.0f, 1.0f));
+        camera->setViewport(static_cast<int>((i % columns) * _tileSize),
+                            static_cast<int>((i / columns) * _tileSize),
+                            static_cast<int>(_tileSize), static_cast<int>(_tileSize));
+        camera->setViewMatrix(t.view);
+        camera->setProjectionMatrix(t.projection);
+        camera->attach(osg::Camera::COLOR_BUFFER, _atlas.get());
+        // No implicit depth buffer: it would be sized to the tile, not the atlas, and clip the
+        // FBO to the first tile (the MIN blend needs none).
+        camera->setImplicitBufferAttachmentMask(0, 0);
+        // The camera's own StateSet holds its viewport (osg::Camera::setViewport puts it
+        // there); the caster state sits one level down, shared by every tile.
+        camera->addChild(t.orthographic ? _orthographicCasters.get() : _perspectiveCasters.get());
+        _cameras.push_back(camera);
+    }
+}
+
+void ShadowAtlas::update(osg::NodeVisitor& nv)
+{
+    _shadowedScene->osg::Group::traverse(nv);
+}
+
+void ShadowAtlas::cull(osgUtil::CullVisitor& cv)
+{
+    const osg::Viewport* viewport = cv.getViewport();
+    const unsigned screen =
+        viewport ? static_cast<unsigned>(std::max(viewport->width(), viewport->height())) : 512u;
+    // Four texels per pixel of the larger screen edge: measured on the shadow test scenes,
+    // 2 → 4 gains 2–4 dB of PSNR against POV-Ray, 4 → 8 about 1 dB more.
+    const unsigned edge = std::clamp(nextPowerOfTwo(4 * screen), 64u,
+                                     std::max(64u, nextPowerOfTwo(_settings->getMapSize())));
+    if (edge != _requestedEdge)
+    {
+        _requestedEdge = edge; // the atlas budget may give the tiles less
+        layout(edge);
+    }
+    if (!_mapsValid || !_settings->getStaticScene())
+    {
+        for (const osg::ref_ptr<osg::Camera>& camera : _cameras)
+        {
+            camera->accept(cv);
+        }
+        if (!_cameras.empty())
+        {
+            ++_renderCount;
+        }
+        _mapsValid = true;
+    }
+    // The camera sees what receives shadows: no_image objects only cast them.
+    const osg::Node::NodeMask saved = cv.getTraversalMask();
+    cv.setTraversalMask(saved & _shadowedScene->getReceivesShadowTraversalMask());
+    _shadowedScene->osg::Group::traverse(cv);
+    cv.setTraversalMask(saved);
+}
+
+void ShadowAtlas::cleanSceneGraph()
+{
+    _cameras.clear();
+    if (_shadowedScene && _shadowedScene->getStateSet())
+    {
+        osg::StateSet* ss = _shadowedScene->getStateSet();
+        ss->removeDefine("POV_SHADOWS");
+        ss->removeDefine("POV_SHADOW_SAMPLES");
+        ss->removeTextureAttribute(atlasUnit, osg::StateAttribute::TEXTURE);
+    }
+}
+
+void ShadowAtlas::resizeGLObjectBuffers(unsigned maxSize)
+{
+    for (const osg::ref_ptr<osg::Camera>& camera : _cameras)
+    {
+        camera->resizeGLObjectBuffers(maxSize);
+    }
+    if (_atlas)
+    {
+        _atlas->resizeGLObjectBuffers(maxSize);
+    }
+}
+
+void ShadowAtlas::releaseGLObjects(osg::State* state) const
+{
+    for (const osg::ref_ptr<osg::Camera>& camera : _cameras)
+    {
+        camera->releaseGLObjects(state);
+    }
+    if (_atlas)
+    {
+        _atlas->releaseGLObjects(state);
+    }
+}
+
+} // namespace osgShadowExt

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+// Shadow image tests (issue #6): each light type with shadows, two lights at once, an area light,
+// and the scene at 10^6, 10^-2 and 10^-4 of its size, rendered by POV-Ray and by osgPov at
+// 160×120. Each bound is the PSNR measured on the project's machine (llvmpipe, POV-Ray
+// 3.7.0.10) less a margin, written next to it. ShadowBoundCatches proves each bound tight: osgPov
+// renders the scene as a wrong implementation would, and the PSNR must fall below the bound.
+
+#include "ImageCompare.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov::compare;
+using namespace osgPov::imagetest;
+
+namespace
+{
+
+struct ShadowScene
+{
+    const char* name;
+    double bound; // measured PSNR − 1.5 dB
+};
+
+void PrintTo(const ShadowScene& s, std::ostream* os)
+{
+    *os << s.name;
+}
+
+// Measured with `build/bin/povcompare tests/image/shadows/X.pov -W 160 -H 120`. The error left is
+// shadow-edge texels (maps of 4 texels per pixel, 2×2 filtered) and sphere silhouettes.
+const ShadowScene shadowScenes[] = {
+    {"point", 42.5},      // 44.05 dB; without shadows 21.61 dB
+    {"spot", 43.9},       // 45.40 dB
+    {"parallel", 44.4},   // 45.94 dB
+    {"cylinder", 55.5},   // 57.06 dB
+    {"two_lights", 47.3}, // 48.79 dB
+    {"area", 47.2},       // 48.71 dB: 5×5 grid, one exact map per sample; 23.15 dB without
+    {"huge", 38.0},       // 39.52 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
+    {"small", 42.5},      // 44.05 dB
+    {"tiny", 32.5},       // 34.09 dB: no shadow at all, in POV-Ray as here
+};
+
+class ShadowImage : public testing::TestWithParam<ShadowScene>
+{
+};
+
+TEST_P(ShadowImage, MatchesPovRay)
+{
+    const ShadowScene& s = GetParam();
+    const ComparisonReport r =
+        compare(std::string("shadows/") + s.name + ".pov", std::string("shadow-") + s.name);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, s.bound);
+    EXPECT_LE(r.metrics.shareOver8, 0.015);
+}
+
+INSTANTIATE_TEST_SUITE_P(ImageTest, ShadowImage, testing::ValuesIn(shadowScenes),
+                         [](const testing::TestParamInfo<ShadowScene>& info)
+                         { return std::string(info.param.name); });
+
+double boundOf(const std::string& name)
+{
+    for (const ShadowScene& s : shadowScenes)
+    {
+        if (name == s.name)
+        {
+            return s.bound;
+        }
+    }
+    ADD_FAILURE() << name;
+    return 0.0;
+}
+
+struct ShadowMistake
+{
+    const char* scene;
+    const char* from; // osgPov renders the scene with `from` replaced by `to` ...
+    const char* to;
+    const char* option; // ... or with this povview option (its value follows a space)
+    const char* what;   // the mistake this stands for; measured PSNR of the mistake
+};
+
+void PrintTo(const ShadowMistake& m, std::ostream* os)
+{
+    *os << m.what;
+}
+
+class ShadowBoundCatches : public testing::TestWithParam<ShadowMistake>
+{
+};
+
+TEST_P(ShadowBoundCatches, WrongShadows)
+{
+    const ShadowMistake& m = GetParam();
+    const std::string scene = std::string("shadows/") + m.scene + ".pov";
+    const std::string name = std::string("shadow-wrong-") + m.what;
+    ComparisonReport r;
+    if (m.option)
+    {
+        const std::string option = m.option;
+        const std::size_t space = option.find(' ');
+        r = compare(scene, name, {}, {option.substr(0, space), option.substr(space + 1)});
+    }
+    else
+    {
+        r = compareMutated(scene, m.from, m.to, name);
+    }
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_LT(r.metrics.psnr, boundOf(m.scene)) << m.what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ImageTest, ShadowBoundCatches,
+    testing::Values(
+        // no shadows at all (21.61 dB)
+        ShadowMistake{"point", nullptr, nullptr, "--shadows off", "shadowsDropped"},
+        // the area light's grid too coarse: 2×2 maps for the 5×5 grid (34.47 dB)
+        ShadowMistake{"area", nullptr, nullptr, "--shadow-area-samples 4", "areaGridTooCoarse"},
+        // an area light drawn as a point light: hard shadows (31.64 dB)
+        ShadowMistake{"area", "area_light <3, 0, 0>, <0, 0, 3>, 5, 5", "", nullptr,
+                      "areaLightAsPoint"},
+        // the no_shadow box casting anyway (26.05 dB)
+        ShadowMistake{"two_lights", "diffuse 0.6 } no_shadow", "diffuse 0.6 }", nullptr,
+                      "noShadowIgnored"},
+        // the parallel light's rays from its location instead (19.11 dB)
+        ShadowMistake{"parallel", "parallel point_at <0, 0, 0>", "", nullptr, "parallelAsPoint"},
+        // the spotlight's tightness dropped (26.94 dB)
+        ShadowMistake{"spot", "tightness 5", "", nullptr, "spotTightnessDropped"},
+        // the cylinder's falloff edge taken at its radius (31.14 dB)
+        ShadowMistake{"cylinder", "falloff 2.4", "falloff 1.6", nullptr, "cylinderFalloffIgnored"},
+        // POV-Ray's 1e-3 shadow tolerance not applied: shadows in the tiny scene (21.44 dB)
+        ShadowMistake{"tiny", "#declare S = 1e-4;", "#declare S = 1;", nullptr, "toleranceIgnored"},
+        // POV-Ray's 10^7 ray length not applied: the plane reaches the horizon (18.29 dB)
+        ShadowMistake{"huge", "#declare S = 1e6;", "#declare S = 1;", nullptr,
+                      "rayLengthUnlimited"}),
+    [](const testing::TestParamInfo<ShadowMistake>& info) { return std::string(info.param.what); });
+
+} // namespace

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// light_source as POV-Ray 3.7 reads it (pov-model.md §4): spotlight and cylinder defaults, the
+// keyword-order rules (checked with povray), area_light grids, looks_like and transforms.
+#include "TestScene.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+using sdltest::TestScene;
+
+namespace
+{
+
+const scene::LightSource& onlyLight(const TestScene& t)
+{
+    EXPECT_TRUE(t.scene) << t.diagnostics();
+    static const scene::LightSource none;
+    return t.scene && t.scene->lights.size() == 1 ? t.scene->lights[0] : none;
+}
+
+} // namespace
+
+TEST(LightSource, SpotlightDefaultsAndValues)
+{
+    const TestScene d("light_source { <0, 5, 0> rgb 1 spotlight point_at 0 }");
+    const scene::LightSource& l = onlyLight(d);
+    EXPECT_EQ(l.type, scene::LightSource::Type::Spot);
+    EXPECT_DOUBLE_EQ(l.radius, 30.0);
+    EXPECT_DOUBLE_EQ(l.falloff, 45.0);
+    EXPECT_DOUBLE_EQ(l.tightness, 0.0);
+    EXPECT_EQ(l.pointAt, glm::dvec3(0.0));
+
+    const TestScene v("light_source { <0, 5, 0> rgb 1 spotlight radius 10 falloff 15 "
+                      "tightness 20 point_at <1, 0, 0> }");
+    EXPECT_DOUBLE_EQ(onlyLight(v).radius, 10.0);
+    EXPECT_DOUBLE_EQ(onlyLight(v).falloff, 15.0);
+    EXPECT_DOUBLE_EQ(onlyLight(v).tightness, 20.0);
+}
+
+TEST(LightSource, CylinderDefaults)
+{
+    const TestScene t("light_source { <0, 5, 0> rgb 1 cylinder point_at 0 }");
+    EXPECT_EQ(onlyLight(t).type, scene::LightSource::Type::Cylinder);
+    EXPECT_DOUBLE_EQ(onlyLight(t).radius, 0.75);
+    EXPECT_DOUBLE_EQ(onlyLight(t).falloff, 1.0);
+}
+
+TEST(LightSource, ConeKeywordsNeedTheTypeFirst)
+{
+    // povray: "Keyword 'radius' cannot be used with standard light source".
+    TestScene("light_source { 0 rgb 1 radius 10 spotlight }")
+        .expectFirstError("1:24", "'radius' cannot be used with a standard light source");
+    TestScene("light_source { 0 rgb 1 tightness 10 cylinder }")
+        .expectFirstError("1:24", "'tightness' cannot be used");
+    TestScene("light_source { 0 rgb 1 point_at <0, 1, 0> parallel }")
+        .expectFirstError("1:24", "'point_at' cannot be used");
+    // parallel first makes point_at legal.
+    const TestScene ok("light_source { 0 rgb 1 parallel point_at <0, -1, 0> }");
+    EXPECT_TRUE(onlyLight(ok).parallel);
+}
+
+TEST(LightSource, ShadowlessAfterSpotlightMakesAPointLight)
+{
+    const TestScene after("light_source { 0 rgb 1 spotlight shadowless }");
+    EXPECT_EQ(onlyLight(after).type, scene::LightSource::Type::Point);
+    EXPECT_TRUE(onlyLight(after).shadowless);
+    const TestScene before("light_source { 0 rgb 1 shadowless spotlight }");
+    EXPECT_EQ(onlyLight(before).type, scene::LightSource::Type::Spot);
+    EXPECT_TRUE(onlyLight(before).shadowless);
+}
+
+TEST(LightSource, AreaLightGridAndModifiers)
+{
+    const TestScene t("light_source { <0, 5, 0> rgb 1 area_light <4, 0, 0>, <0, 0, 2>, 5, 3 "
+                      "adaptive 1 jitter circular orient area_illumination on }");
+    const scene::LightSource& l = onlyLight(t);
+    EXPECT_TRUE(l.isArea);
+    EXPECT_EQ(l.area.axis1, glm::dvec3(4, 0, 0));
+    EXPECT_EQ(l.area.axis2, glm::dvec3(0, 0, 2));
+    EXPECT_EQ(l.area.size1, 5);
+    EXPECT_EQ(l.area.size2, 3);
+    EXPECT_EQ(l.area.adaptive, 1);
+    EXPECT_TRUE(l.area.jitter);
+    EXPECT_TRUE(l.area.circular);
+    // orient needs a square grid (as POV-Ray warns).
+    EXPECT_FALSE(l.area.orient);
+    EXPECT_NE(t.diagnostics().find("orient needs circular"), std::string::npos);
+    EXPECT_TRUE(l.area.areaIllumination);
+
+    TestScene("light_source { 0 rgb 1 area_light x, z, 0, 3 }")
+        .expectFirstError("1:41", "area_light sizes must be between 1 and 10000");
+}
+
+TEST(LightSource, TransformsMoveThePointsAndTurnTheAxes)
+{
+    const TestScene t("light_source { <1, 0, 0> rgb 1 spotlight point_at <1, -1, 0> "
+                      "area_light <2, 0, 0>, <0, 0, 2>, 2, 2 rotate z*90 translate <0, 5, 0> }");
+    const scene::LightSource& l = onlyLight(t);
+    EXPECT_NEAR(l.position.x, 0.0, 1e-12);
+    EXPECT_NEAR(l.position.y, 6.0, 1e-12);
+    EXPECT_NEAR(l.pointAt.x, 1.0, 1e-12);
+    EXPECT_NEAR(l.pointAt.y, 6.0, 1e-12);
+    EXPECT_NEAR(l.area.axis1.y, 2.0, 1e-12); // a direction: rotated, not translated
+    EXPECT_NEAR(l.area.axis1.x, 0.0, 1e-12);
+}
+
+TEST(LightSource, LooksLikeIsMovedToTheLightAndCastsNoShadow)
+{
+    const TestScene t("light_source { <0, 5, 0> rgb 1 looks_like { sphere { 0, 0.5 } } "
+                      "translate <1, 0, 0> }");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_EQ(t.scene->objects.size(), 1u);
+    const scene::Object& o = t.object(0);
+    EXPECT_TRUE(o.noShadow);
+    const glm::dvec3 centre = o.transform.point(glm::dvec3(0.0));
+    EXPECT_NEAR(centre.x, 1.0, 1e-12);
+    EXPECT_NEAR(centre.y, 5.0, 1e-12);
+    EXPECT_NEAR(t.scene->lights.at(0).position.x, 1.0, 1e-12);
+}
