@@ -97,6 +97,7 @@ TEST(PovviewOptions, ShadowOptions)
     EXPECT_FALSE(off.shadows);
     PovviewOptions bad;
     EXPECT_FALSE(parse({"s.pov", "--shadows", "maybe"}, bad, error));
-    EXPECT_FALSE(parse({"s.pov", "--shadow-map-size", "32"}, bad, error));
+    PovviewOptions small;
+    EXPECT_FALSE(parse({"s.pov", "--shadow-map-size", "32"}, small, error));
     EXPECT_EQ(error, "--shadow-map-size expects 64 to 16384");
 }
