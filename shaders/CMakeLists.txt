@@ -7,4 +7,5 @@ set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_transmit.frag
     PARENT_SCOPE)

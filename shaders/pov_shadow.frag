@@ -3,7 +3,7 @@
 // rays (shared/docs/pov-model.md §5, §4.7) answered from a shadow-map atlas. Every map stores,
 // per texel, the distance from its light sample to the nearest caster: radial for cube faces and
 // perspective maps, along the axis for orthographic ones. One sampler serves all lights.
-#pragma import_defines(POV_SHADOWS, POV_LIGHT_COUNT, POV_SHADOW_SAMPLES)
+#pragma import_defines(POV_SHADOWS, POV_LIGHT_COUNT, POV_SHADOW_SAMPLES, POV_SHADOW_TRANSMIT)
 
 #if defined(POV_SHADOWS) && defined(POV_LIGHT_COUNT) && defined(POV_SHADOW_SAMPLES)
 
@@ -23,9 +23,29 @@ uniform vec2 povShadowCentre[POV_LIGHT_COUNT];
 // Sample positions (world) and their weights in POV-Ray's average (§4.7).
 uniform vec4 povShadowSample[POV_SHADOW_SAMPLES];
 
+#ifdef POV_SHADOW_TRANSMIT
+// The transmittance atlas, texel for texel: rgb is the product of (pigment·filter + transmit)
+// over every transparent surface the light crosses (§5: each crossing filters), a its nearest
+// distance from the light sample. Only receivers beyond that surface are filtered.
+uniform sampler2D povShadowTransmitAtlas;
+#endif
+
+// What reaches `depth` through one texel: 0 behind an opaque caster, else the transmittance.
+vec3 povShadowTexel(vec2 texel, float depth)
+{
+    vec2 at = texel * povShadowLayout.zw;
+    float lit = step(depth, texture2D(povShadowAtlas, at).r);
+#ifdef POV_SHADOW_TRANSMIT
+    vec4 t = texture2D(povShadowTransmitAtlas, at);
+    return lit * (depth > t.a ? t.rgb : vec3(1.0));
+#else
+    return vec3(lit);
+#endif
+}
+
 // The 2×2 percentage-closer lookup of tile `tile` at inner coordinates uv ∈ [0,1]²: each map has
 // a one-texel border beyond its inner window, so the filter never reads a neighbouring tile.
-float povShadowLookup(float tile, vec2 uv, float depth)
+vec3 povShadowLookup(float tile, vec2 uv, float depth)
 {
     float n = povShadowLayout.x;
     float row = floor(tile / povShadowLayout.y);
@@ -35,13 +55,11 @@ float povShadowLookup(float tile, vec2 uv, float depth)
     vec2 base = floor(texel) + 0.5;
     vec2 lo = origin + 0.5;
     vec2 hi = origin + n - 0.5;
-    vec4 stored;
-    stored.x = texture2D(povShadowAtlas, clamp(base, lo, hi) * povShadowLayout.zw).r;
-    stored.y = texture2D(povShadowAtlas, clamp(base + vec2(1.0, 0.0), lo, hi) * povShadowLayout.zw).r;
-    stored.z = texture2D(povShadowAtlas, clamp(base + vec2(0.0, 1.0), lo, hi) * povShadowLayout.zw).r;
-    stored.w = texture2D(povShadowAtlas, clamp(base + vec2(1.0, 1.0), lo, hi) * povShadowLayout.zw).r;
-    vec4 lit = step(vec4(depth), stored);
-    return mix(mix(lit.x, lit.y, f.x), mix(lit.z, lit.w, f.x), f.y);
+    vec3 a = povShadowTexel(clamp(base, lo, hi), depth);
+    vec3 b = povShadowTexel(clamp(base + vec2(1.0, 0.0), lo, hi), depth);
+    vec3 c = povShadowTexel(clamp(base + vec2(0.0, 1.0), lo, hi), depth);
+    vec3 d = povShadowTexel(clamp(base + vec2(1.0, 1.0), lo, hi), depth);
+    return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
 }
 
 #ifndef POV_SHADOW_NORMAL_OFFSET
@@ -96,7 +114,7 @@ vec3 povShadowTransmittance(int light, vec3 P, vec3 N)
     int end = first + int(info.z);
     float n = povShadowLayout.x;
     float tolerance = povShadowForward[light].w;
-    float visible = 0.0;
+    vec3 visible = vec3(0.0);
     for (int s = first; s < end; ++s)
     {
         vec3 S = povShadowSample[s].xyz;
@@ -104,7 +122,7 @@ vec3 povShadowTransmittance(int light, vec3 P, vec3 N)
         vec3 toP = P - S;
         // The side of the surface the light sees, for the normal offset.
         vec3 Nl = dot(N, toP) > 0.0 ? -N : N;
-        float lit;
+        vec3 lit;
         if (info.x > 2.5)
         {
             vec3 F = povShadowForward[light].xyz;
@@ -115,7 +133,7 @@ vec3 povShadowTransmittance(int light, vec3 P, vec3 N)
                          povShadowCentre[light];
             vec2 uv = 0.5 + 0.5 * local / vec2(povShadowRight[light].w, povShadowUp[light].w);
             if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
-                lit = 1.0; // outside the window no caster can be in front
+                lit = vec3(1.0); // outside the window no caster can be in front
             else
                 lit = povShadowLookup(tile, uv, dot(Q, F) - bias);
         }
@@ -143,19 +161,19 @@ vec3 povShadowTransmittance(int light, vec3 P, vec3 N)
             vec3 R = cross(F, U);
             float z = dot(Q, F);
             if (z <= 0.0)
-                lit = 1.0; // behind a perspective map: outside the spot's cone
+                lit = vec3(1.0); // behind a perspective map: outside its cone
             else
             {
                 vec2 uv = 0.5 + 0.5 * vec2(dot(Q, R), dot(Q, U)) / (z * tanHalf);
                 if (info.x > 1.5 && (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))))
-                    lit = 1.0;
+                    lit = vec3(1.0);
                 else
                     lit = povShadowLookup(tile, uv, length(Q) - bias);
             }
         }
         visible += povShadowSample[s].w * lit;
     }
-    return vec3(visible);
+    return visible;
 }
 
 #else

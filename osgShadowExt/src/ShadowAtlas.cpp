@@ -136,8 +136,15 @@ ShadowAtlas::ShadowAtlas() : _settings(new ShadowSettings) {}
 
 ShadowAtlas::ShadowAtlas(const ShadowAtlas& other, const osg::CopyOp& copyop)
     : osgShadow::ShadowTechnique(other, copyop), _lights(other._lights),
-      _casterBounds(other._casterBounds), _settings(other._settings)
+      _casterBounds(other._casterBounds), _settings(other._settings),
+      _transmitMask(other._transmitMask)
 {
+}
+
+void ShadowAtlas::setTransmitsShadowTraversalMask(unsigned mask)
+{
+    _transmitMask = mask;
+    dirty();
 }
 
 ShadowAtlas::~ShadowAtlas() = default;
@@ -197,29 +204,54 @@ void ShadowAtlas::init()
     }
     if (!_casterProgram)
     {
-        _casterProgram = new osg::Program;
-        _casterProgram->setName("osgShadowExt caster");
-        _casterProgram->addShader(
-            new osg::Shader(osg::Shader::VERTEX, osgPovMaterial::shaders::pov_shadow_caster_vert));
-        _casterProgram->addShader(new osg::Shader(osg::Shader::FRAGMENT,
-                                                  osgPovMaterial::shaders::pov_shadow_caster_frag));
-        // The same attribute slot as osgPovMaterial's surface program (infinite planes).
-        _casterProgram->addBindAttribLocation("povVertexW", 6);
+        const auto force = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE |
+                           osg::StateAttribute::PROTECTED;
+        auto program = [](const char* name, const char* fragment)
+        {
+            osg::ref_ptr<osg::Program> p = new osg::Program;
+            p->setName(name);
+            p->addShader(new osg::Shader(osg::Shader::VERTEX,
+                                         osgPovMaterial::shaders::pov_shadow_caster_vert));
+            p->addShader(new osg::Shader(osg::Shader::FRAGMENT, fragment));
+            // The same attribute slot as osgPovMaterial's surface program (infinite planes).
+            p->addBindAttribLocation("povVertexW", 6);
+            return p;
+        };
+        _casterProgram =
+            program("osgShadowExt caster", osgPovMaterial::shaders::pov_shadow_caster_frag);
+        _transmitProgram =
+            program("osgShadowExt transmitter", osgPovMaterial::shaders::pov_shadow_transmit_frag);
         for (int ortho = 0; ortho < 2; ++ortho)
         {
-            osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
-            const auto force = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE |
-                               osg::StateAttribute::PROTECTED;
-            ss->setAttributeAndModes(_casterProgram.get(), force);
-            // The nearest caster wins by a MIN blend of exact float distances: no depth buffer,
-            // so no depth precision limit at any near/far ratio.
-            ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE |
-                                           osg::StateAttribute::PROTECTED);
-            ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::RGBA_MIN), force);
-            ss->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE), force);
-            ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
-            ss->addUniform(new osg::Uniform("povCasterOrthographic", ortho ? 1.0f : 0.0f));
-            _casterState[ortho] = ss;
+            for (const bool transmit : {false, true})
+            {
+                osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+                ss->setAttributeAndModes(transmit ? _transmitProgram.get() : _casterProgram.get(),
+                                         force);
+                // The nearest caster wins by a MIN blend of exact float distances: no depth
+                // buffer, so no depth precision limit at any near/far ratio. Transparent
+                // surfaces multiply their transmittance into rgb and keep the nearest in alpha.
+                ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF |
+                                               osg::StateAttribute::OVERRIDE |
+                                               osg::StateAttribute::PROTECTED);
+                if (transmit)
+                {
+                    ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::FUNC_ADD,
+                                                                    osg::BlendEquation::RGBA_MIN),
+                                             force);
+                    ss->setAttributeAndModes(
+                        new osg::BlendFunc(GL_DST_COLOR, GL_ZERO, GL_ONE, GL_ONE), force);
+                }
+                else
+                {
+                    ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::RGBA_MIN),
+                                             force);
+                    ss->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE), force);
+                }
+                ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+                ss->addUniform(new osg::Uniform("povCasterOrthographic", ortho ? 1.0f : 0.0f));
+                (transmit ? _transmitState : _casterState)[ortho] = ss;
+            }
         }
     }
 
@@ -236,9 +268,17 @@ void ShadowAtlas::init()
     osg::StateSet* ss = _shadowedScene->getOrCreateStateSet();
     ss->removeDefine("POV_SHADOWS");
     ss->removeDefine("POV_SHADOW_SAMPLES");
+    ss->removeDefine("POV_SHADOW_TRANSMIT");
     if (!any || n == 0 || samples == 0)
     {
         return;
+    }
+    if (_transmitMask != 0)
+    {
+        ss->setDefine("POV_SHADOW_TRANSMIT");
+        ss->removeUniform("povShadowTransmitAtlas");
+        ss->addUniform(
+            new osg::Uniform("povShadowTransmitAtlas", static_cast<int>(transmitAtlasUnit)));
     }
     ss->setDefine("POV_SHADOWS");
     ss->setDefine("POV_SHADOW_SAMPLES", std::to_string(samples));
@@ -460,57 +500,87 @@ void ShadowAtlas::layout(unsigned tileEdge)
         ->set(
             osg::Vec4(float(_tileSize), float(columns), 1.0f / float(width), 1.0f / float(height)));
 
-    _atlas = new osg::Texture2D;
-    _atlas->setName("osgShadowExt atlas");
-    _atlas->setTextureSize(static_cast<int>(width), static_cast<int>(height));
-    _atlas->setInternalFormat(GL_R32F);
-    _atlas->setSourceFormat(GL_RED);
-    _atlas->setSourceType(GL_FLOAT);
-    _atlas->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
-    _atlas->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
-    _atlas->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
-    _atlas->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
-    _atlas->setUseHardwareMipMapGeneration(false);
-    _atlas->setResizeNonPowerOfTwoHint(false);
+    auto createAtlas = [&](const char* name, GLint format, GLenum sourceFormat)
+    {
+        osg::ref_ptr<osg::Texture2D> t = new osg::Texture2D;
+        t->setName(name);
+        t->setTextureSize(static_cast<int>(width), static_cast<int>(height));
+        t->setInternalFormat(format);
+        t->setSourceFormat(sourceFormat);
+        t->setSourceType(GL_FLOAT);
+        t->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+        t->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+        t->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+        t->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+        t->setUseHardwareMipMapGeneration(false);
+        t->setResizeNonPowerOfTwoHint(false);
+        return t;
+    };
+    _atlas = createAtlas("osgShadowExt atlas", GL_R32F, GL_RED);
     ss.setTextureAttribute(atlasUnit, _atlas.get(), osg::StateAttribute::ON);
+    _transmitAtlas = nullptr;
+    if (_transmitMask != 0)
+    {
+        _transmitAtlas = createAtlas("osgShadowExt transmittance", GL_RGBA32F_ARB, GL_RGBA);
+        ss.setTextureAttribute(transmitAtlasUnit, _transmitAtlas.get(), osg::StateAttribute::ON);
+    }
 
-    const unsigned mask = _shadowedScene->getCastsShadowTraversalMask();
-    for (int ortho = 0; ortho < 2; ++ortho)
+    auto casterGroup = [&](osg::StateSet* state)
     {
         osg::ref_ptr<osg::Group> casters = new osg::Group;
-        casters->setStateSet(_casterState[ortho].get());
+        casters->setStateSet(state);
         for (unsigned c = 0; c < _shadowedScene->getNumChildren(); ++c)
         {
             casters->addChild(_shadowedScene->getChild(c));
         }
-        (ortho ? _orthographicCasters : _perspectiveCasters) = casters;
-    }
-    for (unsigned i = 0; i < _tileCount; ++i)
+        return casters;
+    };
+    _perspectiveCasters = casterGroup(_casterState[0].get());
+    _orthographicCasters = casterGroup(_casterState[1].get());
+    _perspectiveTransmitters = casterGroup(_transmitState[0].get());
+    _orthographicTransmitters = casterGroup(_transmitState[1].get());
+
+    // One camera per tile and target: the opaque pass, and the transparent one when asked for.
+    for (const bool transmit : {false, true})
     {
-        const Tile& t = tiles[i];
-        osg::ref_ptr<osg::Camera> camera = new osg::Camera;
-        camera->setName("osgShadowExt tile " + std::to_string(i));
-        camera->setRenderOrder(osg::Camera::PRE_RENDER);
-        camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
-        camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-        camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
-        camera->setCullingMode(osg::CullSettings::VIEW_FRUSTUM_CULLING);
-        camera->setCullMask(mask);
-        camera->setClearMask(GL_COLOR_BUFFER_BIT);
-        camera->setClearColor(osg::Vec4(FLT_MAX, 0.0f, 0.0f, 1.0f));
-        camera->setViewport(static_cast<int>((i % columns) * _tileSize),
-                            static_cast<int>((i / columns) * _tileSize),
-                            static_cast<int>(_tileSize), static_cast<int>(_tileSize));
-        camera->setViewMatrix(t.view);
-        camera->setProjectionMatrix(t.projection);
-        camera->attach(osg::Camera::COLOR_BUFFER, _atlas.get());
-        // No implicit depth buffer: it would be sized to the tile, not the atlas, and clip the
-        // FBO to the first tile (the MIN blend needs none).
-        camera->setImplicitBufferAttachmentMask(0, 0);
-        // The camera's own StateSet holds its viewport (osg::Camera::setViewport puts it
-        // there); the caster state sits one level down, shared by every tile.
-        camera->addChild(t.orthographic ? _orthographicCasters.get() : _perspectiveCasters.get());
-        _cameras.push_back(camera);
+        if (transmit && !_transmitAtlas)
+        {
+            continue;
+        }
+        for (unsigned i = 0; i < _tileCount; ++i)
+        {
+            const Tile& t = tiles[i];
+            osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+            camera->setName(std::string("osgShadowExt ") + (transmit ? "transmittance " : "") +
+                            "tile " + std::to_string(i));
+            camera->setRenderOrder(osg::Camera::PRE_RENDER);
+            camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+            camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+            camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+            camera->setCullingMode(osg::CullSettings::VIEW_FRUSTUM_CULLING);
+            camera->setCullMask(transmit ? _transmitMask
+                                         : _shadowedScene->getCastsShadowTraversalMask());
+            camera->setClearMask(GL_COLOR_BUFFER_BIT);
+            camera->setClearColor(transmit ? osg::Vec4(1.0f, 1.0f, 1.0f, FLT_MAX)
+                                           : osg::Vec4(FLT_MAX, 0.0f, 0.0f, 1.0f));
+            camera->setViewport(static_cast<int>((i % columns) * _tileSize),
+                                static_cast<int>((i / columns) * _tileSize),
+                                static_cast<int>(_tileSize), static_cast<int>(_tileSize));
+            camera->setViewMatrix(t.view);
+            camera->setProjectionMatrix(t.projection);
+            camera->attach(osg::Camera::COLOR_BUFFER,
+                           transmit ? _transmitAtlas.get() : _atlas.get());
+            // No implicit depth buffer: it would be sized to the tile, not the atlas, and clip
+            // the FBO to the first tile (the MIN blend needs none).
+            camera->setImplicitBufferAttachmentMask(0, 0);
+            // The camera's own StateSet holds its viewport (osg::Camera::setViewport puts it
+            // there); the caster state sits one level down, shared by every tile.
+            camera->addChild(transmit ? (t.orthographic ? _orthographicTransmitters.get()
+                                                        : _perspectiveTransmitters.get())
+                                      : (t.orthographic ? _orthographicCasters.get()
+                                                        : _perspectiveCasters.get()));
+            _cameras.push_back(camera);
+        }
     }
 }
 
@@ -560,7 +630,9 @@ void ShadowAtlas::cleanSceneGraph()
         osg::StateSet* ss = _shadowedScene->getStateSet();
         ss->removeDefine("POV_SHADOWS");
         ss->removeDefine("POV_SHADOW_SAMPLES");
+        ss->removeDefine("POV_SHADOW_TRANSMIT");
         ss->removeTextureAttribute(atlasUnit, osg::StateAttribute::TEXTURE);
+        ss->removeTextureAttribute(transmitAtlasUnit, osg::StateAttribute::TEXTURE);
     }
 }
 
@@ -570,9 +642,12 @@ void ShadowAtlas::resizeGLObjectBuffers(unsigned maxSize)
     {
         camera->resizeGLObjectBuffers(maxSize);
     }
-    if (_atlas)
+    for (osg::Texture2D* t : {_atlas.get(), _transmitAtlas.get()})
     {
-        _atlas->resizeGLObjectBuffers(maxSize);
+        if (t)
+        {
+            t->resizeGLObjectBuffers(maxSize);
+        }
     }
 }
 
@@ -582,9 +657,12 @@ void ShadowAtlas::releaseGLObjects(osg::State* state) const
     {
         camera->releaseGLObjects(state);
     }
-    if (_atlas)
+    for (const osg::Texture2D* t : {_atlas.get(), _transmitAtlas.get()})
     {
-        _atlas->releaseGLObjects(state);
+        if (t)
+        {
+            t->releaseGLObjects(state);
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Shadow image tests (issue #6): each light type with shadows, two lights at once, an area light,
-// and the scene at 10^6, 10^-2 and 10^-4 of its size, rendered by POV-Ray and by osgPov at
-// 160×120. Each bound is the PSNR measured on the project's machine (llvmpipe, POV-Ray
+// transparent casters, and the scene at 10^6, 10^-2 and 10^-4 of its size, rendered by POV-Ray and
+// by osgPov at 160×120. Each bound is the PSNR measured on the project's machine (llvmpipe, POV-Ray
 // 3.7.0.10) less a margin, written next to it. ShadowBoundCatches proves each bound tight: osgPov
 // renders the scene as a wrong implementation would, and the PSNR must fall below the bound.
 
@@ -29,15 +29,16 @@ void PrintTo(const ShadowScene& s, std::ostream* os)
 // Measured with `build/bin/povcompare tests/image/shadows/X.pov -W 160 -H 120`. The error left is
 // shadow-edge texels (maps of 4 texels per pixel, 2×2 filtered) and sphere silhouettes.
 const ShadowScene shadowScenes[] = {
-    {"point", 42.5},      // 44.05 dB; without shadows 21.61 dB
-    {"spot", 43.9},       // 45.40 dB
-    {"parallel", 44.4},   // 45.94 dB
-    {"cylinder", 55.5},   // 57.06 dB
-    {"two_lights", 47.3}, // 48.79 dB
-    {"area", 47.2},       // 48.71 dB: 5×5 grid, one exact map per sample; 23.15 dB without
-    {"huge", 38.0},       // 39.52 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
-    {"small", 42.5},      // 44.05 dB
-    {"tiny", 32.5},       // 34.09 dB: no shadow at all, in POV-Ray as here
+    {"point", 42.5},       // 44.05 dB; without shadows 21.61 dB
+    {"spot", 43.9},        // 45.40 dB
+    {"parallel", 44.4},    // 45.94 dB
+    {"cylinder", 55.5},    // 57.06 dB
+    {"two_lights", 47.3},  // 48.79 dB
+    {"area", 47.2},        // 48.71 dB: 5×5 grid, one exact map per sample; 23.15 dB without
+    {"huge", 38.0},        // 39.52 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
+    {"small", 42.5},       // 44.05 dB
+    {"tiny", 32.5},        // 34.09 dB: no shadow at all, in POV-Ray as here
+    {"transparent", 39.0}, // 40.49 dB: shadows filtered by each transparent surface crossed
 };
 
 class ShadowImage : public testing::TestWithParam<ShadowScene>
@@ -130,6 +131,12 @@ INSTANTIATE_TEST_SUITE_P(
         ShadowMistake{"cylinder", "falloff 2.4", "falloff 1.6", nullptr, "cylinderFalloffIgnored"},
         // POV-Ray's 1e-3 shadow tolerance not applied: shadows in the tiny scene (21.44 dB)
         ShadowMistake{"tiny", "#declare S = 1e-4;", "#declare S = 1;", nullptr, "toleranceIgnored"},
+        // a filtering sphere casting an opaque shadow (30.72 dB)
+        ShadowMistake{"transparent", "rgbf <1, 0.5, 0.25, 0.6>", "rgb <1, 0.5, 0.25>", nullptr,
+                      "filterIgnored"},
+        // a transmitting disc casting an opaque shadow (25.41 dB)
+        ShadowMistake{"transparent", "rgbt <0.2, 0.6, 1, 0.5>", "rgb <0.2, 0.6, 1>", nullptr,
+                      "transmitIgnored"},
         // POV-Ray's 10^7 ray length not applied: the plane reaches the horizon (18.29 dB)
         ShadowMistake{"huge", "#declare S = 1e6;", "#declare S = 1;", nullptr,
                       "rayLengthUnlimited"}),

@@ -116,4 +116,13 @@ TEST(LightSource, LooksLikeIsMovedToTheLightAndCastsNoShadow)
     EXPECT_NEAR(centre.x, 1.0, 1e-12);
     EXPECT_NEAR(centre.y, 5.0, 1e-12);
     EXPECT_NEAR(t.scene->lights.at(0).position.x, 1.0, 1e-12);
+
+    // A declared object, with modifiers, as in qtvr/qtvrpanorama.pov.
+    const TestScene d(
+        "#declare Sun = sphere { 0, 6 }\n"
+        "light_source { 0 rgb 1 looks_like { Sun scale 2 } translate <-100, 50, 0> }");
+    ASSERT_TRUE(d.scene) << d.diagnostics();
+    ASSERT_EQ(d.scene->objects.size(), 1u);
+    EXPECT_NEAR(d.object(0).transform.point(glm::dvec3(1, 0, 0)).x, -98.0, 1e-12);
+    EXPECT_TRUE(d.object(0).noShadow);
 }

@@ -36,6 +36,8 @@ template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 /// castsShadowMask (osgShadow's convention). Nodes default to every bit.
 constexpr unsigned receivesShadowMask = 0x1;
 constexpr unsigned castsShadowMask = 0x2;
+/// Transparent casters: they filter the light instead of blocking it (ShadowAtlas).
+constexpr unsigned transmitsShadowMask = 0x4;
 
 } // namespace
 
@@ -85,12 +87,19 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         objects = result.root;
     }
     result.objects = objects.get();
+    _anyTransparent = false;
     for (const scene::Object& object : scene.objects)
     {
         if (osg::ref_ptr<osg::Node> node = createObject(object, nullptr))
         {
             objects->addChild(node.get());
         }
+    }
+    if (_anyTransparent)
+    {
+        auto* shadowed = static_cast<osgShadow::ShadowedScene*>(objects.get());
+        static_cast<osgShadowExt::ShadowAtlas*>(shadowed->getShadowTechnique())
+            ->setTransmitsShadowTraversalMask(transmitsShadowMask);
     }
     // One warning per keyword the scene model has no typed form for yet (sdl #3).
     for (const scene::GenericItemRef& item : scene.unrendered)
@@ -222,7 +231,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
         // no_image: only shadow cameras see it; no_shadow: only the camera (§5).
         if (object.noImage)
         {
-            parent->setNodeMask(castsShadowMask);
+            parent->setNodeMask(castsShadowMask | transmitsShadowMask);
         }
         else if (object.noShadow)
         {
@@ -270,11 +279,31 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object
         }
         osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
         _triangles += countTriangles(*geometry);
-        geometry->setStateSet(
-            _materials->getOrCreateMaterialStateSet(createMaterial(*part.object, *part.texture)));
+        setMaterial(*geometry, *part.object, *part.texture);
         geode->addDrawable(geometry.get());
     }
     return geode->getNumDrawables() > 0 ? geode : nullptr;
+}
+
+void SceneBuilder::setMaterial(osg::Geometry& geometry, const scene::Object& object,
+                               const scene::Texture& texture)
+{
+    const osgPovMaterial::MaterialParams params = createMaterial(object, texture);
+    geometry.setStateSet(_materials->getOrCreateMaterialStateSet(params));
+    if (!_shadows)
+    {
+        return;
+    }
+    if (params.filter != 0.0f || params.transmit != 0.0f)
+    {
+        // It filters the light rather than blocking it (pov-model.md §5).
+        geometry.setNodeMask(~castsShadowMask);
+        _anyTransparent = true;
+    }
+    else
+    {
+        geometry.setNodeMask(~transmitsShadowMask);
+    }
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
@@ -287,7 +316,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         return nullptr;
     }
     _triangles += countTriangles(*geometry);
-    geometry->setStateSet(_materials->getOrCreateMaterialStateSet(createMaterial(object, texture)));
+    setMaterial(*geometry, object, texture);
 
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->addDrawable(geometry.get());
@@ -332,8 +361,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
             part.texture < 0 ? texture : mesh.data->textures[std::size_t(part.texture)];
         osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
         _triangles += countTriangles(*geometry);
-        geometry->setStateSet(
-            _materials->getOrCreateMaterialStateSet(createMaterial(object, faceTexture)));
+        setMaterial(*geometry, object, faceTexture);
         geode->addDrawable(geometry.get());
     }
     osg::ref_ptr<osg::Node> node;

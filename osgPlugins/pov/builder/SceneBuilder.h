@@ -84,6 +84,10 @@ protected:
     virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object,
                                                           const scene::Texture& texture);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
+    /// The geometry's material StateSet, and its shadow role: transparent materials filter
+    /// the light instead of blocking it.
+    void setMaterial(osg::Geometry& geometry, const scene::Object& object,
+                     const scene::Texture& texture);
     /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
     virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
     /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.
@@ -108,6 +112,7 @@ private:
     };
     std::vector<SharedCsg> _csgs;
     bool _shadows = false;
+    bool _anyTransparent = false;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

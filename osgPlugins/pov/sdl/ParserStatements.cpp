@@ -339,16 +339,15 @@ void Parser::parseLightSource()
         {
             light.area.areaIllumination = startsExpression(peek()) ? parseFloat() != 0.0 : true;
         }
-        else if (accept(Keyword::LooksLike))
+        else if (t.is(Keyword::LooksLike))
         {
-            expect(TokenKind::LBrace, "'{' after looks_like");
-            const Value object = parseObject();
+            // looks_like { IDENTIFIER | OBJECT  OBJECT_MODIFIERS }, read as object { ... } is.
+            const Value object = parseObjectReference();
             const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&object);
             if (!boxed)
             {
                 fail(word.loc, "looks_like needs an object");
             }
-            expect(TokenKind::RBrace, "'}' to close 'looks_like {'");
             looksLike = boxed->get();
             beforeLooksLike = transform;
         }
