@@ -32,15 +32,18 @@ PY
 
 printf '%-12s %-22s %8s %10s %10s %10s\n' "scene" "method" "PSNR dB" "first ms" "frame ms" \
     "POV-Ray ms"
-for scene in "$root"/tests/image/shadows/{point,spot,parallel,cylinder,two_lights,area,huge}.pov \
+for scene in "$root"/tests/image/shadows/{point,spot,parallel,cylinder,two_lights,transparent}.pov \
+    "$root"/tests/image/shadows/{area,area_large,huge}.pov \
     "$out/mesh2_83k.pov"; do
     row "$scene" "no shadows" --shadows off
     row "$scene" "maps kept" --shadows on
     row "$scene" "maps every frame" --shadows dynamic
     row "$scene" "maps 512" --shadow-map-size 512
-    if [[ "$(basename "$scene")" == area.pov ]]; then
+    if [[ "$(basename "$scene")" == area*.pov ]]; then
+        row "$scene" "area exact (all maps)" --shadow-area-samples 81
         row "$scene" "area grid 3x3" --shadow-area-samples 9
         row "$scene" "area grid 2x2" --shadow-area-samples 4
+        row "$scene" "area filtered" --shadow-area-method filtered --shadow-area-samples 1
         row "$scene" "area grid 3x3 dynamic" --shadow-area-samples 9 --shadows dynamic
     fi
 done

@@ -3,7 +3,7 @@
 // rays (shared/docs/pov-model.md §5, §4.7) answered from a shadow-map atlas. Every map stores,
 // per texel, the distance from its light sample to the nearest caster: radial for cube faces and
 // perspective maps, along the axis for orthographic ones. One sampler serves all lights.
-#pragma import_defines(POV_SHADOWS, POV_LIGHT_COUNT, POV_SHADOW_SAMPLES, POV_SHADOW_TRANSMIT)
+#pragma import_defines(POV_SHADOWS, POV_LIGHT_COUNT, POV_SHADOW_SAMPLES, POV_SHADOW_TRANSMIT, POV_SHADOW_FILTERED)
 
 #if defined(POV_SHADOWS) && defined(POV_LIGHT_COUNT) && defined(POV_SHADOW_SAMPLES)
 
@@ -22,6 +22,11 @@ uniform vec4 povShadowForward[POV_LIGHT_COUNT];
 uniform vec2 povShadowCentre[POV_LIGHT_COUNT];
 // Sample positions (world) and their weights in POV-Ray's average (§4.7).
 uniform vec4 povShadowSample[POV_SHADOW_SAMPLES];
+#ifdef POV_SHADOW_FILTERED
+// x > 0: a large area light drawn from one map at its centre, softened by percentage-closer
+// soft shadows for a disc light of this radius (ShadowSettings::LargeAreaMethod::Filtered).
+uniform vec4 povShadowArea[POV_LIGHT_COUNT];
+#endif
 
 #ifdef POV_SHADOW_TRANSMIT
 // The transmittance atlas, texel for texel: rgb is the product of (pigment·filter + transmit)
@@ -43,24 +48,90 @@ vec3 povShadowTexel(vec2 texel, float depth)
 #endif
 }
 
-// The 2×2 percentage-closer lookup of tile `tile` at inner coordinates uv ∈ [0,1]²: each map has
-// a one-texel border beyond its inner window, so the filter never reads a neighbouring tile.
-vec3 povShadowLookup(float tile, vec2 uv, float depth)
+// Where inner coordinates uv ∈ [0,1]² of tile `tile` lie in atlas texels, and the tile's
+// texel-centre bounds: each map has a one-texel border beyond its inner window, so a filter
+// clamped to the bounds never reads a neighbouring tile.
+vec2 povShadowTexelOf(float tile, vec2 uv, out vec2 lo, out vec2 hi)
 {
     float n = povShadowLayout.x;
     float row = floor(tile / povShadowLayout.y);
     vec2 origin = vec2(tile - row * povShadowLayout.y, row) * n;
-    vec2 texel = origin + 1.0 + clamp(uv, 0.0, 1.0) * (n - 2.0) - 0.5;
+    lo = origin + 0.5;
+    hi = origin + n - 0.5;
+    return origin + 1.0 + clamp(uv, 0.0, 1.0) * (n - 2.0);
+}
+
+// The 2×2 percentage-closer lookup of tile `tile` at inner coordinates uv.
+vec3 povShadowLookup(float tile, vec2 uv, float depth)
+{
+    vec2 lo;
+    vec2 hi;
+    vec2 texel = povShadowTexelOf(tile, uv, lo, hi) - 0.5;
     vec2 f = fract(texel);
     vec2 base = floor(texel) + 0.5;
-    vec2 lo = origin + 0.5;
-    vec2 hi = origin + n - 0.5;
     vec3 a = povShadowTexel(clamp(base, lo, hi), depth);
     vec3 b = povShadowTexel(clamp(base + vec2(1.0, 0.0), lo, hi), depth);
     vec3 c = povShadowTexel(clamp(base + vec2(0.0, 1.0), lo, hi), depth);
     vec3 d = povShadowTexel(clamp(base + vec2(1.0, 1.0), lo, hi), depth);
     return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
 }
+
+#ifdef POV_SHADOW_FILTERED
+// Percentage-closer soft shadows (Fernando 2005) from the map at the light's centre: the mean
+// distance of the blockers found within the light's footprint, then the penumbra a disc light of
+// `radius` gives behind blockers at that distance, filtered over that width. The map's frame is
+// F (forward), R, U with uv = 0.5 + toUv · tangent; each tap compares with the distance at which
+// its own ray meets the receiver's plane (through Q, normal Nl), so a sloping receiver does not
+// shadow itself.
+float povShadowPlaneDepth(vec2 uv, float toUv, vec3 Q, vec3 Nl, vec3 F, vec3 R, vec3 U,
+                          float depth)
+{
+    vec2 t = (uv - 0.5) / toUv;
+    vec3 ray = normalize(F + t.x * R + t.y * U);
+    float facing = dot(ray, Nl);
+    return facing < -1e-4 ? dot(Q, Nl) / facing : depth;
+}
+
+vec3 povShadowSoft(float tile, vec2 uv, float depth, float bias, float radius, float toUv,
+                   vec3 Q, vec3 Nl, vec3 F, vec3 R, vec3 U)
+{
+    vec2 lo;
+    vec2 hi;
+    float search = radius / depth * toUv; // the footprint of blockers half way to the light
+    float blockers = 0.0;
+    float count = 0.0;
+    for (int j = 0; j < 4; ++j)
+    {
+        for (int i = 0; i < 4; ++i)
+        {
+            vec2 at = uv + (vec2(float(i), float(j)) - 1.5) / 1.5 * search;
+            vec2 texel = povShadowTexelOf(tile, at, lo, hi);
+            float stored = texture2D(povShadowAtlas, clamp(texel, lo, hi) * povShadowLayout.zw).r;
+            if (stored < povShadowPlaneDepth(at, toUv, Q, Nl, F, R, U, depth) - bias)
+            {
+                blockers += stored;
+                count += 1.0;
+            }
+        }
+    }
+    if (count == 0.0)
+        return povShadowLookup(tile, uv, depth - bias);
+    float blocker = blockers / count;
+    float penumbra = max(radius * (depth - blocker) / (blocker * depth) * toUv,
+                         1.0 / povShadowLayout.x);
+    vec3 sum = vec3(0.0);
+    for (int j = 0; j < 4; ++j)
+    {
+        for (int i = 0; i < 4; ++i)
+        {
+            vec2 at = uv + (vec2(float(i), float(j)) - 1.5) / 1.5 * penumbra;
+            sum += povShadowLookup(tile, at, povShadowPlaneDepth(at, toUv, Q, Nl, F, R, U, depth) -
+                                                 bias);
+        }
+    }
+    return sum / 16.0;
+}
+#endif
 
 #ifndef POV_SHADOW_NORMAL_OFFSET
 #define POV_SHADOW_NORMAL_OFFSET 0.0
@@ -168,7 +239,16 @@ vec3 povShadowTransmittance(int light, vec3 P, vec3 N)
                 if (info.x > 1.5 && (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))))
                     lit = vec3(1.0);
                 else
-                    lit = povShadowLookup(tile, uv, length(Q) - bias);
+                {
+#ifdef POV_SHADOW_FILTERED
+                    float radius = povShadowArea[light].x;
+                    if (radius > 0.0)
+                        lit = povShadowSoft(tile, uv, length(Q), bias, radius, 0.5 / tanHalf, Q,
+                                            Nl, F, R, U);
+                    else
+#endif
+                        lit = povShadowLookup(tile, uv, length(Q) - bias);
+                }
             }
         }
         visible += povShadowSample[s].w * lit;

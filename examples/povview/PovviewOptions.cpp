@@ -53,8 +53,8 @@ const char* povviewUsage()
     return "usage: povview SCENE.pov [-o OUT.png] [-W WIDTH] [-H HEIGHT] [--frames N]\n"
            "               [--stats STATS.json] [-D NAME=VALUE]... [-L DIR]...\n"
            "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
-           "               [--shadows on|off|dynamic] [--shadow-map-size N] [--shadow-area-samples "
-           "N]\n"
+           "               [--shadows on|off|dynamic] [--shadow-map-size N]\n"
+           "               [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
 }
 
@@ -109,6 +109,17 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
             }
             options.shadows = v != "off";
             options.shadowsEveryFrame = v == "dynamic";
+        }
+        else if (a == "--shadow-area-method")
+        {
+            if (!value(v))
+                return false;
+            if (v != "grid" && v != "filtered")
+            {
+                error = "--shadow-area-method expects grid or filtered";
+                return false;
+            }
+            options.shadowAreaFiltered = v == "filtered";
         }
         else if (a == "--shadow-map-size" || a == "--shadow-area-samples")
         {

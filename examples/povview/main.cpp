@@ -120,6 +120,7 @@ int run(const povview::PovviewOptions& options)
     buildOptions.shadowsEveryFrame = options.shadowsEveryFrame;
     buildOptions.shadowMapSize = options.shadowMapSize;
     buildOptions.maxAreaSamples = options.shadowAreaSamples;
+    buildOptions.filteredLargeAreas = options.shadowAreaFiltered;
     builder::SceneBuilder builder(buildOptions, sink);
     builder::BuildResult built = builder.build(*scene);
     const double buildMs = millisecondsSince(buildStart);

@@ -96,6 +96,15 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
             }
             out.build.shadowMapSize = static_cast<unsigned>(number);
         }
+        else if (key == optionKeys::shadowAreaMethod)
+        {
+            if (value != "grid" && value != "filtered")
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (grid or filtered expected)");
+                continue;
+            }
+            out.build.filteredLargeAreas = value == "filtered";
+        }
         else if (key == optionKeys::shadowAreaSamples)
         {
             if (!scene::parseNumber(value, number) || number < 1 || number > 4096)

@@ -72,7 +72,10 @@ public:
         supportsOption("shadow_map_size=<n>",
                        "Largest edge of one shadow map in texels (default 2048)");
         supportsOption("shadow_area_samples=<n>",
-                       "Area lights with more samples get a coarser grid of maps (default 64)");
+                       "Area lights up to n samples get one map per sample (default 64)");
+        supportsOption("shadow_area_method=<grid|filtered>",
+                       "Larger area lights: a coarser grid of maps, or one map with soft "
+                       "filtering (default grid)");
     }
 
     const char* className() const override { return "POV-Ray scene reader/writer (osgPov)"; }

@@ -259,9 +259,26 @@ void ShadowAtlas::init()
     unsigned samples = 0;
     bool any = false;
     _samples.clear();
-    for (const ShadowLight& l : _lights)
+    _areaRadius.assign(_lights.size(), 0.0);
+    bool anyFiltered = false;
+    for (std::size_t i = 0; i < _lights.size(); ++i)
     {
-        _samples.push_back(shadowSamples(l, _settings->getMaxAreaSamples()));
+        const ShadowLight& l = _lights[i];
+        const unsigned grid = static_cast<unsigned>(std::max(l.size1, 1) * std::max(l.size2, 1));
+        if (grid > _settings->getMaxAreaSamples() && l.kind != ShadowLight::Kind::Parallel &&
+            _settings->getLargeAreaMethod() == ShadowSettings::LargeAreaMethod::Filtered)
+        {
+            // The disc with the grid's RMS radius: a square of side a has a / √6, a disc of
+            // radius r has r / √2.
+            const double a2 = 0.5 * (l.axis1.length2() + l.axis2.length2());
+            _areaRadius[i] = std::sqrt(a2 / 3.0);
+            anyFiltered = true;
+            _samples.push_back({osg::Vec4d(0.0, 0.0, 0.0, 1.0)});
+        }
+        else
+        {
+            _samples.push_back(shadowSamples(l, _settings->getMaxAreaSamples()));
+        }
         samples += static_cast<unsigned>(_samples.back().size());
         any = any || l.kind != ShadowLight::Kind::None;
     }
@@ -269,6 +286,7 @@ void ShadowAtlas::init()
     ss->removeDefine("POV_SHADOWS");
     ss->removeDefine("POV_SHADOW_SAMPLES");
     ss->removeDefine("POV_SHADOW_TRANSMIT");
+    ss->removeDefine("POV_SHADOW_FILTERED");
     if (!any || n == 0 || samples == 0)
     {
         return;
@@ -295,6 +313,16 @@ void ShadowAtlas::init()
     array("povShadowForward", osg::Uniform::FLOAT_VEC4, n);
     array("povShadowCentre", osg::Uniform::FLOAT_VEC2, n);
     array("povShadowSample", osg::Uniform::FLOAT_VEC4, samples);
+    if (anyFiltered)
+    {
+        ss->setDefine("POV_SHADOW_FILTERED");
+        array("povShadowArea", osg::Uniform::FLOAT_VEC4, n);
+        for (unsigned i = 0; i < n; ++i)
+        {
+            ss->getUniform("povShadowArea")
+                ->setElement(i, osg::Vec4(static_cast<float>(_areaRadius[i]), 0, 0, 0));
+        }
+    }
     ss->removeUniform("povShadowLayout");
     osg::ref_ptr<osg::Uniform> layoutUniform = new osg::Uniform("povShadowLayout", osg::Vec4());
     layoutUniform->setDataVariance(osg::Object::DYNAMIC);
@@ -631,6 +659,7 @@ void ShadowAtlas::cleanSceneGraph()
         ss->removeDefine("POV_SHADOWS");
         ss->removeDefine("POV_SHADOW_SAMPLES");
         ss->removeDefine("POV_SHADOW_TRANSMIT");
+        ss->removeDefine("POV_SHADOW_FILTERED");
         ss->removeTextureAttribute(atlasUnit, osg::StateAttribute::TEXTURE);
         ss->removeTextureAttribute(transmitAtlasUnit, osg::StateAttribute::TEXTURE);
     }

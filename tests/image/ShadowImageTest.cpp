@@ -59,6 +59,17 @@ INSTANTIATE_TEST_SUITE_P(ImageTest, ShadowImage, testing::ValuesIn(shadowScenes)
                          [](const testing::TestParamInfo<ShadowScene>& info)
                          { return std::string(info.param.name); });
 
+// The large-area alternative: one map at the light's centre with percentage-closer soft shadows.
+// 32.07 dB at 8.3 ms a frame against the 8×8 grid's 46.35 dB at 53.5 ms (160×120, llvmpipe;
+// the point-light image, no softness at all, measures 23.11 dB): the grid is the default.
+TEST(ShadowImage, FilteredLargeAreaLight)
+{
+    const ComparisonReport r = compare("shadows/area_large.pov", "shadow-area_large-filtered", {},
+                                       {"--shadow-area-method", "filtered"});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, 30.5);
+}
+
 double boundOf(const std::string& name)
 {
     for (const ShadowScene& s : shadowScenes)

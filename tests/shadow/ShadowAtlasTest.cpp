@@ -137,6 +137,19 @@ TEST(ShadowAtlas, AreaLightGetsAMapPerSampleWithinTheBudget)
     EXPECT_EQ(coarse->atlas->tileCount(), 12u);
 }
 
+TEST(ShadowAtlas, LargeAreaLightByACoarseGridOrOneFilteredMap)
+{
+    const std::string light = outside + "area_light <2, 0, 0>, <0, 0, 2>, 9, 9";
+    const auto grid = render(light, 0);
+    ASSERT_NE(grid->atlas, nullptr);
+    EXPECT_EQ(grid->atlas->tileCount(), 64u); // 8×8 of the 9×9, one fitted map each
+    builder::BuildOptions filtered;
+    filtered.filteredLargeAreas = true;
+    const auto one = render(light, 0, filtered);
+    ASSERT_NE(one->atlas, nullptr);
+    EXPECT_EQ(one->atlas->tileCount(), 1u);
+}
+
 TEST(ShadowAtlas, ParallelLightGetsOneOrthographicMap)
 {
     const auto r = render(outside + "parallel point_at 0", 0);

@@ -457,6 +457,9 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
     osg::ref_ptr<osgShadowExt::ShadowAtlas> atlas = new osgShadowExt::ShadowAtlas;
     atlas->getSettings()->setMapSize(_options.shadowMapSize);
     atlas->getSettings()->setMaxAreaSamples(_options.maxAreaSamples);
+    atlas->getSettings()->setLargeAreaMethod(
+        _options.filteredLargeAreas ? osgShadowExt::ShadowSettings::LargeAreaMethod::Filtered
+                                    : osgShadowExt::ShadowSettings::LargeAreaMethod::CoarseGrid);
     atlas->getSettings()->setStaticScene(!_options.shadowsEveryFrame);
     atlas->setLights(lights);
     atlas->setCasterBounds(casters);

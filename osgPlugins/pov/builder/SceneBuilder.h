@@ -29,8 +29,10 @@ struct BuildOptions
     bool shadowsEveryFrame = false;
     /// The largest shadow map edge in texels (ShadowSettings::setMapSize).
     unsigned shadowMapSize = 2048;
-    /// Area lights with more samples get a coarser grid of maps (ShadowSettings).
+    /// Area lights up to this many samples get one map per sample (ShadowSettings).
     unsigned maxAreaSamples = 64;
+    /// Larger ones: one map, filtered (true), or a coarser grid of maps (false).
+    bool filteredLargeAreas = false;
     Tessellation tessellation;
     /// The viewport POV-Ray's camera is matched to (only its shape matters, see CameraMatrices).
     int imageWidth = 320;
