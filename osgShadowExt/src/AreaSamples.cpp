@@ -72,6 +72,20 @@ std::vector<osg::Vec4d> areaLightSamples(const osg::Vec3d& axis1, const osg::Vec
     return samples;
 }
 
+void orientedAxes(const osg::Vec3d& toward, double length, osg::Vec3d& axis1, osg::Vec3d& axis2)
+{
+    osg::Vec3d l = toward;
+    l.normalize();
+    const osg::Vec3d z =
+        std::abs(std::abs(l.z()) - 1.0) < 0.01 ? osg::Vec3d(0, 1, 0) : osg::Vec3d(0, 0, 1);
+    axis1 = l ^ z;
+    axis1.normalize();
+    axis2 = l ^ axis1;
+    axis2.normalize();
+    axis1 *= length;
+    axis2 *= length;
+}
+
 std::vector<osg::Vec4d> shadowSamples(const ShadowLight& light, unsigned maxSamples)
 {
     int n1 = std::max(light.size1, 1);

@@ -275,6 +275,13 @@ void ShadowAtlas::init()
             anyFiltered = true;
             _samples.push_back({osg::Vec4d(0.0, 0.0, 0.0, 1.0)});
         }
+        else if (l.orient && casterBounds().valid())
+        {
+            ShadowLight facing = l;
+            orientedAxes(osg::Vec3d(casterBounds().center()) - l.position, l.axis1.length(),
+                         facing.axis1, facing.axis2);
+            _samples.push_back(shadowSamples(facing, _settings->getMaxAreaSamples()));
+        }
         else
         {
             _samples.push_back(shadowSamples(l, _settings->getMaxAreaSamples()));

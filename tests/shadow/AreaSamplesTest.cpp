@@ -90,3 +90,20 @@ TEST(AreaSamples, LargeGridsShrinkToTheBudget)
     EXPECT_NEAR(total, 1.0, 1e-12);
     EXPECT_EQ(shadowSamples(ShadowLight{}, 64).size(), 1u);
 }
+
+TEST(AreaSamples, OrientFacesTheGivenDirectionWithBothAxesAsLongAsTheFirst)
+{
+    osg::Vec3d a1;
+    osg::Vec3d a2;
+    orientedAxes({1, -1, 0}, 3.0, a1, a2);
+    EXPECT_NEAR(a1.length(), 3.0, 1e-12);
+    EXPECT_NEAR(a2.length(), 3.0, 1e-12);
+    EXPECT_NEAR(a1 * osg::Vec3d(1, -1, 0), 0.0, 1e-12);
+    EXPECT_NEAR(a2 * osg::Vec3d(1, -1, 0), 0.0, 1e-12);
+    EXPECT_NEAR(a1 * a2, 0.0, 1e-12);
+    // Along ±z, POV-Ray crosses with y instead of z.
+    orientedAxes({0, 0, -2}, 1.0, a1, a2);
+    EXPECT_NEAR(a1.length(), 1.0, 1e-12);
+    EXPECT_NEAR(a1.z(), 0.0, 1e-12);
+    EXPECT_NEAR(a2.z(), 0.0, 1e-12);
+}

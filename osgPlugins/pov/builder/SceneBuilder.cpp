@@ -512,13 +512,15 @@ osgShadowExt::ShadowLight SceneBuilder::createShadowLight(const scene::LightSour
         }
         if (light.area.orient)
         {
-            warnNotRendered("area_light orient (the grid keeps its axes)", light.loc);
+            warnNotRendered("area_light orient per shaded point (the grid faces the casters)",
+                            light.loc);
         }
         s.axis1 = toOsgd(light.area.axis1);
         s.axis2 = toOsgd(light.area.axis2);
         s.size1 = light.area.size1;
         s.size2 = light.area.size2;
         s.circular = light.area.circular;
+        s.orient = light.area.orient;
     }
     return s;
 }
