@@ -3,7 +3,7 @@
 // rays (shared/docs/pov-model.md §5, §4.7) answered from a shadow-map atlas. Every map stores,
 // per texel, the distance from its light sample to the nearest caster: radial for cube faces and
 // perspective maps, along the axis for orthographic ones. One sampler serves all lights.
-#pragma import_defines(POV_SHADOWS, POV_LIGHT_COUNT, POV_SHADOW_SAMPLES, POV_SHADOW_TRANSMIT, POV_SHADOW_FILTERED)
+#pragma import_defines(POV_SHADOWS, POV_LIGHT_COUNT, POV_SHADOW_SAMPLES, POV_SHADOW_ADAPTIVE, POV_SHADOW_GRID_MAX, POV_SHADOW_TRANSMIT, POV_SHADOW_FILTERED)
 
 #if defined(POV_SHADOWS) && defined(POV_LIGHT_COUNT) && defined(POV_SHADOW_SAMPLES)
 
@@ -20,8 +20,17 @@ uniform vec4 povShadowUp[POV_LIGHT_COUNT];
 uniform vec4 povShadowForward[POV_LIGHT_COUNT];
 // Orthographic window centre in (right, up) coordinates, relative to the sample.
 uniform vec2 povShadowCentre[POV_LIGHT_COUNT];
-// Sample positions (world) and their weights in POV-Ray's average (§4.7).
+// Sample positions (world), grid order (u fastest), and their weights in POV-Ray's average
+// when every sample counts (§4.7).
 uniform vec4 povShadowSample[POV_SHADOW_SAMPLES];
+// Area lights: grid sizes n1, n2, POV-Ray's `adaptive`, and w = 1 where `adaptive` is below the
+// grid's depth, so that POV-Ray may skip samples (samples are in grid order).
+uniform vec4 povShadowGrid[POV_LIGHT_COUNT];
+#ifndef POV_SHADOW_GRID_MAX
+#define POV_SHADOW_GRID_MAX 1
+#endif
+// Regions pending at once: three per level of the grid's depth, and one.
+#define POV_SHADOW_STACK 32
 #ifdef POV_SHADOW_FILTERED
 // x > 0: a large area light drawn from one map at its centre, softened by percentage-closer
 // soft shadows for a disc light of this radius (ShadowSettings::LargeAreaMethod::Filtered).
@@ -176,83 +185,173 @@ void povCubeFace(vec3 v, out float face, out vec3 forward, out vec3 up)
     }
 }
 
-vec3 povShadowTransmittance(int light, vec3 P, vec3 N)
+// What reaches P from sample s (the s-th of light `light`'s samples): 1 in light, 0 behind an
+// opaque caster, the product of transmittances through transparent ones.
+vec3 povShadowVisibility(int light, int s, vec3 P, vec3 N)
+{
+    vec4 info = povShadowLight[light];
+    int first = int(info.y);
+    float n = povShadowLayout.x;
+    float tolerance = povShadowForward[light].w;
+    vec3 S = povShadowSample[s].xyz;
+    float tile = info.w + float(s - first) * (info.x < 1.5 ? 6.0 : 1.0);
+    vec3 toP = P - S;
+    // The side of the surface the light sees, for the normal offset.
+    vec3 Nl = dot(N, toP) > 0.0 ? -N : N;
+    vec3 lit;
+    if (info.x > 2.5)
+    {
+        vec3 F = povShadowForward[light].xyz;
+        float texelSize = 2.0 * povShadowRight[light].w / (n - 2.0);
+        vec3 Q = toP + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
+        float bias = tolerance + texelSize * povShadowSlope(dot(Nl, -F));
+        vec2 local = vec2(dot(Q, povShadowRight[light].xyz), dot(Q, povShadowUp[light].xyz)) -
+                     povShadowCentre[light];
+        vec2 uv = 0.5 + 0.5 * local / vec2(povShadowRight[light].w, povShadowUp[light].w);
+        if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
+            lit = vec3(1.0); // outside the window no caster can be in front
+        else
+            lit = povShadowLookup(tile, uv, dot(Q, F) - bias);
+    }
+    else
+    {
+        float dist = length(toP);
+        vec3 F;
+        vec3 U;
+        float tanHalf = 1.0;
+        if (info.x < 1.5)
+        {
+            float face;
+            povCubeFace(toP, face, F, U);
+            tile += face;
+        }
+        else
+        {
+            F = povShadowForward[light].xyz;
+            U = povShadowUp[light].xyz;
+            tanHalf = povShadowRight[light].w;
+        }
+        float texelSize = dist * 2.0 * tanHalf / (n - 2.0);
+        vec3 Q = toP + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
+        float bias = tolerance + texelSize * povShadowSlope(dot(Nl, -toP) / max(dist, 1e-30));
+        vec3 R = cross(F, U);
+        float z = dot(Q, F);
+        if (z <= 0.0)
+            lit = vec3(1.0); // behind a perspective map: outside its cone
+        else
+        {
+            vec2 uv = 0.5 + 0.5 * vec2(dot(Q, R), dot(Q, U)) / (z * tanHalf);
+            if (info.x > 1.5 && (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))))
+                lit = vec3(1.0);
+            else
+            {
+#ifdef POV_SHADOW_FILTERED
+                float radius = povShadowArea[light].x;
+                if (radius > 0.0)
+                    lit = povShadowSoft(tile, uv, length(Q), bias, radius, 0.5 / tanHalf, Q,
+                                        Nl, F, R, U);
+                else
+#endif
+                    lit = povShadowLookup(tile, uv, length(Q) - bias);
+            }
+        }
+    }
+    return lit;
+}
+
+// POV-Ray's adaptive average over an area light's grid (pov-model.md §4.7): a region's four
+// corners are traced (once each, cached); it is split at its middle while it spans more than
+// two samples and its level is below `adaptive` or two neighbouring corners' light colours
+// differ by more than 0.1 (|Δr| + |Δg| + |Δb|); its value is the mean of its four parts, or
+// of its corners. With adaptive ≥ the grid's depth every sample counts, with the weights of
+// areaLightWeights().
+#ifdef POV_SHADOW_ADAPTIVE
+vec3 povShadowAdaptive(int light, vec3 P, vec3 N, vec3 lightColor)
+{
+    vec4 info = povShadowLight[light];
+    vec4 grid = povShadowGrid[light]; // n1, n2, adaptive
+    int first = int(info.y);
+    int n1 = int(grid.x);
+    vec3 cache[POV_SHADOW_GRID_MAX];
+    float known[POV_SHADOW_GRID_MAX];
+    for (int i = 0; i < POV_SHADOW_GRID_MAX; ++i)
+        known[i] = 0.0;
+    // Regions to do: (u1, v1, u2, v2) and (level, weight).
+    vec4 regions[POV_SHADOW_STACK];
+    vec2 levels[POV_SHADOW_STACK];
+    int top = 0;
+    regions[0] = vec4(0.0, 0.0, grid.x - 1.0, grid.y - 1.0);
+    levels[0] = vec2(0.0, 1.0);
+    top = 1;
+    vec3 result = vec3(0.0);
+    for (int guard = 0; guard < 4 * POV_SHADOW_GRID_MAX && top > 0; ++guard)
+    {
+        top -= 1;
+        vec4 r = regions[top];
+        vec2 lw = levels[top];
+        vec3 c[4];
+        for (int k = 0; k < 4; ++k)
+        {
+            float u = (k == 0 || k == 2) ? r.x : r.z;
+            float v = k < 2 ? r.y : r.w;
+            int index = int(v) * n1 + int(u);
+            if (known[index] < 0.5)
+            {
+                cache[index] = povShadowVisibility(light, first + index, P, N);
+                known[index] = 1.0;
+            }
+            c[k] = cache[index];
+        }
+        bool wide = r.z - r.x > 1.0 || r.w - r.y > 1.0;
+        bool differ = false;
+        if (wide && lw.x >= grid.z)
+        {
+            vec3 d01 = abs(c[0] - c[1]) * lightColor;
+            vec3 d23 = abs(c[2] - c[3]) * lightColor;
+            vec3 d02 = abs(c[0] - c[2]) * lightColor;
+            vec3 d13 = abs(c[1] - c[3]) * lightColor;
+            differ = max(max(d01.r + d01.g + d01.b, d23.r + d23.g + d23.b),
+                         max(d02.r + d02.g + d02.b, d13.r + d13.g + d13.b)) > 0.1;
+        }
+        if (wide && (lw.x < grid.z || differ) && top + 4 <= POV_SHADOW_STACK)
+        {
+            float mu = 0.5 * (r.x + r.z);
+            float mv = 0.5 * (r.y + r.w);
+            vec2 next = vec2(lw.x + 1.0, 0.25 * lw.y);
+            regions[top] = vec4(r.x, r.y, floor(mu), floor(mv));
+            levels[top] = next;
+            regions[top + 1] = vec4(ceil(mu), r.y, r.z, floor(mv));
+            levels[top + 1] = next;
+            regions[top + 2] = vec4(r.x, ceil(mv), floor(mu), r.w);
+            levels[top + 2] = next;
+            regions[top + 3] = vec4(ceil(mu), ceil(mv), r.z, r.w);
+            levels[top + 3] = next;
+            top += 4;
+        }
+        else
+            result += lw.y * 0.25 * (c[0] + c[1] + c[2] + c[3]);
+    }
+    return result;
+}
+#endif
+
+vec3 povShadowTransmittance(int light, vec3 P, vec3 N, vec3 lightColor)
 {
     vec4 info = povShadowLight[light];
     if (info.x < 0.5)
         return vec3(1.0);
     int first = int(info.y);
-    int end = first + int(info.z);
-    float n = povShadowLayout.x;
-    float tolerance = povShadowForward[light].w;
-    vec3 visible = vec3(0.0);
-    for (int s = first; s < end; ++s)
-    {
-        vec3 S = povShadowSample[s].xyz;
-        float tile = info.w + float(s - first) * (info.x < 1.5 ? 6.0 : 1.0);
-        vec3 toP = P - S;
-        // The side of the surface the light sees, for the normal offset.
-        vec3 Nl = dot(N, toP) > 0.0 ? -N : N;
-        vec3 lit;
-        if (info.x > 2.5)
-        {
-            vec3 F = povShadowForward[light].xyz;
-            float texelSize = 2.0 * povShadowRight[light].w / (n - 2.0);
-            vec3 Q = toP + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
-            float bias = tolerance + texelSize * povShadowSlope(dot(Nl, -F));
-            vec2 local = vec2(dot(Q, povShadowRight[light].xyz), dot(Q, povShadowUp[light].xyz)) -
-                         povShadowCentre[light];
-            vec2 uv = 0.5 + 0.5 * local / vec2(povShadowRight[light].w, povShadowUp[light].w);
-            if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
-                lit = vec3(1.0); // outside the window no caster can be in front
-            else
-                lit = povShadowLookup(tile, uv, dot(Q, F) - bias);
-        }
-        else
-        {
-            float dist = length(toP);
-            vec3 F;
-            vec3 U;
-            float tanHalf = 1.0;
-            if (info.x < 1.5)
-            {
-                float face;
-                povCubeFace(toP, face, F, U);
-                tile += face;
-            }
-            else
-            {
-                F = povShadowForward[light].xyz;
-                U = povShadowUp[light].xyz;
-                tanHalf = povShadowRight[light].w;
-            }
-            float texelSize = dist * 2.0 * tanHalf / (n - 2.0);
-            vec3 Q = toP + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
-            float bias = tolerance + texelSize * povShadowSlope(dot(Nl, -toP) / max(dist, 1e-30));
-            vec3 R = cross(F, U);
-            float z = dot(Q, F);
-            if (z <= 0.0)
-                lit = vec3(1.0); // behind a perspective map: outside its cone
-            else
-            {
-                vec2 uv = 0.5 + 0.5 * vec2(dot(Q, R), dot(Q, U)) / (z * tanHalf);
-                if (info.x > 1.5 && (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))))
-                    lit = vec3(1.0);
-                else
-                {
-#ifdef POV_SHADOW_FILTERED
-                    float radius = povShadowArea[light].x;
-                    if (radius > 0.0)
-                        lit = povShadowSoft(tile, uv, length(Q), bias, radius, 0.5 / tanHalf, Q,
-                                            Nl, F, R, U);
-                    else
+    if (info.z < 1.5)
+        return povShadowVisibility(light, first, P, N);
+#ifdef POV_SHADOW_ADAPTIVE
+    if (povShadowGrid[light].w > 0.5)
+        return povShadowAdaptive(light, P, N, lightColor);
 #endif
-                        lit = povShadowLookup(tile, uv, length(Q) - bias);
-                }
-            }
-        }
-        visible += povShadowSample[s].w * lit;
-    }
+    // Every sample counts: the weights of the full subdivision.
+    vec3 visible = vec3(0.0);
+    int end = first + int(info.z);
+    for (int s = first; s < end; ++s)
+        visible += povShadowSample[s].w * povShadowVisibility(light, s, P, N);
     return visible;
 }
 

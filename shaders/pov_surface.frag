@@ -42,9 +42,10 @@ uniform vec4 povLightCone[POV_LIGHT_COUNT];
 #endif
 
 #ifdef POV_SHADOWS
-// osgShadowExt's pov_shadow.frag: the share of light i that reaches P (per channel), the
-// average of POV-Ray's shadow rays to every sample of the light.
-vec3 povShadowTransmittance(int light, vec3 P, vec3 N);
+// osgShadowExt's pov_shadow.frag: the share of light i that reaches P (per channel), POV-Ray's
+// average of its shadow rays to the light's samples; lightColor (attenuated) decides where
+// POV-Ray's adaptive area lights subdivide.
+vec3 povShadowTransmittance(int light, vec3 P, vec3 N, vec3 lightColor);
 #endif
 
 varying vec4 povWorldPosition;
@@ -176,7 +177,7 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
 
 #ifdef POV_SHADOWS
     // A blocked light gives nothing, highlights included (§5). Ambient is never shadowed.
-    lightColor *= povShadowTransmittance(i, P, N);
+    lightColor *= povShadowTransmittance(i, P, N, lightColor);
     if (max(lightColor.r, max(lightColor.g, lightColor.b)) <= 0.0 &&
         min(lightColor.r, min(lightColor.g, lightColor.b)) >= 0.0)
         return vec3(0.0);

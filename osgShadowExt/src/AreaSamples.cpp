@@ -86,23 +86,30 @@ void orientedAxes(const osg::Vec3d& toward, double length, osg::Vec3d& axis1, os
     axis2 *= length;
 }
 
-std::vector<osg::Vec4d> shadowSamples(const ShadowLight& light, unsigned maxSamples)
+void shadowGrid(const ShadowLight& light, unsigned maxSamples, int& size1, int& size2)
 {
-    int n1 = std::max(light.size1, 1);
-    int n2 = std::max(light.size2, 1);
+    size1 = std::max(light.size1, 1);
+    size2 = std::max(light.size2, 1);
     maxSamples = std::max(maxSamples, 1u);
     // Shrink the longer side first, keeping the grid's aspect as far as whole numbers allow.
-    while (static_cast<unsigned>(n1) * static_cast<unsigned>(n2) > maxSamples)
+    while (static_cast<unsigned>(size1) * static_cast<unsigned>(size2) > maxSamples)
     {
-        if (n1 >= n2 && n1 > 1)
+        if (size1 >= size2 && size1 > 1)
         {
-            --n1;
+            --size1;
         }
-        else if (n2 > 1)
+        else if (size2 > 1)
         {
-            --n2;
+            --size2;
         }
     }
+}
+
+std::vector<osg::Vec4d> shadowSamples(const ShadowLight& light, unsigned maxSamples)
+{
+    int n1 = 1;
+    int n2 = 1;
+    shadowGrid(light, maxSamples, n1, n2);
     return areaLightSamples(light.axis1, light.axis2, n1, n2, light.circular);
 }
 

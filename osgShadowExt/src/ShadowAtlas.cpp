@@ -108,6 +108,14 @@ std::optional<PerspectiveFrame> perspectiveFor(const ShadowLight& light,
     return fit;
 }
 
+/// How many levels POV-Ray's subdivision of n samples takes until every sample is a corner:
+/// 0 for n ≤ 2, else one more than for the larger half. An `adaptive` at least this deep
+/// traces every sample.
+int subdivisionDepth(int n)
+{
+    return n <= 2 ? 0 : 1 + subdivisionDepth((n - 1) / 2 + 1);
+}
+
 /// Every map covers its inner window plus one texel on each side, so the shader's 2×2 filter
 /// stays inside its tile: the camera's extent is the window's × n / (n − 2).
 double borderScale(unsigned n)
@@ -260,7 +268,9 @@ void ShadowAtlas::init()
     bool any = false;
     _samples.clear();
     _areaRadius.assign(_lights.size(), 0.0);
+    _grids.assign(_lights.size(), osg::Vec4(1.0f, 1.0f, 100.0f, 0.0f));
     bool anyFiltered = false;
+    int gridMax = 1;
     for (std::size_t i = 0; i < _lights.size(); ++i)
     {
         const ShadowLight& l = _lights[i];
@@ -275,16 +285,24 @@ void ShadowAtlas::init()
             anyFiltered = true;
             _samples.push_back({osg::Vec4d(0.0, 0.0, 0.0, 1.0)});
         }
-        else if (l.orient && casterBounds().valid())
-        {
-            ShadowLight facing = l;
-            orientedAxes(osg::Vec3d(casterBounds().center()) - l.position, l.axis1.length(),
-                         facing.axis1, facing.axis2);
-            _samples.push_back(shadowSamples(facing, _settings->getMaxAreaSamples()));
-        }
         else
         {
-            _samples.push_back(shadowSamples(l, _settings->getMaxAreaSamples()));
+            ShadowLight grid = l;
+            if (l.orient && casterBounds().valid())
+            {
+                orientedAxes(osg::Vec3d(casterBounds().center()) - l.position, l.axis1.length(),
+                             grid.axis1, grid.axis2);
+            }
+            int n1 = 1;
+            int n2 = 1;
+            shadowGrid(grid, _settings->getMaxAreaSamples(), n1, n2);
+            _samples.push_back(shadowSamples(grid, _settings->getMaxAreaSamples()));
+            const bool partial = l.adaptive < subdivisionDepth(std::max(n1, n2));
+            _grids[i] = osg::Vec4(float(n1), float(n2), float(l.adaptive), partial ? 1.0f : 0.0f);
+            if (partial)
+            {
+                gridMax = std::max(gridMax, n1 * n2);
+            }
         }
         samples += static_cast<unsigned>(_samples.back().size());
         any = any || l.kind != ShadowLight::Kind::None;
@@ -292,6 +310,8 @@ void ShadowAtlas::init()
     osg::StateSet* ss = _shadowedScene->getOrCreateStateSet();
     ss->removeDefine("POV_SHADOWS");
     ss->removeDefine("POV_SHADOW_SAMPLES");
+    ss->removeDefine("POV_SHADOW_GRID_MAX");
+    ss->removeDefine("POV_SHADOW_ADAPTIVE");
     ss->removeDefine("POV_SHADOW_TRANSMIT");
     ss->removeDefine("POV_SHADOW_FILTERED");
     if (!any || n == 0 || samples == 0)
@@ -307,6 +327,12 @@ void ShadowAtlas::init()
     }
     ss->setDefine("POV_SHADOWS");
     ss->setDefine("POV_SHADOW_SAMPLES", std::to_string(samples));
+    if (gridMax > 1)
+    {
+        // Only then the adaptive walk (a loop with local arrays, slow to compile) is linked in.
+        ss->setDefine("POV_SHADOW_ADAPTIVE");
+        ss->setDefine("POV_SHADOW_GRID_MAX", std::to_string(gridMax));
+    }
     auto array = [&](const char* name, osg::Uniform::Type type, unsigned count)
     {
         ss->removeUniform(name);
@@ -320,6 +346,11 @@ void ShadowAtlas::init()
     array("povShadowForward", osg::Uniform::FLOAT_VEC4, n);
     array("povShadowCentre", osg::Uniform::FLOAT_VEC2, n);
     array("povShadowSample", osg::Uniform::FLOAT_VEC4, samples);
+    array("povShadowGrid", osg::Uniform::FLOAT_VEC4, n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        ss->getUniform("povShadowGrid")->setElement(i, _grids[i]);
+    }
     if (anyFiltered)
     {
         ss->setDefine("POV_SHADOW_FILTERED");

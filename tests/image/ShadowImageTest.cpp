@@ -29,16 +29,18 @@ void PrintTo(const ShadowScene& s, std::ostream* os)
 // Measured with `build/bin/povcompare tests/image/shadows/X.pov -W 160 -H 120`. The error left is
 // shadow-edge texels (maps of 4 texels per pixel, 2×2 filtered) and sphere silhouettes.
 const ShadowScene shadowScenes[] = {
-    {"point", 42.5},       // 44.05 dB; without shadows 21.61 dB
-    {"spot", 43.9},        // 45.40 dB
-    {"parallel", 44.4},    // 45.94 dB
-    {"cylinder", 55.5},    // 57.06 dB
-    {"two_lights", 47.3},  // 48.79 dB
-    {"area", 47.2},        // 48.71 dB: 5×5 grid, one exact map per sample; 23.15 dB without
-    {"huge", 38.0},        // 39.52 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
-    {"small", 42.5},       // 44.05 dB
-    {"tiny", 32.5},        // 34.09 dB: no shadow at all, in POV-Ray as here
-    {"transparent", 39.0}, // 40.49 dB: shadows filtered by each transparent surface crossed
+    {"point", 42.5},         // 44.05 dB; without shadows 21.61 dB
+    {"spot", 43.9},          // 45.40 dB
+    {"parallel", 44.4},      // 45.94 dB
+    {"cylinder", 55.5},      // 57.06 dB
+    {"two_lights", 47.3},    // 48.79 dB
+    {"area", 47.2},          // 48.71 dB: 5×5 grid, one exact map per sample; 23.15 dB without
+    {"area_large", 44.8},    // 46.35 dB: the 9×9 grid by an 8×8 (81 exact maps: 48.31 dB)
+    {"area_adaptive", 46.5}, // 48.04 dB: adaptive 0 skips the sample only a tiny sphere blocks
+    {"huge", 38.0},          // 39.52 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
+    {"small", 42.5},         // 44.05 dB
+    {"tiny", 32.5},          // 34.09 dB: no shadow at all, in POV-Ray as here
+    {"transparent", 39.0},   // 40.49 dB: shadows filtered by each transparent surface crossed
 };
 
 class ShadowImage : public testing::TestWithParam<ShadowScene>
@@ -131,6 +133,9 @@ INSTANTIATE_TEST_SUITE_P(
         // an area light drawn as a point light: hard shadows (31.64 dB)
         ShadowMistake{"area", "area_light <3, 0, 0>, <0, 0, 3>, 5, 5", "", nullptr,
                       "areaLightAsPoint"},
+        // adaptive ignored: every sample traced, the tiny sphere's shadow shows (37.87 dB)
+        ShadowMistake{"area_adaptive", "3, 3 adaptive 0", "3, 3 adaptive 100", nullptr,
+                      "adaptiveIgnored"},
         // the no_shadow box casting anyway (26.05 dB)
         ShadowMistake{"two_lights", "diffuse 0.6 } no_shadow", "diffuse 0.6 }", nullptr,
                       "noShadowIgnored"},

@@ -521,6 +521,7 @@ osgShadowExt::ShadowLight SceneBuilder::createShadowLight(const scene::LightSour
         s.size2 = light.area.size2;
         s.circular = light.area.circular;
         s.orient = light.area.orient;
+        s.adaptive = light.area.adaptive;
     }
     return s;
 }
