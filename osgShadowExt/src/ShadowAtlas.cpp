@@ -274,8 +274,8 @@ void ShadowAtlas::init()
     for (std::size_t i = 0; i < _lights.size(); ++i)
     {
         const ShadowLight& l = _lights[i];
-        const unsigned grid = static_cast<unsigned>(std::max(l.size1, 1) * std::max(l.size2, 1));
-        if (grid > _settings->getMaxAreaSamples() && l.kind != ShadowLight::Kind::Parallel &&
+        const unsigned count = static_cast<unsigned>(std::max(l.size1, 1) * std::max(l.size2, 1));
+        if (count > _settings->getMaxAreaSamples() && l.kind != ShadowLight::Kind::Parallel &&
             _settings->getLargeAreaMethod() == ShadowSettings::LargeAreaMethod::Filtered)
         {
             // The disc with the grid's RMS radius: a square of side a has a / √6, a disc of
@@ -287,16 +287,16 @@ void ShadowAtlas::init()
         }
         else
         {
-            ShadowLight grid = l;
+            ShadowLight facing = l;
             if (l.orient && casterBounds().valid())
             {
                 orientedAxes(osg::Vec3d(casterBounds().center()) - l.position, l.axis1.length(),
-                             grid.axis1, grid.axis2);
+                             facing.axis1, facing.axis2);
             }
             int n1 = 1;
             int n2 = 1;
-            shadowGrid(grid, _settings->getMaxAreaSamples(), n1, n2);
-            _samples.push_back(shadowSamples(grid, _settings->getMaxAreaSamples()));
+            shadowGrid(facing, _settings->getMaxAreaSamples(), n1, n2);
+            _samples.push_back(shadowSamples(facing, _settings->getMaxAreaSamples()));
             const bool partial = l.adaptive < subdivisionDepth(std::max(n1, n2));
             _grids[i] = osg::Vec4(float(n1), float(n2), float(l.adaptive), partial ? 1.0f : 0.0f);
             if (partial)

@@ -248,3 +248,16 @@ TEST(SceneBuilder, Mesh2PerCornerTexturesWarnOnce)
     ASSERT_NE(geode, nullptr);
     EXPECT_EQ(geode->getNumDrawables(), 2u); // by each face's first corner
 }
+
+TEST(SceneBuilder, SmallOnScreenMeansFewerSegments)
+{
+    const std::string camera = "camera { location 0 look_at z }\n";
+    auto near = buildText(camera + "sphere { <0, 0, 3>, 1 }");
+    auto far = buildText(camera + "sphere { <0, 0, 300>, 0.5 }");
+    auto behind = buildText(camera + "sphere { <0, 0, -300>, 0.5 }");
+    // 96 segments for the sphere that fills the view; a few pixels' worth for the far one.
+    EXPECT_GT(near->result.triangles, 8000u);
+    EXPECT_LT(far->result.triangles, near->result.triangles / 4);
+    EXPECT_GT(far->result.triangles, 0u);
+    EXPECT_EQ(behind->result.triangles, near->result.triangles); // not seen: left as it is
+}

@@ -17,6 +17,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <variant>
 
@@ -49,6 +50,7 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
+    _rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
     _csgDeadline = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                        std::chrono::duration<double>(_options.csgSeconds));
@@ -129,7 +131,7 @@ CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::
     const scene::CameraRays rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
     // What was built is what the near and far planes must hold (planes count with the small
     // box at their centre point).
-    const osg::BoundingSphere bound = root.getBound();
+    const osg::BoundingSphere& bound = root.getBound();
     const glm::dvec3 center =
         bound.valid() ? glm::dvec3(bound.center().x(), bound.center().y(), bound.center().z())
                       : glm::dvec3(0.0);
@@ -309,7 +311,7 @@ void SceneBuilder::setMaterial(osg::Geometry& geometry, const scene::Object& obj
 osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
                                                  const scene::Texture& texture)
 {
-    osg::ref_ptr<osg::Geometry> geometry = createShape(object.shape);
+    osg::ref_ptr<osg::Geometry> geometry = createShape(object.shape, tessellationFor(object));
     if (!geometry)
     {
         warnNotRendered(std::string("degenerate ") + scene::shapeKeyword(object.shape), object.loc);
@@ -373,13 +375,62 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
     return node;
 }
 
-osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape)
+Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
+{
+    Tessellation t = _options.tessellation;
+    const bool curved = std::holds_alternative<scene::Sphere>(object.shape) ||
+                        std::holds_alternative<scene::Cylinder>(object.shape) ||
+                        std::holds_alternative<scene::Cone>(object.shape) ||
+                        std::holds_alternative<scene::Torus>(object.shape) ||
+                        std::holds_alternative<scene::Disc>(object.shape);
+    const bool perspective = _rays.type == scene::Camera::Type::Perspective;
+    if (!_options.screenSizedTessellation || !curved ||
+        !(perspective || _rays.type == scene::Camera::Type::Orthographic))
+    {
+        return t;
+    }
+    const scene::Bounds b = scene::worldBounds(object);
+    const glm::dvec3 centre = 0.5 * (b.min + b.max);
+    const double radius = 0.5 * glm::length(b.max - b.min);
+    const double rightLength = glm::length(_rays.right);
+    const double directionLength = glm::length(_rays.direction);
+    if (!(radius < scene::infiniteBound) || !(rightLength > 0.0) || !(directionLength > 0.0))
+    {
+        return t;
+    }
+    // Pixels per scene unit at the object: image width over the width of the view there.
+    double pixelsPerUnit = _options.imageWidth / rightLength;
+    if (perspective)
+    {
+        const double depth = glm::dot(centre - _rays.location, _rays.direction / directionLength);
+        if (depth <= radius)
+        {
+            return t; // around or behind the eye: keep every segment
+        }
+        pixelsPerUnit *= directionLength / depth;
+    }
+    // A chord of a circle of r pixels cut into n lies r·(1 − cos(π/n)) inside it.
+    constexpr double tolerancePixels = 0.01;
+    const double r = radius * pixelsPerUnit;
+    constexpr int fewest = 16;
+    int n = fewest;
+    if (r > tolerancePixels)
+    {
+        n = static_cast<int>(std::ceil(3.141592653589793 / std::acos(1.0 - tolerancePixels / r)));
+    }
+    n += n % 2; // even: the rings of a sphere are half the segments
+    t.sphereSegments = std::clamp(n, std::min(fewest, t.sphereSegments), t.sphereSegments);
+    return t;
+}
+
+osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape,
+                                                      const Tessellation& tessellation)
 {
     if (const auto* plane = std::get_if<scene::Plane>(&shape))
     {
         return createPlaneGeometry(*plane);
     }
-    const TriangleMesh mesh = tessellate(shape, _options.tessellation);
+    const TriangleMesh mesh = tessellate(shape, tessellation);
     if (mesh.triangles.empty())
     {
         return nullptr;

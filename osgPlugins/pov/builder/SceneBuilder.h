@@ -23,6 +23,9 @@ namespace osgPov::builder
 /// Options of the scene model → OSG step.
 struct BuildOptions
 {
+    /// Leaves get fewer segments where they are small on screen (tessellationFor); false
+    /// gives every curve tessellation.sphereSegments.
+    bool screenSizedTessellation = true;
     /// Shadows of every light that is not shadowless (osgShadowExt); false draws none.
     bool shadows = true;
     /// Render the maps every frame, as for an animated scene (ShadowSettings::setStaticScene).
@@ -82,7 +85,12 @@ protected:
     virtual osg::ref_ptr<osg::Node> createMesh(const scene::Object& object, const scene::Mesh& mesh,
                                                const scene::Texture& texture);
     /// The geometry of a sphere, box, plane ...; nullptr for a degenerate one.
-    virtual osg::ref_ptr<osg::Geometry> createShape(const scene::Shape& shape);
+    virtual osg::ref_ptr<osg::Geometry> createShape(const scene::Shape& shape,
+                                                    const Tessellation& tessellation);
+    /// The tessellation of a leaf object: as many segments as keep its silhouette within
+    /// 0.01 pixel of the true curve through the scene's camera, up to
+    /// tessellation.sphereSegments (an object far away or small needs far fewer).
+    Tessellation tessellationFor(const scene::Object& object) const;
     virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object,
                                                           const scene::Texture& texture);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
@@ -114,6 +122,7 @@ private:
     };
     std::vector<SharedCsg> _csgs;
     bool _shadows = false;
+    scene::CameraRays _rays;
     bool _anyTransparent = false;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
