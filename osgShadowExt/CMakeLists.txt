@@ -6,6 +6,7 @@ add_library(osgShadowExt SHARED
     src/AreaSamples.cpp
     src/ShadowAtlas.cpp
     src/ShadowSettings.cpp
+    src/ShadowTiles.cpp
     ${generated})
 target_include_directories(osgShadowExt
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -95,5 +95,6 @@ add_test(NAME format.clangFormatClean
 
 # osgShadowExt: area grids, and the atlas technique rendered headless.
 osgpov_test(osgPov_shadow_tests
-    SOURCES shadow/AreaSamplesTest.cpp shadow/ShadowAtlasTest.cpp
+    SOURCES shadow/AreaSamplesTest.cpp shadow/ShadowAtlasTest.cpp shadow/ShadowTilesTest.cpp
     LIBS osgShadowExt osgPov_builder osgPov_sdl osgPov_headless)
+target_include_directories(osgPov_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR}/osgShadowExt/src)

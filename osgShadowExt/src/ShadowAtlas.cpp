@@ -2,6 +2,7 @@
 #include <osgShadowExt/ShadowAtlas>
 
 #include "ShadowShaderSources.h"
+#include "ShadowTiles.h"
 
 #include <osg/BlendEquation>
 #include <osg/BlendFunc>
@@ -20,108 +21,6 @@ namespace osgShadowExt
 
 namespace
 {
-
-/// The cube faces: forward and up of each, in the order pov_shadow.frag's povCubeFace numbers
-/// them (+x, −x, +y, −y, +z, −z); right is forward × up, as in osg::Matrix::lookAt.
-struct CubeFace
-{
-    osg::Vec3d forward;
-    osg::Vec3d up;
-};
-const CubeFace cubeFaces[6] = {{{1, 0, 0}, {0, 1, 0}}, {{-1, 0, 0}, {0, 1, 0}},
-                               {{0, 1, 0}, {0, 0, 1}}, {{0, -1, 0}, {0, 0, 1}},
-                               {{0, 0, 1}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}}};
-
-/// Beyond this half-angle one perspective map wastes more texels than a cube.
-constexpr double maxSpotHalfAngle = 80.0;
-
-/// One perspective map: its axis and half-angle in degrees.
-struct PerspectiveFrame
-{
-    osg::Vec3d forward;
-    double halfAngle;
-};
-
-osg::Vec3d perpendicular(const osg::Vec3d& d)
-{
-    const osg::Vec3d helper = std::abs(d.y()) < 0.9 ? osg::Vec3d(0, 1, 0) : osg::Vec3d(1, 0, 0);
-    osg::Vec3d up = helper - d * (helper * d);
-    up.normalize();
-    return up;
-}
-
-/// The narrowest cone from the light's samples that holds every caster: aimed from the
-/// light's position at the casters' bounding sphere. None when a sample is inside that sphere
-/// or the cone is too wide for one map.
-std::optional<PerspectiveFrame> casterCone(const osg::Vec3d& position,
-                                           const std::vector<osg::Vec4d>& samples,
-                                           const osg::BoundingBox& box)
-{
-    const osg::Vec3d centre = box.center();
-    const double radius = box.radius();
-    osg::Vec3d forward = centre - position;
-    if (forward.normalize() <= 0.0)
-    {
-        return std::nullopt;
-    }
-    double half = 0.0;
-    for (const osg::Vec4d& sample : samples)
-    {
-        const osg::Vec3d v = centre - (position + osg::Vec3d(sample.x(), sample.y(), sample.z()));
-        const double d = v.length();
-        if (d <= radius * 1.001)
-        {
-            return std::nullopt;
-        }
-        const double off = std::acos(std::clamp((v / d) * forward, -1.0, 1.0));
-        half = std::max(half, off + std::asin(radius / d));
-    }
-    half = osg::RadiansToDegrees(half) * 1.01;
-    if (half > maxSpotHalfAngle)
-    {
-        return std::nullopt;
-    }
-    return PerspectiveFrame{forward, half};
-}
-
-/// The perspective map of a point or spot light, or none for a cube: the narrower of the
-/// spotlight's cone and the cone that holds the casters.
-std::optional<PerspectiveFrame> perspectiveFor(const ShadowLight& light,
-                                               const std::vector<osg::Vec4d>& samples,
-                                               const osg::BoundingBox& box)
-{
-    std::optional<PerspectiveFrame> fit;
-    if (box.valid())
-    {
-        fit = casterCone(light.position, samples, box);
-    }
-    if (light.kind == ShadowLight::Kind::Spot && light.spotHalfAngle <= maxSpotHalfAngle)
-    {
-        osg::Vec3d axis = light.direction;
-        axis.normalize();
-        const PerspectiveFrame cone{axis, std::max(light.spotHalfAngle, 0.5)};
-        if (!fit || cone.halfAngle < fit->halfAngle)
-        {
-            return cone;
-        }
-    }
-    return fit;
-}
-
-/// How many levels POV-Ray's subdivision of n samples takes until every sample is a corner:
-/// 0 for n ≤ 2, else one more than for the larger half. An `adaptive` at least this deep
-/// traces every sample.
-int subdivisionDepth(int n)
-{
-    return n <= 2 ? 0 : 1 + subdivisionDepth((n - 1) / 2 + 1);
-}
-
-/// Every map covers its inner window plus one texel on each side, so the shader's 2×2 filter
-/// stays inside its tile: the camera's extent is the window's × n / (n − 2).
-double borderScale(unsigned n)
-{
-    return double(n) / double(n - 2);
-}
 
 unsigned nextPowerOfTwo(unsigned v)
 {
@@ -369,150 +268,6 @@ void ShadowAtlas::init()
     ss->addUniform(new osg::Uniform("povShadowAtlas", static_cast<int>(atlasUnit)));
 }
 
-void ShadowAtlas::addLightTiles(const ShadowLight& light, unsigned index, std::vector<Tile>& tiles)
-{
-    const std::vector<osg::Vec4d>& samples = _samples[index];
-    osg::StateSet& ss = *_shadowedScene->getStateSet();
-    const osg::BoundingBox box = casterBounds();
-    const float tolerance = static_cast<float>(_settings->getTolerance());
-    const double k = borderScale(_tileSize);
-    unsigned firstSample = 0;
-    for (unsigned i = 0; i < index; ++i)
-    {
-        firstSample += static_cast<unsigned>(_samples[i].size());
-    }
-    for (unsigned s = 0; s < samples.size(); ++s)
-    {
-        const osg::Vec4d& sample = samples[s];
-        const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
-        ss.getUniform("povShadowSample")
-            ->setElement(firstSample + s, osg::Vec4(osg::Vec3(p), static_cast<float>(sample.w())));
-    }
-    auto disable = [&] { setVec4(ss, "povShadowLight", index, osg::Vec4(0, 0, 0, 0)); };
-    if (light.kind == ShadowLight::Kind::None || !box.valid())
-    {
-        disable();
-        return;
-    }
-
-    // The farthest caster from any sample bounds every depth range.
-    double farthest = 0.0;
-    for (const osg::Vec4d& sample : samples)
-    {
-        const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
-        for (unsigned c = 0; c < 8; ++c)
-        {
-            farthest = std::max(farthest, (osg::Vec3d(box.corner(c)) - p).length());
-        }
-    }
-    const double nearPlane = std::max(double(tolerance), farthest * 1e-7);
-    const double farPlane = std::max(farthest * 1.01, nearPlane * 2.0);
-    const float firstTile = static_cast<float>(tiles.size());
-
-    if (light.kind != ShadowLight::Kind::Parallel)
-    {
-        const std::optional<PerspectiveFrame> frame = perspectiveFor(light, samples, box);
-        if (!frame)
-        {
-            for (const osg::Vec4d& sample : samples)
-            {
-                const osg::Vec3d p =
-                    light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
-                for (const CubeFace& face : cubeFaces)
-                {
-                    Tile t;
-                    t.view = osg::Matrixd::lookAt(p, p + face.forward, face.up);
-                    const double e = k * nearPlane;
-                    t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
-                    tiles.push_back(t);
-                }
-            }
-            setVec4(ss, "povShadowLight", index,
-                    osg::Vec4(1.0f, float(firstSample), float(samples.size()), firstTile));
-            setVec4(ss, "povShadowForward", index, osg::Vec4(0, 0, 1, tolerance));
-            return;
-        }
-        // One map per sample, all aimed alike: a receiver outside it has no caster in front.
-        const osg::Vec3d forward = frame->forward;
-        const osg::Vec3d up = perpendicular(forward);
-        const osg::Vec3d right = forward ^ up;
-        const double tanHalf = std::tan(osg::DegreesToRadians(frame->halfAngle));
-        for (const osg::Vec4d& sample : samples)
-        {
-            const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
-            Tile t;
-            t.view = osg::Matrixd::lookAt(p, p + forward, up);
-            const double e = k * tanHalf * nearPlane;
-            t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
-            tiles.push_back(t);
-        }
-        setVec4(ss, "povShadowLight", index,
-                osg::Vec4(2.0f, float(firstSample), float(samples.size()), firstTile));
-        setVec4(ss, "povShadowRight", index, osg::Vec4(osg::Vec3(right), float(tanHalf)));
-        setVec4(ss, "povShadowUp", index, osg::Vec4(osg::Vec3(up), float(tanHalf)));
-        setVec4(ss, "povShadowForward", index, osg::Vec4(osg::Vec3(forward), tolerance));
-        return;
-    }
-
-    osg::Vec3d forward = light.direction;
-    forward.normalize();
-    const osg::Vec3d up = perpendicular(forward);
-    const osg::Vec3d right = forward ^ up;
-    // Parallel and cylinder lights: the window is what the casters cover seen along the axis
-    // (a receiver outside it has no caster in front), cut to the cylinder's radius. Casters
-    // behind the light's plane cast nothing, as POV-Ray's shadow ray stops there (§4.2).
-    const osg::Vec3d& p = light.position; // an area grid does not soften a parallel light
-    double lo[2] = {DBL_MAX, DBL_MAX};
-    double hi[2] = {-DBL_MAX, -DBL_MAX};
-    double deepest = 0.0;
-    for (unsigned c = 0; c < 8; ++c)
-    {
-        const osg::Vec3d v = osg::Vec3d(box.corner(c)) - p;
-        const double a[2] = {v * right, v * up};
-        for (int i = 0; i < 2; ++i)
-        {
-            lo[i] = std::min(lo[i], a[i]);
-            hi[i] = std::max(hi[i], a[i]);
-        }
-        deepest = std::max(deepest, v * forward);
-    }
-    if (light.cylinderRadius > 0.0)
-    {
-        for (int i = 0; i < 2; ++i)
-        {
-            lo[i] = std::max(lo[i], -light.cylinderRadius);
-            hi[i] = std::min(hi[i], light.cylinderRadius);
-        }
-    }
-    if (deepest <= 0.0 || lo[0] > hi[0] || lo[1] > hi[1])
-    {
-        disable(); // no caster in front of the light
-        return;
-    }
-    const double cx = 0.5 * (lo[0] + hi[0]);
-    const double cy = 0.5 * (lo[1] + hi[1]);
-    const double half = std::max({0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]), 1e-9}) * 1.001;
-    Tile t;
-    t.orthographic = true;
-    const osg::Vec3d eye = p + right * cx + up * cy;
-    t.view = osg::Matrixd::lookAt(eye, eye + forward, up);
-    t.projection =
-        osg::Matrixd::ortho(-k * half, k * half, -k * half, k * half, 0.0, deepest * 1.01);
-    tiles.push_back(t);
-    // The parallel light's sample is its location, whatever the area grid.
-    ss.getUniform("povShadowSample")->setElement(firstSample, osg::Vec4(osg::Vec3(p), 1.0f));
-    for (unsigned s = 1; s < samples.size(); ++s)
-    {
-        ss.getUniform("povShadowSample")
-            ->setElement(firstSample + s, osg::Vec4(osg::Vec3(p), 0.0f));
-    }
-    setVec4(ss, "povShadowLight", index, osg::Vec4(3.0f, float(firstSample), 1.0f, firstTile));
-    setVec4(ss, "povShadowRight", index, osg::Vec4(osg::Vec3(right), float(half)));
-    setVec4(ss, "povShadowUp", index, osg::Vec4(osg::Vec3(up), float(half)));
-    setVec4(ss, "povShadowForward", index, osg::Vec4(osg::Vec3(forward), tolerance));
-    ss.getUniform("povShadowCentre")->setElement(index, osg::Vec2(float(cx), float(cy)));
-}
-
 void ShadowAtlas::layout(unsigned tileEdge)
 {
     _cameras.clear();
@@ -524,18 +279,24 @@ void ShadowAtlas::layout(unsigned tileEdge)
     {
         return;
     }
-    // Count the tiles first: the atlas decides the edge, the edge decides the projections.
-    unsigned count = 0;
-    for (unsigned i = 0; i < _lights.size(); ++i)
+    // Plan once to count the tiles (the atlas decides the edge), again for that edge.
+    const osg::BoundingBox box = casterBounds();
+    const float tolerance = static_cast<float>(_settings->getTolerance());
+    auto plan = [&](unsigned edge)
     {
-        const ShadowLight& l = _lights[i];
-        const bool cube = l.kind != ShadowLight::Kind::Parallel &&
-                          !perspectiveFor(l, _samples[i], casterBounds());
-        count += l.kind == ShadowLight::Kind::None ? 0u
-                 : l.kind == ShadowLight::Kind::Parallel
-                     ? 1u
-                     : static_cast<unsigned>(_samples[i].size()) * (cube ? 6u : 1u);
-    }
+        std::vector<LightMaps> maps;
+        unsigned firstSample = 0;
+        unsigned firstTile = 0;
+        for (unsigned i = 0; i < _lights.size(); ++i)
+        {
+            maps.push_back(planLightMaps(_lights[i], _samples[i], box, edge, tolerance, firstSample,
+                                         firstTile));
+            firstSample += static_cast<unsigned>(_samples[i].size());
+            firstTile += static_cast<unsigned>(maps.back().tiles.size());
+        }
+        return std::make_pair(maps, firstTile);
+    };
+    const unsigned count = plan(_tileSize).second;
     const unsigned maxEdge = 8192;
     const auto budget = _settings->getMaxAtlasTexels();
     auto columnsFor = [&](unsigned c)
@@ -546,13 +307,35 @@ void ShadowAtlas::layout(unsigned tileEdge)
         _tileSize /= 2;
     }
 
-    std::vector<Tile> tiles;
+    osg::StateSet& ss = *_shadowedScene->getStateSet();
+    std::vector<ShadowTile> tiles;
+    const std::vector<LightMaps> maps = plan(_tileSize).first;
+    unsigned firstSample = 0;
     for (unsigned i = 0; i < _lights.size(); ++i)
     {
-        addLightTiles(_lights[i], i, tiles);
+        const LightMaps& m = maps[i];
+        const ShadowLight& light = _lights[i];
+        for (unsigned s = 0; s < _samples[i].size(); ++s)
+        {
+            // A parallel light's one map is at its location, whatever its area grid.
+            const osg::Vec4d& sample =
+                light.kind == ShadowLight::Kind::Parallel
+                    ? (s == 0 ? osg::Vec4d(0, 0, 0, 1) : osg::Vec4d(0, 0, 0, 0))
+                    : _samples[i][s];
+            const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+            ss.getUniform("povShadowSample")
+                ->setElement(firstSample + s,
+                             osg::Vec4(osg::Vec3(p), static_cast<float>(sample.w())));
+        }
+        firstSample += static_cast<unsigned>(_samples[i].size());
+        setVec4(ss, "povShadowLight", i, m.info);
+        setVec4(ss, "povShadowRight", i, m.right);
+        setVec4(ss, "povShadowUp", i, m.up);
+        setVec4(ss, "povShadowForward", i, m.forward);
+        ss.getUniform("povShadowCentre")->setElement(i, m.centre);
+        tiles.insert(tiles.end(), m.tiles.begin(), m.tiles.end());
     }
     _tileCount = static_cast<unsigned>(tiles.size());
-    osg::StateSet& ss = *_shadowedScene->getStateSet();
     if (tiles.empty())
     {
         ss.getUniform("povShadowLayout")->set(osg::Vec4(float(_tileSize), 1.0f, 1.0f, 1.0f));
@@ -615,7 +398,7 @@ void ShadowAtlas::layout(unsigned tileEdge)
         }
         for (unsigned i = 0; i < _tileCount; ++i)
         {
-            const Tile& t = tiles[i];
+            const ShadowTile& t = tiles[i];
             osg::ref_ptr<osg::Camera> camera = new osg::Camera;
             camera->setName(std::string("osgShadowExt ") + (transmit ? "transmittance " : "") +
                             "tile " + std::to_string(i));

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+#include "ShadowTiles.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <optional>
+
+namespace osgShadowExt
+{
+
+namespace
+{
+
+/// The cube faces: forward and up of each, in the order pov_shadow.frag's povCubeFace numbers
+/// them (+x, −x, +y, −y, +z, −z); right is forward × up, as in osg::Matrix::lookAt.
+struct CubeFace
+{
+    osg::Vec3d forward;
+    osg::Vec3d up;
+};
+const CubeFace cubeFaces[6] = {{{1, 0, 0}, {0, 1, 0}}, {{-1, 0, 0}, {0, 1, 0}},
+                               {{0, 1, 0}, {0, 0, 1}}, {{0, -1, 0}, {0, 0, 1}},
+                               {{0, 0, 1}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}}};
+
+/// Beyond this half-angle one perspective map wastes more texels than a cube.
+constexpr double maxSpotHalfAngle = 80.0;
+
+/// One perspective map: its axis and half-angle in degrees.
+struct PerspectiveFrame
+{
+    osg::Vec3d forward;
+    double halfAngle;
+};
+
+osg::Vec3d perpendicular(const osg::Vec3d& d)
+{
+    const osg::Vec3d helper = std::abs(d.y()) < 0.9 ? osg::Vec3d(0, 1, 0) : osg::Vec3d(1, 0, 0);
+    osg::Vec3d up = helper - d * (helper * d);
+    up.normalize();
+    return up;
+}
+
+/// The narrowest cone from the light's samples that holds every caster: aimed from the
+/// light's position at the casters' bounding sphere. None when a sample is inside that sphere
+/// or the cone is too wide for one map.
+std::optional<PerspectiveFrame> casterCone(const osg::Vec3d& position,
+                                           const std::vector<osg::Vec4d>& samples,
+                                           const osg::BoundingBox& box)
+{
+    const osg::Vec3d centre = box.center();
+    const double radius = box.radius();
+    osg::Vec3d forward = centre - position;
+    if (forward.normalize() <= 0.0)
+    {
+        return std::nullopt;
+    }
+    double half = 0.0;
+    for (const osg::Vec4d& sample : samples)
+    {
+        const osg::Vec3d v = centre - (position + osg::Vec3d(sample.x(), sample.y(), sample.z()));
+        const double d = v.length();
+        if (d <= radius * 1.001)
+        {
+            return std::nullopt;
+        }
+        const double off = std::acos(std::clamp((v / d) * forward, -1.0, 1.0));
+        half = std::max(half, off + std::asin(radius / d));
+    }
+    half = osg::RadiansToDegrees(half) * 1.01;
+    if (half > maxSpotHalfAngle)
+    {
+        return std::nullopt;
+    }
+    return PerspectiveFrame{forward, half};
+}
+
+/// The perspective map of a point or spot light, or none for a cube: the narrower of the
+/// spotlight's cone and the cone that holds the casters.
+std::optional<PerspectiveFrame> perspectiveFor(const ShadowLight& light,
+                                               const std::vector<osg::Vec4d>& samples,
+                                               const osg::BoundingBox& box)
+{
+    std::optional<PerspectiveFrame> fit;
+    if (box.valid())
+    {
+        fit = casterCone(light.position, samples, box);
+    }
+    if (light.kind == ShadowLight::Kind::Spot && light.spotHalfAngle <= maxSpotHalfAngle)
+    {
+        osg::Vec3d axis = light.direction;
+        axis.normalize();
+        const PerspectiveFrame cone{axis, std::max(light.spotHalfAngle, 0.5)};
+        if (!fit || cone.halfAngle < fit->halfAngle)
+        {
+            return cone;
+        }
+    }
+    return fit;
+}
+
+/// Every map covers its inner window plus one texel on each side, so the shader's 2×2 filter
+/// stays inside its tile: the camera's extent is the window's × n / (n − 2).
+double borderScale(unsigned n)
+{
+    return double(n) / double(n - 2);
+}
+
+} // namespace
+
+int subdivisionDepth(int n)
+{
+    return n <= 2 ? 0 : 1 + subdivisionDepth((n - 1) / 2 + 1);
+}
+
+LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>& samples,
+                        const osg::BoundingBox& box, unsigned tileEdge, float tolerance,
+                        unsigned firstSample, unsigned firstTile)
+{
+    LightMaps maps;
+    std::vector<ShadowTile>& tiles = maps.tiles;
+    const double k = borderScale(tileEdge);
+    if (light.kind == ShadowLight::Kind::None || !box.valid())
+    {
+        return maps; // no map: the light always arrives
+    }
+
+    // The farthest caster from any sample bounds every depth range.
+    double farthest = 0.0;
+    for (const osg::Vec4d& sample : samples)
+    {
+        const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+        for (unsigned c = 0; c < 8; ++c)
+        {
+            farthest = std::max(farthest, (osg::Vec3d(box.corner(c)) - p).length());
+        }
+    }
+    const double nearPlane = std::max(double(tolerance), farthest * 1e-7);
+    const double farPlane = std::max(farthest * 1.01, nearPlane * 2.0);
+    const float first = static_cast<float>(firstSample);
+    const float tile0 = static_cast<float>(firstTile);
+
+    if (light.kind != ShadowLight::Kind::Parallel)
+    {
+        const std::optional<PerspectiveFrame> frame = perspectiveFor(light, samples, box);
+        if (!frame)
+        {
+            for (const osg::Vec4d& sample : samples)
+            {
+                const osg::Vec3d p =
+                    light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+                for (const CubeFace& face : cubeFaces)
+                {
+                    ShadowTile t;
+                    t.view = osg::Matrixd::lookAt(p, p + face.forward, face.up);
+                    const double e = k * nearPlane;
+                    t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
+                    tiles.push_back(t);
+                }
+            }
+            maps.info = osg::Vec4(1.0f, first, float(samples.size()), tile0);
+            maps.forward = osg::Vec4(0, 0, 1, tolerance);
+            return maps;
+        }
+        // One map per sample, all aimed alike: a receiver outside it has no caster in front.
+        const osg::Vec3d forward = frame->forward;
+        const osg::Vec3d up = perpendicular(forward);
+        const osg::Vec3d right = forward ^ up;
+        const double tanHalf = std::tan(osg::DegreesToRadians(frame->halfAngle));
+        for (const osg::Vec4d& sample : samples)
+        {
+            const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+            ShadowTile t;
+            t.view = osg::Matrixd::lookAt(p, p + forward, up);
+            const double e = k * tanHalf * nearPlane;
+            t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
+            tiles.push_back(t);
+        }
+        maps.info = osg::Vec4(2.0f, first, float(samples.size()), tile0);
+        maps.right = osg::Vec4(osg::Vec3(right), float(tanHalf));
+        maps.up = osg::Vec4(osg::Vec3(up), float(tanHalf));
+        maps.forward = osg::Vec4(osg::Vec3(forward), tolerance);
+        return maps;
+    }
+
+    osg::Vec3d forward = light.direction;
+    forward.normalize();
+    const osg::Vec3d up = perpendicular(forward);
+    const osg::Vec3d right = forward ^ up;
+    // Parallel and cylinder lights: the window is what the casters cover seen along the axis
+    // (a receiver outside it has no caster in front), cut to the cylinder's radius. Casters
+    // behind the light's plane cast nothing, as POV-Ray's shadow ray stops there (§4.2).
+    const osg::Vec3d& p = light.position; // an area grid does not soften a parallel light
+    double lo[2] = {DBL_MAX, DBL_MAX};
+    double hi[2] = {-DBL_MAX, -DBL_MAX};
+    double deepest = 0.0;
+    for (unsigned c = 0; c < 8; ++c)
+    {
+        const osg::Vec3d v = osg::Vec3d(box.corner(c)) - p;
+        const double a[2] = {v * right, v * up};
+        for (int i = 0; i < 2; ++i)
+        {
+            lo[i] = std::min(lo[i], a[i]);
+            hi[i] = std::max(hi[i], a[i]);
+        }
+        deepest = std::max(deepest, v * forward);
+    }
+    if (light.cylinderRadius > 0.0)
+    {
+        for (int i = 0; i < 2; ++i)
+        {
+            lo[i] = std::max(lo[i], -light.cylinderRadius);
+            hi[i] = std::min(hi[i], light.cylinderRadius);
+        }
+    }
+    if (deepest <= 0.0 || lo[0] > hi[0] || lo[1] > hi[1])
+    {
+        return maps; // no caster in front of the light
+    }
+    const double cx = 0.5 * (lo[0] + hi[0]);
+    const double cy = 0.5 * (lo[1] + hi[1]);
+    const double half = std::max({0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]), 1e-9}) * 1.001;
+    ShadowTile t;
+    t.orthographic = true;
+    const osg::Vec3d eye = p + right * cx + up * cy;
+    t.view = osg::Matrixd::lookAt(eye, eye + forward, up);
+    t.projection =
+        osg::Matrixd::ortho(-k * half, k * half, -k * half, k * half, 0.0, deepest * 1.01);
+    tiles.push_back(t);
+    maps.info = osg::Vec4(3.0f, first, 1.0f, tile0);
+    maps.right = osg::Vec4(osg::Vec3(right), float(half));
+    maps.up = osg::Vec4(osg::Vec3(up), float(half));
+    maps.forward = osg::Vec4(osg::Vec3(forward), tolerance);
+    maps.centre = osg::Vec2(float(cx), float(cy));
+    return maps;
+}
+
+} // namespace osgShadowExt
