@@ -99,6 +99,36 @@ std::optional<PerspectiveFrame> perspectiveFor(const ShadowLight& light,
     return fit;
 }
 
+/// True when no caster can be inside the spotlight's cone from any sample: then no receiver the
+/// spot lights has a caster in front (the segment to the light stays in the convex cone).
+bool castersOutsideSpot(const ShadowLight& light, const std::vector<osg::Vec4d>& samples,
+                        const osg::BoundingBox& box)
+{
+    if (light.kind != ShadowLight::Kind::Spot || light.spotHalfAngle >= 90.0)
+    {
+        return false;
+    }
+    osg::Vec3d axis = light.direction;
+    axis.normalize();
+    const double half = osg::DegreesToRadians(light.spotHalfAngle);
+    for (const osg::Vec4d& sample : samples)
+    {
+        const osg::Vec3d v = osg::Vec3d(box.center()) -
+                             (light.position + osg::Vec3d(sample.x(), sample.y(), sample.z()));
+        const double d = v.length();
+        if (d <= box.radius())
+        {
+            return false;
+        }
+        const double off = std::acos(std::clamp((v / d) * axis, -1.0, 1.0));
+        if (off - std::asin(box.radius() / d) <= half)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
 /// Every map covers its inner window plus one texel on each side, so the shader's 2×2 filter
 /// stays inside its tile: the camera's extent is the window's × n / (n − 2).
 double borderScale(unsigned n)
@@ -120,9 +150,10 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
     LightMaps maps;
     std::vector<ShadowTile>& tiles = maps.tiles;
     const double k = borderScale(tileEdge);
-    if (light.kind == ShadowLight::Kind::None || !box.valid())
+    if (light.kind == ShadowLight::Kind::None || !box.valid() ||
+        castersOutsideSpot(light, samples, box))
     {
-        return maps; // no map: the light always arrives
+        return maps; // no map: nothing can shadow what the light reaches
     }
 
     // The farthest caster from any sample bounds every depth range.

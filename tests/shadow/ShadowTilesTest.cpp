@@ -75,6 +75,18 @@ TEST(ShadowTiles, NarrowSpotlightUsesItsOwnCone)
     EXPECT_NEAR(m.right.w(), std::tan(5.0 * 3.141592653589793 / 180.0), 1e-6);
 }
 
+TEST(ShadowTiles, SpotlightAwayFromEveryCasterGetsNoMap)
+{
+    ShadowLight spot = lightAt({0, 10, 0}, ShadowLight::Kind::Spot);
+    spot.spotHalfAngle = 30.0;
+    spot.direction = osg::Vec3d(1, 0, 0); // the box lies 90° off the axis
+    const LightMaps m = planLightMaps(spot, centre, unitBox, 256, 1e-3f, 0, 0);
+    EXPECT_TRUE(m.tiles.empty());
+    EXPECT_EQ(m.info.x(), 0.0f);
+    spot.direction = osg::Vec3d(0.5, -1, 0); // 26.6° off: the cone reaches the box
+    EXPECT_EQ(planLightMaps(spot, centre, unitBox, 256, 1e-3f, 0, 0).tiles.size(), 1u);
+}
+
 TEST(ShadowTiles, SubdivisionDepth)
 {
     EXPECT_EQ(subdivisionDepth(1), 0);
