@@ -30,6 +30,7 @@ void PrintTo(const ShadowScene& s, std::ostream* os)
 // shadow-edge texels (maps of 4 texels per pixel, 2×2 filtered) and sphere silhouettes.
 const ShadowScene shadowScenes[] = {
     {"point", 42.5},         // 44.05 dB; without shadows 21.61 dB
+    {"inside", 42.2},        // 43.76 dB: the light amid its casters, a cube of maps; 18.28 without
     {"spot", 43.9},          // 45.40 dB
     {"parallel", 44.4},      // 45.94 dB
     {"cylinder", 55.5},      // 57.06 dB
