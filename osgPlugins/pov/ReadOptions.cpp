@@ -43,6 +43,27 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
         const std::string key = word.substr(0, eq);
         const std::string value = word.substr(eq + 1);
         double number = 0.0;
+        // The value is one of two words, or a number in [lo, hi]; else a warning names both.
+        auto oneOf = [&](const char* a, const char* b)
+        {
+            const bool ok = value == a || value == b;
+            if (!ok)
+            {
+                warn(diagnostics,
+                     "osgdb_pov: ignoring " + word + " (" + a + " or " + b + " expected)");
+            }
+            return ok;
+        };
+        auto inRange = [&](int lo, int hi)
+        {
+            const bool ok = scene::parseNumber(value, number) && number >= lo && number <= hi;
+            if (!ok)
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (" + std::to_string(lo) +
+                                      " to " + std::to_string(hi) + " expected)");
+            }
+            return ok;
+        };
         if (key == optionKeys::libraryPath)
         {
             out.parse.libraryPaths.push_back(value);
@@ -80,39 +101,31 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
         }
         else if (key == optionKeys::shadows)
         {
-            if (value != "on" && value != "off")
+            if (oneOf("on", "off"))
             {
-                warn(diagnostics, "osgdb_pov: ignoring " + word + " (on or off expected)");
-                continue;
+                out.build.shadows = value == "on";
             }
-            out.build.shadows = value == "on";
         }
         else if (key == optionKeys::shadowMapSize)
         {
-            if (!scene::parseNumber(value, number) || number < 64 || number > 16384)
+            if (inRange(64, 16384))
             {
-                warn(diagnostics, "osgdb_pov: ignoring " + word + " (64 to 16384 expected)");
-                continue;
+                out.build.shadowMapSize = static_cast<unsigned>(number);
             }
-            out.build.shadowMapSize = static_cast<unsigned>(number);
         }
         else if (key == optionKeys::shadowAreaMethod)
         {
-            if (value != "grid" && value != "filtered")
+            if (oneOf("grid", "filtered"))
             {
-                warn(diagnostics, "osgdb_pov: ignoring " + word + " (grid or filtered expected)");
-                continue;
+                out.build.filteredLargeAreas = value == "filtered";
             }
-            out.build.filteredLargeAreas = value == "filtered";
         }
         else if (key == optionKeys::shadowAreaSamples)
         {
-            if (!scene::parseNumber(value, number) || number < 1 || number > 4096)
+            if (inRange(1, 4096))
             {
-                warn(diagnostics, "osgdb_pov: ignoring " + word + " (1 to 4096 expected)");
-                continue;
+                out.build.maxAreaSamples = static_cast<unsigned>(number);
             }
-            out.build.maxAreaSamples = static_cast<unsigned>(number);
         }
         else if (key == optionKeys::imageWidth || key == optionKeys::imageHeight ||
                  key == optionKeys::sphereSegments)

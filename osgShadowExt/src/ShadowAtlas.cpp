@@ -11,7 +11,6 @@
 #include <osgUtil/CullVisitor>
 
 #include <algorithm>
-#include <optional>
 #include <cfloat>
 #include <cmath>
 #include <string>
@@ -35,6 +34,50 @@ unsigned nextPowerOfTwo(unsigned v)
 void setVec4(osg::StateSet& ss, const char* name, unsigned index, const osg::Vec4& v)
 {
     ss.getUniform(name)->setElement(index, v);
+}
+
+/// The samples one light's maps are made for, and how the receiver averages them.
+struct LightSampling
+{
+    /// Offsets from the light's position and weights (shadowSamples()).
+    std::vector<osg::Vec4d> samples{osg::Vec4d(0.0, 0.0, 0.0, 1.0)};
+    /// povShadowGrid: n1, n2, adaptive, and 1 where adaptive is below the grid's depth.
+    osg::Vec4 grid{1.0f, 1.0f, 100.0f, 0.0f};
+    /// > 0: one filtered map for a disc light of this radius (LargeAreaMethod::Filtered).
+    float filteredRadius = 0.0f;
+};
+
+LightSampling sampleLight(const ShadowLight& l, const ShadowSettings& settings,
+                          const osg::BoundingBox& casters)
+{
+    LightSampling out;
+    if (l.kind == ShadowLight::Kind::Parallel)
+    {
+        return out; // an area grid does not soften a parallel light: one map at its location
+    }
+    const unsigned count = static_cast<unsigned>(std::max(l.size1, 1) * std::max(l.size2, 1));
+    if (count > settings.getMaxAreaSamples() &&
+        settings.getLargeAreaMethod() == ShadowSettings::LargeAreaMethod::Filtered)
+    {
+        // The disc with the grid's RMS radius: a square of side a has a / √6, a disc of
+        // radius r has r / √2.
+        const double a2 = 0.5 * (l.axis1.length2() + l.axis2.length2());
+        out.filteredRadius = static_cast<float>(std::sqrt(a2 / 3.0));
+        return out;
+    }
+    ShadowLight facing = l;
+    if (l.orient && casters.valid())
+    {
+        orientedAxes(osg::Vec3d(casters.center()) - l.position, l.axis1.length(), facing.axis1,
+                     facing.axis2);
+    }
+    int n1 = 1;
+    int n2 = 1;
+    shadowGrid(facing, settings.getMaxAreaSamples(), n1, n2);
+    out.samples = areaLightSamples(facing.axis1, facing.axis2, n1, n2, facing.circular);
+    const bool partial = l.adaptive < subdivisionDepth(std::max(n1, n2));
+    out.grid = osg::Vec4(float(n1), float(n2), float(l.adaptive), partial ? 1.0f : 0.0f);
+    return out;
 }
 
 } // namespace
@@ -100,6 +143,58 @@ osg::BoundingBox ShadowAtlas::casterBounds() const
     return box;
 }
 
+void ShadowAtlas::createCasterStates()
+{
+    const auto force =
+        osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE | osg::StateAttribute::PROTECTED;
+    auto program = [](const char* name, const char* fragment)
+    {
+        osg::ref_ptr<osg::Program> p = new osg::Program;
+        p->setName(name);
+        p->addShader(
+            new osg::Shader(osg::Shader::VERTEX, osgPovMaterial::shaders::pov_shadow_caster_vert));
+        p->addShader(new osg::Shader(osg::Shader::FRAGMENT, fragment));
+        // The same attribute slot as osgPovMaterial's surface program (infinite planes).
+        p->addBindAttribLocation("povVertexW", 6);
+        return p;
+    };
+    _casterProgram =
+        program("osgShadowExt caster", osgPovMaterial::shaders::pov_shadow_caster_frag);
+    _transmitProgram =
+        program("osgShadowExt transmitter", osgPovMaterial::shaders::pov_shadow_transmit_frag);
+    for (int ortho = 0; ortho < 2; ++ortho)
+    {
+        for (const bool transmit : {false, true})
+        {
+            osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+            ss->setAttributeAndModes(transmit ? _transmitProgram.get() : _casterProgram.get(),
+                                     force);
+            // The nearest caster wins by a MIN blend of exact float distances: no depth
+            // buffer, so no depth precision limit at any near/far ratio. Transparent
+            // surfaces multiply their transmittance into rgb and keep the nearest in alpha.
+            ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE |
+                                           osg::StateAttribute::PROTECTED);
+            if (transmit)
+            {
+                ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::FUNC_ADD,
+                                                                osg::BlendEquation::RGBA_MIN),
+                                         force);
+                ss->setAttributeAndModes(new osg::BlendFunc(GL_DST_COLOR, GL_ZERO, GL_ONE, GL_ONE),
+                                         force);
+            }
+            else
+            {
+                ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::RGBA_MIN),
+                                         force);
+                ss->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE), force);
+            }
+            ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+            ss->addUniform(new osg::Uniform("povCasterOrthographic", ortho ? 1.0f : 0.0f));
+            (transmit ? _transmitState : _casterState)[ortho] = ss;
+        }
+    }
+}
+
 void ShadowAtlas::init()
 {
     _dirty = false;
@@ -111,100 +206,28 @@ void ShadowAtlas::init()
     }
     if (!_casterProgram)
     {
-        const auto force = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE |
-                           osg::StateAttribute::PROTECTED;
-        auto program = [](const char* name, const char* fragment)
-        {
-            osg::ref_ptr<osg::Program> p = new osg::Program;
-            p->setName(name);
-            p->addShader(new osg::Shader(osg::Shader::VERTEX,
-                                         osgPovMaterial::shaders::pov_shadow_caster_vert));
-            p->addShader(new osg::Shader(osg::Shader::FRAGMENT, fragment));
-            // The same attribute slot as osgPovMaterial's surface program (infinite planes).
-            p->addBindAttribLocation("povVertexW", 6);
-            return p;
-        };
-        _casterProgram =
-            program("osgShadowExt caster", osgPovMaterial::shaders::pov_shadow_caster_frag);
-        _transmitProgram =
-            program("osgShadowExt transmitter", osgPovMaterial::shaders::pov_shadow_transmit_frag);
-        for (int ortho = 0; ortho < 2; ++ortho)
-        {
-            for (const bool transmit : {false, true})
-            {
-                osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
-                ss->setAttributeAndModes(transmit ? _transmitProgram.get() : _casterProgram.get(),
-                                         force);
-                // The nearest caster wins by a MIN blend of exact float distances: no depth
-                // buffer, so no depth precision limit at any near/far ratio. Transparent
-                // surfaces multiply their transmittance into rgb and keep the nearest in alpha.
-                ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF |
-                                               osg::StateAttribute::OVERRIDE |
-                                               osg::StateAttribute::PROTECTED);
-                if (transmit)
-                {
-                    ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::FUNC_ADD,
-                                                                    osg::BlendEquation::RGBA_MIN),
-                                             force);
-                    ss->setAttributeAndModes(
-                        new osg::BlendFunc(GL_DST_COLOR, GL_ZERO, GL_ONE, GL_ONE), force);
-                }
-                else
-                {
-                    ss->setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::RGBA_MIN),
-                                             force);
-                    ss->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE), force);
-                }
-                ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
-                ss->addUniform(new osg::Uniform("povCasterOrthographic", ortho ? 1.0f : 0.0f));
-                (transmit ? _transmitState : _casterState)[ortho] = ss;
-            }
-        }
+        createCasterStates();
     }
 
     const unsigned n = static_cast<unsigned>(_lights.size());
     unsigned samples = 0;
     bool any = false;
-    _samples.clear();
-    _areaRadius.assign(_lights.size(), 0.0);
-    _grids.assign(_lights.size(), osg::Vec4(1.0f, 1.0f, 100.0f, 0.0f));
     bool anyFiltered = false;
     int gridMax = 1;
-    for (std::size_t i = 0; i < _lights.size(); ++i)
+    _samples.clear();
+    std::vector<LightSampling> sampling;
+    for (const ShadowLight& l : _lights)
     {
-        const ShadowLight& l = _lights[i];
-        const unsigned count = static_cast<unsigned>(std::max(l.size1, 1) * std::max(l.size2, 1));
-        if (count > _settings->getMaxAreaSamples() && l.kind != ShadowLight::Kind::Parallel &&
-            _settings->getLargeAreaMethod() == ShadowSettings::LargeAreaMethod::Filtered)
-        {
-            // The disc with the grid's RMS radius: a square of side a has a / √6, a disc of
-            // radius r has r / √2.
-            const double a2 = 0.5 * (l.axis1.length2() + l.axis2.length2());
-            _areaRadius[i] = std::sqrt(a2 / 3.0);
-            anyFiltered = true;
-            _samples.push_back({osg::Vec4d(0.0, 0.0, 0.0, 1.0)});
-        }
-        else
-        {
-            ShadowLight facing = l;
-            if (l.orient && casterBounds().valid())
-            {
-                orientedAxes(osg::Vec3d(casterBounds().center()) - l.position, l.axis1.length(),
-                             facing.axis1, facing.axis2);
-            }
-            int n1 = 1;
-            int n2 = 1;
-            shadowGrid(facing, _settings->getMaxAreaSamples(), n1, n2);
-            _samples.push_back(shadowSamples(facing, _settings->getMaxAreaSamples()));
-            const bool partial = l.adaptive < subdivisionDepth(std::max(n1, n2));
-            _grids[i] = osg::Vec4(float(n1), float(n2), float(l.adaptive), partial ? 1.0f : 0.0f);
-            if (partial)
-            {
-                gridMax = std::max(gridMax, n1 * n2);
-            }
-        }
-        samples += static_cast<unsigned>(_samples.back().size());
+        sampling.push_back(sampleLight(l, *_settings, casterBounds()));
+        const LightSampling& ls = sampling.back();
+        _samples.push_back(ls.samples);
+        samples += static_cast<unsigned>(ls.samples.size());
         any = any || l.kind != ShadowLight::Kind::None;
+        anyFiltered = anyFiltered || ls.filteredRadius > 0.0f;
+        if (ls.grid.w() > 0.5f)
+        {
+            gridMax = std::max(gridMax, int(ls.grid.x() * ls.grid.y()));
+        }
     }
     osg::StateSet* ss = _shadowedScene->getOrCreateStateSet();
     ss->removeDefine("POV_SHADOWS");
@@ -248,7 +271,7 @@ void ShadowAtlas::init()
     array("povShadowGrid", osg::Uniform::FLOAT_VEC4, n);
     for (unsigned i = 0; i < n; ++i)
     {
-        ss->getUniform("povShadowGrid")->setElement(i, _grids[i]);
+        ss->getUniform("povShadowGrid")->setElement(i, sampling[i].grid);
     }
     if (anyFiltered)
     {
@@ -257,7 +280,7 @@ void ShadowAtlas::init()
         for (unsigned i = 0; i < n; ++i)
         {
             ss->getUniform("povShadowArea")
-                ->setElement(i, osg::Vec4(static_cast<float>(_areaRadius[i]), 0, 0, 0));
+                ->setElement(i, osg::Vec4(sampling[i].filteredRadius, 0, 0, 0));
         }
     }
     ss->removeUniform("povShadowLayout");
@@ -317,11 +340,7 @@ void ShadowAtlas::layout(unsigned tileEdge)
         const ShadowLight& light = _lights[i];
         for (unsigned s = 0; s < _samples[i].size(); ++s)
         {
-            // A parallel light's one map is at its location, whatever its area grid.
-            const osg::Vec4d& sample =
-                light.kind == ShadowLight::Kind::Parallel
-                    ? (s == 0 ? osg::Vec4d(0, 0, 0, 1) : osg::Vec4d(0, 0, 0, 0))
-                    : _samples[i][s];
+            const osg::Vec4d& sample = _samples[i][s];
             const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
             ss.getUniform("povShadowSample")
                 ->setElement(firstSample + s,

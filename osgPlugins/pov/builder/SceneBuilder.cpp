@@ -5,6 +5,7 @@
 #include "CsgMesh.h"
 #include "scene/Intersect.h"
 #include "scene/OutputEncoding.h"
+#include "scene/Overloaded.h"
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>
@@ -24,14 +25,10 @@
 namespace osgPov::builder
 {
 
+using scene::Overloaded;
+
 namespace
 {
-
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// Node mask bits: the camera draws what has receivesShadowMask, shadow maps what has
 /// castsShadowMask (osgShadow's convention). Nodes default to every bit.

@@ -4,6 +4,7 @@
 #include "TextMesh.h"
 
 #include "scene/Intersect.h"
+#include "scene/Overloaded.h"
 
 #include <glm/geometric.hpp>
 
@@ -14,14 +15,10 @@
 namespace osgPov::builder
 {
 
+using scene::Overloaded;
+
 namespace
 {
-
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 class MeshWriter
 {

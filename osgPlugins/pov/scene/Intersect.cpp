@@ -6,6 +6,7 @@
 // object-to-world transform (the inverse transpose) where it is found.
 #include "Intersect.h"
 
+#include "Overloaded.h"
 #include "Polynomial.h"
 
 #include <glm/geometric.hpp>
@@ -21,12 +22,6 @@ namespace osgPov::scene
 
 namespace
 {
-
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// Hits nearer than this to the ray's origin (world units) are not reported, so that a ray
 /// started on a surface leaves it.

@@ -1,19 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "Object.h"
 
+#include "Overloaded.h"
+
 namespace osgPov::scene
 {
-
-namespace
-{
-
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
-
-} // namespace
 
 const char* shapeKeyword(const Shape& shape)
 {

@@ -5,6 +5,8 @@
 // precision, and has rules of its own for CSG and for very large boxes. Each rule here was
 // matched against what POV-Ray 3.7.0.10 printed (tests/scene/IntersectTest.cpp).
 #include "Intersect.h"
+
+#include "Overloaded.h"
 #include "TextLayout.h"
 
 #include <glm/geometric.hpp>
@@ -20,12 +22,6 @@ namespace osgPov::scene
 
 namespace
 {
-
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// A CSG box longer than this on any axis is made infinite (POV-Ray's "critical length").
 constexpr double criticalLength = 1e6;

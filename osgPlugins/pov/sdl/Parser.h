@@ -246,6 +246,7 @@ private:
     // Meshes (ParserMesh.cpp): the whole statement, modifiers included
     scene::Object parseMesh();
     scene::Object parseMesh2();
+    scene::Object finishMesh(scene::Object object, std::shared_ptr<scene::MeshData> data);
     bool parseMeshTriangle(scene::MeshData& mesh);
     void parseMesh2Vectors(std::vector<glm::dvec3>& out, const char* block);
     void parseMesh2Faces(scene::MeshData& mesh);

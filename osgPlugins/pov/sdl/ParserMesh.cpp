@@ -201,8 +201,14 @@ scene::Object Parser::parseMesh()
         warn(keyword.loc, "mesh: " + std::to_string(degenerate) + " degenerate triangle" +
                               (degenerate > 1 ? "s" : "") + " dropped");
     }
+    return finishMesh(std::move(object), std::move(data));
+}
+
+/// What mesh and mesh2 end with: the faces POV-Ray draws flat, the modifiers after the data.
+scene::Object Parser::finishMesh(scene::Object object, std::shared_ptr<scene::MeshData> data)
+{
     flattenEqualNormals(*data);
-    object.shape = scene::Mesh{data};
+    object.shape = scene::Mesh{std::move(data)};
     parseObjectModifiers(object);
     dropHierarchy(object);
     return object;
@@ -378,11 +384,7 @@ scene::Object Parser::parseMesh2()
         warn(keyword.loc, "mesh2: " + std::to_string(degenerate) + " degenerate triangle" +
                               (degenerate > 1 ? "s" : "") + " (not drawn)");
     }
-    flattenEqualNormals(*data);
-    object.shape = scene::Mesh{data};
-    parseObjectModifiers(object);
-    dropHierarchy(object);
-    return object;
+    return finishMesh(std::move(object), std::move(data));
 }
 
 /// '{' N, V... '}' after vertex_vectors or normal_vectors.
