@@ -11,7 +11,7 @@ packages=(
     libcgal-dev libgmp-dev libmpfr-dev libfreetype-dev
     libgtest-dev nlohmann-json3-dev
     povray povray-includes povray-examples
-    xvfb xauth xdotool imagemagick
+    xvfb xauth xdotool imagemagick gnuplot-nox
     clang libclang-rt-14-dev
 )
 

@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_GAMMA, POV_GAMMA_NEUTRAL, POV_LEGACY_TRANSPARENCY, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -11,14 +11,9 @@
 uniform mat4 osg_ViewMatrixInverse;
 
 // Scene
-uniform vec3 povAmbientLight;
-uniform float povWorkingGamma;
 
 // Material: pigment and finish, stored as POV-Ray stores them after parsing.
 uniform vec3 povPigment;
-uniform vec2 povFilterTransmit;
-uniform vec3 povAmbient;
-uniform vec3 povEmission;
 uniform float povDiffuse;
 uniform float povBackDiffuse;
 uniform float povBrilliance;
@@ -219,45 +214,38 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
 }
 #endif
 
-float povSrgbEncode(float x)
-{
-    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
-}
+vec3 povEncodeOutput(vec3 c);
+float povOpacity();
+vec3 povAmbientColor(float opacity);
 
-// Working space → file values, as POV-Ray's default (sRGB) File_Gamma does (§3).
-vec3 povEncodeOutput(vec3 c)
-{
-#if defined(POV_GAMMA) && !defined(POV_GAMMA_NEUTRAL)
-    vec3 linear = pow(max(c, vec3(0.0)), vec3(povWorkingGamma));
-    c = vec3(povSrgbEncode(linear.r), povSrgbEncode(linear.g), povSrgbEncode(linear.b));
+#if POV_LIGHT_COUNT == 0
+// Without lights the colour is the same all over a surface: the vertex stage computed it.
+varying vec3 povFlatColor;
 #endif
-    return clamp(c, 0.0, 1.0);
-}
 
 void main()
 {
+#ifdef POV_FAR_CUT
+    // POV-Ray ignores every intersection farther than 10^7 along the ray (its MAX_DISTANCE;
+    // checked with povray): huge scenes and planes end there, showing the background. Only
+    // surfaces that reach that far get this test (a discard costs early depth testing).
+    vec3 farPoint = povWorldPosition.xyz / povWorldPosition.w;
+    if (!(dot(farPoint - osg_ViewMatrixInverse[3].xyz, povRayDirection()) <= 1e7))
+        discard;
+#endif
+#if POV_LIGHT_COUNT == 0
+    gl_FragColor = vec4(povFlatColor, 1.0);
+#else
     vec3 D = povRayDirection();
     vec3 P = povWorldPosition.xyz / povWorldPosition.w;
-    // POV-Ray ignores every intersection farther than 10^7 along the ray (its MAX_DISTANCE;
-    // checked with povray): huge scenes and planes end there, showing the background.
-    if (!(dot(P - osg_ViewMatrixInverse[3].xyz, D) <= 1e7))
-        discard;
     vec3 N = normalize(povWorldNormal);
     if (dot(N, D) > 0.0)
         N = -N; // POV-Ray shades the side that faces the ray
 
-#ifdef POV_LEGACY_TRANSPARENCY
-    float att = 1.0 - (povFilterTransmit.x * max(povPigment.r, max(povPigment.g, povPigment.b)) +
-                       povFilterTransmit.y);
-#else
-    float att = 1.0 - povFilterTransmit.x - povFilterTransmit.y;
-#endif
-    vec3 color = povPigment * (povAmbient * povAmbientLight + povEmission) * att;
-
-#if POV_LIGHT_COUNT > 0
+    float att = povOpacity();
+    vec3 color = povAmbientColor(att);
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)
         color += povShadeLight(i, P, N, D, att);
-#endif
-
     gl_FragColor = vec4(povEncodeOutput(color), 1.0);
+#endif
 }

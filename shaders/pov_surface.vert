@@ -2,7 +2,11 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W)
+#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT)
+
+#ifndef POV_LIGHT_COUNT
+#define POV_LIGHT_COUNT 0
+#endif
 
 uniform mat4 osg_ViewMatrix;
 uniform mat4 osg_ViewMatrixInverse;
@@ -17,6 +21,15 @@ attribute float povVertexW;
 varying vec4 povWorldPosition;
 varying vec3 povWorldNormal;
 
+#if POV_LIGHT_COUNT == 0
+// Without lights a surface has one colour (ambient and emission): computed and encoded here,
+// once per vertex, instead of once per pixel (pov_common.glsl).
+varying vec3 povFlatColor;
+vec3 povEncodeOutput(vec3 c);
+float povOpacity();
+vec3 povAmbientColor(float opacity);
+#endif
+
 void main()
 {
 #ifdef POV_VERTEX_W
@@ -30,4 +43,7 @@ void main()
     // "v * M" is transpose(M) · v. Exact even when the view matrix is not orthonormal.
     povWorldNormal = (vec4(gl_NormalMatrix * gl_Normal, 0.0) * osg_ViewMatrix).xyz;
     gl_Position = gl_ProjectionMatrix * eyePosition;
+#if POV_LIGHT_COUNT == 0
+    povFlatColor = povEncodeOutput(povAmbientColor(povOpacity()));
+#endif
 }

@@ -49,8 +49,11 @@ osgpov_test(osgPov_material_tests
     LIBS osgPovMaterial)
 
 osgpov_test(osgPov_compare_tests
-    SOURCES compare/ImageMetricsTest.cpp compare/PovviewOptionsTest.cpp
+    SOURCES compare/FlipTest.cpp compare/ImageMetricsTest.cpp compare/PovviewOptionsTest.cpp
     LIBS osgPov_compare osgPov_povviewOptions)
+osgpov_test(osgPov_bench_tests
+    SOURCES compare/ManifestTest.cpp
+    LIBS osgPov_bench)
 
 osgpov_test(osgPov_plugin_tests
     SOURCES plugin/ReaderWriterTest.cpp
@@ -69,6 +72,11 @@ target_compile_definitions(osgPov_image_tests PRIVATE
 add_test(NAME povview.commandLine
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/povview_test.sh $<TARGET_FILE:povview>
             ${CMAKE_CURRENT_SOURCE_DIR}/image/scenes ${CMAKE_CURRENT_BINARY_DIR}/povview)
+
+# povbench over a manifest with one scene of each status, a knob and a small --table3.
+add_test(NAME povbench.reportsEveryStatus
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/povbench_test.sh $<TARGET_FILE:povbench>
+            ${CMAKE_CURRENT_SOURCE_DIR}/image/scenes ${CMAKE_CURRENT_BINARY_DIR}/povbench)
 
 # The stock tools with our plugin.
 add_test(NAME osgconv.writesGraph

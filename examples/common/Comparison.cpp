@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Comparison.h"
 
+#include "Flip.h"
 #include "ImageFiles.h"
 #include "Process.h"
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace osgPov::compare
 {
@@ -32,6 +34,55 @@ std::string tailOf(const std::string& path, std::size_t maxChars)
     all << in.rdbuf();
     const std::string text = all.str();
     return text.size() <= maxChars ? text : text.substr(text.size() - maxChars);
+}
+
+/// The first "file:line:column: error: message" line of a povview log, "" when none.
+std::string firstErrorLine(const std::string& path)
+{
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.find(": error: ") != std::string::npos)
+        {
+            return line;
+        }
+    }
+    return {};
+}
+
+/// POV-Ray's message on a scene it stopped on, "" when none. Its log wraps lines at 80
+/// columns, so the lines from "File '...'" to the one saying "Error" are joined again.
+std::string povrayErrorLine(const std::string& path)
+{
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+    {
+        lines.push_back(line);
+    }
+    for (std::size_t i = 0; i < lines.size(); ++i)
+    {
+        if (lines[i].find("Error") == std::string::npos)
+        {
+            continue;
+        }
+        std::size_t first = i;
+        for (std::size_t back = 1; back <= 3 && back <= i; ++back)
+        {
+            if (lines[i - back].rfind("File '", 0) == 0)
+            {
+                first = i - back;
+            }
+        }
+        std::string joined;
+        for (std::size_t k = first; k <= i; ++k)
+        {
+            joined += lines[k];
+        }
+        return joined;
+    }
+    return {};
 }
 
 ProcessResult runPovray(const ComparisonRequest& r, const std::string& image)
@@ -58,7 +109,7 @@ ProcessResult runPovray(const ComparisonRequest& r, const std::string& image)
     }
     const std::string log = r.outDir + "/povray.log";
     std::remove(log.c_str());
-    return runProcess(argv, log);
+    return runProcess(argv, log, r.timeoutSeconds);
 }
 
 ProcessResult runPovview(const ComparisonRequest& r, const std::string& image,
@@ -84,7 +135,7 @@ ProcessResult runPovview(const ComparisonRequest& r, const std::string& image,
     argv.insert(argv.end(), r.povviewArgs.begin(), r.povviewArgs.end());
     const std::string log = r.outDir + "/povview.log";
     std::remove(log.c_str());
-    return runProcess(argv, log);
+    return runProcess(argv, log, r.timeoutSeconds);
 }
 
 } // namespace
@@ -98,20 +149,47 @@ ComparisonReport runComparison(const ComparisonRequest& r)
     const std::string osgImage = r.outDir + "/osg.png";
     const std::string statsPath = r.outDir + "/osg-stats.json";
 
-    const ProcessResult pov = runPovray(r, povImage);
-    if (!pov.started || pov.exitCode != 0)
+    if (!r.povrayImage.empty())
     {
-        report.error = pov.started ? "povray failed:\n" + tailOf(r.outDir + "/povray.log", 2000)
-                                   : "cannot run '" + r.povrayExecutable + "'";
-        return report;
+        std::filesystem::copy_file(r.povrayImage, povImage,
+                                   std::filesystem::copy_options::overwrite_existing, ec);
+        if (ec)
+        {
+            report.failedStep = FailedStep::Povray;
+            report.error = "cannot copy " + r.povrayImage + ": " + ec.message();
+            return report;
+        }
+        report.povrayMs = r.povrayImageMs;
     }
-    report.povrayMs = pov.wallMs;
+    else
+    {
+        const ProcessResult pov = runPovray(r, povImage);
+        if (!pov.started || pov.exitCode != 0)
+        {
+            report.failedStep = FailedStep::Povray;
+            report.timedOut = pov.timedOut;
+            report.diagnostic = povrayErrorLine(r.outDir + "/povray.log");
+            report.error = !pov.started ? "cannot run '" + r.povrayExecutable + "'"
+                           : pov.timedOut
+                               ? "povray ran past " + numberText(r.timeoutSeconds) + " s"
+                               : "povray failed:\n" + tailOf(r.outDir + "/povray.log", 2000);
+            return report;
+        }
+        report.povrayMs = pov.wallMs;
+    }
 
     const ProcessResult osg = runPovview(r, osgImage, statsPath);
     if (!osg.started || osg.exitCode != 0)
     {
-        report.error = osg.started ? "povview failed:\n" + tailOf(r.outDir + "/povview.log", 2000)
-                                   : "cannot run povview";
+        report.failedStep = FailedStep::Povview;
+        report.timedOut = osg.timedOut;
+        const std::string log = r.outDir + "/povview.log";
+        report.diagnostic = firstErrorLine(log);
+        report.error = !osg.started   ? "cannot run povview"
+                       : osg.timedOut ? "povview ran past " + numberText(r.timeoutSeconds) + " s"
+                       : osg.signal != 0
+                           ? "povview crashed (signal " + std::to_string(osg.signal) + ")"
+                           : "povview failed:\n" + tailOf(log, 2000);
         return report;
     }
     report.osgProcessMs = osg.wallMs;
@@ -124,6 +202,7 @@ ComparisonReport runComparison(const ComparisonRequest& r)
     }
     catch (const std::exception& e)
     {
+        report.failedStep = FailedStep::Compare;
         report.error = std::string("cannot read povview's stats: ") + e.what();
         return report;
     }
@@ -132,6 +211,7 @@ ComparisonReport runComparison(const ComparisonRequest& r)
     const std::optional<RgbImage> b = readRgbImage(osgImage);
     if (!a || !b)
     {
+        report.failedStep = FailedStep::Compare;
         report.error = "cannot read " + (a ? osgImage : povImage);
         return report;
     }
@@ -140,9 +220,14 @@ ComparisonReport runComparison(const ComparisonRequest& r)
         report.metrics = compareImages(*a, *b);
         report.coverageDifference = coverageDifference(*a, *b);
         writeRgbImage(differenceImage(*a, *b, r.diffGain), r.outDir + "/diff.png");
+        const FlipResult flip = computeFlip(*a, *b);
+        report.flipMean = flip.mean;
+        report.flipMax = flip.max;
+        writeRgbImage(flipHeatMap(flip), r.outDir + "/flip.png");
     }
     catch (const std::exception& e)
     {
+        report.failedStep = FailedStep::Compare;
         report.error = e.what();
         return report;
     }
@@ -164,6 +249,8 @@ nlohmann::json reportJson(const ComparisonRequest& r, const ComparisonReport& re
         {"mean_abs_error", m.meanAbsError},
         {"max_abs_error", m.maxAbsError},
         {"share_over_8", m.shareOver8},
+        {"flip_mean", report.flipMean},
+        {"flip_max", report.flipMax},
         {"coverage_difference", report.coverageDifference},
         {"error_units", "8-bit levels (0-255), RGB"},
         {"povray_ms", report.povrayMs},
@@ -182,12 +269,12 @@ std::string summaryLine(const ComparisonRequest& r, const ComparisonReport& repo
     const ImageMetrics& m = report.metrics;
     char line[512];
     std::snprintf(line, sizeof(line),
-                  "%s %dx%d: PSNR %.2f dB, RMSE %.2f, MAE %.2f, max %d, >8/255 %.2f%% | "
+                  "%s %dx%d: PSNR %.2f dB, FLIP %.4f, RMSE %.2f, MAE %.2f, max %d, >8/255 %.2f%% | "
                   "POV-Ray %.0f ms | osgPov process %.0f ms, first frame %.0f ms, frame %.2f ms | "
                   "speed-up %.1fx cold, %.0fx per frame | coverage differs on %.4f%%",
                   std::filesystem::path(r.scene).filename().c_str(), r.width, r.height, m.psnr,
-                  m.rmse, m.meanAbsError, m.maxAbsError, 100.0 * m.shareOver8, report.povrayMs,
-                  report.osgProcessMs, report.osgFirstFrameMs, report.osgFrameMs,
+                  report.flipMean, m.rmse, m.meanAbsError, m.maxAbsError, 100.0 * m.shareOver8,
+                  report.povrayMs, report.osgProcessMs, report.osgFirstFrameMs, report.osgFrameMs,
                   report.osgProcessMs > 0 ? report.povrayMs / report.osgProcessMs : 0.0,
                   report.osgFrameMs > 0 ? report.povrayMs / report.osgFrameMs : 0.0,
                   100.0 * report.coverageDifference);

@@ -9,8 +9,6 @@
 namespace osgPov::compare
 {
 
-namespace
-{
 void requireSameSize(const RgbImage& a, const RgbImage& b)
 {
     const std::size_t expected = static_cast<std::size_t>(a.width) * a.height * 3;
@@ -22,7 +20,6 @@ void requireSameSize(const RgbImage& a, const RgbImage& b)
                                     "x" + std::to_string(b.height));
     }
 }
-} // namespace
 
 ImageMetrics compareImages(const RgbImage& a, const RgbImage& b)
 {

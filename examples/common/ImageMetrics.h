@@ -36,6 +36,9 @@ struct ImageMetrics
     static constexpr double maxPsnr = 100.0;
 };
 
+/// Throws std::invalid_argument unless both images have the same size and full pixel arrays.
+void requireSameSize(const RgbImage& a, const RgbImage& b);
+
 /// Compares every channel of every pixel. Sizes must match (throws std::invalid_argument).
 ImageMetrics compareImages(const RgbImage& a, const RgbImage& b);
 

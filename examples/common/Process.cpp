@@ -2,12 +2,16 @@
 #include "Process.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <algorithm>
 #include <climits>
 
 extern char** environ;
@@ -15,7 +19,55 @@ extern char** environ;
 namespace osgPov::compare
 {
 
-ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath)
+namespace
+{
+
+/// Waits until `pid` ends or `timeoutSeconds` pass (0: forever); true when it ended. A pidfd
+/// wakes poll() the moment the child exits, so the wall time stays exact, with no polling loop.
+bool waitForExit(pid_t pid, double timeoutSeconds)
+{
+    if (timeoutSeconds <= 0.0)
+    {
+        return true;
+    }
+    const int fd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+    if (fd < 0)
+    {
+        return true; // no pidfd on this kernel: wait without a limit
+    }
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
+    bool ended = false;
+    for (;;)
+    {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              deadline - std::chrono::steady_clock::now())
+                              .count();
+        if (left <= 0)
+        {
+            break;
+        }
+        pollfd p{fd, POLLIN, 0};
+        const int n = poll(&p, 1, static_cast<int>(std::min<long long>(left, INT_MAX)));
+        if (n > 0)
+        {
+            ended = true;
+            break;
+        }
+        if (n < 0 && errno != EINTR)
+        {
+            ended = true; // cannot watch it: fall back to waiting
+            break;
+        }
+    }
+    close(fd);
+    return ended;
+}
+
+} // namespace
+
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath,
+                         double timeoutSeconds)
 {
     ProcessResult result;
     if (argv.empty())
@@ -36,22 +88,35 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
                                      O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
 
+    // Its own process group, so a timeout also ends whatever it started.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+
     const auto start = std::chrono::steady_clock::now();
     pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+    const int rc = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
     if (rc != 0)
     {
         return result;
     }
     result.started = true;
+    if (!waitForExit(pid, timeoutSeconds))
+    {
+        result.timedOut = true;
+        kill(-pid, SIGKILL);
+    }
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
     {
     }
     result.wallMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.exitCode = WIFEXITED(status) && !result.timedOut ? WEXITSTATUS(status) : -1;
+    result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     return result;
 }
 

@@ -11,13 +11,17 @@ namespace osgPov::compare
 struct ProcessResult
 {
     bool started = false;
-    int exitCode = -1; ///< -1 when it did not exit normally (signal)
+    int exitCode = -1;     ///< -1 when it did not exit normally (a signal, or killed on timeout)
+    int signal = 0;        ///< the signal that ended it, 0 when it exited
+    bool timedOut = false; ///< killed after the time limit
     double wallMs = 0.0;
 };
 
 /// Runs argv[0] (looked up in PATH) with its arguments, stdout and stderr appended to
-/// `logPath`, stdin from /dev/null, and waits for it.
-ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath);
+/// `logPath`, stdin from /dev/null, and waits for it. With `timeoutSeconds` > 0 the child and
+/// its process group are killed once that much wall time has passed.
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath,
+                         double timeoutSeconds = 0.0);
 
 /// The folder of the running executable (from /proc/self/exe), "" when unknown.
 std::string executableDirectory();

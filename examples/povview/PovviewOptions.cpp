@@ -55,6 +55,7 @@ const char* povviewUsage()
            "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
            "               [--shadows on|off|dynamic] [--shadow-map-size N]\n"
            "               [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
+           "               [--tessellation-tolerance PX] [--raw]\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
 }
 
@@ -137,6 +138,22 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
             }
             (mapSize ? options.shadowMapSize : options.shadowAreaSamples) =
                 static_cast<unsigned>(number);
+        }
+        else if (a == "--tessellation-tolerance")
+        {
+            if (!value(v))
+                return false;
+            double number = 0.0;
+            if (!scene::parseNumber(v, number) || !(number >= 1e-4 && number <= 100.0))
+            {
+                error = "--tessellation-tolerance expects 0.0001 to 100 (pixels)";
+                return false;
+            }
+            options.tessellationTolerance = number;
+        }
+        else if (a == "--raw")
+        {
+            options.raw = true;
         }
         else if (a == "--parse-only")
         {

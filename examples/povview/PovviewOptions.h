@@ -33,6 +33,10 @@ struct PovviewOptions
     unsigned shadowMapSize = 2048;   ///< --shadow-map-size N: the largest shadow map edge
     unsigned shadowAreaSamples = 64; ///< --shadow-area-samples N: exact area grids up to N
     bool shadowAreaFiltered = false; ///< --shadow-area-method grid|filtered
+    double tessellationTolerance = 0.01; ///< --tessellation-tolerance PX (BuildOptions)
+    /// --raw: the same triangles with one trivial program and no shadows, the raster cost that
+    /// the shading is measured against (povbench --table3).
+    bool raw = false;
     bool help = false;
 };
 

@@ -5,6 +5,7 @@
 #include "HeadlessContext.h"
 #include "OffscreenRenderer.h"
 #include "PovviewOptions.h"
+#include "RawRaster.h"
 #include "ProcessClock.h"
 #include "builder/SceneBuilder.h"
 #include "sdl/Parse.h"
@@ -27,7 +28,8 @@ namespace
 
 using namespace osgPov;
 
-/// Prints every diagnostic to stderr as it arrives.
+/// Prints every diagnostic to stderr as it arrives, and counts the warnings and the features
+/// the builder could not draw (its "not rendered yet: X" warnings) for --stats.
 class StderrSink : public scene::DiagnosticSink
 {
 public:
@@ -35,7 +37,19 @@ public:
     void report(const scene::Diagnostic& d) override
     {
         std::cerr << scene::formatDiagnostic(_sources, d) << '\n';
+        if (d.severity == scene::Severity::Warning)
+        {
+            ++warnings;
+            const std::string prefix = "not rendered yet: ";
+            if (d.message.rfind(prefix, 0) == 0)
+            {
+                ++notRendered[d.message.substr(prefix.size())];
+            }
+        }
     }
+
+    int warnings = 0;
+    std::map<std::string, int> notRendered;
 
 private:
     const scene::SourceManager& _sources;
@@ -116,7 +130,8 @@ int run(const povview::PovviewOptions& options)
     buildOptions.imageWidth = options.width;
     buildOptions.imageHeight = options.height;
     buildOptions.csgSeconds = options.csgSeconds;
-    buildOptions.shadows = options.shadows;
+    buildOptions.shadows = options.shadows && !options.raw;
+    buildOptions.tessellationTolerancePixels = options.tessellationTolerance;
     buildOptions.shadowsEveryFrame = options.shadowsEveryFrame;
     buildOptions.shadowMapSize = options.shadowMapSize;
     buildOptions.maxAreaSamples = options.shadowAreaSamples;
@@ -124,6 +139,10 @@ int run(const povview::PovviewOptions& options)
     builder::SceneBuilder builder(buildOptions, sink);
     builder::BuildResult built = builder.build(*scene);
     const double buildMs = millisecondsSince(buildStart);
+    if (options.raw)
+    {
+        povview::useRawRasterProgram(*built.root);
+    }
 
     headless::RenderRequest request;
     request.scene = built.root;
@@ -163,6 +182,9 @@ int run(const povview::PovviewOptions& options)
             {"triangles", built.triangles},
             {"lights", built.lights},
             {"programs", osgPovMaterial::countProgramVariants(*built.root)},
+            {"raw", options.raw},
+            {"warnings", sink.warnings},
+            {"not_rendered", sink.notRendered},
         };
         std::ofstream file(options.statsPath);
         file << stats.dump(2) << '\n';

@@ -99,6 +99,15 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
             }
             out.build.csgSeconds = number;
         }
+        else if (key == optionKeys::tessellationTolerance)
+        {
+            if (!scene::parseNumber(value, number) || !(number >= 1e-4 && number <= 100.0))
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (0.0001 to 100 expected)");
+                continue;
+            }
+            out.build.tessellationTolerancePixels = number;
+        }
         else if (key == optionKeys::shadows)
         {
             if (oneOf("on", "off"))

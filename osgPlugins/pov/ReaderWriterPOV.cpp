@@ -65,6 +65,9 @@ public:
         supportsOption("image_height=<n>", "Value of image_height (default 240)");
         supportsOption("sphere_segments=<n>",
                        "Sphere tessellation around the equator (default 96)");
+        supportsOption("tessellation_tolerance=<px>",
+                       "How far a curved silhouette may lie off the true curve, in pixels "
+                       "(default 0.01)");
         supportsOption("csg_seconds=<s>",
                        "Time limit of the CSG booleans of one scene (default 30)");
         supportsOption("shadows=<on|off>", "Shadow maps for every light that casts shadows "

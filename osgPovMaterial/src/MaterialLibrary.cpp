@@ -20,6 +20,9 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     program->setName("osgPovMaterial surface");
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_surface_vert));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_surface_frag));
+    // What both stages share, compiled once for each.
+    program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_common_glsl));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
     return program;
 }
@@ -124,6 +127,14 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
         {
             ss->setDefine("POV_GAMMA_NEUTRAL");
         }
+        else if (shading.workingGamma == 1.0f)
+        {
+            ss->setDefine("POV_WORKING_GAMMA_ONE"); // no pow per pixel
+        }
+    }
+    if (shading.farGeometry)
+    {
+        ss->setDefine("POV_FAR_CUT");
     }
     if (shading.legacyTransparency)
     {
@@ -138,6 +149,7 @@ osg::StateSet* MaterialLibrary::vertexWStateSet()
     {
         _vertexW = new osg::StateSet;
         _vertexW->setDefine("POV_VERTEX_W");
+        _vertexW->setDefine("POV_FAR_CUT"); // planes reach POV-Ray's maximum ray length
     }
     return _vertexW.get();
 }

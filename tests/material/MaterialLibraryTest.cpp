@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+#include <set>
+#include <string>
+
 using namespace osgPovMaterial;
 
 namespace
@@ -21,24 +25,52 @@ osg::ref_ptr<osg::Geometry> drawable(osg::StateSet* ss)
 }
 } // namespace
 
+// OSG passes a StateSet define to a shader only when that shader object lists it in its own
+// `#pragma import_defines`: a define tested but not listed is silently never set.
 TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
 {
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
-    ASSERT_EQ(program->getNumShaders(), 2u);
-    std::string source;
+    ASSERT_EQ(program->getNumShaders(), 4u); // surface vertex and fragment, common in each stage
+    const std::regex tested(R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POV_[A-Z0-9_]+))");
+    const std::regex localDefine(R"(#\s*define\s+(POV_[A-Z0-9_]+))");
+    std::set<std::string> everyImport;
     for (unsigned i = 0; i < program->getNumShaders(); ++i)
     {
-        source += program->getShader(i)->getShaderSource();
+        const std::string source = program->getShader(i)->getShaderSource();
+        const std::size_t pragma = source.find("#pragma import_defines(");
+        ASSERT_NE(pragma, std::string::npos) << "shader " << i;
+        const std::string imports = source.substr(pragma, source.find(')', pragma) - pragma);
+        std::set<std::string> local;
+        for (std::sregex_iterator it(source.begin(), source.end(), localDefine), e; it != e; ++it)
+        {
+            local.insert((*it)[1]);
+        }
+        int checked = 0;
+        for (std::sregex_iterator it(source.begin(), source.end(), tested), e; it != e; ++it)
+        {
+            const std::string name = (*it)[1];
+            const bool listed =
+                std::regex_search(imports, std::regex("[(, ]" + name + "[,)]|[(, ]" + name + "$"));
+            // A name only defined inside the shader (a default such as POV_SHADOW_STACK) is
+            // not the StateSet's to set.
+            EXPECT_TRUE(listed || local.count(name) != 0)
+                << name << " is tested in shader " << i << " but not in its import_defines";
+            everyImport.insert(name);
+            ++checked;
+        }
+        EXPECT_GT(checked, 0) << "shader " << i;
     }
+    // The defines the library and the builder set are among those the shaders test.
     for (const char* define :
-         {"POV_LIGHT_COUNT", "POV_GAMMA", "POV_PHONG", "POV_SPECULAR", "POV_METALLIC",
-          "POV_BRILLIANCE", "POV_DOUBLE_ILLUMINATE", "POV_BACK_DIFFUSE", "POV_DIFFUSE",
-          "POV_LIGHT_FADE", "POV_LIGHT_PARALLEL", "POV_LEGACY_TRANSPARENCY"})
+         {"POV_LIGHT_COUNT", "POV_GAMMA", "POV_GAMMA_NEUTRAL", "POV_WORKING_GAMMA_ONE", "POV_PHONG",
+          "POV_SPECULAR", "POV_METALLIC", "POV_BRILLIANCE", "POV_DOUBLE_ILLUMINATE",
+          "POV_BACK_DIFFUSE", "POV_DIFFUSE", "POV_LIGHT_FADE", "POV_LIGHT_PARALLEL",
+          "POV_LIGHT_SPOT", "POV_LIGHT_CYLINDER", "POV_LEGACY_TRANSPARENCY", "POV_FAR_CUT",
+          "POV_VERTEX_W", "POV_SHADOWS"})
     {
-        EXPECT_NE(source.find(define), std::string::npos) << define;
+        EXPECT_EQ(everyImport.count(define), 1u) << define;
     }
-    EXPECT_NE(source.find("#pragma import_defines"), std::string::npos);
 }
 
 TEST(MaterialLibrary, SceneStateSetHoldsLightsAsUniformArrays)

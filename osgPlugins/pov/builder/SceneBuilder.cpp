@@ -44,6 +44,32 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 {
 }
 
+namespace
+{
+
+/// Whether some object other than a plane has a point farther than POV-Ray's maximum ray
+/// length (10^7) from the camera; planes test it in their own program variant.
+bool reachesMaxRayLength(const scene::Scene& scene, const glm::dvec3& eye)
+{
+    constexpr double maxRayLength = 1e7;
+    for (const scene::Object& object : scene.objects)
+    {
+        if (std::holds_alternative<scene::Plane>(object.shape))
+        {
+            continue;
+        }
+        const scene::Bounds b = scene::worldBounds(object);
+        const glm::dvec3 far = glm::max(glm::abs(b.min - eye), glm::abs(b.max - eye));
+        if (!(glm::length(far) < maxRayLength))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
 BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
@@ -63,6 +89,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     shading.workingGamma = static_cast<float>(encoding.powerBeforeSrgb());
     shading.workingIsSrgb = encoding.workingIsSrgb;
     shading.legacyTransparency = encoding.legacyTransparency;
+    shading.farGeometry = reachesMaxRayLength(scene, _rays.location);
 
     result.root = new osg::ClearNode;
     result.root->setName("povScene");
@@ -407,7 +434,7 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
         pixelsPerUnit *= directionLength / depth;
     }
     // A chord of a circle of r pixels cut into n lies r·(1 − cos(π/n)) inside it.
-    constexpr double tolerancePixels = 0.01;
+    const double tolerancePixels = _options.tessellationTolerancePixels;
     const double r = radius * pixelsPerUnit;
     constexpr int fewest = 16;
     int n = fewest;

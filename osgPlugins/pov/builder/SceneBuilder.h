@@ -37,6 +37,9 @@ struct BuildOptions
     /// Larger ones: one map, filtered (true), or a coarser grid of maps (false).
     bool filteredLargeAreas = false;
     Tessellation tessellation;
+    /// With screen-sized tessellation: how far, in pixels at the render size, a tessellated
+    /// silhouette may lie inside the true curve (the quality knob; fewer triangles when larger).
+    double tessellationTolerancePixels = 0.01;
     /// The viewport POV-Ray's camera is matched to (only its shape matters, see CameraMatrices).
     int imageWidth = 320;
     int imageHeight = 240;

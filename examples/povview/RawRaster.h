@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <osg/Node>
+
+namespace osgPov::povview
+{
+
+/// Overrides every program below `root` with one that only transforms vertices and writes a
+/// constant colour: the same triangles, depth test and fill, without POV-Ray's shading. Its
+/// frame time is the raster cost the shaded frame is measured against (the paper's Table 3).
+void useRawRasterProgram(osg::Node& root);
+
+} // namespace osgPov::povview
