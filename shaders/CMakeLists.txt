@@ -3,6 +3,7 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_common.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
     PARENT_SCOPE)
 set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag

@@ -8,26 +8,24 @@
 
 uniform vec3 povAmbientLight;
 uniform float povWorkingGamma;
-uniform vec3 povPigment;
-uniform vec2 povFilterTransmit;
 uniform vec3 povAmbient;
 uniform vec3 povEmission;
 
-// How much of the surface's own colour filter and transmit leave (pov-model.md §1.2).
-float povOpacity()
+// How much of the surface's own colour the pigment's filter and transmit (ft) leave
+// (pov-model.md §1.2).
+float povOpacity(vec3 pigment, vec2 ft)
 {
 #ifdef POV_LEGACY_TRANSPARENCY
-    return 1.0 - (povFilterTransmit.x * max(povPigment.r, max(povPigment.g, povPigment.b)) +
-                  povFilterTransmit.y);
+    return 1.0 - (ft.x * max(pigment.r, max(pigment.g, pigment.b)) + ft.y);
 #else
-    return 1.0 - povFilterTransmit.x - povFilterTransmit.y;
+    return 1.0 - ft.x - ft.y;
 #endif
 }
 
 // Ambient and emission: the colour of a surface that no light reaches.
-vec3 povAmbientColor(float opacity)
+vec3 povAmbientColor(vec3 pigment, float opacity)
 {
-    return povPigment * (povAmbient * povAmbientLight + povEmission) * opacity;
+    return pigment * (povAmbient * povAmbientLight + povEmission) * opacity;
 }
 
 // sRGB's curve 1.055·x^(1/2.4) − 0.055 from three square roots instead of a pow (exp2 and log2,

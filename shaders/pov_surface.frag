@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -14,6 +14,9 @@ uniform mat4 osg_ViewMatrixInverse;
 
 // Material: pigment and finish, stored as POV-Ray stores them after parsing.
 uniform vec3 povPigment;
+uniform vec2 povFilterTransmit;
+// This pixel's pigment: the solid one, or the pattern's colour here (set first in main).
+vec3 povSurfacePigment;
 uniform float povDiffuse;
 uniform float povBackDiffuse;
 uniform float povBrilliance;
@@ -117,7 +120,7 @@ vec3 povHighlightColor(vec3 lightColor, float cosAngle)
     float x = acos(clamp(cosAngle, -1.0, 1.0)) / 1.5707963267948966;
     float d = x - 1.12;
     float f = clamp(0.014567225 / (d * d) - 0.011612903, 0.0, 1.0);
-    return lightColor * (vec3(1.0) + povMetallic * (1.0 - f) * (povPigment - vec3(1.0)));
+    return lightColor * (vec3(1.0) + povMetallic * (1.0 - f) * (povSurfacePigment - vec3(1.0)));
 #else
     return lightColor;
 #endif
@@ -187,7 +190,7 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
     c = pow(max(c, 1e-30), povBrilliance);
 #endif
     if (k > 0.0)
-        result += (c * k * att) * povPigment * lightColor;
+        result += (c * k * att) * povSurfacePigment * lightColor;
 #endif
 
     if (!backside && povLightParams[i].y > 0.5)
@@ -215,11 +218,13 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
 #endif
 
 vec3 povEncodeOutput(vec3 c);
-float povOpacity();
-vec3 povAmbientColor(float opacity);
-
-#if POV_LIGHT_COUNT == 0
-// Without lights the colour is the same all over a surface: the vertex stage computed it.
+float povOpacity(vec3 pigment, vec2 ft);
+vec3 povAmbientColor(vec3 pigment, float opacity);
+#ifdef POV_PATTERN
+void povPatternPigment(out vec3 rgb, out vec2 ft);
+#elif POV_LIGHT_COUNT == 0
+// Without lights a solid pigment is the same all over a surface: the vertex stage computed it.
+#define POV_FLAT_COLOR
 varying vec3 povFlatColor;
 #endif
 
@@ -233,19 +238,26 @@ void main()
     if (!(dot(farPoint - osg_ViewMatrixInverse[3].xyz, povRayDirection()) <= 1e7))
         discard;
 #endif
-#if POV_LIGHT_COUNT == 0
+#ifdef POV_FLAT_COLOR
     gl_FragColor = vec4(povFlatColor, 1.0);
 #else
+    vec2 ft = povFilterTransmit;
+#ifdef POV_PATTERN
+    povPatternPigment(povSurfacePigment, ft);
+#else
+    povSurfacePigment = povPigment;
+#endif
+    float att = povOpacity(povSurfacePigment, ft);
+    vec3 color = povAmbientColor(povSurfacePigment, att);
+#if POV_LIGHT_COUNT > 0
     vec3 D = povRayDirection();
     vec3 P = povWorldPosition.xyz / povWorldPosition.w;
     vec3 N = normalize(povWorldNormal);
     if (dot(N, D) > 0.0)
         N = -N; // POV-Ray shades the side that faces the ray
-
-    float att = povOpacity();
-    vec3 color = povAmbientColor(att);
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)
         color += povShadeLight(i, P, N, D, att);
+#endif
     gl_FragColor = vec4(povEncodeOutput(color), 1.0);
 #endif
 }

@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT)
+#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -21,13 +21,20 @@ attribute float povVertexW;
 varying vec4 povWorldPosition;
 varying vec3 povWorldNormal;
 
-#if POV_LIGHT_COUNT == 0
-// Without lights a surface has one colour (ambient and emission): computed and encoded here,
-// once per vertex, instead of once per pixel (pov_common.glsl).
+#ifdef POV_PATTERN
+// The pigment's pattern space, from the geometry's own coordinates (pov_pattern.frag).
+uniform mat4 povPatternMatrix;
+varying vec4 povPatternPosition;
+#elif POV_LIGHT_COUNT == 0
+// Without lights a solid pigment gives a surface one colour (ambient and emission): computed
+// and encoded here, once per vertex, instead of once per pixel (pov_common.glsl).
+#define POV_FLAT_COLOR
+uniform vec3 povPigment;
+uniform vec2 povFilterTransmit;
 varying vec3 povFlatColor;
 vec3 povEncodeOutput(vec3 c);
-float povOpacity();
-vec3 povAmbientColor(float opacity);
+float povOpacity(vec3 pigment, vec2 ft);
+vec3 povAmbientColor(vec3 pigment, float opacity);
 #endif
 
 void main()
@@ -43,7 +50,11 @@ void main()
     // "v * M" is transpose(M) · v. Exact even when the view matrix is not orthonormal.
     povWorldNormal = (vec4(gl_NormalMatrix * gl_Normal, 0.0) * osg_ViewMatrix).xyz;
     gl_Position = gl_ProjectionMatrix * eyePosition;
-#if POV_LIGHT_COUNT == 0
-    povFlatColor = povEncodeOutput(povAmbientColor(povOpacity()));
+#ifdef POV_PATTERN
+    povPatternPosition = povPatternMatrix * vertex;
+#endif
+#ifdef POV_FLAT_COLOR
+    povFlatColor =
+        povEncodeOutput(povAmbientColor(povPigment, povOpacity(povPigment, povFilterTransmit)));
 #endif
 }

@@ -63,7 +63,11 @@ std::string povrayErrorLine(const std::string& path)
     }
     for (std::size_t i = 0; i < lines.size(); ++i)
     {
-        if (lines[i].find("Error") == std::string::npos)
+        // "Possible Parse Error" is POV-Ray's word for a warning.
+        const bool error =
+            lines[i].find("Error") != std::string::npos || lines[i].rfind("Fatal error", 0) == 0;
+        if (!error || lines[i].find("Possible") != std::string::npos ||
+            (i > 0 && lines[i - 1].find("Possible") != std::string::npos))
         {
             continue;
         }

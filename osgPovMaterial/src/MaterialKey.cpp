@@ -36,12 +36,13 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= DoubleIlluminate;
     }
+    bits |= static_cast<std::uint32_t>(p.pattern.kind) << patternShift;
     return MaterialKey(bits);
 }
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0 ? *this : MaterialKey(0);
+    return lightCount > 0 ? *this : MaterialKey(_bits & patternMask);
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -56,6 +57,18 @@ std::vector<std::string> MaterialKey::defines() const
         {
             out.emplace_back(names[i]);
         }
+    }
+    // In PatternParams::Kind's order, after None.
+    static const char* const patterns[] = {"POV_PATTERN_CHECKER",   "POV_PATTERN_HEXAGON",
+                                           "POV_PATTERN_BRICK",     "POV_PATTERN_GRADIENT",
+                                           "POV_PATTERN_RADIAL",    "POV_PATTERN_ONION",
+                                           "POV_PATTERN_SPHERICAL", "POV_PATTERN_CYLINDRICAL",
+                                           "POV_PATTERN_BOXED",     "POV_PATTERN_PLANAR"};
+    const unsigned kind = pattern();
+    if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]))
+    {
+        out.emplace_back("POV_PATTERN");
+        out.emplace_back(patterns[kind - 1]);
     }
     return out;
 }

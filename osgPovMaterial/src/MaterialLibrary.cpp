@@ -6,6 +6,7 @@
 #include <osg/Shader>
 #include <osg/Uniform>
 
+#include <algorithm>
 #include <string>
 
 namespace osgPovMaterial
@@ -23,6 +24,7 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     // What both stages share, compiled once for each.
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_common_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
     return program;
 }
@@ -68,6 +70,32 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
     ss.addUniform(direction);
     ss.addUniform(params);
     ss.addUniform(cone);
+}
+
+void addPatternUniforms(osg::StateSet& ss, const PatternParams& p)
+{
+    ss.addUniform(new osg::Uniform("povPatternMatrix", p.toPattern));
+    ss.addUniform(
+        new osg::Uniform("povPatternWave", osg::Vec4(p.frequency, p.phase,
+                                                     static_cast<float>(p.wave), p.waveExponent)));
+    ss.addUniform(new osg::Uniform("povPatternShape", osg::Vec4(p.vector, p.mortar)));
+    const unsigned n =
+        std::min<unsigned>(static_cast<unsigned>(p.colors.size()), PatternParams::maxEntries);
+    ss.addUniform(new osg::Uniform("povMapCount", static_cast<float>(n)));
+    osg::ref_ptr<osg::Uniform> colors =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povMapColor", PatternParams::maxEntries);
+    osg::ref_ptr<osg::Uniform> valueTransmit = new osg::Uniform(
+        osg::Uniform::FLOAT_VEC2, "povMapValueTransmit", PatternParams::maxEntries);
+    for (unsigned i = 0; i < PatternParams::maxEntries; ++i)
+    {
+        // Slots past the last entry repeat it, so no index can read an unset colour.
+        const unsigned k = std::min(i, n - 1);
+        colors->setElement(i, p.colors[k]);
+        valueTransmit->setElement(
+            i, osg::Vec2(k < p.values.size() ? p.values[k] : 0.0f, p.transmits[k]));
+    }
+    ss.addUniform(colors.get());
+    ss.addUniform(valueTransmit.get());
 }
 
 bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))
@@ -183,6 +211,10 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     slot->addUniform(new osg::Uniform("povSpecular", p.specular));
     slot->addUniform(new osg::Uniform("povSpecularExponent", p.specularExponent));
     slot->addUniform(new osg::Uniform("povMetallic", p.metallic));
+    if (p.pattern.kind != PatternParams::Kind::None)
+    {
+        addPatternUniforms(*slot, p.pattern);
+    }
     return slot.get();
 }
 

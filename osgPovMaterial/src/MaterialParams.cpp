@@ -12,9 +12,24 @@ auto tie(const MaterialParams& p)
 {
     return std::tie(p.pigment, p.filter, p.transmit, p.ambient, p.emission, p.diffuse,
                     p.backDiffuse, p.brilliance, p.phong, p.phongSize, p.specular,
-                    p.specularExponent, p.metallic, p.doubleIlluminate);
+                    p.specularExponent, p.metallic, p.doubleIlluminate, p.pattern);
+}
+
+auto tie(const PatternParams& p)
+{
+    return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
+                    p.colors, p.transmits, p.values);
 }
 } // namespace
+
+bool PatternParams::operator<(const PatternParams& o) const
+{
+    if (tie(*this) != tie(o))
+    {
+        return tie(*this) < tie(o);
+    }
+    return toPattern.compare(o.toPattern) < 0;
+}
 
 bool MaterialParams::operator<(const MaterialParams& o) const
 {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 using osgPovMaterial::MaterialKey;
 using osgPovMaterial::MaterialParams;
 
@@ -57,4 +61,35 @@ TEST(MaterialParams, OrderingSeesEveryField)
     b.specularExponent = 21.0f;
     EXPECT_FALSE(a == b);
     EXPECT_TRUE(a < b || b < a);
+}
+
+TEST(MaterialKey, PatternSelectsItsOwnDefinesAndSurvivesNoLights)
+{
+    MaterialParams p;
+    p.pattern.kind = osgPovMaterial::PatternParams::Kind::Gradient;
+    const MaterialKey key = MaterialKey::fromParams(p);
+    const std::vector<std::string> defines = key.defines();
+    EXPECT_NE(std::find(defines.begin(), defines.end(), "POV_PATTERN"), defines.end());
+    EXPECT_NE(std::find(defines.begin(), defines.end(), "POV_PATTERN_GRADIENT"), defines.end());
+    EXPECT_EQ(std::count_if(defines.begin(), defines.end(),
+                            [](const std::string& d) { return d.rfind("POV_PATTERN_", 0) == 0; }),
+              1);
+    // Without lights the pigment still counts: only the light terms go.
+    EXPECT_EQ(key.forLightCount(0).pattern(),
+              static_cast<unsigned>(osgPovMaterial::PatternParams::Kind::Gradient));
+    EXPECT_EQ(key.forLightCount(0).defines(),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_GRADIENT"}));
+}
+
+TEST(MaterialParams, PatternsDifferByMatrixAndEntries)
+{
+    MaterialParams a;
+    a.pattern.kind = osgPovMaterial::PatternParams::Kind::Checker;
+    MaterialParams b = a;
+    EXPECT_EQ(a, b);
+    b.pattern.toPattern.makeScale(2.0f, 2.0f, 2.0f);
+    EXPECT_FALSE(a == b);
+    MaterialParams c = a;
+    c.pattern.colors.emplace_back(1.0f, 0.0f, 0.0f, 0.0f);
+    EXPECT_FALSE(a == c);
 }

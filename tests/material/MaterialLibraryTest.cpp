@@ -31,7 +31,7 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
 {
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
-    ASSERT_EQ(program->getNumShaders(), 4u); // surface vertex and fragment, common in each stage
+    ASSERT_EQ(program->getNumShaders(), 5u); // surface, common in each stage, patterns
     const std::regex tested(R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POV_[A-Z0-9_]+))");
     const std::regex localDefine(R"(#\s*define\s+(POV_[A-Z0-9_]+))");
     std::set<std::string> everyImport;
@@ -62,12 +62,36 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
         EXPECT_GT(checked, 0) << "shader " << i;
     }
     // The defines the library and the builder set are among those the shaders test.
-    for (const char* define :
-         {"POV_LIGHT_COUNT", "POV_GAMMA", "POV_GAMMA_NEUTRAL", "POV_WORKING_GAMMA_ONE", "POV_PHONG",
-          "POV_SPECULAR", "POV_METALLIC", "POV_BRILLIANCE", "POV_DOUBLE_ILLUMINATE",
-          "POV_BACK_DIFFUSE", "POV_DIFFUSE", "POV_LIGHT_FADE", "POV_LIGHT_PARALLEL",
-          "POV_LIGHT_SPOT", "POV_LIGHT_CYLINDER", "POV_LEGACY_TRANSPARENCY", "POV_FAR_CUT",
-          "POV_VERTEX_W", "POV_SHADOWS"})
+    for (const char* define : {"POV_LIGHT_COUNT",
+                               "POV_GAMMA",
+                               "POV_GAMMA_NEUTRAL",
+                               "POV_WORKING_GAMMA_ONE",
+                               "POV_PHONG",
+                               "POV_SPECULAR",
+                               "POV_METALLIC",
+                               "POV_BRILLIANCE",
+                               "POV_DOUBLE_ILLUMINATE",
+                               "POV_BACK_DIFFUSE",
+                               "POV_DIFFUSE",
+                               "POV_LIGHT_FADE",
+                               "POV_LIGHT_PARALLEL",
+                               "POV_LIGHT_SPOT",
+                               "POV_LIGHT_CYLINDER",
+                               "POV_LEGACY_TRANSPARENCY",
+                               "POV_FAR_CUT",
+                               "POV_VERTEX_W",
+                               "POV_SHADOWS",
+                               "POV_PATTERN",
+                               "POV_PATTERN_CHECKER",
+                               "POV_PATTERN_HEXAGON",
+                               "POV_PATTERN_BRICK",
+                               "POV_PATTERN_GRADIENT",
+                               "POV_PATTERN_RADIAL",
+                               "POV_PATTERN_ONION",
+                               "POV_PATTERN_SPHERICAL",
+                               "POV_PATTERN_CYLINDRICAL",
+                               "POV_PATTERN_BOXED",
+                               "POV_PATTERN_PLANAR"})
     {
         EXPECT_EQ(everyImport.count(define), 1u) << define;
     }

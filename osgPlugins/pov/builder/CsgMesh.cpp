@@ -96,19 +96,23 @@ public:
     {
     }
 
+    /// `inheritedToRoot` maps the space of the object that wears `inherited` (the space its
+    /// patterns are relative to) to the root CSG's.
     Solids evaluate(const scene::Object& object, const glm::dmat4& toRoot,
-                    const scene::Texture& inherited, const Box3& bounds)
+                    const scene::Texture& inherited, const glm::dmat4& inheritedToRoot,
+                    const Box3& bounds)
     {
         const scene::Texture& texture = object.textured ? object.texture : inherited;
         const glm::dmat4 matrix = toRoot * object.transform.matrix;
+        const glm::dmat4 textureToRoot = object.textured ? matrix : inheritedToRoot;
         if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
         {
-            return instanceCsg(object, *csg, matrix, texture, bounds);
+            return instanceCsg(object, *csg, matrix, texture, textureToRoot, bounds);
         }
         if (const auto* plane = std::get_if<scene::Plane>(&object.shape))
         {
-            return leafSolid(object, halfSpaceBox(*plane, matrix, bounds), glm::dmat4(1.0),
-                             texture);
+            return leafSolid(object, halfSpaceBox(*plane, matrix, bounds), glm::dmat4(1.0), texture,
+                             textureToRoot);
         }
         if (const auto* unrendered = std::get_if<scene::UnrenderedShape>(&object.shape))
         {
@@ -123,7 +127,7 @@ public:
                     object.loc);
             return {};
         }
-        return leafSolid(object, std::move(mesh), matrix, texture);
+        return leafSolid(object, std::move(mesh), matrix, texture, textureToRoot);
     }
 
     /// The leaves' triangles, by origin, with the normals interpolated from the leaf triangle
@@ -142,7 +146,7 @@ public:
             if (partOf[o.leaf] == std::numeric_limits<std::size_t>::max())
             {
                 partOf[o.leaf] = _result.parts.size();
-                _result.parts.push_back({leaf.object, leaf.texture, {}});
+                _result.parts.push_back({leaf.object, leaf.texture, leaf.textureToRoot, {}});
             }
             TriangleMesh& out = _result.parts[partOf[o.leaf]].mesh;
             const auto& tri = leaf.mesh.triangles[o.triangle];
@@ -242,12 +246,15 @@ private:
     };
 
     Solids instanceCsg(const scene::Object& object, const scene::Csg& csg, const glm::dmat4& matrix,
-                       const scene::Texture& texture, const Box3& bounds)
+                       const scene::Texture& texture, const glm::dmat4& textureToRoot,
+                       const Box3& bounds)
     {
-        if (childrenBounds(csg, glm::dmat4(1.0)).empty())
+        // Only infinite children: they are cut to the outer bounds, which differ each time.
+        // An inherited pattern lies where its wearer is, which differs each time too.
+        if (childrenBounds(csg, glm::dmat4(1.0)).empty() ||
+            (!object.textured && texture.pigment.pattern))
         {
-            // Only infinite children: they are cut to the outer bounds, which differ each time.
-            return evaluateCsg(object, csg, matrix, texture, bounds);
+            return evaluateCsg(object, csg, matrix, texture, textureToRoot, bounds);
         }
         const CachedCsg* cached = nullptr;
         for (const CachedCsg& c : _cache)
@@ -260,7 +267,8 @@ private:
         }
         if (!cached)
         {
-            Solids local = evaluateCsg(object, csg, glm::dmat4(1.0), texture, Box3{});
+            Solids local =
+                evaluateCsg(object, csg, glm::dmat4(1.0), texture, glm::dmat4(1.0), Box3{});
             _cache.push_back({csg.children.get(), texture, std::move(local)});
             cached = &_cache.back();
         }
@@ -290,6 +298,7 @@ private:
                 {
                     Leaf leaf = _leaves[o.leaf];
                     transformMesh(leaf.mesh, matrix);
+                    leaf.textureToRoot = matrix * leaf.textureToRoot;
                     it->second = static_cast<std::uint32_t>(_leaves.size());
                     _leaves.push_back(std::move(leaf));
                 }
@@ -304,7 +313,8 @@ private:
     {
         const scene::Object* object;
         const scene::Texture* texture;
-        TriangleMesh mesh; // in the CSG's coordinates
+        glm::dmat4 textureToRoot; // the texture's wearer's space → the CSG's
+        TriangleMesh mesh;        // in the CSG's coordinates
     };
 
     static glm::dvec3 interpolateNormal(const TriangleMesh& mesh,
@@ -388,7 +398,7 @@ private:
     }
 
     Solids leafSolid(const scene::Object& object, TriangleMesh mesh, const glm::dmat4& matrix,
-                     const scene::Texture& texture)
+                     const scene::Texture& texture, const glm::dmat4& textureToRoot)
     {
         transformMesh(mesh, matrix);
         const auto leafIndex = static_cast<std::uint32_t>(_leaves.size());
@@ -418,7 +428,7 @@ private:
             }
             origin[f] = {leafIndex, static_cast<std::uint32_t>(i)};
         }
-        _leaves.push_back({&object, &texture, std::move(mesh)});
+        _leaves.push_back({&object, &texture, textureToRoot, std::move(mesh)});
         if (!isValidSolid(solid))
         {
             problem(std::string(scene::shapeKeyword(object.shape)) +
@@ -433,7 +443,8 @@ private:
 
 public:
     Solids evaluateCsg(const scene::Object& object, const scene::Csg& csg, const glm::dmat4& matrix,
-                       const scene::Texture& texture, const Box3& outerBounds)
+                       const scene::Texture& texture, const glm::dmat4& textureToRoot,
+                       const Box3& outerBounds)
     {
         const auto& children = *csg.children;
         // Infinite children are cut to what the finite ones can show.
@@ -449,7 +460,7 @@ public:
         {
             const scene::Object& child = children[i];
             const std::size_t problemsBefore = _result.problems.size();
-            Solids solids = evaluate(child, matrix, texture, bounds);
+            Solids solids = evaluate(child, matrix, texture, textureToRoot, bounds);
             if (solids.empty() && _result.problems.size() > problemsBefore)
             {
                 // Said already; leaving it out is the nearest to what was meant, except for a
@@ -631,7 +642,7 @@ CsgResult evaluateCsg(const scene::Object& object, const scene::Texture& texture
     CsgEvaluator evaluator(tessellation, result, deadline);
     // The object's own transform is left to the scene graph: evaluate in its coordinates.
     Solids solids = evaluator.evaluateCsg(object, std::get<scene::Csg>(object.shape),
-                                          glm::dmat4(1.0), texture, {});
+                                          glm::dmat4(1.0), texture, glm::dmat4(1.0), {});
     for (Mesh& solid : solids)
     {
         evaluator.collect(solid);

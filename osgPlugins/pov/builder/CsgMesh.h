@@ -21,6 +21,8 @@ struct CsgPart
 {
     const scene::Object* object = nullptr;
     const scene::Texture* texture = nullptr;
+    /// The space of the object wearing the texture (its patterns' reference) → the CSG's.
+    glm::dmat4 textureToCsg{1.0};
     TriangleMesh mesh;
 };
 

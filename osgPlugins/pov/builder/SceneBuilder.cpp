@@ -191,8 +191,17 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
         return nullptr; // neither seen nor casting
     }
     warnUntyped(object.unrendered);
-    // Inside CSG, a child without a texture of its own wears its parent's.
-    const scene::Texture& texture = object.textured || !inherited ? object.texture : *inherited;
+    // Inside CSG, a child without a texture of its own wears its parent's, whose pattern is
+    // relative to the parent: rebased into the child's space, where its geometry is.
+    scene::Texture rebased;
+    if (!object.textured && inherited && inherited->pigment.pattern)
+    {
+        rebased = *inherited;
+        scene::transformPigment(rebased.pigment, scene::inverseOf(object.transform));
+    }
+    const scene::Texture& texture = object.textured || !inherited ? object.texture
+                                    : inherited->pigment.pattern  ? rebased
+                                                                  : *inherited;
     osg::ref_ptr<osg::Node> node;
     if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
     {
@@ -305,22 +314,28 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object
         }
         osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
         _triangles += countTriangles(*geometry);
-        setMaterial(*geometry, *part.object, *part.texture);
+        setMaterial(*geometry, *part.object, *part.texture, part.textureToCsg);
         geode->addDrawable(geometry.get());
     }
     return geode->getNumDrawables() > 0 ? geode : nullptr;
 }
 
 void SceneBuilder::setMaterial(osg::Geometry& geometry, const scene::Object& object,
-                               const scene::Texture& texture)
+                               const scene::Texture& texture, const glm::dmat4& textureToGeometry)
 {
-    const osgPovMaterial::MaterialParams params = createMaterial(object, texture);
+    const osgPovMaterial::MaterialParams params =
+        createMaterial(object, texture, textureToGeometry);
     geometry.setStateSet(_materials->getOrCreateMaterialStateSet(params));
     if (!_shadows)
     {
         return;
     }
-    if (params.filter != 0.0f || params.transmit != 0.0f)
+    const auto seeThrough = [](const osg::Vec4& c) { return c.a() != 0.0f; };
+    const bool patternSeeThrough =
+        std::any_of(params.pattern.colors.begin(), params.pattern.colors.end(), seeThrough) ||
+        std::any_of(params.pattern.transmits.begin(), params.pattern.transmits.end(),
+                    [](float t) { return t != 0.0f; });
+    if (params.filter != 0.0f || params.transmit != 0.0f || patternSeeThrough)
     {
         // It filters the light rather than blocking it (pov-model.md §5).
         geometry.setNodeMask(~castsShadowMask);
@@ -462,8 +477,56 @@ osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape,
     return createMeshGeometry(mesh);
 }
 
+osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPattern& pattern,
+                                                          const glm::dmat4& textureToGeometry,
+                                                          const scene::SourceLoc& loc)
+{
+    using Kind = osgPovMaterial::PatternParams::Kind;
+    osgPovMaterial::PatternParams p;
+    // In the same order as scene::PatternKind, after None.
+    p.kind = static_cast<Kind>(static_cast<int>(pattern.pattern.kind) + 1);
+    // geometry → wearer's space → pattern space
+    p.toPattern = toOsg(pattern.transform.inverse * glm::inverse(textureToGeometry));
+    const scene::Pattern& shape = pattern.pattern;
+    p.vector = toOsg(shape.kind == scene::PatternKind::Brick ? shape.brickSize : shape.gradient);
+    p.mortar = static_cast<float>(shape.mortar);
+    p.wave = static_cast<osgPovMaterial::PatternParams::Wave>(static_cast<int>(shape.wave));
+    p.waveExponent = static_cast<float>(shape.waveExponent);
+    p.frequency = static_cast<float>(shape.frequency);
+    p.phase = static_cast<float>(shape.phase);
+    auto add = [&](const scene::Color& c, double value)
+    {
+        p.colors.emplace_back(toOsg(c.rgb), static_cast<float>(c.filter));
+        p.transmits.push_back(static_cast<float>(c.transmit));
+        p.values.push_back(static_cast<float>(value));
+    };
+    if (p.isList())
+    {
+        for (const scene::Color& c : pattern.list)
+        {
+            add(c, 0.0);
+        }
+        return p;
+    }
+    const std::vector<scene::ColorMapEntry>& map =
+        pattern.colorMap.empty() ? scene::defaultColorMap(shape.kind) : pattern.colorMap;
+    if (map.size() > osgPovMaterial::PatternParams::maxEntries)
+    {
+        warnNotRendered("colour maps of more than " +
+                            std::to_string(osgPovMaterial::PatternParams::maxEntries) +
+                            " entries (the rest are left out)",
+                        loc);
+    }
+    for (std::size_t i = 0; i < map.size() && i < osgPovMaterial::PatternParams::maxEntries; ++i)
+    {
+        add(map[i].color, map[i].value);
+    }
+    return p;
+}
+
 osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object& object,
-                                                            const scene::Texture& t)
+                                                            const scene::Texture& t,
+                                                            const glm::dmat4& textureToGeometry)
 {
     warnUntyped(t.unrendered);
     warnUntyped(t.pigment.unrendered);
@@ -474,6 +537,10 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
         warnNotRendered("transparency (filter/transmit) of what lies behind", object.loc);
     }
     osgPovMaterial::MaterialParams m;
+    if (t.pigment.pattern)
+    {
+        m.pattern = createPattern(*t.pigment.pattern, textureToGeometry, object.loc);
+    }
     m.pigment = toOsg(t.pigment.color.rgb);
     m.filter = static_cast<float>(t.pigment.color.filter);
     m.transmit = static_cast<float>(t.pigment.color.transmit);

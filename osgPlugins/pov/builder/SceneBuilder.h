@@ -94,13 +94,21 @@ protected:
     /// 0.01 pixel of the true curve through the scene's camera, up to
     /// tessellation.sphereSegments (an object far away or small needs far fewer).
     Tessellation tessellationFor(const scene::Object& object) const;
-    virtual osgPovMaterial::MaterialParams createMaterial(const scene::Object& object,
-                                                          const scene::Texture& texture);
+    /// `textureToGeometry` maps the space of the object wearing the texture (the one its
+    /// patterns are relative to) to the geometry's coordinates (a CSG's, for its parts).
+    virtual osgPovMaterial::MaterialParams
+    createMaterial(const scene::Object& object, const scene::Texture& texture,
+                   const glm::dmat4& textureToGeometry = glm::dmat4(1.0));
+    /// A pigment pattern in the node kit's terms.
+    osgPovMaterial::PatternParams createPattern(const scene::PigmentPattern& pattern,
+                                                const glm::dmat4& textureToGeometry,
+                                                const scene::SourceLoc& loc);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// The geometry's material StateSet, and its shadow role: transparent materials filter
     /// the light instead of blocking it.
     void setMaterial(osg::Geometry& geometry, const scene::Object& object,
-                     const scene::Texture& texture);
+                     const scene::Texture& texture,
+                     const glm::dmat4& textureToGeometry = glm::dmat4(1.0));
     /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
     virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
     /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.

@@ -10,6 +10,7 @@ add_library(osgPov_scene STATIC
     ObjectBounds.cpp
     NumberText.cpp
     OutputEncoding.cpp
+    Pattern.cpp
     Polynomial.cpp
     SourceManager.cpp
     TextLayout.cpp

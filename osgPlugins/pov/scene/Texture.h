@@ -3,22 +3,31 @@
 
 #include "Color.h"
 #include "GenericItem.h"
+#include "Pattern.h"
+
+#include <memory>
 
 namespace osgPov::scene
 {
 
-/// `pigment { ... }`. Only solid colours so far; patterns come with the material issue.
-/// The default pigment is black (pov-model.md §2.1).
+/// `pigment { ... }`: a solid colour, or a pattern with its colours. The default pigment is
+/// black (pov-model.md §2.1).
 struct Pigment
 {
+    /// The solid colour; with a pattern, what stands for it where one colour is needed.
     Color color;
-    /// What the typed form does not hold yet (patterns, maps, warps), in order; from the first
-    /// pattern word on, the rest of the block. Null when there is none.
+    /// The pattern, null for a solid colour; immutable and shared between copies.
+    std::shared_ptr<const PigmentPattern> pattern;
+    /// What the typed form does not hold yet (noise patterns, turbulence, warps, pigment maps),
+    /// in order. With an untyped pattern, from the pattern word on, the rest of the block. Null
+    /// when there is none.
     GenericItemRef unrendered;
 
     bool operator==(const Pigment& o) const
     {
-        return color == o.color && unrendered == o.unrendered;
+        const bool samePattern =
+            pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern);
+        return color == o.color && samePattern && unrendered == o.unrendered;
     }
 };
 
@@ -61,5 +70,26 @@ struct Texture
         return pigment == o.pigment && finish == o.finish && unrendered == o.unrendered;
     }
 };
+
+/// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
+/// does not move). The shared pattern is copied, not changed.
+inline void transformPigment(Pigment& pigment, const Transform& transform)
+{
+    if (pigment.pattern && !transform.isIdentity())
+    {
+        auto moved = std::make_shared<PigmentPattern>(*pigment.pattern);
+        moved->transform.append(transform);
+        pigment.pattern = moved;
+    }
+}
+
+/// The inverse of a transform, as a transform.
+inline Transform inverseOf(const Transform& t)
+{
+    Transform inverse;
+    inverse.matrix = t.inverse;
+    inverse.inverse = t.matrix;
+    return inverse;
+}
 
 } // namespace osgPov::scene

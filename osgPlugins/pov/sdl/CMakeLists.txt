@@ -22,6 +22,7 @@ add_library(osgPov_sdl STATIC
     ParserShapes.cpp
     ParserText.cpp
     ParserStatements.cpp
+    ParserPatterns.cpp
     ParserTextures.cpp
     SymbolTable.cpp
     TokenStream.cpp

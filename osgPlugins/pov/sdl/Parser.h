@@ -272,6 +272,15 @@ private:
     void addUntypedEntry(scene::GenericItemRef& untyped, const char* block, const Token& at);
     scene::Color parseColor();
     bool startsColor(const Token& token);
+
+    // Pigment patterns (ParserPatterns.cpp)
+    /// A typed pattern word at the next token: the pattern, its vector or list entries.
+    /// False, consuming nothing, when the next token starts none.
+    bool parsePatternStart(std::optional<scene::PigmentPattern>& pattern);
+    /// A modifier of a typed pattern (colour map, frequency, phase, wave, brick size, mortar).
+    bool parsePatternModifier(scene::PigmentPattern& pattern);
+    /// The entries of a color_map block, parsed generically (inline or declared).
+    std::vector<scene::ColorMapEntry> colorMapFrom(const scene::GenericItem& map);
     bool parseColorKeyword(Vector& color);
 
     // Expressions (ParserExpressions.cpp)

@@ -304,9 +304,16 @@ void Parser::addUntypedModifiers(scene::Object& object, scene::GenericItem untyp
 bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& untyped)
 {
     const Token& t = peek();
+    // A texture put on an object is not moved by the object's transforms written before it:
+    // its pattern is kept relative to the object's own space (Texture.h).
     if (t.is(Keyword::Pigment))
     {
+        const std::shared_ptr<const scene::PigmentPattern> before = object.texture.pigment.pattern;
         object.texture.pigment = parsePigment(object.texture.pigment);
+        if (!before && object.texture.pigment.pattern)
+        {
+            scene::transformPigment(object.texture.pigment, scene::inverseOf(object.transform));
+        }
         object.textured = true;
     }
     else if (t.is(Keyword::Finish))
@@ -324,6 +331,7 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         else
         {
             object.texture = parseTexture();
+            scene::transformPigment(object.texture.pigment, scene::inverseOf(object.transform));
             object.textured = true;
         }
     }

@@ -4,19 +4,47 @@
 namespace osgPov::sdl
 {
 
-/// pigment { [PIGMENT_ID] [COLOUR] { TRANSFORM } }   (solid colours; patterns come later)
+/// pigment { [PIGMENT_ID] [COLOUR | PATTERN [LIST_ENTRIES]] { PATTERN_MODIFIER | TRANSFORM } }
+/// PATTERN := checker | hexagon | brick | gradient V | radial | onion | spherical | cylindrical |
+///            boxed | planar
+/// PATTERN_MODIFIER := color_map {...} | COLOR_MAP_ID | frequency F | phase F | WAVE |
+///                     brick_size V | mortar F | (anything else, kept untyped: turbulence ...)
+/// Other patterns (noise, image maps, ...) are kept untyped from their word on.
 scene::Pigment Parser::parsePigment(const scene::Pigment& base)
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after pigment");
     scene::Pigment pigment = base;
-    scene::Transform ignored; // moves the pattern only, which a solid colour does not have
+    std::optional<scene::PigmentPattern> pattern;
+    if (base.pattern)
+    {
+        pattern = *base.pattern;
+    }
+    auto finish = [&]
+    {
+        if (pattern)
+        {
+            // Where one colour must stand for the pattern (nested in a list, in shadows).
+            pigment.color = pattern->list.empty() ? scene::colorMapAt(pattern->colorMap.empty()
+                                                                          ? scene::defaultColorMap()
+                                                                          : pattern->colorMap,
+                                                                      0.0)
+                                                  : pattern->list[0];
+            pigment.pattern = std::make_shared<const scene::PigmentPattern>(*pattern);
+        }
+        else
+        {
+            pigment.pattern = nullptr;
+        }
+        return pigment;
+    };
+    scene::Transform solidTransform; // moves a pattern only: a solid colour has none
     for (;;)
     {
         const Token& t = peek();
         if (accept(TokenKind::RBrace))
         {
-            return pigment;
+            return finish();
         }
         if (t.is(TokenKind::End))
         {
@@ -28,21 +56,41 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
             if (v && std::holds_alternative<Boxed<scene::Pigment>>(*v))
             {
                 pigment = std::get<Boxed<scene::Pigment>>(*v).get();
+                pattern.reset();
+                if (pigment.pattern)
+                {
+                    pattern = *pigment.pattern;
+                }
                 next();
                 continue;
             }
         }
-        if (parseTransform(ignored))
+        if (parseTransform(pattern ? pattern->transform : solidTransform))
         {
             continue;
         }
-        if (startsColor(t))
+        if (parsePatternStart(pattern))
+        {
+            pigment.unrendered = nullptr; // a new pattern replaces what the base had
+            continue;
+        }
+        if (pattern && parsePatternModifier(*pattern))
+        {
+            continue;
+        }
+        if (!pattern && startsColor(t))
         {
             pigment.color = parseColor();
             continue;
         }
-        // A pattern, map or warp: from here on the block is kept as written, since the colours
-        // that follow belong to the pattern.
+        if (pattern)
+        {
+            // turbulence, octaves, warp {}, quick_color ...: kept, and warned by the builder.
+            addUntypedEntry(pigment.unrendered, "pigment", t);
+            continue;
+        }
+        // A pattern, map or warp without a typed form: from here on the block is kept as
+        // written, since the colours that follow belong to the pattern.
         auto untyped = std::make_shared<scene::GenericItem>();
         untyped->keyword = "pigment";
         untyped->loc = t.loc;
@@ -52,7 +100,7 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
         }
         parseGenericEntries(*untyped, TokenKind::RBrace, open);
         pigment.unrendered = untyped;
-        return pigment;
+        return finish();
     }
 }
 
@@ -180,7 +228,6 @@ scene::Texture Parser::parseTexture()
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after texture");
     scene::Texture texture = _defaultTexture;
-    scene::Transform ignored; // moves patterns only; solid textures have none yet
     for (;;)
     {
         const Token& t = peek();
@@ -212,9 +259,19 @@ scene::Texture Parser::parseTexture()
         {
             texture.finish = parseFinish(texture.finish);
         }
-        else if (!parseTransform(ignored))
+        else
         {
-            addUntypedEntry(texture.unrendered, "texture", t);
+            // A texture's transforms move its patterns: the pigment's so far, and the ones
+            // written later (POV-Ray transforms the whole texture when it meets them).
+            scene::Transform transform;
+            if (parseTransform(transform))
+            {
+                scene::transformPigment(texture.pigment, transform);
+            }
+            else
+            {
+                addUntypedEntry(texture.unrendered, "texture", t);
+            }
         }
     }
 }

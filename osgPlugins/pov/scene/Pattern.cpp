@@ -1,0 +1,352 @@
+// SPDX-License-Identifier: MIT
+// POV-Ray 3.7's noise-free pigment patterns, as povray itself evaluates them. Every rule here was
+// checked against povray 3.7.0 with `function { pattern {...} }` / `function { pigment {...} }`
+// probes (the probes and formulas are written up for the shader side in pattern-formulas.md).
+#include "Pattern.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+/// POV-Ray's EPSILON: checker and brick nudge points by it so that a face lying exactly on a
+/// cell boundary (a plane at y = 0) falls wholly into one cell instead of flickering.
+constexpr double kEpsilon = 1e-10;
+
+/// POV-Ray wraps frequency·raw + phase with this modulus, not 1, so that a value of exactly 1
+/// (the top of a gradient) still reads the last colour-map entry.
+constexpr double kWaveModulus = 1.00001;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// POV-Ray stores frequency, phase, poly_wave's exponent, brick's mortar and colour-map values as
+/// 32-bit floats; rounding them the same way makes our values agree with povray's to the last digit
+/// (and, for the mortar, puts joint edges exactly where povray puts them).
+double asStoredFloat(double v)
+{
+    return static_cast<double>(static_cast<float>(v));
+}
+
+/// The density-style clip of spherical, cylindrical, boxed and planar: 1 at the centre falling to
+/// 0 at distance 1, and 0 (not 1) from distance 1 outwards.
+double clipDensity(double r)
+{
+    if (r < 0.0)
+    {
+        return 1.0;
+    }
+    if (r > 1.0)
+    {
+        return 0.0;
+    }
+    return 1.0 - r;
+}
+
+/// Fractional part in [0, 1) as brick computes it: truncate, then lift negatives by one.
+double wrapUnit(double a)
+{
+    double f = a - std::trunc(a);
+    if (f < 0.0)
+    {
+        f += 1.0;
+    }
+    return f;
+}
+
+int checkerIndex(const glm::dvec3& p)
+{
+    const double sum =
+        std::floor(p.x + kEpsilon) + std::floor(p.y + kEpsilon) + std::floor(p.z + kEpsilon);
+    return (static_cast<long long>(sum) & 1) ? 1 : 0;
+}
+
+/// Hexagon's grid: the xz plane cut into blocks half a hexagon side wide and √3/2 high, 6 × 6
+/// blocks repeating. POV-Ray rounds √3/2 to 0.866025404 and the 6-block height to 5.196152424;
+/// using the same numbers keeps the cell edges where povray draws them.
+constexpr double kHexBlockWidth = 0.5;
+constexpr double kHexBlockHeight = 0.866025404;
+constexpr double kHexGridHeight = 5.196152424;
+
+/// Entries of the blocks that lie wholly in one hexagon, indexed by the block's row.
+constexpr std::array<int, 6> kHexOuterColumns = {0, 1, 1, 2, 2, 0}; // columns 0 and 5
+constexpr std::array<int, 6> kHexInnerColumns = {2, 2, 0, 0, 1, 1}; // columns 2 and 3
+/// Columns 1 and 4 are cut by a hexagon edge along the block's diagonal.
+constexpr std::array<int, 6> kHexBelowDiagonal = {0, 2, 1, 0, 2, 1};
+constexpr std::array<int, 6> kHexAboveDiagonal = {2, 1, 0, 2, 1, 0};
+
+int hexagonIndex(const glm::dvec3& p)
+{
+    const double x = std::abs(p.x);
+    // Negative z is shifted by one grid height instead of mirrored, so the tiling continues.
+    const double z = p.z < 0.0 ? kHexGridHeight - std::abs(p.z) : p.z;
+
+    double xs = x / kHexBlockWidth;
+    double zs = z / kHexBlockHeight;
+    xs -= std::floor(xs / 6.0) * 6.0;
+    zs -= std::floor(zs / 6.0) * 6.0;
+    // The wrap can round up to exactly 6; the modulo keeps the block in the grid.
+    const int column = static_cast<int>(std::floor(xs)) % 6;
+    const int row = static_cast<int>(std::floor(zs)) % 6;
+
+    if (column == 0 || column == 5)
+    {
+        return kHexOuterColumns[row];
+    }
+    if (column == 2 || column == 3)
+    {
+        return kHexInnerColumns[row];
+    }
+    double u = xs - column;
+    const double v = zs - row;
+    if ((column + row) % 2 == 1)
+    {
+        u = 1.0 - u; // this block's edge slopes the other way
+    }
+    if (u == 0.0)
+    {
+        u = 0.0001; // POV-Ray's guard against dividing by zero
+    }
+    return (v / u) < 1.0 ? kHexBelowDiagonal[row] : kHexAboveDiagonal[row];
+}
+
+/// Brick: 0 in the mortar, 1 in a brick. Courses are brickSize.y high; odd and even courses are
+/// offset by half a brick in x (end joints) and in z (facing joints).
+int brickIndex(const glm::dvec3& point, const glm::dvec3& size, double mortar)
+{
+    // Shifting by the mortar (plus POV's epsilon) puts the origin at a brick's lower corner.
+    const glm::dvec3 p = point + glm::dvec3(mortar + kEpsilon);
+    const glm::dvec3 joint = glm::dvec3(mortar) / size;
+
+    if (wrapUnit(p.y / size.y) <= joint.y)
+    {
+        return 0; // bed joint between courses
+    }
+    const bool evenCourse = wrapUnit(p.y / size.y * 0.5) <= 0.5;
+    const double endOffset = evenCourse ? 0.0 : 0.5;
+    const double faceOffset = evenCourse ? 0.5 : 0.0;
+    if (wrapUnit(p.x / size.x + endOffset) <= joint.x)
+    {
+        return 0; // end joint
+    }
+    if (wrapUnit(p.z / size.z + faceOffset) <= joint.z)
+    {
+        return 0; // joint seen on the x–y faces
+    }
+    return 1;
+}
+
+double gradientValue(const glm::dvec3& p, const glm::dvec3& direction)
+{
+    const double length = glm::length(direction);
+    if (length == 0.0)
+    {
+        return 0.0;
+    }
+    // POV-Ray normalises `gradient V`: only its direction matters.
+    const double g = glm::dot(p, direction / length);
+    // Only the positive side is wrapped here; mapInput wraps the negative side.
+    return g > 1.0 ? std::fmod(g, 1.0) : g;
+}
+
+double radialValue(const glm::dvec3& p)
+{
+    // On (a small square around) the y axis the angle is undefined; POV-Ray picks 0.25.
+    if (std::abs(p.x) < 0.001 && std::abs(p.z) < 0.001)
+    {
+        return 0.25;
+    }
+    return 0.25 + (std::atan2(p.x, p.z) + kPi) / (2.0 * kPi);
+}
+
+double triangleWave(double v)
+{
+    const double t = v - std::floor(v);
+    return t >= 0.5 ? 2.0 * (1.0 - t) : 2.0 * t;
+}
+
+Color lerp(const Color& a, const Color& b, double wa)
+{
+    const double wb = 1.0 - wa;
+    Color c;
+    c.rgb = a.rgb * wa + b.rgb * wb;
+    c.filter = a.filter * wa + b.filter * wb;
+    c.transmit = a.transmit * wa + b.transmit * wb;
+    return c;
+}
+
+Color rgb(double r, double g, double b)
+{
+    Color c;
+    c.rgb = {r, g, b};
+    return c;
+}
+
+/// Radial's own default map (cyan, yellow, magenta, cyan), not the gray ramp.
+const std::vector<ColorMapEntry>& radialDefaultColorMap()
+{
+    static const std::vector<ColorMapEntry> map = {
+        {0.0, rgb(0, 1, 1)}, {0.333, rgb(1, 1, 0)}, {0.666, rgb(1, 0, 1)}, {1.0, rgb(0, 1, 1)}};
+    return map;
+}
+
+/// The colours a list pattern uses for entries the scene leaves out.
+Color defaultListColor(PatternKind kind, int index)
+{
+    switch (kind)
+    {
+    case PatternKind::Brick:
+        return index == 0 ? rgb(0.5, 0.5, 0.5) : rgb(0.6, 0.15, 0.15);
+    case PatternKind::Hexagon:
+    {
+        static const std::array<Color, 3> colors = {rgb(0, 0, 1), rgb(0, 1, 0), rgb(1, 0, 0)};
+        return colors[static_cast<size_t>(index)];
+    }
+    default: // checker
+        return index == 0 ? rgb(0, 0, 1) : rgb(0, 1, 0);
+    }
+}
+
+} // namespace
+
+int listSize(PatternKind kind)
+{
+    switch (kind)
+    {
+    case PatternKind::Checker:
+    case PatternKind::Brick:
+        return 2;
+    case PatternKind::Hexagon:
+        return 3;
+    default:
+        return 0;
+    }
+}
+
+double patternValue(const Pattern& pattern, const glm::dvec3& p)
+{
+    switch (pattern.kind)
+    {
+    case PatternKind::Checker:
+        return checkerIndex(p);
+    case PatternKind::Hexagon:
+        return hexagonIndex(p);
+    case PatternKind::Brick:
+        return brickIndex(p, pattern.brickSize, asStoredFloat(pattern.mortar));
+    case PatternKind::Gradient:
+        return gradientValue(p, pattern.gradient);
+    case PatternKind::Radial:
+        return radialValue(p);
+    case PatternKind::Onion:
+        return std::fmod(glm::length(p), 1.0);
+    case PatternKind::Spherical:
+        return clipDensity(glm::length(p));
+    case PatternKind::Cylindrical:
+        return clipDensity(std::sqrt(p.x * p.x + p.z * p.z));
+    case PatternKind::Boxed:
+        return clipDensity(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
+    case PatternKind::Planar:
+        return clipDensity(std::abs(p.y));
+    }
+    return 0.0;
+}
+
+double mapInput(const Pattern& pattern, double raw)
+{
+    double v = raw;
+    const double frequency = asStoredFloat(pattern.frequency);
+    // POV-Ray skips this step, phase included, when the frequency is 0.
+    if (frequency != 0.0)
+    {
+        v = std::fmod(v * frequency + asStoredFloat(pattern.phase), kWaveModulus);
+    }
+    if (v < 0.0)
+    {
+        v -= std::floor(v); // negative values (gradient's far side, negative frequency) wrap
+    }
+
+    switch (pattern.wave)
+    {
+    case Wave::Ramp:
+        return v;
+    case Wave::Triangle:
+        return triangleWave(v);
+    case Wave::Sine:
+        return (1.0 + std::sin(2.0 * kPi * v)) * 0.5;
+    case Wave::Scallop:
+        return std::abs(std::sin(kPi * v));
+    case Wave::Cubic:
+        return v * v * (3.0 - 2.0 * v);
+    case Wave::Poly:
+        return std::pow(v, asStoredFloat(pattern.waveExponent));
+    }
+    return v;
+}
+
+Color colorMapAt(const std::vector<ColorMapEntry>& map, double input)
+{
+    if (map.empty())
+    {
+        return Color{};
+    }
+    // POV-Ray stores the entries' values as 32-bit floats: [0.3 ...] sits at 0.300000012, so an
+    // input of 0.300000005 is still below it. Comparing against the same numbers puts hard edges
+    // where povray puts them.
+    const auto valueAt = [&map](size_t i) { return asStoredFloat(map[i].value); };
+    if (input >= valueAt(map.size() - 1))
+    {
+        return map.back().color;
+    }
+    // POV-Ray never sorts a colour map: it walks the entries as written to the first whose value
+    // is not below the input, and blends it with the one before.
+    size_t next = 0;
+    while (input > valueAt(next))
+    {
+        ++next;
+    }
+    if (next == 0 || input == valueAt(next))
+    {
+        return map[next].color;
+    }
+    const double weightPrev = (valueAt(next) - input) / (valueAt(next) - valueAt(next - 1));
+    return lerp(map[next - 1].color, map[next].color, weightPrev);
+}
+
+const std::vector<ColorMapEntry>& defaultColorMap()
+{
+    static const std::vector<ColorMapEntry> map = {{0.0, rgb(0, 0, 0)}, {1.0, rgb(1, 1, 1)}};
+    return map;
+}
+
+const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind)
+{
+    return kind == PatternKind::Radial ? radialDefaultColorMap() : defaultColorMap();
+}
+
+Color PigmentPattern::at(const glm::dvec3& objectPoint) const
+{
+    const glm::dvec3 p = glm::dvec3(transform.inverse * glm::dvec4(objectPoint, 1.0));
+    const double value = patternValue(pattern, p);
+
+    if (listSize(pattern.kind) > 0)
+    {
+        const int index = static_cast<int>(value);
+        // Entries the scene leaves out keep POV-Ray's defaults (`checker rgb 1` is white/green).
+        if (static_cast<size_t>(index) < list.size())
+        {
+            return list[static_cast<size_t>(index)];
+        }
+        return defaultListColor(pattern.kind, index);
+    }
+
+    const auto& map = colorMap.empty() ? defaultColorMap(pattern.kind) : colorMap;
+    return colorMapAt(map, mapInput(pattern, value));
+}
+
+} // namespace osgPov::scene

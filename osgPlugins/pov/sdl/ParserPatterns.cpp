@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: MIT
+// Pigment patterns: the pattern word with its list entries, and the pattern modifiers.
+#include "Parser.h"
+
+#include <optional>
+
+namespace osgPov::sdl
+{
+
+namespace
+{
+
+struct PatternWord
+{
+    Keyword keyword;
+    scene::PatternKind kind;
+};
+
+constexpr PatternWord patternWords[] = {
+    {Keyword::Checker, scene::PatternKind::Checker},
+    {Keyword::Hexagon, scene::PatternKind::Hexagon},
+    {Keyword::Brick, scene::PatternKind::Brick},
+    {Keyword::Gradient, scene::PatternKind::Gradient},
+    {Keyword::Radial, scene::PatternKind::Radial},
+    {Keyword::Onion, scene::PatternKind::Onion},
+    {Keyword::Spherical, scene::PatternKind::Spherical},
+    {Keyword::Cylindrical, scene::PatternKind::Cylindrical},
+    {Keyword::Boxed, scene::PatternKind::Boxed},
+    {Keyword::Planar, scene::PatternKind::Planar},
+};
+
+scene::Color rgb(double r, double g, double b)
+{
+    scene::Color c;
+    c.rgb = {r, g, b};
+    return c;
+}
+
+/// The entries a list pattern has before any are written (checked with povray).
+std::vector<scene::Color> defaultList(scene::PatternKind kind)
+{
+    switch (kind)
+    {
+    case scene::PatternKind::Checker:
+        return {rgb(0, 0, 1), rgb(0, 1, 0)};
+    case scene::PatternKind::Hexagon:
+        return {rgb(0, 0, 1), rgb(0, 1, 0), rgb(1, 0, 0)};
+    case scene::PatternKind::Brick:
+        return {rgb(0.5, 0.5, 0.5), rgb(0.6, 0.15, 0.15)}; // mortar, brick
+    default:
+        return {};
+    }
+}
+
+bool isColorMapItem(const scene::GenericItem& item)
+{
+    return item.keyword == "color_map" || item.keyword == "colour_map";
+}
+
+/// The numbers and colours of one `[...]` map entry, in order.
+void collectEntryValues(const scene::GenericItem& entry, std::vector<double>& numbers,
+                        std::vector<scene::Color>& colors)
+{
+    for (const scene::GenericEntry& e : entry.entries)
+    {
+        for (const scene::GenericValue& v : e.values)
+        {
+            if (const auto* d = std::get_if<double>(&v))
+            {
+                // A float after the values is a grey colour (`[0.5 color 0.3]` comes as a colour).
+                numbers.push_back(*d);
+            }
+            else if (const auto* vec = std::get_if<scene::GenericVector>(&v))
+            {
+                scene::Color c;
+                c.rgb = {(*vec)[0], (*vec)[1], (*vec)[2]};
+                c.filter = vec->size >= 4 ? (*vec)[3] : 0.0;
+                c.transmit = vec->size >= 5 ? (*vec)[4] : 0.0;
+                colors.push_back(c);
+            }
+        }
+    }
+}
+
+} // namespace
+
+bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
+{
+    const Token& t = peek();
+    const PatternWord* word = nullptr;
+    for (const PatternWord& w : patternWords)
+    {
+        if (t.is(w.keyword))
+        {
+            word = &w;
+        }
+    }
+    if (!word)
+    {
+        return false;
+    }
+    next();
+    scene::PigmentPattern p;
+    p.pattern.kind = word->kind;
+    if (word->kind == scene::PatternKind::Gradient)
+    {
+        const scene::SourceLoc loc = peek().loc;
+        p.pattern.gradient = parseVector3();
+        if (p.pattern.gradient == glm::dvec3(0.0))
+        {
+            fail(loc, "gradient vector is zero");
+        }
+    }
+    p.list = defaultList(word->kind);
+    // `checker C1, C2`, `hexagon C1, C2, C3`, `brick C1, C2`: colours or pigments, commas
+    // optional, each replacing a default in turn.
+    const std::size_t size = static_cast<std::size_t>(scene::listSize(word->kind));
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        if (i > 0)
+        {
+            accept(TokenKind::Comma);
+        }
+        if (peek().is(Keyword::Pigment))
+        {
+            const scene::SourceLoc loc = peek().loc;
+            const scene::Pigment entry = parsePigment(_defaultTexture.pigment);
+            if (entry.pattern || entry.unrendered)
+            {
+                warn(loc, "a patterned pigment inside a list pattern is drawn with one colour "
+                          "(not rendered yet: nested pigment patterns)");
+            }
+            p.list[i] = entry.color;
+        }
+        else if (startsColor(peek()) && !peek().is(TokenKind::Identifier))
+        {
+            p.list[i] = parseColor();
+        }
+        else if (peek().is(TokenKind::Identifier) && !isMacroCall())
+        {
+            // A declared colour or pigment.
+            const Value* v = _symbols.find(std::string(peek().text));
+            if (v && std::holds_alternative<Boxed<scene::Pigment>>(*v))
+            {
+                p.list[i] = std::get<Boxed<scene::Pigment>>(*v).get().color;
+                next();
+            }
+            else if (v && std::holds_alternative<Vector>(*v))
+            {
+                p.list[i] = parseColor();
+            }
+            else
+            {
+                break;
+            }
+        }
+        else
+        {
+            break;
+        }
+    }
+    pattern = std::move(p);
+    return true;
+}
+
+bool Parser::parsePatternModifier(scene::PigmentPattern& p)
+{
+    const Token& t = peek();
+    if (t.is(Keyword::ColorMap) || t.is(Keyword::ColourMap))
+    {
+        const Token word = next();
+        const scene::GenericItemRef map = parseGenericBlock(word);
+        p.colorMap = colorMapFrom(*map);
+        return true;
+    }
+    if (t.is(TokenKind::Identifier) && !isMacroCall())
+    {
+        const Value* v = _symbols.find(std::string(t.text));
+        if (v && std::holds_alternative<ItemRef>(*v) && isColorMapItem(*std::get<ItemRef>(*v)))
+        {
+            p.colorMap = colorMapFrom(*std::get<ItemRef>(*v));
+            next();
+            return true;
+        }
+        return false;
+    }
+    scene::Pattern& pattern = p.pattern;
+    if (accept(Keyword::Frequency))
+    {
+        pattern.frequency = parseFloat();
+    }
+    else if (accept(Keyword::Phase))
+    {
+        pattern.phase = parseFloat();
+    }
+    else if (accept(Keyword::RampWave))
+    {
+        pattern.wave = scene::Wave::Ramp;
+    }
+    else if (accept(Keyword::TriangleWave))
+    {
+        pattern.wave = scene::Wave::Triangle;
+    }
+    else if (accept(Keyword::SineWave))
+    {
+        pattern.wave = scene::Wave::Sine;
+    }
+    else if (accept(Keyword::ScallopWave))
+    {
+        pattern.wave = scene::Wave::Scallop;
+    }
+    else if (accept(Keyword::CubicWave))
+    {
+        pattern.wave = scene::Wave::Cubic;
+    }
+    else if (accept(Keyword::PolyWave))
+    {
+        pattern.wave = scene::Wave::Poly;
+        pattern.waveExponent = startsExpression(peek()) ? parseFloat() : 1.0;
+    }
+    else if (t.is(Keyword::BrickSize) && pattern.kind == scene::PatternKind::Brick)
+    {
+        next();
+        pattern.brickSize = parseVector3();
+    }
+    else if (t.is(Keyword::Mortar) && pattern.kind == scene::PatternKind::Brick)
+    {
+        next();
+        pattern.mortar = parseFloat();
+    }
+    else
+    {
+        return false;
+    }
+    return true;
+}
+
+std::vector<scene::ColorMapEntry> Parser::colorMapFrom(const scene::GenericItem& map)
+{
+    std::vector<scene::ColorMapEntry> out;
+    for (const scene::GenericEntry& e : map.entries)
+    {
+        for (const scene::GenericValue& v : e.values)
+        {
+            // `color_map { Declared_Map }`
+            if (const auto* item = std::get_if<scene::GenericItemRef>(&v);
+                item && *item && isColorMapItem(**item))
+            {
+                const std::vector<scene::ColorMapEntry> inner = colorMapFrom(**item);
+                out.insert(out.end(), inner.begin(), inner.end());
+            }
+        }
+        const scene::GenericItem* entry = e.block();
+        if (e.keyword != "[" || !entry)
+        {
+            continue;
+        }
+        std::vector<double> numbers;
+        std::vector<scene::Color> colors;
+        collectEntryValues(*entry, numbers, colors);
+        // `[v color C]`, or the old `[v1, v2 color C1 color C2]` (two entries).
+        if (numbers.size() == colors.size() && (numbers.size() == 1 || numbers.size() == 2))
+        {
+            for (std::size_t i = 0; i < numbers.size(); ++i)
+            {
+                out.push_back({numbers[i], colors[i]});
+            }
+        }
+        else
+        {
+            fail(e.loc, "a colour map entry is [VALUE COLOUR] or [VALUE, VALUE COLOUR COLOUR]");
+        }
+    }
+    if (out.empty())
+    {
+        fail(map.loc, "empty colour map");
+    }
+    if (out.size() > 256)
+    {
+        fail(map.loc, "a colour map holds at most 256 entries");
+    }
+    return out;
+}
+
+} // namespace osgPov::sdl

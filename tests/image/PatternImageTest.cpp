@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+// Pattern image tests (issue #5): the pigment patterns without noise (checker, hexagon, brick,
+// gradient, radial, onion, spherical, cylindrical, boxed, planar), colour maps, frequency, phase
+// and every wave, with the transforms of pigments, textures and objects, rendered by POV-Ray and
+// by osgPov at 160×120. Each bound is the PSNR measured on the project's machine (llvmpipe,
+// POV-Ray 3.7.0.10) less a margin, written next to it. PatternBoundCatches proves each bound
+// tight: osgPov renders the scene as a wrong implementation would, and the PSNR must fall below.
+
+#include "ImageCompare.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov::compare;
+using namespace osgPov::imagetest;
+
+namespace
+{
+
+struct PatternScene
+{
+    const char* name;
+    double bound; // measured PSNR − 1.5 dB
+};
+
+void PrintTo(const PatternScene& s, std::ostream* os)
+{
+    *os << s.name;
+}
+
+// Measured with `build/bin/povcompare tests/image/patterns/X.pov -W 160 -H 120`. What error is
+// left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
+// and shadow edges.
+const PatternScene patternScenes[] = {
+    {"checker", 40.0},  // 41.49 dB
+    {"gradient", 44.5}, // 46.08 dB
+    {"shapes", 44.5},   // 46.01 dB
+    {"waves", 69.0},    // 70.54 dB: flat boxes seen from above, no silhouettes
+    {"bricks", 42.9},   // 44.39 dB
+    {"csg", 40.0},      // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
+};
+
+class PatternImage : public testing::TestWithParam<PatternScene>
+{
+};
+
+TEST_P(PatternImage, MatchesPovRay)
+{
+    const PatternScene& s = GetParam();
+    const ComparisonReport r =
+        compare(std::string("patterns/") + s.name + ".pov", std::string("pattern-") + s.name);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, s.bound);
+}
+
+INSTANTIATE_TEST_SUITE_P(ImageTest, PatternImage, testing::ValuesIn(patternScenes),
+                         [](const testing::TestParamInfo<PatternScene>& info)
+                         { return std::string(info.param.name); });
+
+double boundOf(const std::string& name)
+{
+    for (const PatternScene& s : patternScenes)
+    {
+        if (name == s.name)
+        {
+            return s.bound;
+        }
+    }
+    ADD_FAILURE() << name;
+    return 0.0;
+}
+
+struct PatternMistake
+{
+    const char* scene;
+    const char* from; // osgPov renders the scene with `from` replaced by `to`
+    const char* to;
+    const char* what; // the mistake this stands for; measured PSNR of the mistake
+};
+
+void PrintTo(const PatternMistake& m, std::ostream* os)
+{
+    *os << m.what;
+}
+
+class PatternBoundCatches : public testing::TestWithParam<PatternMistake>
+{
+};
+
+TEST_P(PatternBoundCatches, WrongPattern)
+{
+    const PatternMistake& m = GetParam();
+    const std::string scene = std::string("patterns/") + m.scene + ".pov";
+    const ComparisonReport r =
+        compareMutated(scene, m.from, m.to, std::string("pattern-wrong-") + m.what);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_LT(r.metrics.psnr, boundOf(m.scene)) << m.what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ImageTest, PatternBoundCatches,
+    testing::Values(
+        // the pigment's own scale dropped (26.55 dB)
+        PatternMistake{"checker", "rgb <1, 0.9, 0.3> scale 0.5", "rgb <1, 0.9, 0.3>",
+                       "pigmentScaleDropped"},
+        // checker's default colours taken for black and white (11.00 dB)
+        PatternMistake{"checker", "checker scale 0.5", "checker rgb 0, rgb 1 scale 0.5",
+                       "defaultListColours"},
+        // gradient's vector not normalised (29.76 dB)
+        PatternMistake{"gradient", "gradient <1, 1, 0> color_map",
+                       "gradient <1, 1, 0> scale 0.70710678 color_map", "gradientNotNormalised"},
+        // frequency and phase ignored (16.22 dB)
+        PatternMistake{"gradient", "gradient y frequency 3 phase 0.2", "gradient y",
+                       "frequencyIgnored"},
+        // a triangle wave read as a ramp (21.52 dB)
+        PatternMistake{"waves", "frequency 2 triangle_wave", "frequency 2 ramp_wave",
+                       "triangleAsRamp"},
+        // poly_wave's exponent off by one (34.41 dB)
+        PatternMistake{"waves", "poly_wave 3", "poly_wave 2", "polyExponent"},
+        // radial's own default map replaced by the grey ramp (29.84 dB)
+        PatternMistake{"shapes", "radial frequency 4",
+                       "radial frequency 4 color_map { [0 rgb 0] [1 rgb 1] }", "radialDefaultMap"},
+        // brick's mortar and brick entries swapped (15.20 dB)
+        PatternMistake{"bricks", "brick rgb 0.8, rgb <0.6, 0.25, 0.15>",
+                       "brick rgb <0.6, 0.25, 0.15>, rgb 0.8", "brickEntriesSwapped"},
+        // hexagon's entries in the wrong order (16.32 dB)
+        PatternMistake{"bricks", "hexagon rgb <0.8, 0.2, 0.2>, rgb <0.9, 0.9, 0.85>",
+                       "hexagon rgb <0.9, 0.9, 0.85>, rgb <0.8, 0.2, 0.2>", "hexagonOrder"},
+        // the CSG's later transforms not moving its texture (25.09 dB)
+        PatternMistake{"csg",
+                       "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }\n"
+                       "  rotate y*25 translate <-2.2, 0, 0.5>",
+                       "  rotate y*25 translate <-2.2, 0, 0.5>\n"
+                       "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }",
+                       "csgTextureNotMoved"}),
+    [](const testing::TestParamInfo<PatternMistake>& info)
+    { return std::string(info.param.what); });
+
+} // namespace

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// Pigment patterns as the parser reads them: the pattern word and its list entries, colour
+// maps (inline, declared, the old two-value entries), the modifiers, and where the pattern lies:
+// transforms of the pigment and texture move it, object transforms only when written after the
+// texture (pov-model.md §7), and a child of a CSG wears its parent's pattern where the parent is.
+#include "TestScene.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+using sdltest::TestScene;
+
+namespace
+{
+
+const scene::PigmentPattern& patternOf(const TestScene& t, std::size_t object = 0)
+{
+    static const scene::PigmentPattern none;
+    EXPECT_TRUE(t.scene) << t.diagnostics();
+    if (!t.scene || t.scene->objects.size() <= object ||
+        !t.scene->objects[object].texture.pigment.pattern)
+    {
+        ADD_FAILURE() << "no pattern: " << t.diagnostics();
+        return none;
+    }
+    return *t.scene->objects[object].texture.pigment.pattern;
+}
+
+/// The pigment's colour at a world point, as POV-Ray would evaluate it.
+scene::Color colorAtWorld(const TestScene& t, const glm::dvec3& world)
+{
+    const scene::Object& o = t.object(0);
+    return patternOf(t).at(o.transform.inverse * glm::dvec4(world, 1.0));
+}
+
+} // namespace
+
+TEST(PatternParse, ListPatternsTakeColoursAndPigments)
+{
+    const TestScene t(
+        "#declare Red = rgb <1, 0, 0>;\n"
+        "#declare P = pigment { rgb <0, 0, 1> }\n"
+        "sphere { 0, 1 pigment { checker Red, pigment { P } } }\n"
+        "sphere { 0, 1 pigment { hexagon color rgb 1 } }\n"
+        "sphere { 0, 1 pigment { brick rgb 0.8, rgb <0.5, 0.2, 0.1> brick_size <2, 1, 1> "
+        "mortar 0.2 } }\n");
+    const scene::PigmentPattern& c = patternOf(t, 0);
+    EXPECT_EQ(c.pattern.kind, scene::PatternKind::Checker);
+    ASSERT_EQ(c.list.size(), 2u);
+    EXPECT_EQ(c.list[0].rgb, glm::dvec3(1, 0, 0));
+    EXPECT_EQ(c.list[1].rgb, glm::dvec3(0, 0, 1));
+    // One colour given: the others keep POV-Ray's defaults (green, red).
+    const scene::PigmentPattern& h = patternOf(t, 1);
+    ASSERT_EQ(h.list.size(), 3u);
+    EXPECT_EQ(h.list[0].rgb, glm::dvec3(1));
+    EXPECT_EQ(h.list[1].rgb, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(h.list[2].rgb, glm::dvec3(1, 0, 0));
+    const scene::PigmentPattern& b = patternOf(t, 2);
+    EXPECT_EQ(b.pattern.brickSize, glm::dvec3(2, 1, 1));
+    EXPECT_DOUBLE_EQ(b.pattern.mortar, 0.2);
+    EXPECT_EQ(b.list[1].rgb, glm::dvec3(0.5, 0.2, 0.1));
+}
+
+TEST(PatternParse, ColourMapsInlineDeclaredAndTwoValued)
+{
+    const TestScene t("#declare M = color_map { [0 rgb 0] [0.5 rgbft <1, 0, 0, 0.2, 0.3>] }\n"
+                      "sphere { 0, 1 pigment { gradient y color_map { M } frequency 2 phase 0.1 "
+                      "sine_wave } }\n"
+                      "sphere { 0, 1 pigment { onion colour_map { [0.2, 0.6 color rgb 1 color "
+                      "rgb <0, 1, 0>] } poly_wave 3 } }\n"
+                      "sphere { 0, 1 pigment { radial M } }\n");
+    const scene::PigmentPattern& g = patternOf(t, 0);
+    EXPECT_EQ(g.pattern.gradient, glm::dvec3(0, 1, 0));
+    ASSERT_EQ(g.colorMap.size(), 2u);
+    EXPECT_DOUBLE_EQ(g.colorMap[1].value, 0.5);
+    EXPECT_DOUBLE_EQ(g.colorMap[1].color.filter, 0.2);
+    EXPECT_DOUBLE_EQ(g.colorMap[1].color.transmit, 0.3);
+    EXPECT_DOUBLE_EQ(g.pattern.frequency, 2.0);
+    EXPECT_DOUBLE_EQ(g.pattern.phase, 0.1);
+    EXPECT_EQ(g.pattern.wave, scene::Wave::Sine);
+    const scene::PigmentPattern& o = patternOf(t, 1);
+    ASSERT_EQ(o.colorMap.size(), 2u);
+    EXPECT_DOUBLE_EQ(o.colorMap[0].value, 0.2);
+    EXPECT_DOUBLE_EQ(o.colorMap[1].value, 0.6);
+    EXPECT_EQ(o.colorMap[1].color.rgb, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(o.pattern.wave, scene::Wave::Poly);
+    EXPECT_DOUBLE_EQ(o.pattern.waveExponent, 3.0);
+    EXPECT_EQ(patternOf(t, 2).colorMap.size(), 2u); // a declared map without a colour_map block
+}
+
+// `sphere { ... translate x*10 pigment { checker scale 2 } scale 3 }`: POV-Ray's pattern is
+// scale 2 then scale 3; the translation written before the pigment does not move it.
+TEST(PatternParse, ObjectTransformsMoveOnlyTexturesWrittenBeforeThem)
+{
+    const TestScene t("box { -100, 100 translate x*10 pigment { checker rgb 0, rgb 1 scale 2 } "
+                      "scale 3 }");
+    // Pattern space = world / 6: the cell boundary at pattern x = 1 lies at world x = 6.
+    EXPECT_EQ(colorAtWorld(t, {5.9, 0.5, 0.5}).rgb, glm::dvec3(0));
+    EXPECT_EQ(colorAtWorld(t, {6.1, 0.5, 0.5}).rgb, glm::dvec3(1));
+    EXPECT_EQ(colorAtWorld(t, {11.9, 0.5, 0.5}).rgb, glm::dvec3(1));
+    EXPECT_EQ(colorAtWorld(t, {12.1, 0.5, 0.5}).rgb, glm::dvec3(0));
+}
+
+TEST(PatternParse, TextureTransformsMoveItsPigment)
+{
+    const TestScene t("box { -100, 100 texture { pigment { checker rgb 0, rgb 1 } scale 4 } }");
+    EXPECT_EQ(colorAtWorld(t, {3.9, 0.5, 0.5}).rgb, glm::dvec3(0));
+    EXPECT_EQ(colorAtWorld(t, {4.1, 0.5, 0.5}).rgb, glm::dvec3(1));
+}
+
+TEST(PatternParse, TurbulenceIsKeptAndThePatternStillTyped)
+{
+    const TestScene t("sphere { 0, 1 pigment { gradient x turbulence 0.5 octaves 3 } }");
+    EXPECT_EQ(patternOf(t).pattern.kind, scene::PatternKind::Gradient);
+    ASSERT_TRUE(t.object(0).texture.pigment.unrendered);
+    EXPECT_EQ(t.object(0).texture.pigment.unrendered->entries.at(0).keyword, "turbulence");
+}
+
+TEST(PatternParse, UntypedPatternsStayGeneric)
+{
+    const TestScene t("sphere { 0, 1 pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } } }");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_FALSE(t.object(0).texture.pigment.pattern);
+    EXPECT_TRUE(t.object(0).texture.pigment.unrendered);
+}
+
+TEST(PatternParse, MistakesAreErrorsWithTheirPlace)
+{
+    TestScene("sphere { 0, 1 pigment { gradient 0 } }")
+        .expectFirstError("1:34", "gradient vector is zero");
+    TestScene("sphere { 0, 1 pigment { checker color_map { } } }")
+        .expectFirstError("1:33", "empty colour map");
+    TestScene("sphere { 0, 1 pigment { onion color_map { [0.5] } } }")
+        .expectFirstError("1:43", "a colour map entry is");
+}
