@@ -3,7 +3,7 @@
 // colour maps, evaluated per pixel in pattern space (the formulas are scene/Pattern.cpp's,
 // each checked against povray). Linked into the surface program's fragment stage; a material
 // compiles only the one pattern it uses (POV_PATTERN_<KIND>).
-#pragma import_defines(POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR)
+#pragma import_defines(POV_SKY, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR)
 
 #ifdef POV_PATTERN
 
@@ -17,9 +17,6 @@ uniform vec4 povPatternShape;
 uniform float povMapCount;
 uniform vec4 povMapColor[POV_MAP_ENTRIES];         // rgb, filter
 uniform vec2 povMapValueTransmit[POV_MAP_ENTRIES]; // value, transmit
-
-// Homogeneous, like povWorldPosition: planes have vertices at infinity.
-varying vec4 povPatternPosition;
 
 const float POV_PI = 3.14159265358979;
 
@@ -198,10 +195,9 @@ void povColorMap(float v, out vec3 rgb, out vec2 ft)
     ft = ft0 * w + ft * (1.0 - w);
 }
 
-// The pigment at this pixel: colour and (filter, transmit).
-void povPatternPigment(out vec3 rgb, out vec2 ft)
+// The pigment at pattern-space point p: colour and (filter, transmit).
+void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft)
 {
-    vec3 p = povPatternPosition.xyz / povPatternPosition.w;
     float raw = povPatternRaw(p);
 #if defined(POV_PATTERN_CHECKER) || defined(POV_PATTERN_HEXAGON) || defined(POV_PATTERN_BRICK)
     povMapEntry(int(raw + 0.5), rgb, ft);
@@ -209,6 +205,17 @@ void povPatternPigment(out vec3 rgb, out vec2 ft)
     povColorMap(povMapInput(raw), rgb, ft);
 #endif
 }
+
+#ifndef POV_SKY
+// Homogeneous, like povWorldPosition: planes have vertices at infinity.
+varying vec4 povPatternPosition;
+
+// The pigment at this pixel of a surface.
+void povPatternPigment(out vec3 rgb, out vec2 ft)
+{
+    povPatternPigmentAt(povPatternPosition.xyz / povPatternPosition.w, rgb, ft);
+}
+#endif
 
 #else
 void povPatternNone() {}

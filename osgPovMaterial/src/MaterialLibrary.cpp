@@ -3,6 +3,8 @@
 
 #include "ShaderSources.h"
 
+#include <osg/Depth>
+#include <osg/Geometry>
 #include <osg/Shader>
 #include <osg/Uniform>
 
@@ -98,6 +100,15 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p)
     ss.addUniform(valueTransmit.get());
 }
 
+/// The sky's triangle has no place in the scene: an empty box keeps it out of near/far.
+struct SkyBound : osg::Drawable::ComputeBoundingBoxCallback
+{
+    osg::BoundingBox computeBound(const osg::Drawable&) const override
+    {
+        return osg::BoundingBox();
+    }
+};
+
 bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))
 {
     for (const LightParams& l : lights)
@@ -113,6 +124,56 @@ bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightPa
 } // namespace
 
 MaterialLibrary::MaterialLibrary() : _program(createSurfaceProgram()) {}
+
+osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
+{
+    osg::ref_ptr<osg::Program> program = new osg::Program;
+    program->setName("osgPovMaterial sky");
+    program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_sky_vert));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_sky_frag));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
+
+    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+    ss->setAttributeAndModes(program.get(), osg::StateAttribute::ON);
+    ss->setDefine("POV_SKY");
+    MaterialParams pigment;
+    pigment.pattern = sky.pattern;
+    for (const std::string& define : MaterialKey::fromParams(pigment).forLightCount(0).defines())
+    {
+        ss->setDefine(define);
+    }
+    ss->addUniform(new osg::Uniform("povPigment", sky.pigment));
+    ss->addUniform(new osg::Uniform("povFilterTransmit", osg::Vec2(sky.filter, sky.transmit)));
+    ss->addUniform(new osg::Uniform("povSkyEmission", sky.emission));
+    ss->addUniform(new osg::Uniform("povSkyBackground", sky.background));
+    if (sky.pattern.kind != PatternParams::Kind::None)
+    {
+        addPatternUniforms(*ss, sky.pattern);
+    }
+    // After the surfaces, only where none is: depth 1 passes LEQUAL against the cleared depth.
+    ss->setRenderBinDetails(10, "RenderBin");
+    ss->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false),
+                             osg::StateAttribute::ON);
+
+    osg::ref_ptr<osg::Geometry> triangle = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
+    corners->push_back(osg::Vec3(-1.0f, -1.0f, 0.0f));
+    corners->push_back(osg::Vec3(3.0f, -1.0f, 0.0f));
+    corners->push_back(osg::Vec3(-1.0f, 3.0f, 0.0f));
+    triangle->setVertexArray(corners.get());
+    triangle->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, 3));
+    triangle->setCullingActive(false);
+    // Its vertices are clip coordinates, not places: no bound for culling or near/far.
+    triangle->setComputeBoundingBoxCallback(new SkyBound);
+    triangle->setStateSet(ss.get());
+
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->setName("sky_sphere");
+    geode->addDrawable(triangle.get());
+    geode->setCullingActive(false);
+    return geode;
+}
 
 osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShading& shading)
 {

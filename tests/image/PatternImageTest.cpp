@@ -31,12 +31,14 @@ void PrintTo(const PatternScene& s, std::ostream* os)
 // left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
 // and shadow edges.
 const PatternScene patternScenes[] = {
-    {"checker", 40.0},  // 41.49 dB
-    {"gradient", 44.5}, // 46.08 dB
-    {"shapes", 44.5},   // 46.01 dB
-    {"waves", 69.0},    // 70.54 dB: flat boxes seen from above, no silhouettes
-    {"bricks", 42.9},   // 44.39 dB
-    {"csg", 40.0},      // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
+    {"checker", 40.0},   // 41.49 dB
+    {"gradient", 44.5},  // 46.08 dB
+    {"shapes", 44.5},    // 46.01 dB
+    {"waves", 69.0},     // 70.54 dB: flat boxes seen from above, no silhouettes
+    {"bricks", 42.9},    // 44.39 dB
+    {"csg", 40.0},       // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
+    {"sky", 48.8},       // 50.34 dB: a gradient sky_sphere, turned, with emission
+    {"sky_solid", 67.9}, // 69.39 dB: a transmitting sky over the background
 };
 
 class PatternImage : public testing::TestWithParam<PatternScene>
@@ -131,7 +133,14 @@ INSTANTIATE_TEST_SUITE_P(
                        "  rotate y*25 translate <-2.2, 0, 0.5>",
                        "  rotate y*25 translate <-2.2, 0, 0.5>\n"
                        "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }",
-                       "csgTextureNotMoved"}),
+                       "csgTextureNotMoved"},
+        // the sky's own transform ignored (19.26 dB)
+        PatternMistake{"sky", "  rotate z*20\n", "", "skyTransformIgnored"},
+        // the sky's emission ignored (32.11 dB)
+        PatternMistake{"sky", "  emission 0.9\n", "", "skyEmissionIgnored"},
+        // the background not seen through a transmitting sky (15.15 dB)
+        PatternMistake{"sky_solid", "background { rgb <0.6, 0.1, 0.1> }", "",
+                       "skyOverBackgroundIgnored"}),
     [](const testing::TestParamInfo<PatternMistake>& info)
     { return std::string(info.param.what); });
 

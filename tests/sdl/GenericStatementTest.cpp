@@ -210,21 +210,17 @@ TEST(GenericStatement, SkySphereWithMapsFromSampleScenes)
                    "  }\n"
                    "}\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->unrendered.size(), 2u);
-    const scene::GenericItem& pigment = blockOf(p.item(0).entries.at(0));
-    ASSERT_EQ(pigment.entries.size(), 2u);
-    EXPECT_EQ(pigment.entries[0].keyword, "gradient");
-    EXPECT_EQ(vectorAt(pigment.entries[0], 0)[1], 1.0);
-    const scene::GenericItem& map = blockOf(pigment.entries[1]);
-    ASSERT_EQ(map.entries.size(), 2u);
-    EXPECT_EQ(map.entries[1].keyword, "[");
-    const scene::GenericItem& second = blockOf(map.entries[1]);
-    ASSERT_EQ(second.entries.size(), 1u);
-    EXPECT_EQ(floatAt(second.entries[0], 0), 0.7);
-    EXPECT_TRUE(vectorAt(second.entries[0], 1).isColor);
-
-    const scene::GenericItem& average = blockOf(p.item(1).entries.at(0));
+    // Skies are typed now (the later one replaces the earlier, as in POV-Ray); a pigment whose
+    // pattern has no typed form keeps it generically, values evaluated.
+    EXPECT_TRUE(p.scene->unrendered.empty());
+    ASSERT_TRUE(p.scene->skySphere);
+    ASSERT_EQ(p.scene->skySphere->pigments.size(), 1u);
+    const scene::Pigment& sky = p.scene->skySphere->pigments[0];
+    EXPECT_FALSE(sky.pattern);
+    ASSERT_TRUE(sky.unrendered);
+    const scene::GenericItem& average = *sky.unrendered;
     ASSERT_EQ(average.entries.size(), 2u);
+    EXPECT_EQ(average.entries[0].keyword, "average");
     const scene::GenericItem& pigmentMap = blockOf(average.entries[1]);
     ASSERT_EQ(pigmentMap.entries.size(), 2u);
     const scene::GenericItem& clouds = blockOf(pigmentMap.entries[1]);

@@ -133,3 +133,19 @@ TEST(PatternParse, MistakesAreErrorsWithTheirPlace)
     TestScene("sphere { 0, 1 pigment { onion color_map { [0.5] } } }")
         .expectFirstError("1:43", "a colour map entry is");
 }
+
+TEST(PatternParse, SkySphereKeepsItsPigmentsEmissionAndTransform)
+{
+    const TestScene t("sky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb 0] } } "
+                      "rotate x*10 pigment { rgb <0, 0, 1> } emission 2 }");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_TRUE(t.scene->skySphere);
+    const scene::SkySphere& sky = *t.scene->skySphere;
+    ASSERT_EQ(sky.pigments.size(), 2u);
+    ASSERT_TRUE(sky.pigments[0].pattern);
+    EXPECT_EQ(sky.pigments[0].pattern->pattern.kind, scene::PatternKind::Gradient);
+    EXPECT_EQ(sky.pigments[1].color.rgb, glm::dvec3(0, 0, 1));
+    EXPECT_EQ(sky.emission, glm::dvec3(2));
+    EXPECT_FALSE(sky.transform.isIdentity());
+    EXPECT_TRUE(t.scene->unrendered.empty());
+}

@@ -101,6 +101,13 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
                                          encoding.encode8(bg.g) / 255.0f,
                                          encoding.encode8(bg.b) / 255.0f, 1.0f));
     result.root->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (scene.skySphere)
+    {
+        if (osg::ref_ptr<osg::Node> sky = createSky(*scene.skySphere, bg, scene.version.value))
+        {
+            result.root->addChild(sky.get());
+        }
+    }
 
     // With shadows the objects sit under an osgShadow::ShadowedScene, else under the root.
     osg::ref_ptr<osg::Group> objects = createShadowedScene(scene);
@@ -522,6 +529,42 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         add(map[i].color, map[i].value);
     }
     return p;
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,
+                                                const glm::dvec3& background, int version)
+{
+    if (sky.pigments.empty())
+    {
+        return nullptr; // POV-Ray's sky without a pigment shows the background
+    }
+    if (sky.pigments.size() > 1)
+    {
+        warnNotRendered("sky_sphere with more than one pigment (the last, on top, is drawn)",
+                        sky.loc);
+    }
+    if (version < 370)
+    {
+        warnNotRendered("sky_sphere's pre-3.7 compositing (3.7's is used)", sky.loc);
+    }
+    const scene::Pigment& top = sky.pigments.back();
+    warnUntyped(top.unrendered);
+    if (top.unrendered && !top.pattern)
+    {
+        return nullptr; // an untyped pattern: leave the background rather than guess a colour
+    }
+    osgPovMaterial::SkyParams p;
+    p.pigment = toOsg(top.color.rgb);
+    p.filter = static_cast<float>(top.color.filter);
+    p.transmit = static_cast<float>(top.color.transmit);
+    if (top.pattern)
+    {
+        // The sky's transform stands where an object's would: directions go through its inverse.
+        p.pattern = createPattern(*top.pattern, sky.transform.matrix, sky.loc);
+    }
+    p.emission = toOsg(sky.emission);
+    p.background = toOsg(background);
+    return _materials->createSky(p);
 }
 
 osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object& object,

@@ -99,6 +99,10 @@ protected:
     virtual osgPovMaterial::MaterialParams
     createMaterial(const scene::Object& object, const scene::Texture& texture,
                    const glm::dmat4& textureToGeometry = glm::dmat4(1.0));
+    /// The sky_sphere drawn where no surface is, over `background` (working values, composed
+    /// over black); null when it has nothing to draw.
+    virtual osg::ref_ptr<osg::Node> createSky(const scene::SkySphere& sky,
+                                              const glm::dvec3& background, int version);
     /// A pigment pattern in the node kit's terms.
     osgPovMaterial::PatternParams createPattern(const scene::PigmentPattern& pattern,
                                                 const glm::dmat4& textureToGeometry,

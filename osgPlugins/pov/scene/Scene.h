@@ -30,6 +30,18 @@ struct LanguageVersion
     bool set = false;
 };
 
+/// `sky_sphere { pigment {...}... [emission C] TRANSFORM... }`: what a ray that hits nothing
+/// sees, evaluated at the ray's unit direction (pov-model.md §8).
+struct SkySphere
+{
+    /// In the order written: the last is on top.
+    std::vector<Pigment> pigments;
+    glm::dvec3 emission{1.0};
+    /// Sky space → world; the pigments are evaluated at directions taken through its inverse.
+    Transform transform;
+    SourceLoc loc;
+};
+
 /// Everything a parse produced: the contract between the front end, the builder and the
 /// exporter. Plain values, no OSG.
 struct Scene
@@ -40,6 +52,7 @@ struct Scene
     std::vector<LightSource> lights;
     std::vector<Object> objects;
     Color background; // black by default
+    std::optional<SkySphere> skySphere;
     /// Statements other than objects that have no typed form yet, in the order written (fog,
     /// sky_sphere, ...), and the untyped parts of typed ones (GenericItem::supplementsTyped).
     /// An object's untyped parts stay with it (Object::unrendered, UnrenderedShape).

@@ -17,6 +17,7 @@ public:
     virtual void setGlobalSettings(const GlobalSettings& globals) = 0;
     virtual void setCamera(const Camera& camera) = 0;
     virtual void setBackground(const Color& color) = 0;
+    virtual void setSkySphere(const SkySphere& sky) = 0;
     virtual void addLight(const LightSource& light) = 0;
     virtual void addObject(const Object& object) = 0;
     /// A statement, or the untyped part of one, that the scene model has no typed form for yet.
@@ -32,6 +33,7 @@ public:
     void setGlobalSettings(const GlobalSettings& globals) override { _scene.globals = globals; }
     void setCamera(const Camera& camera) override { _scene.camera = camera; }
     void setBackground(const Color& color) override { _scene.background = color; }
+    void setSkySphere(const SkySphere& sky) override { _scene.skySphere = sky; }
     void addLight(const LightSource& light) override { _scene.lights.push_back(light); }
     void addObject(const Object& object) override { _scene.objects.push_back(object); }
     void addGenericItem(const GenericItemRef& item) override { _scene.unrendered.push_back(item); }

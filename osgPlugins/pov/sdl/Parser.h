@@ -53,6 +53,7 @@ private:
     void parseAreaLight(scene::LightSource& light);
     void parseGlobalSettings();
     void parseBackground();
+    void parseSkySphere();
 
     // Directives (ParserDirectives.cpp)
     void runDirective();

@@ -57,6 +57,10 @@ void Parser::parseStatement()
     {
         parseBackground();
     }
+    else if (t.is(Keyword::SkySphere))
+    {
+        parseSkySphere();
+    }
     else if (t.is(Keyword::Default))
     {
         next(); // `default { ... }`: the old spelling of #default
@@ -462,6 +466,47 @@ void Parser::parseGlobalSettings()
         }
     }
     emitUntyped(std::move(untyped));
+}
+
+/// sky_sphere { pigment {...}... | emission COLOUR | TRANSFORM }   (pov-model.md §8)
+/// A sky with parts of no typed form (a declared sky, ...) is kept whole, untyped.
+void Parser::parseSkySphere()
+{
+    const Token word = next();
+    const Token open = expect(TokenKind::LBrace, "'{' after sky_sphere");
+    scene::SkySphere sky;
+    sky.loc = word.loc;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            _sink.setSkySphere(sky);
+            return;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'sky_sphere {'");
+        }
+        if (t.is(Keyword::Pigment))
+        {
+            // The sky's transforms move all its pigments, wherever they are written.
+            sky.pigments.push_back(parsePigment(_defaultTexture.pigment));
+        }
+        else if (accept(Keyword::Emission))
+        {
+            sky.emission = parseColor().rgb;
+        }
+        else if (!parseTransform(sky.transform))
+        {
+            auto item = std::make_shared<scene::GenericItem>();
+            item->keyword = "sky_sphere";
+            item->loc = word.loc;
+            parseGenericEntries(*item, TokenKind::RBrace, open);
+            _sink.addGenericItem(item);
+            return;
+        }
+    }
 }
 
 /// background { COLOUR }
