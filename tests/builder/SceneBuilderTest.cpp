@@ -211,6 +211,17 @@ TEST(SceneBuilder, GraphCarriesTheExactCameraForOtherApplications)
     EXPECT_EQ(view, b->result.camera.view);
 }
 
+// advanced/float5.pov puts one sphere at 6e14 among objects 120 units away: the near plane must
+// stay in front of the near ones, not follow the huge scene's bounding sphere.
+TEST(SceneBuilder, NearPlaneStaysInFrontOfTheNearestObjectDespiteAFarOne)
+{
+    auto b = buildText("camera { location <0, 0, -120> look_at 0 angle 7 }\n"
+                       "sphere { 0, 1 }\n"
+                       "sphere { <0, 6e14, 0>, 1 }\n");
+    EXPECT_GT(b->result.camera.nearDistance, 0.0);
+    EXPECT_LT(b->result.camera.nearDistance, 119.0);
+}
+
 TEST(SceneBuilder, MeshDrawsOneGeometryPerTextureAndSharesDeclaredCopies)
 {
     auto b = buildText("#version 3.7;\n"

@@ -47,6 +47,25 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 namespace
 {
 
+/// The distance from `eye` to the nearest finite object's box, 0 when the eye is inside one,
+/// infinity when there is none.
+double nearestFiniteObject(const scene::Scene& scene, const glm::dvec3& eye)
+{
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const scene::Object& object : scene.objects)
+    {
+        const scene::Bounds b = scene::worldBounds(object);
+        const glm::dvec3 size = b.max - b.min;
+        if (!(glm::max(size.x, glm::max(size.y, size.z)) < scene::infiniteBound))
+        {
+            continue; // planes and other infinite objects: the scene's sphere holds them
+        }
+        const glm::dvec3 outside = glm::max(glm::max(b.min - eye, eye - b.max), glm::dvec3(0.0));
+        nearest = std::min(nearest, glm::length(outside));
+    }
+    return nearest;
+}
+
 /// Whether some object other than a plane has a point farther than POV-Ray's maximum ray
 /// length (10^7) from the camera; planes test it in their own program variant.
 bool reachesMaxRayLength(const scene::Scene& scene, const glm::dvec3& eye)
@@ -167,7 +186,14 @@ CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::
         bound.valid() ? glm::dvec3(bound.center().x(), bound.center().y(), bound.center().z())
                       : glm::dvec3(0.0);
     const double radius = bound.valid() ? std::max(double(bound.radius()), 1e-6) : 1.0;
-    const double nearDistance = chooseNearDistance(rays, center, radius);
+    double nearDistance = chooseNearDistance(rays, center, radius);
+    // One object far off (advanced/float5.pov puts a sphere at 6e14) makes the scene's sphere
+    // huge and that choice far too deep: the near plane must stay in front of every object.
+    const double nearest = nearestFiniteObject(scene, rays.location);
+    if (nearest > 0.0 && nearest < std::numeric_limits<double>::infinity())
+    {
+        nearDistance = std::min(nearDistance, 0.5 * nearest);
+    }
     const double farDistance = glm::length(center - rays.location) + radius * 1e3;
     return cameraMatrices(rays, nearDistance, farDistance);
 }
