@@ -232,15 +232,19 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
     return ss;
 }
 
-osg::StateSet* MaterialLibrary::vertexWStateSet()
+osg::StateSet* MaterialLibrary::vertexWStateSet(bool rayLengthCut)
 {
-    if (!_vertexW)
+    osg::ref_ptr<osg::StateSet>& ss = _vertexW[rayLengthCut ? 1 : 0];
+    if (!ss)
     {
-        _vertexW = new osg::StateSet;
-        _vertexW->setDefine("POV_VERTEX_W");
-        _vertexW->setDefine("POV_FAR_CUT"); // planes reach POV-Ray's maximum ray length
+        ss = new osg::StateSet;
+        ss->setDefine("POV_VERTEX_W");
+        if (rayLengthCut)
+        {
+            ss->setDefine("POV_FAR_CUT");
+        }
     }
-    return _vertexW.get();
+    return ss.get();
 }
 
 MaterialKey MaterialLibrary::keyFor(const MaterialParams& params) const

@@ -168,6 +168,19 @@ TEST(SceneBuilder, PlaneReachesInfinityAndIsNeverCulled)
     EXPECT_TRUE(g->getBoundingBox().valid());
 }
 
+// POV-Ray's rays end at 10^7. A floor seen from 2.5 units above shows that end only in a band
+// 2.5e-7 rad under its horizon, far below a pixel: no per-pixel test (a discard) for it. Seen
+// from 10^6 above, the band is 0.1 rad wide and the test stays.
+TEST(SceneBuilder, PlanesTestTheRayLengthOnlyWhereAPixelCanSeeThatFar)
+{
+    auto low = buildText("camera { location <0, 2.5, -5> look_at 0 } plane { y, 0 }");
+    const osg::StateSet* lowState = low->result.objects->getChild(0)->getStateSet();
+    EXPECT_EQ(defineValue(lowState, "POV_VERTEX_W"), "");
+    EXPECT_EQ(defineValue(lowState, "POV_FAR_CUT"), "<unset>");
+    auto high = buildText("camera { location <0, 1e6, -5e6> look_at 0 } plane { y, 0 }");
+    EXPECT_EQ(defineValue(high->result.objects->getChild(0)->getStateSet(), "POV_FAR_CUT"), "");
+}
+
 TEST(SceneBuilder, ShadowCastingLightsPutTheObjectsUnderAShadowedScene)
 {
     auto b = buildText("light_source { <0,5,0> rgb 1 } light_source { <0,5,1> rgb 1 shadowless }\n"

@@ -396,7 +396,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
     geode->addDrawable(geometry.get());
     if (hasVertexW(*geometry))
     {
-        geode->setStateSet(_materials->vertexWStateSet());
+        geode->setStateSet(_materials->vertexWStateSet(needsRayLengthCut(object)));
     }
     if (!geometry->getCullingActive())
     {
@@ -445,6 +445,30 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
     }
     _meshes.push_back({mesh.data.get(), texture, node});
     return node;
+}
+
+bool SceneBuilder::needsRayLengthCut(const scene::Object& object) const
+{
+    const auto* plane = std::get_if<scene::Plane>(&object.shape);
+    const double rightLength = glm::length(_rays.right);
+    const double directionLength = glm::length(_rays.direction);
+    if (!plane || _rays.type != scene::Camera::Type::Perspective || !(rightLength > 0.0) ||
+        !(directionLength > 0.0))
+    {
+        return true;
+    }
+    // A plane's points beyond 10^7 from the eye are seen within asin(h / 10^7) of its horizon
+    // (h: the eye's height over it). When that band is a hundredth of a pixel's angle (half
+    // the view's width over the image width, at the edge, the smallest), no pixel centre falls
+    // in it in practice and the per-pixel test can go.
+    const glm::dvec3 unit = glm::normalize(plane->normal);
+    const glm::dvec3 point = object.transform.point(unit * plane->distance);
+    const glm::dvec3 normal = glm::normalize(object.transform.normal(unit));
+    const double height = std::abs(glm::dot(normal, _rays.location - point));
+    const double halfWidth = std::atan(0.5 * rightLength / directionLength);
+    const double pixelAngle = 2.0 * halfWidth / std::max(_options.imageWidth, 1) *
+                              std::cos(halfWidth) * std::cos(halfWidth);
+    return !(height / 1e7 < 0.01 * pixelAngle);
 }
 
 Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const

@@ -94,6 +94,9 @@ protected:
     /// 0.01 pixel of the true curve through the scene's camera, up to
     /// tessellation.sphereSegments (an object far away or small needs far fewer).
     Tessellation tessellationFor(const scene::Object& object) const;
+    /// Whether a plane can be seen beyond POV-Ray's 10^7 ray length at some pixel centre (true
+    /// for anything that is not a plane seen through a perspective camera).
+    bool needsRayLengthCut(const scene::Object& object) const;
     /// `textureToGeometry` maps the space of the object wearing the texture (the one its
     /// patterns are relative to) to the geometry's coordinates (a CSG's, for its parts).
     virtual osgPovMaterial::MaterialParams
