@@ -285,3 +285,19 @@ TEST(SceneBuilder, SmallOnScreenMeansFewerSegments)
     EXPECT_GT(far->result.triangles, 0u);
     EXPECT_EQ(behind->result.triangles, near->result.triangles); // not seen: left as it is
 }
+
+// An untyped pattern warns once by its word, not once per colour map or transform; a typed
+// pattern's untyped modifiers warn one by one.
+TEST(SceneBuilder, UntypedPatternsWarnByTheirWord)
+{
+    auto b =
+        buildText("sphere { 0, 1 pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
+                  "sphere { x, 1 pigment { gradient x turbulence 0.3 } }\n");
+    std::vector<std::string> messages;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        messages.push_back(d.message);
+    }
+    EXPECT_EQ(messages, (std::vector<std::string>{"not rendered yet: pigment bozo",
+                                                  "not rendered yet: pigment turbulence"}));
+}

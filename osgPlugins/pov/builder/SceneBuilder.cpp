@@ -216,6 +216,19 @@ void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifi
     }
 }
 
+void SceneBuilder::warnUntypedPigment(const scene::Pigment& pigment)
+{
+    if (pigment.pattern || !pigment.unrendered || pigment.unrendered->entries.empty())
+    {
+        warnUntyped(pigment.unrendered); // a typed pattern's own untyped modifiers (turbulence)
+        return;
+    }
+    // An untyped pattern is kept from its word on: the word says what is missing, the rest are
+    // its colours and modifiers.
+    const scene::GenericEntry& first = pigment.unrendered->entries.front();
+    warnNotRendered("pigment " + first.keyword, first.loc);
+}
+
 osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
                                                    const scene::Texture* inherited)
 {
@@ -598,7 +611,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,
         warnNotRendered("sky_sphere's pre-3.7 compositing (3.7's is used)", sky.loc);
     }
     const scene::Pigment& top = sky.pigments.back();
-    warnUntyped(top.unrendered);
+    warnUntypedPigment(top);
     if (top.unrendered && !top.pattern)
     {
         return nullptr; // an untyped pattern: leave the background rather than guess a colour
@@ -622,7 +635,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
                                                             const glm::dmat4& textureToGeometry)
 {
     warnUntyped(t.unrendered);
-    warnUntyped(t.pigment.unrendered);
+    warnUntypedPigment(t.pigment);
     warnUntyped(t.finish.unrendered);
     const scene::Color& pigment = t.pigment.color;
     if (pigment.filter != 0.0 || pigment.transmit != 0.0)

@@ -126,6 +126,9 @@ protected:
     /// One warning per keyword of an untyped part of a texture or object (`modifiersOnly`: the
     /// entries of an unrendered shape that would matter to typed shapes, too).
     void warnUntyped(const scene::GenericItemRef& untyped, bool modifiersOnly = false);
+    /// A pigment's untyped part: its untyped pattern's word once, or a typed pattern's untyped
+    /// modifiers (turbulence, warp ...) one by one.
+    void warnUntypedPigment(const scene::Pigment& pigment);
 
 private:
     CameraMatrices createCamera(const scene::Scene& scene, const osg::Node& root);
