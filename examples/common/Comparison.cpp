@@ -119,8 +119,7 @@ ProcessResult runPovray(const ComparisonRequest& r, const std::string& image)
 ProcessResult runPovview(const ComparisonRequest& r, const std::string& image,
                          const std::string& stats)
 {
-    const std::string povview =
-        r.povviewExecutable.empty() ? executableDirectory() + "/povview" : r.povviewExecutable;
+    const std::string povview = povviewExecutable(r.povviewExecutable);
     std::vector<std::string> argv = {povview,     r.osgScene.empty() ? r.scene : r.osgScene,
                                      "-o",        image,
                                      "-W",        std::to_string(r.width),

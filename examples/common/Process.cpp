@@ -133,4 +133,9 @@ std::string executableDirectory()
     return slash == std::string::npos ? std::string() : path.substr(0, slash);
 }
 
+std::string povviewExecutable(const std::string& configured)
+{
+    return configured.empty() ? executableDirectory() + "/povview" : configured;
+}
+
 } // namespace osgPov::compare

@@ -26,4 +26,7 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
 /// The folder of the running executable (from /proc/self/exe), "" when unknown.
 std::string executableDirectory();
 
+/// `configured`, or povview beside the running executable when it is empty.
+std::string povviewExecutable(const std::string& configured);
+
 } // namespace osgPov::compare

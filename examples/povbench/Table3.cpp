@@ -158,9 +158,7 @@ int runTable3(const BenchSettings& settings, int triangles)
     const fs::path out = settings.outDir;
     const fs::path scenes = out / "table3";
     const int meshTriangles = writeTable3Scenes(scenes.string(), triangles);
-    const std::string povview = settings.povviewExecutable.empty()
-                                    ? compare::executableDirectory() + "/povview"
-                                    : settings.povviewExecutable;
+    const std::string povview = compare::povviewExecutable(settings.povviewExecutable);
 
     std::cerr << "povbench --table3: " << meshTriangles << " mesh triangles at " << settings.width
               << "x" << settings.height << '\n';

@@ -243,7 +243,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     if (!object.textured && inherited && inherited->pigment.pattern)
     {
         rebased = *inherited;
-        scene::transformPigment(rebased.pigment, scene::inverseOf(object.transform));
+        scene::transformPigment(rebased.pigment, object.transform.inverted());
     }
     const scene::Texture& texture = object.textured || !inherited ? object.texture
                                     : inherited->pigment.pattern  ? rebased

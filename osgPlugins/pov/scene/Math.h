@@ -26,6 +26,8 @@ struct Transform
     /// Applies `later` after this transform (POV-Ray's reading order).
     void append(const Transform& later);
     bool isIdentity() const;
+    /// The inverse transform (its two matrices swapped).
+    Transform inverted() const { return {inverse, matrix}; }
 
     glm::dvec3 point(const glm::dvec3& p) const;
     glm::dvec3 direction(const glm::dvec3& d) const;

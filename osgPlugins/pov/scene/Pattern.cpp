@@ -196,7 +196,8 @@ const std::vector<ColorMapEntry>& radialDefaultColorMap()
     return map;
 }
 
-/// The colours a list pattern uses for entries the scene leaves out.
+} // namespace
+
 Color defaultListColor(PatternKind kind, int index)
 {
     switch (kind)
@@ -212,8 +213,6 @@ Color defaultListColor(PatternKind kind, int index)
         return index == 0 ? rgb(0, 0, 1) : rgb(0, 1, 0);
     }
 }
-
-} // namespace
 
 int listSize(PatternKind kind)
 {

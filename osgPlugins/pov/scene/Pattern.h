@@ -60,6 +60,10 @@ struct Pattern
 /// How many entries a list pattern takes (checker 2, hexagon 3, brick 2); 0 for map patterns.
 int listSize(PatternKind kind);
 
+/// The colour of list entry `index` when the scene leaves it out (checked with povray):
+/// checker blue, green; hexagon blue, green, red; brick grey mortar, red-brown brick.
+Color defaultListColor(PatternKind kind, int index);
+
 /// The pattern at `p` (pattern space). List patterns: the index of the entry (0, 1 or 2).
 /// Map patterns: the raw value, before frequency, phase and wave (not always in [0, 1]:
 /// gradient goes negative, radial reaches 1.25; mapInput brings them into range).

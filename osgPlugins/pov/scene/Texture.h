@@ -83,13 +83,4 @@ inline void transformPigment(Pigment& pigment, const Transform& transform)
     }
 }
 
-/// The inverse of a transform, as a transform.
-inline Transform inverseOf(const Transform& t)
-{
-    Transform inverse;
-    inverse.matrix = t.inverse;
-    inverse.inverse = t.matrix;
-    return inverse;
-}
-
 } // namespace osgPov::scene

@@ -312,7 +312,7 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         object.texture.pigment = parsePigment(object.texture.pigment);
         if (!before && object.texture.pigment.pattern)
         {
-            scene::transformPigment(object.texture.pigment, scene::inverseOf(object.transform));
+            scene::transformPigment(object.texture.pigment, object.transform.inverted());
         }
         object.textured = true;
     }
@@ -331,7 +331,7 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         else
         {
             object.texture = parseTexture();
-            scene::transformPigment(object.texture.pigment, scene::inverseOf(object.transform));
+            scene::transformPigment(object.texture.pigment, object.transform.inverted());
             object.textured = true;
         }
     }

@@ -29,29 +29,6 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Planar, scene::PatternKind::Planar},
 };
 
-scene::Color rgb(double r, double g, double b)
-{
-    scene::Color c;
-    c.rgb = {r, g, b};
-    return c;
-}
-
-/// The entries a list pattern has before any are written (checked with povray).
-std::vector<scene::Color> defaultList(scene::PatternKind kind)
-{
-    switch (kind)
-    {
-    case scene::PatternKind::Checker:
-        return {rgb(0, 0, 1), rgb(0, 1, 0)};
-    case scene::PatternKind::Hexagon:
-        return {rgb(0, 0, 1), rgb(0, 1, 0), rgb(1, 0, 0)};
-    case scene::PatternKind::Brick:
-        return {rgb(0.5, 0.5, 0.5), rgb(0.6, 0.15, 0.15)}; // mortar, brick
-    default:
-        return {};
-    }
-}
-
 bool isColorMapItem(const scene::GenericItem& item)
 {
     return item.keyword == "color_map" || item.keyword == "colour_map";
@@ -111,7 +88,10 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
             fail(loc, "gradient vector is zero");
         }
     }
-    p.list = defaultList(word->kind);
+    for (int i = 0; i < scene::listSize(word->kind); ++i)
+    {
+        p.list.push_back(scene::defaultListColor(word->kind, i));
+    }
     // `checker C1, C2`, `hexagon C1, C2, C3`, `brick C1, C2`: colours or pigments, commas
     // optional, each replacing a default in turn.
     const std::size_t size = static_cast<std::size_t>(scene::listSize(word->kind));

@@ -225,7 +225,7 @@ scene::Transform Parser::parseTransformBlock()
             unexpected(u, "transform (translate, rotate, scale, matrix or transform expected)");
         }
     }
-    return inverse ? scene::Transform{result.inverse, result.matrix} : result;
+    return inverse ? result.inverted() : result;
 }
 
 scene::Transform Parser::declaredTransform(const Token& name)
@@ -318,7 +318,7 @@ bool Parser::transformFromGeneric(const scene::GenericItem& item, scene::Transfo
             return false;
         }
     }
-    out = inverse ? scene::Transform{result.inverse, result.matrix} : result;
+    out = inverse ? result.inverted() : result;
     return true;
 }
 

@@ -375,7 +375,7 @@ void Parser::parseLightSource()
     {
         // Moved to where the light is when looks_like is read; the light's later transforms
         // move it further (pov-model.md §4.8). It never blocks the light.
-        scene::Transform after{beforeLooksLike.inverse, beforeLooksLike.matrix};
+        scene::Transform after = beforeLooksLike.inverted();
         after.append(transform);
         looksLike->transform.append(scene::translation(beforeLooksLike.point(light.position)));
         looksLike->transform.append(after);
