@@ -7,10 +7,11 @@ add_library(osgPovMaterial SHARED
     src/MaterialKey.cpp
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp
+    src/NoiseTextures.cpp
     src/ProgramStats.cpp
     ${generated})
 target_include_directories(osgPovMaterial
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(osgPovMaterial PRIVATE OSGPOVMATERIAL_LIBRARY)
-target_link_libraries(osgPovMaterial PUBLIC osgPov_osg)
+target_link_libraries(osgPovMaterial PUBLIC osgPov_osg PRIVATE osgPov_noise)

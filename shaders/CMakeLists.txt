@@ -1,9 +1,23 @@
 # SPDX-License-Identifier: MIT
+# The normal patterns' copy of the pattern code: every "pov" name becomes "povN" and every
+# "POV_" define "POVN_", so that a material's normal can be another pattern than its pigment
+# (GLSL has no templates). Remade whenever pov_pattern.frag changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag pattern_source)
+string(REPLACE "pov" "povN" normal_source "${pattern_source}")
+string(REPLACE "POV_" "POVN_" normal_source "${normal_source}")
+set(normal_pattern ${CMAKE_CURRENT_BINARY_DIR}/pov_normal_pattern.frag)
+file(WRITE ${normal_pattern}.new "${normal_source}")
+configure_file(${normal_pattern}.new ${normal_pattern} COPYONLY)
+
 set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_common.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_normal.frag
+    ${normal_pattern}
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.frag
     PARENT_SCOPE)

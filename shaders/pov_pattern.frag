@@ -1,9 +1,15 @@
-#version 120
+#version 130
 // osgPovMaterial pigment patterns: POV-Ray 3.7's pattern functions, frequency/phase/waves and
-// colour maps, evaluated per pixel in pattern space (the formulas are scene/Pattern.cpp's,
-// each checked against povray). Linked into the surface program's fragment stage; a material
-// compiles only the one pattern it uses (POV_PATTERN_<KIND>).
-#pragma import_defines(POV_SKY, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR)
+// colour maps, evaluated per pixel in pattern space (the formulas are scene/Pattern.cpp's and
+// scene/NoisePattern.cpp's, each checked against povray). Linked into the surface program's
+// fragment stage; a material compiles only the one pattern it uses (POV_PATTERN_<KIND>), and
+// the noise code only when it reads noise (POV_NOISE) or is moved by turbulence
+// (POV_TURBULENCE). GLSL 1.30 for the integer hashing of the noise lattice.
+//
+// The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
+// with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
+// (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
+#pragma import_defines(POV_SKY, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_NOISE, POV_TURBULENCE)
 
 #ifdef POV_PATTERN
 
@@ -99,7 +105,169 @@ float povBrick(vec3 point)
 }
 #endif
 
-float povPatternRaw(vec3 p)
+#ifdef POV_NOISE
+// POV-Ray's lattice noise (scene/Noise.cpp): the hash permutation, doubled, one texel each, and
+// per table entry k the texel (value[k] / 2, value[k + 1], value[k + 2], value[k + 3]): a
+// corner's half value and gradient in one fetch.
+uniform sampler1D povNoiseHash;
+uniform sampler1D povNoiseValues;
+// (lambda, omega, agate_turb, generator); turbulence's amount and (w) octaves.
+uniform vec4 povNoiseParams;
+uniform vec4 povTurbulence;
+
+int povHash(int i)
+{
+    return int(texelFetch(povNoiseHash, i, 0).r);
+}
+
+vec4 povNoiseEntry(int k)
+{
+    return texelFetch(povNoiseValues, k, 0);
+}
+
+// The lattice cell of p (wrapped to 4096 as POV-Ray offsets and wraps it) and the offset in it.
+void povLatticeCell(vec3 p, out ivec3 cell, out vec3 f)
+{
+    vec3 fl = floor(p);
+    f = p - fl;
+    cell = (ivec3(fl) + ivec3(10000)) & ivec3(0xFFF);
+}
+
+// The eight corners' table entries, in the order (x, y, z) = 000, 100, 010, 110, 001, ...
+void povCornerEntries(ivec3 c, out int e[8])
+{
+    int hx0 = povHash(c.x);
+    int hx1 = povHash(c.x + 1);
+    int h00 = povHash(hx0 ^ c.y);
+    int h10 = povHash(hx1 ^ c.y);
+    int h01 = povHash(hx0 ^ (c.y + 1));
+    int h11 = povHash(hx1 ^ (c.y + 1));
+    for (int cz = 0; cz < 2; ++cz)
+    {
+        int z = c.z + cz;
+        e[4 * cz + 0] = povHash(h00 ^ z) & 0xFF;
+        e[4 * cz + 1] = povHash(h10 ^ z) & 0xFF;
+        e[4 * cz + 2] = povHash(h01 ^ z) & 0xFF;
+        e[4 * cz + 3] = povHash(h11 ^ z) & 0xFF;
+    }
+}
+
+float povCornerWeight(vec3 s, int corner)
+{
+    vec3 pick = vec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+    vec3 w = mix(vec3(1.0) - s, s, pick);
+    return w.x * w.y * w.z;
+}
+
+vec3 povCornerOffset(vec3 f, int corner)
+{
+    return f - vec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+}
+
+// POV-Ray's Noise(), generators 1 and 2: in [0, 1].
+float povNoise(vec3 p)
+{
+    ivec3 c;
+    vec3 f;
+    povLatticeCell(p, c, f);
+    vec3 s = f * f * (3.0 - 2.0 * f);
+    int e[8];
+    povCornerEntries(c, e);
+    float sum = 0.0;
+    for (int k = 0; k < 8; ++k)
+    {
+        vec4 t = povNoiseEntry(e[k]);
+        sum += povCornerWeight(s, k) * (t.x + dot(t.yzw, povCornerOffset(f, k)));
+    }
+    float n = povNoiseParams.w < 1.5 ? sum + 0.5 : (sum + 1.05242) * 0.48985582;
+    return clamp(n, 0.0, 1.0);
+}
+
+// POV-Ray's DNoise(): components from table entries k, k + 4 and k + 8.
+vec3 povDNoise(vec3 p)
+{
+    ivec3 c;
+    vec3 f;
+    povLatticeCell(p, c, f);
+    vec3 s = f * f * (3.0 - 2.0 * f);
+    int e[8];
+    povCornerEntries(c, e);
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < 8; ++k)
+    {
+        vec3 d = povCornerOffset(f, k);
+        vec4 tx = povNoiseEntry(e[k]);
+        vec4 ty = povNoiseEntry(e[k] + 4);
+        vec4 tz = povNoiseEntry(e[k] + 8);
+        sum += povCornerWeight(s, k) *
+               vec3(tx.x + dot(tx.yzw, d), ty.x + dot(ty.yzw, d), tz.x + dot(tz.yzw, d));
+    }
+    return sum;
+}
+
+// One octave of Turbulence(): generator 1 takes noise as it is, generator 2 2·noise − 0.5,
+// clamped in the first octave only.
+float povOctave(vec3 p, bool first)
+{
+    float n = povNoise(p);
+    if (povNoiseParams.w < 1.5)
+        return n;
+    float v = 2.0 * n - 0.5;
+    return first ? clamp(v, 0.0, 1.0) : v;
+}
+
+float povTurbulenceValue(vec3 p)
+{
+    float value = povOctave(p, true);
+    float l = povNoiseParams.x;
+    float o = povNoiseParams.y;
+    int octaves = int(povTurbulence.w);
+    for (int i = 2; i <= 10; ++i)
+    {
+        if (i > octaves)
+            break;
+        value += o * povOctave(p * l, false);
+        l *= povNoiseParams.x;
+        o *= povNoiseParams.y;
+    }
+    return value;
+}
+
+vec3 povDTurbulence(vec3 p)
+{
+    vec3 value = povDNoise(p);
+    float l = povNoiseParams.x;
+    float o = povNoiseParams.y;
+    int octaves = int(povTurbulence.w);
+    for (int i = 2; i <= 10; ++i)
+    {
+        if (i > octaves)
+            break;
+        value += o * povDNoise(p * l);
+        l *= povNoiseParams.x;
+        o *= povNoiseParams.y;
+    }
+    return value;
+}
+
+// POV-Ray's cycloidal(): sin(2πv) of the fractional part.
+float povCycloidal(float v)
+{
+    return sin(fract(v) * 2.0 * POV_PI);
+}
+#endif
+
+// The turbulence warp: after every transform, before the pattern reads the point.
+vec3 povPatternWarp(vec3 p)
+{
+#ifdef POV_TURBULENCE
+    p += povDTurbulence(p) * povTurbulence.xyz;
+#endif
+    return p;
+}
+
+// The raw value at an already warped point.
+float povPatternValue(vec3 p)
 {
 #if defined(POV_PATTERN_CHECKER)
     return mod(povCell(p.x) + povCell(p.y) + povCell(p.z), 2.0);
@@ -126,9 +294,60 @@ float povPatternRaw(vec3 p)
     return povClip(max(a.x, max(a.y, a.z)));
 #elif defined(POV_PATTERN_PLANAR)
     return povClip(abs(p.y));
+#elif defined(POV_PATTERN_BOZO)
+    return povNoise(p); // bozo, spotted, bumps
+#elif defined(POV_PATTERN_DENTS)
+    float n = povNoise(p);
+    return n * n * n;
+#elif defined(POV_PATTERN_GRANITE)
+    float sum = 0.0;
+    float f = 1.0;
+    for (int i = 0; i < 6; ++i)
+    {
+        float n = povNoise(4.0 * f * p);
+        sum += (povNoiseParams.w < 1.5 ? abs(0.5 - n) : min(abs(1.0 - 2.0 * n), 0.5)) / f;
+        f *= 2.0;
+    }
+    return sum;
+#elif defined(POV_PATTERN_LEOPARD)
+    float s = (sin(p.x) + sin(p.y) + sin(p.z)) / 3.0;
+    return s * s;
+#elif defined(POV_PATTERN_MARBLE)
+    return povTurbulence.x == 0.0 ? p.x : p.x + povTurbulence.x * povTurbulenceValue(p);
+#elif defined(POV_PATTERN_WOOD)
+    float a = p.x;
+    float b = p.y;
+    if (povTurbulence.xy != vec2(0.0))
+    {
+        vec3 d = povDTurbulence(p);
+        a += povCycloidal((p.x + d.x) * povTurbulence.x);
+        b += povCycloidal((p.y + d.y) * povTurbulence.y);
+    }
+    return sqrt(a * a + b * b);
+#elif defined(POV_PATTERN_AGATE)
+    float t = povNoiseParams.z * povTurbulenceValue(p);
+    float n = 0.5 * (povCycloidal(1.3 * t + 1.1 * p.z) + 1.0);
+    return n < 0.0 ? 0.0 : pow(min(n, 1.0), 0.77);
+#elif defined(POV_PATTERN_WRINKLES)
+    float value = 0.0;
+    float weight = 1.0;
+    float scale = 1.0;
+    for (int i = 0; i < 10; ++i)
+    {
+        float n = povNoise(scale * p);
+        value += weight * (povNoiseParams.w < 1.5 ? n : clamp(2.0 * n - 0.5, 0.0, 1.0));
+        weight *= 0.5;
+        scale *= 2.0;
+    }
+    return value / 2.0;
 #else
     return 0.0;
 #endif
+}
+
+float povPatternRaw(vec3 p)
+{
+    return povPatternValue(povPatternWarp(p));
 }
 
 // Frequency, phase and the wave: what the colour map reads (pov-model of Pattern.cpp §1).

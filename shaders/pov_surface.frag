@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -220,6 +220,9 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
 vec3 povEncodeOutput(vec3 c);
 float povOpacity(vec3 pigment, vec2 ft);
 vec3 povAmbientColor(vec3 pigment, float opacity);
+#ifdef POV_NORMAL
+vec3 povPerturbedNormal();
+#endif
 #ifdef POV_PATTERN
 void povPatternPigment(out vec3 rgb, out vec2 ft);
 #elif POV_LIGHT_COUNT == 0
@@ -253,8 +256,13 @@ void main()
     vec3 D = povRayDirection();
     vec3 P = povWorldPosition.xyz / povWorldPosition.w;
     vec3 N = normalize(povWorldNormal);
-    if (dot(N, D) > 0.0)
-        N = -N; // POV-Ray shades the side that faces the ray
+    // POV-Ray shades the side that faces the ray: the surface's own normal decides the side.
+    bool back = dot(N, D) > 0.0;
+#ifdef POV_NORMAL
+    N = povPerturbedNormal();
+#endif
+    if (back)
+        N = -N;
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)
         color += povShadeLight(i, P, N, D, att);
 #endif

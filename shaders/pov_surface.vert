@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN)
+#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -20,6 +20,13 @@ attribute float povVertexW;
 // Homogeneous: infinite planes have vertices at infinity (w = 0); the fragment stage divides.
 varying vec4 povWorldPosition;
 varying vec3 povWorldNormal;
+
+#ifdef POV_NORMAL
+// The normal pattern's space, and the geometry's own normal (pov_normal.frag).
+uniform mat4 povNPatternMatrix;
+varying vec4 povNPatternPosition;
+varying vec3 povLocalNormal;
+#endif
 
 #ifdef POV_PATTERN
 // The pigment's pattern space, from the geometry's own coordinates (pov_pattern.frag).
@@ -52,6 +59,10 @@ void main()
     gl_Position = gl_ProjectionMatrix * eyePosition;
 #ifdef POV_PATTERN
     povPatternPosition = povPatternMatrix * vertex;
+#endif
+#ifdef POV_NORMAL
+    povNPatternPosition = povNPatternMatrix * vertex;
+    povLocalNormal = gl_Normal;
 #endif
 #ifdef POV_FLAT_COLOR
     povFlatColor =

@@ -16,7 +16,7 @@ function(osgpov_test name)
 endfunction()
 
 osgpov_test(osgPov_scene_tests
-    SOURCES scene/CameraTest.cpp scene/IntersectTest.cpp scene/NumberTextTest.cpp
+    SOURCES scene/CameraTest.cpp scene/IntersectTest.cpp scene/NoiseTest.cpp scene/NumberTextTest.cpp
             scene/OutputEncodingTest.cpp scene/PatternTest.cpp scene/PolynomialTest.cpp
             scene/TransformTest.cpp
     LIBS osgPov_scene)
@@ -24,7 +24,7 @@ osgpov_test(osgPov_scene_tests
 osgpov_test(osgPov_sdl_tests
     SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
-            sdl/LightSourceTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
+            sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
     LIBS osgPov_sdl)
 
@@ -63,7 +63,8 @@ add_dependencies(osgPov_plugin_tests osgdb_pov)
 
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
-    SOURCES image/ImageTest.cpp image/PatternImageTest.cpp image/ShadowImageTest.cpp
+    SOURCES image/ImageTest.cpp image/NormalImageTest.cpp image/PatternImageTest.cpp
+            image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp
     LIBS osgPov_compare)
 add_dependencies(osgPov_image_tests povview)

@@ -4,6 +4,20 @@
 namespace osgPovMaterial
 {
 
+namespace
+{
+
+/// Whether a pattern kind (PatternParams::Kind's index) reads noise in the shader.
+bool kindReadsNoise(unsigned kind)
+{
+    using Kind = PatternParams::Kind;
+    return kind >= static_cast<unsigned>(Kind::Bozo) &&
+           kind <= static_cast<unsigned>(Kind::Wrinkles) &&
+           kind != static_cast<unsigned>(Kind::Leopard);
+}
+
+} // namespace
+
 MaterialKey MaterialKey::fromParams(const MaterialParams& p)
 {
     std::uint32_t bits = 0;
@@ -36,13 +50,39 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= DoubleIlluminate;
     }
-    bits |= static_cast<std::uint32_t>(p.pattern.kind) << patternShift;
+    using Kind = PatternParams::Kind;
+    const Kind kind = p.pattern.kind == Kind::Spotted || p.pattern.kind == Kind::Bumps
+                          ? Kind::Bozo // the same code
+                          : p.pattern.kind;
+    bits |= static_cast<std::uint32_t>(kind) << patternShift;
+    if (p.pattern.displacedByTurbulence())
+    {
+        bits |= Turbulence;
+    }
+    if (p.normal.pattern.kind != Kind::None && p.normal.amount != 0.0f)
+    {
+        bits |= static_cast<std::uint32_t>(p.normal.pattern.kind) << normalShift;
+        if (p.normal.pattern.displacedByTurbulence())
+        {
+            bits |= NormalTurbulence;
+        }
+    }
     return MaterialKey(bits);
+}
+
+bool MaterialKey::normalNeedsNoise() const
+{
+    return has(NormalTurbulence) || kindReadsNoise(normal());
+}
+
+bool MaterialKey::needsNoise() const
+{
+    return has(Turbulence) || kindReadsNoise(pattern());
 }
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0 ? *this : MaterialKey(_bits & patternMask);
+    return lightCount > 0 ? *this : MaterialKey(_bits & (patternMask | Turbulence));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -59,16 +99,47 @@ std::vector<std::string> MaterialKey::defines() const
         }
     }
     // In PatternParams::Kind's order, after None.
-    static const char* const patterns[] = {"POV_PATTERN_CHECKER",   "POV_PATTERN_HEXAGON",
-                                           "POV_PATTERN_BRICK",     "POV_PATTERN_GRADIENT",
-                                           "POV_PATTERN_RADIAL",    "POV_PATTERN_ONION",
-                                           "POV_PATTERN_SPHERICAL", "POV_PATTERN_CYLINDRICAL",
-                                           "POV_PATTERN_BOXED",     "POV_PATTERN_PLANAR"};
+    static const char* const patterns[] = {
+        "POV_PATTERN_CHECKER",   "POV_PATTERN_HEXAGON",     "POV_PATTERN_BRICK",
+        "POV_PATTERN_GRADIENT",  "POV_PATTERN_RADIAL",      "POV_PATTERN_ONION",
+        "POV_PATTERN_SPHERICAL", "POV_PATTERN_CYLINDRICAL", "POV_PATTERN_BOXED",
+        "POV_PATTERN_PLANAR",    "POV_PATTERN_BOZO",        "POV_PATTERN_BOZO",
+        "POV_PATTERN_BOZO",      "POV_PATTERN_DENTS",       "POV_PATTERN_GRANITE",
+        "POV_PATTERN_LEOPARD",   "POV_PATTERN_MARBLE",      "POV_PATTERN_WOOD",
+        "POV_PATTERN_AGATE",     "POV_PATTERN_WRINKLES"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]))
     {
         out.emplace_back("POV_PATTERN");
         out.emplace_back(patterns[kind - 1]);
+    }
+    if (needsNoise())
+    {
+        out.emplace_back("POV_NOISE");
+    }
+    if (has(Turbulence))
+    {
+        out.emplace_back("POV_TURBULENCE");
+    }
+    // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
+    static const char* const normals[] = {
+        "CHECKER", "HEXAGON", "BRICK", "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
+        "BOXED",   "PLANAR",  "BOZO",  "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
+        "MARBLE",  "WOOD",    "AGATE", "WRINKLES", "RIPPLES", "WAVES"};
+    const unsigned n = normal();
+    if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]))
+    {
+        out.emplace_back("POV_NORMAL");
+        out.emplace_back("POVN_PATTERN");
+        out.emplace_back(std::string("POVN_PATTERN_") + normals[n - 1]);
+        if (normalNeedsNoise())
+        {
+            out.emplace_back("POVN_NOISE");
+        }
+        if (has(NormalTurbulence))
+        {
+            out.emplace_back("POVN_TURBULENCE");
+        }
     }
     return out;
 }

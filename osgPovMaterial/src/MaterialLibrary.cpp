@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/MaterialLibrary>
 
+#include "NoiseTextures.h"
 #include "ShaderSources.h"
+#include "scene/Noise.h"
 
 #include <osg/Depth>
 #include <osg/Geometry>
@@ -27,6 +29,8 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_common_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_frag));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_pattern_frag));
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
     return program;
 }
@@ -74,20 +78,35 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
     ss.addUniform(cone);
 }
 
-void addPatternUniforms(osg::StateSet& ss, const PatternParams& p)
+/// The uniforms of pov_pattern.frag (prefix "pov") or of its normal copy ("povN").
+void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
 {
-    ss.addUniform(new osg::Uniform("povPatternMatrix", p.toPattern));
+    ss.addUniform(new osg::Uniform((prefix + "PatternMatrix").c_str(), p.toPattern));
+    ss.addUniform(new osg::Uniform(
+        (prefix + "PatternWave").c_str(),
+        osg::Vec4(p.frequency, p.phase, static_cast<float>(p.wave), p.waveExponent)));
     ss.addUniform(
-        new osg::Uniform("povPatternWave", osg::Vec4(p.frequency, p.phase,
-                                                     static_cast<float>(p.wave), p.waveExponent)));
-    ss.addUniform(new osg::Uniform("povPatternShape", osg::Vec4(p.vector, p.mortar)));
+        new osg::Uniform((prefix + "PatternShape").c_str(), osg::Vec4(p.vector, p.mortar)));
+    if (p.needsNoise())
+    {
+        ss.addUniform(
+            new osg::Uniform((prefix + "NoiseParams").c_str(),
+                             osg::Vec4(p.lambda, p.omega, p.agateTurb,
+                                       static_cast<float>(p.noiseGenerator == 1 ? 1 : 2))));
+        ss.addUniform(new osg::Uniform((prefix + "Turbulence").c_str(),
+                                       osg::Vec4(p.turbulence, static_cast<float>(p.octaves))));
+    }
     const unsigned n =
         std::min<unsigned>(static_cast<unsigned>(p.colors.size()), PatternParams::maxEntries);
-    ss.addUniform(new osg::Uniform("povMapCount", static_cast<float>(n)));
-    osg::ref_ptr<osg::Uniform> colors =
-        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povMapColor", PatternParams::maxEntries);
+    if (n == 0)
+    {
+        return; // a normal's pattern: no colours
+    }
+    ss.addUniform(new osg::Uniform((prefix + "MapCount").c_str(), static_cast<float>(n)));
+    osg::ref_ptr<osg::Uniform> colors = new osg::Uniform(
+        osg::Uniform::FLOAT_VEC4, (prefix + "MapColor").c_str(), PatternParams::maxEntries);
     osg::ref_ptr<osg::Uniform> valueTransmit = new osg::Uniform(
-        osg::Uniform::FLOAT_VEC2, "povMapValueTransmit", PatternParams::maxEntries);
+        osg::Uniform::FLOAT_VEC2, (prefix + "MapValueTransmit").c_str(), PatternParams::maxEntries);
     for (unsigned i = 0; i < PatternParams::maxEntries; ++i)
     {
         // Slots past the last entry repeat it, so no index can read an unset colour.
@@ -98,6 +117,37 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p)
     }
     ss.addUniform(colors.get());
     ss.addUniform(valueTransmit.get());
+}
+
+/// pov_normal.frag's uniforms: the pattern's (in its "povN" copy), the inverse transpose of its
+/// matrix for normals, the amount and accuracy, and the wave sources of ripples and waves.
+void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
+{
+    addPatternUniforms(ss, n.pattern, "povN");
+    const osg::Matrixf& m = n.pattern.toPattern;
+    // GLSL reads OSG's row-vector matrices transposed: povNPatternMatrix is mᵀ, so the inverse
+    // transpose GLSL needs is m⁻¹, stored so that GLSL reads it untransposed.
+    osg::Matrixf inverse = osg::Matrixf::inverse(m);
+    ss.addUniform(new osg::Uniform("povNormalToPattern",
+                                   osg::Matrix3(inverse(0, 0), inverse(1, 0), inverse(2, 0),
+                                                inverse(0, 1), inverse(1, 1), inverse(2, 1),
+                                                inverse(0, 2), inverse(1, 2), inverse(2, 2))));
+    ss.addUniform(new osg::Uniform("povNormalAmount", osg::Vec2(n.amount, n.accuracy)));
+    using Kind = PatternParams::Kind;
+    if (n.pattern.kind == Kind::Ripples || n.pattern.kind == Kind::Waves)
+    {
+        const std::vector<osgPov::scene::WaveSource> sources = osgPov::scene::waveSources();
+        osg::ref_ptr<osg::Uniform> u = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povWaveSources",
+                                                        static_cast<unsigned>(sources.size()));
+        for (unsigned i = 0; i < sources.size(); ++i)
+        {
+            const osgPov::scene::WaveSource& w = sources[i];
+            u->setElement(
+                i, osg::Vec4(static_cast<float>(w.center.x), static_cast<float>(w.center.y),
+                             static_cast<float>(w.center.z), static_cast<float>(w.frequency)));
+        }
+        ss.addUniform(u.get());
+    }
 }
 
 /// The sky's triangle has no place in the scene: an empty box keeps it out of near/far.
@@ -125,6 +175,17 @@ bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightPa
 
 MaterialLibrary::MaterialLibrary() : _program(createSurfaceProgram()) {}
 
+MaterialLibrary::~MaterialLibrary() = default;
+
+void MaterialLibrary::bindNoise(osg::StateSet& ss, const std::string& prefix)
+{
+    if (!_noise)
+    {
+        _noise = std::make_unique<NoiseTextures>();
+    }
+    _noise->bind(ss, prefix);
+}
+
 osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
 {
     osg::ref_ptr<osg::Program> program = new osg::Program;
@@ -149,7 +210,11 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
     ss->addUniform(new osg::Uniform("povSkyBackground", sky.background));
     if (sky.pattern.kind != PatternParams::Kind::None)
     {
-        addPatternUniforms(*ss, sky.pattern);
+        addPatternUniforms(*ss, sky.pattern, "pov");
+        if (sky.pattern.needsNoise())
+        {
+            bindNoise(*ss, "pov");
+        }
     }
     // After the surfaces, only where none is: depth 1 passes LEQUAL against the cleared depth.
     ss->setRenderBinDetails(10, "RenderBin");
@@ -278,7 +343,20 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     slot->addUniform(new osg::Uniform("povMetallic", p.metallic));
     if (p.pattern.kind != PatternParams::Kind::None)
     {
-        addPatternUniforms(*slot, p.pattern);
+        addPatternUniforms(*slot, p.pattern, "pov");
+        if (p.pattern.needsNoise())
+        {
+            bindNoise(*slot, "pov");
+        }
+    }
+    const MaterialKey key = keyFor(p);
+    if (key.normal() != 0)
+    {
+        addNormalUniforms(*slot, p.normal);
+        if (key.normalNeedsNoise())
+        {
+            bindNoise(*slot, "povN");
+        }
     }
     return slot.get();
 }

@@ -12,12 +12,13 @@ auto tie(const MaterialParams& p)
 {
     return std::tie(p.pigment, p.filter, p.transmit, p.ambient, p.emission, p.diffuse,
                     p.backDiffuse, p.brilliance, p.phong, p.phongSize, p.specular,
-                    p.specularExponent, p.metallic, p.doubleIlluminate, p.pattern);
+                    p.specularExponent, p.metallic, p.doubleIlluminate, p.pattern, p.normal);
 }
 
 auto tie(const PatternParams& p)
 {
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
+                    p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
                     p.colors, p.transmits, p.values);
 }
 } // namespace
@@ -29,6 +30,11 @@ bool PatternParams::operator<(const PatternParams& o) const
         return tie(*this) < tie(o);
     }
     return toPattern.compare(o.toPattern) < 0;
+}
+
+bool NormalParams::operator<(const NormalParams& o) const
+{
+    return std::tie(pattern, amount, accuracy) < std::tie(o.pattern, o.amount, o.accuracy);
 }
 
 bool MaterialParams::operator<(const MaterialParams& o) const

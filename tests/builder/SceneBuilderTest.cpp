@@ -291,13 +291,47 @@ TEST(SceneBuilder, SmallOnScreenMeansFewerSegments)
 TEST(SceneBuilder, UntypedPatternsWarnByTheirWord)
 {
     auto b =
-        buildText("sphere { 0, 1 pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
-                  "sphere { x, 1 pigment { gradient x turbulence 0.3 } }\n");
+        buildText("sphere { 0, 1 pigment { crackle color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
+                  "sphere { x, 1 pigment { gradient x warp { turbulence 0.3 } } }\n");
     std::vector<std::string> messages;
     for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
     {
         messages.push_back(d.message);
     }
-    EXPECT_EQ(messages, (std::vector<std::string>{"not rendered yet: pigment bozo",
-                                                  "not rendered yet: pigment turbulence"}));
+    EXPECT_EQ(messages, (std::vector<std::string>{"not rendered yet: pigment crackle",
+                                                  "not rendered yet: pigment warp"}));
+}
+
+TEST(SceneBuilder, NormalsAndNoisePatternsBindOnlyWhatTheyRead)
+{
+    auto b = buildText("light_source { <0, 9, -9> rgb 1 }\n"
+                       "sphere { 0, 1 pigment { granite } normal { bumps 0.4 scale 0.2 } }\n"
+                       "sphere { 0, 1 pigment { checker } normal { ripples } }\n"
+                       "sphere { 0, 1 pigment { rgb 1 } normal { granite 0 } }\n"
+                       "global_settings { noise_generator 3 }\n");
+    const osg::StateSet* bumpy = geometryOf(b->result.objects->getChild(0))->getStateSet();
+    EXPECT_EQ(defineValue(bumpy, "POV_NORMAL"), "");
+    EXPECT_EQ(defineValue(bumpy, "POVN_PATTERN_BUMPS"), "");
+    EXPECT_EQ(defineValue(bumpy, "POVN_NOISE"), "");
+    EXPECT_EQ(defineValue(bumpy, "POV_NOISE"), "");
+    EXPECT_NE(bumpy->getTextureAttribute(4, osg::StateAttribute::TEXTURE), nullptr);
+    EXPECT_NE(bumpy->getUniform("povNNoiseHash"), nullptr);
+    // Ripples read POV-Ray's wave sources, not noise; checker reads none either.
+    const osg::StateSet* rippled = geometryOf(b->result.objects->getChild(1))->getStateSet();
+    EXPECT_EQ(defineValue(rippled, "POVN_PATTERN_RIPPLES"), "");
+    EXPECT_EQ(defineValue(rippled, "POVN_NOISE"), "<unset>");
+    EXPECT_EQ(defineValue(rippled, "POV_NOISE"), "<unset>");
+    EXPECT_EQ(rippled->getTextureAttribute(4, osg::StateAttribute::TEXTURE), nullptr);
+    ASSERT_NE(rippled->getUniform("povWaveSources"), nullptr);
+    EXPECT_EQ(rippled->getUniform("povWaveSources")->getNumElements(), 10u);
+    // A zero amount tilts nothing: no normal code.
+    const osg::StateSet* flat = geometryOf(b->result.objects->getChild(2))->getStateSet();
+    EXPECT_EQ(defineValue(flat, "POV_NORMAL"), "<unset>");
+    // Generator 3 is drawn as generator 2, and said so.
+    bool warned = false;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        warned = warned || d.message.find("noise_generator 3") != std::string::npos;
+    }
+    EXPECT_TRUE(warned);
 }

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Pattern image tests (issue #5): the pigment patterns without noise (checker, hexagon, brick,
-// gradient, radial, onion, spherical, cylindrical, boxed, planar), colour maps, frequency, phase
-// and every wave, with the transforms of pigments, textures and objects, rendered by POV-Ray and
-// by osgPov at 160×120. Each bound is the PSNR measured on the project's machine (llvmpipe,
-// POV-Ray 3.7.0.10) less a margin, written next to it. PatternBoundCatches proves each bound
-// tight: osgPov renders the scene as a wrong implementation would, and the PSNR must fall below.
+// gradient, radial, onion, spherical, cylindrical, boxed, planar) and with it (bozo, spotted,
+// granite, dents, wrinkles, leopard, marble, wood, agate), turbulence and the noise generators,
+// colour maps, frequency, phase and every wave, with the transforms of pigments, textures and
+// objects, rendered by POV-Ray and by osgPov at 160×120. Each bound is the PSNR measured on the
+// project's machine (llvmpipe, POV-Ray 3.7.0.10) less a margin, written next to it.
+// PatternBoundCatches proves each bound tight: osgPov renders the scene as a wrong implementation
+// would, and the PSNR must fall below.
 
 #include "ImageCompare.h"
 
@@ -31,14 +33,16 @@ void PrintTo(const PatternScene& s, std::ostream* os)
 // left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
 // and shadow edges.
 const PatternScene patternScenes[] = {
-    {"checker", 40.0},   // 41.49 dB
-    {"gradient", 44.5},  // 46.08 dB
-    {"shapes", 44.5},    // 46.01 dB
-    {"waves", 69.0},     // 70.54 dB: flat boxes seen from above, no silhouettes
-    {"bricks", 42.9},    // 44.39 dB
-    {"csg", 40.0},       // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
-    {"sky", 48.8},       // 50.34 dB: a gradient sky_sphere, turned, with emission
-    {"sky_solid", 67.9}, // 69.39 dB: a transmitting sky over the background
+    {"checker", 40.0},    // 41.49 dB
+    {"gradient", 44.5},   // 46.08 dB
+    {"shapes", 44.5},     // 46.01 dB
+    {"waves", 69.0},      // 70.54 dB: flat boxes seen from above, no silhouettes
+    {"bricks", 42.9},     // 44.39 dB
+    {"csg", 40.0},        // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
+    {"sky", 48.8},        // 50.34 dB: a gradient sky_sphere, turned, with emission
+    {"sky_solid", 67.9},  // 69.39 dB: a transmitting sky over the background
+    {"noise", 35.4},      // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
+    {"turbulence", 35.1}, // 36.63 dB
 };
 
 class PatternImage : public testing::TestWithParam<PatternScene>
@@ -138,6 +142,34 @@ INSTANTIATE_TEST_SUITE_P(
         PatternMistake{"sky", "  rotate z*20\n", "", "skyTransformIgnored"},
         // the sky's emission ignored (32.11 dB)
         PatternMistake{"sky", "  emission 0.9\n", "", "skyEmissionIgnored"},
+        // bozo's own default map replaced by the grey ramp (17.76 dB)
+        PatternMistake{"noise", "bozo scale 0.4",
+                       "bozo color_map { [0 rgb 0] [1 rgb 1] } scale 0.4", "bozoDefaultMap"},
+        // granite without its 4× finer point (21.96 dB)
+        PatternMistake{"noise", "granite color_map { Stone } scale 3",
+                       "granite color_map { Stone } scale 12", "graniteNotFourTimesFiner"},
+        // the lattice noise read through generator 1 instead of 3.7's default 2 (18.92 dB)
+        PatternMistake{"noise", "global_settings { assumed_gamma 1.0 }",
+                       "global_settings { assumed_gamma 1.0 noise_generator 1 }",
+                       "generatorOneForTwo"},
+        // the turbulence warp ignored (16.91 dB)
+        PatternMistake{"turbulence", "turbulence 0.4 scale 0.7 octaves 3", "scale 0.7",
+                       "turbulenceWarpIgnored"},
+        // octaves ignored: the default six summed (25.83 dB)
+        PatternMistake{"turbulence", "scale 0.7 octaves 3", "scale 0.7 octaves 6",
+                       "octavesIgnored"},
+        // omega and lambda ignored (33.41 dB)
+        PatternMistake{"turbulence", "omega 0.7 lambda 2.5", "", "omegaLambdaIgnored"},
+        // marble read with the ramp wave instead of its triangle default (20.96 dB)
+        PatternMistake{"turbulence", "marble turbulence 1.2", "marble ramp_wave turbulence 1.2",
+                       "marbleRampWave"},
+        // wood's turbulence ignored (31.42 dB)
+        PatternMistake{"turbulence", "wood turbulence <0.08, 0.08, 0>", "wood",
+                       "woodTurbulenceIgnored"},
+        // agate_turb ignored: the default 1 (23.00 dB)
+        PatternMistake{"turbulence", "agate agate_turb 0.7", "agate", "agateTurbIgnored"},
+        // a pattern's own noise_generator ignored (24.87 dB)
+        PatternMistake{"turbulence", "bozo noise_generator 1", "bozo", "patternGeneratorIgnored"},
         // the background not seen through a transmitting sky (15.15 dB)
         PatternMistake{"sky_solid", "background { rgb <0.6, 0.1, 0.1> }", "",
                        "skyOverBackgroundIgnored"}),

@@ -93,3 +93,37 @@ TEST(MaterialParams, PatternsDifferByMatrixAndEntries)
     c.pattern.colors.emplace_back(1.0f, 0.0f, 0.0f, 0.0f);
     EXPECT_FALSE(a == c);
 }
+
+TEST(MaterialKey, NoiseCodeOnlyWhereThePatternReadsNoise)
+{
+    using Kind = osgPovMaterial::PatternParams::Kind;
+    const auto definesOf = [](Kind kind, osg::Vec3 turbulence)
+    {
+        MaterialParams p;
+        p.pattern.kind = kind;
+        p.pattern.turbulence = turbulence;
+        return MaterialKey::fromParams(p).forLightCount(0).defines();
+    };
+    EXPECT_EQ(definesOf(Kind::Checker, {}),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_CHECKER"}));
+    EXPECT_EQ(definesOf(Kind::Checker, {0.5f, 0.0f, 0.0f}),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_CHECKER", "POV_NOISE",
+                                        "POV_TURBULENCE"}));
+    EXPECT_EQ(definesOf(Kind::Granite, {}),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_GRANITE", "POV_NOISE"}));
+    // Leopard is a sine pattern: no noise unless turbulence moves it.
+    EXPECT_EQ(definesOf(Kind::Leopard, {}),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_LEOPARD"}));
+    // Marble and wood read turbulence inside: no warp define, and noise in any case.
+    EXPECT_EQ(definesOf(Kind::Marble, {1.0f, 1.0f, 1.0f}),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_MARBLE", "POV_NOISE"}));
+    // Spotted and bumps are bozo's code: one program for the three.
+    MaterialParams spotted, bozo;
+    spotted.pattern.kind = Kind::Spotted;
+    bozo.pattern.kind = Kind::Bozo;
+    EXPECT_EQ(MaterialKey::fromParams(spotted), MaterialKey::fromParams(bozo));
+    // The widest kind fits the key's pattern field.
+    MaterialParams last;
+    last.pattern.kind = Kind::Wrinkles;
+    EXPECT_EQ(MaterialKey::fromParams(last).pattern(), static_cast<unsigned>(Kind::Wrinkles));
+}

@@ -31,9 +31,10 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
 {
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
-    ASSERT_EQ(program->getNumShaders(), 5u); // surface, common in each stage, patterns
-    const std::regex tested(R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POV_[A-Z0-9_]+))");
-    const std::regex localDefine(R"(#\s*define\s+(POV_[A-Z0-9_]+))");
+    // surface, common in each stage, patterns, normals and the normals' copy of the patterns
+    ASSERT_EQ(program->getNumShaders(), 7u);
+    const std::regex tested(R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POVN?_[A-Z0-9_]+))");
+    const std::regex localDefine(R"(#\s*define\s+(POVN?_[A-Z0-9_]+))");
     std::set<std::string> everyImport;
     for (unsigned i = 0; i < program->getNumShaders(); ++i)
     {
@@ -63,6 +64,13 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
     }
     // The defines the library and the builder set are among those the shaders test.
     for (const char* define : {"POV_LIGHT_COUNT",
+                               "POV_NOISE",
+                               "POV_TURBULENCE",
+                               "POV_NORMAL",
+                               "POVN_PATTERN",
+                               "POVN_PATTERN_BUMPS",
+                               "POVN_NOISE",
+                               "POVN_TURBULENCE",
                                "POV_GAMMA",
                                "POV_GAMMA_NEUTRAL",
                                "POV_WORKING_GAMMA_ONE",

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // POV-Ray 3.7's pigment patterns as scene/Pattern.h implements them. Every expected value below
-// was printed by povray 3.7.0 itself; the comment on each names the probe scene that printed it
-// (/tmp/pattern-formulas.md lists the probes and the formulas they verified).
+// was printed by povray 3.7.0 itself; the comment on each names the probe scene that printed it.
+// The noise patterns are checked against a live povray in NoiseTest.cpp.
 #include "scene/Pattern.h"
 
 #include <gtest/gtest.h>

@@ -406,9 +406,23 @@ TEST(BuiltinFunctions, ErrorsPointAtTheCallOrArgument)
 }
 
 // trace, inside, min_extent and max_extent have their own tests (TraceTest.cpp).
-TEST(BuiltinFunctions, VturbulenceIsReportedAsUnsupported)
+TEST(BuiltinFunctions, VturbulenceIsPovRaysVectorTurbulence)
 {
-    expectError("#declare A = vturbulence(2, 0.5, 6, <0, 0, 0>);", "1:14", "not supported yet");
+    // povray (#write of vstr(3, V, " ", 0, 15)): vturbulence(2, 0.5, 6, <3.3, -4.2, 5.7>) =
+    // <0.143328021636208, -0.383116208068958, 0.136952371028445>; one octave at a lattice point
+    // is half of three noise-table entries: <3, 4, 5> gives <-0.3268865, 0.447265, 0.4654385>.
+    const std::vector<double> v = floats(
+        {"vturbulence(2, 0.5, 6, <3.3, -4.2, 5.7>).x", "vturbulence(2, 0.5, 6, <3.3, -4.2, 5.7>).y",
+         "vturbulence(2, 0.5, 6, <3.3, -4.2, 5.7>).z", "vturbulence(2, 0.5, 1, <3, 4, 5>).x",
+         "vturbulence(2, 0.5, 1, <3, 4, 5>).y", "vturbulence(2, 0.5, 1, <3, 4, 5>).z"});
+    const std::vector<double> expected = {0.143328021636208, -0.383116208068958, 0.136952371028445,
+                                          -0.3268865,        0.447265,           0.4654385};
+    ASSERT_EQ(v.size(), expected.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+        EXPECT_NEAR(v[i], expected[i], 1e-14) << "value " << i;
+    }
+    expectError("#declare A = vturbulence(2, 0.5, 0, <0, 0, 0>);", "1:34", "at least 1");
 }
 
 TEST(BuiltinFunctions, FunctionNamesStartExpressions)

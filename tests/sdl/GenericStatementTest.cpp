@@ -272,11 +272,14 @@ TEST(GenericStatement, TypedObjectKeepsRenderingWithUntypedModifiers)
     const scene::GenericItem& rest = p.item(0);
     EXPECT_TRUE(rest.supplementsTyped);
     EXPECT_EQ(rest.keyword, "sphere");
-    ASSERT_EQ(rest.entries.size(), 3u);
+    // The normal is typed now: on the texture, not among the untyped modifiers.
+    ASSERT_TRUE(o.texture.normal.pattern);
+    EXPECT_EQ(o.texture.normal.pattern->pattern.pattern.kind, scene::PatternKind::Bumps);
+    EXPECT_EQ(o.texture.normal.pattern->amount, 0.4);
+    ASSERT_EQ(rest.entries.size(), 2u);
     EXPECT_EQ(rest.entries[0].keyword, "interior");
     EXPECT_EQ(floatAt(*blockOf(rest.entries[0]).find("ior"), 0), 1.5);
-    EXPECT_EQ(rest.entries[1].keyword, "normal");
-    const scene::GenericItem& photons = blockOf(rest.entries[2]);
+    const scene::GenericItem& photons = blockOf(rest.entries[1]);
     ASSERT_EQ(photons.entries.size(), 2u);
     EXPECT_EQ(floatAt(photons.entries[1], 0), 1.0); // reflection on
 }
@@ -324,9 +327,10 @@ TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
     EXPECT_EQ(lathe.item->entries.size(), 2u); // the declared item itself is unchanged
     EXPECT_DOUBLE_EQ(moved.transform.point(glm::dvec3(0.0)).x, 1.0);
     EXPECT_EQ(moved.texture.pigment.color.rgb.g, 1.0);
-    ASSERT_TRUE(moved.unrendered);
-    ASSERT_EQ(moved.unrendered->entries.size(), 1u);
-    const scene::GenericItem& normal = blockOf(moved.unrendered->entries[0]);
+    // A declared normal has no typed form yet: the texture's normal keeps the block untyped.
+    EXPECT_FALSE(moved.unrendered);
+    ASSERT_TRUE(moved.texture.normal.unrendered);
+    const scene::GenericItem& normal = *moved.texture.normal.unrendered;
     ASSERT_EQ(normal.entries.size(), 1u);
     const auto* declared = std::get_if<scene::GenericItemRef>(&normal.entries[0].values.at(0));
     ASSERT_NE(declared, nullptr);

@@ -108,17 +108,40 @@ TEST(PatternParse, TextureTransformsMoveItsPigment)
     EXPECT_EQ(colorAtWorld(t, {4.1, 0.5, 0.5}).rgb, glm::dvec3(1));
 }
 
-TEST(PatternParse, TurbulenceIsKeptAndThePatternStillTyped)
+TEST(PatternParse, TurbulenceAndNoiseModifiers)
 {
-    const TestScene t("sphere { 0, 1 pigment { gradient x turbulence 0.5 octaves 3 } }");
-    EXPECT_EQ(patternOf(t).pattern.kind, scene::PatternKind::Gradient);
-    ASSERT_TRUE(t.object(0).texture.pigment.unrendered);
-    EXPECT_EQ(t.object(0).texture.pigment.unrendered->entries.at(0).keyword, "turbulence");
+    const TestScene t(
+        "global_settings { noise_generator 1 }\n"
+        "sphere { 0, 1 pigment { gradient x turbulence 0.5 octaves 3 omega 0.7 "
+        "lambda 2.5 noise_generator 3 } }\n"
+        "sphere { 0, 1 pigment { agate turbulence <1, 2, 3> octaves 40 agate_turb 0.3 } }\n"
+        "sphere { 0, 1 pigment { marble } }\n"
+        "sphere { 0, 1 pigment { wood ramp_wave octaves 0 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(t.scene->globals.noiseGenerator, 1);
+    const scene::Pattern& g = t.object(0).texture.pigment.pattern->pattern;
+    EXPECT_EQ(g.kind, scene::PatternKind::Gradient);
+    EXPECT_FALSE(t.object(0).texture.pigment.unrendered);
+    EXPECT_EQ(g.turbulence, glm::dvec3(0.5)); // a float is every axis
+    EXPECT_EQ(g.turbulenceParams, (scene::TurbulenceParams{3, 2.5, 0.7}));
+    EXPECT_EQ(g.noiseGenerator, 3);
+    const scene::Pattern& a = t.object(1).texture.pigment.pattern->pattern;
+    EXPECT_EQ(a.turbulence, glm::dvec3(1, 2, 3));
+    EXPECT_EQ(a.turbulenceParams.octaves, 10); // POV-Ray keeps 1 to 10
+    EXPECT_EQ(a.agateTurb, 0.3);
+    EXPECT_EQ(a.noiseGenerator, 0); // the scene's
+    // Marble and wood default to the triangle wave; a written wave replaces it.
+    EXPECT_EQ(t.object(2).texture.pigment.pattern->pattern.wave, scene::Wave::Triangle);
+    const scene::Pattern& w = t.object(3).texture.pigment.pattern->pattern;
+    EXPECT_EQ(w.wave, scene::Wave::Ramp);
+    EXPECT_EQ(w.turbulenceParams.octaves, 1);
+    TestScene("sphere { 0, 1 pigment { bozo noise_generator 4 } }")
+        .expectFirstError("1:46", "noise_generator must be 1, 2 or 3");
 }
 
 TEST(PatternParse, UntypedPatternsStayGeneric)
 {
-    const TestScene t("sphere { 0, 1 pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } } }");
+    const TestScene t("sphere { 0, 1 pigment { crackle color_map { [0 rgb 0] [1 rgb 1] } } }");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     EXPECT_FALSE(t.object(0).texture.pigment.pattern);
     EXPECT_TRUE(t.object(0).texture.pigment.unrendered);

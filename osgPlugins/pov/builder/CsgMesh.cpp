@@ -252,7 +252,7 @@ private:
         // Only infinite children: they are cut to the outer bounds, which differ each time.
         // An inherited pattern lies where its wearer is, which differs each time too.
         if (childrenBounds(csg, glm::dmat4(1.0)).empty() ||
-            (!object.textured && texture.pigment.pattern))
+            (!object.textured && texture.patterned()))
         {
             return evaluateCsg(object, csg, matrix, texture, textureToRoot, bounds);
         }

@@ -93,6 +93,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
     _rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
+    _noiseGenerator = static_cast<scene::NoiseGenerator>(scene.globals.noiseGenerator);
     _csgDeadline = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                        std::chrono::duration<double>(_options.csgSeconds));
@@ -216,17 +217,18 @@ void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifi
     }
 }
 
-void SceneBuilder::warnUntypedPigment(const scene::Pigment& pigment)
+void SceneBuilder::warnUntypedPattern(const char* block, bool typed,
+                                      const scene::GenericItemRef& unrendered)
 {
-    if (pigment.pattern || !pigment.unrendered || pigment.unrendered->entries.empty())
+    if (typed || !unrendered || unrendered->entries.empty())
     {
-        warnUntyped(pigment.unrendered); // a typed pattern's own untyped modifiers (turbulence)
+        warnUntyped(unrendered); // a typed pattern's own untyped modifiers (warp {})
         return;
     }
     // An untyped pattern is kept from its word on: the word says what is missing, the rest are
     // its colours and modifiers.
-    const scene::GenericEntry& first = pigment.unrendered->entries.front();
-    warnNotRendered("pigment " + first.keyword, first.loc);
+    const scene::GenericEntry& first = unrendered->entries.front();
+    warnNotRendered(std::string(block) + " " + first.keyword, first.loc);
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
@@ -240,13 +242,13 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     // Inside CSG, a child without a texture of its own wears its parent's, whose pattern is
     // relative to the parent: rebased into the child's space, where its geometry is.
     scene::Texture rebased;
-    if (!object.textured && inherited && inherited->pigment.pattern)
+    if (!object.textured && inherited && inherited->patterned())
     {
         rebased = *inherited;
-        scene::transformPigment(rebased.pigment, object.transform.inverted());
+        scene::transformTexture(rebased, object.transform.inverted());
     }
     const scene::Texture& texture = object.textured || !inherited ? object.texture
-                                    : inherited->pigment.pattern  ? rebased
+                                    : inherited->patterned()      ? rebased
                                                                   : *inherited;
     osg::ref_ptr<osg::Node> node;
     if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
@@ -564,6 +566,17 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     p.waveExponent = static_cast<float>(shape.waveExponent);
     p.frequency = static_cast<float>(shape.frequency);
     p.phase = static_cast<float>(shape.phase);
+    p.turbulence = toOsg(shape.turbulence);
+    p.octaves = shape.turbulenceParams.octaves;
+    p.lambda = static_cast<float>(shape.turbulenceParams.lambda);
+    p.omega = static_cast<float>(shape.turbulenceParams.omega);
+    p.agateTurb = static_cast<float>(shape.agateTurb);
+    const scene::NoiseGenerator generator = shape.generator(_noiseGenerator);
+    if (generator == scene::NoiseGenerator::Perlin && shape.needsNoise())
+    {
+        warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", loc);
+    }
+    p.noiseGenerator = generator == scene::NoiseGenerator::Original ? 1 : 2;
     auto add = [&](const scene::Color& c, double value)
     {
         p.colors.emplace_back(toOsg(c.rgb), static_cast<float>(c.filter));
@@ -611,7 +624,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,
         warnNotRendered("sky_sphere's pre-3.7 compositing (3.7's is used)", sky.loc);
     }
     const scene::Pigment& top = sky.pigments.back();
-    warnUntypedPigment(top);
+    warnUntypedPattern("pigment", top.pattern != nullptr, top.unrendered);
     if (top.unrendered && !top.pattern)
     {
         return nullptr; // an untyped pattern: leave the background rather than guess a colour
@@ -635,7 +648,8 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
                                                             const glm::dmat4& textureToGeometry)
 {
     warnUntyped(t.unrendered);
-    warnUntypedPigment(t.pigment);
+    warnUntypedPattern("pigment", t.pigment.pattern != nullptr, t.pigment.unrendered);
+    warnUntypedPattern("normal", t.normal.pattern != nullptr, t.normal.unrendered);
     warnUntyped(t.finish.unrendered);
     const scene::Color& pigment = t.pigment.color;
     if (pigment.filter != 0.0 || pigment.transmit != 0.0)
@@ -646,6 +660,16 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     if (t.pigment.pattern)
     {
         m.pattern = createPattern(*t.pigment.pattern, textureToGeometry, object.loc);
+    }
+    if (t.normal.pattern)
+    {
+        m.normal.pattern = createPattern(t.normal.pattern->pattern, textureToGeometry, object.loc);
+        // Only the value is read: no colours.
+        m.normal.pattern.colors.clear();
+        m.normal.pattern.transmits.clear();
+        m.normal.pattern.values.clear();
+        m.normal.amount = static_cast<float>(t.normal.pattern->amount);
+        m.normal.accuracy = static_cast<float>(t.normal.pattern->accuracy);
     }
     m.pigment = toOsg(t.pigment.color.rgb);
     m.filter = static_cast<float>(t.pigment.color.filter);

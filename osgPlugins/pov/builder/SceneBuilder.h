@@ -126,9 +126,9 @@ protected:
     /// One warning per keyword of an untyped part of a texture or object (`modifiersOnly`: the
     /// entries of an unrendered shape that would matter to typed shapes, too).
     void warnUntyped(const scene::GenericItemRef& untyped, bool modifiersOnly = false);
-    /// A pigment's untyped part: its untyped pattern's word once, or a typed pattern's untyped
-    /// modifiers (turbulence, warp ...) one by one.
-    void warnUntypedPigment(const scene::Pigment& pigment);
+    /// A pigment's or normal's (`block`) untyped part: its untyped pattern's word once, or a
+    /// typed pattern's untyped modifiers (warp, slope_map ...) one by one.
+    void warnUntypedPattern(const char* block, bool typed, const scene::GenericItemRef& unrendered);
 
 private:
     CameraMatrices createCamera(const scene::Scene& scene, const osg::Node& root);
@@ -144,6 +144,8 @@ private:
     std::vector<SharedCsg> _csgs;
     bool _shadows = false;
     scene::CameraRays _rays;
+    /// global_settings' noise_generator, for patterns that name none.
+    scene::NoiseGenerator _noiseGenerator = scene::NoiseGenerator::RangeCorrected;
     bool _anyTransparent = false;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;

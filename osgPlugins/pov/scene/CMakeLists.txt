@@ -1,4 +1,9 @@
 # SPDX-License-Identifier: MIT
+# POV-Ray's noise on its own: the scene model and osgPovMaterial's noise textures share it.
+add_library(osgPov_noise STATIC Noise.cpp)
+target_include_directories(osgPov_noise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(osgPov_noise PUBLIC glm::glm)
+
 # The scene model: plain C++ values, GLM maths, no OSG.
 add_library(osgPov_scene STATIC
     Camera.cpp
@@ -10,13 +15,14 @@ add_library(osgPov_scene STATIC
     ObjectBounds.cpp
     NumberText.cpp
     OutputEncoding.cpp
+    NoisePattern.cpp
     Pattern.cpp
     Polynomial.cpp
     SourceManager.cpp
     TextLayout.cpp
     Utf8.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(osgPov_scene PUBLIC glm::glm)
+target_link_libraries(osgPov_scene PUBLIC glm::glm osgPov_noise)
 # FreeType reads the glyphs of text {} (TextLayout.cpp).
 find_package(Freetype REQUIRED)
 target_link_libraries(osgPov_scene PRIVATE Freetype::Freetype)

@@ -16,6 +16,16 @@
 namespace osgPov::scene
 {
 
+/// `v` as POV-Ray keeps it in a 32-bit float field (frequency, phase, colour-map values,
+/// mortar, turbulence's lambda and omega): rounding the same way makes values agree with
+/// povray's to the last digit. Through a volatile: GCC 12's SLP vectoriser at -O2/-O3 folds
+/// the plain double → float → double round trip away (it did in tests/scene/NoiseTest.cpp).
+inline double asStoredFloat(double v)
+{
+    volatile float stored = static_cast<float>(v);
+    return static_cast<double>(stored);
+}
+
 /// An affine object-to-world transform with its inverse, kept together so normals and
 /// patterns never invert at use time.
 struct Transform

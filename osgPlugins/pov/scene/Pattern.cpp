@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // POV-Ray 3.7's noise-free pigment patterns, as povray itself evaluates them. Every rule here was
 // checked against povray 3.7.0 with `function { pattern {...} }` / `function { pigment {...} }`
-// probes (the probes and formulas are written up for the shader side in pattern-formulas.md).
+// probes; the noise patterns are in NoisePattern.cpp (docs/noise-patterns.md).
 #include "Pattern.h"
 
 #include <glm/geometric.hpp>
@@ -25,14 +25,6 @@ constexpr double kEpsilon = 1e-10;
 constexpr double kWaveModulus = 1.00001;
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// POV-Ray stores frequency, phase, poly_wave's exponent, brick's mortar and colour-map values as
-/// 32-bit floats; rounding them the same way makes our values agree with povray's to the last digit
-/// (and, for the mortar, puts joint edges exactly where povray puts them).
-double asStoredFloat(double v)
-{
-    return static_cast<double>(static_cast<float>(v));
-}
 
 /// The density-style clip of spherical, cylindrical, boxed and planar: 1 at the centre falling to
 /// 0 at distance 1, and 0 (not 1) from distance 1 outwards.
@@ -196,6 +188,32 @@ const std::vector<ColorMapEntry>& radialDefaultColorMap()
     return map;
 }
 
+/// The noise patterns' own default maps (the rest use the grey ramp).
+const std::vector<ColorMapEntry>& noiseDefaultColorMap(PatternKind kind)
+{
+    static const std::vector<ColorMapEntry> bozo = {{0.4, rgb(1, 1, 1)}, {0.4, rgb(0, 1, 0)},
+                                                    {0.6, rgb(0, 1, 0)}, {0.6, rgb(0, 0, 1)},
+                                                    {0.8, rgb(0, 0, 1)}, {0.8, rgb(1, 0, 0)}};
+    static const std::vector<ColorMapEntry> marble = {
+        {0.0, rgb(0.9, 0.8, 0.8)}, {0.9, rgb(0.9, 0.08, 0.08)}, {0.9, rgb(0, 0, 0)}};
+    static const std::vector<ColorMapEntry> wood = {{0.6, rgb(0.666, 0.312, 0.2)},
+                                                    {0.6, rgb(0.4, 0.1333, 0.066)}};
+    static const std::vector<ColorMapEntry> agate = {
+        {0.0, rgb(1, 1, 1)},       {0.5, rgb(0.95, 0.75, 0.5)}, {0.5, rgb(0.9, 0.7, 0.5)},
+        {0.6, rgb(0.9, 0.7, 0.4)}, {0.6, rgb(1, 0.7, 0.4)},     {1.0, rgb(0.6, 0.3, 0.0)}};
+    switch (kind)
+    {
+    case PatternKind::Bozo:
+        return bozo;
+    case PatternKind::Marble:
+        return marble;
+    case PatternKind::Wood:
+        return wood;
+    default:
+        return agate;
+    }
+}
+
 } // namespace
 
 Color defaultListColor(PatternKind kind, int index)
@@ -228,8 +246,40 @@ int listSize(PatternKind kind)
     }
 }
 
-double patternValue(const Pattern& pattern, const glm::dvec3& p)
+bool usesNoise(PatternKind kind)
 {
+    return kind >= PatternKind::Bozo && kind <= PatternKind::Wrinkles &&
+           kind != PatternKind::Leopard;
+}
+
+bool Pattern::displacedByTurbulence() const
+{
+    return kind != PatternKind::Marble && kind != PatternKind::Wood &&
+           turbulence != glm::dvec3(0.0);
+}
+
+bool Pattern::needsNoise() const
+{
+    return usesNoise(kind) || turbulence != glm::dvec3(0.0);
+}
+
+NoiseGenerator Pattern::generator(NoiseGenerator sceneGenerator) const
+{
+    return noiseGenerator >= 1 && noiseGenerator <= 3 ? static_cast<NoiseGenerator>(noiseGenerator)
+                                                      : sceneGenerator;
+}
+
+double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenerator sceneGenerator)
+{
+    glm::dvec3 p = point;
+    if (pattern.displacedByTurbulence())
+    {
+        p += dturbulence(p, storedTurbulence(pattern.turbulenceParams)) * pattern.turbulence;
+    }
+    if (usesNoise(pattern.kind) || pattern.kind == PatternKind::Leopard)
+    {
+        return noisePatternValue(pattern, p, pattern.generator(sceneGenerator));
+    }
     switch (pattern.kind)
     {
     case PatternKind::Checker:
@@ -252,8 +302,9 @@ double patternValue(const Pattern& pattern, const glm::dvec3& p)
         return clipDensity(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
     case PatternKind::Planar:
         return clipDensity(std::abs(p.y));
+    default:
+        return 0.0;
     }
-    return 0.0;
 }
 
 double mapInput(const Pattern& pattern, double raw)
@@ -325,13 +376,24 @@ const std::vector<ColorMapEntry>& defaultColorMap()
 
 const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind)
 {
-    return kind == PatternKind::Radial ? radialDefaultColorMap() : defaultColorMap();
+    switch (kind)
+    {
+    case PatternKind::Radial:
+        return radialDefaultColorMap();
+    case PatternKind::Bozo:
+    case PatternKind::Marble:
+    case PatternKind::Wood:
+    case PatternKind::Agate:
+        return noiseDefaultColorMap(kind);
+    default:
+        return defaultColorMap();
+    }
 }
 
-Color PigmentPattern::at(const glm::dvec3& objectPoint) const
+Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
 {
     const glm::dvec3 p = glm::dvec3(transform.inverse * glm::dvec4(objectPoint, 1.0));
-    const double value = patternValue(pattern, p);
+    const double value = patternValue(pattern, p, sceneGenerator);
 
     if (listSize(pattern.kind) > 0)
     {

@@ -3,6 +3,7 @@
 
 #include "Color.h"
 #include "Math.h"
+#include "Noise.h"
 
 #include <glm/vec3.hpp>
 
@@ -11,7 +12,7 @@
 namespace osgPov::scene
 {
 
-/// The pigment patterns that need no noise function, as POV-Ray 3.7 evaluates them.
+/// POV-Ray 3.7's pigment patterns, as it evaluates them (the noise ones through scene/Noise.h).
 enum class PatternKind
 {
     Checker,     ///< list pattern, 2 entries
@@ -24,7 +25,22 @@ enum class PatternKind
     Cylindrical, ///< map pattern: 1 − distance from the y axis, 0 beyond 1
     Boxed,       ///< map pattern: 1 − the largest |coordinate|, 0 beyond 1
     Planar,      ///< map pattern: 1 − |y|, 0 beyond 1
+    Bozo,        ///< noise (bozo's own default map)
+    Spotted,     ///< noise (the grey ramp)
+    Bumps,       ///< noise, as a pigment
+    Dents,       ///< noise cubed, as a pigment
+    Granite,     ///< six octaves of |1 − 2·noise| at 4× the point
+    Leopard,     ///< ((sin x + sin y + sin z) / 3)²
+    Marble,      ///< x plus turbulence (triangle wave by default)
+    Wood,        ///< distance from the z axis, rings disturbed by turbulence (triangle wave)
+    Agate,       ///< a sine of z and turbulence, to the power 0.77
+    Wrinkles,    ///< ten octaves of noise
+    Ripples,     ///< normals only here: rings around POV-Ray's ten wave sources
+    Waves,       ///< normals only here: the same with each source's own frequency
 };
+
+/// Whether `kind` reads noise (and so needs the noise tables).
+bool usesNoise(PatternKind kind);
 
 /// How a map pattern's value is shaped before the colour map reads it.
 enum class Wave
@@ -48,13 +64,28 @@ struct Pattern
     double waveExponent = 1.0; ///< poly_wave's exponent
     double frequency = 1.0;
     double phase = 0.0;
+    /// `turbulence V`: the classic turbulence warp, which moves the point by dturbulence ⊙ V
+    /// after every transform (marble and wood use it inside the pattern instead).
+    glm::dvec3 turbulence{0.0, 0.0, 0.0};
+    TurbulenceParams turbulenceParams;
+    double agateTurb = 1.0; ///< agate's own turbulence weight
+    /// `noise_generator N` of the pattern; 0: the scene's (global_settings).
+    int noiseGenerator = 0;
 
     bool operator==(const Pattern& o) const
     {
         return kind == o.kind && gradient == o.gradient && brickSize == o.brickSize &&
                mortar == o.mortar && wave == o.wave && waveExponent == o.waveExponent &&
-               frequency == o.frequency && phase == o.phase;
+               frequency == o.frequency && phase == o.phase && turbulence == o.turbulence &&
+               turbulenceParams == o.turbulenceParams && agateTurb == o.agateTurb &&
+               noiseGenerator == o.noiseGenerator;
     }
+    /// Whether the point is moved by the turbulence warp before the pattern reads it.
+    bool displacedByTurbulence() const;
+    /// Whether anything of the pattern reads noise.
+    bool needsNoise() const;
+    /// The generator the pattern uses in a scene whose global one is `sceneGenerator`.
+    NoiseGenerator generator(NoiseGenerator sceneGenerator) const;
 };
 
 /// How many entries a list pattern takes (checker 2, hexagon 3, brick 2); 0 for map patterns.
@@ -64,10 +95,15 @@ int listSize(PatternKind kind);
 /// checker blue, green; hexagon blue, green, red; brick grey mortar, red-brown brick.
 Color defaultListColor(PatternKind kind, int index);
 
-/// The pattern at `p` (pattern space). List patterns: the index of the entry (0, 1 or 2).
-/// Map patterns: the raw value, before frequency, phase and wave (not always in [0, 1]:
-/// gradient goes negative, radial reaches 1.25; mapInput brings them into range).
-double patternValue(const Pattern& pattern, const glm::dvec3& p);
+/// The pattern at `p` (pattern space), after the turbulence warp. List patterns: the index of
+/// the entry (0, 1 or 2). Map patterns: the raw value, before frequency, phase and wave (not
+/// always in [0, 1]: gradient goes negative, radial reaches 1.25; mapInput brings them into
+/// range). `sceneGenerator`: global_settings' noise_generator.
+double patternValue(const Pattern& pattern, const glm::dvec3& p,
+                    NoiseGenerator sceneGenerator = NoiseGenerator::RangeCorrected);
+
+/// The raw value of a noise pattern at the (already warped) point `p`.
+double noisePatternValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator generator);
 
 /// Frequency, phase and the wave applied to a map pattern's raw value: what the colour map
 /// reads.
@@ -87,7 +123,7 @@ Color colorMapAt(const std::vector<ColorMapEntry>& map, double input);
 
 /// The map POV-Ray uses for a map pattern that has none: the grey ramp [0 rgb 0] [1 rgb 1].
 const std::vector<ColorMapEntry>& defaultColorMap();
-/// The same for `kind`: radial has its own (cyan, yellow, magenta, cyan), the rest the ramp.
+/// The same for `kind`: radial, bozo, marble, wood and agate have their own, the rest the ramp.
 const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind);
 
 /// A patterned pigment: the pattern, its colours, and where it lies on the object.
@@ -102,7 +138,8 @@ struct PigmentPattern
     Transform transform;
 
     /// The pigment at a point of the object's own space.
-    Color at(const glm::dvec3& objectPoint) const;
+    Color at(const glm::dvec3& objectPoint,
+             NoiseGenerator sceneGenerator = NoiseGenerator::RangeCorrected) const;
 
     bool operator==(const PigmentPattern& o) const
     {

@@ -20,6 +20,7 @@ struct GlobalSettings
     bool assumedGammaIsSrgb = false;    // `assumed_gamma srgb`: the working space is sRGB
     glm::dvec3 ambientLight{1.0};
     int maxTraceLevel = 5;
+    int noiseGenerator = 2; ///< `noise_generator N`: 1, 2 or 3 (scene::NoiseGenerator)
 };
 
 /// The language version the scene asked for, as POV-Ray tracks it (pov-model.md §3.3).

@@ -57,18 +57,54 @@ struct Finish
     }
 };
 
-/// One plain texture layer: pigment and finish (normal and layers come later).
+/// `normal { PATTERN [AMOUNT] ... }`: a pattern that tilts the shading normal (docs/
+/// noise-patterns.md §4). Bumps, dents, wrinkles, ripples and waves tilt it by their own vector
+/// formulas; any other pattern by the slope of its value, sampled `accuracy` apart.
+struct NormalPattern
+{
+    /// The pattern, its modifiers and where it lies (its colours are unused).
+    PigmentPattern pattern;
+    double amount = 0.5;
+    double accuracy = 0.02;
+
+    bool operator==(const NormalPattern& o) const
+    {
+        return pattern == o.pattern && amount == o.amount && accuracy == o.accuracy;
+    }
+};
+
+/// `normal { ... }`: none by default.
+struct Normal
+{
+    std::shared_ptr<const NormalPattern> pattern; ///< null: the surface's own normal
+    /// What the typed form does not hold (normal maps, slope maps, bump maps, ...); with an
+    /// untyped pattern, the whole block.
+    GenericItemRef unrendered;
+
+    bool operator==(const Normal& o) const
+    {
+        const bool samePattern =
+            pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern);
+        return samePattern && unrendered == o.unrendered;
+    }
+};
+
+/// One plain texture layer: pigment, normal and finish (layers come later).
 struct Texture
 {
     Pigment pigment;
+    Normal normal;
     Finish finish;
-    /// Texture parts without a typed form yet (normal, layers, maps, ...).
+    /// Texture parts without a typed form yet (layers, maps, ...).
     GenericItemRef unrendered;
 
     bool operator==(const Texture& o) const
     {
-        return pigment == o.pigment && finish == o.finish && unrendered == o.unrendered;
+        return pigment == o.pigment && normal == o.normal && finish == o.finish &&
+               unrendered == o.unrendered;
     }
+    /// Whether a pattern lies on it (and so moves with transforms).
+    bool patterned() const { return pigment.pattern || normal.pattern; }
 };
 
 /// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
@@ -81,6 +117,24 @@ inline void transformPigment(Pigment& pigment, const Transform& transform)
         moved->transform.append(transform);
         pigment.pattern = moved;
     }
+}
+
+/// The same for a normal's pattern.
+inline void transformNormal(Normal& normal, const Transform& transform)
+{
+    if (normal.pattern && !transform.isIdentity())
+    {
+        auto moved = std::make_shared<NormalPattern>(*normal.pattern);
+        moved->pattern.transform.append(transform);
+        normal.pattern = moved;
+    }
+}
+
+/// Moves every pattern of a texture (pigment and normal).
+inline void transformTexture(Texture& texture, const Transform& transform)
+{
+    transformPigment(texture.pigment, transform);
+    transformNormal(texture.normal, transform);
 }
 
 } // namespace osgPov::scene

@@ -22,6 +22,7 @@ add_library(osgPov_sdl STATIC
     ParserShapes.cpp
     ParserText.cpp
     ParserStatements.cpp
+    ParserNormals.cpp
     ParserPatterns.cpp
     ParserTextures.cpp
     SymbolTable.cpp

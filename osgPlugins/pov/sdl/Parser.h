@@ -266,6 +266,11 @@ private:
     /// A pigment or finish block edits `base`: the object's current one, or the default.
     scene::Pigment parsePigment(const scene::Pigment& base);
     scene::Finish parseFinish(const scene::Finish& base);
+    scene::Normal parseNormal(const scene::Normal& base);
+    /// The rest of a `KEYWORD { ... }` block (up to its '}') kept generically after the
+    /// entries `before` held, for a pattern or map without a typed form starting at `loc`.
+    scene::GenericItemRef keepRestUntyped(const char* keyword, const scene::SourceLoc& loc,
+                                          const scene::GenericItemRef& before, const Token& open);
     scene::Texture parseTexture();
     /// Puts `layer` on top of `base` (kept untyped until layered textures render, #5).
     void addTextureLayer(scene::Texture& base, const scene::Texture& layer);
@@ -280,6 +285,8 @@ private:
     bool parsePatternStart(std::optional<scene::PigmentPattern>& pattern);
     /// A modifier of a typed pattern (colour map, frequency, phase, wave, brick size, mortar).
     bool parsePatternModifier(scene::PigmentPattern& pattern);
+    /// noise_generator N (the keyword is next): 1, 2 or 3.
+    int parseNoiseGenerator();
     /// The entries of a color_map block, parsed generically (inline or declared).
     std::vector<scene::ColorMapEntry> colorMapFrom(const scene::GenericItem& map);
     bool parseColorKeyword(Vector& color);
@@ -304,6 +311,7 @@ private:
     /// A float inside '<...>', where a bare '>' closes the vector.
     double parseFloatInVector();
     glm::dvec3 parseVector3();
+    Value parseVTurbulenceCall();
     bool parseOptionalBool();
     bool startsExpression(const Token& token);
     double toFloat(const Value& value, const scene::SourceLoc& loc, const char* what);

@@ -4,6 +4,7 @@
 #include "BuiltinFunctions.h"
 #include "ColorKeywords.h"
 #include "DepthCounter.h"
+#include "scene/Noise.h"
 
 #include <glm/geometric.hpp>
 
@@ -496,7 +497,7 @@ Value Parser::parseFunctionCall(const Token& name)
     case Keyword::MaxExtent:
         return parseGeometryQuery(name);
     case Keyword::VTurbulence:
-        fail(name.loc, "vturbulence needs POV-Ray's noise generator, not supported yet");
+        return parseVTurbulenceCall();
     default:
         break;
     }
@@ -661,6 +662,33 @@ double Parser::parseFloat()
 {
     const scene::SourceLoc loc = peek().loc;
     return toFloat(parseExpression(), loc, "float");
+}
+
+/// vturbulence(LAMBDA, OMEGA, OCTAVES, POINT): POV-Ray's vector turbulence at POINT.
+Value Parser::parseVTurbulenceCall()
+{
+    expect(TokenKind::LParen, "'(' after vturbulence");
+    scene::TurbulenceParams t;
+    t.lambda = parseFloat();
+    expect(TokenKind::Comma, "',' after vturbulence's lambda");
+    t.omega = parseFloat();
+    expect(TokenKind::Comma, "',' after vturbulence's omega");
+    const scene::SourceLoc octavesLoc = peek().loc;
+    const double octaves = parseFloat();
+    if (!(octaves >= 1.0 && octaves <= 1e6))
+    {
+        fail(octavesLoc, "vturbulence's octaves must be at least 1");
+    }
+    // POV-Ray truncates the octaves here without the 1..10 clamp of the turbulence keyword;
+    // past 64 octaves nothing changes in double precision.
+    t.octaves = std::min(static_cast<int>(octaves), 64);
+    expect(TokenKind::Comma, "',' after vturbulence's octaves");
+    const glm::dvec3 p = parseVector3();
+    expect(TokenKind::RParen, "')' to close vturbulence");
+    const glm::dvec3 r = scene::dturbulence(p, scene::storedTurbulence(t));
+    Vector v;
+    v.c = {r.x, r.y, r.z, 0.0, 0.0};
+    return v;
 }
 
 glm::dvec3 Parser::parseVector3()

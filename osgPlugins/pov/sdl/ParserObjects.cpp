@@ -298,7 +298,7 @@ void Parser::addUntypedModifiers(scene::Object& object, scene::GenericItem untyp
 /// OBJECT_MODIFIER := pigment {...} | finish {...} | texture {...} | TRANSFORM | open | sturm |
 ///                    no_shadow | no_image [BOOL] | no_reflection [BOOL] | inverse |
 ///                    hollow [BOOL] | double_illuminate [BOOL] | UNTYPED_MODIFIER
-/// UNTYPED_MODIFIER := interior {...} | normal {...} | material {...} | photons {...} |
+/// UNTYPED_MODIFIER := interior {...} | material {...} | photons {...} |
 ///                     bounded_by {...} | clipped_by {...} | ...   (kept in `untyped`)
 /// Returns false, consuming nothing, when the next token begins none of these.
 bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& untyped)
@@ -321,6 +321,16 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         object.texture.finish = parseFinish(object.texture.finish);
         object.textured = true;
     }
+    else if (t.is(Keyword::Normal))
+    {
+        const std::shared_ptr<const scene::NormalPattern> before = object.texture.normal.pattern;
+        object.texture.normal = parseNormal(object.texture.normal);
+        if (!before && object.texture.normal.pattern)
+        {
+            scene::transformNormal(object.texture.normal, object.transform.inverted());
+        }
+        object.textured = true;
+    }
     else if (t.is(Keyword::Texture))
     {
         // Each further texture is a layer on top of the ones before (the last is on top).
@@ -331,7 +341,7 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         else
         {
             object.texture = parseTexture();
-            scene::transformPigment(object.texture.pigment, object.transform.inverted());
+            scene::transformTexture(object.texture, object.transform.inverted());
             object.textured = true;
         }
     }

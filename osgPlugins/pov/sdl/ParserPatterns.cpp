@@ -27,6 +27,16 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Cylindrical, scene::PatternKind::Cylindrical},
     {Keyword::Boxed, scene::PatternKind::Boxed},
     {Keyword::Planar, scene::PatternKind::Planar},
+    {Keyword::Bozo, scene::PatternKind::Bozo},
+    {Keyword::Spotted, scene::PatternKind::Spotted},
+    {Keyword::Bumps, scene::PatternKind::Bumps},
+    {Keyword::Dents, scene::PatternKind::Dents},
+    {Keyword::Granite, scene::PatternKind::Granite},
+    {Keyword::Leopard, scene::PatternKind::Leopard},
+    {Keyword::Marble, scene::PatternKind::Marble},
+    {Keyword::Wood, scene::PatternKind::Wood},
+    {Keyword::Agate, scene::PatternKind::Agate},
+    {Keyword::Wrinkles, scene::PatternKind::Wrinkles},
 };
 
 bool isColorMapItem(const scene::GenericItem& item)
@@ -79,6 +89,10 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
     next();
     scene::PigmentPattern p;
     p.pattern.kind = word->kind;
+    if (word->kind == scene::PatternKind::Marble || word->kind == scene::PatternKind::Wood)
+    {
+        p.pattern.wave = scene::Wave::Triangle; // POV-Ray's default for these two
+    }
     if (word->kind == scene::PatternKind::Gradient)
     {
         const scene::SourceLoc loc = peek().loc;
@@ -198,6 +212,34 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         pattern.wave = scene::Wave::Poly;
         pattern.waveExponent = startsExpression(peek()) ? parseFloat() : 1.0;
     }
+    else if (accept(Keyword::Turbulence))
+    {
+        // A float is the same amount on every axis.
+        pattern.turbulence = parseVector3();
+    }
+    else if (accept(Keyword::Octaves))
+    {
+        // POV-Ray truncates and keeps 1 to 10.
+        const double n = parseFloat();
+        pattern.turbulenceParams.octaves = !(n >= 1.0) ? 1 : n > 10.0 ? 10 : static_cast<int>(n);
+    }
+    else if (accept(Keyword::Omega))
+    {
+        pattern.turbulenceParams.omega = parseFloat();
+    }
+    else if (accept(Keyword::Lambda))
+    {
+        pattern.turbulenceParams.lambda = parseFloat();
+    }
+    else if (t.is(Keyword::NoiseGenerator))
+    {
+        pattern.noiseGenerator = parseNoiseGenerator();
+    }
+    else if (t.is(Keyword::AgateTurb) && pattern.kind == scene::PatternKind::Agate)
+    {
+        next();
+        pattern.agateTurb = parseFloat();
+    }
     else if (t.is(Keyword::BrickSize) && pattern.kind == scene::PatternKind::Brick)
     {
         next();
@@ -213,6 +255,18 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         return false;
     }
     return true;
+}
+
+int Parser::parseNoiseGenerator()
+{
+    next();
+    const scene::SourceLoc loc = peek().loc;
+    const double n = parseFloat();
+    if (n != 1.0 && n != 2.0 && n != 3.0)
+    {
+        fail(loc, "noise_generator must be 1, 2 or 3");
+    }
+    return static_cast<int>(n);
 }
 
 std::vector<scene::ColorMapEntry> Parser::colorMapFrom(const scene::GenericItem& map)

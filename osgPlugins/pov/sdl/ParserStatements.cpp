@@ -25,7 +25,6 @@ const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout
                                                                     "irid_wavelength",
                                                                     "max_intersections",
                                                                     "mm_per_unit",
-                                                                    "noise_generator",
                                                                     "number_of_waves",
                                                                     "photons",
                                                                     "radiosity",
@@ -451,6 +450,10 @@ void Parser::parseGlobalSettings()
         else if (accept(Keyword::AmbientLight))
         {
             _globals.ambientLight = parseColor().rgb;
+        }
+        else if (t.is(Keyword::NoiseGenerator))
+        {
+            _globals.noiseGenerator = parseNoiseGenerator();
         }
         else if (t.is(Keyword::MaxTraceLevel))
         {

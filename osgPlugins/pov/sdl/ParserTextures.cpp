@@ -91,15 +91,7 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
         }
         // A pattern, map or warp without a typed form: from here on the block is kept as
         // written, since the colours that follow belong to the pattern.
-        auto untyped = std::make_shared<scene::GenericItem>();
-        untyped->keyword = "pigment";
-        untyped->loc = t.loc;
-        if (pigment.unrendered)
-        {
-            untyped->entries = pigment.unrendered->entries;
-        }
-        parseGenericEntries(*untyped, TokenKind::RBrace, open);
-        pigment.unrendered = untyped;
+        pigment.unrendered = keepRestUntyped("pigment", t.loc, pigment.unrendered, open);
         return finish();
     }
 }
@@ -207,6 +199,21 @@ void Parser::addUntypedEntry(scene::GenericItemRef& untyped, const char* block, 
     untyped = item;
 }
 
+scene::GenericItemRef Parser::keepRestUntyped(const char* keyword, const scene::SourceLoc& loc,
+                                              const scene::GenericItemRef& before,
+                                              const Token& open)
+{
+    auto untyped = std::make_shared<scene::GenericItem>();
+    untyped->keyword = keyword;
+    untyped->loc = loc;
+    if (before)
+    {
+        untyped->entries = before->entries;
+    }
+    parseGenericEntries(*untyped, TokenKind::RBrace, open);
+    return untyped;
+}
+
 void Parser::addTextureLayer(scene::Texture& base, const scene::Texture& layer)
 {
     auto item = std::make_shared<scene::GenericItem>();
@@ -259,14 +266,18 @@ scene::Texture Parser::parseTexture()
         {
             texture.finish = parseFinish(texture.finish);
         }
+        else if (t.is(Keyword::Normal))
+        {
+            texture.normal = parseNormal(texture.normal);
+        }
         else
         {
-            // A texture's transforms move its patterns: the pigment's so far, and the ones
-            // written later (POV-Ray transforms the whole texture when it meets them).
+            // A texture's transforms move its patterns: the pigment's and normal's so far, and
+            // the ones written later (POV-Ray transforms the whole texture when it meets them).
             scene::Transform transform;
             if (parseTransform(transform))
             {
-                scene::transformPigment(texture.pigment, transform);
+                scene::transformTexture(texture, transform);
             }
             else
             {

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#include "NoiseTextures.h"
+
+#include "scene/Noise.h"
+
+#include <osg/Image>
+#include <osg/Uniform>
+
+namespace osgPovMaterial
+{
+
+namespace
+{
+
+/// A texel-exact lookup table: no filtering, no mipmaps, no resizing to a power of two.
+osg::ref_ptr<osg::Texture1D> lookupTexture(osg::Image* image)
+{
+    osg::ref_ptr<osg::Texture1D> texture = new osg::Texture1D(image);
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    texture->setResizeNonPowerOfTwoHint(false);
+    texture->setUseHardwareMipMapGeneration(false);
+    return texture;
+}
+
+osg::ref_ptr<osg::Texture1D> hashTexture()
+{
+    const auto& hash = osgPov::scene::noiseHashTable();
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(static_cast<int>(hash.size()), 1, 1, GL_RED, GL_FLOAT);
+    image->setInternalTextureFormat(GL_R32F);
+    auto* texels = reinterpret_cast<float*>(image->data());
+    for (std::size_t i = 0; i < hash.size(); ++i)
+    {
+        texels[i] = static_cast<float>(hash[i]); // at most 4095: exact in a float
+    }
+    return lookupTexture(image.get());
+}
+
+osg::ref_ptr<osg::Texture1D> valuesTexture()
+{
+    const auto& values = osgPov::scene::noiseValueTable();
+    const int n = static_cast<int>(values.size());
+    const auto value = [&](int k) { return k < n ? static_cast<float>(values[k]) : 0.0f; };
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(n, 1, 1, GL_RGBA, GL_FLOAT);
+    image->setInternalTextureFormat(GL_RGBA32F_ARB);
+    auto* texels = reinterpret_cast<float*>(image->data());
+    for (int k = 0; k < n; ++k)
+    {
+        texels[4 * k + 0] = 0.5f * value(k);
+        texels[4 * k + 1] = value(k + 1);
+        texels[4 * k + 2] = value(k + 2);
+        texels[4 * k + 3] = value(k + 3);
+    }
+    return lookupTexture(image.get());
+}
+
+} // namespace
+
+void NoiseTextures::bind(osg::StateSet& ss, const std::string& prefix)
+{
+    if (!_hash)
+    {
+        _hash = hashTexture();
+        _values = valuesTexture();
+    }
+    // Bound as attributes only: the shader samples them, fixed-function texturing stays off.
+    ss.setTextureAttribute(hashUnit, _hash.get(), osg::StateAttribute::ON);
+    ss.setTextureAttribute(valuesUnit, _values.get(), osg::StateAttribute::ON);
+    ss.addUniform(new osg::Uniform((prefix + "NoiseHash").c_str(), static_cast<int>(hashUnit)));
+    ss.addUniform(new osg::Uniform((prefix + "NoiseValues").c_str(), static_cast<int>(valuesUnit)));
+}
+
+} // namespace osgPovMaterial

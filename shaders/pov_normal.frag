@@ -1,0 +1,105 @@
+#version 130
+// osgPovMaterial normal patterns: POV-Ray 3.7's perturbation of the shading normal
+// (docs/noise-patterns.md §4). The normal is taken into the normal pattern's space, tilted
+// there, and brought back: bumps, dents, wrinkles, ripples and waves by their own vector
+// formulas, every other pattern by the slope of its value at four points `accuracy` apart.
+// The pattern code is pov_normal_pattern.frag, the POVN_ copy of pov_pattern.frag.
+#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES)
+
+#ifdef POV_NORMAL
+uniform mat4 osg_ViewMatrix;
+// The geometry's coordinates → the normal's pattern space, and its inverse transpose (3×3)
+// for normals.
+uniform mat4 povNPatternMatrix;
+uniform mat3 povNormalToPattern;
+// (amount, accuracy)
+uniform vec2 povNormalAmount;
+// frequency, phase, wave, poly exponent (the copy's)
+uniform vec4 povNPatternWave;
+varying vec4 povNPatternPosition;
+varying vec3 povLocalNormal;
+
+vec3 povNPatternWarp(vec3 p);
+float povNPatternValue(vec3 p);
+float povNMapInput(float raw);
+#if defined(POVN_PATTERN_BUMPS) || defined(POVN_PATTERN_DENTS) || defined(POVN_PATTERN_WRINKLES)
+float povNNoise(vec3 p);
+vec3 povNDNoise(vec3 p);
+#endif
+
+#if defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
+#define POV_WAVE_SOURCES 10
+// POV-Ray's wave sources: centre and (w) frequency (scene::waveSources).
+uniform vec4 povWaveSources[POV_WAVE_SOURCES];
+
+float povWaveCycloidal(float v)
+{
+    return sin(fract(v) * 6.28318530717959);
+}
+#endif
+
+// The tilt of a unit pattern-space normal at pattern point p (already warped).
+vec3 povNormalTilt(vec3 p)
+{
+    float amount = povNormalAmount.x;
+#if defined(POVN_PATTERN_BUMPS)
+    return amount * povNDNoise(p);
+#elif defined(POVN_PATTERN_DENTS)
+    float n = povNNoise(p);
+    return amount * n * n * n * povNDNoise(p);
+#elif defined(POVN_PATTERN_WRINKLES)
+    vec3 sum = vec3(0.0);
+    float scale = 1.0;
+    for (int i = 0; i < 10; ++i)
+    {
+        sum += abs(povNDNoise(scale * p)) / scale;
+        scale *= 2.0;
+    }
+    return amount * sum;
+#elif defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
+    vec3 tilt = vec3(0.0);
+    for (int k = 0; k < POV_WAVE_SOURCES; ++k)
+    {
+        vec3 v = p - povWaveSources[k].xyz;
+        float l = length(v);
+        if (l == 0.0)
+            l = 1.0;
+#ifdef POVN_PATTERN_RIPPLES
+        float w = povWaveCycloidal(l * povNPatternWave.x + povNPatternWave.y);
+#else
+        float f = povWaveSources[k].w;
+        float w = povWaveCycloidal(l * povNPatternWave.x * f + povNPatternWave.y) / f;
+#endif
+        tilt += (amount * w / (l * float(POV_WAVE_SOURCES))) * v;
+    }
+    return tilt;
+#else
+    // Any other pattern: its value at the corners of a tetrahedron around p; the constant part
+    // cancels, what is left is the slope, scaled to be independent of the accuracy.
+    const vec3 corners[4] = vec3[4](vec3(0.942809041, -0.333333333, 0.0),
+                                    vec3(-0.471404521, -0.333333333, 0.816496581),
+                                    vec3(-0.471404521, -0.333333333, -0.816496581),
+                                    vec3(0.0, 1.0, 0.0));
+    float accuracy = povNormalAmount.y;
+    float k = -5.0 * amount * (0.02 / accuracy);
+    vec3 tilt = vec3(0.0);
+    for (int i = 0; i < 4; ++i)
+        tilt += k * povNMapInput(povNPatternValue(p + accuracy * corners[i])) * corners[i];
+    return tilt;
+#endif
+}
+
+// The perturbed world-space shading normal at this pixel (not yet turned to face the ray).
+vec3 povPerturbedNormal()
+{
+    vec3 n = normalize(povNormalToPattern * povLocalNormal);
+    vec3 p = povNPatternWarp(povNPatternPosition.xyz / povNPatternPosition.w);
+    n += povNormalTilt(p);
+    // Pattern space → the geometry's (transpose of the point map) → world, as the vertex stage
+    // takes normals to world space.
+    vec3 local = transpose(mat3(povNPatternMatrix)) * n;
+    return normalize((vec4(gl_NormalMatrix * local, 0.0) * osg_ViewMatrix).xyz);
+}
+#else
+void povNormalNone() {}
+#endif

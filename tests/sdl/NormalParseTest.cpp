@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// normal { ... } into the scene model: the pattern, its amount in each spelling, accuracy,
+// modifiers and transforms, where textures and objects move it, and what stays untyped.
+#include "TestScene.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+using sdltest::TestScene;
+
+namespace
+{
+
+const scene::NormalPattern& normalOf(const TestScene& t, std::size_t object = 0)
+{
+    const auto& n = t.object(object).texture.normal.pattern;
+    if (!n)
+    {
+        ADD_FAILURE() << "object " << object << " has no normal pattern";
+        static const scene::NormalPattern none;
+        return none;
+    }
+    return *n;
+}
+
+} // namespace
+
+TEST(NormalParse, PatternAndAmountInEachSpelling)
+{
+    const TestScene t("sphere { 0, 1 normal { bumps 0.4 scale 0.2 } }\n"
+                      "sphere { 0, 1 normal { dents bump_size 2 } }\n"
+                      "sphere { 0, 1 normal { granite, 0.3 accuracy 0.05 } }\n"
+                      "sphere { 0, 1 normal { gradient y 0.6 frequency 4 sine_wave } }\n"
+                      "sphere { 0, 1 normal { ripples frequency 3 } }\n"
+                      "sphere { 0, 1 normal { wrinkles turbulence 0.5 octaves 3 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(normalOf(t, 0).pattern.pattern.kind, scene::PatternKind::Bumps);
+    EXPECT_EQ(normalOf(t, 0).amount, 0.4);
+    EXPECT_DOUBLE_EQ(normalOf(t, 0).pattern.transform.inverse[0][0], 5.0);
+    EXPECT_EQ(normalOf(t, 1).pattern.pattern.kind, scene::PatternKind::Dents);
+    EXPECT_EQ(normalOf(t, 1).amount, 2.0);
+    EXPECT_EQ(normalOf(t, 2).amount, 0.3);
+    EXPECT_EQ(normalOf(t, 2).accuracy, 0.05);
+    const scene::NormalPattern& g = normalOf(t, 3);
+    EXPECT_EQ(g.pattern.pattern.kind, scene::PatternKind::Gradient);
+    EXPECT_EQ(g.pattern.pattern.gradient, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(g.amount, 0.6);
+    EXPECT_EQ(g.pattern.pattern.frequency, 4.0);
+    EXPECT_EQ(g.pattern.pattern.wave, scene::Wave::Sine);
+    EXPECT_EQ(normalOf(t, 4).pattern.pattern.kind, scene::PatternKind::Ripples);
+    EXPECT_EQ(normalOf(t, 4).amount, 0.5); // POV-Ray's default
+    EXPECT_EQ(normalOf(t, 4).pattern.pattern.frequency, 3.0);
+    EXPECT_EQ(normalOf(t, 5).pattern.pattern.turbulence, glm::dvec3(0.5));
+    EXPECT_EQ(normalOf(t, 5).pattern.pattern.turbulenceParams.octaves, 3);
+    for (std::size_t i = 0; i < 6; ++i)
+    {
+        EXPECT_FALSE(t.object(i).texture.normal.unrendered) << i;
+    }
+}
+
+TEST(NormalParse, TexturesAndLaterObjectTransformsMoveIt)
+{
+    // The texture's scale moves its normal; the object's transform written before the normal
+    // does not (the pattern stays in the object's own space, as pigments do).
+    const TestScene t("sphere { 0, 1 texture { normal { bumps } scale 2 } }\n"
+                      "sphere { 0, 1 translate x*3 normal { bumps } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_DOUBLE_EQ(normalOf(t, 0).pattern.transform.matrix[0][0], 2.0);
+    // Pattern space → object space undoes the translation written before.
+    const glm::dvec3 origin = normalOf(t, 1).pattern.transform.point(glm::dvec3(0.0));
+    EXPECT_DOUBLE_EQ(origin.x, -3.0);
+}
+
+TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
+{
+    const TestScene t("#declare N = normal { bumps 0.4 }\n"
+                      "sphere { 0, 1 normal { N } }\n"
+                      "sphere { 0, 1 normal { checker normal { bumps }, normal { dents } } }\n"
+                      "sphere { 0, 1 normal { crackle 0.5 } }\n"
+                      "sphere { 0, 1 normal { granite slope_map { [0 <0, 1>] [1 <1, 0>] } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        EXPECT_FALSE(t.object(i).texture.normal.pattern) << i;
+        ASSERT_TRUE(t.object(i).texture.normal.unrendered) << i;
+    }
+    EXPECT_EQ(t.object(2).texture.normal.unrendered->entries.at(0).keyword, "crackle");
+    // A typed pattern keeps what it cannot type beside it.
+    EXPECT_TRUE(t.object(3).texture.normal.pattern);
+    ASSERT_TRUE(t.object(3).texture.normal.unrendered);
+    EXPECT_EQ(t.object(3).texture.normal.unrendered->entries.at(0).keyword, "slope_map");
+}
+
+TEST(NormalParse, MistakesAreErrorsWithTheirPlace)
+{
+    TestScene("sphere { 0, 1 normal { bumps accuracy 0 } }")
+        .expectFirstError("1:39", "accuracy must be positive");
+    TestScene("sphere { 0, 1 normal { bumps 0.5 ").expectFirstError("1:22", "'}' expected");
+}
