@@ -4,7 +4,7 @@
 // fragment stage encodes shaded colours, and surfaces without any light (the ambient-only
 // "level 0" of the paper) get their constant colour computed and encoded per vertex.
 
-#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY)
+#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT)
 
 uniform vec3 povAmbientLight;
 uniform float povWorkingGamma;
@@ -55,3 +55,62 @@ vec3 povEncodeOutput(vec3 c)
 #endif
     return c;
 }
+
+#ifdef POV_FOG_COUNT
+// POV-Ray's fogs (docs/fog.md): rgb and filter; type (1 constant, 2 ground), distance,
+// transmit, fog_alt; unit up and fog_offset.
+uniform vec4 povFogColor[POV_FOG_COUNT];
+uniform vec4 povFogParams[POV_FOG_COUNT];
+uniform vec4 povFogUp[POV_FOG_COUNT];
+
+// ∫ density dh of the ground fog, whose density is 1 below h = 0 and 1 / (1 + h²) above.
+float povGroundFogIntegral(float h)
+{
+    return h <= 0.0 ? h : atan(h);
+}
+
+// The optical depth of fog i along the ray origin + t·dir, t from 0 to depth; depth < 0: the
+// ray hits nothing (POV-Ray's 2·10^10, taken to its limit so that floats keep their precision).
+float povFogDepth(int i, vec3 origin, vec3 dir, float depth)
+{
+    float distance = povFogParams[i].y;
+    bool miss = depth < 0.0;
+    if (povFogParams[i].x < 1.5)
+        return (miss ? 2e10 : depth) / distance;
+    float alt = povFogParams[i].w;
+    vec3 up = povFogUp[i].xyz;
+    float offset = povFogUp[i].w;
+    float s = (dot(origin, up) - offset) / alt;
+    float rise = dot(dir, up);
+    if (miss)
+    {
+        // Rays that rise leave through a finite amount of fog; the others stay in it.
+        return rise > 0.0 ? alt * (1.5707963267948966 - povGroundFogIntegral(s)) /
+                                (distance * rise)
+                          : 1e30;
+    }
+    float e = (dot(origin + dir * depth, up) - offset) / alt;
+    // POV-Ray's mean density over the segment, exact from the integral; level rays: the density.
+    float density = abs(s - e) > 1e-10
+                        ? (povGroundFogIntegral(s) - povGroundFogIntegral(e)) / (s - e)
+                        : (s <= 0.0 ? 1.0 : 1.0 / (1.0 + s * s));
+    return depth * density / distance;
+}
+
+// The ray's colour seen through every fog, in linear working colour: each fog lets
+// max(e^−depth, transmit) through, tinted by its filter, and adds its colour for the rest.
+vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
+{
+    vec3 through = vec3(1.0);
+    vec3 added = vec3(0.0);
+    for (int i = 0; i < POV_FOG_COUNT; ++i)
+    {
+        float att = max(exp(-povFogDepth(i, origin, dir, depth)), povFogParams[i].z);
+        vec3 rgb = povFogColor[i].rgb;
+        float filter = povFogColor[i].a;
+        through *= att * ((1.0 - filter) + filter * rgb);
+        added += (1.0 - att) * rgb;
+    }
+    return added + through * c;
+}
+#endif

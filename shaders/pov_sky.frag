@@ -2,7 +2,7 @@
 // osgPovMaterial sky: the sky_sphere's pigment at the ray's unit direction, composed in
 // POV-Ray 3.7's way over the background: P.rgb · (1 − f − t) · emission + background · (P.rgb·f + t)
 // (pov-model.md §8). The sky is not lit.
-#pragma import_defines(POV_PATTERN)
+#pragma import_defines(POV_PATTERN, POV_FOG_COUNT)
 
 uniform mat4 osg_ViewMatrixInverse;
 uniform vec3 povPigment;
@@ -13,6 +13,9 @@ uniform vec3 povSkyBackground; // linear, composed over black
 varying vec4 povSkyPoint;
 
 vec3 povEncodeOutput(vec3 c);
+#ifdef POV_FOG_COUNT
+vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth);
+#endif
 #ifdef POV_PATTERN
 // Unit world direction, taken as a point through the inverse sky and pigment transforms.
 uniform mat4 povPatternMatrix;
@@ -23,22 +26,28 @@ void main()
 {
     vec3 rgb = povPigment;
     vec2 ft = povFilterTransmit;
-#ifdef POV_PATTERN
     vec3 direction;
+    // Where the ray starts: the eye, or this pixel on the image plane (orthographic).
+    vec3 origin = osg_ViewMatrixInverse[3].xyz;
     if (gl_ProjectionMatrix[3][3] == 1.0)
     {
         // Orthographic: every ray runs along the view direction.
         float forward = gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0;
-        direction = mat3(osg_ViewMatrixInverse) * vec3(0.0, 0.0, forward);
+        direction = normalize(mat3(osg_ViewMatrixInverse) * vec3(0.0, 0.0, forward));
+        vec3 onPlane = povSkyPoint.xyz / povSkyPoint.w;
+        origin = onPlane - dot(onPlane - origin, direction) * direction;
     }
     else
     {
-        vec3 eye = osg_ViewMatrixInverse[3].xyz;
-        direction = (povSkyPoint.xyz - eye * povSkyPoint.w) * sign(povSkyPoint.w);
+        direction = normalize((povSkyPoint.xyz - origin * povSkyPoint.w) * sign(povSkyPoint.w));
     }
-    povPatternPigmentAt((povPatternMatrix * vec4(normalize(direction), 1.0)).xyz, rgb, ft);
+#ifdef POV_PATTERN
+    povPatternPigmentAt((povPatternMatrix * vec4(direction, 1.0)).xyz, rgb, ft);
 #endif
     vec3 transmitted = rgb * ft.x + vec3(ft.y);
     vec3 c = rgb * (1.0 - ft.x - ft.y) * povSkyEmission + povSkyBackground * transmitted;
+#ifdef POV_FOG_COUNT
+    c = povApplyFog(c, origin, direction, -1.0); // a ray that hits nothing
+#endif
     gl_FragColor = vec4(povEncodeOutput(c), 1.0);
 }

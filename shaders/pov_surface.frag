@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -223,9 +223,27 @@ vec3 povAmbientColor(vec3 pigment, float opacity);
 #ifdef POV_NORMAL
 vec3 povPerturbedNormal();
 #endif
+#ifdef POV_FOG_COUNT
+vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth);
+
+// This pixel's colour seen through the fog: the camera ray from its origin (the eye, or the
+// image plane for an orthographic camera) to the surface.
+vec3 povFogged(vec3 color)
+{
+    vec3 P = povWorldPosition.xyz / povWorldPosition.w;
+    vec3 D = povRayDirection();
+    vec3 eye = osg_ViewMatrixInverse[3].xyz;
+    if (gl_ProjectionMatrix[3][3] == 1.0)
+    {
+        float depth = dot(P - eye, D);
+        return povApplyFog(color, P - depth * D, D, depth);
+    }
+    return povApplyFog(color, eye, D, length(P - eye));
+}
+#endif
 #ifdef POV_PATTERN
 void povPatternPigment(out vec3 rgb, out vec2 ft);
-#elif POV_LIGHT_COUNT == 0
+#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT)
 // Without lights a solid pigment is the same all over a surface: the vertex stage computed it.
 #define POV_FLAT_COLOR
 varying vec3 povFlatColor;
@@ -265,6 +283,9 @@ void main()
         N = -N;
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)
         color += povShadeLight(i, P, N, D, att);
+#endif
+#ifdef POV_FOG_COUNT
+    color = povFogged(color);
 #endif
     gl_FragColor = vec4(povEncodeOutput(color), 1.0);
 #endif

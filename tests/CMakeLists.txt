@@ -22,7 +22,7 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FuzzRegressionTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/FuzzRegressionTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
@@ -63,7 +63,8 @@ add_dependencies(osgPov_plugin_tests osgdb_pov)
 
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
-    SOURCES image/ImageTest.cpp image/NormalImageTest.cpp image/PatternImageTest.cpp
+    SOURCES image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp
+            image/PatternImageTest.cpp
             image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp
     LIBS osgPov_compare)

@@ -119,6 +119,28 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
     ss.addUniform(valueTransmit.get());
 }
 
+/// pov_common.glsl's fog: POV_FOG_COUNT and one entry per fog in three arrays.
+void addFogUniforms(osg::StateSet& ss, const std::vector<FogParams>& fogs)
+{
+    const unsigned n =
+        std::min<unsigned>(static_cast<unsigned>(fogs.size()), SceneShading::maxFogs);
+    ss.setDefine("POV_FOG_COUNT", std::to_string(n));
+    osg::ref_ptr<osg::Uniform> color = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povFogColor", n);
+    osg::ref_ptr<osg::Uniform> params =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povFogParams", n);
+    osg::ref_ptr<osg::Uniform> up = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povFogUp", n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const FogParams& f = fogs[i];
+        color->setElement(i, osg::Vec4(f.color, f.filter));
+        params->setElement(i, osg::Vec4(f.ground ? 2.0f : 1.0f, f.distance, f.transmit, f.alt));
+        up->setElement(i, osg::Vec4(f.up, f.offset));
+    }
+    ss.addUniform(color.get());
+    ss.addUniform(params.get());
+    ss.addUniform(up.get());
+}
+
 /// pov_normal.frag's uniforms: the pattern's (in its "povN" copy), the inverse transpose of its
 /// matrix for normals, the amount and accuracy, and the wave sources of ripples and waves.
 void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
@@ -289,6 +311,10 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
     if (shading.farGeometry)
     {
         ss->setDefine("POV_FAR_CUT");
+    }
+    if (!shading.fogs.empty())
+    {
+        addFogUniforms(*ss, shading.fogs);
     }
     if (shading.legacyTransparency)
     {

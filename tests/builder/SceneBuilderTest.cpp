@@ -335,3 +335,19 @@ TEST(SceneBuilder, NormalsAndNoisePatternsBindOnlyWhatTheyRead)
     }
     EXPECT_TRUE(warned);
 }
+
+TEST(SceneBuilder, FogOnlyWherePovRayDrawsIt)
+{
+    const auto fogCount = [](const std::string& text)
+    {
+        auto b = buildText("camera { location <0, 1, -5> look_at 0 }\n" + text);
+        return defineValue(b->result.root->getStateSet(), "POV_FOG_COUNT");
+    };
+    EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } fog { distance 5 rgb 0.5 }"), "2");
+    // No distance: POV-Ray skips the fog.
+    EXPECT_EQ(fogCount("fog { rgb 1 }"), "<unset>");
+    // A camera inside a solid that is not hollow sees no fog; hollow lets it through.
+    EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } sphere { 0, 100 }"), "<unset>");
+    EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } sphere { 0, 100 hollow }"), "1");
+    EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } sphere { 0, 1 }"), "1");
+}

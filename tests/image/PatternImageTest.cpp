@@ -8,7 +8,7 @@
 // PatternBoundCatches proves each bound tight: osgPov renders the scene as a wrong implementation
 // would, and the PSNR must fall below.
 
-#include "ImageCompare.h"
+#include "BoundedScenes.h"
 
 #include <gtest/gtest.h>
 
@@ -18,21 +18,10 @@ using namespace osgPov::imagetest;
 namespace
 {
 
-struct PatternScene
-{
-    const char* name;
-    double bound; // measured PSNR − 1.5 dB
-};
-
-void PrintTo(const PatternScene& s, std::ostream* os)
-{
-    *os << s.name;
-}
-
 // Measured with `build/bin/povcompare tests/image/patterns/X.pov -W 160 -H 120`. What error is
 // left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
 // and shadow edges.
-const PatternScene patternScenes[] = {
+const std::vector<BoundedScene> patternScenes = {
     {"checker", 40.0},    // 41.49 dB
     {"gradient", 44.5},   // 46.08 dB
     {"shapes", 44.5},     // 46.01 dB
@@ -45,135 +34,96 @@ const PatternScene patternScenes[] = {
     {"turbulence", 35.1}, // 36.63 dB
 };
 
-class PatternImage : public testing::TestWithParam<PatternScene>
+class PatternImage : public testing::TestWithParam<BoundedScene>
 {
 };
 
 TEST_P(PatternImage, MatchesPovRay)
 {
-    const PatternScene& s = GetParam();
-    const ComparisonReport r =
-        compare(std::string("patterns/") + s.name + ".pov", std::string("pattern-") + s.name);
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, s.bound);
+    expectWithinBound("patterns", GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(ImageTest, PatternImage, testing::ValuesIn(patternScenes),
-                         [](const testing::TestParamInfo<PatternScene>& info)
-                         { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(ImageTest, PatternImage, testing::ValuesIn(patternScenes), sceneName);
 
-double boundOf(const std::string& name)
-{
-    for (const PatternScene& s : patternScenes)
-    {
-        if (name == s.name)
-        {
-            return s.bound;
-        }
-    }
-    ADD_FAILURE() << name;
-    return 0.0;
-}
-
-struct PatternMistake
-{
-    const char* scene;
-    const char* from; // osgPov renders the scene with `from` replaced by `to`
-    const char* to;
-    const char* what; // the mistake this stands for; measured PSNR of the mistake
-};
-
-void PrintTo(const PatternMistake& m, std::ostream* os)
-{
-    *os << m.what;
-}
-
-class PatternBoundCatches : public testing::TestWithParam<PatternMistake>
+class PatternBoundCatches : public testing::TestWithParam<SceneMistake>
 {
 };
 
 TEST_P(PatternBoundCatches, WrongPattern)
 {
-    const PatternMistake& m = GetParam();
-    const std::string scene = std::string("patterns/") + m.scene + ".pov";
-    const ComparisonReport r =
-        compareMutated(scene, m.from, m.to, std::string("pattern-wrong-") + m.what);
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_LT(r.metrics.psnr, boundOf(m.scene)) << m.what;
+    expectCaught("patterns", patternScenes, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, PatternBoundCatches,
     testing::Values(
         // the pigment's own scale dropped (26.55 dB)
-        PatternMistake{"checker", "rgb <1, 0.9, 0.3> scale 0.5", "rgb <1, 0.9, 0.3>",
-                       "pigmentScaleDropped"},
+        SceneMistake{"checker", "rgb <1, 0.9, 0.3> scale 0.5", "rgb <1, 0.9, 0.3>",
+                     "pigmentScaleDropped"},
         // checker's default colours taken for black and white (11.00 dB)
-        PatternMistake{"checker", "checker scale 0.5", "checker rgb 0, rgb 1 scale 0.5",
-                       "defaultListColours"},
+        SceneMistake{"checker", "checker scale 0.5", "checker rgb 0, rgb 1 scale 0.5",
+                     "defaultListColours"},
         // gradient's vector not normalised (29.76 dB)
-        PatternMistake{"gradient", "gradient <1, 1, 0> color_map",
-                       "gradient <1, 1, 0> scale 0.70710678 color_map", "gradientNotNormalised"},
+        SceneMistake{"gradient", "gradient <1, 1, 0> color_map",
+                     "gradient <1, 1, 0> scale 0.70710678 color_map", "gradientNotNormalised"},
         // frequency and phase ignored (16.22 dB)
-        PatternMistake{"gradient", "gradient y frequency 3 phase 0.2", "gradient y",
-                       "frequencyIgnored"},
+        SceneMistake{"gradient", "gradient y frequency 3 phase 0.2", "gradient y",
+                     "frequencyIgnored"},
         // a triangle wave read as a ramp (21.52 dB)
-        PatternMistake{"waves", "frequency 2 triangle_wave", "frequency 2 ramp_wave",
-                       "triangleAsRamp"},
+        SceneMistake{"waves", "frequency 2 triangle_wave", "frequency 2 ramp_wave",
+                     "triangleAsRamp"},
         // poly_wave's exponent off by one (34.41 dB)
-        PatternMistake{"waves", "poly_wave 3", "poly_wave 2", "polyExponent"},
+        SceneMistake{"waves", "poly_wave 3", "poly_wave 2", "polyExponent"},
         // radial's own default map replaced by the grey ramp (29.84 dB)
-        PatternMistake{"shapes", "radial frequency 4",
-                       "radial frequency 4 color_map { [0 rgb 0] [1 rgb 1] }", "radialDefaultMap"},
+        SceneMistake{"shapes", "radial frequency 4",
+                     "radial frequency 4 color_map { [0 rgb 0] [1 rgb 1] }", "radialDefaultMap"},
         // brick's mortar and brick entries swapped (15.20 dB)
-        PatternMistake{"bricks", "brick rgb 0.8, rgb <0.6, 0.25, 0.15>",
-                       "brick rgb <0.6, 0.25, 0.15>, rgb 0.8", "brickEntriesSwapped"},
+        SceneMistake{"bricks", "brick rgb 0.8, rgb <0.6, 0.25, 0.15>",
+                     "brick rgb <0.6, 0.25, 0.15>, rgb 0.8", "brickEntriesSwapped"},
         // hexagon's entries in the wrong order (16.32 dB)
-        PatternMistake{"bricks", "hexagon rgb <0.8, 0.2, 0.2>, rgb <0.9, 0.9, 0.85>",
-                       "hexagon rgb <0.9, 0.9, 0.85>, rgb <0.8, 0.2, 0.2>", "hexagonOrder"},
+        SceneMistake{"bricks", "hexagon rgb <0.8, 0.2, 0.2>, rgb <0.9, 0.9, 0.85>",
+                     "hexagon rgb <0.9, 0.9, 0.85>, rgb <0.8, 0.2, 0.2>", "hexagonOrder"},
         // the CSG's later transforms not moving its texture (25.09 dB)
-        PatternMistake{"csg",
-                       "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }\n"
-                       "  rotate y*25 translate <-2.2, 0, 0.5>",
-                       "  rotate y*25 translate <-2.2, 0, 0.5>\n"
-                       "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }",
-                       "csgTextureNotMoved"},
+        SceneMistake{"csg",
+                     "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }\n"
+                     "  rotate y*25 translate <-2.2, 0, 0.5>",
+                     "  rotate y*25 translate <-2.2, 0, 0.5>\n"
+                     "  pigment { checker rgb <0.9, 0.3, 0.2>, rgb <1, 0.9, 0.7> scale 0.4 }",
+                     "csgTextureNotMoved"},
         // the sky's own transform ignored (19.26 dB)
-        PatternMistake{"sky", "  rotate z*20\n", "", "skyTransformIgnored"},
+        SceneMistake{"sky", "  rotate z*20\n", "", "skyTransformIgnored"},
         // the sky's emission ignored (32.11 dB)
-        PatternMistake{"sky", "  emission 0.9\n", "", "skyEmissionIgnored"},
+        SceneMistake{"sky", "  emission 0.9\n", "", "skyEmissionIgnored"},
         // bozo's own default map replaced by the grey ramp (17.76 dB)
-        PatternMistake{"noise", "bozo scale 0.4",
-                       "bozo color_map { [0 rgb 0] [1 rgb 1] } scale 0.4", "bozoDefaultMap"},
+        SceneMistake{"noise", "bozo scale 0.4", "bozo color_map { [0 rgb 0] [1 rgb 1] } scale 0.4",
+                     "bozoDefaultMap"},
         // granite without its 4× finer point (21.96 dB)
-        PatternMistake{"noise", "granite color_map { Stone } scale 3",
-                       "granite color_map { Stone } scale 12", "graniteNotFourTimesFiner"},
+        SceneMistake{"noise", "granite color_map { Stone } scale 3",
+                     "granite color_map { Stone } scale 12", "graniteNotFourTimesFiner"},
         // the lattice noise read through generator 1 instead of 3.7's default 2 (18.92 dB)
-        PatternMistake{"noise", "global_settings { assumed_gamma 1.0 }",
-                       "global_settings { assumed_gamma 1.0 noise_generator 1 }",
-                       "generatorOneForTwo"},
+        SceneMistake{"noise", "global_settings { assumed_gamma 1.0 }",
+                     "global_settings { assumed_gamma 1.0 noise_generator 1 }",
+                     "generatorOneForTwo"},
         // the turbulence warp ignored (16.91 dB)
-        PatternMistake{"turbulence", "turbulence 0.4 scale 0.7 octaves 3", "scale 0.7",
-                       "turbulenceWarpIgnored"},
+        SceneMistake{"turbulence", "turbulence 0.4 scale 0.7 octaves 3", "scale 0.7",
+                     "turbulenceWarpIgnored"},
         // octaves ignored: the default six summed (25.83 dB)
-        PatternMistake{"turbulence", "scale 0.7 octaves 3", "scale 0.7 octaves 6",
-                       "octavesIgnored"},
+        SceneMistake{"turbulence", "scale 0.7 octaves 3", "scale 0.7 octaves 6", "octavesIgnored"},
         // omega and lambda ignored (33.41 dB)
-        PatternMistake{"turbulence", "omega 0.7 lambda 2.5", "", "omegaLambdaIgnored"},
+        SceneMistake{"turbulence", "omega 0.7 lambda 2.5", "", "omegaLambdaIgnored"},
         // marble read with the ramp wave instead of its triangle default (20.96 dB)
-        PatternMistake{"turbulence", "marble turbulence 1.2", "marble ramp_wave turbulence 1.2",
-                       "marbleRampWave"},
+        SceneMistake{"turbulence", "marble turbulence 1.2", "marble ramp_wave turbulence 1.2",
+                     "marbleRampWave"},
         // wood's turbulence ignored (31.42 dB)
-        PatternMistake{"turbulence", "wood turbulence <0.08, 0.08, 0>", "wood",
-                       "woodTurbulenceIgnored"},
+        SceneMistake{"turbulence", "wood turbulence <0.08, 0.08, 0>", "wood",
+                     "woodTurbulenceIgnored"},
         // agate_turb ignored: the default 1 (23.00 dB)
-        PatternMistake{"turbulence", "agate agate_turb 0.7", "agate", "agateTurbIgnored"},
+        SceneMistake{"turbulence", "agate agate_turb 0.7", "agate", "agateTurbIgnored"},
         // a pattern's own noise_generator ignored (24.87 dB)
-        PatternMistake{"turbulence", "bozo noise_generator 1", "bozo", "patternGeneratorIgnored"},
+        SceneMistake{"turbulence", "bozo noise_generator 1", "bozo", "patternGeneratorIgnored"},
         // the background not seen through a transmitting sky (15.15 dB)
-        PatternMistake{"sky_solid", "background { rgb <0.6, 0.1, 0.1> }", "",
-                       "skyOverBackgroundIgnored"}),
-    [](const testing::TestParamInfo<PatternMistake>& info)
-    { return std::string(info.param.what); });
+        SceneMistake{"sky_solid", "background { rgb <0.6, 0.1, 0.1> }", "",
+                     "skyOverBackgroundIgnored"}),
+    mistakeName);
 
 } // namespace

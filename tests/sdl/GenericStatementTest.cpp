@@ -239,15 +239,14 @@ TEST(GenericStatement, FogRainbowAndAtmosphericMedia)
                    "media { scattering { 1, rgb 0.01 extinction 0.5 } samples 1, 10 "
                    "method 3 intervals 1 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->unrendered.size(), 3u);
-    EXPECT_EQ(p.item(0).keyword, "fog");
-    EXPECT_EQ(p.item(0).entries.size(), 6u);
-    const scene::GenericEntry* type = p.item(0).find("fog_type");
-    ASSERT_NE(type, nullptr);
-    EXPECT_EQ(floatAt(*type, 0), 2.0);
-    EXPECT_EQ(p.item(1).keyword, "rainbow");
-    EXPECT_EQ(floatAt(*p.item(1).find("distance"), 0), 1.0e7);
-    const scene::GenericItem& media = p.item(2);
+    // The fog is typed (FogParseTest.cpp); rainbow and media stay generic.
+    ASSERT_EQ(p.scene->fogs.size(), 1u);
+    EXPECT_EQ(p.scene->fogs[0].type, 2);
+    EXPECT_TRUE(p.scene->fogs[0].turbulent);
+    ASSERT_EQ(p.scene->unrendered.size(), 2u);
+    EXPECT_EQ(p.item(0).keyword, "rainbow");
+    EXPECT_EQ(floatAt(*p.item(0).find("distance"), 0), 1.0e7);
+    const scene::GenericItem& media = p.item(1);
     const scene::GenericEntry* samples = media.find("samples");
     ASSERT_NE(samples, nullptr);
     EXPECT_EQ(samples->values.size(), 2u);

@@ -110,6 +110,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     shading.workingIsSrgb = encoding.workingIsSrgb;
     shading.legacyTransparency = encoding.legacyTransparency;
     shading.farGeometry = reachesMaxRayLength(scene, _rays.location);
+    shading.fogs = createFogs(scene);
 
     result.root = new osg::ClearNode;
     result.root->setName("povScene");
@@ -121,12 +122,22 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
                                          encoding.encode8(bg.g) / 255.0f,
                                          encoding.encode8(bg.b) / 255.0f, 1.0f));
     result.root->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    osg::ref_ptr<osg::Node> sky;
     if (scene.skySphere)
     {
-        if (osg::ref_ptr<osg::Node> sky = createSky(*scene.skySphere, bg, scene.version.value))
-        {
-            result.root->addChild(sky.get());
-        }
+        sky = createSky(*scene.skySphere, bg, scene.version.value);
+    }
+    if (!sky && !shading.fogs.empty())
+    {
+        // The fog lies over the background too, per pixel (a ground fog's depends on the ray):
+        // the background becomes a solid sky that the fog code draws over.
+        osgPovMaterial::SkyParams solid;
+        solid.pigment = toOsg(bg);
+        sky = _materials->createSky(solid);
+    }
+    if (sky)
+    {
+        result.root->addChild(sky.get());
     }
 
     // With shadows the objects sit under an osgShadow::ShadowedScene, else under the root.
@@ -605,6 +616,50 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         add(map[i].color, map[i].value);
     }
     return p;
+}
+
+std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Scene& scene)
+{
+    std::vector<osgPovMaterial::FogParams> fogs;
+    for (const scene::Fog& fog : scene.fogs)
+    {
+        if (std::abs(fog.distance) <= 1e-10)
+        {
+            continue; // POV-Ray skips a fog without a distance
+        }
+        if (fog.turbulent)
+        {
+            warnNotRendered("fog turbulence", fog.loc);
+        }
+        osgPovMaterial::FogParams f;
+        f.ground = fog.type == 2;
+        f.distance = static_cast<float>(fog.distance);
+        f.color = toOsg(fog.color.rgb);
+        f.filter = static_cast<float>(fog.color.filter);
+        f.transmit = static_cast<float>(fog.color.transmit);
+        f.up = toOsg(fog.up);
+        f.offset = static_cast<float>(fog.offset);
+        f.alt = static_cast<float>(fog.alt);
+        fogs.push_back(f);
+    }
+    if (fogs.size() > osgPovMaterial::SceneShading::maxFogs)
+    {
+        warnNotRendered("more than " + std::to_string(osgPovMaterial::SceneShading::maxFogs) +
+                            " fogs (the first are drawn)",
+                        scene.fogs.front().loc);
+        fogs.resize(osgPovMaterial::SceneShading::maxFogs);
+    }
+    // POV-Ray fogs only rays that start outside every solid that is not hollow: a camera inside
+    // such an object (a sky sphere without `hollow`) sees no fog at all.
+    for (const scene::Object& object : scene.objects)
+    {
+        if (!fogs.empty() && !object.hollow && !scene::unsupportedPart(object) &&
+            !scene::patchPart(object) && scene::inside(object, _rays.location))
+        {
+            fogs.clear();
+        }
+    }
+    return fogs;
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,

@@ -106,6 +106,8 @@ protected:
     /// over black); null when it has nothing to draw.
     virtual osg::ref_ptr<osg::Node> createSky(const scene::SkySphere& sky,
                                               const glm::dvec3& background, int version);
+    /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
+    std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// A pigment pattern in the node kit's terms.
     osgPovMaterial::PatternParams createPattern(const scene::PigmentPattern& pattern,
                                                 const glm::dmat4& textureToGeometry,

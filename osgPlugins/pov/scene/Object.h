@@ -143,6 +143,8 @@ struct Object
     bool noImage = false;
     bool noReflection = false;
     bool doubleIlluminate = false;
+    /// `hollow`: a camera inside a solid that is not hollow sees no fog (POV-Ray's rule).
+    bool hollow = false;
     /// `inverse`: inside and outside swap (it matters to CSG only).
     bool inverse = false;
     /// The modifiers with no typed form yet (interior, normal, photons ...), in order; null when

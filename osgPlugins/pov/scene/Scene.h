@@ -43,6 +43,22 @@ struct SkySphere
     SourceLoc loc;
 };
 
+/// `fog { ... }` as POV-Ray 3.7 stores it (docs/fog.md): constant or ground fog, blended into
+/// every camera ray by its length in linear colour.
+struct Fog
+{
+    int type = 1;          ///< 1 constant, 2 ground (any other value draws as constant)
+    double distance = 0.0; ///< as written; |distance| ≤ 1e-10 means no fog at all
+    Color color;           ///< filter tints what lies behind, transmit is a least transmittance
+    double offset = 0.0;   ///< ground fog: the height where its density starts to fall
+    double alt = 0.0;      ///< ground fog: the height scale of that fall
+    glm::dvec3 up{0.0, 1.0, 0.0}; ///< unit; rotate, scale and matrix turn it
+    /// `turbulence` and its parameters (not rendered yet: warned).
+    glm::dvec3 turbulence{0.0};
+    bool turbulent = false;
+    SourceLoc loc;
+};
+
 /// Everything a parse produced: the contract between the front end, the builder and the
 /// exporter. Plain values, no OSG.
 struct Scene
@@ -54,6 +70,7 @@ struct Scene
     std::vector<Object> objects;
     Color background; // black by default
     std::optional<SkySphere> skySphere;
+    std::vector<Fog> fogs;
     /// Statements other than objects that have no typed form yet, in the order written (fog,
     /// sky_sphere, ...), and the untyped parts of typed ones (GenericItem::supplementsTyped).
     /// An object's untyped parts stay with it (Object::unrendered, UnrenderedShape).

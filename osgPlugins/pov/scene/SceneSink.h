@@ -18,6 +18,7 @@ public:
     virtual void setCamera(const Camera& camera) = 0;
     virtual void setBackground(const Color& color) = 0;
     virtual void setSkySphere(const SkySphere& sky) = 0;
+    virtual void addFog(const Fog& fog) = 0;
     virtual void addLight(const LightSource& light) = 0;
     virtual void addObject(const Object& object) = 0;
     /// A statement, or the untyped part of one, that the scene model has no typed form for yet.
@@ -34,6 +35,7 @@ public:
     void setCamera(const Camera& camera) override { _scene.camera = camera; }
     void setBackground(const Color& color) override { _scene.background = color; }
     void setSkySphere(const SkySphere& sky) override { _scene.skySphere = sky; }
+    void addFog(const Fog& fog) override { _scene.fogs.push_back(fog); }
     void addLight(const LightSource& light) override { _scene.lights.push_back(light); }
     void addObject(const Object& object) override { _scene.objects.push_back(object); }
     void addGenericItem(const GenericItemRef& item) override { _scene.unrendered.push_back(item); }

@@ -11,6 +11,7 @@ add_library(osgPov_sdl STATIC
     FloatCache.cpp
     FloatExpression.cpp
     ParserFiles.cpp
+    ParserFog.cpp
     ParserFunctions.cpp
     ParserExpressions.cpp
     ParserGeneric.cpp

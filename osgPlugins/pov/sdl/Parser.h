@@ -54,6 +54,9 @@ private:
     void parseGlobalSettings();
     void parseBackground();
     void parseSkySphere();
+    void parseFog();
+    /// Whether `token` names a declared vector or colour.
+    bool declaresVector(const Token& token);
 
     // Directives (ParserDirectives.cpp)
     void runDirective();

@@ -363,7 +363,7 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     }
     else if (accept(Keyword::Hollow))
     {
-        parseOptionalBool(); // no effect without media and fog
+        object.hollow = parseOptionalBool();
     }
     else if (accept(Keyword::DoubleIlluminate))
     {

@@ -60,6 +60,10 @@ void Parser::parseStatement()
     {
         parseSkySphere();
     }
+    else if (t.is(Keyword::Fog))
+    {
+        parseFog();
+    }
     else if (t.is(Keyword::Default))
     {
         next(); // `default { ... }`: the old spelling of #default
