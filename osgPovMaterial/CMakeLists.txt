@@ -4,6 +4,7 @@ set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/ShaderSources.h)
 embed_shaders(${generated} ${OSGPOV_SHADER_FILES})
 
 add_library(osgPovMaterial SHARED
+    src/ActiveGlsl.cpp
     src/MaterialKey.cpp
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp

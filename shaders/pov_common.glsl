@@ -4,7 +4,7 @@
 // fragment stage encodes shaded colours, and surfaces without any light (the ambient-only
 // "level 0" of the paper) get their constant colour computed and encoded per vertex.
 
-#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT)
+#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT, POV_RAW_OUTPUT)
 
 uniform vec3 povAmbientLight;
 uniform float povWorkingGamma;
@@ -46,6 +46,9 @@ vec3 povSrgbEncode(vec3 x)
 // keep 0 and 1, so clamping first gives the same result.
 vec3 povEncodeOutput(vec3 c)
 {
+#ifdef POV_RAW_OUTPUT
+    return c; // numerical-stability tests read the working values themselves
+#endif
     c = clamp(c, 0.0, 1.0);
 #if defined(POV_GAMMA) && !defined(POV_GAMMA_NEUTRAL)
 #ifndef POV_WORKING_GAMMA_ONE
@@ -80,8 +83,19 @@ float povFogDepth(int i, vec3 origin, vec3 dir, float depth)
     float alt = povFogParams[i].w;
     vec3 up = povFogUp[i].xyz;
     float offset = povFogUp[i].w;
-    float s = (dot(origin, up) - offset) / alt;
     float rise = dot(dir, up);
+    if (abs(alt) < 1e-30)
+    {
+        // fog_alt 0 (POV-Ray's default) is the limit of a thin fog: full density below the
+        // offset, none above. POV-Ray divides by zero here; the limit keeps the result finite.
+        float below = offset - dot(origin, up); // > 0: the ray starts in the fog
+        float length = miss ? 1e30 : depth;
+        float inFog = rise > 0.0 ? clamp(below / rise, 0.0, length)
+                    : rise < 0.0 ? length - clamp(below / rise, 0.0, length)
+                                 : (below > 0.0 ? length : 0.0);
+        return inFog / distance;
+    }
+    float s = (dot(origin, up) - offset) / alt;
     if (miss)
     {
         // Rays that rise leave through a finite amount of fog; the others stay in it.
@@ -105,7 +119,9 @@ vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
     vec3 added = vec3(0.0);
     for (int i = 0; i < POV_FOG_COUNT; ++i)
     {
-        float att = max(exp(-povFogDepth(i, origin, dir, depth)), povFogParams[i].z);
+        // A negative distance brightens (POV-Ray then clips); kept finite for floats.
+        float att = max(exp(clamp(-povFogDepth(i, origin, dir, depth), -80.0, 80.0)),
+                        povFogParams[i].z);
         vec3 rgb = povFogColor[i].rgb;
         float filter = povFogColor[i].a;
         through *= att * ((1.0 - filter) + filter * rgb);

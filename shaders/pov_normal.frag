@@ -80,7 +80,11 @@ vec3 povNormalTilt(vec3 p)
                                     vec3(-0.471404521, -0.333333333, 0.816496581),
                                     vec3(-0.471404521, -0.333333333, -0.816496581),
                                     vec3(0.0, 1.0, 0.0));
-    float accuracy = povNormalAmount.y;
+    // POV-Ray's result hardly depends on the accuracy (the 0.02 / accuracy factor cancels the
+    // sample spacing), but a float cannot tell points closer than its precision apart: a tiny
+    // accuracy is widened to what the pattern-space position can resolve.
+    vec3 a = abs(p);
+    float accuracy = max(povNormalAmount.y, 2e-5 * (1.0 + max(a.x, max(a.y, a.z))));
     float k = -5.0 * amount * (0.02 / accuracy);
     vec3 tilt = vec3(0.0);
     for (int i = 0; i < 4; ++i)

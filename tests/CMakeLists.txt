@@ -67,6 +67,7 @@ osgpov_test(osgPov_image_tests
             image/PatternImageTest.cpp
             image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp
+            image/StabilityTest.cpp
     LIBS osgPov_compare)
 add_dependencies(osgPov_image_tests povview)
 target_compile_definitions(osgPov_image_tests PRIVATE

@@ -80,7 +80,24 @@ RenderOutput renderOffscreen(const RenderRequest& request,
     out.image = new osg::Image;
     osg::ref_ptr<ReadbackCallback> readback =
         new ReadbackCallback(out.image.get(), request.width, request.height);
-    camera->setFinalDrawCallback(readback.get());
+    if (request.floatTarget)
+    {
+        // A frame buffer object with a float colour buffer, read back by OSG after each frame;
+        // the 8-bit image is made from it, clamped, at the end.
+        out.floatImage = new osg::Image;
+        out.floatImage->allocateImage(request.width, request.height, 1, GL_RGBA, GL_FLOAT);
+        out.floatImage->setInternalTextureFormat(GL_RGBA32F_ARB);
+        camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+        camera->attach(osg::Camera::COLOR_BUFFER, out.floatImage.get());
+        camera->attach(osg::Camera::DEPTH_BUFFER, GL_DEPTH_COMPONENT24);
+        // The frame buffer object's own buffers: the window's GL_FRONT would be invalid.
+        camera->setDrawBuffer(GL_NONE);
+        camera->setReadBuffer(GL_NONE);
+    }
+    else
+    {
+        camera->setFinalDrawCallback(readback.get());
+    }
 
     viewer.setSceneData(request.scene.get());
     viewer.realize();
@@ -116,6 +133,21 @@ RenderOutput renderOffscreen(const RenderRequest& request,
     else
     {
         out.medianFrameMs = out.firstFrameMs;
+    }
+    if (out.floatImage)
+    {
+        out.image->allocateImage(request.width, request.height, 1, GL_RGB, GL_UNSIGNED_BYTE);
+        const auto* in = reinterpret_cast<const float*>(out.floatImage->data());
+        unsigned char* rgb = out.image->data();
+        for (int i = 0; i < request.width * request.height; ++i)
+        {
+            for (int c = 0; c < 3; ++c)
+            {
+                const float v = in[4 * i + c];
+                rgb[3 * i + c] = static_cast<unsigned char>(
+                    v > 0.0f ? (v < 1.0f ? v * 255.0f + 0.5f : 255.0f) : 0.0f);
+            }
+        }
     }
     return out;
 }

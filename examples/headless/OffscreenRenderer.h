@@ -26,14 +26,18 @@ struct RenderRequest
     /// Frames timed after the first; the first frame (program compilation) is timed apart.
     int frames = 10;
     Backend backend = Backend::OSMesa;
+    /// Also draw into a 32-bit float RGBA target and read it back (RenderOutput::floatImage):
+    /// values outside [0, 1], Inf and NaN survive there.
+    bool floatTarget = false;
 };
 
 /// The image and the timings of one render.
 struct RenderOutput
 {
-    osg::ref_ptr<osg::Image> image; ///< RGB, 8 bits, GL order (bottom row first)
-    double firstFrameMs = 0.0;      ///< the first frame alone, compile and upload included
-    double medianFrameMs = 0.0;     ///< median of `frames` later frames, each ending in glFinish
+    osg::ref_ptr<osg::Image> image;      ///< RGB, 8 bits, GL order (bottom row first)
+    osg::ref_ptr<osg::Image> floatImage; ///< RGBA floats, with RenderRequest::floatTarget
+    double firstFrameMs = 0.0;           ///< the first frame alone, compile and upload included
+    double medianFrameMs = 0.0; ///< median of `frames` later frames, each ending in glFinish
     std::vector<double> frameMs;
     std::string error; ///< set (and image null) when no context could be made
 };

@@ -55,7 +55,8 @@ const char* povviewUsage()
            "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
            "               [--shadows on|off|dynamic] [--shadow-map-size N]\n"
            "               [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
-           "               [--tessellation-tolerance PX] [--raw]\n"
+           "               [--tessellation-tolerance PX] [--raw] [--float-check]\n"
+           "               [--uber]\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
 }
 
@@ -154,6 +155,14 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
         else if (a == "--raw")
         {
             options.raw = true;
+        }
+        else if (a == "--float-check")
+        {
+            options.floatCheck = true;
+        }
+        else if (a == "--uber")
+        {
+            options.uber = true;
         }
         else if (a == "--parse-only")
         {

@@ -37,6 +37,12 @@ struct PovviewOptions
     /// --raw: the same triangles with one trivial program and no shadows, the raster cost that
     /// the shading is measured against (povbench --table3).
     bool raw = false;
+    /// --float-check: the working colour, neither clamped nor encoded, into a 32-bit float
+    /// target; --stats reports its non-finite values and range (numerical-stability tests).
+    bool floatCheck = false;
+    /// --uber: every finish term and light type compiled into every program (the uniforms keep
+    /// the results), the "uber-shader" that per-scene variants are measured against.
+    bool uber = false;
     bool help = false;
 };
 

@@ -17,7 +17,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -99,6 +102,31 @@ int reportParse(const povview::PovviewOptions& options, const scene::Scene& scen
     return 0;
 }
 
+/// --float-check's figures: how many colour values are not finite, and the finite range.
+nlohmann::json floatStats(const osg::Image& image)
+{
+    const auto* v = reinterpret_cast<const float*>(image.data());
+    const int n = image.s() * image.t();
+    int nonFinite = 0;
+    float lo = std::numeric_limits<float>::infinity();
+    float hi = -std::numeric_limits<float>::infinity();
+    for (int i = 0; i < n; ++i)
+    {
+        for (int c = 0; c < 3; ++c)
+        {
+            const float x = v[4 * i + c];
+            if (!std::isfinite(x))
+            {
+                ++nonFinite;
+                continue;
+            }
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+        }
+    }
+    return {{"non_finite", nonFinite}, {"min", lo}, {"max", hi}, {"values", 3 * n}};
+}
+
 int run(const povview::PovviewOptions& options)
 {
     scene::SourceManager sources;
@@ -136,12 +164,24 @@ int run(const povview::PovviewOptions& options)
     buildOptions.shadowMapSize = options.shadowMapSize;
     buildOptions.maxAreaSamples = options.shadowAreaSamples;
     buildOptions.filteredLargeAreas = options.shadowAreaFiltered;
+    buildOptions.rawOutput = options.floatCheck;
     builder::SceneBuilder builder(buildOptions, sink);
     builder::BuildResult built = builder.build(*scene);
     const double buildMs = millisecondsSince(buildStart);
     if (options.raw)
     {
         povview::useRawRasterProgram(*built.root);
+    }
+    if (options.uber)
+    {
+        // Defines on the root reach every program below it: each optional finish term and
+        // light type is compiled everywhere; zero uniforms keep each image as it was.
+        for (const char* define : {"POV_DIFFUSE", "POV_BACK_DIFFUSE", "POV_BRILLIANCE", "POV_PHONG",
+                                   "POV_SPECULAR", "POV_METALLIC", "POV_LIGHT_PARALLEL",
+                                   "POV_LIGHT_SPOT", "POV_LIGHT_CYLINDER", "POV_LIGHT_FADE"})
+        {
+            built.root->getOrCreateStateSet()->setDefine(define);
+        }
     }
 
     headless::RenderRequest request;
@@ -152,6 +192,7 @@ int run(const povview::PovviewOptions& options)
     request.height = options.height;
     request.frames = options.frames;
     request.backend = options.backend;
+    request.floatTarget = options.floatCheck;
     double firstFrameMs = 0.0;
     headless::RenderOutput out = headless::renderOffscreen(
         request, [&] { firstFrameMs = compare::millisecondsSinceProcessStart(); });
@@ -182,10 +223,16 @@ int run(const povview::PovviewOptions& options)
             {"triangles", built.triangles},
             {"lights", built.lights},
             {"programs", osgPovMaterial::countProgramVariants(*built.root)},
+            {"glsl_bytes", osgPovMaterial::variantGlslBytes(*built.root)},
+            {"uber", options.uber},
             {"raw", options.raw},
             {"warnings", sink.warnings},
             {"not_rendered", sink.notRendered},
         };
+        if (out.floatImage)
+        {
+            stats["float"] = floatStats(*out.floatImage);
+        }
         std::ofstream file(options.statsPath);
         file << stats.dump(2) << '\n';
         if (!file)

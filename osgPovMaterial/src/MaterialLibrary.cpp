@@ -320,6 +320,10 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
     {
         ss->setDefine("POV_LEGACY_TRANSPARENCY");
     }
+    if (shading.rawOutput)
+    {
+        ss->setDefine("POV_RAW_OUTPUT");
+    }
     return ss;
 }
 

@@ -6,6 +6,7 @@
 #include <osg/Program>
 #include <osg/StateSet>
 
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -83,6 +84,24 @@ std::size_t countProgramVariants(osg::Node& node)
     ProgramVariantCounter counter;
     node.accept(counter);
     return counter.variants.size();
+}
+
+std::vector<std::size_t> variantGlslBytes(osg::Node& node)
+{
+    ProgramVariantCounter counter;
+    node.accept(counter);
+    std::vector<std::size_t> sizes;
+    for (const auto& [program, defines] : counter.variants)
+    {
+        const std::map<std::string, std::string> values(defines.begin(), defines.end());
+        std::size_t bytes = 0;
+        for (unsigned i = 0; i < program->getNumShaders(); ++i)
+        {
+            bytes += activeGlslBytes(program->getShader(i)->getShaderSource(), values);
+        }
+        sizes.push_back(bytes);
+    }
+    return sizes;
 }
 
 } // namespace osgPovMaterial

@@ -160,3 +160,30 @@ TEST(MaterialLibrary, ProgramVariantsFollowDistinctKeysNotColours)
     EXPECT_EQ(lib->materialCount(), 3u);
     EXPECT_EQ(countProgramVariants(*root), 2u);
 }
+
+TEST(ActiveGlsl, CountsOnlyTheBranchesADefineSetCompiles)
+{
+    const std::string source = "#version 120\n"
+                               "// a comment line counts for nothing\n"
+                               "float a;\n"
+                               "#ifdef POV_A\n"
+                               "float b; // comment after code\n"
+                               "#elif POV_N > 2 && !defined(POV_C)\n"
+                               "float cc;\n"
+                               "#else\n"
+                               "float ddd;\n"
+                               "#endif\n"
+                               "#ifndef POV_N\n"
+                               "#define POV_N 0\n"
+                               "#endif\n"
+                               "#if POV_N == 0\n"
+                               "float eeee;\n"
+                               "#endif\n"
+                               "/* a block\n"
+                               "   comment */\n";
+    // "float a;" is 8 bytes plus its line end; each other kept line likewise.
+    EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {}), 9u + 11u + 12u);
+    EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {{"POV_A", ""}}), 9u + 9u + 12u);
+    EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {{"POV_N", "3"}}), 9u + 10u);
+    EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {{"POV_N", "3"}, {"POV_C", ""}}), 9u + 11u);
+}

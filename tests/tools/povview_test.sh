@@ -53,8 +53,29 @@ expect_rc 0 "EGL backend" "$povview" "$scenes/lit.pov" -o "$out/egl.png" -W 80 -
 differing=$(compare -metric AE "$out/osmesa.png" "$out/egl.png" null: 2>&1)
 [[ $differing == 0 ]] || fail "EGL and OSMesa images differ in $differing pixels"
 
+# --uber compiles every finish term and light type everywhere: more GLSL, the same picture.
+expect_rc 0 "uber-shader" "$povview" "$scenes/lit.pov" -o "$out/uber.png" -W 80 -H 60 --uber \
+    --frames 0 --stats "$out/uber.json"
+differing=$(compare -metric AE "$out/osmesa.png" "$out/uber.png" null: 2>&1)
+[[ $differing -le 2 ]] || fail "the uber-shader rendered differently ($differing pixels)"
+python3 - "$out/stats.json" "$out/uber.json" <<'PY' || fail "uber-shader GLSL not larger"
+import json, sys
+v, u = (json.load(open(p)) for p in sys.argv[1:])
+assert len(v["glsl_bytes"]) == v["programs"] and u["uber"] and not v["uber"]
+assert min(u["glsl_bytes"]) > max(v["glsl_bytes"]) or sum(u["glsl_bytes"]) > sum(v["glsl_bytes"])
+PY
+
+# --float-check: the working colour into a float target, its range in the stats.
+expect_rc 0 "float target" "$povview" "$scenes/lit.pov" -o "$out/linear.png" -W 80 -H 60 \
+    --float-check --frames 0 --stats "$out/float.json"
+python3 - "$out/float.json" <<'PY' || fail "float-check stats"
+import json, sys
+f = json.load(open(sys.argv[1]))["float"]
+assert f["values"] == 80 * 60 * 3 and f["non_finite"] == 0 and 0.0 <= f["min"] < f["max"]
+PY
+
 if ((failures)); then
     echo "$failures povview check(s) failed"
     exit 1
 fi
-echo "povview: exit codes, diagnostics, stats, POV-Ray spelling and EGL all as expected"
+echo "povview: exit codes, diagnostics, stats, POV-Ray spelling, EGL, uber-shader and float target as expected"

@@ -109,6 +109,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     shading.workingGamma = static_cast<float>(encoding.powerBeforeSrgb());
     shading.workingIsSrgb = encoding.workingIsSrgb;
     shading.legacyTransparency = encoding.legacyTransparency;
+    shading.rawOutput = _options.rawOutput;
     shading.farGeometry = reachesMaxRayLength(scene, _rays.location);
     shading.fogs = createFogs(scene);
 

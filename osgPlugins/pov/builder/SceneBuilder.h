@@ -46,6 +46,8 @@ struct BuildOptions
     /// The CSG booleans of one build stop after this long (the rest is drawn approximately,
     /// with a warning): an upper bound on the build time of any scene.
     double csgSeconds = 30.0;
+    /// Write working colour values as they are, neither clamped nor encoded (SceneShading).
+    bool rawOutput = false;
 };
 
 /// What a build produces: the graph, which carries its own programs, uniforms, lights and
