@@ -9,6 +9,7 @@ add_library(osgPovMaterial SHARED
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp
     src/NoiseTextures.cpp
+    src/PlanarMirror.cpp
     src/ProgramStats.cpp
     ${generated})
 target_include_directories(osgPovMaterial

@@ -4,7 +4,7 @@
 // fragment stage encodes shaded colours, and surfaces without any light (the ambient-only
 // "level 0" of the paper) get their constant colour computed and encoded per vertex.
 
-#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT, POV_RAW_OUTPUT)
+#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT, POV_RAW_OUTPUT, POV_MIRROR)
 
 uniform vec3 povAmbientLight;
 uniform float povWorkingGamma;
@@ -46,8 +46,9 @@ vec3 povSrgbEncode(vec3 x)
 // keep 0 and 1, so clamping first gives the same result.
 vec3 povEncodeOutput(vec3 c)
 {
-#ifdef POV_RAW_OUTPUT
-    return c; // numerical-stability tests read the working values themselves
+#if defined(POV_RAW_OUTPUT) || defined(POV_MIRROR)
+    // Numerical-stability tests and the mirror pass read the working values themselves.
+    return c;
 #endif
     c = clamp(c, 0.0, 1.0);
 #if defined(POV_GAMMA) && !defined(POV_GAMMA_NEUTRAL)

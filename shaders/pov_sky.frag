@@ -2,7 +2,7 @@
 // osgPovMaterial sky: the sky_sphere's pigment at the ray's unit direction, composed in
 // POV-Ray 3.7's way over the background: P.rgb · (1 − f − t) · emission + background · (P.rgb·f + t)
 // (pov-model.md §8). The sky is not lit.
-#pragma import_defines(POV_PATTERN, POV_FOG_COUNT)
+#pragma import_defines(POV_PATTERN, POV_FOG_COUNT, POV_MIRROR)
 
 uniform mat4 osg_ViewMatrixInverse;
 uniform vec3 povPigment;
@@ -11,6 +11,9 @@ uniform vec3 povSkyEmission;
 uniform vec3 povSkyBackground; // linear, composed over black
 
 varying vec4 povSkyPoint;
+#if defined(POV_FOG_COUNT) && defined(POV_MIRROR)
+uniform vec4 povMirrorPlane;
+#endif
 
 vec3 povEncodeOutput(vec3 c);
 #ifdef POV_FOG_COUNT
@@ -47,6 +50,11 @@ void main()
     vec3 transmitted = rgb * ft.x + vec3(ft.y);
     vec3 c = rgb * (1.0 - ft.x - ft.y) * povSkyEmission + povSkyBackground * transmitted;
 #ifdef POV_FOG_COUNT
+#ifdef POV_MIRROR
+    // A reflected ray starts on the mirror (PlanarMirror).
+    origin += direction * ((povMirrorPlane.w - dot(origin, povMirrorPlane.xyz)) /
+                           dot(direction, povMirrorPlane.xyz));
+#endif
     c = povApplyFog(c, origin, direction, -1.0); // a ray that hits nothing
 #endif
     gl_FragColor = vec4(povEncodeOutput(c), 1.0);

@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -223,6 +223,42 @@ vec3 povAmbientColor(vec3 pigment, float opacity);
 #ifdef POV_NORMAL
 vec3 povPerturbedNormal();
 #endif
+#ifdef POV_MIRROR
+// The mirror (unit normal, d): n·p = d, reflecting towards n·p > d (PlanarMirror).
+uniform vec4 povMirrorPlane;
+#endif
+
+#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+// A planar mirror: the mirror pass's image of the reflected rays, read at this pixel.
+uniform sampler2D povMirrorMap;
+uniform vec3 povReflectionMin;
+uniform vec3 povReflectionMax;
+uniform vec4 povReflectionParams; // falloff, 1 / exponent, metallic
+varying vec4 povScreenPosition;
+
+// What the reflected ray adds (pov-model.md §1.10): the reflectivity from its minimum facing
+// the ray to its maximum at grazing angles, tinted by the pigment with metallic.
+vec3 povReflected(vec3 D, vec3 N)
+{
+    float c = clamp(-dot(D, N), 0.0, 1.0);
+    float frac = pow(1.0 - c, povReflectionParams.x);
+    vec3 reflectivity = frac * povReflectionMax + (1.0 - frac) * povReflectionMin;
+    if (povReflectionParams.z != 0.0)
+    {
+        float x = acos(c) / 1.5707963267948966;
+        float d = x - 1.12;
+        float f = clamp(0.014567225 / (d * d) - 0.011612903, 0.0, 1.0);
+        reflectivity *= vec3(1.0) + povReflectionParams.z * (1.0 - f) *
+                                        (povSurfacePigment - vec3(1.0));
+    }
+    vec2 uv = povScreenPosition.xy / povScreenPosition.w * 0.5 + 0.5;
+    vec3 reflected = texture2D(povMirrorMap, uv).rgb;
+    if (povReflectionParams.y != 1.0)
+        reflected = pow(max(reflected, vec3(0.0)), vec3(povReflectionParams.y));
+    return reflectivity * reflected;
+}
+#endif
+
 #ifdef POV_FOG_COUNT
 vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth);
 
@@ -236,8 +272,12 @@ vec3 povFogged(vec3 color)
     if (gl_ProjectionMatrix[3][3] == 1.0)
     {
         float depth = dot(P - eye, D);
-        return povApplyFog(color, P - depth * D, D, depth);
+        eye = P - depth * D;
     }
+#ifdef POV_MIRROR
+    // A reflected ray starts on the mirror: the eye's way to it is fogged in the main pass.
+    eye += D * ((povMirrorPlane.w - dot(eye, povMirrorPlane.xyz)) / dot(D, povMirrorPlane.xyz));
+#endif
     return povApplyFog(color, eye, D, length(P - eye));
 }
 #endif
@@ -251,6 +291,12 @@ varying vec3 povFlatColor;
 
 void main()
 {
+#ifdef POV_MIRROR
+    // The mirror pass shows only what lies in front of the mirror.
+    vec3 mirrored = povWorldPosition.xyz / povWorldPosition.w;
+    if (dot(mirrored, povMirrorPlane.xyz) < povMirrorPlane.w)
+        discard;
+#endif
 #ifdef POV_FAR_CUT
     // POV-Ray ignores every intersection farther than 10^7 along the ray (its MAX_DISTANCE;
     // checked with povray): huge scenes and planes end there, showing the background. Only
@@ -270,7 +316,7 @@ void main()
 #endif
     float att = povOpacity(povSurfacePigment, ft);
     vec3 color = povAmbientColor(povSurfacePigment, att);
-#if POV_LIGHT_COUNT > 0
+#if POV_LIGHT_COUNT > 0 || (defined(POV_REFLECTION) && !defined(POV_MIRROR))
     vec3 D = povRayDirection();
     vec3 P = povWorldPosition.xyz / povWorldPosition.w;
     vec3 N = normalize(povWorldNormal);
@@ -281,8 +327,13 @@ void main()
 #endif
     if (back)
         N = -N;
+#endif
+#if POV_LIGHT_COUNT > 0
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)
         color += povShadeLight(i, P, N, D, att);
+#endif
+#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+    color += povReflected(D, N);
 #endif
 #ifdef POV_FOG_COUNT
     color = povFogged(color);

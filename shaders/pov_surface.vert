@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT)
+#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -20,6 +20,11 @@ attribute float povVertexW;
 // Homogeneous: infinite planes have vertices at infinity (w = 0); the fragment stage divides.
 varying vec4 povWorldPosition;
 varying vec3 povWorldNormal;
+
+#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+// Where the pixel lies on the screen: a planar mirror reads its reflection there.
+varying vec4 povScreenPosition;
+#endif
 
 #ifdef POV_NORMAL
 // The normal pattern's space, and the geometry's own normal (pov_normal.frag).
@@ -57,6 +62,9 @@ void main()
     // "v * M" is transpose(M) · v. Exact even when the view matrix is not orthonormal.
     povWorldNormal = (vec4(gl_NormalMatrix * gl_Normal, 0.0) * osg_ViewMatrix).xyz;
     gl_Position = gl_ProjectionMatrix * eyePosition;
+#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+    povScreenPosition = gl_Position;
+#endif
 #ifdef POV_PATTERN
     povPatternPosition = povPatternMatrix * vertex;
 #endif

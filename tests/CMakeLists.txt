@@ -25,7 +25,7 @@ osgpov_test(osgPov_sdl_tests
     SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/FuzzRegressionTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
-            sdl/ParserTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
+            sdl/ParserTest.cpp sdl/ReflectionParseTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
     LIBS osgPov_sdl)
 
 # A libFuzzer target for the front end; seeds in fuzz/seeds, crashes found become files in
@@ -64,7 +64,7 @@ add_dependencies(osgPov_plugin_tests osgdb_pov)
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
     SOURCES image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp
-            image/PatternImageTest.cpp
+            image/PatternImageTest.cpp image/ReflectionImageTest.cpp
             image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp
             image/StabilityTest.cpp

@@ -67,6 +67,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
             bits |= NormalTurbulence;
         }
     }
+    if (p.mirror)
+    {
+        bits |= Reflection;
+    }
     return MaterialKey(bits);
 }
 
@@ -82,7 +86,7 @@ bool MaterialKey::needsNoise() const
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0 ? *this : MaterialKey(_bits & (patternMask | Turbulence));
+    return lightCount > 0 ? *this : MaterialKey(_bits & (patternMask | Turbulence | Reflection));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -120,6 +124,10 @@ std::vector<std::string> MaterialKey::defines() const
     if (has(Turbulence))
     {
         out.emplace_back("POV_TURBULENCE");
+    }
+    if (has(Reflection))
+    {
+        out.emplace_back("POV_REFLECTION");
     }
     // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
     static const char* const normals[] = {

@@ -380,6 +380,16 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         }
     }
     const MaterialKey key = keyFor(p);
+    if (key.has(MaterialKey::Reflection))
+    {
+        slot->addUniform(new osg::Uniform("povReflectionMin", p.reflectionMin));
+        slot->addUniform(new osg::Uniform("povReflectionMax", p.reflectionMax));
+        slot->addUniform(new osg::Uniform(
+            "povReflectionParams",
+            osg::Vec4(p.reflectionFalloff, p.reflectionPower, p.reflectionMetallic, 0.0f)));
+        slot->setTextureAttribute(mirrorUnit, p.mirror, osg::StateAttribute::ON);
+        slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
+    }
     if (key.normal() != 0)
     {
         addNormalUniforms(*slot, p.normal);

@@ -87,7 +87,8 @@ rc=$?
 t3="$out/table3/table3.json"
 [[ $(json "$t3" "len(r['levels']) == 3 and r['raw_frame_ms'] > 0 and 1900 < r['triangles'] < 2100") == True ]] ||
     fail "table3.json incomplete"
-[[ $(json "$t3" "'finish reflection' in r['levels'][2]['not_rendered'] and r['levels'][0]['psnr_db'] > 40") == True ]] ||
+# Level 2's reflective floor is drawn (a planar mirror): nothing left out, close to POV-Ray.
+[[ $(json "$t3" "not r['levels'][2]['not_rendered'] and r['levels'][2]['psnr_db'] > 35 and r['levels'][0]['psnr_db'] > 40") == True ]] ||
     fail "table3 levels: $(json "$t3" "[(l['psnr_db'], l['not_rendered']) for l in r['levels']]")"
 grep -q "level 0 / raw" "$out/table3.stdout" || fail "--table3 printed no ratio to the raw raster"
 

@@ -153,13 +153,52 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     }
     result.objects = objects.get();
     _anyTransparent = false;
+    std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);
+    std::vector<osg::ref_ptr<osg::Node>> objectNodes;
     for (const scene::Object& object : scene.objects)
     {
         if (osg::ref_ptr<osg::Node> node = createObject(object, nullptr))
         {
+            if (!mirrors.empty() && object.noReflection)
+            {
+                osgPovMaterial::PlanarMirror::hideInMirrors(*node); // POV-Ray's rule
+            }
+            const auto own = _mirrorTextures.find(&object);
+            for (const osg::ref_ptr<osgPovMaterial::PlanarMirror>& mirror : mirrors)
+            {
+                if (own != _mirrorTextures.end() && own->second == mirror->texture())
+                {
+                    mirror->hideInThisMirror(*node); // its reflected rays leave its surface
+                }
+            }
+            objectNodes.push_back(node);
             objects->addChild(node.get());
         }
     }
+    for (const osg::ref_ptr<osgPovMaterial::PlanarMirror>& mirror : mirrors)
+    {
+        // The reflected rays see the sky and every object, shadows included (the shadowed
+        // scene keeps its maps: they are rendered once per frame at most).
+        osg::Camera* pass = mirror->camera();
+        pass->setClearColor(osg::Vec4(toOsg(bg), 1.0f));
+        if (sky)
+        {
+            pass->addChild(sky.get());
+        }
+        if (objects != result.root)
+        {
+            pass->addChild(objects.get());
+        }
+        else
+        {
+            for (const osg::ref_ptr<osg::Node>& node : objectNodes)
+            {
+                pass->addChild(node.get());
+            }
+        }
+        result.root->addChild(pass);
+    }
+    _mirrorTextures.clear();
     if (_anyTransparent)
     {
         auto* shadowed = static_cast<osgShadow::ShadowedScene*>(objects.get());
@@ -619,6 +658,43 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     return p;
 }
 
+std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
+SceneBuilder::createMirrors(const scene::Scene& scene)
+{
+    std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors;
+    _mirrorTextures.clear();
+    for (const scene::Object& object : scene.objects)
+    {
+        const auto* plane = std::get_if<scene::Plane>(&object.shape);
+        if (!plane || !object.texture.finish.reflects() || object.noImage ||
+            scene.globals.maxTraceLevel < 2)
+        {
+            continue;
+        }
+        if (mirrors.size() == maxMirrors)
+        {
+            warnNotRendered("more than " + std::to_string(maxMirrors) +
+                                " reflecting planes (the first reflect)",
+                            object.loc);
+            break;
+        }
+        // The plane in world space, facing the camera: the reflection shows the camera's side.
+        glm::dvec3 n = glm::normalize(object.transform.normal(plane->normal));
+        double d = glm::dot(n, object.transform.point(plane->normal * plane->distance /
+                                                      glm::dot(plane->normal, plane->normal)));
+        if (glm::dot(n, _rays.location) < d)
+        {
+            n = -n;
+            d = -d;
+        }
+        osg::ref_ptr<osgPovMaterial::PlanarMirror> mirror = new osgPovMaterial::PlanarMirror(
+            osg::Vec4d(n.x, n.y, n.z, d), _options.imageWidth, _options.imageHeight);
+        _mirrorTextures[&object] = mirror->texture();
+        mirrors.push_back(mirror);
+    }
+    return mirrors;
+}
+
 std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Scene& scene)
 {
     std::vector<osgPovMaterial::FogParams> fogs;
@@ -740,6 +816,32 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.specular = static_cast<float>(t.finish.specular);
     m.specularExponent = static_cast<float>(t.finish.roughnessExponent);
     m.metallic = static_cast<float>(t.finish.metallic);
+    if (t.finish.reflects())
+    {
+        const auto mirror = _mirrorTextures.find(&object);
+        if (mirror == _mirrorTextures.end())
+        {
+            warnNotRendered("reflection of a surface other than a plane", object.loc);
+        }
+        else
+        {
+            if (t.finish.reflectionFresnel)
+            {
+                warnNotRendered("reflection fresnel (drawn without it)", object.loc);
+            }
+            if (t.normal.pattern)
+            {
+                warnNotRendered("reflection of a bumped plane (drawn as a flat mirror)",
+                                object.loc);
+            }
+            m.mirror = mirror->second;
+            m.reflectionMin = toOsg(t.finish.reflectionMin);
+            m.reflectionMax = toOsg(t.finish.reflectionMax);
+            m.reflectionFalloff = static_cast<float>(t.finish.reflectionFalloff);
+            m.reflectionPower = static_cast<float>(t.finish.reflectionPower);
+            m.reflectionMetallic = static_cast<float>(t.finish.reflectionMetallic);
+        }
+    }
     m.doubleIlluminate = object.doubleIlluminate;
     return m;
 }

@@ -7,12 +7,14 @@
 #include "scene/Scene.h"
 
 #include <osgPovMaterial/MaterialLibrary>
+#include <osgPovMaterial/PlanarMirror>
 #include <osgShadowExt/ShadowLight>
 
 #include <osg/ClearNode>
 #include <osg/ref_ptr>
 
 #include <chrono>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -108,6 +110,10 @@ protected:
     /// over black); null when it has nothing to draw.
     virtual osg::ref_ptr<osg::Node> createSky(const scene::SkySphere& sky,
                                               const glm::dvec3& background, int version);
+    /// A PlanarMirror for each reflecting plane (up to maxMirrors), their textures in
+    /// _mirrorTextures for the planes' materials.
+    std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
+    createMirrors(const scene::Scene& scene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// A pigment pattern in the node kit's terms.
@@ -151,6 +157,9 @@ private:
     /// global_settings' noise_generator, for patterns that name none.
     scene::NoiseGenerator _noiseGenerator = scene::NoiseGenerator::RangeCorrected;
     bool _anyTransparent = false;
+    /// Each mirror pass draws the whole scene again: a bound on the cost.
+    static constexpr std::size_t maxMirrors = 2;
+    std::map<const scene::Object*, osg::Texture2D*> _mirrorTextures;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

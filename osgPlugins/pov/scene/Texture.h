@@ -45,15 +45,33 @@ struct Finish
     /// 1/roughness: POV-Ray stores the exponent, default roughness 0.05.
     double roughnessExponent = 20.0;
     double metallic = 0.0;
-    /// Finish terms without a typed form yet (reflection, irid, crand, conserve_energy, ...).
+    /// `reflection` (pov-model.md §1.10): the reflectivity goes from `reflectionMin` facing the
+    /// ray to `reflectionMax` at grazing angles as (1 − cos)^falloff; the reflected colour is
+    /// raised to `reflectionPower` (1 / exponent), tinted by the pigment with `metallic`.
+    glm::dvec3 reflectionMin{0.0};
+    glm::dvec3 reflectionMax{0.0};
+    double reflectionFalloff = 1.0;
+    double reflectionPower = 1.0;
+    double reflectionMetallic = 0.0;
+    bool reflectionFresnel = false;
+    /// Finish terms without a typed form yet (irid, crand, conserve_energy, ...).
     GenericItemRef unrendered;
+
+    bool reflects() const
+    {
+        return reflectionMin != glm::dvec3(0.0) || reflectionMax != glm::dvec3(0.0);
+    }
 
     bool operator==(const Finish& o) const
     {
         return unrendered == o.unrendered && ambient == o.ambient && emission == o.emission &&
                diffuse == o.diffuse && backDiffuse == o.backDiffuse && brilliance == o.brilliance &&
                phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
-               roughnessExponent == o.roughnessExponent && metallic == o.metallic;
+               roughnessExponent == o.roughnessExponent && metallic == o.metallic &&
+               reflectionMin == o.reflectionMin && reflectionMax == o.reflectionMax &&
+               reflectionFalloff == o.reflectionFalloff && reflectionPower == o.reflectionPower &&
+               reflectionMetallic == o.reflectionMetallic &&
+               reflectionFresnel == o.reflectionFresnel;
     }
 };
 

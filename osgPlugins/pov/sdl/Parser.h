@@ -270,6 +270,7 @@ private:
     scene::Pigment parsePigment(const scene::Pigment& base);
     scene::Finish parseFinish(const scene::Finish& base);
     scene::Normal parseNormal(const scene::Normal& base);
+    void parseReflection(scene::Finish& finish);
     /// The rest of a `KEYWORD { ... }` block (up to its '}') kept generically after the
     /// entries `before` held, for a pattern or map without a typed form starting at `loc`.
     scene::GenericItemRef keepRestUntyped(const char* keyword, const scene::SourceLoc& loc,

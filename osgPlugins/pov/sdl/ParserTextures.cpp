@@ -98,6 +98,72 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
 
 /// finish { [FINISH_ID] { ambient COLOUR | emission COLOUR | diffuse F [, F] | brilliance F |
 ///          phong F | phong_size F | specular F | roughness F | metallic [F] } }
+/// reflection COLOUR | reflection { COLOUR [, COLOUR] [fresnel [BOOL]] [falloff F]
+///                                  [exponent F] [metallic [F]] }   (pov-model.md §1.10)
+void Parser::parseReflection(scene::Finish& finish)
+{
+    next();
+    if (!accept(TokenKind::LBrace))
+    {
+        finish.reflectionMin = finish.reflectionMax = parseColor().rgb;
+        finish.reflectionFalloff = 1.0;
+        finish.reflectionFresnel = false;
+        return;
+    }
+    const Token& open = peek();
+    const scene::SourceLoc openLoc = open.loc;
+    const glm::dvec3 first = parseColor().rgb;
+    glm::dvec3 second = first;
+    bool two = false;
+    if (accept(TokenKind::Comma))
+    {
+        second = parseColor().rgb;
+        two = true;
+    }
+    bool fresnel = false;
+    for (;;)
+    {
+        if (accept(TokenKind::RBrace))
+        {
+            break;
+        }
+        if (peek().is(TokenKind::End))
+        {
+            fail(openLoc, "'}' expected to close 'reflection {'");
+        }
+        if (accept(Keyword::Fresnel))
+        {
+            fresnel = parseOptionalBool();
+        }
+        else if (accept(Keyword::Falloff))
+        {
+            finish.reflectionFalloff = parseFloat();
+        }
+        else if (accept(Keyword::Exponent))
+        {
+            const scene::SourceLoc loc = peek().loc;
+            const double e = parseFloat();
+            if (e == 0.0)
+            {
+                fail(loc, "reflection exponent must not be 0");
+            }
+            finish.reflectionPower = 1.0 / e;
+        }
+        else if (accept(Keyword::Metallic))
+        {
+            finish.reflectionMetallic = startsExpression(peek()) ? parseFloat() : 1.0;
+        }
+        else
+        {
+            unexpected(peek(), "reflection { }");
+        }
+    }
+    // With fresnel and one colour, that colour is the maximum and the minimum is black.
+    finish.reflectionMin = fresnel && !two ? glm::dvec3(0.0) : first;
+    finish.reflectionMax = second;
+    finish.reflectionFresnel = fresnel;
+}
+
 scene::Finish Parser::parseFinish(const scene::Finish& base)
 {
     next();
@@ -175,6 +241,20 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         else if (accept(Keyword::Metallic))
         {
             finish.metallic = startsExpression(peek()) ? parseFloat() : 1.0;
+        }
+        else if (t.is(Keyword::Reflection))
+        {
+            parseReflection(finish);
+        }
+        else if (accept(Keyword::ReflectionExponent))
+        {
+            const scene::SourceLoc loc = peek().loc;
+            const double e = parseFloat();
+            if (e == 0.0)
+            {
+                fail(loc, "reflection_exponent must not be 0");
+            }
+            finish.reflectionPower = 1.0 / e; // POV-Ray stores the inverse
         }
         else
         {

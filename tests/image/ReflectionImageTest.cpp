@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// Reflection image tests: POV-Ray's reflected rays (trace level 2) off a plane, drawn by a
+// PlanarMirror pass: variable reflection with falloff, exponent and metallic, shadows and the
+// sky seen in the mirror, no_reflection objects left out of it, rendered by POV-Ray and by
+// osgPov at 160×120. The bound is the PSNR measured on the project's machine less 1.5 dB;
+// ReflectionBoundCatches renders the scene as a wrong implementation would, and the PSNR must
+// fall below the bound.
+
+#include "BoundedScenes.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov::imagetest;
+
+namespace
+{
+
+// Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
+const std::vector<BoundedScene> reflectionScenes = {
+    {"floor", 46.7}, // 48.26 dB
+};
+
+class ReflectionImage : public testing::TestWithParam<BoundedScene>
+{
+};
+
+TEST_P(ReflectionImage, MatchesPovRay)
+{
+    expectWithinBound("reflection", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(ImageTest, ReflectionImage, testing::ValuesIn(reflectionScenes),
+                         sceneName);
+
+class ReflectionBoundCatches : public testing::TestWithParam<SceneMistake>
+{
+};
+
+TEST_P(ReflectionBoundCatches, WrongReflection)
+{
+    expectCaught("reflection", reflectionScenes, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ImageTest, ReflectionBoundCatches,
+    testing::Values(
+        // no reflection at all (21.71 dB)
+        SceneMistake{"floor",
+                     "finish { reflection { 0.15, 0.7 falloff 2 exponent 0.8 metallic 0.5 } }", "",
+                     "reflectionIgnored"},
+        // minimum and maximum swapped (27.93 dB)
+        SceneMistake{"floor", "0.15, 0.7 falloff", "0.7, 0.15 falloff", "minMaxSwapped"},
+        // falloff ignored: 1 (36.32 dB)
+        SceneMistake{"floor", "falloff 2", "falloff 1", "falloffIgnored"},
+        // exponent ignored: 1 (38.02 dB)
+        SceneMistake{"floor", "exponent 0.8", "", "exponentIgnored"},
+        // metallic reflection ignored (34.57 dB)
+        SceneMistake{"floor", " metallic 0.5", "", "metallicIgnored"},
+        // a no_reflection object seen in the mirror (45.37 dB)
+        SceneMistake{"floor", " no_reflection }", " }", "noReflectionIgnored"}),
+    mistakeName);
+
+} // namespace

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// finish { reflection ... } in each of POV-Ray 3.7's spellings, stored as POV-Ray stores it
+// (pov-model.md §1.10).
+#include "TestScene.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+using sdltest::TestScene;
+
+TEST(ReflectionParse, EverySpelling)
+{
+    const TestScene t(
+        "sphere { 0, 1 finish { reflection 0.3 } }\n"
+        "sphere { 0, 1 finish { reflection rgb <0.1, 0.2, 0.3> } }\n"
+        "sphere { 0, 1 finish { reflection { 0.1, 0.9 falloff 2 exponent 4 "
+        "metallic } } }\n"
+        "sphere { 0, 1 finish { reflection { 0.8 fresnel } reflection_exponent 2 } }\n"
+        "sphere { 0, 1 finish { reflection { 0.4 metallic 0.5 } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto finish = [&](std::size_t i) -> const scene::Finish&
+    { return t.object(i).texture.finish; };
+    EXPECT_EQ(finish(0).reflectionMin, glm::dvec3(0.3));
+    EXPECT_EQ(finish(0).reflectionMax, glm::dvec3(0.3));
+    EXPECT_TRUE(finish(0).reflects());
+    EXPECT_EQ(finish(1).reflectionMax, glm::dvec3(0.1, 0.2, 0.3));
+    EXPECT_EQ(finish(2).reflectionMin, glm::dvec3(0.1));
+    EXPECT_EQ(finish(2).reflectionMax, glm::dvec3(0.9));
+    EXPECT_EQ(finish(2).reflectionFalloff, 2.0);
+    EXPECT_EQ(finish(2).reflectionPower, 0.25); // POV-Ray stores 1 / exponent
+    EXPECT_EQ(finish(2).reflectionMetallic, 1.0);
+    // fresnel with one colour: that colour is the maximum, the minimum black.
+    EXPECT_EQ(finish(3).reflectionMin, glm::dvec3(0.0));
+    EXPECT_EQ(finish(3).reflectionMax, glm::dvec3(0.8));
+    EXPECT_TRUE(finish(3).reflectionFresnel);
+    EXPECT_EQ(finish(3).reflectionPower, 0.5);
+    EXPECT_EQ(finish(4).reflectionMetallic, 0.5);
+    EXPECT_FALSE(finish(4).unrendered);
+    // The default finish reflects nothing.
+    EXPECT_FALSE(TestScene("sphere { 0, 1 }").object(0).texture.finish.reflects());
+}
+
+TEST(ReflectionParse, MistakesAreErrorsWithTheirPlace)
+{
+    TestScene("sphere { 0, 1 finish { reflection { 0.5 exponent 0 } } }")
+        .expectFirstError("1:50", "must not be 0");
+    TestScene("sphere { 0, 1 finish { reflection { 0.5 shiny } } }")
+        .expectFirstError("1:41", "reflection");
+}
