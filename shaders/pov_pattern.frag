@@ -13,7 +13,7 @@
 
 #ifdef POV_PATTERN
 
-#define POV_MAP_ENTRIES 32
+#define POV_MAP_ENTRIES 64
 
 // frequency, phase, wave (PatternParams::Wave), poly_wave's exponent
 uniform vec4 povPatternWave;

@@ -351,3 +351,25 @@ TEST(SceneBuilder, FogOnlyWherePovRayDrawsIt)
     EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } sphere { 0, 100 hollow }"), "1");
     EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } sphere { 0, 1 }"), "1");
 }
+
+TEST(SceneBuilder, ColourMapsBeyondTheShaderLimitWarn)
+{
+    const auto warnings = [](int entries)
+    {
+        std::string map;
+        for (int i = 0; i < entries; ++i)
+        {
+            map +=
+                "[" + std::to_string(i / double(entries)) + " rgb " + std::to_string(i % 2) + "] ";
+        }
+        auto b = buildText("sphere { 0, 1 pigment { gradient y color_map { " + map + "} } }");
+        int count = 0;
+        for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+        {
+            count += d.message.find("colour maps of more than 64 entries") != std::string::npos;
+        }
+        return count;
+    };
+    EXPECT_EQ(warnings(64), 0);
+    EXPECT_EQ(warnings(65), 1);
+}
