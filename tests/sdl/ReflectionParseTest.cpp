@@ -47,3 +47,8 @@ TEST(ReflectionParse, MistakesAreErrorsWithTheirPlace)
     TestScene("sphere { 0, 1 finish { reflection { 0.5 shiny } } }")
         .expectFirstError("1:41", "reflection");
 }
+
+TEST(ReflectionParse, AnUnclosedBlockNamesItsBrace)
+{
+    TestScene("sphere { 0, 1 finish { reflection { 0.5 ").expectFirstError("1:35", "'}' expected");
+}

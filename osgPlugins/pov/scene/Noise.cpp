@@ -117,13 +117,15 @@ template <typename Term> double latticeSum(const glm::dvec3& p, Term term)
 
 // Perlin's gradient noise (generator 3).
 constexpr int kPerlinEntries = 2048;
+/// Doubled (plus two) so that sums of indices need no wrap.
+constexpr std::size_t kPerlinTableSize = 2 * (kPerlinEntries + 1);
 /// Coordinates are offset by this before wrapping, as POV-Ray's are.
 constexpr double kPerlinRollover = 10000000.023157213;
 
 struct PerlinTables
 {
-    std::array<int, 2 * (kPerlinEntries + 1)> permutation{};
-    std::array<glm::dvec3, 2 * (kPerlinEntries + 1)> gradients{};
+    std::array<int, kPerlinTableSize> permutation{};
+    std::array<glm::dvec3, kPerlinTableSize> gradients{};
 };
 
 PerlinTables makePerlinTables()

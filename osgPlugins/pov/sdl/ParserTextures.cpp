@@ -103,6 +103,7 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
 void Parser::parseReflection(scene::Finish& finish)
 {
     next();
+    const scene::SourceLoc openLoc = peek().loc;
     if (!accept(TokenKind::LBrace))
     {
         finish.reflectionMin = finish.reflectionMax = parseColor().rgb;
@@ -110,8 +111,6 @@ void Parser::parseReflection(scene::Finish& finish)
         finish.reflectionFresnel = false;
         return;
     }
-    const Token& open = peek();
-    const scene::SourceLoc openLoc = open.loc;
     const glm::dvec3 first = parseColor().rgb;
     glm::dvec3 second = first;
     bool two = false;
