@@ -16,7 +16,8 @@ TEST(ReflectionParse, EverySpelling)
         "sphere { 0, 1 finish { reflection { 0.1, 0.9 falloff 2 exponent 4 "
         "metallic } } }\n"
         "sphere { 0, 1 finish { reflection { 0.8 fresnel } reflection_exponent 2 } }\n"
-        "sphere { 0, 1 finish { reflection { 0.4 metallic 0.5 } } }\n");
+        "sphere { 0, 1 finish { reflection { 0.4 metallic 0.5 } } }\n"
+        "sphere { 0, 1 finish { reflection { 0.0 1.0 fresnel on } } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     const auto finish = [&](std::size_t i) -> const scene::Finish&
     { return t.object(i).texture.finish; };
@@ -36,6 +37,10 @@ TEST(ReflectionParse, EverySpelling)
     EXPECT_EQ(finish(3).reflectionPower, 0.5);
     EXPECT_EQ(finish(4).reflectionMetallic, 0.5);
     EXPECT_FALSE(finish(4).unrendered);
+    // Two colours without the comma (gamma_showcase.pov writes them so).
+    EXPECT_EQ(finish(5).reflectionMin, glm::dvec3(0.0));
+    EXPECT_EQ(finish(5).reflectionMax, glm::dvec3(1.0));
+    EXPECT_TRUE(finish(5).reflectionFresnel);
     // The default finish reflects nothing.
     EXPECT_FALSE(TestScene("sphere { 0, 1 }").object(0).texture.finish.reflects());
 }

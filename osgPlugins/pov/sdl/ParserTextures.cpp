@@ -114,7 +114,16 @@ void Parser::parseReflection(scene::Finish& finish)
     const glm::dvec3 first = parseColor().rgb;
     glm::dvec3 second = first;
     bool two = false;
-    if (accept(TokenKind::Comma))
+    // The comma between the two colours is optional: `reflection { 0.0 1.0 fresnel on }`.
+    const bool comma = accept(TokenKind::Comma);
+    const Token& following = peek();
+    const Value* declared =
+        following.is(TokenKind::Identifier) ? _symbols.find(std::string(following.text)) : nullptr;
+    const bool colourFollows = following.is(TokenKind::Identifier)
+                                   ? declared && (std::holds_alternative<double>(*declared) ||
+                                                  std::holds_alternative<Vector>(*declared))
+                                   : startsColor(following);
+    if (comma || colourFollows)
     {
         second = parseColor().rgb;
         two = true;
