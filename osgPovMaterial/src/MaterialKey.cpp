@@ -7,13 +7,10 @@ namespace osgPovMaterial
 namespace
 {
 
-/// Whether a pattern kind (PatternParams::Kind's index) reads noise in the shader.
+/// Whether a pattern kind, as the key stores it (PatternParams::Kind's index), reads noise.
 bool kindReadsNoise(unsigned kind)
 {
-    using Kind = PatternParams::Kind;
-    return kind >= static_cast<unsigned>(Kind::Bozo) &&
-           kind <= static_cast<unsigned>(Kind::Wrinkles) &&
-           kind != static_cast<unsigned>(Kind::Leopard);
+    return PatternParams::readsNoise(static_cast<PatternParams::Kind>(kind));
 }
 
 } // namespace

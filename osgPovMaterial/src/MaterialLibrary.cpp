@@ -355,7 +355,8 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         return slot.get();
     }
     slot = new osg::StateSet;
-    for (const std::string& define : keyFor(p).defines())
+    const MaterialKey key = keyFor(p);
+    for (const std::string& define : key.defines())
     {
         slot->setDefine(define);
     }
@@ -374,12 +375,11 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     if (p.pattern.kind != PatternParams::Kind::None)
     {
         addPatternUniforms(*slot, p.pattern, "pov");
-        if (p.pattern.needsNoise())
+        if (key.needsNoise())
         {
             bindNoise(*slot, "pov");
         }
     }
-    const MaterialKey key = keyFor(p);
     if (key.has(MaterialKey::Reflection))
     {
         slot->addUniform(new osg::Uniform("povReflectionMin", p.reflectionMin));

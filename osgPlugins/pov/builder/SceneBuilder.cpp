@@ -163,13 +163,9 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             {
                 osgPovMaterial::PlanarMirror::hideInMirrors(*node); // POV-Ray's rule
             }
-            const auto own = _mirrorTextures.find(&object);
-            for (const osg::ref_ptr<osgPovMaterial::PlanarMirror>& mirror : mirrors)
+            if (const auto own = _mirrors.find(&object); own != _mirrors.end())
             {
-                if (own != _mirrorTextures.end() && own->second == mirror->texture())
-                {
-                    mirror->hideInThisMirror(*node); // its reflected rays leave its surface
-                }
+                own->second->hideInThisMirror(*node); // its reflected rays leave its surface
             }
             objectNodes.push_back(node);
             objects->addChild(node.get());
@@ -198,7 +194,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         }
         result.root->addChild(pass);
     }
-    _mirrorTextures.clear();
+    _mirrors.clear();
     if (_anyTransparent)
     {
         auto* shadowed = static_cast<osgShadow::ShadowedScene*>(objects.get());
@@ -602,7 +598,8 @@ osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape,
 
 osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPattern& pattern,
                                                           const glm::dmat4& textureToGeometry,
-                                                          const scene::SourceLoc& loc)
+                                                          const scene::SourceLoc& loc,
+                                                          bool withColours)
 {
     using Kind = osgPovMaterial::PatternParams::Kind;
     osgPovMaterial::PatternParams p;
@@ -628,6 +625,10 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", loc);
     }
     p.noiseGenerator = generator == scene::NoiseGenerator::Original ? 1 : 2;
+    if (!withColours)
+    {
+        return p;
+    }
     auto add = [&](const scene::Color& c, double value)
     {
         p.colors.emplace_back(toOsg(c.rgb), static_cast<float>(c.filter));
@@ -662,7 +663,7 @@ std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
 SceneBuilder::createMirrors(const scene::Scene& scene)
 {
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors;
-    _mirrorTextures.clear();
+    _mirrors.clear();
     for (const scene::Object& object : scene.objects)
     {
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
@@ -689,7 +690,7 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
         }
         osg::ref_ptr<osgPovMaterial::PlanarMirror> mirror = new osgPovMaterial::PlanarMirror(
             osg::Vec4d(n.x, n.y, n.z, d), _options.imageWidth, _options.imageHeight);
-        _mirrorTextures[&object] = mirror->texture();
+        _mirrors[&object] = mirror.get();
         mirrors.push_back(mirror);
     }
     return mirrors;
@@ -795,11 +796,8 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     }
     if (t.normal.pattern)
     {
-        m.normal.pattern = createPattern(t.normal.pattern->pattern, textureToGeometry, object.loc);
-        // Only the value is read: no colours.
-        m.normal.pattern.colors.clear();
-        m.normal.pattern.transmits.clear();
-        m.normal.pattern.values.clear();
+        m.normal.pattern =
+            createPattern(t.normal.pattern->pattern, textureToGeometry, object.loc, false);
         m.normal.amount = static_cast<float>(t.normal.pattern->amount);
         m.normal.accuracy = static_cast<float>(t.normal.pattern->accuracy);
     }
@@ -818,8 +816,8 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.metallic = static_cast<float>(t.finish.metallic);
     if (t.finish.reflects())
     {
-        const auto mirror = _mirrorTextures.find(&object);
-        if (mirror == _mirrorTextures.end())
+        const auto mirror = _mirrors.find(&object);
+        if (mirror == _mirrors.end())
         {
             warnNotRendered("reflection of a surface other than a plane", object.loc);
         }
@@ -834,7 +832,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
                 warnNotRendered("reflection of a bumped plane (drawn as a flat mirror)",
                                 object.loc);
             }
-            m.mirror = mirror->second;
+            m.mirror = mirror->second->texture();
             m.reflectionMin = toOsg(t.finish.reflectionMin);
             m.reflectionMax = toOsg(t.finish.reflectionMax);
             m.reflectionFalloff = static_cast<float>(t.finish.reflectionFalloff);

@@ -111,15 +111,17 @@ protected:
     virtual osg::ref_ptr<osg::Node> createSky(const scene::SkySphere& sky,
                                               const glm::dvec3& background, int version);
     /// A PlanarMirror for each reflecting plane (up to maxMirrors), their textures in
-    /// _mirrorTextures for the planes' materials.
+    /// _mirrors for the planes' materials and nodes.
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
     createMirrors(const scene::Scene& scene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// A pigment pattern in the node kit's terms.
+    /// `withColours` false: a normal's pattern, whose value alone is read.
     osgPovMaterial::PatternParams createPattern(const scene::PigmentPattern& pattern,
                                                 const glm::dmat4& textureToGeometry,
-                                                const scene::SourceLoc& loc);
+                                                const scene::SourceLoc& loc,
+                                                bool withColours = true);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// The geometry's material StateSet, and its shadow role: transparent materials filter
     /// the light instead of blocking it.
@@ -159,7 +161,8 @@ private:
     bool _anyTransparent = false;
     /// Each mirror pass draws the whole scene again: a bound on the cost.
     static constexpr std::size_t maxMirrors = 2;
-    std::map<const scene::Object*, osg::Texture2D*> _mirrorTextures;
+    /// During build(): each reflecting plane's mirror (owned by the mirrors build() keeps).
+    std::map<const scene::Object*, osgPovMaterial::PlanarMirror*> _mirrors;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

@@ -90,14 +90,15 @@ double cornerTerm(int entry, const glm::dvec3& d)
            kValues[entry + 3] * d.z;
 }
 
-/// The s-curve blend of `term` over the eight corners of p's lattice cell: in about [-0.5, 0.5]
-/// for the value, [-1, 1] for a gradient component.
-template <typename Term> double latticeSum(const glm::dvec3& p, Term term)
+/// The s-curve blend of `term` (a double, or a dvec3 for DNoise's three components) over the
+/// eight corners of p's lattice cell: in about [-0.5, 0.5] for the value, [-1, 1] for a
+/// gradient component. The corners are hashed once, whatever `term` reads.
+template <typename Term> auto latticeSum(const glm::dvec3& p, Term term)
 {
     const std::array<std::uint16_t, 8192>& hash = noiseHashTable();
     const LatticeAxis ax = latticeAxis(p.x), ay = latticeAxis(p.y), az = latticeAxis(p.z);
     const glm::dvec3 s(sCurve(ax.offset), sCurve(ay.offset), sCurve(az.offset));
-    double sum = 0.0;
+    decltype(term(0, glm::dvec3())) sum{};
     for (int cz = 0; cz < 2; ++cz)
     {
         for (int cy = 0; cy < 2; ++cy)
@@ -273,13 +274,12 @@ double noise(const glm::dvec3& p, NoiseGenerator generator)
 
 glm::dvec3 dnoise(const glm::dvec3& p)
 {
-    glm::dvec3 r;
-    for (int c = 0; c < 3; ++c)
-    {
-        r[c] = latticeSum(p, [c](int entry, const glm::dvec3& d)
-                          { return cornerTerm(entry + 4 * c, d); });
-    }
-    return r;
+    // Components from entries e, e + 4 and e + 8 of each corner.
+    return latticeSum(p,
+                      [](int entry, const glm::dvec3& d) {
+                          return glm::dvec3(cornerTerm(entry, d), cornerTerm(entry + 4, d),
+                                            cornerTerm(entry + 8, d));
+                      });
 }
 
 double turbulence(const glm::dvec3& p, const TurbulenceParams& t, NoiseGenerator generator)
