@@ -5,12 +5,14 @@ embed_shaders(${generated} ${OSGPOV_SHADER_FILES})
 
 add_library(osgPovMaterial SHARED
     src/ActiveGlsl.cpp
+    src/BackToFrontBin.cpp
     src/MaterialKey.cpp
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp
     src/NoiseTextures.cpp
     src/PlanarMirror.cpp
     src/ProgramStats.cpp
+    src/TransparencyDraw.cpp
     ${generated})
 target_include_directories(osgPovMaterial
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

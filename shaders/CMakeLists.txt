@@ -18,6 +18,7 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_normal.frag
     ${normal_pattern}
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_transparency.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.frag
     PARENT_SCOPE)

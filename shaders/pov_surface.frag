@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -283,10 +283,18 @@ vec3 povFogged(vec3 color)
 #endif
 #ifdef POV_PATTERN
 void povPatternPigment(out vec3 rgb, out vec2 ft);
-#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT)
+#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT)
 // Without lights a solid pigment is the same all over a surface: the vertex stage computed it.
 #define POV_FLAT_COLOR
 varying vec3 povFlatColor;
+#endif
+
+#ifdef POV_TRANSPARENT
+// pov_transparency.frag: what was drawn behind this pixel, in working values.
+vec3 povBehind();
+// Set by the draw (TransparencyDraw): −1 draws only the sides that face away from the ray,
+// +1 only those that face it, 0 both.
+uniform float povFacing;
 #endif
 
 void main()
@@ -303,6 +311,11 @@ void main()
     // surfaces that reach that far get this test (a discard costs early depth testing).
     vec3 farPoint = povWorldPosition.xyz / povWorldPosition.w;
     if (!(dot(farPoint - osg_ViewMatrixInverse[3].xyz, povRayDirection()) <= 1e7))
+        discard;
+#endif
+#ifdef POV_TRANSPARENT
+    // A see-through surface is drawn twice, its far sides first (TransparencyDraw).
+    if (povFacing * dot(povWorldNormal, povRayDirection()) > 0.0)
         discard;
 #endif
 #ifdef POV_FLAT_COLOR
@@ -335,7 +348,18 @@ void main()
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
     color += povReflected(D, N);
 #endif
+#ifdef POV_TRANSPARENT
+    // What lies behind (or the layers below) shows through the pigment's filter and transmit
+    // (pov-model.md §1.11): result = C + (P·filter + transmit)·behind. Fog is affine in the
+    // colour, fog(x) = T·x + A, and the colour behind was fogged from the eye already:
+    // fog(C + f·fogFromHere(B)) = fog(C) + f·(behind − A), with A = fog(0).
+    vec3 through = povSurfacePigment * ft.x + vec3(ft.y);
 #ifdef POV_FOG_COUNT
+    color = povFogged(color) + through * (povBehind() - povFogged(vec3(0.0)));
+#else
+    color += through * povBehind();
+#endif
+#elif defined(POV_FOG_COUNT)
     color = povFogged(color);
 #endif
     gl_FragColor = vec4(povEncodeOutput(color), 1.0);

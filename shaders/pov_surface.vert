@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR)
+#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -37,8 +37,8 @@ varying vec3 povLocalNormal;
 // The pigment's pattern space, from the geometry's own coordinates (pov_pattern.frag).
 uniform mat4 povPatternMatrix;
 varying vec4 povPatternPosition;
-#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT)
-// Without lights (and fog) a solid pigment gives a surface one colour (ambient and emission): computed
+#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT)
+// Without lights (fog, or anything showing through) a solid pigment gives a surface one colour (ambient and emission): computed
 // and encoded here, once per vertex, instead of once per pixel (pov_common.glsl).
 #define POV_FLAT_COLOR
 uniform vec3 povPigment;

@@ -68,6 +68,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Reflection;
     }
+    if (p.seeThrough() || p.layer > 0)
+    {
+        bits |= Transparent;
+    }
     return MaterialKey(bits);
 }
 
@@ -83,7 +87,9 @@ bool MaterialKey::needsNoise() const
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0 ? *this : MaterialKey(_bits & (patternMask | Turbulence | Reflection));
+    return lightCount > 0
+               ? *this
+               : MaterialKey(_bits & (patternMask | Turbulence | Reflection | Transparent));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -125,6 +131,10 @@ std::vector<std::string> MaterialKey::defines() const
     if (has(Reflection))
     {
         out.emplace_back("POV_REFLECTION");
+    }
+    if (has(Transparent))
+    {
+        out.emplace_back("POV_TRANSPARENT");
     }
     // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
     static const char* const normals[] = {

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/MaterialLibrary>
 
+#include "BackToFrontBin.h"
 #include "NoiseTextures.h"
 #include "ShaderSources.h"
+#include "TransparencyDraw.h"
 #include "scene/Noise.h"
 
 #include <osg/Depth>
@@ -31,6 +33,7 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_pattern_frag));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_transparency_frag));
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
     return program;
 }
@@ -390,6 +393,28 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         slot->setTextureAttribute(mirrorUnit, p.mirror, osg::StateAttribute::ON);
         slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
     }
+    if (key.has(MaterialKey::Transparent))
+    {
+        slot->addUniform(new osg::Uniform("povBehindMap", static_cast<int>(behindUnit)));
+        if (p.layer == 0)
+        {
+            slot->setRenderBinDetails(transparentBin, backToFrontBinName());
+        }
+        else
+        {
+            // Drawn only where the layers below are the nearest surface: at their depth.
+            slot->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false),
+                                       osg::StateAttribute::ON);
+            if (p.belowSeeThrough)
+            {
+                slot->setRenderBinDetails(transparentBin + p.layer, backToFrontBinName());
+            }
+            else
+            {
+                slot->setRenderBinDetails(std::min(p.layer, 9), "RenderBin");
+            }
+        }
+    }
     if (key.normal() != 0)
     {
         addNormalUniforms(*slot, p.normal);
@@ -399,6 +424,22 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         }
     }
     return slot.get();
+}
+
+void MaterialLibrary::applyMaterial(osg::Geometry& geometry, const MaterialParams& params)
+{
+    geometry.setStateSet(getOrCreateMaterialStateSet(params));
+    if (!keyFor(params).has(MaterialKey::Transparent))
+    {
+        return;
+    }
+    if (!_bothSidesDraw)
+    {
+        osg::ref_ptr<BehindCopy> copy = new BehindCopy(behindUnit);
+        _bothSidesDraw = new TransparencyDraw(copy.get(), true);
+        _frontLayerDraw = new TransparencyDraw(copy.get(), false);
+    }
+    geometry.setDrawCallback(params.layer == 0 ? _bothSidesDraw.get() : _frontLayerDraw.get());
 }
 
 } // namespace osgPovMaterial

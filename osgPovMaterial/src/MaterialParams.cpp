@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/MaterialParams>
 
+#include <algorithm>
 #include <tuple>
 
 namespace osgPovMaterial
@@ -14,7 +15,7 @@ auto tie(const MaterialParams& p)
                     p.backDiffuse, p.brilliance, p.phong, p.phongSize, p.specular,
                     p.specularExponent, p.metallic, p.doubleIlluminate, p.pattern, p.normal,
                     p.reflectionMin, p.reflectionMax, p.reflectionFalloff, p.reflectionPower,
-                    p.reflectionMetallic, p.mirror);
+                    p.reflectionMetallic, p.mirror, p.layer, p.belowSeeThrough);
 }
 
 auto tie(const PatternParams& p)
@@ -24,6 +25,15 @@ auto tie(const PatternParams& p)
                     p.colors, p.transmits, p.values);
 }
 } // namespace
+
+bool MaterialParams::seeThrough() const
+{
+    const auto seeThrough = [](const osg::Vec4& c) { return c.a() != 0.0f; };
+    return filter != 0.0f || transmit != 0.0f ||
+           std::any_of(pattern.colors.begin(), pattern.colors.end(), seeThrough) ||
+           std::any_of(pattern.transmits.begin(), pattern.transmits.end(),
+                       [](float t) { return t != 0.0f; });
+}
 
 bool PatternParams::operator<(const PatternParams& o) const
 {

@@ -127,3 +127,31 @@ TEST(MaterialKey, NoiseCodeOnlyWhereThePatternReadsNoise)
     last.pattern.kind = Kind::Wrinkles;
     EXPECT_EQ(MaterialKey::fromParams(last).pattern(), static_cast<unsigned>(Kind::Wrinkles));
 }
+
+TEST(MaterialKey, TransparentWhereAnythingShowsThroughOrALayerLiesOver)
+{
+    MaterialParams opaque;
+    EXPECT_FALSE(MaterialKey::fromParams(opaque).has(MaterialKey::Transparent));
+    MaterialParams filtered;
+    filtered.filter = 0.5f;
+    EXPECT_TRUE(filtered.seeThrough());
+    EXPECT_TRUE(MaterialKey::fromParams(filtered).has(MaterialKey::Transparent));
+    MaterialParams transmitting;
+    transmitting.transmit = 0.2f;
+    EXPECT_TRUE(MaterialKey::fromParams(transmitting).has(MaterialKey::Transparent));
+    // A pattern with one see-through entry (filter in the colour's alpha, or its transmit).
+    MaterialParams patterned;
+    patterned.pattern.kind = osgPovMaterial::PatternParams::Kind::Checker;
+    patterned.pattern.colors = {osg::Vec4(1, 1, 1, 0), osg::Vec4(0, 0, 0, 0)};
+    patterned.pattern.transmits = {0.0f, 0.0f};
+    EXPECT_FALSE(patterned.seeThrough());
+    patterned.pattern.transmits[1] = 1.0f;
+    EXPECT_TRUE(patterned.seeThrough());
+    // An opaque layer over others is still composited (drawn after them, over their colour).
+    MaterialParams layer;
+    layer.layer = 1;
+    const MaterialKey key = MaterialKey::fromParams(layer);
+    EXPECT_TRUE(key.has(MaterialKey::Transparent));
+    const std::vector<std::string> defines = key.forLightCount(0).defines();
+    EXPECT_NE(std::find(defines.begin(), defines.end(), "POV_TRANSPARENT"), defines.end());
+}

@@ -2,6 +2,7 @@
 #include <osgPovMaterial/MaterialLibrary>
 #include <osgPovMaterial/ProgramStats>
 
+#include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/Group>
@@ -31,8 +32,9 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
 {
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
-    // surface, common in each stage, patterns, normals and the normals' copy of the patterns
-    ASSERT_EQ(program->getNumShaders(), 7u);
+    // surface, common in each stage, patterns, normals, the normals' copy of the patterns and
+    // what lies behind see-through surfaces
+    ASSERT_EQ(program->getNumShaders(), 8u);
     const std::regex tested(R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POVN?_[A-Z0-9_]+))");
     const std::regex localDefine(R"(#\s*define\s+(POVN?_[A-Z0-9_]+))");
     std::set<std::string> everyImport;
@@ -64,6 +66,7 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
     }
     // The defines the library and the builder set are among those the shaders test.
     for (const char* define : {"POV_LIGHT_COUNT",
+                               "POV_TRANSPARENT",
                                "POV_NOISE",
                                "POV_TURBULENCE",
                                "POV_NORMAL",
@@ -186,4 +189,54 @@ TEST(ActiveGlsl, CountsOnlyTheBranchesADefineSetCompiles)
     EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {{"POV_A", ""}}), 9u + 9u + 12u);
     EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {{"POV_N", "3"}}), 9u + 10u);
     EXPECT_EQ(osgPovMaterial::activeGlslBytes(source, {{"POV_N", "3"}, {"POV_C", ""}}), 9u + 11u);
+}
+
+TEST(MaterialLibrary, SeeThroughSurfacesAndLayersDrawAfterWhatTheyCover)
+{
+    osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
+    SceneShading shading;
+    shading.lights = {LightParams{}};
+    lib->createSceneStateSet(shading);
+
+    osg::ref_ptr<osg::Geometry> opaque = new osg::Geometry;
+    lib->applyMaterial(*opaque, MaterialParams{});
+    EXPECT_EQ(opaque->getStateSet()->getRenderBinMode(), osg::StateSet::INHERIT_RENDERBIN_DETAILS);
+    EXPECT_EQ(opaque->getDrawCallback(), nullptr);
+    EXPECT_EQ(opaque->getStateSet()->getUniform("povBehindMap"), nullptr);
+
+    MaterialParams glass;
+    glass.transmit = 0.8f;
+    osg::ref_ptr<osg::Geometry> seeThrough = new osg::Geometry;
+    lib->applyMaterial(*seeThrough, glass);
+    const osg::StateSet* ss = seeThrough->getStateSet();
+    EXPECT_EQ(ss->getBinNumber(), MaterialLibrary::transparentBin);
+    EXPECT_EQ(ss->getBinName(), "povBackToFrontBin");
+    ASSERT_NE(ss->getUniform("povBehindMap"), nullptr);
+    int unit = -1;
+    ss->getUniform("povBehindMap")->get(unit);
+    EXPECT_EQ(unit, static_cast<int>(MaterialLibrary::behindUnit));
+    EXPECT_NE(seeThrough->getDrawCallback(), nullptr);
+
+    // A layer over an opaque surface: before the see-through ones, only at its depth.
+    MaterialParams tint = glass;
+    tint.layer = 2;
+    osg::ref_ptr<osg::Geometry> overOpaque = new osg::Geometry;
+    lib->applyMaterial(*overOpaque, tint);
+    const osg::StateSet* layerSs = overOpaque->getStateSet();
+    EXPECT_EQ(layerSs->getBinNumber(), 2);
+    EXPECT_LT(layerSs->getBinNumber(), MaterialLibrary::transparentBin);
+    const auto* depth =
+        dynamic_cast<const osg::Depth*>(layerSs->getAttribute(osg::StateAttribute::DEPTH));
+    ASSERT_NE(depth, nullptr);
+    EXPECT_EQ(depth->getFunction(), osg::Depth::LEQUAL);
+    EXPECT_FALSE(depth->getWriteMask());
+    EXPECT_NE(overOpaque->getDrawCallback(), nullptr);
+    EXPECT_NE(overOpaque->getDrawCallback(), seeThrough->getDrawCallback())
+        << "a layer is drawn once, a see-through solid far side first";
+
+    // Over a see-through stack: with the see-through surfaces, after the layers below.
+    tint.belowSeeThrough = true;
+    osg::ref_ptr<osg::Geometry> overGlass = new osg::Geometry;
+    lib->applyMaterial(*overGlass, tint);
+    EXPECT_EQ(overGlass->getStateSet()->getBinNumber(), MaterialLibrary::transparentBin + 2);
 }

@@ -409,28 +409,53 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object
         }
         osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
         _triangles += countTriangles(*geometry);
-        setMaterial(*geometry, *part.object, *part.texture, part.textureToCsg);
-        geode->addDrawable(geometry.get());
+        addSurface(*geode, *geometry, *part.object, *part.texture, part.textureToCsg);
     }
     return geode->getNumDrawables() > 0 ? geode : nullptr;
 }
 
-void SceneBuilder::setMaterial(osg::Geometry& geometry, const scene::Object& object,
-                               const scene::Texture& texture, const glm::dmat4& textureToGeometry)
+void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
+                              const scene::Object& object, const scene::Texture& texture,
+                              const glm::dmat4& textureToGeometry)
 {
-    const osgPovMaterial::MaterialParams params =
-        createMaterial(object, texture, textureToGeometry);
-    geometry.setStateSet(_materials->getOrCreateMaterialStateSet(params));
+    // The texture's layers from the bottom up (pov-model.md §1.11); below an opaque layer
+    // nothing shows, so the stack drawn starts at the topmost opaque one.
+    std::vector<const scene::Texture*> stack{&texture};
+    for (const scene::TextureRef& layer : texture.layers)
+    {
+        stack.push_back(layer.get());
+    }
+    std::vector<osgPovMaterial::MaterialParams> params;
+    for (const scene::Texture* layer : stack)
+    {
+        params.push_back(createMaterial(object, *layer, textureToGeometry));
+    }
+    std::size_t base = params.size() - 1;
+    while (base > 0 && params[base].seeThrough())
+    {
+        --base;
+    }
+    const bool baseSeeThrough = params[base].seeThrough();
+    _materials->applyMaterial(geometry, params[base]);
+    geode.addDrawable(&geometry);
+    for (std::size_t k = base + 1; k < params.size(); ++k)
+    {
+        // The same vertices again, drawn over the layers below.
+        osg::ref_ptr<osg::Geometry> layer = new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
+        params[k].layer = static_cast<int>(k - base);
+        params[k].belowSeeThrough = baseSeeThrough;
+        _materials->applyMaterial(*layer, params[k]);
+        if (_shadows)
+        {
+            layer->setNodeMask(~(castsShadowMask | transmitsShadowMask)); // the base casts
+        }
+        geode.addDrawable(layer.get());
+    }
     if (!_shadows)
     {
         return;
     }
-    const auto seeThrough = [](const osg::Vec4& c) { return c.a() != 0.0f; };
-    const bool patternSeeThrough =
-        std::any_of(params.pattern.colors.begin(), params.pattern.colors.end(), seeThrough) ||
-        std::any_of(params.pattern.transmits.begin(), params.pattern.transmits.end(),
-                    [](float t) { return t != 0.0f; });
-    if (params.filter != 0.0f || params.transmit != 0.0f || patternSeeThrough)
+    if (baseSeeThrough)
     {
         // It filters the light rather than blocking it (pov-model.md §5).
         geometry.setNodeMask(~castsShadowMask);
@@ -452,10 +477,8 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         return nullptr;
     }
     _triangles += countTriangles(*geometry);
-    setMaterial(*geometry, object, texture);
-
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(geometry.get());
+    addSurface(*geode, *geometry, object, texture);
     if (hasVertexW(*geometry))
     {
         geode->setStateSet(_materials->vertexWStateSet(needsRayLengthCut(object)));
@@ -497,8 +520,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
             part.texture < 0 ? texture : mesh.data->textures[std::size_t(part.texture)];
         osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
         _triangles += countTriangles(*geometry);
-        setMaterial(*geometry, object, faceTexture);
-        geode->addDrawable(geometry.get());
+        addSurface(*geode, *geometry, object, faceTexture);
     }
     osg::ref_ptr<osg::Node> node;
     if (geode->getNumDrawables() > 0)
@@ -784,11 +806,6 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     warnUntypedPattern("pigment", t.pigment.pattern != nullptr, t.pigment.unrendered);
     warnUntypedPattern("normal", t.normal.pattern != nullptr, t.normal.unrendered);
     warnUntyped(t.finish.unrendered);
-    const scene::Color& pigment = t.pigment.color;
-    if (pigment.filter != 0.0 || pigment.transmit != 0.0)
-    {
-        warnNotRendered("transparency (filter/transmit) of what lies behind", object.loc);
-    }
     osgPovMaterial::MaterialParams m;
     if (t.pigment.pattern)
     {

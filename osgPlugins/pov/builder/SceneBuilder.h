@@ -123,11 +123,12 @@ protected:
                                                 const scene::SourceLoc& loc,
                                                 bool withColours = true);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
-    /// The geometry's material StateSet, and its shadow role: transparent materials filter
-    /// the light instead of blocking it.
-    void setMaterial(osg::Geometry& geometry, const scene::Object& object,
-                     const scene::Texture& texture,
-                     const glm::dmat4& textureToGeometry = glm::dmat4(1.0));
+    /// Adds the geometry to the geode with its material and shadow role (transparent
+    /// materials filter the light instead of blocking it), and one more drawable sharing its
+    /// vertices for each texture layer above the topmost opaque one.
+    void addSurface(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
+                    const scene::Texture& texture,
+                    const glm::dmat4& textureToGeometry = glm::dmat4(1.0));
     /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
     virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
     /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.

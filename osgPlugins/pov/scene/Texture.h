@@ -5,7 +5,9 @@
 #include "GenericItem.h"
 #include "Pattern.h"
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 namespace osgPov::scene
 {
@@ -107,22 +109,44 @@ struct Normal
     }
 };
 
-/// One plain texture layer: pigment, normal and finish (layers come later).
+struct Texture;
+using TextureRef = std::shared_ptr<const Texture>;
+
+/// A texture: one plain layer (pigment, normal and finish) and the layers written after it,
+/// which lie on top of it (`texture {A} texture {B}`: B is on top; pov-model.md §1.11).
 struct Texture
 {
     Pigment pigment;
     Normal normal;
     Finish finish;
-    /// Texture parts without a typed form yet (layers, maps, ...).
+    /// The layers above this one, from the lowest to the top.
+    std::vector<TextureRef> layers;
+    /// Texture parts without a typed form yet (maps, ...).
     GenericItemRef unrendered;
 
     bool operator==(const Texture& o) const
     {
-        return pigment == o.pigment && normal == o.normal && finish == o.finish &&
-               unrendered == o.unrendered;
+        if (!(pigment == o.pigment && normal == o.normal && finish == o.finish &&
+              unrendered == o.unrendered && layers.size() == o.layers.size()))
+        {
+            return false;
+        }
+        for (std::size_t i = 0; i < layers.size(); ++i)
+        {
+            if (layers[i] != o.layers[i] && !(*layers[i] == *o.layers[i]))
+            {
+                return false;
+            }
+        }
+        return true;
     }
-    /// Whether a pattern lies on it (and so moves with transforms).
-    bool patterned() const { return pigment.pattern || normal.pattern; }
+    /// Whether a pattern lies on it or on a layer above (and so moves with transforms).
+    bool patterned() const
+    {
+        return pigment.pattern || normal.pattern ||
+               std::any_of(layers.begin(), layers.end(),
+                           [](const TextureRef& l) { return l->patterned(); });
+    }
 };
 
 /// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
@@ -148,11 +172,20 @@ inline void transformNormal(Normal& normal, const Transform& transform)
     }
 }
 
-/// Moves every pattern of a texture (pigment and normal).
+/// Moves every pattern of a texture (pigment and normal), its layers' too.
 inline void transformTexture(Texture& texture, const Transform& transform)
 {
     transformPigment(texture.pigment, transform);
     transformNormal(texture.normal, transform);
+    for (TextureRef& layer : texture.layers)
+    {
+        if (layer->patterned() && !transform.isIdentity())
+        {
+            auto moved = std::make_shared<Texture>(*layer);
+            transformTexture(*moved, transform);
+            layer = moved;
+        }
+    }
 }
 
 } // namespace osgPov::scene

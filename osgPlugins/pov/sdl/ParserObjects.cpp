@@ -336,7 +336,10 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         // Each further texture is a layer on top of the ones before (the last is on top).
         if (object.textured)
         {
-            addTextureLayer(object.texture, parseTexture());
+            // Like the first, it is not moved by the transforms written before it.
+            scene::Texture layer = parseTexture();
+            scene::transformTexture(layer, object.transform.inverted());
+            addTextureLayer(object.texture, layer);
         }
         else
         {

@@ -304,17 +304,11 @@ scene::GenericItemRef Parser::keepRestUntyped(const char* keyword, const scene::
 
 void Parser::addTextureLayer(scene::Texture& base, const scene::Texture& layer)
 {
-    auto item = std::make_shared<scene::GenericItem>();
-    if (base.unrendered)
-    {
-        *item = *base.unrendered;
-    }
-    else
-    {
-        item->keyword = "texture";
-    }
-    item->entries.push_back({"layer", {std::make_shared<const scene::Texture>(layer)}, item->loc});
-    base.unrendered = item;
+    // A layered texture laid on top adds its own stack, bottom first: one flat list.
+    scene::Texture bottom = layer;
+    bottom.layers.clear();
+    base.layers.push_back(std::make_shared<const scene::Texture>(std::move(bottom)));
+    base.layers.insert(base.layers.end(), layer.layers.begin(), layer.layers.end());
 }
 
 /// texture { [TEXTURE_ID] { pigment {...} | finish {...} | TRANSFORM } }

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// Transparency and texture layer tests (pov-model.md §1.11): what lies behind a surface shows
+// through its pigment's filter and transmit, a solid's far side through its near side, and a
+// texture's layers are composed from the top down, each with its own finish. Each scene is
+// rendered by POV-Ray and by osgPov at 160×120; each bound is the PSNR measured on the
+// project's machine less 1.5 dB. TransparencyBoundCatches renders each scene as a wrong
+// implementation would, and the PSNR must fall below the bound.
+
+#include "BoundedScenes.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov::compare;
+using namespace osgPov::imagetest;
+
+namespace
+{
+
+// Measured with `build/bin/povcompare tests/image/transparency/X.pov -W 160 -H 120`.
+const std::vector<BoundedScene> transparencyScenes = {
+    {"see_through", 40.2}, // 41.71 dB
+    {"layers", 38.6},      // 40.11 dB
+};
+
+class TransparencyImage : public testing::TestWithParam<BoundedScene>
+{
+};
+
+TEST_P(TransparencyImage, MatchesPovRay)
+{
+    expectWithinBound("transparency", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(ImageTest, TransparencyImage, testing::ValuesIn(transparencyScenes),
+                         sceneName);
+
+class TransparencyBoundCatches : public testing::TestWithParam<SceneMistake>
+{
+};
+
+TEST_P(TransparencyBoundCatches, WrongComposition)
+{
+    expectCaught("transparency", transparencyScenes, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ImageTest, TransparencyBoundCatches,
+    testing::Values(
+        // filter taken for transmit: white light through instead of the pigment's colour (26.34 dB)
+        SceneMistake{"see_through", "rgbf <1, 0.45, 0.3, 0.7>", "rgbt <1, 0.45, 0.3, 0.7>",
+                     "filterAsTransmit"},
+        // half the filter (34.39 dB)
+        SceneMistake{"see_through", "rgbf <1, 0.45, 0.3, 0.7>", "rgbf <1, 0.45, 0.3, 0.35>",
+                     "filterHalved"},
+        // the far sphere drawn opaque (37.07 dB)
+        SceneMistake{"see_through", "rgbt <0.3, 0.5, 1, 0.5>", "rgb <0.3, 0.5, 1>",
+                     "transmitIgnored"},
+        // the box's transmit left out, its filter kept (34.41 dB)
+        SceneMistake{"see_through", "rgbft <0.9, 0.9, 0.3, 0.4, 0.3>",
+                     "rgbft <0.9, 0.9, 0.3, 0.4, 0>", "rgbftTransmitIgnored"},
+        // the top layer left out (32.74 dB)
+        SceneMistake{"layers",
+                     "texture { pigment { rgbt <0.3, 0.3, 1, 0.85> } finish { phong 0.9 "
+                     "phong_size 80 } }",
+                     "", "topLayerLeftOut"},
+        // the top layer's own finish ignored (35.53 dB)
+        SceneMistake{"layers", "finish { phong 0.9 phong_size 80 }", "", "layerFinishIgnored"},
+        // the stack's base drawn opaque: the floor does not show through (27.99 dB)
+        SceneMistake{"layers", "rgbt <1, 1, 1, 0.6>", "rgb 1", "baseDrawnOpaque"},
+        // the layers in the wrong order, the first written on top (32.85 dB)
+        SceneMistake{"layers",
+                     "texture { pigment { rgbt <1, 1, 1, 0.6> } }\n"
+                     "  texture { pigment { gradient x color_map { [0 rgbt <1, 0.2, 0.1, 0.2>] "
+                     "[1 rgbt <1, 1, 0, 1>] } } } }",
+                     "texture { pigment { gradient x color_map { [0 rgbt <1, 0.2, 0.1, 0.2>] "
+                     "[1 rgbt <1, 1, 0, 1>] } } }\n"
+                     "  texture { pigment { rgbt <1, 1, 1, 0.6> } } }",
+                     "layersReversed"}),
+    mistakeName);
+
+} // namespace

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// Layered textures into the scene model (pov-model.md §1.11): each texture written after the
+// first lies on top of it, in a flat list from the lowest layer up; declared layered textures
+// keep their stack; transforms move every layer; the object's earlier transforms move none.
+#include "TestScene.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+using sdltest::TestScene;
+
+TEST(TextureLayerParse, LaterTexturesLieOnTopInOrder)
+{
+    const TestScene t("sphere { 0, 1 texture { pigment { rgb 1 } }\n"
+                      "  texture { pigment { rgbt <1, 0, 0, 0.5> } finish { phong 1 } }\n"
+                      "  texture { pigment { rgbf <0, 0, 1, 0.7> } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Texture& texture = t.object(0).texture;
+    EXPECT_EQ(texture.pigment.color.rgb, glm::dvec3(1.0));
+    ASSERT_EQ(texture.layers.size(), 2u);
+    EXPECT_EQ(texture.layers[0]->pigment.color.transmit, 0.5);
+    EXPECT_EQ(texture.layers[0]->finish.phong, 1.0);
+    EXPECT_EQ(texture.layers[1]->pigment.color.filter, 0.7);
+    EXPECT_TRUE(texture.layers[1]->layers.empty());
+    EXPECT_FALSE(texture.unrendered) << "layers are typed";
+}
+
+TEST(TextureLayerParse, DeclaredStacksKeepTheirLayersAndStackFlat)
+{
+    const TestScene t("#declare Two = texture { pigment { rgb 0.5 } }\n"
+                      "  texture { pigment { rgbt <1, 1, 0, 0.9> } }\n"
+                      "sphere { 0, 1 texture { Two } }\n"
+                      "sphere { 0, 1 texture { pigment { rgb 0 } } texture { Two } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_EQ(t.object(0).texture.layers.size(), 1u);
+    EXPECT_EQ(t.object(0).texture.layers[0]->pigment.color.transmit, 0.9);
+    // A stack laid on a texture adds its own layers, bottom first, in one list.
+    const scene::Texture& stacked = t.object(1).texture;
+    EXPECT_EQ(stacked.pigment.color.rgb, glm::dvec3(0.0));
+    ASSERT_EQ(stacked.layers.size(), 2u);
+    EXPECT_EQ(stacked.layers[0]->pigment.color.rgb, glm::dvec3(0.5));
+    EXPECT_EQ(stacked.layers[1]->pigment.color.transmit, 0.9);
+}
+
+TEST(TextureLayerParse, TransformsMoveEveryLayer)
+{
+    const TestScene t("#declare Two = texture { pigment { checker rgb 0 rgb 1 } }\n"
+                      "  texture { pigment { gradient x color_map { [0 rgbt 1] [1 rgbt 0] } } }\n"
+                      "sphere { 0, 1 texture { Two scale 2 } }\n"
+                      "sphere { 0, 1 scale 4 texture { pigment { rgb 1 } }\n"
+                      "  texture { pigment { bozo color_map { [0 rgbt 1] [1 rgbt 0] } } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Texture& scaled = t.object(0).texture;
+    ASSERT_TRUE(scaled.pigment.pattern);
+    ASSERT_EQ(scaled.layers.size(), 1u);
+    ASSERT_TRUE(scaled.layers[0]->pigment.pattern);
+    EXPECT_DOUBLE_EQ(scaled.pigment.pattern->transform.inverse[0][0], 0.5);
+    EXPECT_DOUBLE_EQ(scaled.layers[0]->pigment.pattern->transform.inverse[0][0], 0.5);
+    // The object's scale written before its textures moves neither layer.
+    const scene::Texture& later = t.object(1).texture;
+    ASSERT_EQ(later.layers.size(), 1u);
+    ASSERT_TRUE(later.layers[0]->pigment.pattern);
+    EXPECT_DOUBLE_EQ(later.layers[0]->pigment.pattern->transform.inverse[0][0], 4.0);
+    EXPECT_TRUE(later.patterned());
+}
