@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -25,6 +25,18 @@ uniform float povPhongSize;
 uniform float povSpecular;
 uniform float povSpecularExponent; // 1 / roughness
 uniform float povMetallic;
+#ifdef POV_CRAND
+uniform float povCrand;
+
+// A uniform random number in [0, 1) for this pixel and light: POV-Ray draws crand from its own
+// random stream, which no rasterizer can replay, so the grain has the same distribution (and
+// mean) but not the same pixels.
+float povRandom(int light)
+{
+    vec3 p = vec3(gl_FragCoord.xy, float(light) + 0.5);
+    return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453);
+}
+#endif
 
 #if POV_LIGHT_COUNT > 0
 uniform vec3 povLightPosition[POV_LIGHT_COUNT];
@@ -189,8 +201,12 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
     // pow(0, 0) is undefined in GLSL; POV-Ray's C pow gives 1, which the tiny base keeps.
     c = pow(max(c, 1e-30), povBrilliance);
 #endif
+    float intensity = c * k * att;
+#ifdef POV_CRAND
+    intensity -= povRandom(i) * povCrand;
+#endif
     if (k > 0.0)
-        result += (c * k * att) * povSurfacePigment * lightColor;
+        result += intensity * povSurfacePigment * lightColor;
 #endif
 
     if (!backside && povLightParams[i].y > 0.5)

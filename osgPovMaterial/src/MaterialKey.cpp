@@ -43,6 +43,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Metallic;
     }
+    if (p.crand != 0.0f && (bits & Diffuse))
+    {
+        bits |= Crand;
+    }
     if (p.doubleIlluminate)
     {
         bits |= DoubleIlluminate;
@@ -135,6 +139,10 @@ std::vector<std::string> MaterialKey::defines() const
     if (has(Transparent))
     {
         out.emplace_back("POV_TRANSPARENT");
+    }
+    if (has(Crand))
+    {
+        out.emplace_back("POV_CRAND");
     }
     // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
     static const char* const normals[] = {

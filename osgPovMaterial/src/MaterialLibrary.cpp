@@ -375,6 +375,10 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     slot->addUniform(new osg::Uniform("povSpecular", p.specular));
     slot->addUniform(new osg::Uniform("povSpecularExponent", p.specularExponent));
     slot->addUniform(new osg::Uniform("povMetallic", p.metallic));
+    if (key.has(MaterialKey::Crand))
+    {
+        slot->addUniform(new osg::Uniform("povCrand", p.crand));
+    }
     if (p.pattern.kind != PatternParams::Kind::None)
     {
         addPatternUniforms(*slot, p.pattern, "pov");

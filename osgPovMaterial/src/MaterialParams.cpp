@@ -13,9 +13,9 @@ auto tie(const MaterialParams& p)
 {
     return std::tie(p.pigment, p.filter, p.transmit, p.ambient, p.emission, p.diffuse,
                     p.backDiffuse, p.brilliance, p.phong, p.phongSize, p.specular,
-                    p.specularExponent, p.metallic, p.doubleIlluminate, p.pattern, p.normal,
-                    p.reflectionMin, p.reflectionMax, p.reflectionFalloff, p.reflectionPower,
-                    p.reflectionMetallic, p.mirror, p.layer, p.belowSeeThrough);
+                    p.specularExponent, p.metallic, p.crand, p.doubleIlluminate, p.pattern,
+                    p.normal, p.reflectionMin, p.reflectionMax, p.reflectionFalloff,
+                    p.reflectionPower, p.reflectionMetallic, p.mirror, p.layer, p.belowSeeThrough);
 }
 
 auto tie(const PatternParams& p)

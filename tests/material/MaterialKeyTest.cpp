@@ -155,3 +155,17 @@ TEST(MaterialKey, TransparentWhereAnythingShowsThroughOrALayerLiesOver)
     const std::vector<std::string> defines = key.forLightCount(0).defines();
     EXPECT_NE(std::find(defines.begin(), defines.end(), "POV_TRANSPARENT"), defines.end());
 }
+
+TEST(MaterialKey, CrandOnlyWithDiffuse)
+{
+    MaterialParams grainy;
+    grainy.crand = 0.2f;
+    const MaterialKey key = MaterialKey::fromParams(grainy);
+    EXPECT_TRUE(key.has(MaterialKey::Crand));
+    const std::vector<std::string> defines = key.defines();
+    EXPECT_NE(std::find(defines.begin(), defines.end(), "POV_CRAND"), defines.end());
+    grainy.diffuse = 0.0f;
+    EXPECT_FALSE(MaterialKey::fromParams(grainy).has(MaterialKey::Crand));
+    grainy.diffuse = 0.6f;
+    EXPECT_FALSE(MaterialKey::fromParams(grainy).forLightCount(0).has(MaterialKey::Crand));
+}

@@ -150,8 +150,18 @@ TEST(Camera, SkyParallelToDirectionSetsFlagAndKeepsRight)
     const scene::CameraRays rays = scene::resolveCamera(c, &skyParallel);
     EXPECT_TRUE(skyParallel);
     expectVecNear(rays.right, {1.5, 0, 0});
-    // The direction still turns to the target and keeps its length.
+    // The direction still turns to the target and keeps its length; up is made square to both.
     expectVecNear(rays.direction, {0, 2, 0});
+    expectVecNear(rays.up, {0, 0, -1});
+
+    // The handedness of the vectors as written still decides right's sign: an up written along
+    // the direction (so no handedness) flips it, as povray's image shows (mirrored left to right).
+    scene::Camera down = c;
+    down.lookAt = glm::dvec3(0, -10, 0);
+    down.up = {0, 0, 3};
+    const scene::CameraRays flipped = scene::resolveCamera(down);
+    expectVecNear(flipped.right, {-1.5, 0, 0});
+    expectVecNear(flipped.up, {0, 0, 3});
 
     // Anti-parallel counts too.
     c.lookAt = glm::dvec3(0, -3, 0);

@@ -831,6 +831,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.specular = static_cast<float>(t.finish.specular);
     m.specularExponent = static_cast<float>(t.finish.roughnessExponent);
     m.metallic = static_cast<float>(t.finish.metallic);
+    m.crand = static_cast<float>(t.finish.crand);
     if (t.finish.reflects())
     {
         const auto mirror = _mirrors.find(&object);

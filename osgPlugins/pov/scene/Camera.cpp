@@ -40,22 +40,23 @@ CameraRays resolveCamera(const Camera& camera, bool* skyParallel)
         const glm::dvec3 toTarget = *camera.lookAt - camera.location;
         const glm::dvec3 d =
             glm::length(toTarget) > 0.0 ? glm::normalize(toTarget) : glm::normalize(direction);
-        const glm::dvec3 skyCrossD = glm::cross(camera.sky, d);
-        if (glm::length(skyCrossD) > 1e-12)
+        glm::dvec3 r = glm::cross(camera.sky, d);
+        if (!(glm::length(r) > 1e-12))
         {
-            const glm::dvec3 r = glm::normalize(skyCrossD);
-            const glm::dvec3 u = glm::cross(d, r);
-            direction = d * lengthD;
-            up = u * lengthU;
-            right = r * lengthR * (handedness > 0.0 ? 1.0 : -1.0);
-        }
-        else
-        {
-            direction = d * lengthD;
+            // A sky along the view: POV-Ray keeps the written right vector's direction (and
+            // warns); up and the handedness rule follow as usual.
+            r = right;
             if (skyParallel)
             {
                 *skyParallel = true;
             }
+        }
+        direction = d * lengthD;
+        if (glm::length(r) > 0.0)
+        {
+            r = glm::normalize(r);
+            up = glm::cross(d, r) * lengthU;
+            right = r * lengthR * (handedness > 0.0 ? 1.0 : -1.0);
         }
     }
 

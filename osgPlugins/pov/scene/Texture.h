@@ -47,6 +47,8 @@ struct Finish
     /// 1/roughness: POV-Ray stores the exponent, default roughness 0.05.
     double roughnessExponent = 20.0;
     double metallic = 0.0;
+    /// `crand`: each light's diffuse intensity less a uniform random share of this (§1.4).
+    double crand = 0.0;
     /// `reflection` (pov-model.md §1.10): the reflectivity goes from `reflectionMin` facing the
     /// ray to `reflectionMax` at grazing angles as (1 − cos)^falloff; the reflected colour is
     /// raised to `reflectionPower` (1 / exponent), tinted by the pigment with `metallic`.
@@ -56,7 +58,7 @@ struct Finish
     double reflectionPower = 1.0;
     double reflectionMetallic = 0.0;
     bool reflectionFresnel = false;
-    /// Finish terms without a typed form yet (irid, crand, conserve_energy, ...).
+    /// Finish terms without a typed form yet (irid, conserve_energy, ...).
     GenericItemRef unrendered;
 
     bool reflects() const
@@ -70,9 +72,9 @@ struct Finish
                diffuse == o.diffuse && backDiffuse == o.backDiffuse && brilliance == o.brilliance &&
                phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
                roughnessExponent == o.roughnessExponent && metallic == o.metallic &&
-               reflectionMin == o.reflectionMin && reflectionMax == o.reflectionMax &&
-               reflectionFalloff == o.reflectionFalloff && reflectionPower == o.reflectionPower &&
-               reflectionMetallic == o.reflectionMetallic &&
+               crand == o.crand && reflectionMin == o.reflectionMin &&
+               reflectionMax == o.reflectionMax && reflectionFalloff == o.reflectionFalloff &&
+               reflectionPower == o.reflectionPower && reflectionMetallic == o.reflectionMetallic &&
                reflectionFresnel == o.reflectionFresnel;
     }
 };

@@ -250,6 +250,10 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         {
             finish.metallic = startsExpression(peek()) ? parseFloat() : 1.0;
         }
+        else if (accept(Keyword::Crand))
+        {
+            finish.crand = parseFloat();
+        }
         else if (t.is(Keyword::Reflection))
         {
             parseReflection(finish);
