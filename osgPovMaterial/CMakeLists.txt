@@ -6,6 +6,7 @@ embed_shaders(${generated} ${OSGPOV_SHADER_FILES})
 add_library(osgPovMaterial SHARED
     src/ActiveGlsl.cpp
     src/BackToFrontBin.cpp
+    src/CubeMirror.cpp
     src/MaterialKey.cpp
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp

@@ -51,11 +51,15 @@ void main()
     vec3 c = rgb * (1.0 - ft.x - ft.y) * povSkyEmission + povSkyBackground * transmitted;
 #ifdef POV_FOG_COUNT
 #ifdef POV_MIRROR
-    // A reflected ray starts on the mirror (PlanarMirror).
-    origin += direction * ((povMirrorPlane.w - dot(origin, povMirrorPlane.xyz)) /
-                           dot(direction, povMirrorPlane.xyz));
+    // A reflected ray starts on the mirror (PlanarMirror), or at a CubeMirror's centre.
+    if (dot(povMirrorPlane.xyz, povMirrorPlane.xyz) > 0.0)
+        origin += direction * ((povMirrorPlane.w - dot(origin, povMirrorPlane.xyz)) /
+                               dot(direction, povMirrorPlane.xyz));
 #endif
     c = povApplyFog(c, origin, direction, -1.0); // a ray that hits nothing
 #endif
     gl_FragColor = vec4(povEncodeOutput(c), 1.0);
+#ifdef POV_MIRROR
+    gl_FragColor.a = 6.0e4; // no distance: a CubeMirror's lookup needs no parallax here
+#endif
 }

@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -245,8 +245,34 @@ uniform vec4 povMirrorPlane;
 #endif
 
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+#ifdef POV_REFLECTION_CUBE
+// A curved mirror: the cube map of what its centre sees (colour, and distance in alpha).
+uniform samplerCube povReflectionCube;
+uniform vec3 povReflectionCubeCentre;
+
+// The colour the reflected ray P + t·R meets, from a cube seen from elsewhere: the distance
+// stored along a direction is taken as a sphere around the centre that the ray must meet,
+// and the direction to that meeting point is read again (Szirmay-Kalos et al., "Approximate
+// ray-tracing on the GPU with distance impostors", 2005). Six steps remove most of the
+// parallax of near objects (three: 32.0 dB, six: 33.7 dB on a test scene, README); far ones
+// (the sky: 65504) need none.
+vec3 povCubeReflected(vec3 P, vec3 R)
+{
+    vec3 p = P - povReflectionCubeCentre;
+    vec3 direction = R;
+    for (int k = 0; k < 6; ++k)
+    {
+        float d = textureCube(povReflectionCube, direction).a;
+        float b = dot(p, R);
+        float t = -b + sqrt(max(b * b - dot(p, p) + d * d, 0.0));
+        direction = p + t * R;
+    }
+    return textureCube(povReflectionCube, direction).rgb;
+}
+#else
 // A planar mirror: the mirror pass's image of the reflected rays, read at this pixel.
 uniform sampler2D povMirrorMap;
+#endif
 uniform vec3 povReflectionMin;
 uniform vec3 povReflectionMax;
 uniform vec4 povReflectionParams; // falloff, 1 / exponent, metallic
@@ -267,8 +293,13 @@ vec3 povReflected(vec3 D, vec3 N)
         reflectivity *= vec3(1.0) + povReflectionParams.z * (1.0 - f) *
                                         (povSurfacePigment - vec3(1.0));
     }
+#ifdef POV_REFLECTION_CUBE
+    vec3 reflected = povCubeReflected(povWorldPosition.xyz / povWorldPosition.w,
+                                      D - 2.0 * dot(D, N) * N);
+#else
     vec2 uv = povScreenPosition.xy / povScreenPosition.w * 0.5 + 0.5;
     vec3 reflected = texture2D(povMirrorMap, uv).rgb;
+#endif
     if (povReflectionParams.y != 1.0)
         reflected = pow(max(reflected, vec3(0.0)), vec3(povReflectionParams.y));
     return reflectivity * reflected;
@@ -292,7 +323,10 @@ vec3 povFogged(vec3 color)
     }
 #ifdef POV_MIRROR
     // A reflected ray starts on the mirror: the eye's way to it is fogged in the main pass.
-    eye += D * ((povMirrorPlane.w - dot(eye, povMirrorPlane.xyz)) / dot(D, povMirrorPlane.xyz));
+    // A cube mirror's passes have no plane: their rays start at the eye, the cube's centre.
+    if (dot(povMirrorPlane.xyz, povMirrorPlane.xyz) > 0.0)
+        eye += D * ((povMirrorPlane.w - dot(eye, povMirrorPlane.xyz)) /
+                    dot(D, povMirrorPlane.xyz));
 #endif
     return povApplyFog(color, eye, D, length(P - eye));
 }
@@ -379,5 +413,12 @@ void main()
     color = povFogged(color);
 #endif
     gl_FragColor = vec4(povEncodeOutput(color), 1.0);
+#endif
+#ifdef POV_MIRROR
+    // A reflection pass keeps each pixel's distance from its eye: a cube mirror's lookup
+    // walks its reflected ray with it (half floats hold up to 65504).
+    gl_FragColor.a =
+        min(length(povWorldPosition.xyz / povWorldPosition.w - osg_ViewMatrixInverse[3].xyz),
+            6.0e4);
 #endif
 }

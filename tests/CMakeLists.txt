@@ -46,7 +46,7 @@ osgpov_test(osgPov_builder_tests
     LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests
-    SOURCES material/MaterialKeyTest.cpp material/MaterialLibraryTest.cpp
+    SOURCES material/CubeMirrorTest.cpp material/MaterialKeyTest.cpp material/MaterialLibraryTest.cpp
     LIBS osgPovMaterial)
 
 osgpov_test(osgPov_compare_tests

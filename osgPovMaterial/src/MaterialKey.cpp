@@ -72,6 +72,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Reflection;
     }
+    else if (p.mirrorCube)
+    {
+        bits |= Reflection | ReflectionCube;
+    }
     if (p.seeThrough() || p.layer > 0)
     {
         bits |= Transparent;
@@ -91,9 +95,9 @@ bool MaterialKey::needsNoise() const
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0
-               ? *this
-               : MaterialKey(_bits & (patternMask | Turbulence | Reflection | Transparent));
+    return lightCount > 0 ? *this
+                          : MaterialKey(_bits & (patternMask | Turbulence | Reflection |
+                                                 ReflectionCube | Transparent));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -135,6 +139,10 @@ std::vector<std::string> MaterialKey::defines() const
     if (has(Reflection))
     {
         out.emplace_back("POV_REFLECTION");
+    }
+    if (has(ReflectionCube))
+    {
+        out.emplace_back("POV_REFLECTION_CUBE");
     }
     if (has(Transparent))
     {

@@ -394,8 +394,17 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         slot->addUniform(new osg::Uniform(
             "povReflectionParams",
             osg::Vec4(p.reflectionFalloff, p.reflectionPower, p.reflectionMetallic, 0.0f)));
-        slot->setTextureAttribute(mirrorUnit, p.mirror, osg::StateAttribute::ON);
-        slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
+        if (key.has(MaterialKey::ReflectionCube))
+        {
+            slot->setTextureAttribute(mirrorUnit, p.mirrorCube, osg::StateAttribute::ON);
+            slot->addUniform(new osg::Uniform("povReflectionCube", static_cast<int>(mirrorUnit)));
+            slot->addUniform(new osg::Uniform("povReflectionCubeCentre", p.mirrorCubeCentre));
+        }
+        else
+        {
+            slot->setTextureAttribute(mirrorUnit, p.mirror, osg::StateAttribute::ON);
+            slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
+        }
     }
     if (key.has(MaterialKey::Transparent))
     {

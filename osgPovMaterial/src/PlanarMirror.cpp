@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/PlanarMirror>
 
+#include "MirrorPass.h"
+
 #include <osgUtil/CullVisitor>
 
 namespace osgPovMaterial
@@ -8,8 +10,6 @@ namespace osgPovMaterial
 
 namespace
 {
-
-constexpr const char* mirrorPassName = "osgPovMaterial mirror pass";
 
 /// The reflection about n·p = d, as an OSG (row-vector) matrix.
 osg::Matrixd reflection(const osg::Vec4d& plane)
@@ -56,40 +56,13 @@ private:
     osg::ref_ptr<osg::Uniform> _inverse;
 };
 
-/// Skips its node while a mirror pass is culled: `only` that one's, or any.
-class HiddenInMirrorsCallback : public osg::NodeCallback
-{
-public:
-    explicit HiddenInMirrorsCallback(const osg::Camera* only = nullptr) : _only(only) {}
-
-    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
-    {
-        auto* cv = dynamic_cast<osgUtil::CullVisitor*>(nv);
-        const osg::Camera* camera = cv ? cv->getCurrentCamera() : nullptr;
-        if (camera && (_only ? camera == _only : camera->getName() == mirrorPassName))
-        {
-            return;
-        }
-        traverse(node, nv);
-    }
-
-private:
-    const osg::Camera* _only; // the mirror pass's camera outlives the scene's nodes' use of it
-};
-
 } // namespace
 
 PlanarMirror::PlanarMirror(const osg::Vec4d& plane, int width, int height)
 {
     _texture = new osg::Texture2D;
     _texture->setTextureSize(width, height);
-    _texture->setInternalFormat(GL_RGBA16F_ARB);
-    _texture->setSourceFormat(GL_RGBA);
-    _texture->setSourceType(GL_FLOAT);
-    _texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
-    _texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
-    _texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
-    _texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    setReflectionTarget(*_texture);
     _texture->setResizeNonPowerOfTwoHint(false);
 
     _camera = new osg::Camera;
@@ -125,7 +98,7 @@ void PlanarMirror::hideInMirrors(osg::Node& node)
 
 void PlanarMirror::hideInThisMirror(osg::Node& node)
 {
-    node.addCullCallback(new HiddenInMirrorsCallback(_camera.get()));
+    node.addCullCallback(new HiddenInMirrorsCallback({_camera.get()}));
 }
 
 } // namespace osgPovMaterial

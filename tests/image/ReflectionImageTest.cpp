@@ -17,7 +17,8 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
-    {"floor", 46.7}, // 48.26 dB
+    {"floor", 46.7},  // 48.26 dB
+    {"curved", 31.6}, // 33.11 dB
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
@@ -57,7 +58,16 @@ INSTANTIATE_TEST_SUITE_P(
         // metallic reflection ignored (34.57 dB)
         SceneMistake{"floor", " metallic 0.5", "", "metallicIgnored"},
         // a no_reflection object seen in the mirror (45.37 dB)
-        SceneMistake{"floor", " no_reflection }", " }", "noReflectionIgnored"}),
+        SceneMistake{"floor", " no_reflection }", " }", "noReflectionIgnored"},
+        // the sphere's reflection left out, as before CubeMirror (19.73 dB)
+        SceneMistake{"curved", "finish { reflection 0.6 phong 0.8 }", "finish { phong 0.8 }",
+                     "sphereReflectionIgnored"},
+        // the cylinder's variable reflection taken at its maximum (29.76 dB)
+        SceneMistake{"curved", "reflection { 0.1, 0.9 falloff 2 }", "reflection 0.9",
+                     "variableReflectionIgnored"},
+        // the bumped torus's reflection left out (23.68 dB)
+        SceneMistake{"curved", "finish { reflection 0.4 metallic }", "finish { metallic }",
+                     "bumpedReflectionIgnored"}),
     mistakeName);
 
 } // namespace

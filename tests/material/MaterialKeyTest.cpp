@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/MaterialKey>
 
+#include <osg/TextureCubeMap>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -168,4 +170,20 @@ TEST(MaterialKey, CrandOnlyWithDiffuse)
     EXPECT_FALSE(MaterialKey::fromParams(grainy).has(MaterialKey::Crand));
     grainy.diffuse = 0.6f;
     EXPECT_FALSE(MaterialKey::fromParams(grainy).forLightCount(0).has(MaterialKey::Crand));
+}
+
+TEST(MaterialKey, CubeMirrorReflectionHasItsOwnVariant)
+{
+    osg::ref_ptr<osg::TextureCubeMap> cube = new osg::TextureCubeMap;
+    MaterialParams curved;
+    curved.reflectionMin.set(0.5f, 0.5f, 0.5f);
+    curved.mirrorCube = cube.get();
+    const MaterialKey key = MaterialKey::fromParams(curved);
+    EXPECT_TRUE(key.has(MaterialKey::Reflection));
+    EXPECT_TRUE(key.has(MaterialKey::ReflectionCube));
+    const std::vector<std::string> defines = key.forLightCount(0).defines();
+    EXPECT_NE(std::find(defines.begin(), defines.end(), "POV_REFLECTION_CUBE"), defines.end());
+    MaterialParams flat = curved;
+    flat.mirrorCube = nullptr;
+    EXPECT_FALSE(MaterialKey::fromParams(flat).has(MaterialKey::ReflectionCube));
 }

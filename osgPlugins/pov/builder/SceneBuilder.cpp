@@ -153,13 +153,15 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     }
     result.objects = objects.get();
     _anyTransparent = false;
+    _maxTraceLevel = scene.globals.maxTraceLevel;
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);
+    std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes = createCubeMirrors(scene);
     std::vector<osg::ref_ptr<osg::Node>> objectNodes;
     for (const scene::Object& object : scene.objects)
     {
         if (osg::ref_ptr<osg::Node> node = createObject(object, nullptr))
         {
-            if (!mirrors.empty() && object.noReflection)
+            if ((!mirrors.empty() || !cubes.empty()) && object.noReflection)
             {
                 osgPovMaterial::PlanarMirror::hideInMirrors(*node); // POV-Ray's rule
             }
@@ -167,34 +169,49 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             {
                 own->second->hideInThisMirror(*node); // its reflected rays leave its surface
             }
+            if (const auto own = _cubeMirrors.find(&object); own != _cubeMirrors.end())
+            {
+                own->second->hideInThisMirror(*node);
+            }
             objectNodes.push_back(node);
             objects->addChild(node.get());
         }
     }
-    for (const osg::ref_ptr<osgPovMaterial::PlanarMirror>& mirror : mirrors)
+    // The reflected rays see the sky and every object, shadows included (the shadowed scene
+    // keeps its maps: they are rendered once per frame at most).
+    const auto showReflectedScene = [&](osg::Camera& pass)
     {
-        // The reflected rays see the sky and every object, shadows included (the shadowed
-        // scene keeps its maps: they are rendered once per frame at most).
-        osg::Camera* pass = mirror->camera();
-        pass->setClearColor(osg::Vec4(toOsg(bg), 1.0f));
+        pass.setClearColor(osg::Vec4(toOsg(bg), 1.0f));
         if (sky)
         {
-            pass->addChild(sky.get());
+            pass.addChild(sky.get());
         }
         if (objects != result.root)
         {
-            pass->addChild(objects.get());
+            pass.addChild(objects.get());
+            return;
         }
-        else
+        for (const osg::ref_ptr<osg::Node>& node : objectNodes)
         {
-            for (const osg::ref_ptr<osg::Node>& node : objectNodes)
-            {
-                pass->addChild(node.get());
-            }
+            pass.addChild(node.get());
         }
-        result.root->addChild(pass);
+    };
+    for (const osg::ref_ptr<osgPovMaterial::PlanarMirror>& mirror : mirrors)
+    {
+        showReflectedScene(*mirror->camera());
+        result.root->addChild(mirror->camera());
+    }
+    for (const osg::ref_ptr<osgPovMaterial::CubeMirror>& cube : cubes)
+    {
+        cube->setDynamic(_options.shadowsEveryFrame); // as the shadow maps
+        for (const osg::ref_ptr<osg::Camera>& face : cube->cameras())
+        {
+            showReflectedScene(*face); // the cube's own object hides itself
+        }
+        result.root->addChild(cube->passes());
     }
     _mirrors.clear();
+    _cubeMirrors.clear();
     if (_anyTransparent)
     {
         auto* shadowed = static_cast<osgShadow::ShadowedScene*>(objects.get());
@@ -718,6 +735,93 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
     return mirrors;
 }
 
+namespace
+{
+
+/// Whether the texture or a layer of it reflects.
+bool textureReflects(const scene::Texture& texture)
+{
+    return texture.finish.reflects() ||
+           std::any_of(texture.layers.begin(), texture.layers.end(),
+                       [](const scene::TextureRef& l) { return l->finish.reflects(); });
+}
+
+/// Whether the object, or a CSG child that wears its own texture or the object's, reflects.
+bool reflectsAnywhere(const scene::Object& object, const scene::Texture* inherited = nullptr)
+{
+    const scene::Texture* texture = object.textured || !inherited ? &object.texture : inherited;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        return std::any_of(csg->children->begin(), csg->children->end(),
+                           [&](const scene::Object& child)
+                           { return reflectsAnywhere(child, texture); });
+    }
+    return textureReflects(*texture);
+}
+
+void registerCube(const scene::Object& object, osgPovMaterial::CubeMirror* cube,
+                  std::map<const scene::Object*, osgPovMaterial::CubeMirror*>& cubes)
+{
+    cubes[&object] = cube;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        for (const scene::Object& child : *csg->children)
+        {
+            registerCube(child, cube, cubes);
+        }
+    }
+}
+
+} // namespace
+
+std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
+SceneBuilder::createCubeMirrors(const scene::Scene& scene)
+{
+    std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes;
+    _cubeMirrors.clear();
+    if (scene.globals.maxTraceLevel < 2)
+    {
+        return cubes;
+    }
+    // The face size: about half the image's height (a curved mirror shrinks what it shows).
+    int size = 64;
+    while (size < 512 && size < _options.imageHeight)
+    {
+        size *= 2;
+    }
+    for (const scene::Object& object : scene.objects)
+    {
+        if (std::holds_alternative<scene::Plane>(object.shape) || object.noImage ||
+            !reflectsAnywhere(object))
+        {
+            continue;
+        }
+        const scene::Bounds b = scene::worldBounds(object);
+        const glm::dvec3 half = 0.5 * (b.max - b.min);
+        if (!(glm::length(half) < scene::infiniteBound))
+        {
+            continue; // infinite: createMaterial warns
+        }
+        if (cubes.size() == maxCubeMirrors)
+        {
+            warnNotRendered("more than " + std::to_string(maxCubeMirrors) +
+                                " reflecting curved objects (the first reflect)",
+                            object.loc);
+            break;
+        }
+        // Nothing outside the object lies nearer its centre than its smallest half extent;
+        // the near plane's corners lie √3 times as far as its centre.
+        const double smallest = std::max(std::min({half.x, half.y, half.z}), 0.0);
+        const double nearDistance = std::max(0.5 * smallest, 1e-4 * glm::length(half));
+        const glm::dvec3 centre = 0.5 * (b.min + b.max);
+        osg::ref_ptr<osgPovMaterial::CubeMirror> cube = new osgPovMaterial::CubeMirror(
+            osg::Vec3d(centre.x, centre.y, centre.z), nearDistance, 1e7, size);
+        registerCube(object, cube.get(), _cubeMirrors);
+        cubes.push_back(cube);
+    }
+    return cubes;
+}
+
 std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Scene& scene)
 {
     std::vector<osgPovMaterial::FogParams> fogs;
@@ -832,12 +936,16 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.specularExponent = static_cast<float>(t.finish.roughnessExponent);
     m.metallic = static_cast<float>(t.finish.metallic);
     m.crand = static_cast<float>(t.finish.crand);
-    if (t.finish.reflects())
+    // With max_trace_level 1 POV-Ray traces no reflected ray either.
+    if (t.finish.reflects() && _maxTraceLevel >= 2)
     {
         const auto mirror = _mirrors.find(&object);
-        if (mirror == _mirrors.end())
+        const auto cube = _cubeMirrors.find(&object);
+        if (mirror == _mirrors.end() && cube == _cubeMirrors.end())
         {
-            warnNotRendered("reflection of a surface other than a plane", object.loc);
+            warnNotRendered("reflection of a surface without a mirror (infinite, or past the "
+                            "mirrors drawn)",
+                            object.loc);
         }
         else
         {
@@ -845,12 +953,20 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
             {
                 warnNotRendered("reflection fresnel (drawn without it)", object.loc);
             }
-            if (t.normal.pattern)
+            if (t.normal.pattern && mirror != _mirrors.end())
             {
                 warnNotRendered("reflection of a bumped plane (drawn as a flat mirror)",
                                 object.loc);
             }
-            m.mirror = mirror->second->texture();
+            if (mirror != _mirrors.end())
+            {
+                m.mirror = mirror->second->texture();
+            }
+            else
+            {
+                m.mirrorCube = cube->second->texture();
+                m.mirrorCubeCentre = osg::Vec3(cube->second->centre());
+            }
             m.reflectionMin = toOsg(t.finish.reflectionMin);
             m.reflectionMax = toOsg(t.finish.reflectionMax);
             m.reflectionFalloff = static_cast<float>(t.finish.reflectionFalloff);

@@ -6,6 +6,7 @@
 #include "scene/Diagnostics.h"
 #include "scene/Scene.h"
 
+#include <osgPovMaterial/CubeMirror>
 #include <osgPovMaterial/MaterialLibrary>
 #include <osgPovMaterial/PlanarMirror>
 #include <osgShadowExt/ShadowLight>
@@ -30,7 +31,8 @@ struct BuildOptions
     bool screenSizedTessellation = true;
     /// Shadows of every light that is not shadowless (osgShadowExt); false draws none.
     bool shadows = true;
-    /// Render the maps every frame, as for an animated scene (ShadowSettings::setStaticScene).
+    /// Render the shadow maps and cube mirrors every frame, as for an animated scene
+    /// (ShadowSettings::setStaticScene, CubeMirror::setDynamic).
     bool shadowsEveryFrame = false;
     /// The largest shadow map edge in texels (ShadowSettings::setMapSize).
     unsigned shadowMapSize = 2048;
@@ -114,6 +116,10 @@ protected:
     /// _mirrors for the planes' materials and nodes.
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
     createMirrors(const scene::Scene& scene);
+    /// A CubeMirror for each other reflecting object of finite size (up to maxCubeMirrors),
+    /// centred on it; in _cubeMirrors for its own and its CSG children's materials.
+    std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
+    createCubeMirrors(const scene::Scene& scene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// A pigment pattern in the node kit's terms.
@@ -164,6 +170,11 @@ private:
     static constexpr std::size_t maxMirrors = 2;
     /// During build(): each reflecting plane's mirror (owned by the mirrors build() keeps).
     std::map<const scene::Object*, osgPovMaterial::PlanarMirror*> _mirrors;
+    /// Each cube mirror renders the scene six times (once for a static scene).
+    static constexpr std::size_t maxCubeMirrors = 8;
+    int _maxTraceLevel = 5;
+    /// During build(): the cube mirror of each reflecting object and of its CSG children.
+    std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _cubeMirrors;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// What the passes of reflected rays share (PlanarMirror, CubeMirror): their cameras' name and
+// the cull callback that keeps nodes out of them.
+
+#include <osg/Camera>
+#include <osg/NodeCallback>
+#include <osg/Texture>
+#include <osgUtil/CullVisitor>
+
+#include <algorithm>
+#include <vector>
+
+namespace osgPovMaterial
+{
+
+/// A reflection pass's target: half floats (working values, unclipped), linear, clamped.
+inline void setReflectionTarget(osg::Texture& texture)
+{
+    texture.setInternalFormat(GL_RGBA16F_ARB);
+    texture.setSourceFormat(GL_RGBA);
+    texture.setSourceType(GL_FLOAT);
+    texture.setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
+    texture.setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
+    texture.setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    texture.setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    texture.setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);
+}
+
+/// Every reflection pass's camera has this name: `no_reflection` objects skip them all.
+constexpr const char* mirrorPassName = "osgPovMaterial mirror pass";
+
+/// Skips its node while a reflection pass is culled: one of `only`, or any when it is empty.
+class HiddenInMirrorsCallback : public osg::NodeCallback
+{
+public:
+    explicit HiddenInMirrorsCallback(std::vector<const osg::Camera*> only = {})
+        : _only(std::move(only))
+    {
+    }
+
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        auto* cv = dynamic_cast<osgUtil::CullVisitor*>(nv);
+        const osg::Camera* camera = cv ? cv->getCurrentCamera() : nullptr;
+        const bool hidden = camera && (_only.empty() ? camera->getName() == mirrorPassName
+                                                     : std::find(_only.begin(), _only.end(),
+                                                                 camera) != _only.end());
+        if (!hidden)
+        {
+            traverse(node, nv);
+        }
+    }
+
+private:
+    // The passes' cameras outlive the scene's nodes' use of them.
+    std::vector<const osg::Camera*> _only;
+};
+
+} // namespace osgPovMaterial
