@@ -61,6 +61,7 @@ add_subdirectory(osgPovMaterial)
 add_subdirectory(osgShadowExt)
 add_subdirectory(osgPlugins/pov)
 add_subdirectory(examples)
+include(cmake/Install.cmake)
 
 if(BUILD_TESTING)
     add_subdirectory(tests)

@@ -37,3 +37,7 @@ target_link_libraries(osgPov_bench PUBLIC osgPov_compare osgPov_scene)
 add_executable(povbench povbench/main.cpp)
 target_link_libraries(povbench PRIVATE osgPov_bench)
 add_dependencies(povbench povview)
+
+# A scene built in C++ with the node kit alone (no .pov file), rendered headless.
+add_executable(nodekit_example nodekit/main.cpp)
+target_link_libraries(nodekit_example PRIVATE osgPovMaterial osgPov_headless)

@@ -16,7 +16,7 @@ add_library(osgPovMaterial SHARED
     src/TransparencyDraw.cpp
     ${generated})
 target_include_directories(osgPovMaterial
-    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(osgPovMaterial PRIVATE OSGPOVMATERIAL_LIBRARY)
 target_link_libraries(osgPovMaterial PUBLIC osgPov_osg PRIVATE osgPov_noise)

@@ -9,6 +9,6 @@ add_library(osgShadowExt SHARED
     src/ShadowTiles.cpp
     ${generated})
 target_include_directories(osgShadowExt
-    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(osgShadowExt PUBLIC osgPov_osg)

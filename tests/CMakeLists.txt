@@ -49,6 +49,19 @@ osgpov_test(osgPov_material_tests
     SOURCES material/CubeMirrorTest.cpp material/MaterialKeyTest.cpp material/MaterialLibraryTest.cpp
     LIBS osgPovMaterial)
 
+# The node kit from C++ alone, rendered headless.
+osgpov_test(osgPov_nodekit_tests
+    SOURCES material/NodeKitRenderTest.cpp
+    LIBS osgPovMaterial osgPov_headless)
+add_test(NAME nodekit.exampleRendersHeadless
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/nodekit_example_test.sh
+            $<TARGET_FILE:nodekit_example> ${CMAKE_CURRENT_BINARY_DIR}/nodekit)
+# cmake --install, then an application that find_package(osgPovMaterial)s it builds and runs.
+add_test(NAME package.findPackageAfterInstall
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer ${CMAKE_CURRENT_BINARY_DIR}/package)
+set_tests_properties(package.findPackageAfterInstall PROPERTIES TIMEOUT 300)
+
 osgpov_test(osgPov_compare_tests
     SOURCES compare/FlipTest.cpp compare/ImageMetricsTest.cpp compare/PovviewOptionsTest.cpp
     LIBS osgPov_compare osgPov_povviewOptions)

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// The node kit used from C++ alone: a MaterialLibrary scene rendered headless gives, at a
+// pixel whose geometry is known, the colour of POV-Ray's formulas (pov-model.md §1): a
+// sphere seen nearly head-on with the light at the eye, whose pixel is traced here on the CPU:
+// P·(ambient + diffuse·N·L) + phong·(R·L)^phong_size, encoded as sRGB.
+#include "OffscreenRenderer.h"
+
+#include <osgPovMaterial/MaterialLibrary>
+
+#include <osg/ClearNode>
+#include <osg/Geode>
+#include <osg/ShapeDrawable>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+
+double srgb(double linear)
+{
+    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
+/// The image's pixel (x, y from the top), channel c, in 8-bit levels.
+int level(const osg::Image& image, int x, int y, int c)
+{
+    return image.data(x, image.t() - 1 - y)[c];
+}
+
+osg::ref_ptr<osg::Image> render(const osgPovMaterial::MaterialParams& material)
+{
+    osg::ref_ptr<osgPovMaterial::MaterialLibrary> lib = new osgPovMaterial::MaterialLibrary;
+    osgPovMaterial::SceneShading shading;
+    osgPovMaterial::LightParams light;
+    light.position.set(0.0f, -5.0f, 0.0f); // at the eye
+    shading.lights.push_back(light);
+    osg::ref_ptr<osg::ClearNode> root = new osg::ClearNode;
+    root->setClearColor(osg::Vec4(0.2f, 0.4f, 0.6f, 1.0f));
+    root->setStateSet(lib->createSceneStateSet(shading).get());
+    osg::ref_ptr<osg::ShapeDrawable> sphere =
+        new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f));
+    sphere->setUseDisplayList(false);
+    sphere->setUseVertexBufferObjects(true);
+    lib->applyMaterial(*sphere, material);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(sphere.get());
+    root->addChild(geode.get());
+
+    osgPov::headless::RenderRequest request;
+    request.scene = root;
+    request.view =
+        osg::Matrixd::lookAt(osg::Vec3d(0.0, -5.0, 0.0), osg::Vec3d(), osg::Vec3d(0.0, 0.0, 1.0));
+    request.projection = osg::Matrixd::perspective(30.0, 1.0, 0.5, 50.0);
+    request.width = 64;
+    request.height = 64;
+    request.frames = 1;
+    const osgPov::headless::RenderOutput out = osgPov::headless::renderOffscreen(request);
+    EXPECT_TRUE(out.image) << out.error;
+    return out.image;
+}
+
+} // namespace
+
+TEST(NodeKitRender, SpherePixelHasPovRaysColour)
+{
+    osgPovMaterial::MaterialParams m;
+    m.pigment.set(0.5f, 0.25f, 0.125f);
+    m.phong = 0.2f;
+    const osg::ref_ptr<osg::Image> image = render(m);
+    ASSERT_TRUE(image);
+    // The ray through the centre of pixel (32, 32) from the top, traced here: eye (0, −5, 0),
+    // 30° vertical field, square image; it meets the unit sphere a little off head-on.
+    const double t = std::tan(osg::DegreesToRadians(15.0));
+    osg::Vec3d D(t * (32.5 / 32.0 - 1.0), 1.0, t * (1.0 - 32.5 / 32.0));
+    D.normalize();
+    const osg::Vec3d eye(0.0, -5.0, 0.0);
+    const double b = eye * D;
+    const double along = -b - std::sqrt(b * b - (eye * eye - 1.0));
+    const osg::Vec3d N = eye + D * along; // on the unit sphere: its own normal
+    osg::Vec3d L = eye - N;
+    L.normalize();
+    const osg::Vec3d R = D - N * (2.0 * (D * N));
+    const double diffuse = N * L;
+    const double phong = m.phong * std::pow(R * L, m.phongSize);
+    for (int c = 0; c < 3; ++c)
+    {
+        const double linear = m.pigment[c] * (m.ambient[c] + m.diffuse * diffuse) + phong;
+        EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 1.0) << "channel " << c;
+    }
+    // The clear colour where no surface is, as it was set (it is the root's, not encoded).
+    EXPECT_NEAR(level(*image, 0, 0, 0), 0.2 * 255.0, 1.0);
+    EXPECT_NEAR(level(*image, 0, 0, 2), 0.6 * 255.0, 1.0);
+}
+
+TEST(NodeKitRender, TransparentSurfaceShowsTheClearColourThrough)
+{
+    // Its far and near sides each let half through: C_far·½ + C_near + ¼·background.
+    osgPovMaterial::MaterialParams glass;
+    glass.pigment.set(1.0f, 1.0f, 1.0f);
+    glass.transmit = 0.5f;
+    glass.diffuse = 0.0f;
+    glass.ambient.set(0.2f, 0.2f, 0.2f);
+    const osg::ref_ptr<osg::Image> image = render(glass);
+    ASSERT_TRUE(image);
+    // Each side: ambient 0.2 × opacity 0.5 = 0.1; the background is decoded from its levels.
+    const double background[3] = {0.2, 0.4, 0.6};
+    for (int c = 0; c < 3; ++c)
+    {
+        const double bg = std::pow((background[c] + 0.055) / 1.055, 2.4);
+        const double linear = 0.1 + 0.5 * (0.1 + 0.5 * bg);
+        EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 2.0) << "channel " << c;
+    }
+}
