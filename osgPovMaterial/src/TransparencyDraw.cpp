@@ -29,7 +29,9 @@ WindowRect screenRect(const osg::State& state, const osg::Drawable& drawable)
     const osg::Viewport* vp = state.getCurrentViewport();
     const WindowRect all{int(vp->x()), int(vp->y()), int(vp->width()), int(vp->height())};
     const osg::BoundingBox& box = drawable.getBoundingBox();
-    if (!box.valid())
+    // Geometry that reaches infinity (a plane's vertices at w = 0) has no finite bound: its
+    // box holds directions, not places.
+    if (!box.valid() || !drawable.getCullingActive())
     {
         return all;
     }

@@ -30,6 +30,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"csg", 40.0},        // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
     {"sky", 48.8},        // 50.34 dB: a gradient sky_sphere, turned, with emission
     {"sky_solid", 67.9},  // 69.39 dB: a transmitting sky over the background
+    {"sky_legacy", 68.0}, // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
     {"noise", 35.4},      // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1}, // 36.63 dB
 };
@@ -123,7 +124,10 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"turbulence", "bozo noise_generator 1", "bozo", "patternGeneratorIgnored"},
         // the background not seen through a transmitting sky (15.15 dB)
         SceneMistake{"sky_solid", "background { rgb <0.6, 0.1, 0.1> }", "",
-                     "skyOverBackgroundIgnored"}),
+                     "skyOverBackgroundIgnored"},
+        // the legacy sky's filter taken for transmit (29.72 dB)
+        SceneMistake{"sky_legacy", "rgbft <0.2, 0.4, 0.6, 0.3, 0.2>",
+                     "rgbft <0.2, 0.4, 0.6, 0, 0.5>", "legacySkyFilterAsTransmit"}),
     mistakeName);
 
 } // namespace

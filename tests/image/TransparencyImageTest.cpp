@@ -18,8 +18,9 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/transparency/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> transparencyScenes = {
-    {"see_through", 40.2}, // 41.71 dB
-    {"layers", 38.6},      // 40.11 dB
+    {"see_through", 40.2},   // 41.71 dB
+    {"layers", 38.6},        // 40.11 dB
+    {"layered_plane", 48.7}, // 50.19 dB
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -75,7 +76,10 @@ INSTANTIATE_TEST_SUITE_P(
                      "texture { pigment { gradient x color_map { [0 rgbt <1, 0.2, 0.1, 0.2>] "
                      "[1 rgbt <1, 1, 0, 1>] } } }\n"
                      "  texture { pigment { rgbt <1, 1, 1, 0.6> } } }",
-                     "layersReversed"}),
+                     "layersReversed"},
+        // the second raster layer left out (15.76 dB)
+        SceneMistake{"layered_plane", "  texture { Raster(0.5, 0.08) rotate y * 90 } }", "  }",
+                     "planeLayerLeftOut"}),
     mistakeName);
 
 } // namespace

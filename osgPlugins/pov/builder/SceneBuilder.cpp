@@ -873,14 +873,16 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,
     {
         return nullptr; // POV-Ray's sky without a pigment shows the background
     }
+    // With one pigment POV-Ray's pre-3.7 compositing gives 3.7's result (filter, transmit and
+    // emission measured: tests/image/patterns/sky_legacy.pov); with several they differ.
     if (sky.pigments.size() > 1)
     {
         warnNotRendered("sky_sphere with more than one pigment (the last, on top, is drawn)",
                         sky.loc);
-    }
-    if (version < 370)
-    {
-        warnNotRendered("sky_sphere's pre-3.7 compositing (3.7's is used)", sky.loc);
+        if (version < 370)
+        {
+            warnNotRendered("sky_sphere's pre-3.7 compositing of several pigments", sky.loc);
+        }
     }
     const scene::Pigment& top = sky.pigments.back();
     warnUntypedPattern("pigment", top.pattern != nullptr, top.unrendered);
