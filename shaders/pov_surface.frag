@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -244,8 +244,7 @@ vec3 povPerturbedNormal();
 uniform vec4 povMirrorPlane;
 #endif
 
-#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
-#ifdef POV_REFLECTION_CUBE
+#if (defined(POV_REFLECTION_CUBE) || defined(POV_REFRACTION)) && !defined(POV_MIRROR)
 // A curved mirror: the cube map of what its centre sees (colour, and distance in alpha).
 uniform samplerCube povReflectionCube;
 uniform vec3 povReflectionCubeCentre;
@@ -269,7 +268,54 @@ vec3 povCubeReflected(vec3 P, vec3 R)
     }
     return textureCube(povReflectionCube, direction).rgb;
 }
-#else
+#endif
+
+#if defined(POV_REFRACTION) && !defined(POV_MIRROR)
+// The object's own surface seen from the cube's centre (CubeMirror::setInside): outward normal
+// and distance, where a refracted ray leaves it.
+uniform samplerCube povInsideCube;
+uniform float povIor;
+uniform vec3 povFadeColor;
+uniform vec2 povFade; // fade_distance, fade_power (0: none)
+
+// The transmitted ray through a refracting object (pov-model.md §1.11): bent into it at P
+// (Heckbert's formula, GLSL's refract), out at Q, where the object's own distance cube says it
+// leaves (`inward`: the far side's normal, facing the ray), bent again (or reflected inside at
+// total internal reflection), then read from the surroundings' cube: returns what it meets
+// there; `fade` is the interior's over the way inside.
+vec3 povRefracted(vec3 P, vec3 D, vec3 N, out vec3 T, out vec3 Q, out vec3 inward,
+                  out vec3 fade)
+{
+    T = refract(D, N, 1.0 / povIor);
+    vec3 p = P - povReflectionCubeCentre;
+    vec3 direction = T;
+    for (int k = 0; k < 6; ++k)
+    {
+        float d = textureCube(povInsideCube, direction).a;
+        float b = dot(p, T);
+        float t = -b + sqrt(max(b * b - dot(p, p) + d * d, 0.0));
+        direction = p + t * T;
+    }
+    vec4 exit = textureCube(povInsideCube, direction);
+    Q = povReflectionCubeCentre + direction;
+    inward = -normalize(exit.xyz);
+    vec3 leaving = refract(T, inward, povIor);
+    if (dot(leaving, leaving) == 0.0)
+        leaving = reflect(T, inward);
+    fade = vec3(1.0);
+    if (povFade.x > 0.0 && povFade.y > 0.0)
+    {
+        float d = length(Q - P) / povFade.x;
+        fade = povFade.y >= 1000.0 ? exp(-(vec3(1.0) - povFadeColor) * d)
+                                   : povFadeColor + (vec3(1.0) - povFadeColor) /
+                                                        (1.0 + pow(d, povFade.y));
+    }
+    return povCubeReflected(Q, leaving);
+}
+#endif
+
+#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+#ifndef POV_REFLECTION_CUBE
 // A planar mirror: the mirror pass's image of the reflected rays, read at this pixel.
 uniform sampler2D povMirrorMap;
 #endif
@@ -349,6 +395,14 @@ uniform float povFacing;
 
 void main()
 {
+#ifdef POV_CUBE_INSIDE
+    // A refracting object's own surface seen from inside (CubeMirror::setInside): where rays
+    // leave it, and its outward normal there.
+    gl_FragColor = vec4(normalize(povWorldNormal),
+                        length(povWorldPosition.xyz / povWorldPosition.w -
+                               osg_ViewMatrixInverse[3].xyz));
+    return;
+#endif
 #ifdef POV_MIRROR
     // The mirror pass shows only what lies in front of the mirror.
     vec3 mirrored = povWorldPosition.xyz / povWorldPosition.w;
@@ -367,6 +421,11 @@ void main()
     // A see-through surface is drawn twice, its far sides first (TransparencyDraw).
     if (povFacing * dot(povWorldNormal, povRayDirection()) > 0.0)
         discard;
+#if defined(POV_REFRACTION) && !defined(POV_MIRROR)
+    // A refracting one only where the ray enters: its far side is on the refracted way.
+    if (dot(povWorldNormal, povRayDirection()) > 0.0)
+        discard;
+#endif
 #endif
 #ifdef POV_FLAT_COLOR
     gl_FragColor = vec4(povFlatColor, 1.0);
@@ -379,7 +438,7 @@ void main()
 #endif
     float att = povOpacity(povSurfacePigment, ft);
     vec3 color = povAmbientColor(povSurfacePigment, att);
-#if POV_LIGHT_COUNT > 0 || (defined(POV_REFLECTION) && !defined(POV_MIRROR))
+#if POV_LIGHT_COUNT > 0 || ((defined(POV_REFLECTION) || defined(POV_REFRACTION)) && !defined(POV_MIRROR))
     vec3 D = povRayDirection();
     vec3 P = povWorldPosition.xyz / povWorldPosition.w;
     vec3 N = normalize(povWorldNormal);
@@ -404,7 +463,21 @@ void main()
     // colour, fog(x) = T·x + A, and the colour behind was fogged from the eye already:
     // fog(C + f·fogFromHere(B)) = fog(C) + f·(behind − A), with A = fog(0).
     vec3 through = povSurfacePigment * ft.x + vec3(ft.y);
+#if defined(POV_REFRACTION) && !defined(POV_MIRROR)
+    // The far side is shaded where the ray leaves (lit through the object's own shadow) and
+    // filters what lies beyond; the cube's colours are fogged from its centre.
+    vec3 T, Q, inward, fade;
+    vec3 beyond = povRefracted(P, D, N, T, Q, inward, fade);
+    vec3 farSide = povAmbientColor(povSurfacePigment, att);
+#if POV_LIGHT_COUNT > 0
+    for (int i = 0; i < POV_LIGHT_COUNT; ++i)
+        farSide += povShadeLight(i, Q, inward, T, att);
+#endif
+    color += through * fade * (farSide + through * beyond);
 #ifdef POV_FOG_COUNT
+    color = povFogged(color);
+#endif
+#elif defined(POV_FOG_COUNT)
     color = povFogged(color) + through * (povBehind() - povFogged(vec3(0.0)));
 #else
     color += through * povBehind();

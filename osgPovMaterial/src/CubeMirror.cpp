@@ -97,6 +97,15 @@ void CubeMirror::setDynamic(bool dynamic)
     _passes->setCullCallback(dynamic ? nullptr : _once.get());
 }
 
+void CubeMirror::setInside()
+{
+    _passes->getOrCreateStateSet()->setDefine("POV_CUBE_INSIDE");
+    for (const osg::ref_ptr<osg::Camera>& camera : _cameras)
+    {
+        camera->setClearColor(osg::Vec4(0.0f, 0.0f, 0.0f, 0.0f)); // no surface: distance 0
+    }
+}
+
 void CubeMirror::hideInThisMirror(osg::Node& node)
 {
     std::vector<const osg::Camera*> cameras;

@@ -72,13 +72,17 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Reflection;
     }
-    else if (p.mirrorCube)
+    else if (p.mirrorCube && (p.reflectionMin != osg::Vec3() || p.reflectionMax != osg::Vec3()))
     {
         bits |= Reflection | ReflectionCube;
     }
     if (p.seeThrough() || p.layer > 0)
     {
         bits |= Transparent;
+        if (p.ior != 1.0f && p.insideCube && p.mirrorCube && p.layer == 0)
+        {
+            bits |= Refraction;
+        }
     }
     return MaterialKey(bits);
 }
@@ -97,7 +101,7 @@ MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
     return lightCount > 0 ? *this
                           : MaterialKey(_bits & (patternMask | Turbulence | Reflection |
-                                                 ReflectionCube | Transparent));
+                                                 ReflectionCube | Transparent | Refraction));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -143,6 +147,10 @@ std::vector<std::string> MaterialKey::defines() const
     if (has(ReflectionCube))
     {
         out.emplace_back("POV_REFLECTION_CUBE");
+    }
+    if (has(Refraction))
+    {
+        out.emplace_back("POV_REFRACTION");
     }
     if (has(Transparent))
     {

@@ -406,6 +406,20 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
             slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
         }
     }
+    if (key.has(MaterialKey::Refraction))
+    {
+        if (!key.has(MaterialKey::ReflectionCube))
+        {
+            slot->setTextureAttribute(mirrorUnit, p.mirrorCube, osg::StateAttribute::ON);
+            slot->addUniform(new osg::Uniform("povReflectionCube", static_cast<int>(mirrorUnit)));
+            slot->addUniform(new osg::Uniform("povReflectionCubeCentre", p.mirrorCubeCentre));
+        }
+        slot->setTextureAttribute(insideUnit, p.insideCube, osg::StateAttribute::ON);
+        slot->addUniform(new osg::Uniform("povInsideCube", static_cast<int>(insideUnit)));
+        slot->addUniform(new osg::Uniform("povIor", p.ior));
+        slot->addUniform(new osg::Uniform("povFadeColor", p.fadeColor));
+        slot->addUniform(new osg::Uniform("povFade", osg::Vec2(p.fadeDistance, p.fadePower)));
+    }
     if (key.has(MaterialKey::Transparent))
     {
         slot->addUniform(new osg::Uniform("povBehindMap", static_cast<int>(behindUnit)));

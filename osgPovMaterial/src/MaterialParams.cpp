@@ -16,7 +16,8 @@ auto tie(const MaterialParams& p)
                     p.specularExponent, p.metallic, p.crand, p.doubleIlluminate, p.pattern,
                     p.normal, p.reflectionMin, p.reflectionMax, p.reflectionFalloff,
                     p.reflectionPower, p.reflectionMetallic, p.mirror, p.mirrorCube,
-                    p.mirrorCubeCentre, p.layer, p.belowSeeThrough);
+                    p.mirrorCubeCentre, p.ior, p.insideCube, p.fadeColor, p.fadeDistance,
+                    p.fadePower, p.layer, p.belowSeeThrough);
 }
 
 auto tie(const PatternParams& p)

@@ -21,6 +21,7 @@ const std::vector<BoundedScene> transparencyScenes = {
     {"see_through", 40.2},   // 41.71 dB
     {"layers", 38.6},        // 40.11 dB
     {"layered_plane", 48.7}, // 50.19 dB
+    {"refraction", 32.5},    // 34.07 dB
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -79,7 +80,13 @@ INSTANTIATE_TEST_SUITE_P(
                      "layersReversed"},
         // the second raster layer left out (15.76 dB)
         SceneMistake{"layered_plane", "  texture { Raster(0.5, 0.08) rotate y * 90 } }", "  }",
-                     "planeLayerLeftOut"}),
+                     "planeLayerLeftOut"},
+        // the glass drawn straight through, without refraction
+        SceneMistake{"refraction", "interior { ior 1.5 }", "", "iorIgnored"},
+        // a lower ior
+        SceneMistake{"refraction", "interior { ior 1.5 }", "interior { ior 1.2 }", "iorOff"},
+        // the interior's fade left out
+        SceneMistake{"refraction", "fade_distance 0.5 fade_power 2", "", "fadeIgnored"}),
     mistakeName);
 
 } // namespace

@@ -187,3 +187,28 @@ TEST(MaterialKey, CubeMirrorReflectionHasItsOwnVariant)
     flat.mirrorCube = nullptr;
     EXPECT_FALSE(MaterialKey::fromParams(flat).has(MaterialKey::ReflectionCube));
 }
+
+TEST(MaterialKey, RefractionNeedsAnIorBothCubesAndSeeThrough)
+{
+    osg::ref_ptr<osg::TextureCubeMap> surroundings = new osg::TextureCubeMap;
+    osg::ref_ptr<osg::TextureCubeMap> inside = new osg::TextureCubeMap;
+    MaterialParams glass;
+    glass.filter = 0.9f;
+    glass.ior = 1.5f;
+    glass.mirrorCube = surroundings.get();
+    glass.insideCube = inside.get();
+    const MaterialKey key = MaterialKey::fromParams(glass);
+    EXPECT_TRUE(key.has(MaterialKey::Refraction));
+    EXPECT_TRUE(key.has(MaterialKey::Transparent));
+    EXPECT_FALSE(key.has(MaterialKey::Reflection)) << "no reflection asked";
+    EXPECT_TRUE(key.forLightCount(0).has(MaterialKey::Refraction));
+    MaterialParams opaque = glass;
+    opaque.filter = 0.0f;
+    EXPECT_FALSE(MaterialKey::fromParams(opaque).has(MaterialKey::Refraction));
+    MaterialParams air = glass;
+    air.ior = 1.0f;
+    EXPECT_FALSE(MaterialKey::fromParams(air).has(MaterialKey::Refraction));
+    MaterialParams noCube = glass;
+    noCube.insideCube = nullptr;
+    EXPECT_FALSE(MaterialKey::fromParams(noCube).has(MaterialKey::Refraction));
+}

@@ -67,6 +67,10 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
     // The defines the library and the builder set are among those the shaders test.
     for (const char* define : {"POV_LIGHT_COUNT",
                                "POV_TRANSPARENT",
+                               "POV_REFRACTION",
+                               "POV_CUBE_INSIDE",
+                               "POV_REFLECTION_CUBE",
+                               "POV_CRAND",
                                "POV_NOISE",
                                "POV_TURBULENCE",
                                "POV_NORMAL",

@@ -157,6 +157,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes = createCubeMirrors(scene);
     std::vector<osg::ref_ptr<osg::Node>> objectNodes;
+    std::map<const scene::Object*, osg::ref_ptr<osg::Node>> topNodes;
     for (const scene::Object& object : scene.objects)
     {
         if (osg::ref_ptr<osg::Node> node = createObject(object, nullptr))
@@ -174,6 +175,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
                 own->second->hideInThisMirror(*node);
             }
             objectNodes.push_back(node);
+            topNodes[&object] = node;
             objects->addChild(node.get());
         }
     }
@@ -204,14 +206,26 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     for (const osg::ref_ptr<osgPovMaterial::CubeMirror>& cube : cubes)
     {
         cube->setDynamic(_options.shadowsEveryFrame); // as the shadow maps
+        const auto owner = std::find_if(_insideCubeOwners.begin(), _insideCubeOwners.end(),
+                                        [&](const auto& o) { return o.second == cube; });
         for (const osg::ref_ptr<osg::Camera>& face : cube->cameras())
         {
-            showReflectedScene(*face); // the cube's own object hides itself
+            if (owner == _insideCubeOwners.end())
+            {
+                showReflectedScene(*face); // the cube's own object hides itself
+            }
+            else if (const auto node = topNodes.find(owner->first); node != topNodes.end())
+            {
+                face->addChild(node->second.get()); // a refracting object's own surface
+            }
         }
         result.root->addChild(cube->passes());
     }
     _mirrors.clear();
     _cubeMirrors.clear();
+    _insideCubes.clear();
+    _interiors.clear();
+    _insideCubeOwners.clear();
     if (_anyTransparent)
     {
         auto* shadowed = static_cast<osgShadow::ShadowedScene*>(objects.get());
@@ -263,6 +277,38 @@ CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::
     return cameraMatrices(rays, nearDistance, farDistance);
 }
 
+void SceneBuilder::warnInterior(const scene::Object& object)
+{
+    const std::optional<scene::Interior> interior = scene::interiorOf(object);
+    if (!interior)
+    {
+        return;
+    }
+    if (interior->media)
+    {
+        warnNotRendered("interior media", object.loc);
+    }
+    if (interior->dispersion)
+    {
+        warnNotRendered("interior dispersion", object.loc);
+    }
+    if (interior->caustics)
+    {
+        warnNotRendered("interior caustics", object.loc);
+    }
+    const bool refracted = _interiors.count(&object) != 0;
+    if (interior->refracts() && !refracted && _maxTraceLevel >= 2)
+    {
+        warnNotRendered("refraction here (drawn straight through: infinite, or past the "
+                        "mirrors drawn)",
+                        object.loc);
+    }
+    if (interior->fadeDistance > 0.0 && interior->fadePower > 0.0 && !refracted)
+    {
+        warnNotRendered("interior fade without refraction", object.loc);
+    }
+}
+
 void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifiersOnly)
 {
     if (!untyped)
@@ -271,6 +317,10 @@ void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifi
     }
     for (const scene::GenericEntry& entry : untyped->entries)
     {
+        if (entry.keyword == "interior")
+        {
+            continue; // read as scene::Interior (warnInterior says what is not drawn)
+        }
         // The modifiers of an unrendered shape: only those it would share with typed shapes.
         const bool modifier = entry.keyword == "interior" || entry.keyword == "normal" ||
                               entry.keyword == "photons" || entry.keyword == "material";
@@ -303,6 +353,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
         return nullptr; // neither seen nor casting
     }
     warnUntyped(object.unrendered);
+    warnInterior(object);
     // Inside CSG, a child without a texture of its own wears its parent's, whose pattern is
     // relative to the parent: rebased into the child's space, where its geometry is.
     scene::Texture rebased;
@@ -759,15 +810,17 @@ bool reflectsAnywhere(const scene::Object& object, const scene::Texture* inherit
     return textureReflects(*texture);
 }
 
-void registerCube(const scene::Object& object, osgPovMaterial::CubeMirror* cube,
-                  std::map<const scene::Object*, osgPovMaterial::CubeMirror*>& cubes)
+/// Gives `object` and its CSG children `value` in `map`.
+template <typename T>
+void registerTree(const scene::Object& object, const T& value,
+                  std::map<const scene::Object*, T>& map)
 {
-    cubes[&object] = cube;
+    map[&object] = value;
     if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
     {
         for (const scene::Object& child : *csg->children)
         {
-            registerCube(child, cube, cubes);
+            registerTree(child, value, map);
         }
     }
 }
@@ -779,6 +832,9 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
 {
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes;
     _cubeMirrors.clear();
+    _insideCubes.clear();
+    _interiors.clear();
+    _insideCubeOwners.clear();
     if (scene.globals.maxTraceLevel < 2)
     {
         return cubes;
@@ -791,8 +847,10 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
     }
     for (const scene::Object& object : scene.objects)
     {
+        const std::optional<scene::Interior> interior = scene::interiorOf(object);
+        const bool refracts = interior && interior->refracts();
         if (std::holds_alternative<scene::Plane>(object.shape) || object.noImage ||
-            !reflectsAnywhere(object))
+            !(reflectsAnywhere(object) || refracts))
         {
             continue;
         }
@@ -816,8 +874,20 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
         const glm::dvec3 centre = 0.5 * (b.min + b.max);
         osg::ref_ptr<osgPovMaterial::CubeMirror> cube = new osgPovMaterial::CubeMirror(
             osg::Vec3d(centre.x, centre.y, centre.z), nearDistance, 1e7, size);
-        registerCube(object, cube.get(), _cubeMirrors);
+        registerTree(object, cube.get(), _cubeMirrors);
         cubes.push_back(cube);
+        if (refracts)
+        {
+            // Its own surface from the same centre, however close to it.
+            osg::ref_ptr<osgPovMaterial::CubeMirror> inside = new osgPovMaterial::CubeMirror(
+                osg::Vec3d(centre.x, centre.y, centre.z), 1e-4 * glm::length(half),
+                4.0 * glm::length(half), size);
+            inside->setInside();
+            registerTree(object, inside.get(), _insideCubes);
+            registerTree(object, *interior, _interiors);
+            _insideCubeOwners.emplace_back(&object, inside);
+            cubes.push_back(inside);
+        }
     }
     return cubes;
 }
@@ -975,6 +1045,21 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
             m.reflectionPower = static_cast<float>(t.finish.reflectionPower);
             m.reflectionMetallic = static_cast<float>(t.finish.reflectionMetallic);
         }
+    }
+    // A transmitted ray bends through a refracting interior (level 2 and 3: in and out).
+    const auto interior = _interiors.find(&object);
+    const auto inside = _insideCubes.find(&object);
+    const auto surroundings = _cubeMirrors.find(&object);
+    if (interior != _interiors.end() && inside != _insideCubes.end() &&
+        surroundings != _cubeMirrors.end())
+    {
+        m.ior = static_cast<float>(interior->second.ior);
+        m.insideCube = inside->second->texture();
+        m.mirrorCube = surroundings->second->texture();
+        m.mirrorCubeCentre = osg::Vec3(surroundings->second->centre());
+        m.fadeColor = toOsg(interior->second.fadeColor);
+        m.fadeDistance = static_cast<float>(interior->second.fadeDistance);
+        m.fadePower = static_cast<float>(interior->second.fadePower);
     }
     m.doubleIlluminate = object.doubleIlluminate;
     return m;

@@ -7,6 +7,8 @@
 #include "scene/Scene.h"
 
 #include <osgPovMaterial/CubeMirror>
+
+#include "scene/Interior.h"
 #include <osgPovMaterial/MaterialLibrary>
 #include <osgPovMaterial/PlanarMirror>
 #include <osgShadowExt/ShadowLight>
@@ -145,6 +147,9 @@ protected:
     /// One warning per keyword of an untyped part of a texture or object (`modifiersOnly`: the
     /// entries of an unrendered shape that would matter to typed shapes, too).
     void warnUntyped(const scene::GenericItemRef& untyped, bool modifiersOnly = false);
+    /// What an object's interior has that is not drawn (media, dispersion, refraction without
+    /// a cube mirror, fade without refraction).
+    void warnInterior(const scene::Object& object);
     /// A pigment's or normal's (`block`) untyped part: its untyped pattern's word once, or a
     /// typed pattern's untyped modifiers (warp, slope_map ...) one by one.
     void warnUntypedPattern(const char* block, bool typed, const scene::GenericItemRef& unrendered);
@@ -175,6 +180,12 @@ private:
     int _maxTraceLevel = 5;
     /// During build(): the cube mirror of each reflecting object and of its CSG children.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _cubeMirrors;
+    /// During build(): a refracting object's own cube, and its interior, for it and its CSG
+    /// children; `_insideCubeOwners` keeps which top-level object each cube shows.
+    std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
+    std::map<const scene::Object*, scene::Interior> _interiors;
+    std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>
+        _insideCubeOwners;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

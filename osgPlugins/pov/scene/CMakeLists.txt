@@ -9,6 +9,7 @@ add_library(osgPov_scene STATIC
     Camera.cpp
     Diagnostics.cpp
     GenericItem.cpp
+    Interior.cpp
     Intersect.cpp
     Math.cpp
     Object.cpp

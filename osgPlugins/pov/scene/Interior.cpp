@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: MIT
+#include "Interior.h"
+
+#include "Object.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+/// The first number among an entry's values.
+std::optional<double> number(const GenericEntry& entry)
+{
+    for (const GenericValue& v : entry.values)
+    {
+        if (const double* d = std::get_if<double>(&v))
+        {
+            return *d;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<glm::dvec3> colour(const GenericEntry& entry)
+{
+    for (const GenericValue& v : entry.values)
+    {
+        if (const auto* c = std::get_if<GenericVector>(&v))
+        {
+            return glm::dvec3((*c)[0], (*c)[1], (*c)[2]);
+        }
+        if (const double* d = std::get_if<double>(&v))
+        {
+            return glm::dvec3(*d);
+        }
+    }
+    return std::nullopt;
+}
+
+/// Applies an interior block's entries in order: a declared interior first sets everything it
+/// holds, later keywords override (as POV-Ray copies the declared interior, then parses on).
+void apply(const GenericItem& block, Interior& interior)
+{
+    for (const GenericEntry& entry : block.entries)
+    {
+        if (entry.keyword.empty())
+        {
+            for (const GenericValue& v : entry.values)
+            {
+                if (const auto* item = std::get_if<GenericItemRef>(&v);
+                    item && *item && (*item)->keyword == "interior")
+                {
+                    apply(**item, interior);
+                }
+            }
+        }
+        else if (entry.keyword == "ior")
+        {
+            interior.ior = number(entry).value_or(interior.ior);
+        }
+        else if (entry.keyword == "fade_distance")
+        {
+            interior.fadeDistance = number(entry).value_or(interior.fadeDistance);
+        }
+        else if (entry.keyword == "fade_power")
+        {
+            interior.fadePower = number(entry).value_or(interior.fadePower);
+        }
+        else if (entry.keyword == "fade_color" || entry.keyword == "fade_colour")
+        {
+            interior.fadeColor = colour(entry).value_or(interior.fadeColor);
+        }
+        else if (entry.keyword == "media")
+        {
+            interior.media = true;
+        }
+        else if (entry.keyword == "caustics")
+        {
+            interior.caustics = number(entry).value_or(0.0) != 0.0;
+        }
+        else if (entry.keyword == "dispersion")
+        {
+            interior.dispersion = number(entry).value_or(1.0) != 1.0;
+        }
+    }
+}
+
+/// The interior block among `item`'s entries, or inside its material block.
+const GenericItem* findInterior(const GenericItem& item)
+{
+    for (const GenericEntry& entry : item.entries)
+    {
+        if (const GenericItem* block = entry.block())
+        {
+            if (block->keyword == "interior")
+            {
+                return block;
+            }
+            if (block->keyword == "material")
+            {
+                if (const GenericItem* inside = findInterior(*block))
+                {
+                    return inside;
+                }
+            }
+        }
+        // `material { M }`, `interior { I }` with a declared item directly.
+        for (const GenericValue& v : entry.values)
+        {
+            if (const auto* declared = std::get_if<GenericItemRef>(&v);
+                declared && *declared && entry.keyword == "material" &&
+                (*declared)->keyword == "material")
+            {
+                if (const GenericItem* inside = findInterior(**declared))
+                {
+                    return inside;
+                }
+            }
+        }
+    }
+    return nullptr;
+}
+
+} // namespace
+
+glm::dvec3 Interior::fade(double distance) const
+{
+    if (fadeDistance <= 0.0 || fadePower <= 0.0)
+    {
+        return glm::dvec3(1.0);
+    }
+    if (fadePower >= 1000.0)
+    {
+        return glm::exp(-(glm::dvec3(1.0) - fadeColor) * (distance / fadeDistance));
+    }
+    return fadeColor +
+           (glm::dvec3(1.0) - fadeColor) / (1.0 + std::pow(distance / fadeDistance, fadePower));
+}
+
+std::optional<Interior> interiorOf(const Object& object)
+{
+    if (!object.unrendered)
+    {
+        return std::nullopt;
+    }
+    const GenericItem* block = findInterior(*object.unrendered);
+    if (!block)
+    {
+        return std::nullopt;
+    }
+    Interior interior;
+    apply(*block, interior);
+    return interior;
+}
+
+} // namespace osgPov::scene

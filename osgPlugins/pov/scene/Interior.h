@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "GenericItem.h"
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+
+namespace osgPov::scene
+{
+
+struct Object;
+
+/// An object's `interior { ior fade_distance fade_power fade_colour ... }` (pov-model.md
+/// §1.11): what a transmitted ray meets inside it. Read from the object's untyped
+/// `interior {}` (or `material { interior {} }`) block, declared interiors included.
+struct Interior
+{
+    double ior = 1.0;
+    double fadeDistance = 0.0; ///< 0: no fade
+    double fadePower = 0.0;
+    glm::dvec3 fadeColor{0.0};
+    /// What it has that is not drawn (media, dispersion, caustics).
+    bool media = false;
+    bool dispersion = false;
+    bool caustics = false;
+
+    /// Whether a transmitted ray bends at the surface.
+    bool refracts() const { return ior != 1.0; }
+    /// The share of light left after `distance` inside (POV-Ray's fade; 1 without one).
+    glm::dvec3 fade(double distance) const;
+};
+
+/// The interior of `object`, from its own `interior {}` or its `material {}`'s; none when it
+/// has neither.
+std::optional<Interior> interiorOf(const Object& object);
+
+} // namespace osgPov::scene
