@@ -321,7 +321,7 @@ uniform sampler2D povMirrorMap;
 #endif
 uniform vec3 povReflectionMin;
 uniform vec3 povReflectionMax;
-uniform vec4 povReflectionParams; // falloff, 1 / exponent, metallic
+uniform vec4 povReflectionParams; // falloff, 1 / exponent, metallic, fresnel's ior (0: none)
 varying vec4 povScreenPosition;
 
 // What the reflected ray adds (pov-model.md §1.10): the reflectivity from its minimum facing
@@ -330,6 +330,22 @@ vec3 povReflected(vec3 D, vec3 N)
 {
     float c = clamp(-dot(D, N), 0.0, 1.0);
     float frac = pow(1.0 - c, povReflectionParams.x);
+    if (povReflectionParams.w > 0.0)
+    {
+        // fresnel: the dielectric's reflectance at the interior's ior (total internal
+        // reflection gives the maximum).
+        float n = povReflectionParams.w;
+        float g2 = n * n + c * c - 1.0;
+        if (g2 <= 0.0)
+            frac = 1.0;
+        else
+        {
+            float g = sqrt(g2);
+            float a = (g - c) / (g + c);
+            float b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+            frac = clamp(0.5 * a * a * (1.0 + b * b), 0.0, 1.0);
+        }
+    }
     vec3 reflectivity = frac * povReflectionMax + (1.0 - frac) * povReflectionMin;
     if (povReflectionParams.z != 0.0)
     {

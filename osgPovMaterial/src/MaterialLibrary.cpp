@@ -391,9 +391,9 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     {
         slot->addUniform(new osg::Uniform("povReflectionMin", p.reflectionMin));
         slot->addUniform(new osg::Uniform("povReflectionMax", p.reflectionMax));
-        slot->addUniform(new osg::Uniform(
-            "povReflectionParams",
-            osg::Vec4(p.reflectionFalloff, p.reflectionPower, p.reflectionMetallic, 0.0f)));
+        slot->addUniform(new osg::Uniform("povReflectionParams",
+                                          osg::Vec4(p.reflectionFalloff, p.reflectionPower,
+                                                    p.reflectionMetallic, p.reflectionFresnelIor)));
         if (key.has(MaterialKey::ReflectionCube))
         {
             slot->setTextureAttribute(mirrorUnit, p.mirrorCube, osg::StateAttribute::ON);

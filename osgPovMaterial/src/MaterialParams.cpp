@@ -15,9 +15,9 @@ auto tie(const MaterialParams& p)
                     p.backDiffuse, p.brilliance, p.phong, p.phongSize, p.specular,
                     p.specularExponent, p.metallic, p.crand, p.doubleIlluminate, p.pattern,
                     p.normal, p.reflectionMin, p.reflectionMax, p.reflectionFalloff,
-                    p.reflectionPower, p.reflectionMetallic, p.mirror, p.mirrorCube,
-                    p.mirrorCubeCentre, p.ior, p.insideCube, p.fadeColor, p.fadeDistance,
-                    p.fadePower, p.layer, p.belowSeeThrough);
+                    p.reflectionPower, p.reflectionMetallic, p.reflectionFresnelIor, p.mirror,
+                    p.mirrorCube, p.mirrorCubeCentre, p.ior, p.insideCube, p.fadeColor,
+                    p.fadeDistance, p.fadePower, p.layer, p.belowSeeThrough);
 }
 
 auto tie(const PatternParams& p)

@@ -17,8 +17,9 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
-    {"floor", 46.7},  // 48.26 dB
-    {"curved", 31.6}, // 33.11 dB
+    {"floor", 46.7},   // 48.26 dB
+    {"curved", 31.6},  // 33.11 dB
+    {"fresnel", 33.1}, // 34.62 dB
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
@@ -67,7 +68,15 @@ INSTANTIATE_TEST_SUITE_P(
                      "variableReflectionIgnored"},
         // the bumped torus's reflection left out (23.68 dB)
         SceneMistake{"curved", "finish { reflection 0.4 metallic }", "finish { metallic }",
-                     "bumpedReflectionIgnored"}),
+                     "bumpedReflectionIgnored"},
+        // fresnel ignored: the reflectivity follows the falloff from 0 to 1 (21.44 dB)
+        SceneMistake{"fresnel", "finish { reflection { 0, 1 fresnel } }",
+                     "finish { reflection { 0, 1 } }", "fresnelIgnored"},
+        // the floor's ior ignored: fresnel at ior 1 gives the minimum, none (17.08 dB)
+        SceneMistake{"fresnel", "finish { reflection { 0, 1 fresnel } } interior { ior 1.5 }",
+                     "finish { reflection { 0, 1 fresnel } }", "fresnelIorIgnored"},
+        // the sphere's ior taken as glass's (29.69 dB)
+        SceneMistake{"fresnel", "interior { ior 2.4 }", "interior { ior 1.5 }", "fresnelIorOff"}),
     mistakeName);
 
 } // namespace

@@ -25,6 +25,60 @@
 namespace osgPov::builder
 {
 
+namespace
+{
+
+/// Whether anything behind can show through the pigment (a filter or transmit anywhere in it).
+bool pigmentSeeThrough(const scene::Pigment& pigment)
+{
+    const auto clear = [](const scene::Color& c) { return c.filter != 0.0 || c.transmit != 0.0; };
+    if (!pigment.pattern)
+    {
+        return clear(pigment.color);
+    }
+    return std::any_of(pigment.pattern->colorMap.begin(), pigment.pattern->colorMap.end(),
+                       [&](const scene::ColorMapEntry& e) { return clear(e.color); }) ||
+           std::any_of(pigment.pattern->list.begin(), pigment.pattern->list.end(), clear);
+}
+
+/// Whether the texture or a layer of it reflects.
+bool textureReflects(const scene::Texture& texture)
+{
+    return texture.finish.reflects() ||
+           std::any_of(texture.layers.begin(), texture.layers.end(),
+                       [](const scene::TextureRef& l) { return l->finish.reflects(); });
+}
+
+/// Whether the object, or a CSG child that wears its own texture or the object's, reflects.
+bool reflectsAnywhere(const scene::Object& object, const scene::Texture* inherited = nullptr)
+{
+    const scene::Texture* texture = object.textured || !inherited ? &object.texture : inherited;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        return std::any_of(csg->children->begin(), csg->children->end(),
+                           [&](const scene::Object& child)
+                           { return reflectsAnywhere(child, texture); });
+    }
+    return textureReflects(*texture);
+}
+
+/// Gives `object` and its CSG children `value` in `map`.
+template <typename T>
+void registerTree(const scene::Object& object, const T& value,
+                  std::map<const scene::Object*, T>& map)
+{
+    map[&object] = value;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        for (const scene::Object& child : *csg->children)
+        {
+            registerTree(child, value, map);
+        }
+    }
+}
+
+} // namespace
+
 using scene::Overloaded;
 
 namespace
@@ -154,6 +208,14 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     result.objects = objects.get();
     _anyTransparent = false;
     _maxTraceLevel = scene.globals.maxTraceLevel;
+    _objectInteriors.clear();
+    for (const scene::Object& object : scene.objects)
+    {
+        if (const std::optional<scene::Interior> interior = scene::interiorOf(object))
+        {
+            registerTree(object, *interior, _objectInteriors); // CSG children share it
+        }
+    }
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes = createCubeMirrors(scene);
     std::vector<osg::ref_ptr<osg::Node>> objectNodes;
@@ -297,13 +359,15 @@ void SceneBuilder::warnInterior(const scene::Object& object)
         warnNotRendered("interior caustics", object.loc);
     }
     const bool refracted = _interiors.count(&object) != 0;
-    if (interior->refracts() && !refracted && _maxTraceLevel >= 2)
+    // An opaque object's ior only matters to fresnel reflection.
+    const bool seeThrough = pigmentSeeThrough(object.texture.pigment);
+    if (interior->refracts() && seeThrough && !refracted && _maxTraceLevel >= 2)
     {
         warnNotRendered("refraction here (drawn straight through: infinite, or past the "
                         "mirrors drawn)",
                         object.loc);
     }
-    if (interior->fadeDistance > 0.0 && interior->fadePower > 0.0 && !refracted)
+    if (interior->fadeDistance > 0.0 && interior->fadePower > 0.0 && seeThrough && !refracted)
     {
         warnNotRendered("interior fade without refraction", object.loc);
     }
@@ -786,47 +850,6 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
     return mirrors;
 }
 
-namespace
-{
-
-/// Whether the texture or a layer of it reflects.
-bool textureReflects(const scene::Texture& texture)
-{
-    return texture.finish.reflects() ||
-           std::any_of(texture.layers.begin(), texture.layers.end(),
-                       [](const scene::TextureRef& l) { return l->finish.reflects(); });
-}
-
-/// Whether the object, or a CSG child that wears its own texture or the object's, reflects.
-bool reflectsAnywhere(const scene::Object& object, const scene::Texture* inherited = nullptr)
-{
-    const scene::Texture* texture = object.textured || !inherited ? &object.texture : inherited;
-    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
-    {
-        return std::any_of(csg->children->begin(), csg->children->end(),
-                           [&](const scene::Object& child)
-                           { return reflectsAnywhere(child, texture); });
-    }
-    return textureReflects(*texture);
-}
-
-/// Gives `object` and its CSG children `value` in `map`.
-template <typename T>
-void registerTree(const scene::Object& object, const T& value,
-                  std::map<const scene::Object*, T>& map)
-{
-    map[&object] = value;
-    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
-    {
-        for (const scene::Object& child : *csg->children)
-        {
-            registerTree(child, value, map);
-        }
-    }
-}
-
-} // namespace
-
 std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
 SceneBuilder::createCubeMirrors(const scene::Scene& scene)
 {
@@ -848,7 +871,8 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
     for (const scene::Object& object : scene.objects)
     {
         const std::optional<scene::Interior> interior = scene::interiorOf(object);
-        const bool refracts = interior && interior->refracts();
+        const bool refracts =
+            interior && interior->refracts() && pigmentSeeThrough(object.texture.pigment);
         if (std::holds_alternative<scene::Plane>(object.shape) || object.noImage ||
             !(reflectsAnywhere(object) || refracts))
         {
@@ -1023,7 +1047,10 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
         {
             if (t.finish.reflectionFresnel)
             {
-                warnNotRendered("reflection fresnel (drawn without it)", object.loc);
+                // Without an interior POV-Ray's ior is 1: fresnel gives the minimum.
+                const auto interior = _objectInteriors.find(&object);
+                m.reflectionFresnelIor = static_cast<float>(
+                    interior == _objectInteriors.end() ? 1.0 : interior->second.ior);
             }
             if (t.normal.pattern && mirror != _mirrors.end())
             {

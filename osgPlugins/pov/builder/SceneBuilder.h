@@ -184,6 +184,8 @@ private:
     /// children; `_insideCubeOwners` keeps which top-level object each cube shows.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
     std::map<const scene::Object*, scene::Interior> _interiors;
+    /// During build(): every object's interior (CSG children wear their parent's).
+    std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>
         _insideCubeOwners;
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
