@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -401,6 +401,20 @@ void povPatternPigment(out vec3 rgb, out vec2 ft);
 varying vec3 povFlatColor;
 #endif
 
+#ifdef POV_SELECT
+// A checker of textures: this material is drawn in the cells whose parity is povSelectCell.
+uniform float povSelectCell;
+varying vec4 povSelectPosition;
+
+// POV-Ray's checker cell, its boundaries shifted as pov_pattern.frag's povCell does.
+float povSelectParity(vec3 p)
+{
+    vec3 shifted = p + 1e-5 * (vec3(1.0) + abs(p));
+    vec3 cell = floor(shifted);
+    return mod(cell.x + cell.y + cell.z, 2.0);
+}
+#endif
+
 #ifdef POV_TRANSPARENT
 // pov_transparency.frag: what was drawn behind this pixel, in working values.
 vec3 povBehind();
@@ -418,6 +432,10 @@ void main()
                         length(povWorldPosition.xyz / povWorldPosition.w -
                                osg_ViewMatrixInverse[3].xyz));
     return;
+#endif
+#ifdef POV_SELECT
+    if (abs(povSelectParity(povSelectPosition.xyz / povSelectPosition.w) - povSelectCell) > 0.5)
+        discard;
 #endif
 #ifdef POV_MIRROR
     // The mirror pass shows only what lies in front of the mirror.

@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT)
+#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -24,6 +24,12 @@ varying vec3 povWorldNormal;
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
 // Where the pixel lies on the screen: a planar mirror reads its reflection there.
 varying vec4 povScreenPosition;
+#endif
+
+#ifdef POV_SELECT
+// A checker of textures' space (pov_surface.frag draws one cell).
+uniform mat4 povSelectMatrix;
+varying vec4 povSelectPosition;
 #endif
 
 #ifdef POV_NORMAL
@@ -67,6 +73,9 @@ void main()
 #endif
 #ifdef POV_PATTERN
     povPatternPosition = povPatternMatrix * vertex;
+#endif
+#ifdef POV_SELECT
+    povSelectPosition = povSelectMatrix * vertex;
 #endif
 #ifdef POV_NORMAL
     povNPatternPosition = povNPatternMatrix * vertex;

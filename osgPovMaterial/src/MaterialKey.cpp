@@ -76,6 +76,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Reflection | ReflectionCube;
     }
+    if (p.selectCell >= 0)
+    {
+        bits |= Select;
+    }
     if (p.seeThrough() || p.layer > 0)
     {
         bits |= Transparent;
@@ -99,9 +103,10 @@ bool MaterialKey::needsNoise() const
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0 ? *this
-                          : MaterialKey(_bits & (patternMask | Turbulence | Reflection |
-                                                 ReflectionCube | Transparent | Refraction));
+    return lightCount > 0
+               ? *this
+               : MaterialKey(_bits & (patternMask | Turbulence | Reflection | ReflectionCube |
+                                      Transparent | Refraction | Select));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -151,6 +156,10 @@ std::vector<std::string> MaterialKey::defines() const
     if (has(Refraction))
     {
         out.emplace_back("POV_REFRACTION");
+    }
+    if (has(Select))
+    {
+        out.emplace_back("POV_SELECT");
     }
     if (has(Transparent))
     {

@@ -406,6 +406,11 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
             slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
         }
     }
+    if (key.has(MaterialKey::Select))
+    {
+        slot->addUniform(new osg::Uniform("povSelectMatrix", p.selectMatrix));
+        slot->addUniform(new osg::Uniform("povSelectCell", static_cast<float>(p.selectCell)));
+    }
     if (key.has(MaterialKey::Refraction))
     {
         if (!key.has(MaterialKey::ReflectionCube))
@@ -458,6 +463,7 @@ void MaterialLibrary::applyMaterial(osg::Geometry& geometry, const MaterialParam
     geometry.setStateSet(getOrCreateMaterialStateSet(params));
     if (!keyFor(params).has(MaterialKey::Transparent))
     {
+        geometry.setDrawCallback(nullptr); // a copy of a see-through drawable may carry one
         return;
     }
     if (!_bothSidesDraw)

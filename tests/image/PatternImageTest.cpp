@@ -22,17 +22,18 @@ namespace
 // left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
 // and shadow edges.
 const std::vector<BoundedScene> patternScenes = {
-    {"checker", 40.0},    // 41.49 dB
-    {"gradient", 44.5},   // 46.08 dB
-    {"shapes", 44.5},     // 46.01 dB
-    {"waves", 69.0},      // 70.54 dB: flat boxes seen from above, no silhouettes
-    {"bricks", 42.9},     // 44.39 dB
-    {"csg", 40.0},        // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
-    {"sky", 48.8},        // 50.34 dB: a gradient sky_sphere, turned, with emission
-    {"sky_solid", 67.9},  // 69.39 dB: a transmitting sky over the background
-    {"sky_legacy", 68.0}, // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
-    {"noise", 35.4},      // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
-    {"turbulence", 35.1}, // 36.63 dB
+    {"checker", 40.0},         // 41.49 dB
+    {"gradient", 44.5},        // 46.08 dB
+    {"shapes", 44.5},          // 46.01 dB
+    {"waves", 69.0},           // 70.54 dB: flat boxes seen from above, no silhouettes
+    {"bricks", 42.9},          // 44.39 dB
+    {"csg", 40.0},             // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
+    {"sky", 48.8},             // 50.34 dB: a gradient sky_sphere, turned, with emission
+    {"sky_solid", 67.9},       // 69.39 dB: a transmitting sky over the background
+    {"sky_legacy", 68.0},      // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
+    {"texture_checker", 41.9}, // 43.45 dB: a checker of whole textures
+    {"noise", 35.4},           // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
+    {"turbulence", 35.1},      // 36.63 dB
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -127,7 +128,17 @@ INSTANTIATE_TEST_SUITE_P(
                      "skyOverBackgroundIgnored"},
         // the legacy sky's filter taken for transmit (29.72 dB)
         SceneMistake{"sky_legacy", "rgbft <0.2, 0.4, 0.6, 0.3, 0.2>",
-                     "rgbft <0.2, 0.4, 0.6, 0, 0.5>", "legacySkyFilterAsTransmit"}),
+                     "rgbft <0.2, 0.4, 0.6, 0, 0.5>", "legacySkyFilterAsTransmit"},
+        // the checker's two textures swapped (19.86 dB)
+        SceneMistake{
+            "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",
+            "checker texture { pigment { rgb 0.8 } } texture { Striped }", "textureEntriesSwapped"},
+        // the checker's own transform ignored (25.21 dB)
+        SceneMistake{"texture_checker", "scale 0.5 rotate <20, 30, 0>", "",
+                     "textureCheckerTransformIgnored"},
+        // a layered entry drawn with its bottom layer only (29.31 dB)
+        SceneMistake{"texture_checker", "texture { Layered }",
+                     "texture { pigment { rgb <0.2, 0.6, 0.2> } }", "entryLayerIgnored"}),
     mistakeName);
 
 } // namespace

@@ -63,3 +63,25 @@ TEST(TextureLayerParse, TransformsMoveEveryLayer)
     EXPECT_DOUBLE_EQ(later.layers[0]->pigment.pattern->transform.inverse[0][0], 4.0);
     EXPECT_TRUE(later.patterned());
 }
+
+TEST(TextureLayerParse, CheckerOfTexturesKeepsBothEntriesAndMovesWithTheTexture)
+{
+    const TestScene t(
+        "#declare A = texture { pigment { rgb <1, 0, 0> } finish { phong 1 } }\n"
+        "sphere { 0, 1 texture { checker texture { A } texture { pigment { rgb 1 } }\n"
+        "  scale 0.5 } }\n"
+        "sphere { 0, 1 texture { checker texture { A } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Texture& texture = t.object(0).texture;
+    ASSERT_TRUE(texture.list);
+    ASSERT_EQ(texture.list->entries.size(), 2u);
+    EXPECT_EQ(texture.list->entries[0]->finish.phong, 1.0);
+    EXPECT_EQ(texture.list->entries[1]->pigment.color.rgb, glm::dvec3(1.0));
+    EXPECT_DOUBLE_EQ(texture.list->transform.inverse[0][0], 2.0);
+    EXPECT_FALSE(texture.unrendered) << "typed";
+    EXPECT_TRUE(texture.patterned());
+    // One entry: the second is the default texture (black cells in povray's render).
+    ASSERT_TRUE(t.object(1).texture.list);
+    EXPECT_EQ(t.object(1).texture.list->entries[1]->finish.phong, 0.0);
+    EXPECT_EQ(t.object(1).texture.list->entries[1]->pigment.color.rgb, glm::dvec3(0.0));
+}

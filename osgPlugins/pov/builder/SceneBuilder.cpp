@@ -548,8 +548,31 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object
 
 void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
                               const scene::Object& object, const scene::Texture& texture,
-                              const glm::dmat4& textureToGeometry)
+                              const glm::dmat4& textureToGeometry, const SelectedCell* cell)
 {
+    if (texture.list)
+    {
+        // A checker of textures: each entry is the same vertices drawn in its own cells.
+        if (!texture.layers.empty())
+        {
+            warnNotRendered("layers over a checker of textures", object.loc);
+        }
+        if (cell)
+        {
+            warnNotRendered("a checker of textures inside another", object.loc);
+        }
+        const osg::Matrixf toPattern =
+            toOsg(texture.list->transform.inverse * glm::inverse(textureToGeometry));
+        for (int k = 0; k < 2; ++k)
+        {
+            osg::ref_ptr<osg::Geometry> copy =
+                k == 0 ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
+            const SelectedCell entryCell{toPattern, k};
+            addSurface(geode, *copy, object, *texture.list->entries[std::size_t(k)],
+                       textureToGeometry, &entryCell);
+        }
+        return;
+    }
     // The texture's layers from the bottom up (pov-model.md §1.11); below an opaque layer
     // nothing shows, so the stack drawn starts at the topmost opaque one.
     std::vector<const scene::Texture*> stack{&texture};
@@ -561,6 +584,11 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
     for (const scene::Texture* layer : stack)
     {
         params.push_back(createMaterial(object, *layer, textureToGeometry));
+        if (cell)
+        {
+            params.back().selectCell = cell->cell;
+            params.back().selectMatrix = cell->toPattern;
+        }
     }
     std::size_t base = params.size() - 1;
     while (base > 0 && params[base].seeThrough())

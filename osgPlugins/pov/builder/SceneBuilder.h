@@ -134,9 +134,16 @@ protected:
     /// Adds the geometry to the geode with its material and shadow role (transparent
     /// materials filter the light instead of blocking it), and one more drawable sharing its
     /// vertices for each texture layer above the topmost opaque one.
+    /// A checker of textures draws each entry through addSurface in its own cells.
+    struct SelectedCell
+    {
+        osg::Matrixf toPattern; ///< the geometry's coordinates → the checker's pattern space
+        int cell;               ///< 0 or 1
+    };
     void addSurface(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
                     const scene::Texture& texture,
-                    const glm::dmat4& textureToGeometry = glm::dmat4(1.0));
+                    const glm::dmat4& textureToGeometry = glm::dmat4(1.0),
+                    const SelectedCell* cell = nullptr);
     /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
     virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
     /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.

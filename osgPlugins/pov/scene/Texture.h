@@ -114,6 +114,14 @@ struct Normal
 struct Texture;
 using TextureRef = std::shared_ptr<const Texture>;
 
+/// `texture { checker texture {A} texture {B} }`: a pattern whose cells wear whole textures.
+struct TextureList
+{
+    /// Pattern space → the object's own space (as PigmentPattern::transform).
+    Transform transform;
+    std::vector<TextureRef> entries; ///< two for checker
+};
+
 /// A texture: one plain layer (pigment, normal and finish) and the layers written after it,
 /// which lie on top of it (`texture {A} texture {B}`: B is on top; pov-model.md §1.11).
 struct Texture
@@ -123,13 +131,15 @@ struct Texture
     Finish finish;
     /// The layers above this one, from the lowest to the top.
     std::vector<TextureRef> layers;
+    /// A checker of textures, which then stand for this layer's pigment, normal and finish.
+    std::shared_ptr<const TextureList> list;
     /// Texture parts without a typed form yet (maps, ...).
     GenericItemRef unrendered;
 
     bool operator==(const Texture& o) const
     {
         if (!(pigment == o.pigment && normal == o.normal && finish == o.finish &&
-              unrendered == o.unrendered && layers.size() == o.layers.size()))
+              unrendered == o.unrendered && layers.size() == o.layers.size() && list == o.list))
         {
             return false;
         }
@@ -145,7 +155,7 @@ struct Texture
     /// Whether a pattern lies on it or on a layer above (and so moves with transforms).
     bool patterned() const
     {
-        return pigment.pattern || normal.pattern ||
+        return pigment.pattern || normal.pattern || list ||
                std::any_of(layers.begin(), layers.end(),
                            [](const TextureRef& l) { return l->patterned(); });
     }
@@ -179,6 +189,18 @@ inline void transformTexture(Texture& texture, const Transform& transform)
 {
     transformPigment(texture.pigment, transform);
     transformNormal(texture.normal, transform);
+    if (texture.list && !transform.isIdentity())
+    {
+        auto moved = std::make_shared<TextureList>(*texture.list);
+        moved->transform.append(transform);
+        for (TextureRef& entry : moved->entries)
+        {
+            auto entryMoved = std::make_shared<Texture>(*entry);
+            transformTexture(*entryMoved, transform);
+            entry = entryMoved;
+        }
+        texture.list = moved;
+    }
     for (TextureRef& layer : texture.layers)
     {
         if (layer->patterned() && !transform.isIdentity())

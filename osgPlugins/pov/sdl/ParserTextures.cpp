@@ -356,6 +356,22 @@ scene::Texture Parser::parseTexture()
         {
             texture.normal = parseNormal(texture.normal);
         }
+        else if (t.is(Keyword::Checker) && _tokens.peekSecond().is(Keyword::Texture))
+        {
+            // checker texture {A} [texture {B}]: a missing entry is the default texture (black
+            // cells in povray's render).
+            next();
+            auto list = std::make_shared<scene::TextureList>();
+            while (list->entries.size() < 2 && peek().is(Keyword::Texture))
+            {
+                list->entries.push_back(std::make_shared<const scene::Texture>(parseTexture()));
+            }
+            if (list->entries.size() == 1)
+            {
+                list->entries.push_back(std::make_shared<const scene::Texture>(_defaultTexture));
+            }
+            texture.list = list;
+        }
         else
         {
             // A texture's transforms move its patterns: the pigment's and normal's so far, and
