@@ -466,7 +466,10 @@ void ShadowAtlas::cull(osgUtil::CullVisitor& cv)
     // 2 → 4 gains 2–4 dB of PSNR against POV-Ray, 4 → 8 about 1 dB more.
     const unsigned edge = std::clamp(nextPowerOfTwo(4 * screen), 64u,
                                      std::max(64u, nextPowerOfTwo(_settings->getMapSize())));
-    if (edge != _requestedEdge)
+    // Only a larger view lays the atlas out again: the smaller views of reflection passes
+    // (cube mirror faces) culled in the same frame must not shrink the maps the main view
+    // reads, nor have them re-rendered for each view (they flickered between two layouts).
+    if (edge > _requestedEdge)
     {
         _requestedEdge = edge; // the atlas budget may give the tiles less
         layout(edge);

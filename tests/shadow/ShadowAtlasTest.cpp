@@ -32,6 +32,15 @@ const char* sceneText = "#version 3.7;\n"
                         "plane { y, 0 pigment { rgb 1 } }\n"
                         "sphere { <0, 1, 0>, 1 pigment { rgb 1 } }\n";
 
+/// The same with a reflecting sphere: a CubeMirror's six smaller views cull the shadowed scene
+/// in the first frame too.
+const char* mirrorSceneText =
+    "#version 3.7;\n"
+    "camera { location <0, 2, -5> look_at 0 }\n"
+    "light_source { %s }\n"
+    "plane { y, 0 pigment { rgb 1 } }\n"
+    "sphere { <0, 1, 0>, 1 pigment { rgb 1 } finish { reflection 0.5 } }\n";
+
 /// The light outside the casters' bounding sphere (the sphere's box: centre <0, 1, 0>, radius √3).
 const std::string outside = "<-3, 5, -2> rgb 1 ";
 /// The light inside it, beside the sphere.
@@ -41,11 +50,12 @@ const std::string inside = "<1.2, 1, 0.8> rgb 1 ";
 /// the atlas's settings first.
 std::unique_ptr<Rendered>
 render(const std::string& lightModifiers, int frames, builder::BuildOptions options = {},
-       const std::function<void(osgShadowExt::ShadowAtlas&)>& beforeFrames = {})
+       const std::function<void(osgShadowExt::ShadowAtlas&)>& beforeFrames = {},
+       const char* scene = sceneText)
 {
     auto r = std::make_unique<Rendered>();
     char text[1024];
-    std::snprintf(text, sizeof text, sceneText, lightModifiers.c_str());
+    std::snprintf(text, sizeof text, scene, lightModifiers.c_str());
     scene::SourceManager sources;
     std::optional<scene::Scene> s =
         sdl::parseSceneText("test.pov", text, sdl::ParseOptions{}, sources, r->diagnostics);
@@ -83,6 +93,18 @@ TEST(ShadowAtlas, StaticSceneRendersItsMapsOnce)
     const auto r = render(outside, 3);
     ASSERT_NE(r->atlas, nullptr);
     EXPECT_EQ(r->atlas->renderCount(), 1u);
+}
+
+TEST(ShadowAtlas, ReflectionPassesDoNotLayTheMapsOutAgain)
+{
+    // The cube's faces (256² for the default 240-pixel image) are larger than this 64×48 view:
+    // the atlas grows to them once in the first frame and keeps its maps after.
+    const auto once = render(outside, 0, {}, {}, mirrorSceneText);
+    const auto later = render(outside, 3, {}, {}, mirrorSceneText);
+    ASSERT_NE(once->atlas, nullptr);
+    ASSERT_NE(later->atlas, nullptr);
+    EXPECT_EQ(later->atlas->renderCount(), once->atlas->renderCount());
+    EXPECT_EQ(later->atlas->tileSize(), once->atlas->tileSize());
 }
 
 TEST(ShadowAtlas, PointLightOutsideTheCastersGetsOneMapAimedAtThem)
