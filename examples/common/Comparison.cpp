@@ -93,8 +93,8 @@ ProcessResult runPovray(const ComparisonRequest& r, const std::string& image)
 {
     namespace fs = std::filesystem;
     std::vector<std::string> argv = {r.povrayExecutable,
-                                     "+I" + r.scene,
-                                     "+O" + image,
+                                     "+I" + fs::absolute(r.scene).string(),
+                                     "+O" + fs::absolute(image).string(),
                                      "+W" + std::to_string(r.width),
                                      "+H" + std::to_string(r.height),
                                      "-D", // no display
@@ -105,7 +105,7 @@ ProcessResult runPovray(const ComparisonRequest& r, const std::string& image)
     argv.push_back("+L" + sceneDir.string());
     for (const std::string& dir : r.libraryPaths)
     {
-        argv.push_back("+L" + dir);
+        argv.push_back("+L" + fs::absolute(dir).string());
     }
     for (const auto& [name, value] : r.declares)
     {
@@ -113,7 +113,9 @@ ProcessResult runPovray(const ComparisonRequest& r, const std::string& image)
     }
     const std::string log = r.outDir + "/povray.log";
     std::remove(log.c_str());
-    return runProcess(argv, log, r.timeoutSeconds);
+    // In the output folder: files a scene #writes (portfolio's .html, mesh_camera's .inc) stay
+    // there, not in the caller's folder; includes and #read come from the +L folders.
+    return runProcess(argv, log, r.timeoutSeconds, fs::absolute(r.outDir).string());
 }
 
 ProcessResult runPovview(const ComparisonRequest& r, const std::string& image,

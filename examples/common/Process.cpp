@@ -67,7 +67,7 @@ bool waitForExit(pid_t pid, double timeoutSeconds)
 } // namespace
 
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath,
-                         double timeoutSeconds)
+                         double timeoutSeconds, const std::string& workingDirectory)
 {
     ProcessResult result;
     if (argv.empty())
@@ -87,6 +87,10 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath.c_str(),
                                      O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    if (!workingDirectory.empty())
+    {
+        posix_spawn_file_actions_addchdir_np(&actions, workingDirectory.c_str());
+    }
 
     // Its own process group, so a timeout also ends whatever it started.
     posix_spawnattr_t attributes;

@@ -19,9 +19,10 @@ struct ProcessResult
 
 /// Runs argv[0] (looked up in PATH) with its arguments, stdout and stderr appended to
 /// `logPath`, stdin from /dev/null, and waits for it. With `timeoutSeconds` > 0 the child and
-/// its process group are killed once that much wall time has passed.
+/// its process group are killed once that much wall time has passed. A non-empty
+/// `workingDirectory` is the child's current folder (the log is opened before it moves there).
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& logPath,
-                         double timeoutSeconds = 0.0);
+                         double timeoutSeconds = 0.0, const std::string& workingDirectory = {});
 
 /// The folder of the running executable (from /proc/self/exe), "" when unknown.
 std::string executableDirectory();

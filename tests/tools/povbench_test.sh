@@ -92,8 +92,17 @@ t3="$out/table3/table3.json"
     fail "table3 levels: $(json "$t3" "[(l['psnr_db'], l['not_rendered']) for l in r['levels']]")"
 grep -q "level 0 / raw" "$out/table3.stdout" || fail "--table3 printed no ratio to the raw raster"
 
+# What a scene #writes stays with its run, never in the folder povbench was started from.
+mkdir -p "$out/writes/cwd"
+printf '#version 3.7;\n#fopen F "written.txt" write\n#write (F, "1")\n#fclose F\ncamera { location <0,0,-3> look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' \
+    >"$out/writes/writes.pov"
+echo "writes.pov" >"$out/writes/writes.manifest"
+(cd "$out/writes/cwd" && "$povbench" ../writes.manifest --out ../report -W 40 -H 30 --frames 1 \
+    >/dev/null 2>&1) || fail "povbench exit $? on a scene that writes a file"
+[[ -z $(ls -A "$out/writes/cwd") ]] || fail "a scene's #write landed in the caller's folder: $(ls "$out/writes/cwd")"
+
 if ((failures)); then
     echo "$failures povbench check(s) failed"
     exit 1
 fi
-echo "povbench: statuses, knob curve, reports, gallery, plots, usage errors and --table3 as expected"
+echo "povbench: statuses, knob curve, reports, gallery, plots, usage errors, --table3 and written files as expected"
