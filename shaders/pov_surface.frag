@@ -249,23 +249,30 @@ uniform vec4 povMirrorPlane;
 uniform samplerCube povReflectionCube;
 uniform vec3 povReflectionCubeCentre;
 
-// The colour the reflected ray P + t·R meets, from a cube seen from elsewhere: the distance
-// stored along a direction is taken as a sphere around the centre that the ray must meet,
-// and the direction to that meeting point is read again (Szirmay-Kalos et al., "Approximate
-// ray-tracing on the GPU with distance impostors", 2005). Six steps remove most of the
+// Where the ray p + t·R (p relative to the cube's centre) meets what a cube holds distances
+// of, as a direction from the centre: the distance stored along a direction is taken as a
+// sphere around the centre that the ray must meet, and the direction to that meeting point is
+// read again (Szirmay-Kalos et al., "Approximate ray-tracing on the GPU with distance
+// impostors", 2005). Six steps remove most of the
 // parallax of near objects (three: 32.0 dB, six: 33.7 dB on a test scene, README); far ones
 // (the sky: 65504) need none.
-vec3 povCubeReflected(vec3 P, vec3 R)
+vec3 povImpostorWalk(samplerCube distances, vec3 p, vec3 R)
 {
-    vec3 p = P - povReflectionCubeCentre;
     vec3 direction = R;
     for (int k = 0; k < 6; ++k)
     {
-        float d = textureCube(povReflectionCube, direction).a;
+        float d = textureCube(distances, direction).a;
         float b = dot(p, R);
         float t = -b + sqrt(max(b * b - dot(p, p) + d * d, 0.0));
         direction = p + t * R;
     }
+    return direction;
+}
+
+// The colour the reflected ray P + t·R meets in the surroundings' cube.
+vec3 povCubeReflected(vec3 P, vec3 R)
+{
+    vec3 direction = povImpostorWalk(povReflectionCube, P - povReflectionCubeCentre, R);
     return textureCube(povReflectionCube, direction).rgb;
 }
 #endif
@@ -287,15 +294,7 @@ vec3 povRefracted(vec3 P, vec3 D, vec3 N, out vec3 T, out vec3 Q, out vec3 inwar
                   out vec3 fade)
 {
     T = refract(D, N, 1.0 / povIor);
-    vec3 p = P - povReflectionCubeCentre;
-    vec3 direction = T;
-    for (int k = 0; k < 6; ++k)
-    {
-        float d = textureCube(povInsideCube, direction).a;
-        float b = dot(p, T);
-        float t = -b + sqrt(max(b * b - dot(p, p) + d * d, 0.0));
-        direction = p + t * T;
-    }
+    vec3 direction = povImpostorWalk(povInsideCube, P - povReflectionCubeCentre, T);
     vec4 exit = textureCube(povInsideCube, direction);
     Q = povReflectionCubeCentre + direction;
     inward = -normalize(exit.xyz);
@@ -453,11 +452,12 @@ void main()
 #endif
 #ifdef POV_TRANSPARENT
     // A see-through surface is drawn twice, its far sides first (TransparencyDraw).
-    if (povFacing * dot(povWorldNormal, povRayDirection()) > 0.0)
+    float facingAway = dot(povWorldNormal, povRayDirection());
+    if (povFacing * facingAway > 0.0)
         discard;
 #if defined(POV_REFRACTION) && !defined(POV_MIRROR)
     // A refracting one only where the ray enters: its far side is on the refracted way.
-    if (dot(povWorldNormal, povRayDirection()) > 0.0)
+    if (facingAway > 0.0)
         discard;
 #endif
 #endif

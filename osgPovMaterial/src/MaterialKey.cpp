@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/MaterialKey>
 
+#include <utility>
+
 namespace osgPovMaterial
 {
 
@@ -141,33 +143,20 @@ std::vector<std::string> MaterialKey::defines() const
     {
         out.emplace_back("POV_NOISE");
     }
-    if (has(Turbulence))
+    // The features that are one bit and one define each.
+    static const std::pair<Bit, const char*> switches[] = {{Turbulence, "POV_TURBULENCE"},
+                                                           {Reflection, "POV_REFLECTION"},
+                                                           {ReflectionCube, "POV_REFLECTION_CUBE"},
+                                                           {Refraction, "POV_REFRACTION"},
+                                                           {Select, "POV_SELECT"},
+                                                           {Transparent, "POV_TRANSPARENT"},
+                                                           {Crand, "POV_CRAND"}};
+    for (const auto& [bit, name] : switches)
     {
-        out.emplace_back("POV_TURBULENCE");
-    }
-    if (has(Reflection))
-    {
-        out.emplace_back("POV_REFLECTION");
-    }
-    if (has(ReflectionCube))
-    {
-        out.emplace_back("POV_REFLECTION_CUBE");
-    }
-    if (has(Refraction))
-    {
-        out.emplace_back("POV_REFRACTION");
-    }
-    if (has(Select))
-    {
-        out.emplace_back("POV_SELECT");
-    }
-    if (has(Transparent))
-    {
-        out.emplace_back("POV_TRANSPARENT");
-    }
-    if (has(Crand))
-    {
-        out.emplace_back("POV_CRAND");
+        if (has(bit))
+        {
+            out.emplace_back(name);
+        }
     }
     // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
     static const char* const normals[] = {

@@ -394,17 +394,18 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         slot->addUniform(new osg::Uniform("povReflectionParams",
                                           osg::Vec4(p.reflectionFalloff, p.reflectionPower,
                                                     p.reflectionMetallic, p.reflectionFresnelIor)));
-        if (key.has(MaterialKey::ReflectionCube))
-        {
-            slot->setTextureAttribute(mirrorUnit, p.mirrorCube, osg::StateAttribute::ON);
-            slot->addUniform(new osg::Uniform("povReflectionCube", static_cast<int>(mirrorUnit)));
-            slot->addUniform(new osg::Uniform("povReflectionCubeCentre", p.mirrorCubeCentre));
-        }
-        else
+        if (!key.has(MaterialKey::ReflectionCube))
         {
             slot->setTextureAttribute(mirrorUnit, p.mirror, osg::StateAttribute::ON);
             slot->addUniform(new osg::Uniform("povMirrorMap", static_cast<int>(mirrorUnit)));
         }
+    }
+    // A cube mirror of the surroundings: what curved reflection and refraction both read.
+    if (key.has(MaterialKey::ReflectionCube) || key.has(MaterialKey::Refraction))
+    {
+        slot->setTextureAttribute(mirrorUnit, p.mirrorCube, osg::StateAttribute::ON);
+        slot->addUniform(new osg::Uniform("povReflectionCube", static_cast<int>(mirrorUnit)));
+        slot->addUniform(new osg::Uniform("povReflectionCubeCentre", p.mirrorCubeCentre));
     }
     if (key.has(MaterialKey::Select))
     {
@@ -413,12 +414,6 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     }
     if (key.has(MaterialKey::Refraction))
     {
-        if (!key.has(MaterialKey::ReflectionCube))
-        {
-            slot->setTextureAttribute(mirrorUnit, p.mirrorCube, osg::StateAttribute::ON);
-            slot->addUniform(new osg::Uniform("povReflectionCube", static_cast<int>(mirrorUnit)));
-            slot->addUniform(new osg::Uniform("povReflectionCubeCentre", p.mirrorCubeCentre));
-        }
         slot->setTextureAttribute(insideUnit, p.insideCube, osg::StateAttribute::ON);
         slot->addUniform(new osg::Uniform("povInsideCube", static_cast<int>(insideUnit)));
         slot->addUniform(new osg::Uniform("povIor", p.ior));

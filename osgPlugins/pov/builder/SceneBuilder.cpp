@@ -286,7 +286,6 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     _mirrors.clear();
     _cubeMirrors.clear();
     _insideCubes.clear();
-    _interiors.clear();
     _insideCubeOwners.clear();
     if (_anyTransparent)
     {
@@ -358,7 +357,7 @@ void SceneBuilder::warnInterior(const scene::Object& object)
     {
         warnNotRendered("interior caustics", object.loc);
     }
-    const bool refracted = _interiors.count(&object) != 0;
+    const bool refracted = _insideCubes.count(&object) != 0;
     // An opaque object's ior only matters to fresnel reflection.
     const bool seeThrough = pigmentSeeThrough(object.texture.pigment);
     if (interior->refracts() && seeThrough && !refracted && _maxTraceLevel >= 2)
@@ -884,7 +883,6 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes;
     _cubeMirrors.clear();
     _insideCubes.clear();
-    _interiors.clear();
     _insideCubeOwners.clear();
     if (scene.globals.maxTraceLevel < 2)
     {
@@ -898,9 +896,9 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
     }
     for (const scene::Object& object : scene.objects)
     {
-        const std::optional<scene::Interior> interior = scene::interiorOf(object);
-        const bool refracts =
-            interior && interior->refracts() && pigmentSeeThrough(object.texture.pigment);
+        const auto interior = _objectInteriors.find(&object);
+        const bool refracts = interior != _objectInteriors.end() && interior->second.refracts() &&
+                              pigmentSeeThrough(object.texture.pigment);
         if (std::holds_alternative<scene::Plane>(object.shape) || object.noImage ||
             !(reflectsAnywhere(object) || refracts))
         {
@@ -936,7 +934,6 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
                 4.0 * glm::length(half), size);
             inside->setInside();
             registerTree(object, inside.get(), _insideCubes);
-            registerTree(object, *interior, _interiors);
             _insideCubeOwners.emplace_back(&object, inside);
             cubes.push_back(inside);
         }
@@ -1102,10 +1099,10 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
         }
     }
     // A transmitted ray bends through a refracting interior (level 2 and 3: in and out).
-    const auto interior = _interiors.find(&object);
+    const auto interior = _objectInteriors.find(&object);
     const auto inside = _insideCubes.find(&object);
     const auto surroundings = _cubeMirrors.find(&object);
-    if (interior != _interiors.end() && inside != _insideCubes.end() &&
+    if (interior != _objectInteriors.end() && inside != _insideCubes.end() &&
         surroundings != _cubeMirrors.end())
     {
         m.ior = static_cast<float>(interior->second.ior);

@@ -187,10 +187,9 @@ private:
     int _maxTraceLevel = 5;
     /// During build(): the cube mirror of each reflecting object and of its CSG children.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _cubeMirrors;
-    /// During build(): a refracting object's own cube, and its interior, for it and its CSG
-    /// children; `_insideCubeOwners` keeps which top-level object each cube shows.
+    /// During build(): a refracting object's own cube, for it and its CSG children;
+    /// `_insideCubeOwners` keeps which top-level object each cube shows.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
-    std::map<const scene::Object*, scene::Interior> _interiors;
     /// During build(): every object's interior (CSG children wear their parent's).
     std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>
