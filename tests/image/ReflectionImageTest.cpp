@@ -18,8 +18,8 @@ namespace
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
     {"floor", 46.7},   // 48.26 dB
-    {"curved", 31.6},  // 33.11 dB
-    {"fresnel", 33.1}, // 34.62 dB
+    {"curved", 31.9},  // 33.44 dB (33.11 before the shadow atlas kept its layout)
+    {"fresnel", 34.8}, // 36.32 dB (34.62 before)
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
