@@ -17,12 +17,12 @@ endfunction()
 
 osgpov_test(osgPov_scene_tests
     SOURCES scene/CameraTest.cpp scene/IntersectTest.cpp scene/NoiseTest.cpp scene/NumberTextTest.cpp
-            scene/OutputEncodingTest.cpp scene/PatternTest.cpp scene/PolynomialTest.cpp
+            scene/OutputEncodingTest.cpp scene/PatternTest.cpp scene/PolynomialTest.cpp scene/PolynomialShapeTest.cpp
             scene/TransformTest.cpp
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/ReflectionParseTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
@@ -42,7 +42,7 @@ endif()
 
 osgpov_test(osgPov_builder_tests
     SOURCES builder/CameraMatricesTest.cpp builder/CsgMeshTest.cpp builder/SceneBuilderTest.cpp
-            builder/TessellateTest.cpp builder/TextMeshTest.cpp
+            builder/TessellateTest.cpp builder/TextMeshTest.cpp builder/ImplicitSurfaceTest.cpp
     LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests

@@ -35,6 +35,8 @@ constexpr double litBound = 47.2;
 constexpr double cameraBound = 47.7;
 // csg_lit.pov 41.85 dB, >8/255 0.10 %: the silhouettes of tessellated curves and CSG cuts.
 constexpr double csgLitBound = 39.5;
+// polynomial_lit.pov 54.04 dB, >8/255 0.02 %: marching-tetrahedra silhouettes.
+constexpr double polynomialLitBound = 52.5;
 constexpr double maxShareOver8 = 0.005;
 
 } // namespace
@@ -68,6 +70,14 @@ TEST(ImageTest, LitShapesAndCsgNormals)
     const ComparisonReport r = compareScene("csg_lit.pov", "csg_lit");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, csgLitBound);
+    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
+}
+
+TEST(ImageTest, LitPolynomialsAndTheirGradientNormals)
+{
+    const ComparisonReport r = compareScene("polynomial_lit.pov", "polynomial_lit");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, polynomialLitBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 
@@ -122,5 +132,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "skyIgnored"},
         // |up| replaced by the image aspect W/H, i.e. aspect correction POV-Ray does not do
         // (29.57 dB)
-        Mistake{"camera.pov", "up       y*1.1", "up       y*1.2", cameraBound, "aspectCorrected"}),
+        Mistake{"camera.pov", "up       y*1.1", "up       y*1.2", cameraBound, "aspectCorrected"},
+        Mistake{"polynomial_lit.pov", "0, 0, 1, 0, 0 >", "0, 0, 1.3, 0, 0 >", polynomialLitBound,
+                "quarticTermOff"},
+        Mistake{"polynomial_lit.pov", "<1, 4, 2>, <0, 0, 0>", "<1, 4, 2>, <0.3, 0, 0>",
+                polynomialLitBound, "quadricCrossTermOff"}),
     [](const testing::TestParamInfo<Mistake>& info) { return std::string(info.param.what); });

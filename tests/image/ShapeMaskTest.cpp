@@ -94,7 +94,9 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"difference.pov", 0.000482}, {"halfspace.pov", 0.000156},
                         {"inverse.pov", 0.000391},    {"nested.pov", 0.000026},
                         {"matrix.pov", 0.000013},     {"mesh.pov", 0.0},
-                        {"mesh2.pov", 0.000026},      {"text.pov", 0.000091}};
+                        {"mesh2.pov", 0.000026},      {"text.pov", 0.000091},
+                        {"quartic.pov", 0.000065},    {"quadric.pov", 0.000026},
+                        {"clipped.pov", 0.000195}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -151,6 +153,16 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"disc.pov", "1.5, 0.6", "1.5", "holeIgnored"},
         Mistake{"text.pov", "<0.05, 0.02, 0>", "0", "textOffsetIgnored"},
         Mistake{"inverse.pov", "1.2 inverse", "1.2", "inverseIgnored"},
-        Mistake{"mesh2.pov", "<6, 7, 8> }", "<6, 7, 5> }", "mesh2FaceIndex"}));
+        Mistake{"mesh2.pov", "<6, 7, 8> }", "<6, 7, 5> }", "mesh2FaceIndex"},
+        Mistake{"quartic.pov", "1, 0, 2 * K - 4 * R2", "1, 0, 2 * K - 3.6 * R2",
+                "quarticCoefficient"},
+        Mistake{"quadric.pov", "<4, 1, 2.25>", "<4, 2.25, 1>", "quadricOrder"},
+        Mistake{"clipped.pov",
+                "clipped_by { box { <-2, -2, -2>, <2, 0.7, 0.2> } }\n"
+                "    rotate <-30, 20, 0>\n    translate <-1.1, 0, 0>",
+                "rotate <-30, 20, 0>\n    translate <-1.1, 0, 0>\n"
+                "    clipped_by { box { <-2, -2, -2>, <2, 0.7, 0.2> } }",
+                "clipNotMovedByLaterTransforms"},
+        Mistake{"clipped.pov", "-0.1666, 0, 1, 0", "0, 0, 1, 0", "polyCoefficientOrder"}));
 
 } // namespace

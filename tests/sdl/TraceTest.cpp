@@ -209,9 +209,58 @@ TEST(Trace, ShapesWithoutATypedFormAreReported)
                 "3:21", "inside: 'isosurface' has no inside test yet");
     expectError(iso + "#declare A = max_extent(I);", "2:25",
                 "max_extent: 'isosurface' has no bounding box yet");
-    expectError("#declare C = sphere { 0, 1 clipped_by { plane { y, 0 } } }\n"
-                "#declare A = min_extent(C);",
-                "2:25", "min_extent: clipped_by is not applied by min_extent yet");
+    expectError(iso + "#declare C = sphere { 0, 1 clipped_by { object { I } } }\n"
+                      "#declare A = inside(C, 0);",
+                "3:21", "inside: 'isosurface' has no inside test yet");
+}
+
+TEST(Trace, PolynomialsAndClippedObjectsAsPovRay)
+{
+    // povray: every value below. A clipping object's box replaces a larger one (E), a plane's
+    // does not (C); a quadric ellipsoid has its box, an infinite quadric and a quartic have
+    // none; hits outside the clipping objects do not count (the top of C).
+    const std::string shapes =
+        "#declare N = <0,0,0>;\n"
+        "#declare C = sphere { 0, 1 clipped_by { plane { y, 0 } } }\n"
+        "#declare E = sphere { 0, 1 translate x clipped_by { box { -0.5, 0.5 } } translate y }\n"
+        "#declare Q = quadric { <1,4,1>, <0,0,0>, <-2,0,0>, -3 }\n"
+        "#declare QC = quadric { <1,1,0>, <0,0,0>, <0,0,0>, -1 }\n"
+        "#declare Q2 = quartic { <1,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0,0, "
+        "1,0,0,0,0,0,0,0,0,0, 1,0,0,0,-1> }\n"
+        "#declare CP = cubic { <0,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,1,0,-1> }\n"
+        "#declare PL = polynomial { 4, xyz(4,0,0):1, xyz(0,4,0):1, xyz(0,0,4):1, "
+        "xyz(0,0,0):-1 }\n";
+    expectVectors(shapes + "Show(min_extent(C)) Show(max_extent(C))\n"
+                           "Show(min_extent(E)) Show(max_extent(E))\n"
+                           "Show(min_extent(Q)) Show(max_extent(Q))\n"
+                           "Show(min_extent(QC)) Show(max_extent(Q2))\n",
+                  {{-1, -1, -1},
+                   {1, 1, 1},
+                   {-0.5, 0.5, -0.5},
+                   {0.5, 1.5, 0.5},
+                   {-1, -1, -2},
+                   {3, 1, 2},
+                   glm::dvec3(-1e10),
+                   glm::dvec3(1e10)});
+    expectVectors(shapes + "#declare P = trace(C, <0,5,0>, -y, N); Show(P) Show(N)\n"
+                           "#declare P = trace(Q2, <3,0.2,0.1>, -x, N); Show(P) Show(N)\n"
+                           "#declare P = trace(CP, <0.3,0.2,5>, -z, N); Show(P) Show(N)\n"
+                           "#declare P = trace(PL, <0.2,3,0.1>, -y, N); Show(P) Show(N)\n"
+                           "#declare P = trace(Q, <1,5,0.5>, -y, N); Show(P) Show(N)\n",
+                  {{0, -1, 0},
+                   {0, -1, 0},
+                   {0.999574729, 0.2, 0.1},
+                   {0.999967419, 0.008009954, 0.001001244},
+                   {0.3, 0.2, 1},
+                   {0, 0, 1},
+                   {0.2, 0.999574729, 0.1},
+                   {0.008009954, 0.999967419, 0.001001244},
+                   {1, 0.968245837, 0.5},
+                   {0, 0.991769407, 0.128036880}});
+    expectVectors(shapes + "Show(<inside(Q, <2,0,0>), inside(Q, <-2,0,0>), inside(C, <0,0.5,0>)>)\n"
+                           "Show(<inside(C, <0,-0.5,0>), inside(PL, <0.9,0,0>), "
+                           "inside(PL, <1.1,0,0>)>)\n",
+                  {{1, 0, 0}, {1, 1, 0}});
 }
 
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)

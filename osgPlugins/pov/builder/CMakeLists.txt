@@ -2,7 +2,10 @@
 # The builder: scene model -> OSG graph, with osgPovMaterial's StateSets.
 add_library(osgPov_builder STATIC
     CameraMatrices.cpp
+    ClipMesh.cpp
     CsgMesh.cpp
+    ImplicitSurface.cpp
+    PolynomialMesh.cpp
     SceneBuilder.cpp
     ShapeGeometry.cpp
     Tessellate.cpp

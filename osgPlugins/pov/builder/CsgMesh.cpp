@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "CsgMesh.h"
 
+#include "PolynomialMesh.h"
+
 #include "scene/Intersect.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -118,6 +120,17 @@ public:
         {
             problem(unrendered->item->keyword, object.loc); // a shape with no mesh yet
             return {};
+        }
+        if (object.clippedBy)
+        {
+            problem(std::string("clipped_by on a ") + scene::shapeKeyword(object.shape) +
+                        " inside CSG (drawn unclipped)",
+                    object.loc);
+        }
+        if (const auto* polynomial = std::get_if<scene::Polynomial>(&object.shape))
+        {
+            return leafSolid(object, polynomialSolid(object, *polynomial, matrix, bounds), matrix,
+                             texture, textureToRoot);
         }
         TriangleMesh mesh = tessellate(object.shape, _tessellation);
         if (!mesh.solid)
@@ -341,6 +354,47 @@ private:
             wa * mesh.normals[tri[0]] + wb * mesh.normals[tri[1]] + wc * mesh.normals[tri[2]];
         const double length = glm::length(blended);
         return length > 0.0 ? blended / length : mesh.normals[tri[0]];
+    }
+
+    /// A polynomial's inside as a closed mesh in its own coordinates: cut to its own region and
+    /// to `bounds` (the CSG's finite children, in root coordinates, grown a little so that the
+    /// cut lies outside them).
+    TriangleMesh polynomialSolid(const scene::Object& object, const scene::Polynomial& polynomial,
+                                 const glm::dmat4& matrix, const Box3& bounds)
+    {
+        SearchRegion region = regionOf(object);
+        if (!bounds.empty())
+        {
+            const glm::dmat4 toObject = glm::inverse(matrix);
+            const glm::dvec3 margin = 0.05 * (bounds.hi - bounds.lo) + glm::dvec3(1e-6);
+            const glm::dvec3 lo = bounds.lo - margin;
+            const glm::dvec3 hi = bounds.hi + margin;
+            Box3 local;
+            for (int corner = 0; corner < 8; ++corner)
+            {
+                const glm::dvec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y,
+                                   corner & 4 ? hi.z : lo.z);
+                local.add(glm::dvec3(toObject * glm::dvec4(p, 1.0)));
+            }
+            for (int a = 0; a < 3; ++a)
+            {
+                region.box.lo[a] =
+                    region.bounded[a] ? std::max(region.box.lo[a], local.lo[a]) : local.lo[a];
+                region.box.hi[a] =
+                    region.bounded[a] ? std::min(region.box.hi[a], local.hi[a]) : local.hi[a];
+                region.bounded[a] = true;
+            }
+        }
+        PolynomialMesh result =
+            tessellatePolynomial(polynomial, region, _tessellation.implicitCells, true);
+        if (result.cutAtLimit)
+        {
+            problem(polynomial.keyword + " reaching infinity (cut " +
+                        std::to_string(static_cast<int>(polynomialSearchLimit)) +
+                        " units from its origin)",
+                    object.loc);
+        }
+        return std::move(result.mesh);
     }
 
     /// The half-space inside `plane` (the side its normal points away from), as a box whose

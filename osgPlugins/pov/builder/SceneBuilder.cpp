@@ -2,7 +2,9 @@
 #include "SceneBuilder.h"
 
 #include "Convert.h"
+#include "ClipMesh.h"
 #include "CsgMesh.h"
+#include "PolynomialMesh.h"
 #include "scene/Intersect.h"
 #include "scene/OutputEncoding.h"
 #include "scene/Overloaded.h"
@@ -461,6 +463,10 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     {
         node = createMesh(object, *mesh, texture);
     }
+    else if (const auto* polynomial = std::get_if<scene::Polynomial>(&object.shape))
+    {
+        node = createPolynomial(object, *polynomial, texture);
+    }
     else
     {
         node = createLeaf(object, texture);
@@ -525,7 +531,9 @@ osg::ref_ptr<osg::Node> SceneBuilder::createGroup(const scene::Object& object,
 osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object,
                                                      const scene::Texture& texture)
 {
-    const CsgResult csg = evaluateCsg(object, texture, _options.tessellation, _csgDeadline);
+    Tessellation tessellation = _options.tessellation;
+    tessellation.implicitCells = tessellationFor(object).implicitCells;
+    const CsgResult csg = evaluateCsg(object, texture, tessellation, _csgDeadline);
     for (const auto& [feature, loc] : csg.problems)
     {
         warnNotRendered(feature, loc);
@@ -629,12 +637,95 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
 osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
                                                  const scene::Texture& texture)
 {
-    osg::ref_ptr<osg::Geometry> geometry = createShape(object.shape, tessellationFor(object));
+    osg::ref_ptr<osg::Geometry> geometry;
+    if (object.clippedBy && !std::holds_alternative<scene::Plane>(object.shape))
+    {
+        TriangleMesh mesh = tessellate(object.shape, tessellationFor(object));
+        applyClip(object, mesh);
+        if (!mesh.triangles.empty())
+        {
+            geometry = createMeshGeometry(mesh);
+        }
+    }
+    else
+    {
+        if (object.clippedBy)
+        {
+            warnNotRendered("clipped_by on a plane (drawn whole)", object.loc);
+        }
+        geometry = createShape(object.shape, tessellationFor(object));
+    }
     if (!geometry)
     {
         warnNotRendered(std::string("degenerate ") + scene::shapeKeyword(object.shape), object.loc);
         return nullptr;
     }
+    return createSurfaceNode(object, geometry, texture);
+}
+
+void SceneBuilder::applyClip(const scene::Object& object, TriangleMesh& mesh)
+{
+    if (!object.clippedBy || mesh.triangles.empty())
+    {
+        return;
+    }
+    // Triangles are split to a 48th of the clipped region's size, so that the cut follows a
+    // curved clipping object closely.
+    glm::dvec3 lo(HUGE_VAL);
+    glm::dvec3 hi(-HUGE_VAL);
+    for (const glm::dvec3& p : mesh.positions)
+    {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const SearchRegion region = regionOf(object);
+    for (int a = 0; a < 3; ++a)
+    {
+        if (region.bounded[a])
+        {
+            lo[a] = std::max(lo[a], region.box.lo[a]);
+            hi[a] = std::min(hi[a], region.box.hi[a]);
+        }
+    }
+    const double size = glm::length(glm::max(hi - lo, glm::dvec3(0.0)));
+    clipMesh(mesh, clipTest(object), size > 0.0 ? size / 48.0 : HUGE_VAL);
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createPolynomial(const scene::Object& object,
+                                                       const scene::Polynomial& polynomial,
+                                                       const scene::Texture& texture)
+{
+    // bounded_by only says where to look: POV-Ray keeps hits outside it (its box in the
+    // object's coordinates cuts an infinite surface here, as objects/quartic/hyptorus.pov shows
+    // within 28 dB).
+    const std::function<bool(const glm::dvec3&)> keep = clipTest(object);
+    const SearchRegion region = regionOf(object);
+    PolynomialMesh result = tessellatePolynomial(
+        polynomial, region, tessellationFor(object).implicitCells, false, keep);
+    if (result.cutAtLimit)
+    {
+        warnNotRendered(polynomial.keyword + " reaching infinity (drawn within " +
+                            std::to_string(static_cast<int>(polynomialSearchLimit)) +
+                            " units of its origin)",
+                        object.loc);
+    }
+    if (keep)
+    {
+        clipMesh(result.mesh, keep, glm::length(region.box.hi - region.box.lo) / 48.0);
+    }
+    if (result.mesh.triangles.empty())
+    {
+        warnNotRendered(polynomial.keyword + " with no surface where it is drawn", object.loc);
+        return nullptr;
+    }
+    osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(result.mesh);
+    return createSurfaceNode(object, geometry, texture);
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createSurfaceNode(const scene::Object& object,
+                                                        osg::ref_ptr<osg::Geometry> geometry,
+                                                        const scene::Texture& texture)
+{
     _triangles += countTriangles(*geometry);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     addSurface(*geode, *geometry, object, texture);
@@ -722,8 +813,10 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Cone>(object.shape) ||
                         std::holds_alternative<scene::Torus>(object.shape) ||
                         std::holds_alternative<scene::Disc>(object.shape);
+    const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
+                          std::holds_alternative<scene::Csg>(object.shape);
     const bool perspective = _rays.type == scene::Camera::Type::Perspective;
-    if (!_options.screenSizedTessellation || !curved ||
+    if (!_options.screenSizedTessellation || !(curved || implicit) ||
         !(perspective || _rays.type == scene::Camera::Type::Orthographic))
     {
         return t;
@@ -748,9 +841,16 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
         }
         pixelsPerUnit *= directionLength / depth;
     }
+    const double r = radius * pixelsPerUnit;
+    // An implicit surface's grid: a cell per two pixels of the box's diagonal.
+    t.implicitCells =
+        std::clamp(static_cast<int>(std::ceil(r)), std::min(16, t.implicitCells), t.implicitCells);
+    if (!curved)
+    {
+        return t;
+    }
     // A chord of a circle of r pixels cut into n lies r·(1 − cos(π/n)) inside it.
     const double tolerancePixels = _options.tessellationTolerancePixels;
-    const double r = radius * pixelsPerUnit;
     constexpr int fewest = 16;
     int n = fewest;
     if (r > tolerancePixels)

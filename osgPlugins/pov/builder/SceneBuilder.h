@@ -92,6 +92,16 @@ protected:
                                                    const scene::Texture& texture);
     virtual osg::ref_ptr<osg::Node> createLeaf(const scene::Object& object,
                                                const scene::Texture& texture);
+    /// quadric, cubic, quartic, poly, polynomial: the surface meshed where it is (PolynomialMesh).
+    osg::ref_ptr<osg::Node> createPolynomial(const scene::Object& object,
+                                             const scene::Polynomial& polynomial,
+                                             const scene::Texture& texture);
+    /// A leaf's drawable under a Geode with its material (what createLeaf does with its shape).
+    osg::ref_ptr<osg::Node> createSurfaceNode(const scene::Object& object,
+                                              osg::ref_ptr<osg::Geometry> geometry,
+                                              const scene::Texture& texture);
+    /// Cuts a leaf's mesh (in its own coordinates) to its clipped_by objects.
+    static void applyClip(const scene::Object& object, TriangleMesh& mesh);
     /// mesh and mesh2: one drawable per texture its faces wear.
     virtual osg::ref_ptr<osg::Node> createMesh(const scene::Object& object, const scene::Mesh& mesh,
                                                const scene::Texture& texture);

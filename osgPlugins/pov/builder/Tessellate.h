@@ -21,6 +21,10 @@ struct Tessellation
     /// cylinders, cones, discs and both circles of a torus (the tube gets half as many). 96
     /// keeps a silhouette within r·5.4e-4 of the true circle.
     int sphereSegments = 96;
+    /// Grid cells along the longest side of an implicit surface's box (polynomials). Their
+    /// vertices lie on the surface, so a cell of two pixels keeps the silhouette well within a
+    /// pixel; the builder lowers it for surfaces small on screen.
+    int implicitCells = 64;
 };
 
 /// Triangles with a normal per vertex, counter-clockwise seen from outside. Vertices are split

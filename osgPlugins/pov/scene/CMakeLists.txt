@@ -19,6 +19,7 @@ add_library(osgPov_scene STATIC
     NoisePattern.cpp
     Pattern.cpp
     Polynomial.cpp
+    PolynomialShape.cpp
     SourceManager.cpp
     TextLayout.cpp
     Utf8.cpp)

@@ -8,6 +8,7 @@
 
 #include "Overloaded.h"
 #include "Polynomial.h"
+#include "PolynomialShape.h"
 
 #include <glm/geometric.hpp>
 
@@ -437,6 +438,38 @@ void csgHits(const Csg& csg, bool inverted, const LocalRay& r, const Transform& 
     }
 }
 
+/// POV-Ray's rays end at this distance (its MAX_DISTANCE): no polynomial root beyond it.
+constexpr double maxPolynomialDistance = 1e7;
+
+void polynomialHits(const Polynomial& polynomial, const LocalRay& r, std::vector<RayHit>& out)
+{
+    // Along the unit direction from the point nearest the origin, as the torus: the
+    // coefficients stay small wherever the ray starts.
+    const double scale = glm::length(r.d);
+    const glm::dvec3 d = r.d / scale;
+    const double tc = -glm::dot(r.o, d);
+    const glm::dvec3 p = r.o + tc * d;
+    const std::vector<double> c = alongRay(polynomial, p, d);
+    const double reach = maxPolynomialDistance * scale;
+    for (double u : realRootsIn(c, -tc, reach))
+    {
+        const glm::dvec3 n = gradient(polynomial, p + u * d);
+        addHit(out, (tc + u) / scale, glm::length(n) > 0.0 ? n : -d);
+    }
+}
+
+/// Inside every clipping object (true when there is none): clipped_by's test, `p` in the
+/// object's own space.
+bool insideClip(const Object& object, const glm::dvec3& p)
+{
+    if (!object.clippedBy)
+    {
+        return true;
+    }
+    return std::all_of(object.clippedBy->begin(), object.clippedBy->end(),
+                       [&](const Object& clip) { return inside(clip, p); });
+}
+
 /// Whether the ray meets the box lo..hi at some t ≥ 0.
 bool meetsBox(const glm::dvec3& lo, const glm::dvec3& hi, const LocalRay& r)
 {
@@ -512,6 +545,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                               inWorld = true;
                           },
                           [&](const Text&) {},
+                          [&](const Polynomial& p) { polynomialHits(p, r, out); },
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -520,6 +554,14 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const UnrenderedShape&) {}},
                object.shape);
+    if (object.clippedBy)
+    {
+        // A clipped surface keeps its hits inside the clipping objects only.
+        const auto end =
+            std::remove_if(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                           [&](const RayHit& h) { return !insideClip(object, r.at(h.t)); });
+        out.erase(end, out.end());
+    }
     if (inWorld)
     {
         return;
@@ -582,6 +624,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             },
             [&](const Triangle&) { return false; }, [&](const Csg&) { return false; },
             [&](const Text&) { return false; }, [&](const Mesh& m) { return insideMesh(m, p); },
+            [&](const Polynomial& poly) { return evaluate(poly, p) < 0.0; },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }
@@ -597,6 +640,10 @@ bool insideFlipped(const Object& object, const glm::dvec3& point, bool flip)
     }
     const bool inverted = object.inverse != flip;
     const glm::dvec3 p(object.transform.inverse * glm::dvec4(point, 1.0));
+    if (!insideClip(object, p))
+    {
+        return false; // POV-Ray tests the clipping objects first, before any inversion
+    }
     const Csg* csg = std::get_if<Csg>(&object.shape);
     if (!csg)
     {
@@ -642,15 +689,33 @@ template <class Predicate> const Object* findPart(const Object& object, Predicat
 
 const Object* unsupportedPart(const Object& object, bool boundsOnly)
 {
-    return findPart(object,
-                    [boundsOnly](const Object& o)
-                    {
-                        // Text has its bounds (TextLayout), not its rays yet.
-                        const bool untyped = std::holds_alternative<UnrenderedShape>(o.shape) ||
-                                             (std::holds_alternative<Text>(o.shape) && !boundsOnly);
-                        return (untyped && !isLightSource(o)) ||
-                               (o.unrendered && o.unrendered->find("clipped_by"));
-                    });
+    const Object* clipPart = nullptr;
+    const Object* part = findPart(object,
+                                  [&](const Object& o)
+                                  {
+                                      // Text has its bounds (TextLayout), not its rays yet.
+                                      const bool untyped =
+                                          std::holds_alternative<UnrenderedShape>(o.shape) ||
+                                          (std::holds_alternative<Text>(o.shape) && !boundsOnly);
+                                      if (untyped && !isLightSource(o))
+                                      {
+                                          return true;
+                                      }
+                                      if (!o.clippedBy)
+                                      {
+                                          return false;
+                                      }
+                                      for (const Object& clip : *o.clippedBy)
+                                      {
+                                          clipPart = unsupportedPart(clip, boundsOnly);
+                                          if (clipPart)
+                                          {
+                                              return true;
+                                          }
+                                      }
+                                      return false;
+                                  });
+    return clipPart ? clipPart : part;
 }
 
 const Object* patchPart(const Object& object)

@@ -99,6 +99,19 @@ struct Text
     glm::dvec3 offset{0.0};
 };
 
+/// `poly { N, <c...> }` and its other spellings: `quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }`
+/// (order 2), `cubic { <20 c> }`, `quartic { <35 c> }` and `polynomial { N, xyz(i,j,k): c ... }`.
+/// The surface where the sum of c·x^i·y^j·z^k is 0; the inside is where it is negative. It is
+/// infinite unless the polynomial bounds it: `clipped_by` and `bounded_by` say where to draw it.
+struct Polynomial
+{
+    int order = 2;
+    /// One per term x^i·y^j·z^k with i + j + k <= order, in POV-Ray's order (PolynomialShape.h).
+    std::vector<double> coefficients;
+    /// The word that wrote it: "quadric", "cubic", "quartic", "poly" or "polynomial".
+    std::string keyword = "poly";
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -127,7 +140,10 @@ struct UnrenderedShape
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, UnrenderedShape>;
+                           Mesh, Polynomial, UnrenderedShape>;
+
+/// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
+using ObjectList = std::shared_ptr<const std::vector<Object>>;
 
 /// A finite or infinite object with its texture and transform, in POV-Ray's coordinates.
 struct Object
@@ -147,6 +163,13 @@ struct Object
     bool hollow = false;
     /// `inverse`: inside and outside swap (it matters to CSG only).
     bool inverse = false;
+    /// `clipped_by { A B ... }`: only the part of the surface inside all of them is kept, left
+    /// open where they cut it. In this object's own coordinates: the transforms written before
+    /// clipped_by do not move them, those after do (as in POV-Ray). Null when there is none.
+    ObjectList clippedBy;
+    /// `bounded_by { A B ... }`: POV-Ray's manual bounds, in the same coordinates. They only
+    /// speed POV-Ray up, except that they say where to draw an infinite polynomial.
+    ObjectList boundedBy;
     /// The modifiers with no typed form yet (interior, normal, photons ...), in order; null when
     /// there are none.
     GenericItemRef unrendered;

@@ -9,6 +9,7 @@
 #include "Overloaded.h"
 #include "TextLayout.h"
 
+#include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
@@ -391,8 +392,60 @@ StoredBox textBox(const Text& text, const glm::dmat4& m)
     return boxBox(box, m);
 }
 
-/// The box of `object` in its parent's space.
+StoredBox shapeBox(const Object& object);
+
+/// A quadric that is an axis-aligned ellipsoid (A, B, C > 0, no cross terms) has its box, as
+/// POV-Ray gives it; every other polynomial, the infinite one.
+StoredBox polynomialBox(const Polynomial& p, const glm::dmat4& m)
+{
+    const std::vector<double>& c = p.coefficients;
+    if (p.keyword != "quadric" || c.size() != 10 || c[1] != 0.0 || c[2] != 0.0 || c[5] != 0.0)
+    {
+        return infinite();
+    }
+    // x² xy xz x y² yz y z² z 1
+    const glm::dvec3 squares(c[0], c[4], c[7]);
+    const glm::dvec3 linear(c[3], c[6], c[8]);
+    if (!(squares.x > 0.0 && squares.y > 0.0 && squares.z > 0.0))
+    {
+        return infinite();
+    }
+    const glm::dvec3 centre = -linear / (2.0 * squares);
+    const double r = glm::dot(linear * linear, 1.0 / (4.0 * squares)) - c[9];
+    if (!(r > 0.0))
+    {
+        return infinite();
+    }
+    const glm::dvec3 half = glm::sqrt(r / squares);
+    return transformed(centre - half, centre + half, m);
+}
+
+/// The box of `object` in its parent's space: its shape's, or its bounded_by's, cut to its
+/// clipped_by's.
 StoredBox boxInParent(const Object& object)
+{
+    const glm::dmat4& m = object.transform.matrix;
+    StoredBox box =
+        object.boundedBy ? transformed(unionBox(*object.boundedBy), m) : shapeBox(object);
+    if (object.clippedBy && !object.boundedBy)
+    {
+        // A clipping object's box replaces the shape's where it is the smaller (povray: a
+        // sphere clipped by a box takes the box's, even where the sphere ends inside it).
+        const auto volume = [](const StoredBox& b) { return b.size.x * b.size.y * b.size.z; };
+        for (const Object& clip : *object.clippedBy)
+        {
+            const StoredBox c = transformed(boxInParent(clip), m);
+            if (volume(c) < volume(box))
+            {
+                box = c;
+            }
+        }
+    }
+    return box;
+}
+
+/// The box of `object`'s shape alone, in its parent's space.
+StoredBox shapeBox(const Object& object)
 {
     const glm::dmat4& m = object.transform.matrix;
     return std::visit(Overloaded{[&](const Sphere& s) { return sphereBox(s, m); },
@@ -407,6 +460,7 @@ StoredBox boxInParent(const Object& object)
                                  [&](const Text& t) { return textBox(t, m); },
                                  [&](const Csg& c) { return csgBox(c, object.transform); },
                                  [&](const Mesh& mesh) { return meshBox(mesh, m); },
+                                 [&](const Polynomial& p) { return polynomialBox(p, m); },
                                  [&](const UnrenderedShape&) { return infinite(); }},
                       object.shape);
 }

@@ -244,6 +244,9 @@ private:
     scene::Cone parseCone(const Token& keyword);
     scene::Torus parseTorus();
     scene::Disc parseDisc();
+    scene::Polynomial parsePolynomial(const Token& keyword);
+    std::vector<double> parseCoefficients(const Token& keyword, int count);
+    void parseObjectList(scene::Object& object, const Token& keyword);
     scene::Triangle parseTriangle(bool smooth);
     scene::Text parseText(const Token& keyword); // ParserText.cpp
 

@@ -17,16 +17,15 @@ namespace
 
 /// Modifiers every object accepts that have no typed form yet.
 const std::initializer_list<std::string_view> untypedModifiers = {
-    "bounded_by",       "clipped_by",  "cutaway_textures", "hierarchy", "interior",
-    "interior_texture", "material",    "no_radiosity",     "normal",    "photons",
-    "radiosity",        "split_union", "uv_mapping"};
+    "cutaway_textures", "hierarchy", "interior",  "interior_texture", "material",  "no_radiosity",
+    "normal",           "photons",   "radiosity", "split_union",      "uv_mapping"};
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 19> untypedShapeWords = {
-    "bicubic_patch", "blob",    "cubic", "height_field", "isosurface",    "julia_fractal", "lathe",
-    "light_group",   "ovus",    "poly",  "parametric",   "polygon",       "polynomial",    "prism",
-    "quadric",       "quartic", "sor",   "sphere_sweep", "superellipsoid"};
+constexpr std::array<std::string_view, 14> untypedShapeWords = {
+    "bicubic_patch", "blob",         "height_field", "isosurface",    "julia_fractal",
+    "lathe",         "light_group",  "ovus",         "parametric",    "polygon",
+    "prism",         "sphere_sweep", "sor",          "superellipsoid"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -53,6 +52,11 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Triangle:
     case Keyword::SmoothTriangle:
     case Keyword::Text:
+    case Keyword::Quadric:
+    case Keyword::Cubic:
+    case Keyword::Quartic:
+    case Keyword::Poly:
+    case Keyword::Polynomial:
     case Keyword::Mesh:
     case Keyword::Mesh2:
     case Keyword::Union:
@@ -297,9 +301,9 @@ void Parser::addUntypedModifiers(scene::Object& object, scene::GenericItem untyp
 
 /// OBJECT_MODIFIER := pigment {...} | finish {...} | texture {...} | TRANSFORM | open | sturm |
 ///                    no_shadow | no_image [BOOL] | no_reflection [BOOL] | inverse |
-///                    hollow [BOOL] | double_illuminate [BOOL] | UNTYPED_MODIFIER
-/// UNTYPED_MODIFIER := interior {...} | material {...} | photons {...} |
-///                     bounded_by {...} | clipped_by {...} | ...   (kept in `untyped`)
+///                    hollow [BOOL] | double_illuminate [BOOL] | clipped_by {...} |
+///                    bounded_by {...} | UNTYPED_MODIFIER
+/// UNTYPED_MODIFIER := interior {...} | material {...} | photons {...} | ...   (kept in `untyped`)
 /// Returns false, consuming nothing, when the next token begins none of these.
 bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& untyped)
 {
@@ -385,6 +389,10 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
             std::get<scene::Cone>(object.shape).open = true;
         }
     }
+    else if (t.is(Keyword::ClippedBy) || t.is(Keyword::BoundedBy))
+    {
+        parseObjectList(object, next());
+    }
     else if (accept(Keyword::Sturm))
     {
         // A more careful root solver for POV-Ray's polynomial shapes (CSG passes it on to
@@ -396,6 +404,62 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         return false;
     }
     return true;
+}
+
+/// clipped_by '{' (OBJECT... | bounded_by) '}'   |   bounded_by '{' (OBJECT... | clipped_by) '}'
+/// The objects are kept in the object's own coordinates, so that the transforms written after
+/// this move them with it and those before do not. Each further clipped_by adds its objects to
+/// the ones before (all of them clip).
+void Parser::parseObjectList(scene::Object& object, const Token& keyword)
+{
+    const bool clip = keyword.is(Keyword::ClippedBy);
+    expect(TokenKind::LBrace, ("'{' after " + std::string(keyword.text)).c_str());
+    scene::ObjectList& target = clip ? object.clippedBy : object.boundedBy;
+    const scene::ObjectList& other = clip ? object.boundedBy : object.clippedBy;
+    if (accept(clip ? Keyword::BoundedBy : Keyword::ClippedBy))
+    {
+        // clipped_by { bounded_by }: the same objects serve both.
+        if (!other)
+        {
+            fail(keyword.loc, std::string(keyword.text) + " { " +
+                                  (clip ? "bounded_by" : "clipped_by") + " } needs a " +
+                                  (clip ? "bounded_by" : "clipped_by") + " written before it");
+        }
+        target = other;
+        expect(TokenKind::RBrace, ("'}' to close " + std::string(keyword.text)).c_str());
+        return;
+    }
+    std::vector<scene::Object> objects = target ? *target : std::vector<scene::Object>{};
+    const scene::Transform toObject = object.transform.inverted();
+    const std::size_t before = objects.size();
+    while (!accept(TokenKind::RBrace))
+    {
+        const Token& t = peek();
+        if (t.is(TokenKind::End))
+        {
+            fail(keyword.loc, "'}' expected to close " + std::string(keyword.text));
+        }
+        if (!(startsObject(t) || t.text == "object" || startsGenericStatement(t)))
+        {
+            unexpected(t, std::string(keyword.text) + " (an object was expected)");
+        }
+        const scene::SourceLoc childLoc = t.loc;
+        const Value value = parseObject();
+        const auto* boxed = std::get_if<Boxed<scene::Object>>(&value);
+        if (!boxed)
+        {
+            fail(childLoc, std::string(keyword.text) + " holds objects only");
+        }
+        scene::Object child = boxed->get();
+        child.transform.append(toObject);
+        objects.push_back(std::move(child));
+    }
+    if (objects.size() == before)
+    {
+        warn(keyword.loc, std::string(keyword.text) + " has no objects");
+        return;
+    }
+    target = std::make_shared<const std::vector<scene::Object>>(std::move(objects));
 }
 
 /// TRANSFORM := translate V | rotate V | scale V | matrix <F x 12> | transform TRANSFORM_BLOCK

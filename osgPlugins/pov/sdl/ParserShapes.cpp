@@ -2,7 +2,12 @@
 // The parameters of each typed shape, up to its modifiers (ParserObjects.cpp reads those).
 #include "Parser.h"
 
+#include "scene/PolynomialShape.h"
+
 #include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 namespace osgPov::sdl
 {
@@ -41,6 +46,13 @@ scene::Object Parser::parseShapeParameters()
         break;
     case Keyword::Text:
         object.shape = parseText(keyword);
+        break;
+    case Keyword::Quadric:
+    case Keyword::Cubic:
+    case Keyword::Quartic:
+    case Keyword::Poly:
+    case Keyword::Polynomial:
+        object.shape = parsePolynomial(keyword);
         break;
     default:
         object.shape = parseTriangle(keyword.is(Keyword::SmoothTriangle));
@@ -155,6 +167,113 @@ scene::Disc Parser::parseDisc()
     }
     disc.normal = normal / length;
     return disc;
+}
+
+/// quadric { V, V, V, F   |   cubic { <F x 20>   |   quartic { <F x 35>   |   poly { N, <F...>
+/// |   polynomial { N, [xyz(I, J, K): F [,]]...     (`sturm` is read with the modifiers)
+scene::Polynomial Parser::parsePolynomial(const Token& keyword)
+{
+    scene::Polynomial polynomial;
+    polynomial.keyword = std::string(keyword.text);
+    if (keyword.is(Keyword::Quadric))
+    {
+        // A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J, as poly 2's terms.
+        const glm::dvec3 squares = parseVector3();
+        accept(TokenKind::Comma);
+        const glm::dvec3 mixed = parseVector3();
+        accept(TokenKind::Comma);
+        const glm::dvec3 linear = parseVector3();
+        accept(TokenKind::Comma);
+        const double constant = parseFloat();
+        polynomial.coefficients = {squares.x, mixed.x,  mixed.y,   linear.x, squares.y,
+                                   mixed.z,   linear.y, squares.z, linear.z, constant};
+        return polynomial;
+    }
+    if (keyword.is(Keyword::Cubic) || keyword.is(Keyword::Quartic))
+    {
+        polynomial.order = keyword.is(Keyword::Cubic) ? 3 : 4;
+        polynomial.coefficients =
+            parseCoefficients(keyword, scene::polynomialTermCount(polynomial.order));
+        return polynomial;
+    }
+    const scene::SourceLoc orderLoc = peek().loc;
+    const double order = parseFloat();
+    accept(TokenKind::Comma);
+    if (!(order >= 2.0 && order <= scene::maxPolynomialOrder) || order != std::floor(order))
+    {
+        fail(orderLoc, std::string(keyword.text) + " order must be a whole number from 2 to " +
+                           std::to_string(scene::maxPolynomialOrder));
+    }
+    polynomial.order = static_cast<int>(order);
+    const int count = scene::polynomialTermCount(polynomial.order);
+    if (keyword.is(Keyword::Poly))
+    {
+        polynomial.coefficients = parseCoefficients(keyword, count);
+        return polynomial;
+    }
+    // polynomial: only the terms written, the rest are 0.
+    polynomial.coefficients.assign(static_cast<std::size_t>(count), 0.0);
+    while (peek().is(Keyword::Xyz))
+    {
+        const Token xyz = next();
+        expect(TokenKind::LParen, "'(' after xyz");
+        int powers[3] = {0, 0, 0};
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            if (axis > 0)
+            {
+                expect(TokenKind::Comma, "',' between the three powers of xyz()");
+            }
+            const scene::SourceLoc loc = peek().loc;
+            const double power = parseFloat();
+            if (!(power >= 0.0) || power != std::floor(power))
+            {
+                fail(loc, "xyz() powers must be whole numbers from 0");
+            }
+            powers[axis] = static_cast<int>(std::min(power, 1e6));
+        }
+        expect(TokenKind::RParen, "')' to close xyz(");
+        expect(TokenKind::Colon, "':' after xyz(...)");
+        const int slot =
+            scene::polynomialTermIndex(polynomial.order, powers[0], powers[1], powers[2]);
+        if (slot < 0)
+        {
+            fail(xyz.loc, "xyz(" + std::to_string(powers[0]) + ", " + std::to_string(powers[1]) +
+                              ", " + std::to_string(powers[2]) +
+                              ") is above the polynomial's order " +
+                              std::to_string(polynomial.order));
+        }
+        polynomial.coefficients[static_cast<std::size_t>(slot)] = parseFloat();
+        accept(TokenKind::Comma);
+    }
+    return polynomial;
+}
+
+/// '<' F [,] F [,] ... '>'   exactly `count` coefficients (commas may be left out, as in
+/// POV-Ray; a line that starts with a minus sign then subtracts, also as in POV-Ray).
+std::vector<double> Parser::parseCoefficients(const Token& keyword, int count)
+{
+    const Token open = expect(
+        TokenKind::Less, ("'<' before the coefficients of " + std::string(keyword.text)).c_str());
+    std::vector<double> coefficients;
+    coefficients.reserve(static_cast<std::size_t>(count));
+    while (!peek().is(TokenKind::Greater))
+    {
+        if (peek().is(TokenKind::End) || static_cast<int>(coefficients.size()) == count)
+        {
+            fail(peek().loc, std::string(keyword.text) + " takes " + std::to_string(count) +
+                                 " coefficients; '>' expected after them");
+        }
+        coefficients.push_back(toFloat(parseTernary(false), peek().loc, "coefficient"));
+        accept(TokenKind::Comma);
+    }
+    if (static_cast<int>(coefficients.size()) != count)
+    {
+        fail(open.loc, std::string(keyword.text) + " takes " + std::to_string(count) +
+                           " coefficients, " + std::to_string(coefficients.size()) + " given");
+    }
+    next(); // '>'
+    return coefficients;
 }
 
 /// triangle { V, V, V   |   smooth_triangle { V, V, V, V, V, V   (point, normal, ...)

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+#include "ClipMesh.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace osgPov::builder
+{
+
+namespace
+{
+
+/// A triangle is split at most this many times over (4^6 pieces of one triangle).
+constexpr int maxSplits = 6;
+
+struct Vertex
+{
+    glm::dvec3 position;
+    glm::dvec3 normal;
+};
+
+Vertex between(const Vertex& a, const Vertex& b, double t)
+{
+    return {a.position + t * (b.position - a.position), a.normal + t * (b.normal - a.normal)};
+}
+
+class Clipper
+{
+public:
+    Clipper(TriangleMesh& mesh, const std::function<bool(const glm::dvec3&)>& keep, double maxEdge)
+        : _mesh(mesh), _keep(keep), _maxEdge(maxEdge)
+    {
+    }
+
+    void run()
+    {
+        const std::vector<std::array<std::uint32_t, 3>> triangles = std::move(_mesh.triangles);
+        _mesh.triangles.clear();
+        std::vector<signed char> kept(_mesh.positions.size(), -1);
+        const auto keptAt = [&](std::uint32_t v)
+        {
+            if (kept[v] < 0)
+            {
+                kept[v] = _keep(_mesh.positions[v]) ? 1 : 0;
+            }
+            return kept[v] == 1;
+        };
+        for (const auto& t : triangles)
+        {
+            const bool a = keptAt(t[0]);
+            const bool b = keptAt(t[1]);
+            const bool c = keptAt(t[2]);
+            if (a && b && c && longestEdge(t) <= _maxEdge)
+            {
+                _mesh.triangles.push_back(t); // whole: its vertices stay shared
+                continue;
+            }
+            process({vertex(t[0]), vertex(t[1]), vertex(t[2])}, {a, b, c}, 0);
+        }
+        _mesh.solid = false;
+        for (glm::dvec3& n : _mesh.normals)
+        {
+            const double length = glm::length(n);
+            if (length > 0.0)
+            {
+                n /= length;
+            }
+        }
+    }
+
+private:
+    Vertex vertex(std::uint32_t i) const { return {_mesh.positions[i], _mesh.normals[i]}; }
+
+    double longestEdge(const std::array<std::uint32_t, 3>& t) const
+    {
+        return longestEdge({vertex(t[0]), vertex(t[1]), vertex(t[2])});
+    }
+    static double longestEdge(const std::array<Vertex, 3>& v)
+    {
+        return std::max({glm::length(v[1].position - v[0].position),
+                         glm::length(v[2].position - v[1].position),
+                         glm::length(v[0].position - v[2].position)});
+    }
+
+    void process(const std::array<Vertex, 3>& v, const std::array<bool, 3>& k, int depth)
+    {
+        if (depth < maxSplits && longestEdge(v) > _maxEdge)
+        {
+            const Vertex m01 = between(v[0], v[1], 0.5);
+            const Vertex m12 = between(v[1], v[2], 0.5);
+            const Vertex m20 = between(v[2], v[0], 0.5);
+            const bool k01 = _keep(m01.position);
+            const bool k12 = _keep(m12.position);
+            const bool k20 = _keep(m20.position);
+            process({v[0], m01, m20}, {k[0], k01, k20}, depth + 1);
+            process({m01, v[1], m12}, {k01, k[1], k12}, depth + 1);
+            process({m20, m12, v[2]}, {k20, k12, k[2]}, depth + 1);
+            process({m01, m12, m20}, {k01, k12, k20}, depth + 1);
+            return;
+        }
+        if (k[0] && k[1] && k[2])
+        {
+            emit({v[0], v[1], v[2]});
+            return;
+        }
+        if (!k[0] && !k[1] && !k[2])
+        {
+            return;
+        }
+        // Sutherland–Hodgman against the predicate: the kept corners, and where each edge
+        // leaves or enters what is kept.
+        std::vector<Vertex> polygon;
+        for (int i = 0; i < 3; ++i)
+        {
+            const int j = (i + 1) % 3;
+            if (k[i])
+            {
+                polygon.push_back(v[i]);
+            }
+            if (k[i] != k[j])
+            {
+                polygon.push_back(boundary(k[i] ? v[i] : v[j], k[i] ? v[j] : v[i]));
+            }
+        }
+        emit(polygon);
+    }
+
+    /// Where `keep` stops holding between `in` (kept) and `out`.
+    Vertex boundary(const Vertex& in, const Vertex& out) const
+    {
+        double a = 0.0;
+        double b = 1.0;
+        for (int step = 0; step < 20; ++step)
+        {
+            const double m = 0.5 * (a + b);
+            if (_keep(between(in, out, m).position))
+            {
+                a = m;
+            }
+            else
+            {
+                b = m;
+            }
+        }
+        return between(in, out, a);
+    }
+
+    /// A convex polygon as a fan.
+    void emit(const std::vector<Vertex>& polygon)
+    {
+        if (polygon.size() < 3)
+        {
+            return;
+        }
+        const auto first = static_cast<std::uint32_t>(_mesh.positions.size());
+        for (const Vertex& p : polygon)
+        {
+            _mesh.positions.push_back(p.position);
+            _mesh.normals.push_back(p.normal);
+        }
+        for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i)
+        {
+            _mesh.triangles.push_back({first, first + i, first + i + 1});
+        }
+    }
+
+    TriangleMesh& _mesh;
+    const std::function<bool(const glm::dvec3&)>& _keep;
+    double _maxEdge;
+};
+
+} // namespace
+
+void clipMesh(TriangleMesh& mesh, const std::function<bool(const glm::dvec3&)>& keep,
+              double maxEdge)
+{
+    Clipper(mesh, keep, maxEdge).run();
+}
+
+} // namespace osgPov::builder

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+#include "PolynomialShape.h"
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+/// base^0 .. base^order (order <= maxPolynomialOrder): on the stack, since meshing a surface
+/// evaluates the polynomial a million times.
+struct Powers
+{
+    Powers(double base, int order)
+    {
+        p[0] = 1.0;
+        for (int e = 1; e <= order; ++e)
+        {
+            p[e] = p[e - 1] * base;
+        }
+    }
+    double operator[](int e) const { return p[e]; }
+    double p[maxPolynomialOrder + 1];
+};
+
+/// (a + b·t)^e as coefficients of t, lowest first, for e = 0 .. order.
+std::vector<std::vector<double>> binomialPowers(double a, double b, int order)
+{
+    std::vector<std::vector<double>> result{{1.0}};
+    for (int e = 1; e <= order; ++e)
+    {
+        const std::vector<double>& previous = result.back();
+        std::vector<double> next(previous.size() + 1, 0.0);
+        for (std::size_t i = 0; i < previous.size(); ++i)
+        {
+            next[i] += previous[i] * a;
+            next[i + 1] += previous[i] * b;
+        }
+        result.push_back(std::move(next));
+    }
+    return result;
+}
+
+std::vector<double> multiply(const std::vector<double>& a, const std::vector<double>& b)
+{
+    std::vector<double> product(a.size() + b.size() - 1, 0.0);
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        for (std::size_t j = 0; j < b.size(); ++j)
+        {
+            product[i + j] += a[i] * b[j];
+        }
+    }
+    return product;
+}
+
+/// Calls visit(i, j, k, coefficient) for each non-zero term x^i·y^j·z^k, in POV-Ray's order.
+template <class Visit> void forEachTerm(const Polynomial& polynomial, Visit visit)
+{
+    const int n = polynomial.order;
+    std::size_t c = 0;
+    for (int i = n; i >= 0; --i)
+    {
+        for (int j = n - i; j >= 0; --j)
+        {
+            for (int k = n - i - j; k >= 0; --k, ++c)
+            {
+                if (polynomial.coefficients[c] != 0.0)
+                {
+                    visit(i, j, k, polynomial.coefficients[c]);
+                }
+            }
+        }
+    }
+}
+
+} // namespace
+
+int polynomialTermCount(int order)
+{
+    return (order + 1) * (order + 2) * (order + 3) / 6;
+}
+
+std::vector<std::array<int, 3>> polynomialTerms(int order)
+{
+    std::vector<std::array<int, 3>> terms;
+    terms.reserve(static_cast<std::size_t>(polynomialTermCount(order)));
+    for (int i = order; i >= 0; --i)
+    {
+        for (int j = order - i; j >= 0; --j)
+        {
+            for (int k = order - i - j; k >= 0; --k)
+            {
+                terms.push_back({i, j, k});
+            }
+        }
+    }
+    return terms;
+}
+
+int polynomialTermIndex(int order, int i, int j, int k)
+{
+    if (i < 0 || j < 0 || k < 0 || i + j + k > order)
+    {
+        return -1;
+    }
+    int index = 0;
+    // The terms whose x power is above i come first, then within i those whose y power is
+    // above j, then those with a higher z power.
+    for (int xi = order; xi > i; --xi)
+    {
+        const int rest = order - xi; // j + k <= rest: (rest + 1)(rest + 2) / 2 terms
+        index += (rest + 1) * (rest + 2) / 2;
+    }
+    for (int yj = order - i; yj > j; --yj)
+    {
+        index += order - i - yj + 1;
+    }
+    return index + (order - i - j - k);
+}
+
+double evaluate(const Polynomial& polynomial, const glm::dvec3& p)
+{
+    const Powers px(p.x, polynomial.order);
+    const Powers py(p.y, polynomial.order);
+    const Powers pz(p.z, polynomial.order);
+    double sum = 0.0;
+    forEachTerm(polynomial, [&](int i, int j, int k, double coefficient)
+                { sum += coefficient * px[i] * py[j] * pz[k]; });
+    return sum;
+}
+
+glm::dvec3 gradient(const Polynomial& polynomial, const glm::dvec3& p)
+{
+    const Powers px(p.x, polynomial.order);
+    const Powers py(p.y, polynomial.order);
+    const Powers pz(p.z, polynomial.order);
+    glm::dvec3 g(0.0);
+    forEachTerm(polynomial,
+                [&](int i, int j, int k, double coefficient)
+                {
+                    if (i > 0)
+                    {
+                        g.x += coefficient * i * px[i - 1] * py[j] * pz[k];
+                    }
+                    if (j > 0)
+                    {
+                        g.y += coefficient * j * px[i] * py[j - 1] * pz[k];
+                    }
+                    if (k > 0)
+                    {
+                        g.z += coefficient * k * px[i] * py[j] * pz[k - 1];
+                    }
+                });
+    return g;
+}
+
+std::vector<double> alongRay(const Polynomial& polynomial, const glm::dvec3& origin,
+                             const glm::dvec3& direction)
+{
+    const int n = polynomial.order;
+    const auto xs = binomialPowers(origin.x, direction.x, n);
+    const auto ys = binomialPowers(origin.y, direction.y, n);
+    const auto zs = binomialPowers(origin.z, direction.z, n);
+    std::vector<double> result(static_cast<std::size_t>(n) + 1, 0.0);
+    forEachTerm(polynomial,
+                [&](int i, int j, int k, double coefficient)
+                {
+                    const std::vector<double> term = multiply(multiply(xs[i], ys[j]), zs[k]);
+                    for (std::size_t e = 0; e < term.size(); ++e)
+                    {
+                        result[e] += coefficient * term[e];
+                    }
+                });
+    return result;
+}
+
+} // namespace osgPov::scene

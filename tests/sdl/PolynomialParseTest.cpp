@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// quadric, cubic, quartic, poly and polynomial into scene::Polynomial (each coefficient in
+// POV-Ray's term order), and clipped_by / bounded_by into the objects' own coordinates.
+#include "TestScene.h"
+#include "scene/Intersect.h"
+#include "scene/PolynomialShape.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov;
+using sdltest::TestScene;
+
+namespace
+{
+
+const scene::Polynomial& polynomialOf(const scene::Object& object)
+{
+    return std::get<scene::Polynomial>(object.shape);
+}
+
+/// The coefficient of x^i y^j z^k.
+double term(const scene::Polynomial& p, int i, int j, int k)
+{
+    return p.coefficients[static_cast<std::size_t>(scene::polynomialTermIndex(p.order, i, j, k))];
+}
+
+} // namespace
+
+TEST(PolynomialParse, EverySpellingGivesTheSameTerms)
+{
+    // The same surface five ways: x² + 2y² + 3z² + 4xy + 5xz + 6yz + 7x + 8y + 9z − 10.
+    const TestScene t(
+        "quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, -10 }\n"
+        "poly { 2, <1, 4, 5, 7, 2, 6, 8, 3, 9, -10> }\n"
+        "polynomial { 2, xyz(2,0,0):1, xyz(0,2,0):2, xyz(0,0,2):3, xyz(1,1,0):4, xyz(1,0,1):5,\n"
+        "  xyz(0,1,1):6, xyz(1,0,0):7, xyz(0,1,0):8, xyz(0,0,1):9, xyz(0,0,0):-10 }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    for (int n = 0; n < 3; ++n)
+    {
+        const scene::Polynomial& p = polynomialOf(t.object(n));
+        ASSERT_EQ(p.order, 2);
+        EXPECT_EQ(term(p, 2, 0, 0), 1.0) << n;
+        EXPECT_EQ(term(p, 0, 2, 0), 2.0) << n;
+        EXPECT_EQ(term(p, 0, 0, 2), 3.0) << n;
+        EXPECT_EQ(term(p, 1, 1, 0), 4.0) << n;
+        EXPECT_EQ(term(p, 1, 0, 1), 5.0) << n;
+        EXPECT_EQ(term(p, 0, 1, 1), 6.0) << n;
+        EXPECT_EQ(term(p, 1, 0, 0), 7.0) << n;
+        EXPECT_EQ(term(p, 0, 1, 0), 8.0) << n;
+        EXPECT_EQ(term(p, 0, 0, 1), 9.0) << n;
+        EXPECT_EQ(term(p, 0, 0, 0), -10.0) << n;
+    }
+    EXPECT_EQ(std::string(scene::shapeKeyword(t.object(0).shape)), "quadric");
+}
+
+TEST(PolynomialParse, QuarticTermsAsShapesqIncWritesTheHelix)
+{
+    // shapesq.inc's Helix: −x z³/6 + x z + y z²/2 − y, with the commas left out where the
+    // numbers run on to the next line, as hyptorus.pov writes them.
+    // (a minus sign after a number without a comma subtracts, in POV-Ray as here).
+    const TestScene t("quartic { < 0 0 0 0 0 0 0 0 0 0\n"
+                      "  0 0 0 0 0 0, -0.1666 0 1 0\n"
+                      "  0 0 0 0 0 0 0 0.5 0, -1\n"
+                      "  0 0 0 0 0 > sturm }\n"
+                      "cubic { <0,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,1,0,-1> }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Polynomial& helix = polynomialOf(t.object(0));
+    EXPECT_EQ(helix.order, 4);
+    EXPECT_EQ(term(helix, 1, 0, 3), -0.1666);
+    EXPECT_EQ(term(helix, 1, 0, 1), 1.0);
+    EXPECT_EQ(term(helix, 0, 1, 2), 0.5);
+    EXPECT_EQ(term(helix, 0, 1, 0), -1.0);
+    const scene::Polynomial& cubic = polynomialOf(t.object(1));
+    EXPECT_EQ(cubic.order, 3);
+    EXPECT_EQ(term(cubic, 0, 0, 2), 1.0); // z² − 1
+    EXPECT_EQ(term(cubic, 0, 0, 0), -1.0);
+}
+
+TEST(PolynomialParse, BadCoefficientsAreErrorsWithTheirPlace)
+{
+    TestScene("quartic { <1, 2, 3> }").expectFirstError("1:11", "quartic takes 35 coefficients");
+    TestScene("cubic { <1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1> }")
+        .expectFirstError("1:50", "cubic takes 20 coefficients");
+    TestScene("poly { 1.5, <1> }").expectFirstError("1:8", "order must be a whole number");
+    TestScene("poly { 40, <1> }").expectFirstError("1:8", "order must be a whole number");
+    TestScene("polynomial { 3, xyz(2,2,0): 1 }").expectFirstError("1:17", "above the polynomial");
+}
+
+TEST(PolynomialParse, ClipsAreKeptInTheObjectsOwnCoordinates)
+{
+    // The transform before clipped_by does not move the clip, the one after does: the clip box
+    // ends at world x = 10.5 + 2, and keeps the lower half of the sphere.
+    const TestScene t(
+        "sphere { 0, 1 translate 10*x clipped_by { box { <9.5, -1, -1>, <10.5, 0, 1> } }\n"
+        "  translate 2*x }\n"
+        "sphere { 0, 1 clipped_by { box { -0.5, 0.5 } } bounded_by { clipped_by } }\n"
+        "sphere { 0, 1 bounded_by { sphere { 0, 2 } } clipped_by { bounded_by } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Object& moved = t.object(0);
+    ASSERT_TRUE(moved.clippedBy);
+    ASSERT_EQ(moved.clippedBy->size(), 1u);
+    const glm::dvec3 corner =
+        moved.transform.point(moved.clippedBy->front().transform.point(glm::dvec3(10.5, 0, 1)));
+    EXPECT_NEAR(corner.x, 12.5, 1e-12);
+    EXPECT_FALSE(moved.boundedBy);
+    EXPECT_EQ(t.object(1).boundedBy, t.object(1).clippedBy);
+    EXPECT_EQ(t.object(2).clippedBy, t.object(2).boundedBy);
+    EXPECT_TRUE(scene::inside(moved, glm::dvec3(12.0, -0.5, 0.0)));
+    EXPECT_FALSE(scene::inside(moved, glm::dvec3(12.0, 0.5, 0.0))); // in the sphere, not the clip
+    TestScene("sphere { 0, 1 clipped_by { bounded_by } }")
+        .expectFirstError("1:15", "needs a bounded_by written before it");
+    TestScene("sphere { 0, 1 clipped_by { pigment { rgb 1 } } }")
+        .expectFirstError("1:28", "an object was expected");
+}
