@@ -37,6 +37,8 @@ constexpr double cameraBound = 47.7;
 constexpr double csgLitBound = 39.5;
 // polynomial_lit.pov 54.04 dB, >8/255 0.02 %: marching-tetrahedra silhouettes.
 constexpr double polynomialLitBound = 52.5;
+// superellipsoid_lit.pov 52.80 dB, >8/255 0.06 %.
+constexpr double superellipsoidLitBound = 51.3;
 constexpr double maxShareOver8 = 0.005;
 
 } // namespace
@@ -78,6 +80,14 @@ TEST(ImageTest, LitPolynomialsAndTheirGradientNormals)
     const ComparisonReport r = compareScene("polynomial_lit.pov", "polynomial_lit");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, polynomialLitBound);
+    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
+}
+
+TEST(ImageTest, LitSuperellipsoids)
+{
+    const ComparisonReport r = compareScene("superellipsoid_lit.pov", "superellipsoid_lit");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, superellipsoidLitBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 
@@ -136,5 +146,7 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"polynomial_lit.pov", "0, 0, 1, 0, 0 >", "0, 0, 1.3, 0, 0 >", polynomialLitBound,
                 "quarticTermOff"},
         Mistake{"polynomial_lit.pov", "<1, 4, 2>, <0, 0, 0>", "<1, 4, 2>, <0.3, 0, 0>",
-                polynomialLitBound, "quadricCrossTermOff"}),
+                polynomialLitBound, "quadricCrossTermOff"},
+        Mistake{"superellipsoid_lit.pov", "<1, 0.5>", "<1, 0.55>", superellipsoidLitBound,
+                "superellipsoidExponentOff"}),
     [](const testing::TestParamInfo<Mistake>& info) { return std::string(info.param.what); });

@@ -96,7 +96,7 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"matrix.pov", 0.000013},     {"mesh.pov", 0.0},
                         {"mesh2.pov", 0.000026},      {"text.pov", 0.000091},
                         {"quartic.pov", 0.000065},    {"quadric.pov", 0.000026},
-                        {"clipped.pov", 0.000195}};
+                        {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -163,6 +163,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "rotate <-30, 20, 0>\n    translate <-1.1, 0, 0>\n"
                 "    clipped_by { box { <-2, -2, -2>, <2, 0.7, 0.2> } }",
                 "clipNotMovedByLaterTransforms"},
-        Mistake{"clipped.pov", "-0.1666, 0, 1, 0", "0, 0, 1, 0", "polyCoefficientOrder"}));
+        Mistake{"clipped.pov", "-0.1666, 0, 1, 0", "0, 0, 1, 0", "polyCoefficientOrder"},
+        Mistake{"superellipsoid.pov", "<2.2, 1.6>", "<1.6, 2.2>",
+                "superellipsoidExponentsSwapped"}));
 
 } // namespace

@@ -263,6 +263,24 @@ TEST(Trace, PolynomialsAndClippedObjectsAsPovRay)
                   {{1, 0, 0}, {1, 1, 0}});
 }
 
+TEST(Trace, SuperellipsoidsAsPovRay)
+{
+    // povray: every value below (its box has a margin of 1e-4)
+    expectVectors("#declare N = <0,0,0>;\n"
+                  "#declare S = superellipsoid { <0.3, 0.6> scale <1, 2, 1> }\n"
+                  "#declare P = trace(S, <0.4, 5, 0.3>, -y, N); Show(P) Show(N)\n"
+                  "#declare P = trace(S, <5, 0.5, 0.2>, <-1, -0.2, 0.1>, N); Show(P) Show(N)\n"
+                  "Show(min_extent(S)) Show(max_extent(S))\n"
+                  "Show(<inside(S, <0.9, 0, 0.9>), inside(S, <0.8, 1.5, 0.5>), 0>)\n",
+                  {{0.4, 1.988397089, 0.3},
+                   {0.011405233, 0.992541322, 0.121373985},
+                   {0.939296004, -0.312140799, 0.606070400},
+                   {0.940958558, -0.000018008, 0.338521774},
+                   {-1.000100017, -2.000200033, -1.000100017},
+                   {1.000100017, 2.000200033, 1.000100017},
+                   {0, 1, 0}});
+}
+
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)
 {
     // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it

@@ -812,7 +812,8 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Cylinder>(object.shape) ||
                         std::holds_alternative<scene::Cone>(object.shape) ||
                         std::holds_alternative<scene::Torus>(object.shape) ||
-                        std::holds_alternative<scene::Disc>(object.shape);
+                        std::holds_alternative<scene::Disc>(object.shape) ||
+                        std::holds_alternative<scene::Superellipsoid>(object.shape);
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);
     const bool perspective = _rays.type == scene::Camera::Type::Perspective;

@@ -94,6 +94,67 @@ TriangleMesh sphereMesh(const scene::Sphere& sphere, const Tessellation& t)
     return mesh;
 }
 
+/// `base` raised to `power`, keeping its sign: the superquadric's signed power.
+double signedPower(double base, double power)
+{
+    return std::copysign(std::pow(std::abs(base), power), base);
+}
+
+/// A superellipsoid as a sphere's rings and segments mapped onto it: the point at latitude v
+/// and longitude u is (c(v)^n c(u)^e, c(v)^n s(u)^e, s(v)^n) with signed powers, its normal
+/// the same with the powers 2 − n and 2 − e. The flat faces of a box-like one take few
+/// triangles, its rounded edges many.
+TriangleMesh superellipsoidMesh(const scene::Superellipsoid& shape, const Tessellation& t)
+{
+    TriangleMesh mesh;
+    MeshWriter w(mesh);
+    const int segments = segmentsOf(t);
+    const int rings = std::max(4, segments / 2);
+    const double e = std::max(shape.e, 1e-4);
+    const double n = std::max(shape.n, 1e-4);
+    // In the sphere's frame (its pole along y), swapped to z below.
+    const auto at = [&](double theta, double phi, glm::dvec3& normal)
+    {
+        const double cv = std::sin(theta); // the ring's radius: cos of the latitude
+        const double sv = std::cos(theta);
+        const double cu = std::cos(phi);
+        const double su = -std::sin(phi);
+        const glm::dvec3 nn(signedPower(cv, 2.0 - n) * signedPower(cu, 2.0 - e),
+                            signedPower(sv, 2.0 - n),
+                            signedPower(cv, 2.0 - n) * signedPower(su, 2.0 - e));
+        const double length = glm::length(nn);
+        normal = length > 0.0 ? glm::dvec3(nn.x, nn.z, nn.y) / length
+                              : glm::dvec3(0.0, 0.0, sv < 0.0 ? -1.0 : 1.0);
+        return glm::dvec3(signedPower(cv, n) * signedPower(cu, e),
+                          signedPower(cv, n) * signedPower(su, e), signedPower(sv, n));
+    };
+    glm::dvec3 normal;
+    const std::uint32_t top = w.vertex(glm::dvec3(0, 0, 1), {0, 0, 1});
+    for (int i = 1; i < rings; ++i)
+    {
+        for (int s = 0; s < segments; ++s)
+        {
+            const glm::dvec3 p = at(M_PI * i / rings, 2.0 * M_PI * s / segments, normal);
+            w.vertex(p, normal);
+        }
+    }
+    const std::uint32_t bottom = w.vertex(glm::dvec3(0, 0, -1), {0, 0, -1});
+    auto index = [&](int ring, int s)
+    { return static_cast<std::uint32_t>(1 + (ring - 1) * segments + (s % segments)); };
+    // Swapping y and z mirrors the sphere's winding: each face is written the other way round.
+    for (int s = 0; s < segments; ++s)
+    {
+        w.triangle(top, index(1, s + 1), index(1, s));
+        w.triangle(bottom, index(rings - 1, s), index(rings - 1, s + 1));
+        for (int i = 1; i < rings - 1; ++i)
+        {
+            w.quad(index(i, s), index(i, s + 1), index(i + 1, s + 1), index(i + 1, s));
+        }
+    }
+    mesh.solid = true;
+    return mesh;
+}
+
 /// A cylinder or cone between two circles, closed by discs unless `open`. A radius of 0 makes
 /// an apex, one shared vertex.
 TriangleMesh frustumMesh(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap,
@@ -375,27 +436,27 @@ TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2)
 TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellation)
 {
     return std::visit(
-        Overloaded{[&](const scene::Sphere& s) { return sphereMesh(s, tessellation); },
-                   [&](const scene::Box& b) { return tessellateBox(b.corner1, b.corner2); },
-                   [&](const scene::Cylinder& c)
-                   { return frustumMesh(c.base, c.radius, c.cap, c.radius, c.open, tessellation); },
-                   [&](const scene::Cone& c) {
-                       return frustumMesh(c.base, c.baseRadius, c.cap, c.capRadius, c.open,
-                                          tessellation);
-                   },
-                   [&](const scene::Torus& t) { return torusMesh(t, tessellation); },
-                   [&](const scene::Disc& d) { return discMesh(d, tessellation); },
-                   [&](const scene::Triangle& t) { return triangleMesh(t); },
-                   [&](const scene::Mesh& m) { return meshMesh(m); },
-                   [&](const scene::Text& t)
-                   {
-                       // The parser found the font; one it cannot read draws nothing.
-                       TriangleMesh mesh;
-                       std::string error;
-                       tessellateText(t, tessellation, mesh, error);
-                       return mesh;
-                   },
-                   [](const auto&) { return TriangleMesh{}; }},
+        Overloaded{
+            [&](const scene::Sphere& s) { return sphereMesh(s, tessellation); },
+            [&](const scene::Box& b) { return tessellateBox(b.corner1, b.corner2); },
+            [&](const scene::Cylinder& c)
+            { return frustumMesh(c.base, c.radius, c.cap, c.radius, c.open, tessellation); },
+            [&](const scene::Cone& c)
+            { return frustumMesh(c.base, c.baseRadius, c.cap, c.capRadius, c.open, tessellation); },
+            [&](const scene::Torus& t) { return torusMesh(t, tessellation); },
+            [&](const scene::Disc& d) { return discMesh(d, tessellation); },
+            [&](const scene::Triangle& t) { return triangleMesh(t); },
+            [&](const scene::Mesh& m) { return meshMesh(m); },
+            [&](const scene::Superellipsoid& e) { return superellipsoidMesh(e, tessellation); },
+            [&](const scene::Text& t)
+            {
+                // The parser found the font; one it cannot read draws nothing.
+                TriangleMesh mesh;
+                std::string error;
+                tessellateText(t, tessellation, mesh, error);
+                return mesh;
+            },
+            [](const auto&) { return TriangleMesh{}; }},
         shape);
 }
 

@@ -458,6 +458,71 @@ void polynomialHits(const Polynomial& polynomial, const LocalRay& r, std::vector
     }
 }
 
+/// A superellipsoid has no closed-form hits: its implicit function is sampled along the part
+/// of the ray inside its box, each sign change refined by bisection.
+void superellipsoidHits(const Superellipsoid& shape, const LocalRay& r, std::vector<RayHit>& out)
+{
+    double t0 = 0.0;
+    double t1 = HUGE_VAL;
+    for (int i = 0; i < 3; ++i)
+    {
+        const double lo = -1.0 - 1e-9;
+        const double hi = 1.0 + 1e-9;
+        if (r.d[i] == 0.0)
+        {
+            if (r.o[i] < lo || r.o[i] > hi)
+            {
+                return;
+            }
+            continue;
+        }
+        double a = (lo - r.o[i]) / r.d[i];
+        double b = (hi - r.o[i]) / r.d[i];
+        if (a > b)
+        {
+            std::swap(a, b);
+        }
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    if (!(t0 < t1))
+    {
+        return;
+    }
+    constexpr int steps = 512;
+    const auto f = [&](double t) { return evaluate(shape, r.at(t)); };
+    double ta = t0;
+    double fa = f(ta);
+    for (int s = 1; s <= steps; ++s)
+    {
+        const double tb = t0 + (t1 - t0) * s / steps;
+        const double fb = f(tb);
+        if ((fa < 0.0) != (fb < 0.0))
+        {
+            double lo = ta;
+            double hi = tb;
+            for (int k = 0; k < 60; ++k)
+            {
+                const double mid = 0.5 * (lo + hi);
+                ((f(mid) < 0.0) == (fa < 0.0) ? lo : hi) = mid;
+            }
+            const double t = 0.5 * (lo + hi);
+            // The normal from central differences of the implicit function.
+            const glm::dvec3 p = r.at(t);
+            glm::dvec3 n(0.0);
+            for (int a = 0; a < 3; ++a)
+            {
+                glm::dvec3 h(0.0);
+                h[a] = 1e-6;
+                n[a] = evaluate(shape, p + h) - evaluate(shape, p - h);
+            }
+            addHit(out, t, glm::length(n) > 0.0 ? n : -r.d);
+        }
+        ta = tb;
+        fa = fb;
+    }
+}
+
 /// Inside every clipping object (true when there is none): clipped_by's test, `p` in the
 /// object's own space.
 bool insideClip(const Object& object, const glm::dvec3& p)
@@ -546,6 +611,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const Text&) {},
                           [&](const Polynomial& p) { polynomialHits(p, r, out); },
+                          [&](const Superellipsoid& e) { superellipsoidHits(e, r, out); },
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -625,6 +691,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Triangle&) { return false; }, [&](const Csg&) { return false; },
             [&](const Text&) { return false; }, [&](const Mesh& m) { return insideMesh(m, p); },
             [&](const Polynomial& poly) { return evaluate(poly, p) < 0.0; },
+            [&](const Superellipsoid& e) { return evaluate(e, p) < 0.0; },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }

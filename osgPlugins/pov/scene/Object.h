@@ -112,6 +112,14 @@ struct Polynomial
     std::string keyword = "poly";
 };
 
+/// `superellipsoid { <e, n> }`: (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1, inside the
+/// box from −1 to 1; e shapes the x-y sections, n the profile along z.
+struct Superellipsoid
+{
+    double e = 1.0;
+    double n = 1.0;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -140,7 +148,7 @@ struct UnrenderedShape
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, Polynomial, UnrenderedShape>;
+                           Mesh, Polynomial, Superellipsoid, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

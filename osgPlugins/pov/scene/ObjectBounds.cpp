@@ -448,21 +448,23 @@ StoredBox boxInParent(const Object& object)
 StoredBox shapeBox(const Object& object)
 {
     const glm::dmat4& m = object.transform.matrix;
-    return std::visit(Overloaded{[&](const Sphere& s) { return sphereBox(s, m); },
-                                 [&](const Box& b) { return boxBox(b, m); },
-                                 [&](const Plane&) { return infinite(); },
-                                 [&](const Cylinder& c)
-                                 { return cylinderBox(c.cap, c.base, c.radius, m); },
-                                 [&](const Cone& c) { return coneBox(c, m); },
-                                 [&](const Torus& t) { return torusBox(t, m); },
-                                 [&](const Disc& d) { return discBox(d, m); },
-                                 [&](const Triangle& t) { return triangleBox(t, m); },
-                                 [&](const Text& t) { return textBox(t, m); },
-                                 [&](const Csg& c) { return csgBox(c, object.transform); },
-                                 [&](const Mesh& mesh) { return meshBox(mesh, m); },
-                                 [&](const Polynomial& p) { return polynomialBox(p, m); },
-                                 [&](const UnrenderedShape&) { return infinite(); }},
-                      object.shape);
+    return std::visit(
+        Overloaded{[&](const Sphere& s) { return sphereBox(s, m); },
+                   [&](const Box& b) { return boxBox(b, m); },
+                   [&](const Plane&) { return infinite(); },
+                   [&](const Cylinder& c) { return cylinderBox(c.cap, c.base, c.radius, m); },
+                   [&](const Cone& c) { return coneBox(c, m); },
+                   [&](const Torus& t) { return torusBox(t, m); },
+                   [&](const Disc& d) { return discBox(d, m); },
+                   [&](const Triangle& t) { return triangleBox(t, m); },
+                   [&](const Text& t) { return textBox(t, m); },
+                   [&](const Csg& c) { return csgBox(c, object.transform); },
+                   [&](const Mesh& mesh) { return meshBox(mesh, m); },
+                   [&](const Polynomial& p) { return polynomialBox(p, m); },
+                   [&](const Superellipsoid&)
+                   { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
+                   [&](const UnrenderedShape&) { return infinite(); }},
+        object.shape);
 }
 
 } // namespace

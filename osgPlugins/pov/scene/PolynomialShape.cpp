@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "PolynomialShape.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace osgPov::scene
 {
 
@@ -173,6 +176,14 @@ std::vector<double> alongRay(const Polynomial& polynomial, const glm::dvec3& ori
                     }
                 });
     return result;
+}
+
+double evaluate(const Superellipsoid& shape, const glm::dvec3& p)
+{
+    const double e = std::max(shape.e, 1e-4);
+    const double n = std::max(shape.n, 1e-4);
+    const double xy = std::pow(std::abs(p.x), 2.0 / e) + std::pow(std::abs(p.y), 2.0 / e);
+    return std::pow(xy, e / n) + std::pow(std::abs(p.z), 2.0 / n) - 1.0;
 }
 
 } // namespace osgPov::scene

@@ -2,7 +2,8 @@
 #pragma once
 
 // The algebra of POV-Ray's polynomial shapes (scene::Polynomial): which coefficient belongs to
-// which term, the value and gradient at a point, and the polynomial along a ray.
+// which term, the value and gradient at a point, and the polynomial along a ray; and the
+// superellipsoid's implicit function.
 
 #include "Object.h"
 
@@ -39,5 +40,9 @@ glm::dvec3 gradient(const Polynomial& polynomial, const glm::dvec3& p);
 /// first (order + 1 of them), expanded exactly rather than fitted.
 std::vector<double> alongRay(const Polynomial& polynomial, const glm::dvec3& origin,
                              const glm::dvec3& direction);
+
+/// A superellipsoid's implicit function, (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) − 1:
+/// negative inside.
+double evaluate(const Superellipsoid& shape, const glm::dvec3& p);
 
 } // namespace osgPov::scene

@@ -57,6 +57,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Quartic:
     case Keyword::Poly:
     case Keyword::Polynomial:
+    case Keyword::Superellipsoid:
     case Keyword::Mesh:
     case Keyword::Mesh2:
     case Keyword::Union:

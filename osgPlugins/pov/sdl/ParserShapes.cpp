@@ -54,6 +54,18 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Polynomial:
         object.shape = parsePolynomial(keyword);
         break;
+    case Keyword::Superellipsoid:
+    {
+        // superellipsoid { <e, n>
+        const scene::SourceLoc loc = peek().loc;
+        const Vector v = toVector(parseAdditive(), 2, loc, "vector");
+        if (!(v[0] > 0.0 && v[1] > 0.0))
+        {
+            fail(loc, "superellipsoid exponents must be positive");
+        }
+        object.shape = scene::Superellipsoid{v[0], v[1]};
+        break;
+    }
     default:
         object.shape = parseTriangle(keyword.is(Keyword::SmoothTriangle));
         break;
