@@ -354,7 +354,7 @@ TEST(GenericStatement, TypedObjectsInsideCsgAreCopiedWithTheirModifiers)
 TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
 {
     const Parsed p("#declare T = texture { pigment { rgb 1 } finish { phong 1 } }\n"
-                   "superellipsoid { <1, 0.25>\n"
+                   "julia_fractal { <1, 0.25, 0, 0>\n"
                    "  texture { T }\n"
                    "  texture { pigment { checker color rgb 1 color rgbt <0, 0, 0, 1> "
                    "scale 0.1 } }\n"
