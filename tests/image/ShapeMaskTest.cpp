@@ -96,7 +96,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"matrix.pov", 0.000013},     {"mesh.pov", 0.0},
                         {"mesh2.pov", 0.000026},      {"text.pov", 0.000091},
                         {"quartic.pov", 0.000065},    {"quadric.pov", 0.000026},
-                        {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143}};
+                        {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143},
+                        {"blob.pov", 0.000182}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -164,7 +165,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "    clipped_by { box { <-2, -2, -2>, <2, 0.7, 0.2> } }",
                 "clipNotMovedByLaterTransforms"},
         Mistake{"clipped.pov", "-0.1666, 0, 1, 0", "0, 0, 1, 0", "polyCoefficientOrder"},
-        Mistake{"superellipsoid.pov", "<2.2, 1.6>", "<1.6, 2.2>",
-                "superellipsoidExponentsSwapped"}));
+        Mistake{"superellipsoid.pov", "<2.2, 1.6>", "<1.6, 2.2>", "superellipsoidExponentsSwapped"},
+        Mistake{"blob.pov", "threshold 0.5", "threshold 0.45", "blobThresholdOff"},
+        Mistake{"blob.pov", "0.6, -1 }", "0.6, 0 }", "blobNegativeComponentIgnored"}));
 
 } // namespace

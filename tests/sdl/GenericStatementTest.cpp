@@ -87,7 +87,7 @@ void expectError(const Parsed& p, const std::string& place, const std::string& i
 
 TEST(GenericStatement, GenericShapeKeepsEntriesAndModifiersInOrder)
 {
-    const Parsed p("blob {\n"
+    const Parsed p("light_group {\n"
                    "  sphere { <0, 1, 0>, 0.5, 1 }\n"
                    "  cylinder { 0, y, 0.2, 1 }\n"
                    "  translate <1, 2, 3> hollow\n"
@@ -97,7 +97,7 @@ TEST(GenericStatement, GenericShapeKeepsEntriesAndModifiersInOrder)
     EXPECT_TRUE(p.scene->unrendered.empty());
     ASSERT_EQ(p.items().size(), 1u);
     const scene::GenericItem& u = p.item(0);
-    EXPECT_EQ(u.keyword, "blob");
+    EXPECT_EQ(u.keyword, "light_group");
     EXPECT_FALSE(u.supplementsTyped);
     EXPECT_EQ(u.loc.line, 1u);
     EXPECT_EQ(u.loc.column, 1u);
@@ -382,7 +382,7 @@ TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
 
 TEST(GenericStatement, MatrixKeepsTwelveNumbers)
 {
-    const Parsed p("blob { threshold 0.6 sphere { <0.75, 0, 0>, 1, 1 } "
+    const Parsed p("light_group { threshold 0.6 sphere { <0.75, 0, 0>, 1, 1 } "
                    "cylinder { -x, x, 0.5, -1 } matrix <1, 0, 0, 0, 1, 0, 0.5, 0, 1, 0, 0, 0> "
                    "}\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
@@ -459,7 +459,7 @@ TEST(GenericStatement, SampleSceneQuirks)
 
 TEST(GenericStatement, DirectivesRunInsideGenericBlocks)
 {
-    const Parsed p("blob { sphere { 0, 1, 1 }\n#declare R = 2;\n sphere { 0, R, 1 } }\n");
+    const Parsed p("light_group { sphere { 0, 1, 1 }\n#declare R = 2;\n sphere { 0, R, 1 } }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
     const scene::GenericItem& second = blockOf(p.item(0).entries.at(1));
     EXPECT_EQ(floatAt(second.entries.at(0), 1), 2.0);
@@ -478,7 +478,7 @@ TEST(GenericStatement, BadEntriesAreErrorsWithTheirPlace)
     expectError(Parsed("#declare A = array[2]\nunion { A }\n"), "2:9", "array");
     expectError(Parsed("object { Missing }\n"), "1:10", "undeclared");
     expectError(Parsed("#declare F = 1;\nobject { F }\n"), "2:10", "object identifier");
-    expectError(Parsed("blob { matrix <1, 2, 3> }\n"), "1:23", "matrix");
+    expectError(Parsed("light_group { matrix <1, 2, 3> }\n"), "1:30", "matrix");
     expectError(Parsed("sphere { 0, 1 sky y }\n"), "1:15", "sky"); // still an error
 }
 

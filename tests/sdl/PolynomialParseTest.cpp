@@ -112,3 +112,34 @@ TEST(PolynomialParse, ClipsAreKeptInTheObjectsOwnCoordinates)
     TestScene("sphere { 0, 1 clipped_by { pigment { rgb 1 } } }")
         .expectFirstError("1:28", "an object was expected");
 }
+
+TEST(BlobParse, ComponentsInEverySyntaxInTheBlobsCoordinates)
+{
+    // A component written after the blob's translate is not moved by it (POV-Ray transforms
+    // the components read so far).
+    const TestScene t("blob { threshold 0.6\n"
+                      "  sphere { <1, 0, 0>, 0.5, strength 2 scale 2 }\n"
+                      "  cylinder { 0, y, 0.3, -1 pigment { rgb 1 } }\n"
+                      "  translate x\n"
+                      "  component 1.5, 0.8, <0, 0, 2>\n"
+                      "  hierarchy off sturm\n"
+                      "  pigment { rgb <1, 0, 0> } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Object& o = t.object(0);
+    const auto& blob = std::get<scene::Blob>(o.shape);
+    EXPECT_EQ(blob.threshold, 0.6);
+    ASSERT_EQ(blob.components.size(), 3u);
+    EXPECT_FALSE(blob.components[0].cylinder);
+    EXPECT_EQ(blob.components[0].strength, 2.0);
+    EXPECT_EQ(blob.components[0].transform.point(blob.components[0].a), glm::dvec3(2, 0, 0));
+    EXPECT_TRUE(blob.components[1].cylinder);
+    EXPECT_EQ(blob.components[1].b, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(blob.components[1].strength, -1.0);
+    EXPECT_TRUE(blob.components[1].textured);
+    const scene::Blob::Component& late = blob.components[2];
+    EXPECT_EQ(late.radius, 0.8);
+    EXPECT_EQ(o.transform.point(late.transform.point(late.a)), glm::dvec3(0, 0, 2));
+    EXPECT_TRUE(o.textured);
+    TestScene("blob { sphere { 0, 0, 1 } }").expectFirstError("1:20", "radius must be positive");
+    TestScene("blob { sphere { 0, 1, 1 } box { 0, 1 } }").expectFirstError("1:27", "blob");
+}

@@ -281,6 +281,28 @@ TEST(Trace, SuperellipsoidsAsPovRay)
                    {0, 1, 0}});
 }
 
+TEST(Trace, BlobsAsPovRay)
+{
+    // povray: every value below; the second ray passes where the field stays under the
+    // threshold. The box bounds the scaled sphere by a sphere of radius 0.7 · 2.
+    expectVectors(
+        "#declare N = <0,0,0>;\n"
+        "#declare B = blob { threshold 0.5 sphere { <0,0,0>, 1, 1 }\n"
+        "  sphere { <0.8,0,0>, 0.7, strength 1 scale <1, 2, 1> }\n"
+        "  cylinder { <0,-1,0>, <0,1,0>, 0.4, -0.5 } }\n"
+        "#declare P = trace(B, <0.1, 5, 0.3>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(B, <5, 0.5, 0.2>, <-1, -0.2, 0.1>, N); Show(P) Show(N)\n"
+        "Show(min_extent(B)) Show(max_extent(B))\n"
+        "Show(<inside(B, <0.5, 0, 0.3>), inside(B, <0, 0, 0>), inside(B, <0.8, 0.9, 0>)>)\n",
+        {{0.1, 0.380538601, 0.3},
+         {-0.131800633, 0.909002713, -0.395401898},
+         {0, 0, 0},
+         {0, 0, 0},
+         {-1, -1.399999976, -1.399999976},
+         {2.200000048, 1.399999976, 1.399999976},
+         {1, 1, 0}});
+}
+
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)
 {
     // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it

@@ -637,6 +637,14 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
 osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
                                                  const scene::Texture& texture)
 {
+    if (const auto* blob = std::get_if<scene::Blob>(&object.shape))
+    {
+        if (std::any_of(blob->components.begin(), blob->components.end(),
+                        [](const scene::Blob::Component& c) { return c.textured; }))
+        {
+            warnNotRendered("blob component textures (drawn with the blob's)", object.loc);
+        }
+    }
     osg::ref_ptr<osg::Geometry> geometry;
     if (object.clippedBy && !std::holds_alternative<scene::Plane>(object.shape))
     {
@@ -815,6 +823,7 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Disc>(object.shape) ||
                         std::holds_alternative<scene::Superellipsoid>(object.shape);
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
+                          std::holds_alternative<scene::Blob>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);
     const bool perspective = _rays.type == scene::Camera::Type::Perspective;
     if (!_options.screenSizedTessellation || !(curved || implicit) ||

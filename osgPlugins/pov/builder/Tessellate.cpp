@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "Tessellate.h"
 
+#include "ImplicitSurface.h"
+#include "scene/PolynomialShape.h"
+
 #include "TextMesh.h"
 
 #include "scene/Intersect.h"
@@ -153,6 +156,23 @@ TriangleMesh superellipsoidMesh(const scene::Superellipsoid& shape, const Tessel
     }
     mesh.solid = true;
     return mesh;
+}
+
+/// A blob: its field's level set, by marching tetrahedra over the box of its components
+/// (grown by two cells, so that the surface never reaches the box).
+TriangleMesh blobMesh(const scene::Blob& blob, const Tessellation& t)
+{
+    glm::dvec3 lo;
+    glm::dvec3 hi;
+    if (!scene::blobBounds(blob, lo, hi))
+    {
+        return {};
+    }
+    const double margin =
+        2.0 * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) / std::max(1, t.implicitCells);
+    const ImplicitFunction f{[&](const glm::dvec3& p) { return scene::evaluate(blob, p); },
+                             [&](const glm::dvec3& p) { return scene::gradient(blob, p); }};
+    return meshImplicit(f, {lo - margin, hi + margin}, t.implicitCells, true);
 }
 
 /// A cylinder or cone between two circles, closed by discs unless `open`. A radius of 0 makes
@@ -448,6 +468,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Triangle& t) { return triangleMesh(t); },
             [&](const scene::Mesh& m) { return meshMesh(m); },
             [&](const scene::Superellipsoid& e) { return superellipsoidMesh(e, tessellation); },
+            [&](const scene::Blob& b) { return blobMesh(b, tessellation); },
             [&](const scene::Text& t)
             {
                 // The parser found the font; one it cannot read draws nothing.

@@ -458,16 +458,19 @@ void polynomialHits(const Polynomial& polynomial, const LocalRay& r, std::vector
     }
 }
 
-/// A superellipsoid has no closed-form hits: its implicit function is sampled along the part
-/// of the ray inside its box, each sign change refined by bisection.
-void superellipsoidHits(const Superellipsoid& shape, const LocalRay& r, std::vector<RayHit>& out)
+/// The hits of an implicit surface f = 0 (negative inside) with no closed form: f sampled along
+/// the part of the ray inside the box lo..hi, each sign change refined by bisection; the
+/// normal from central differences.
+template <class Function>
+void implicitHits(const Function& f, const glm::dvec3& boxLo, const glm::dvec3& boxHi,
+                  const LocalRay& r, std::vector<RayHit>& out)
 {
     double t0 = 0.0;
     double t1 = HUGE_VAL;
     for (int i = 0; i < 3; ++i)
     {
-        const double lo = -1.0 - 1e-9;
-        const double hi = 1.0 + 1e-9;
+        const double lo = boxLo[i] - 1e-9;
+        const double hi = boxHi[i] + 1e-9;
         if (r.d[i] == 0.0)
         {
             if (r.o[i] < lo || r.o[i] > hi)
@@ -490,13 +493,13 @@ void superellipsoidHits(const Superellipsoid& shape, const LocalRay& r, std::vec
         return;
     }
     constexpr int steps = 512;
-    const auto f = [&](double t) { return evaluate(shape, r.at(t)); };
+    const auto along = [&](double t) { return f(r.at(t)); };
     double ta = t0;
-    double fa = f(ta);
+    double fa = along(ta);
     for (int s = 1; s <= steps; ++s)
     {
         const double tb = t0 + (t1 - t0) * s / steps;
-        const double fb = f(tb);
+        const double fb = along(tb);
         if ((fa < 0.0) != (fb < 0.0))
         {
             double lo = ta;
@@ -504,22 +507,31 @@ void superellipsoidHits(const Superellipsoid& shape, const LocalRay& r, std::vec
             for (int k = 0; k < 60; ++k)
             {
                 const double mid = 0.5 * (lo + hi);
-                ((f(mid) < 0.0) == (fa < 0.0) ? lo : hi) = mid;
+                ((along(mid) < 0.0) == (fa < 0.0) ? lo : hi) = mid;
             }
             const double t = 0.5 * (lo + hi);
-            // The normal from central differences of the implicit function.
             const glm::dvec3 p = r.at(t);
             glm::dvec3 n(0.0);
             for (int a = 0; a < 3; ++a)
             {
                 glm::dvec3 h(0.0);
                 h[a] = 1e-6;
-                n[a] = evaluate(shape, p + h) - evaluate(shape, p - h);
+                n[a] = f(p + h) - f(p - h);
             }
             addHit(out, t, glm::length(n) > 0.0 ? n : -r.d);
         }
         ta = tb;
         fa = fb;
+    }
+}
+
+void blobHits(const Blob& blob, const LocalRay& r, std::vector<RayHit>& out)
+{
+    glm::dvec3 lo;
+    glm::dvec3 hi;
+    if (blobBounds(blob, lo, hi))
+    {
+        implicitHits([&](const glm::dvec3& p) { return evaluate(blob, p); }, lo, hi, r, out);
     }
 }
 
@@ -611,7 +623,12 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const Text&) {},
                           [&](const Polynomial& p) { polynomialHits(p, r, out); },
-                          [&](const Superellipsoid& e) { superellipsoidHits(e, r, out); },
+                          [&](const Superellipsoid& e)
+                          {
+                              implicitHits([&](const glm::dvec3& p) { return evaluate(e, p); },
+                                           glm::dvec3(-1.0), glm::dvec3(1.0), r, out);
+                          },
+                          [&](const Blob& b) { blobHits(b, r, out); },
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -692,6 +709,8 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Text&) { return false; }, [&](const Mesh& m) { return insideMesh(m, p); },
             [&](const Polynomial& poly) { return evaluate(poly, p) < 0.0; },
             [&](const Superellipsoid& e) { return evaluate(e, p) < 0.0; },
+            // At the threshold counts as inside (povray: a field of exactly the threshold).
+            [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }

@@ -120,6 +120,28 @@ struct Superellipsoid
     double n = 1.0;
 };
 
+/// `blob { threshold T  sphere {...} cylinder {...} component S, R, <C> ... }`: the surface
+/// where the summed field of the components equals the threshold, inside where it is above.
+/// A component of radius R and strength S adds S·(1 − (r/R)²)² at distance r < R from its
+/// centre (a sphere) or from its segment (a cylinder, rounded at both ends).
+struct Blob
+{
+    struct Component
+    {
+        bool cylinder = false;
+        glm::dvec3 a{0.0}; // the centre, or the cylinder's first end
+        glm::dvec3 b{0.0}; // the cylinder's other end
+        double radius = 1.0;
+        double strength = 1.0;
+        /// The component's own transforms: its space → the blob's.
+        Transform transform;
+        /// It wears a texture of its own (POV-Ray blends those by the field; not drawn yet).
+        bool textured = false;
+    };
+    double threshold = 1.0;
+    std::vector<Component> components;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -148,7 +170,7 @@ struct UnrenderedShape
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, Polynomial, Superellipsoid, UnrenderedShape>;
+                           Mesh, Polynomial, Superellipsoid, Blob, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

@@ -7,6 +7,7 @@
 #include "Intersect.h"
 
 #include "Overloaded.h"
+#include "PolynomialShape.h"
 #include "TextLayout.h"
 
 #include <glm/exponential.hpp>
@@ -463,6 +464,12 @@ StoredBox shapeBox(const Object& object)
                    [&](const Polynomial& p) { return polynomialBox(p, m); },
                    [&](const Superellipsoid&)
                    { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
+                   [&](const Blob& b)
+                   {
+                       glm::dvec3 lo;
+                       glm::dvec3 hi;
+                       return blobBounds(b, lo, hi, true) ? transformed(lo, hi, m) : infinite();
+                   },
                    [&](const UnrenderedShape&) { return infinite(); }},
         object.shape);
 }

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "PolynomialShape.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -176,6 +179,97 @@ std::vector<double> alongRay(const Polynomial& polynomial, const glm::dvec3& ori
                     }
                 });
     return result;
+}
+
+namespace
+{
+
+/// The component's point nearest `q` (both in the component's space): its centre, or the
+/// nearest point of its segment.
+glm::dvec3 nearestOf(const Blob::Component& c, const glm::dvec3& q)
+{
+    if (!c.cylinder)
+    {
+        return c.a;
+    }
+    const glm::dvec3 axis = c.b - c.a;
+    const double length2 = glm::dot(axis, axis);
+    const double t = length2 > 0.0 ? std::clamp(glm::dot(q - c.a, axis) / length2, 0.0, 1.0) : 0.0;
+    return c.a + t * axis;
+}
+
+} // namespace
+
+double evaluate(const Blob& blob, const glm::dvec3& p)
+{
+    double field = 0.0;
+    for (const Blob::Component& c : blob.components)
+    {
+        const glm::dvec3 q =
+            c.transform.isIdentity() ? p : glm::dvec3(c.transform.inverse * glm::dvec4(p, 1.0));
+        const glm::dvec3 d = q - nearestOf(c, q);
+        const double u = glm::dot(d, d) / (c.radius * c.radius);
+        if (u < 1.0)
+        {
+            field += c.strength * (1.0 - u) * (1.0 - u);
+        }
+    }
+    return blob.threshold - field;
+}
+
+glm::dvec3 gradient(const Blob& blob, const glm::dvec3& p)
+{
+    glm::dvec3 g(0.0);
+    for (const Blob::Component& c : blob.components)
+    {
+        const glm::dvec3 q =
+            c.transform.isIdentity() ? p : glm::dvec3(c.transform.inverse * glm::dvec4(p, 1.0));
+        const glm::dvec3 d = q - nearestOf(c, q);
+        const double r2 = c.radius * c.radius;
+        const double u = glm::dot(d, d) / r2;
+        if (u < 1.0)
+        {
+            // −d/dq of S(1 − u)², u = |d|²/R²; back to the blob's space by the inverse transpose.
+            const glm::dvec3 local = c.strength * 4.0 * (1.0 - u) / r2 * d;
+            g += glm::dvec3(glm::transpose(glm::dmat3(c.transform.inverse)) * local);
+        }
+    }
+    return g;
+}
+
+bool blobBounds(const Blob& blob, glm::dvec3& lo, glm::dvec3& hi, bool asPovRay)
+{
+    lo = glm::dvec3(HUGE_VAL);
+    hi = glm::dvec3(-HUGE_VAL);
+    for (const Blob::Component& c : blob.components)
+    {
+        if (!(c.strength > 0.0))
+        {
+            continue;
+        }
+        if (asPovRay && !c.cylinder)
+        {
+            const glm::dmat3 m(c.transform.matrix);
+            const double scale =
+                std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
+            const glm::dvec3 centre = c.transform.point(c.a);
+            lo = glm::min(lo, centre - std::abs(c.radius) * scale);
+            hi = glm::max(hi, centre + std::abs(c.radius) * scale);
+            continue;
+        }
+        const glm::dvec3 r(std::abs(c.radius));
+        const glm::dvec3 clo = glm::min(c.a, c.cylinder ? c.b : c.a) - r;
+        const glm::dvec3 chi = glm::max(c.a, c.cylinder ? c.b : c.a) + r;
+        for (int corner = 0; corner < 8; ++corner)
+        {
+            const glm::dvec3 k(corner & 1 ? chi.x : clo.x, corner & 2 ? chi.y : clo.y,
+                               corner & 4 ? chi.z : clo.z);
+            const glm::dvec3 w = c.transform.point(k);
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    }
+    return lo.x <= hi.x;
 }
 
 double evaluate(const Superellipsoid& shape, const glm::dvec3& p)

@@ -45,4 +45,16 @@ std::vector<double> alongRay(const Polynomial& polynomial, const glm::dvec3& ori
 /// negative inside.
 double evaluate(const Superellipsoid& shape, const glm::dvec3& p);
 
+/// A blob's threshold less its field: negative inside, as the other implicit functions.
+double evaluate(const Blob& blob, const glm::dvec3& p);
+
+/// Its gradient (the field's, negated: outwards).
+glm::dvec3 gradient(const Blob& blob, const glm::dvec3& p);
+
+/// The box that holds every component of positive strength, in the blob's coordinates;
+/// false when there is none (no surface). `asPovRay`: POV-Ray's box (min_extent), which bounds
+/// a transformed sphere component by a sphere of its radius times the transform's largest
+/// scale; otherwise the tight box of each transformed component.
+bool blobBounds(const Blob& blob, glm::dvec3& lo, glm::dvec3& hi, bool asPovRay = false);
+
 } // namespace osgPov::scene

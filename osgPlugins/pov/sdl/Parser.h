@@ -245,6 +245,8 @@ private:
     scene::Torus parseTorus();
     scene::Disc parseDisc();
     scene::Polynomial parsePolynomial(const Token& keyword);
+    Value parseBlob();
+    scene::Blob::Component parseBlobComponent();
     std::vector<double> parseCoefficients(const Token& keyword, int count);
     void parseObjectList(scene::Object& object, const Token& keyword);
     scene::Triangle parseTriangle(bool smooth);

@@ -22,10 +22,9 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 14> untypedShapeWords = {
-    "bicubic_patch", "blob",         "height_field", "isosurface",    "julia_fractal",
-    "lathe",         "light_group",  "ovus",         "parametric",    "polygon",
-    "prism",         "sphere_sweep", "sor",          "superellipsoid"};
+constexpr std::array<std::string_view, 12> untypedShapeWords = {
+    "bicubic_patch", "height_field", "isosurface", "julia_fractal", "lathe",        "light_group",
+    "ovus",          "parametric",   "polygon",    "prism",         "sphere_sweep", "sor"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -58,6 +57,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Poly:
     case Keyword::Polynomial:
     case Keyword::Superellipsoid:
+    case Keyword::Blob:
     case Keyword::Mesh:
     case Keyword::Mesh2:
     case Keyword::Union:
@@ -113,6 +113,8 @@ Value Parser::parseObject()
         return parseMesh();
     case Keyword::Mesh2:
         return parseMesh2();
+    case Keyword::Blob:
+        return parseBlob();
     default:
         object = parseShapeParameters();
         break;

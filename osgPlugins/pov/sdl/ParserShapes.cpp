@@ -288,6 +288,112 @@ std::vector<double> Parser::parseCoefficients(const Token& keyword, int count)
     return coefficients;
 }
 
+/// blob '{' { threshold F | sphere {...} | cylinder {...} | component F, F, V |
+///            hierarchy [BOOL] | OBJECT_MODIFIER } '}'
+/// A component written after a transform of the blob is not moved by it (as in POV-Ray, which
+/// transforms the components read so far): it is kept in the blob's own coordinates.
+Value Parser::parseBlob()
+{
+    const Token keyword = next();
+    scene::Object object;
+    object.loc = keyword.loc;
+    object.texture = _defaultTexture;
+    const Token open = expect(TokenKind::LBrace, "'{' after blob");
+    scene::Blob blob;
+    scene::GenericItem untyped;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            break;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'blob {'");
+        }
+        if (accept(Keyword::Threshold))
+        {
+            blob.threshold = parseFloat();
+            continue;
+        }
+        scene::Blob::Component component;
+        if (t.is(Keyword::Sphere) || t.is(Keyword::Cylinder))
+        {
+            component = parseBlobComponent();
+        }
+        else if (accept(Keyword::Component))
+        {
+            // component STRENGTH, RADIUS, <CENTRE>   (the old syntax)
+            component.strength = parseFloat();
+            accept(TokenKind::Comma);
+            const scene::SourceLoc radiusLoc = peek().loc;
+            component.radius = parseFloat();
+            if (!(component.radius > 0.0))
+            {
+                fail(radiusLoc, "blob component radius must be positive");
+            }
+            accept(TokenKind::Comma);
+            component.a = parseVector3();
+        }
+        else if (accept(Keyword::Hierarchy))
+        {
+            parseOptionalBool(); // POV-Ray's bounding hierarchy: nothing to draw
+            continue;
+        }
+        else if (parseObjectModifier(object, untyped))
+        {
+            continue;
+        }
+        else
+        {
+            unexpected(t, "blob");
+        }
+        component.transform.append(object.transform.inverted());
+        blob.components.push_back(component);
+    }
+    if (blob.components.empty())
+    {
+        warn(keyword.loc, "blob has no components");
+    }
+    object.shape = std::move(blob);
+    addUntypedModifiers(object, std::move(untyped));
+    return object;
+}
+
+/// sphere '{' V, F, [strength] F COMPONENT_MODIFIERS '}'
+/// cylinder '{' V, V, F, [strength] F COMPONENT_MODIFIERS '}'
+scene::Blob::Component Parser::parseBlobComponent()
+{
+    const Token keyword = next();
+    expect(TokenKind::LBrace, ("'{' after " + std::string(keyword.text)).c_str());
+    scene::Blob::Component component;
+    component.cylinder = keyword.is(Keyword::Cylinder);
+    component.a = parseVector3();
+    accept(TokenKind::Comma);
+    if (component.cylinder)
+    {
+        component.b = parseVector3();
+        accept(TokenKind::Comma);
+    }
+    const scene::SourceLoc radiusLoc = peek().loc;
+    component.radius = parseFloat();
+    if (!(component.radius > 0.0))
+    {
+        fail(radiusLoc, "blob component radius must be positive");
+    }
+    accept(TokenKind::Comma);
+    accept(Keyword::Strength);
+    component.strength = parseFloat();
+    // Its transforms and texture, read as an object's.
+    scene::Object modifiers;
+    modifiers.loc = keyword.loc;
+    parseObjectModifiers(modifiers);
+    component.transform = modifiers.transform;
+    component.textured = modifiers.textured;
+    return component;
+}
+
 /// triangle { V, V, V   |   smooth_triangle { V, V, V, V, V, V   (point, normal, ...)
 scene::Triangle Parser::parseTriangle(bool smooth)
 {
