@@ -42,7 +42,7 @@ endif()
 
 osgpov_test(osgPov_builder_tests
     SOURCES builder/CameraMatricesTest.cpp builder/CsgMeshTest.cpp builder/SceneBuilderTest.cpp
-            builder/TessellateTest.cpp builder/TextMeshTest.cpp builder/ImplicitSurfaceTest.cpp
+            builder/TessellateTest.cpp builder/TextMeshTest.cpp builder/ImplicitSurfaceTest.cpp builder/SplineMeshTest.cpp
     LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests

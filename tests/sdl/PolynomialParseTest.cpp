@@ -143,3 +143,20 @@ TEST(BlobParse, ComponentsInEverySyntaxInTheBlobsCoordinates)
     TestScene("blob { sphere { 0, 0, 1 } }").expectFirstError("1:20", "radius must be positive");
     TestScene("blob { sphere { 0, 1, 1 } box { 0, 1 } }").expectFirstError("1:27", "blob");
 }
+
+TEST(LatheParse, SplineTypesCountsAndPoints)
+{
+    const TestScene t("lathe { 3, <0, 0>, <1, 1>, <0.5, 2> }\n"
+                      "lathe { bezier_spline 4, <0, 0> <1, 0> <1, 1> <0, 1> sturm }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& linear = std::get<scene::Lathe>(t.object(0).shape);
+    EXPECT_EQ(linear.spline, scene::SplineType::Linear);
+    ASSERT_EQ(linear.points.size(), 3u);
+    EXPECT_EQ(linear.points[2], glm::dvec2(0.5, 2));
+    EXPECT_EQ(std::get<scene::Lathe>(t.object(1).shape).spline, scene::SplineType::Bezier);
+    TestScene("lathe { cubic_spline 3, <0, 0>, <1, 1>, <0, 2> }")
+        .expectFirstError("1:22", "cubic splines must have at least 4 points");
+    TestScene("lathe { bezier_spline 5, 0, 0, 0, 0, 0 }")
+        .expectFirstError("1:23", "four points per segment");
+    TestScene("lathe { 2, <0, 0>, <-1, 1> }").expectFirstError("1:20", "incorrect point in lathe");
+}

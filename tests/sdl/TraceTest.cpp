@@ -303,6 +303,28 @@ TEST(Trace, BlobsAsPovRay)
          {1, 1, 0}});
 }
 
+TEST(Trace, LatheExtentsAsPovRay)
+{
+    // povray: a cubic spline bulges past its points (1.000506639); the first and last points
+    // only steer it. trace and inside are not answered for lathes yet.
+    expectVectors("#declare L = lathe { cubic_spline 6, <0, -1>, <0.5, 0>, <1, 0.5>, <0.6, 1.2>,\n"
+                  "  <0.9, 2>, <0, 3> }\n"
+                  "#declare Q = lathe { quadratic_spline 4, <0, 0>, <1, 0>, <1.5, 1>, <0.5, 2> "
+                  "translate x }\n"
+                  "#declare B = lathe { bezier_spline 4, <0, 0>, <2, 0.5>, <0.2, 1>, <0.5, 2> }\n"
+                  "Show(min_extent(L)) Show(max_extent(L))\n"
+                  "Show(min_extent(Q)) Show(max_extent(Q))\n"
+                  "Show(min_extent(B)) Show(max_extent(B))\n",
+                  {{-1.000506639, 0, -1.000506639},
+                   {1.000506639, 2, 1.000506639},
+                   {-0.5, 0, -1.5},
+                   {2.5, 2, 1.5},
+                   {-2, 0, -2},
+                   {2, 2, 2}});
+    expectError("#declare L = lathe { 2, <0, 0>, <1, 1> }\n#declare P = trace(L, <0, 5, 0>, -y);",
+                "2:20", "trace: 'lathe' has no ray intersection yet");
+}
+
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)
 {
     // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it

@@ -7,6 +7,7 @@ add_library(osgPov_builder STATIC
     ImplicitSurface.cpp
     PolynomialMesh.cpp
     SceneBuilder.cpp
+    SplineMesh.cpp
     ShapeGeometry.cpp
     Tessellate.cpp
     TextMesh.cpp)

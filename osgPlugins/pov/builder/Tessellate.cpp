@@ -2,6 +2,7 @@
 #include "Tessellate.h"
 
 #include "ImplicitSurface.h"
+#include "SplineMesh.h"
 #include "scene/PolynomialShape.h"
 
 #include "TextMesh.h"
@@ -469,6 +470,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Mesh& m) { return meshMesh(m); },
             [&](const scene::Superellipsoid& e) { return superellipsoidMesh(e, tessellation); },
             [&](const scene::Blob& b) { return blobMesh(b, tessellation); },
+            [&](const scene::Lathe& l) { return tessellateLathe(l, tessellation); },
             [&](const scene::Text& t)
             {
                 // The parser found the font; one it cannot read draws nothing.

@@ -20,6 +20,7 @@ add_library(osgPov_scene STATIC
     Pattern.cpp
     Polynomial.cpp
     PolynomialShape.cpp
+    Spline2.cpp
     SourceManager.cpp
     TextLayout.cpp
     Utf8.cpp)

@@ -629,6 +629,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                                            glm::dvec3(-1.0), glm::dvec3(1.0), r, out);
                           },
                           [&](const Blob& b) { blobHits(b, r, out); },
+                          [&](const Lathe&) {}, // reported by unsupportedPart()
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -711,7 +712,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Superellipsoid& e) { return evaluate(e, p) < 0.0; },
             // At the threshold counts as inside (povray: a field of exactly the threshold).
             [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
-            [&](const UnrenderedShape&) { return false; }},
+            [&](const Lathe&) { return false; }, [&](const UnrenderedShape&) { return false; }},
         shape);
 }
 
@@ -779,10 +780,13 @@ const Object* unsupportedPart(const Object& object, bool boundsOnly)
     const Object* part = findPart(object,
                                   [&](const Object& o)
                                   {
-                                      // Text has its bounds (TextLayout), not its rays yet.
+                                      // Text and lathe have their bounds, not their
+                                      // rays yet.
                                       const bool untyped =
                                           std::holds_alternative<UnrenderedShape>(o.shape) ||
-                                          (std::holds_alternative<Text>(o.shape) && !boundsOnly);
+                                          ((std::holds_alternative<Text>(o.shape) ||
+                                            std::holds_alternative<Lathe>(o.shape)) &&
+                                           !boundsOnly);
                                       if (untyped && !isLightSource(o))
                                       {
                                           return true;

@@ -32,7 +32,7 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Mesh& m) { return m.data && m.data->mesh2 ? "mesh2" : "mesh"; },
                    [](const Polynomial& p) { return p.keyword.c_str(); },
                    [](const Superellipsoid&) { return "superellipsoid"; },
-                   [](const Blob&) { return "blob"; },
+                   [](const Blob&) { return "blob"; }, [](const Lathe&) { return "lathe"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

@@ -5,6 +5,7 @@
 #include "Math.h"
 #include "Mesh.h"
 #include "SourceManager.h"
+#include "Spline2.h"
 #include "Texture.h"
 
 #include <glm/vec3.hpp>
@@ -142,6 +143,14 @@ struct Blob
     std::vector<Component> components;
 };
 
+/// `lathe { [linear_spline | quadratic_spline | cubic_spline | bezier_spline] N, <r, y> ... }`:
+/// the spline of (radius, height) points turned about the y axis, open at its ends.
+struct Lathe
+{
+    SplineType spline = SplineType::Linear;
+    std::vector<glm::dvec2> points;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -170,7 +179,7 @@ struct UnrenderedShape
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, Polynomial, Superellipsoid, Blob, UnrenderedShape>;
+                           Mesh, Polynomial, Superellipsoid, Blob, Lathe, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

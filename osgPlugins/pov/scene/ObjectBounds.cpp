@@ -464,6 +464,16 @@ StoredBox shapeBox(const Object& object)
                    [&](const Polynomial& p) { return polynomialBox(p, m); },
                    [&](const Superellipsoid&)
                    { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
+                   [&](const Lathe& l)
+                   {
+                       // POV-Ray: the cylinder of the largest radius over the heights.
+                       glm::dvec2 lo;
+                       glm::dvec2 hi;
+                       splineExtent(l.spline, latheSegments(l.spline, l.points), l.points, lo, hi);
+                       return lo.x <= hi.x ? transformed(glm::dvec3(-hi.x, lo.y, -hi.x),
+                                                         glm::dvec3(hi.x, hi.y, hi.x), m)
+                                           : infinite();
+                   },
                    [&](const Blob& b)
                    {
                        glm::dvec3 lo;

@@ -246,6 +246,8 @@ private:
     scene::Disc parseDisc();
     scene::Polynomial parsePolynomial(const Token& keyword);
     Value parseBlob();
+    scene::Lathe parseLathe();
+    scene::SplineType parseSplineType(scene::SplineType fallback);
     scene::Blob::Component parseBlobComponent();
     std::vector<double> parseCoefficients(const Token& keyword, int count);
     void parseObjectList(scene::Object& object, const Token& keyword);

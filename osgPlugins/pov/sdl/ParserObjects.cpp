@@ -22,9 +22,9 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 12> untypedShapeWords = {
-    "bicubic_patch", "height_field", "isosurface", "julia_fractal", "lathe",        "light_group",
-    "ovus",          "parametric",   "polygon",    "prism",         "sphere_sweep", "sor"};
+constexpr std::array<std::string_view, 11> untypedShapeWords = {
+    "bicubic_patch", "height_field", "isosurface", "julia_fractal", "light_group", "ovus",
+    "parametric",    "polygon",      "prism",      "sphere_sweep",  "sor"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -58,6 +58,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Polynomial:
     case Keyword::Superellipsoid:
     case Keyword::Blob:
+    case Keyword::Lathe:
     case Keyword::Mesh:
     case Keyword::Mesh2:
     case Keyword::Union:

@@ -54,6 +54,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Polynomial:
         object.shape = parsePolynomial(keyword);
         break;
+    case Keyword::Lathe:
+        object.shape = parseLathe();
+        break;
     case Keyword::Superellipsoid:
     {
         // superellipsoid { <e, n>
@@ -286,6 +289,65 @@ std::vector<double> Parser::parseCoefficients(const Token& keyword, int count)
     }
     next(); // '>'
     return coefficients;
+}
+
+/// [linear_spline | quadratic_spline | cubic_spline | bezier_spline]
+scene::SplineType Parser::parseSplineType(scene::SplineType fallback)
+{
+    if (accept(Keyword::LinearSpline))
+    {
+        return scene::SplineType::Linear;
+    }
+    if (accept(Keyword::QuadraticSpline))
+    {
+        return scene::SplineType::Quadratic;
+    }
+    if (accept(Keyword::CubicSpline))
+    {
+        return scene::SplineType::Cubic;
+    }
+    if (accept(Keyword::BezierSpline))
+    {
+        return scene::SplineType::Bezier;
+    }
+    return fallback;
+}
+
+/// lathe { [SPLINE_TYPE] N, V2, V2 ...   (too few points for the spline type are an error, as
+/// in POV-Ray)
+scene::Lathe Parser::parseLathe()
+{
+    scene::Lathe lathe;
+    lathe.spline = parseSplineType(scene::SplineType::Linear);
+    const scene::SourceLoc countLoc = peek().loc;
+    const double count = parseFloat();
+    const int needed = scene::latheMinimumPoints(lathe.spline);
+    if (!(count >= needed && count <= 1e6))
+    {
+        fail(countLoc, "lathe with " +
+                           std::string(lathe.spline == scene::SplineType::Linear      ? "linear"
+                                       : lathe.spline == scene::SplineType::Quadratic ? "quadratic"
+                                       : lathe.spline == scene::SplineType::Cubic     ? "cubic"
+                                                                                      : "Bezier") +
+                           " splines must have at least " + std::to_string(needed) + " points");
+    }
+    const auto n = static_cast<std::size_t>(count);
+    if (lathe.spline == scene::SplineType::Bezier && n % 4 != 0)
+    {
+        fail(countLoc, "lathe with Bezier splines must have four points per segment");
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        accept(TokenKind::Comma);
+        const scene::SourceLoc loc = peek().loc;
+        const Vector v = toVector(parseAdditive(), 2, loc, "lathe point");
+        if (v[0] < 0.0)
+        {
+            fail(loc, "incorrect point in lathe: its radius (x) is negative");
+        }
+        lathe.points.emplace_back(v[0], v[1]);
+    }
+    return lathe;
 }
 
 /// blob '{' { threshold F | sphere {...} | cylinder {...} | component F, F, V |

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The 2D splines of lathe and prism: each segment a cubic in t from 0 to 1, built from the
+// points as POV-Ray 3.7 builds it (linear: two points; quadratic: the first point steers the
+// curve from the second to the third; cubic: Catmull–Rom through the middle two of four;
+// bezier: four control points per segment).
+
+#include <glm/common.hpp>
+#include <glm/vec2.hpp>
+
+#include <vector>
+
+namespace osgPov::scene
+{
+
+enum class SplineType
+{
+    Linear,
+    Quadratic,
+    Cubic,
+    Bezier
+};
+
+/// a·t³ + b·t² + c·t + d for t in [0, 1].
+struct SplineSegment
+{
+    glm::dvec2 a{0.0};
+    glm::dvec2 b{0.0};
+    glm::dvec2 c{0.0};
+    glm::dvec2 d{0.0};
+
+    glm::dvec2 at(double t) const { return ((a * t + b) * t + c) * t + d; }
+    glm::dvec2 tangent(double t) const { return (3.0 * a * t + 2.0 * b) * t + c; }
+};
+
+/// The segment of `type` that starts at points[i] (the control points it takes after it).
+SplineSegment splineSegment(SplineType type, const std::vector<glm::dvec2>& points, std::size_t i);
+
+/// How many points after the first a segment reads (1 linear, 2 quadratic, 3 cubic and bezier).
+int splineReach(SplineType type);
+
+/// The fewest points a lathe of this type needs, as POV-Ray checks them.
+int latheMinimumPoints(SplineType type);
+
+/// The lathe's segments: one per point after the first (linear), the second (quadratic) or
+/// the third (cubic), one per four points (bezier).
+std::vector<SplineSegment> latheSegments(SplineType type, const std::vector<glm::dvec2>& points);
+
+/// The smallest and largest x and y over the segments, as POV-Ray bounds a lathe: the ends and
+/// the extremes within each quadratic or cubic segment, a Bézier segment's control points.
+void splineExtent(SplineType type, const std::vector<SplineSegment>& segments,
+                  const std::vector<glm::dvec2>& points, glm::dvec2& lo, glm::dvec2& hi);
+
+} // namespace osgPov::scene
