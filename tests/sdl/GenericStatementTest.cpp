@@ -121,7 +121,8 @@ TEST(GenericStatement, GenericShapeKeepsEntriesAndModifiersInOrder)
 TEST(GenericStatement, GenericShapesNestInTypedCsg)
 {
     const Parsed p("difference { box { -1, 1 } intersection { sphere { 0, 1.2 } "
-                   "lathe { linear_spline 2, <1, 0>, <1, 1> } } rotate y*45 }\n");
+                   "sphere_sweep { linear_spline 2, <1, 0, 0>, 0.1, <1, 1, 0>, 0.1 } } "
+                   "rotate y*45 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
     ASSERT_EQ(p.scene->objects.size(), 1u);
     const auto& d = std::get<scene::Csg>(p.scene->objects[0].shape);
@@ -130,26 +131,23 @@ TEST(GenericStatement, GenericShapesNestInTypedCsg)
     const auto& i = std::get<scene::Csg>(d.children->at(1).shape);
     EXPECT_EQ(i.kind, scene::CsgKind::Intersection);
     ASSERT_EQ(i.children->size(), 2u);
-    const auto& lathe = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
-    EXPECT_EQ(lathe.item->keyword, "lathe");
-    EXPECT_EQ(vectorAt(lathe.item->entries.at(1), 1)[0], 1.0);
+    const auto& sweep = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
+    EXPECT_EQ(sweep.item->keyword, "sphere_sweep");
+    EXPECT_EQ(vectorAt(sweep.item->entries.at(1), 1)[0], 1.0);
 }
 
 TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
 {
-    const Parsed p("lathe { linear_spline 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> sturm }\n"
-                   "prism { conic_sweep linear_spline 0, 1, 3, <0,0>, <1,0>, <0,1> }\n");
+    const Parsed p("sphere_sweep { cubic_spline 4, <0, 0, 0>, 0.1, <1, 0, 0>, 0.1, <1, 1, 0>, "
+                   "0.1, <0, 1, 0>, 0.1 tolerance 0.01 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& lathe = p.item(0);
-    ASSERT_EQ(lathe.entries.size(), 3u);
-    EXPECT_EQ(lathe.entries[0].keyword, "linear_spline");
-    EXPECT_TRUE(lathe.entries[0].values.empty());
-    EXPECT_EQ(lathe.entries[1].keyword, "");
-    EXPECT_EQ(lathe.entries[1].values.size(), 5u);
-    EXPECT_EQ(lathe.entries[2].keyword, "sturm");
-    const scene::GenericItem& prism = p.item(1);
-    ASSERT_EQ(prism.entries.size(), 3u);
-    EXPECT_EQ(prism.entries[2].values.size(), 6u);
+    const scene::GenericItem& sweep = p.item(0);
+    ASSERT_EQ(sweep.entries.size(), 3u);
+    EXPECT_EQ(sweep.entries[0].keyword, "cubic_spline");
+    EXPECT_TRUE(sweep.entries[0].values.empty());
+    EXPECT_EQ(sweep.entries[1].keyword, "");
+    EXPECT_EQ(sweep.entries[1].values.size(), 9u);
+    EXPECT_EQ(sweep.entries[2].keyword, "tolerance");
 }
 
 TEST(GenericStatement, IsosurfaceFunctionIsKeptAsText)
@@ -312,7 +310,7 @@ TEST(GenericStatement, DeclaredTypedObjectWithUntypedModifiers)
 
 TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
 {
-    const Parsed p("#declare C = lathe { linear_spline 2, <1, 0>, <1, 1> }\n"
+    const Parsed p("#declare C = sphere_sweep { linear_spline 2, <1, 0, 0>, 0.1, <1, 1, 0>, 0.1 }\n"
                    "#declare N = normal { bumps 0.4 }\n"
                    "#declare P = pigment { rgb <0, 1, 0> }\n"
                    "object { C translate x normal { N } pigment { P } }\n"
@@ -321,9 +319,9 @@ TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
     ASSERT_EQ(p.scene->objects.size(), 2u);
     const scene::Object& moved = p.scene->objects[0];
     EXPECT_EQ(moved.loc.line, 4u);
-    const auto& lathe = std::get<scene::UnrenderedShape>(moved.shape);
-    EXPECT_EQ(lathe.item->keyword, "lathe");
-    EXPECT_EQ(lathe.item->entries.size(), 2u); // the declared item itself is unchanged
+    const auto& sweep = std::get<scene::UnrenderedShape>(moved.shape);
+    EXPECT_EQ(sweep.item->keyword, "sphere_sweep");
+    EXPECT_EQ(sweep.item->entries.size(), 2u); // the declared item itself is unchanged
     EXPECT_DOUBLE_EQ(moved.transform.point(glm::dvec3(0.0)).x, 1.0);
     EXPECT_EQ(moved.texture.pigment.color.rgb.g, 1.0);
     // A declared normal has no typed form yet: the texture's normal keeps the block untyped.
@@ -335,7 +333,7 @@ TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
     ASSERT_NE(declared, nullptr);
     EXPECT_EQ((*declared)->keyword, "normal");
     const scene::Object& plain = p.scene->objects[1];
-    EXPECT_EQ(std::get<scene::UnrenderedShape>(plain.shape).item, lathe.item); // shared
+    EXPECT_EQ(std::get<scene::UnrenderedShape>(plain.shape).item, sweep.item); // shared
     EXPECT_FALSE(plain.unrendered);
 }
 
