@@ -61,3 +61,58 @@ TEST(LatheMesh, VerticesLieOnTheTurnedSpline)
         EXPECT_GT(glm::dot(mesh.normals[v], mesh.positions[v]), 0.99);
     }
 }
+
+namespace
+{
+
+scene::Prism prism(scene::SplineType type, std::vector<glm::dvec2> points, bool conic = false)
+{
+    scene::Prism p;
+    p.spline = type;
+    p.points = std::move(points);
+    p.conic = conic;
+    p.height1 = conic ? 0.2 : -1.0;
+    p.height2 = 1.0;
+    return p;
+}
+
+} // namespace
+
+TEST(PrismMesh, ClosedSolidsWithHolesAndConicSweeps)
+{
+    // logo.inc's triangle, and a square with a square hole (two curves, even-odd).
+    const TriangleMesh triangle = tessellatePrism(
+        prism(scene::SplineType::Linear, {{-1, 2}, {1, 2}, {0, -4}, {-1, 2}}), Tessellation{});
+    EXPECT_TRUE(buildertest::closesUp(triangle));
+    const TriangleMesh frame = tessellatePrism(prism(scene::SplineType::Linear, {{-2, -2},
+                                                                                 {2, -2},
+                                                                                 {2, 2},
+                                                                                 {-2, 2},
+                                                                                 {-2, -2},
+                                                                                 {-1, -1},
+                                                                                 {1, -1},
+                                                                                 {1, 1},
+                                                                                 {-1, 1},
+                                                                                 {-1, -1}}),
+                                               Tessellation{});
+    EXPECT_TRUE(buildertest::closesUp(frame));
+    // Walls face away from the filled region: out on the outer square, in on the hole.
+    int walls = 0;
+    for (std::size_t v = 0; v < frame.positions.size(); ++v)
+    {
+        const glm::dvec3& p = frame.positions[v];
+        const glm::dvec3& n = frame.normals[v];
+        if (std::abs(n.x) == 1.0)
+        {
+            const double side = p.x > 0.0 ? 1.0 : -1.0;
+            EXPECT_EQ(n.x, std::abs(p.x) == 2.0 ? side : -side) << p.x << " " << p.z;
+            ++walls;
+        }
+    }
+    EXPECT_EQ(walls, 16); // 2 walls along z on each square, 4 corners each
+    const TriangleMesh cone =
+        tessellatePrism(prism(scene::SplineType::Cubic,
+                              {{0, 1}, {1, 0}, {0, -1}, {-1, 0}, {0, 1}, {1, 0}, {0, -1}}, true),
+                        Tessellation{});
+    EXPECT_TRUE(buildertest::closesUp(cone));
+}

@@ -97,7 +97,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"mesh2.pov", 0.000026},      {"text.pov", 0.000091},
                         {"quartic.pov", 0.000065},    {"quadric.pov", 0.000026},
                         {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143},
-                        {"blob.pov", 0.000182},       {"lathe.pov", 0.000365}};
+                        {"blob.pov", 0.000182},       {"lathe.pov", 0.000365},
+                        {"prism.pov", 0.000208}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -169,6 +170,10 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"blob.pov", "threshold 0.5", "threshold 0.45", "blobThresholdOff"},
         Mistake{"blob.pov", "0.6, -1 }", "0.6, 0 }", "blobNegativeComponentIgnored"},
         Mistake{"lathe.pov", "quadratic_spline 5", "linear_spline 5", "latheQuadraticAsLinear"},
-        Mistake{"lathe.pov", "cubic_spline 6", "quadratic_spline 6", "latheCubicAsQuadratic"}));
+        Mistake{"lathe.pov", "cubic_spline 6", "quadratic_spline 6", "latheCubicAsQuadratic"},
+        Mistake{"prism.pov", "<0.3, -0.3>, <0.3, 0.3>", "<0.38, -0.3>, <0.38, 0.3>",
+                "prismHoleWider"},
+        Mistake{"prism.pov", "conic_sweep cubic_spline", "cubic_spline",
+                "prismConicSweepIgnored"}));
 
 } // namespace

@@ -160,3 +160,38 @@ TEST(LatheParse, SplineTypesCountsAndPoints)
         .expectFirstError("1:23", "four points per segment");
     TestScene("lathe { 2, <0, 0>, <-1, 1> }").expectFirstError("1:20", "incorrect point in lathe");
 }
+
+TEST(PrismParse, CurvesCloseAsPovRaySplitsThem)
+{
+    // Two linear squares (the second a hole), a quadratic curve steered by its first point, and
+    // a linear one left open, which POV-Ray closes with a warning.
+    const TestScene t("prism { -1, 1, 10, <-2, -2>, <2, -2>, <2, 2>, <-2, 2>, <-2, -2>,\n"
+                      "  <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }\n"
+                      "prism { quadratic_spline conic_sweep 0, 1, 6, <0, 1>, <1, 0>, <0, -1>,\n"
+                      "  <-1, 0>, <0, 1>, <1, 0> open }\n"
+                      "prism { 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& squares = std::get<scene::Prism>(t.object(0).shape);
+    bool closed = false;
+    const auto curves = scene::prismCurves(squares.spline, squares.points, closed);
+    EXPECT_TRUE(closed);
+    ASSERT_EQ(curves.size(), 2u);
+    EXPECT_EQ(curves[0].size(), 4u);
+    EXPECT_EQ(curves[1].size(), 4u);
+    const auto& round = std::get<scene::Prism>(t.object(1).shape);
+    EXPECT_TRUE(round.conic);
+    EXPECT_TRUE(round.open);
+    EXPECT_EQ(round.spline, scene::SplineType::Quadratic);
+    const auto quadratic = scene::prismCurves(round.spline, round.points, closed);
+    EXPECT_TRUE(closed);
+    ASSERT_EQ(quadratic.size(), 1u);
+    EXPECT_EQ(quadratic[0].size(), 4u);
+    EXPECT_EQ(quadratic[0][0].at(0.0), glm::dvec2(1, 0)); // the first point only steers
+    EXPECT_NE(t.diagnostics().find("5:1: warning: linear prism not closed"), std::string::npos)
+        << t.diagnostics();
+    const auto open = scene::prismCurves(scene::SplineType::Linear,
+                                         std::get<scene::Prism>(t.object(2).shape).points, closed);
+    ASSERT_EQ(open.size(), 1u);
+    EXPECT_EQ(open[0].size(), 3u); // closed by a third side
+    TestScene("prism { 0, 1, 2, <0, 0>, <1, 0> }").expectFirstError("1:15", "at least 3 points");
+}

@@ -325,6 +325,30 @@ TEST(Trace, LatheExtentsAsPovRay)
                 "2:20", "trace: 'lathe' has no ray intersection yet");
 }
 
+TEST(Trace, PrismExtentsAsPovRay)
+{
+    // povray: every value below (a conic prism's section at height 1 is the points as written)
+    expectVectors(
+        "#declare A = prism { linear_sweep linear_spline -1, 2, 4, <-1, 0>, <1, 0>, <0, 3>, "
+        "<-1, 0> }\n"
+        "#declare B = prism { cubic_spline 0, 1, 7, <0, 1>, <1, 0>, <0, -1>, <-1, 0>, <0, 1>, "
+        "<1, 0>, <0, -1> }\n"
+        "#declare C = prism { conic_sweep linear_spline 0.5, 1, 4, <-1, 0>, <1, 0>, <0, 3>, "
+        "<-1, 0> }\n"
+        "#declare D = prism { quadratic_spline 0, 1, 6, <0, 1>, <1, 0>, <0, -1>, <-1, 0>, "
+        "<0, 1>, <1, 0> }\n"
+        "Show(min_extent(A)) Show(max_extent(A)) Show(min_extent(B)) Show(max_extent(B))\n"
+        "Show(min_extent(C)) Show(max_extent(C)) Show(min_extent(D)) Show(max_extent(D))\n",
+        {{-1, -1, 0},
+         {1, 2, 3},
+         {-1, 0, -1},
+         {1, 1, 1},
+         {-1, 0.5, 0},
+         {1, 1, 3},
+         {-1, 0, -1},
+         {1, 1, 1}});
+}
+
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)
 {
     // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "SplineMesh.h"
 
+#include "TextMesh.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -123,6 +125,131 @@ TriangleMesh tessellateLathe(const scene::Lathe& lathe, const Tessellation& tess
     const glm::dvec2 start = segments.front().at(0.0);
     const glm::dvec2 end = segments.back().at(1.0);
     mesh.solid = closes(start, end) || (start.x == 0.0 && end.x == 0.0);
+    return mesh;
+}
+
+TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tessellation)
+{
+    TriangleMesh mesh;
+    bool closed = false;
+    std::vector<std::vector<scene::SplineSegment>> curves =
+        scene::prismCurves(prism.spline, prism.points, closed);
+    if (!closed && prism.spline != scene::SplineType::Linear && !curves.empty())
+    {
+        curves.pop_back(); // POV-Ray ignores a curve that does not close
+    }
+    const int samples = std::max(8, tessellation.sphereSegments / 6);
+    std::vector<std::vector<std::vector<ProfilePoint>>> runs;
+    std::vector<scene::Contour> contours;
+    for (const auto& curve : curves)
+    {
+        auto curveRuns = sampleProfile(prism.spline, curve, samples);
+        // The last sample is the curve's first point, to the bit.
+        curveRuns.back().back().p = curveRuns.front().front().p;
+        scene::Contour contour;
+        for (const auto& run : curveRuns)
+        {
+            for (std::size_t j = 0; j + 1 < run.size(); ++j)
+            {
+                contour.push_back(run[j].p);
+            }
+        }
+        contours.push_back(std::move(contour));
+        runs.push_back(std::move(curveRuns));
+    }
+    if (contours.empty())
+    {
+        return mesh;
+    }
+    const double h[2] = {prism.height1, prism.height2};
+    // The section at height y: (x, y, z), scaled by y for a conic prism.
+    const auto at = [&](const glm::dvec2& p, double y)
+    {
+        const double s = prism.conic ? y : 1.0;
+        return glm::dvec3(p.x * s, y, p.y * s);
+    };
+    const auto vertex = [&](const glm::dvec3& p, const glm::dvec3& n)
+    {
+        mesh.positions.push_back(p);
+        mesh.normals.push_back(n);
+        return static_cast<std::uint32_t>(mesh.positions.size() - 1);
+    };
+    for (std::size_t c = 0; c < runs.size(); ++c)
+    {
+        // Which side of this curve the filled region lies on (even-odd over all curves): a
+        // point a little to the right of the middle of its first piece (not of a corner, where
+        // the right side may lie outside whatever the curve's turn).
+        const ProfilePoint& q0 = runs[c].front()[0];
+        const ProfilePoint& q1 = runs[c].front()[1];
+        const glm::dvec2 middle = 0.5 * (q0.p + q1.p);
+        const double size = std::max(1e-300, glm::length(q1.p - q0.p));
+        const glm::dvec2 probe = middle + 1e-4 * size * glm::normalize(q0.n + q1.n);
+        int inside = 0;
+        for (const scene::Contour& contour : contours)
+        {
+            inside += containsPoint(contour, probe) ? 1 : 0;
+        }
+        const double outward = inside % 2 == 1 ? -1.0 : 1.0; // q.n is the right side
+        for (const auto& run : runs[c])
+        {
+            const auto first = static_cast<std::uint32_t>(mesh.positions.size());
+            for (const ProfilePoint& p : run)
+            {
+                const glm::dvec2 o = outward * p.n;
+                for (double y : h)
+                {
+                    // A conic wall leans: its normal is (o, −(o·p)) in (x, z; y), unnormalised.
+                    const glm::dvec3 n = prism.conic ? glm::dvec3(o.x, -glm::dot(o, p.p), o.y)
+                                                     : glm::dvec3(o.x, 0.0, o.y);
+                    vertex(at(p.p, y), glm::normalize(n));
+                }
+            }
+            for (std::uint32_t j = 0; j + 1 < run.size(); ++j)
+            {
+                std::uint32_t v[4] = {first + 2 * j, first + 2 * j + 2, first + 2 * j + 3,
+                                      first + 2 * j + 1};
+                const glm::dvec3 face = glm::cross(mesh.positions[v[2]] - mesh.positions[v[0]],
+                                                   mesh.positions[v[3]] - mesh.positions[v[1]]);
+                if (glm::dot(face, mesh.normals[v[0]] + mesh.normals[v[2]]) < 0.0)
+                {
+                    std::swap(v[1], v[3]);
+                }
+                for (const auto& t : {std::array<std::uint32_t, 3>{v[0], v[1], v[2]},
+                                      std::array<std::uint32_t, 3>{v[0], v[2], v[3]}})
+                {
+                    if (mesh.positions[t[0]] != mesh.positions[t[1]] &&
+                        mesh.positions[t[1]] != mesh.positions[t[2]] &&
+                        mesh.positions[t[0]] != mesh.positions[t[2]])
+                    {
+                        mesh.triangles.push_back(t);
+                    }
+                }
+            }
+        }
+    }
+    if (!prism.open)
+    {
+        for (const std::array<glm::dvec2, 3>& t : triangulateContours(contours))
+        {
+            for (int k = 0; k < 2; ++k)
+            {
+                if (prism.conic && h[k] == 0.0)
+                {
+                    continue; // the apex: no face
+                }
+                // The faces look down at h1 and up at h2; the triangles are counter-clockwise
+                // in (x, z), which faces −y (x × z = −y).
+                const glm::dvec3 n(0.0, k == 0 ? -1.0 : 1.0, 0.0);
+                const std::uint32_t a = vertex(at(t[0], h[k]), n);
+                const std::uint32_t b = vertex(at(t[1], h[k]), n);
+                const std::uint32_t c = vertex(at(t[2], h[k]), n);
+                const bool flip = k == 1; // a conic section scaled by y < 0 keeps its turn
+                mesh.triangles.push_back(flip ? std::array<std::uint32_t, 3>{a, c, b}
+                                              : std::array<std::uint32_t, 3>{a, b, c});
+            }
+        }
+    }
+    mesh.solid = !prism.open;
     return mesh;
 }
 

@@ -2,7 +2,7 @@
 #pragma once
 
 // Shapes made from 2D splines (scene/Spline2.h) as triangle meshes: lathe (the spline turned
-// about y).
+// about y) and prism (closed splines swept along y).
 
 #include "Tessellate.h"
 
@@ -16,5 +16,10 @@ namespace osgPov::builder
 /// along a curved spline, each linear segment flat, as POV-Ray shades them. The mesh is `solid`
 /// when the profile closes (its ends meet, or both lie on the axis).
 TriangleMesh tessellateLathe(const scene::Lathe& lathe, const Tessellation& tessellation);
+
+/// A prism: each curve sampled as a lathe's profile, its walls from h1 to h2 with the curve's
+/// normals, its two faces (unless `open`) the even-odd inside of all curves, triangulated by
+/// CGAL. A conic prism scales each height's section by that height.
+TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tessellation);
 
 } // namespace osgPov::builder

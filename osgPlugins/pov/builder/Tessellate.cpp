@@ -471,6 +471,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Superellipsoid& e) { return superellipsoidMesh(e, tessellation); },
             [&](const scene::Blob& b) { return blobMesh(b, tessellation); },
             [&](const scene::Lathe& l) { return tessellateLathe(l, tessellation); },
+            [&](const scene::Prism& p) { return tessellatePrism(p, tessellation); },
             [&](const scene::Text& t)
             {
                 // The parser found the font; one it cannot read draws nothing.

@@ -110,8 +110,9 @@ bool contains(const Contour& c, const glm::dvec2& p)
     return in;
 }
 
-/// One glyph's contours (already placed and in units of the em) into `mesh`.
-void extrudeGlyph(const std::vector<Contour>& contours, double thickness, TriangleMesh& mesh)
+} // namespace
+
+std::vector<std::array<glm::dvec2, 3>> triangulateContours(const std::vector<Contour>& contours)
 {
     Cdt cdt;
     for (const Contour& c : contours)
@@ -126,11 +127,40 @@ void extrudeGlyph(const std::vector<Contour>& contours, double thickness, Triang
             }
         }
     }
+    std::vector<std::array<glm::dvec2, 3>> triangles;
     if (cdt.dimension() < 2)
     {
-        return; // a space, or an outline without area
+        return triangles; // a space, or an outline without area
     }
     markNesting(cdt);
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    {
+        if (!f->info().inside())
+        {
+            continue;
+        }
+        std::array<glm::dvec2, 3> t;
+        for (int i = 0; i < 3; ++i)
+        {
+            const Kernel::Point_2& q = f->vertex(i)->point();
+            t[i] = {q.x(), q.y()};
+        }
+        triangles.push_back(t); // CGAL's faces are counter-clockwise
+    }
+    return triangles;
+}
+
+bool containsPoint(const Contour& c, const glm::dvec2& p)
+{
+    return contains(c, p);
+}
+
+namespace
+{
+
+/// One glyph's contours (already placed and in units of the em) into `mesh`.
+void extrudeGlyph(const std::vector<Contour>& contours, double thickness, TriangleMesh& mesh)
+{
     auto vertex = [&mesh](const glm::dvec3& p, const glm::dvec3& n)
     {
         mesh.positions.push_back(p);
@@ -138,19 +168,8 @@ void extrudeGlyph(const std::vector<Contour>& contours, double thickness, Triang
         return static_cast<std::uint32_t>(mesh.positions.size() - 1);
     };
     // Front (z = 0, facing −z) and back (z = thickness, facing +z).
-    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    for (const std::array<glm::dvec2, 3>& p : triangulateContours(contours))
     {
-        if (!f->info().inside())
-        {
-            continue;
-        }
-        glm::dvec2 p[3];
-        for (int i = 0; i < 3; ++i)
-        {
-            const Kernel::Point_2& q = f->vertex(i)->point();
-            p[i] = {q.x(), q.y()};
-        }
-        // CGAL's faces are counter-clockwise seen from +z.
         const std::uint32_t b0 = vertex({p[0], thickness}, {0, 0, 1});
         const std::uint32_t b1 = vertex({p[1], thickness}, {0, 0, 1});
         const std::uint32_t b2 = vertex({p[2], thickness}, {0, 0, 1});

@@ -6,7 +6,13 @@
 
 #include "Tessellate.h"
 
+#include "scene/TextLayout.h"
+
+#include <glm/vec2.hpp>
+
+#include <array>
 #include <string>
+#include <vector>
 
 namespace osgPov::builder
 {
@@ -18,5 +24,13 @@ namespace osgPov::builder
 /// Returns false with `error` set when the font cannot be read.
 bool tessellateText(const scene::Text& text, const Tessellation& tessellation, TriangleMesh& mesh,
                     std::string& error);
+
+/// The inside of closed 2D contours by the even-odd rule, as counter-clockwise triangles (CGAL's
+/// constrained Delaunay triangulation): the faces of text and of prisms.
+std::vector<std::array<glm::dvec2, 3>>
+triangulateContours(const std::vector<scene::Contour>& contours);
+
+/// Whether `p` lies inside the closed contour `c` (even-odd crossing test).
+bool containsPoint(const scene::Contour& c, const glm::dvec2& p);
 
 } // namespace osgPov::builder

@@ -630,6 +630,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const Blob& b) { blobHits(b, r, out); },
                           [&](const Lathe&) {}, // reported by unsupportedPart()
+                          [&](const Prism&) {},
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -712,7 +713,8 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Superellipsoid& e) { return evaluate(e, p) < 0.0; },
             // At the threshold counts as inside (povray: a field of exactly the threshold).
             [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
-            [&](const Lathe&) { return false; }, [&](const UnrenderedShape&) { return false; }},
+            [&](const Lathe&) { return false; }, [&](const Prism&) { return false; },
+            [&](const UnrenderedShape&) { return false; }},
         shape);
 }
 
@@ -780,12 +782,13 @@ const Object* unsupportedPart(const Object& object, bool boundsOnly)
     const Object* part = findPart(object,
                                   [&](const Object& o)
                                   {
-                                      // Text and lathe have their bounds, not their
+                                      // Text, lathe and prism have their bounds, not their
                                       // rays yet.
                                       const bool untyped =
                                           std::holds_alternative<UnrenderedShape>(o.shape) ||
                                           ((std::holds_alternative<Text>(o.shape) ||
-                                            std::holds_alternative<Lathe>(o.shape)) &&
+                                            std::holds_alternative<Lathe>(o.shape) ||
+                                            std::holds_alternative<Prism>(o.shape)) &&
                                            !boundsOnly);
                                       if (untyped && !isLightSource(o))
                                       {

@@ -151,6 +151,19 @@ struct Lathe
     std::vector<glm::dvec2> points;
 };
 
+/// `prism { [linear_sweep | conic_sweep] [SPLINE] h1, h2, N, <x, z> ... [open] }`: the closed
+/// curves of the spline points in the x-z plane, filled by the even-odd rule, swept along y
+/// from h1 to h2 (conic: scaled by y, from an apex at the origin). `open` drops the two faces.
+struct Prism
+{
+    SplineType spline = SplineType::Linear;
+    bool conic = false;
+    double height1 = 0.0;
+    double height2 = 1.0;
+    std::vector<glm::dvec2> points;
+    bool open = false;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -179,7 +192,7 @@ struct UnrenderedShape
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, Polynomial, Superellipsoid, Blob, Lathe, UnrenderedShape>;
+                           Mesh, Polynomial, Superellipsoid, Blob, Lathe, Prism, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

@@ -395,6 +395,34 @@ StoredBox textBox(const Text& text, const glm::dmat4& m)
 
 StoredBox shapeBox(const Object& object);
 
+/// A prism's box: its curves' extent in x and z (as a lathe's), h1 to h2 in y; a conic one
+/// scaled by the larger height.
+StoredBox prismBox(const Prism& p, const glm::dmat4& m)
+{
+    bool closed = false;
+    glm::dvec2 lo(HUGE_VAL);
+    glm::dvec2 hi(-HUGE_VAL);
+    for (const std::vector<SplineSegment>& curve : prismCurves(p.spline, p.points, closed))
+    {
+        glm::dvec2 clo;
+        glm::dvec2 chi;
+        splineExtent(p.spline, curve, clo, chi);
+        lo = glm::min(lo, clo);
+        hi = glm::max(hi, chi);
+    }
+    if (!(lo.x <= hi.x))
+    {
+        return infinite();
+    }
+    if (p.conic)
+    {
+        const double s = std::max(std::abs(p.height1), std::abs(p.height2));
+        lo = glm::min(lo * s, glm::dvec2(0.0));
+        hi = glm::max(hi * s, glm::dvec2(0.0));
+    }
+    return transformed(glm::dvec3(lo.x, p.height1, lo.y), glm::dvec3(hi.x, p.height2, hi.y), m);
+}
+
 /// A quadric that is an axis-aligned ellipsoid (A, B, C > 0, no cross terms) has its box, as
 /// POV-Ray gives it; every other polynomial, the infinite one.
 StoredBox polynomialBox(const Polynomial& p, const glm::dmat4& m)
@@ -464,12 +492,13 @@ StoredBox shapeBox(const Object& object)
                    [&](const Polynomial& p) { return polynomialBox(p, m); },
                    [&](const Superellipsoid&)
                    { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
+                   [&](const Prism& p) { return prismBox(p, m); },
                    [&](const Lathe& l)
                    {
                        // POV-Ray: the cylinder of the largest radius over the heights.
                        glm::dvec2 lo;
                        glm::dvec2 hi;
-                       splineExtent(l.spline, latheSegments(l.spline, l.points), l.points, lo, hi);
+                       splineExtent(l.spline, latheSegments(l.spline, l.points), lo, hi);
                        return lo.x <= hi.x ? transformed(glm::dvec3(-hi.x, lo.y, -hi.x),
                                                          glm::dvec3(hi.x, hi.y, hi.x), m)
                                            : infinite();

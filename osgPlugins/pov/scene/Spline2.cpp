@@ -86,8 +86,8 @@ std::vector<SplineSegment> latheSegments(SplineType type, const std::vector<glm:
     return segments;
 }
 
-void splineExtent(SplineType type, const std::vector<SplineSegment>& segments,
-                  const std::vector<glm::dvec2>& points, glm::dvec2& lo, glm::dvec2& hi)
+void splineExtent(SplineType type, const std::vector<SplineSegment>& segments, glm::dvec2& lo,
+                  glm::dvec2& hi)
 {
     lo = glm::dvec2(HUGE_VAL);
     hi = glm::dvec2(-HUGE_VAL);
@@ -96,10 +96,13 @@ void splineExtent(SplineType type, const std::vector<SplineSegment>& segments,
         const SplineSegment& s = segments[k];
         if (type == SplineType::Bezier)
         {
-            for (std::size_t j = 4 * k; j < 4 * k + 4; ++j)
+            // The control points, back from the coefficients.
+            const glm::dvec2 control[4] = {s.d, s.d + s.c / 3.0, s.d + 2.0 * s.c / 3.0 + s.b / 3.0,
+                                           s.a + s.b + s.c + s.d};
+            for (const glm::dvec2& q : control)
             {
-                lo = glm::min(lo, points[j]);
-                hi = glm::max(hi, points[j]);
+                lo = glm::min(lo, q);
+                hi = glm::max(hi, q);
             }
             continue;
         }
@@ -120,6 +123,98 @@ void splineExtent(SplineType type, const std::vector<SplineSegment>& segments,
             }
         }
     }
+}
+
+int prismMinimumPoints(SplineType type)
+{
+    switch (type)
+    {
+    case SplineType::Linear:
+        return 3;
+    case SplineType::Quadratic:
+        return 5;
+    case SplineType::Cubic:
+        return 6;
+    default:
+        return 4;
+    }
+}
+
+namespace
+{
+
+bool samePoint(const glm::dvec2& a, const glm::dvec2& b)
+{
+    return std::abs(a.x - b.x) < 1e-10 && std::abs(a.y - b.y) < 1e-10; // POV-Ray's EPSILON
+}
+
+} // namespace
+
+std::vector<std::vector<SplineSegment>>
+prismCurves(SplineType type, const std::vector<glm::dvec2>& points, bool& closed)
+{
+    std::vector<std::vector<SplineSegment>> curves;
+    const std::size_t n = points.size();
+    closed = false;
+    if (static_cast<int>(n) < prismMinimumPoints(type))
+    {
+        return curves;
+    }
+    if (type == SplineType::Bezier)
+    {
+        std::size_t start = 0;
+        std::vector<SplineSegment> curve;
+        for (std::size_t g = 0; g + 3 < n; g += 4)
+        {
+            curve.push_back(splineSegment(type, points, g));
+            closed = samePoint(points[g + 3], points[start]);
+            if (closed)
+            {
+                curves.push_back(std::move(curve));
+                curve.clear();
+                start = g + 4;
+            }
+        }
+        return curves;
+    }
+    // The curve's first point on it (`start`), and the first point it reads (`first`: a
+    // control point before `start` for quadratic and cubic splines).
+    const std::size_t lead = type == SplineType::Linear ? 0 : 1;
+    const std::size_t trail = type == SplineType::Cubic ? 1 : 0;
+    std::size_t first = 0;
+    std::size_t start = lead;
+    for (std::size_t i = start + 1; i < n; ++i)
+    {
+        closed = false;
+        if (!samePoint(points[i], points[start]) || i + trail >= n)
+        {
+            continue;
+        }
+        std::vector<SplineSegment> curve;
+        for (std::size_t k = first; k + lead < i; ++k)
+        {
+            curve.push_back(splineSegment(type, points, k));
+        }
+        curves.push_back(std::move(curve));
+        closed = true;
+        first = i + 1 + trail;
+        start = first + lead;
+        i = start;
+    }
+    if (!closed && type == SplineType::Linear && first < n)
+    {
+        // "Linear prism not closed. Closing it."
+        std::vector<glm::dvec2> rest(points.begin() + static_cast<std::ptrdiff_t>(first),
+                                     points.end());
+        rest.push_back(points[first]);
+        std::vector<SplineSegment> curve;
+        for (std::size_t k = 0; k + 1 < rest.size(); ++k)
+        {
+            curve.push_back(splineSegment(type, rest, k));
+        }
+        curves.push_back(std::move(curve));
+    }
+    return curves;
 }
 
 } // namespace osgPov::scene

@@ -49,7 +49,18 @@ std::vector<SplineSegment> latheSegments(SplineType type, const std::vector<glm:
 
 /// The smallest and largest x and y over the segments, as POV-Ray bounds a lathe: the ends and
 /// the extremes within each quadratic or cubic segment, a Bézier segment's control points.
-void splineExtent(SplineType type, const std::vector<SplineSegment>& segments,
-                  const std::vector<glm::dvec2>& points, glm::dvec2& lo, glm::dvec2& hi);
+void splineExtent(SplineType type, const std::vector<SplineSegment>& segments, glm::dvec2& lo,
+                  glm::dvec2& hi);
+
+/// The closed curves of a prism, each a run of segments, split where POV-Ray 3.7 splits them:
+/// a linear curve closes on a point equal to its first, a quadratic or cubic one on a point
+/// equal to its second (the first steers it; a cubic reads one more after), a Bézier one at a
+/// segment that ends on its first point. `closed` says whether the last curve closed; a linear
+/// one that does not is closed by a last segment back to its start, as POV-Ray does.
+std::vector<std::vector<SplineSegment>>
+prismCurves(SplineType type, const std::vector<glm::dvec2>& points, bool& closed);
+
+/// The fewest points a prism of this type needs, as POV-Ray checks them.
+int prismMinimumPoints(SplineType type);
 
 } // namespace osgPov::scene

@@ -247,6 +247,7 @@ private:
     scene::Polynomial parsePolynomial(const Token& keyword);
     Value parseBlob();
     scene::Lathe parseLathe();
+    scene::Prism parsePrism(const Token& keyword);
     scene::SplineType parseSplineType(scene::SplineType fallback);
     scene::Blob::Component parseBlobComponent();
     std::vector<double> parseCoefficients(const Token& keyword, int count);

@@ -57,6 +57,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Lathe:
         object.shape = parseLathe();
         break;
+    case Keyword::Prism:
+        object.shape = parsePrism(keyword);
+        break;
     case Keyword::Superellipsoid:
     {
         // superellipsoid { <e, n>
@@ -348,6 +351,67 @@ scene::Lathe Parser::parseLathe()
         lathe.points.emplace_back(v[0], v[1]);
     }
     return lathe;
+}
+
+/// prism { [linear_sweep | conic_sweep | SPLINE_TYPE]... F, F, N, V2 ...   (`open` is read with
+/// the modifiers). A curve that does not close is closed (linear) or dropped, with POV-Ray's
+/// warnings.
+scene::Prism Parser::parsePrism(const Token& keyword)
+{
+    scene::Prism prism;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (t.is(Keyword::LinearSweep) || t.is(Keyword::ConicSweep))
+        {
+            prism.conic = next().is(Keyword::ConicSweep);
+        }
+        else if (t.is(Keyword::LinearSpline) || t.is(Keyword::QuadraticSpline) ||
+                 t.is(Keyword::CubicSpline) || t.is(Keyword::BezierSpline))
+        {
+            prism.spline = parseSplineType(prism.spline);
+        }
+        else
+        {
+            break;
+        }
+    }
+    prism.height1 = parseFloat();
+    accept(TokenKind::Comma);
+    prism.height2 = parseFloat();
+    accept(TokenKind::Comma);
+    if (prism.height1 > prism.height2)
+    {
+        std::swap(prism.height1, prism.height2);
+    }
+    const scene::SourceLoc countLoc = peek().loc;
+    const double count = parseFloat();
+    const int needed = scene::prismMinimumPoints(prism.spline);
+    if (!(count >= needed && count <= 1e6))
+    {
+        fail(countLoc, "prism needs at least " + std::to_string(needed) + " points for its spline");
+    }
+    const auto n = static_cast<std::size_t>(count);
+    if (prism.spline == scene::SplineType::Bezier && n % 4 != 0)
+    {
+        fail(countLoc, "prism with Bezier splines must have four points per segment");
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        accept(TokenKind::Comma);
+        const scene::SourceLoc loc = peek().loc;
+        const Vector v = toVector(parseAdditive(), 2, loc, "prism point");
+        prism.points.emplace_back(v[0], v[1]);
+    }
+    bool closed = false;
+    scene::prismCurves(prism.spline, prism.points, closed);
+    if (!closed)
+    {
+        warn(keyword.loc, prism.spline == scene::SplineType::Linear
+                              ? "linear prism not closed: closing it"
+                              : "prism not closed: ignoring its last curve");
+    }
+    return prism;
 }
 
 /// blob '{' { threshold F | sphere {...} | cylinder {...} | component F, F, V |
