@@ -116,3 +116,31 @@ TEST(PrismMesh, ClosedSolidsWithHolesAndConicSweeps)
                         Tessellation{});
     EXPECT_TRUE(buildertest::closesUp(cone));
 }
+
+TEST(SorMesh, RadiiFollowTheFittedCubicAndDiscsCloseIt)
+{
+    // Each segment passes through its two points' squared radii with POV-Ray's slopes, and the
+    // mesh lies on that cubic.
+    scene::Sor sor;
+    sor.points = {{0.5, -1}, {1, 0}, {1.5, 1}, {1.2, 2}, {1.4, 3}};
+    const std::vector<scene::SorSegment> segments = scene::sorSegments(sor.points);
+    ASSERT_EQ(segments.size(), 2u);
+    EXPECT_NEAR(segments[0].radiusSquared(0.0), 1.0, 1e-12);
+    EXPECT_NEAR(segments[0].radiusSquared(1.0), 2.25, 1e-12);
+    EXPECT_NEAR(segments[1].radiusSquared(2.0), 1.44, 1e-12);
+    // The slope of r² at the second point: 2r · (1.5 − 0.5) / (1 − (−1)).
+    EXPECT_NEAR(segments[0].slopeOfSquare(0.0), 2.0 * 1.0 * 0.5, 1e-12);
+    const TriangleMesh mesh = tessellateSor(sor, Tessellation{});
+    EXPECT_TRUE(mesh.solid);
+    EXPECT_TRUE(buildertest::closesUp(mesh));
+    for (const glm::dvec3& p : mesh.positions)
+    {
+        const double r2 = p.x * p.x + p.z * p.z;
+        if (p.y > 0.0 && p.y < 1.0 && r2 > 0.0)
+        {
+            EXPECT_NEAR(r2, segments[0].radiusSquared(p.y), 1e-9);
+        }
+    }
+    sor.open = true;
+    EXPECT_FALSE(buildertest::closesUp(tessellateSor(sor, Tessellation{})));
+}

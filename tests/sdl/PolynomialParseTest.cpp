@@ -195,3 +195,17 @@ TEST(PrismParse, CurvesCloseAsPovRaySplitsThem)
     EXPECT_EQ(open[0].size(), 3u); // closed by a third side
     TestScene("prism { 0, 1, 2, <0, 0>, <1, 0> }").expectFirstError("1:15", "at least 3 points");
 }
+
+TEST(SorParse, PointsAndPovRaysChecks)
+{
+    const TestScene t("sor { 4, <0, 0>, <1, 0.5>, <0.5, 1>, <0, 2> open }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& sor = std::get<scene::Sor>(t.object(0).shape);
+    EXPECT_TRUE(sor.open);
+    ASSERT_EQ(sor.points.size(), 4u);
+    TestScene("sor { 3, <0, 0>, <1, 1>, <0, 2> }").expectFirstError("1:7", "at least four points");
+    TestScene("sor { 4, <0, 0>, <1, 1>, <1, 0.5>, <0, 2> }")
+        .expectFirstError("1:26", "incorrect point in surface of revolution");
+    TestScene("sor { 4, <0, 0>, <-1, 1>, <1, 1.5>, <0, 2> }")
+        .expectFirstError("1:18", "incorrect point in surface of revolution");
+}

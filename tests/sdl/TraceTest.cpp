@@ -349,6 +349,14 @@ TEST(Trace, PrismExtentsAsPovRay)
          {1, 1, 1}});
 }
 
+TEST(Trace, SorExtentsAsPovRay)
+{
+    // povray: the fitted cubic bulges past the middle point's radius 1.5
+    expectVectors("#declare S = sor { 5, <0.5, -1>, <1, 0>, <1.5, 1>, <1.2, 2>, <1.4, 3> }\n"
+                  "Show(min_extent(S)) Show(max_extent(S))\n",
+                  {{-1.502663612, 0, -1.502663612}, {1.502663612, 2, 1.502663612}});
+}
+
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)
 {
     // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it

@@ -823,7 +823,8 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Disc>(object.shape) ||
                         std::holds_alternative<scene::Superellipsoid>(object.shape) ||
                         std::holds_alternative<scene::Lathe>(object.shape) ||
-                        std::holds_alternative<scene::Prism>(object.shape);
+                        std::holds_alternative<scene::Prism>(object.shape) ||
+                        std::holds_alternative<scene::Sor>(object.shape);
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
                           std::holds_alternative<scene::Blob>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);

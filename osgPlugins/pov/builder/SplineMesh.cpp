@@ -60,23 +60,9 @@ bool closes(const glm::dvec2& start, const glm::dvec2& end)
     return glm::length(end - start) <= 1e-9 * std::max(1.0, glm::length(start));
 }
 
-} // namespace
-
-TriangleMesh tessellateLathe(const scene::Lathe& lathe, const Tessellation& tessellation)
+/// The profile runs turned about y in `around` steps, into `mesh`.
+void revolve(const std::vector<std::vector<ProfilePoint>>& runs, int around, TriangleMesh& mesh)
 {
-    TriangleMesh mesh;
-    const std::vector<scene::SplineSegment> segments =
-        scene::latheSegments(lathe.spline, lathe.points);
-    if (segments.empty())
-    {
-        return mesh;
-    }
-    const int around = std::max(16, tessellation.sphereSegments);
-    auto runs = sampleProfile(lathe.spline, segments, std::max(8, tessellation.sphereSegments / 6));
-    if (closes(runs.front().front().p, runs.back().back().p))
-    {
-        runs.back().back().p = runs.front().front().p; // a closed profile: its ends weld
-    }
     for (const std::vector<ProfilePoint>& run : runs)
     {
         const auto first = static_cast<std::uint32_t>(mesh.positions.size());
@@ -122,6 +108,25 @@ TriangleMesh tessellateLathe(const scene::Lathe& lathe, const Tessellation& tess
             }
         }
     }
+}
+
+} // namespace
+
+TriangleMesh tessellateLathe(const scene::Lathe& lathe, const Tessellation& tessellation)
+{
+    TriangleMesh mesh;
+    const std::vector<scene::SplineSegment> segments =
+        scene::latheSegments(lathe.spline, lathe.points);
+    if (segments.empty())
+    {
+        return mesh;
+    }
+    auto runs = sampleProfile(lathe.spline, segments, std::max(8, tessellation.sphereSegments / 6));
+    if (closes(runs.front().front().p, runs.back().back().p))
+    {
+        runs.back().back().p = runs.front().front().p; // a closed profile: its ends weld
+    }
+    revolve(runs, std::max(16, tessellation.sphereSegments), mesh);
     const glm::dvec2 start = segments.front().at(0.0);
     const glm::dvec2 end = segments.back().at(1.0);
     mesh.solid = closes(start, end) || (start.x == 0.0 && end.x == 0.0);
@@ -250,6 +255,72 @@ TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tess
         }
     }
     mesh.solid = !prism.open;
+    return mesh;
+}
+
+TriangleMesh tessellateSor(const scene::Sor& sor, const Tessellation& tessellation)
+{
+    TriangleMesh mesh;
+    const std::vector<scene::SorSegment> segments = scene::sorSegments(sor.points);
+    if (segments.empty())
+    {
+        return mesh;
+    }
+    const int steps = std::max(8, tessellation.sphereSegments / 6);
+    std::vector<std::vector<ProfilePoint>> runs(1);
+    for (std::size_t k = 0; k < segments.size(); ++k)
+    {
+        const scene::SorSegment& s = segments[k];
+        for (int j = k == 0 ? 0 : 1; j <= steps; ++j)
+        {
+            const double y = s.y1 + (s.y2 - s.y1) * j / steps;
+            const double r = std::sqrt(std::max(0.0, s.radiusSquared(y)));
+            // The profile r(y) turns with dr/dy = (dr²/dy) / 2r; its outward normal is
+            // (1, −dr/dy), written here as (2r, −dr²/dy) to stay finite on the axis.
+            const glm::dvec2 n(2.0 * r, -s.slopeOfSquare(y));
+            const double length = glm::length(n);
+            runs[0].push_back({{r, y}, length > 0.0 ? n / length : glm::dvec2(1.0, 0.0)});
+        }
+    }
+    const int around = std::max(16, tessellation.sphereSegments);
+    revolve(runs, around, mesh);
+    if (!sor.open)
+    {
+        // The base and cap discs at the first and last heights.
+        for (int end = 0; end < 2; ++end)
+        {
+            const ProfilePoint& rim = end == 0 ? runs[0].front() : runs[0].back();
+            if (!(rim.p.x > 0.0))
+            {
+                continue;
+            }
+            const glm::dvec3 n(0.0, end == 0 ? -1.0 : 1.0, 0.0);
+            const auto centre = static_cast<std::uint32_t>(mesh.positions.size());
+            mesh.positions.emplace_back(0.0, rim.p.y, 0.0);
+            mesh.normals.push_back(n);
+            for (int a = 0; a <= around; ++a)
+            {
+                const double theta = 2.0 * M_PI * (a % around) / around;
+                mesh.positions.emplace_back(rim.p.x * std::cos(theta), rim.p.y,
+                                            rim.p.x * std::sin(theta));
+                mesh.normals.push_back(n);
+            }
+            for (int a = 0; a < around; ++a)
+            {
+                const std::uint32_t p = centre + 1 + static_cast<std::uint32_t>(a);
+                // (x, z) turning counter-clockwise faces −y: the base as it is, the cap reversed.
+                if (end == 0)
+                {
+                    mesh.triangles.push_back({centre, p, p + 1});
+                }
+                else
+                {
+                    mesh.triangles.push_back({centre, p + 1, p});
+                }
+            }
+        }
+    }
+    mesh.solid = !sor.open;
     return mesh;
 }
 

@@ -22,4 +22,8 @@ TriangleMesh tessellateLathe(const scene::Lathe& lathe, const Tessellation& tess
 /// CGAL. A conic prism scales each height's section by that height.
 TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tessellation);
 
+/// A surface of revolution: its cubic segments sampled in height, turned about y, closed by
+/// its base and cap discs unless `open`.
+TriangleMesh tessellateSor(const scene::Sor& sor, const Tessellation& tessellation);
+
 } // namespace osgPov::builder

@@ -630,7 +630,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const Blob& b) { blobHits(b, r, out); },
                           [&](const Lathe&) {}, // reported by unsupportedPart()
-                          [&](const Prism&) {},
+                          [&](const Prism&) {}, [&](const Sor&) {},
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -714,7 +714,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             // At the threshold counts as inside (povray: a field of exactly the threshold).
             [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
             [&](const Lathe&) { return false; }, [&](const Prism&) { return false; },
-            [&](const UnrenderedShape&) { return false; }},
+            [&](const Sor&) { return false; }, [&](const UnrenderedShape&) { return false; }},
         shape);
 }
 
@@ -779,35 +779,35 @@ template <class Predicate> const Object* findPart(const Object& object, Predicat
 const Object* unsupportedPart(const Object& object, bool boundsOnly)
 {
     const Object* clipPart = nullptr;
-    const Object* part = findPart(object,
-                                  [&](const Object& o)
-                                  {
-                                      // Text, lathe and prism have their bounds, not their
-                                      // rays yet.
-                                      const bool untyped =
-                                          std::holds_alternative<UnrenderedShape>(o.shape) ||
-                                          ((std::holds_alternative<Text>(o.shape) ||
-                                            std::holds_alternative<Lathe>(o.shape) ||
-                                            std::holds_alternative<Prism>(o.shape)) &&
-                                           !boundsOnly);
-                                      if (untyped && !isLightSource(o))
-                                      {
-                                          return true;
-                                      }
-                                      if (!o.clippedBy)
-                                      {
-                                          return false;
-                                      }
-                                      for (const Object& clip : *o.clippedBy)
-                                      {
-                                          clipPart = unsupportedPart(clip, boundsOnly);
-                                          if (clipPart)
-                                          {
-                                              return true;
-                                          }
-                                      }
-                                      return false;
-                                  });
+    const Object* part = findPart(
+        object,
+        [&](const Object& o)
+        {
+            // Text, lathe, prism and sor have their bounds, not
+            // their rays yet.
+            const bool untyped =
+                std::holds_alternative<UnrenderedShape>(o.shape) ||
+                ((std::holds_alternative<Text>(o.shape) || std::holds_alternative<Lathe>(o.shape) ||
+                  std::holds_alternative<Prism>(o.shape) || std::holds_alternative<Sor>(o.shape)) &&
+                 !boundsOnly);
+            if (untyped && !isLightSource(o))
+            {
+                return true;
+            }
+            if (!o.clippedBy)
+            {
+                return false;
+            }
+            for (const Object& clip : *o.clippedBy)
+            {
+                clipPart = unsupportedPart(clip, boundsOnly);
+                if (clipPart)
+                {
+                    return true;
+                }
+            }
+            return false;
+        });
     return clipPart ? clipPart : part;
 }
 

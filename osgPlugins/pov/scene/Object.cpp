@@ -33,7 +33,7 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Polynomial& p) { return p.keyword.c_str(); },
                    [](const Superellipsoid&) { return "superellipsoid"; },
                    [](const Blob&) { return "blob"; }, [](const Lathe&) { return "lathe"; },
-                   [](const Prism&) { return "prism"; },
+                   [](const Prism&) { return "prism"; }, [](const Sor&) { return "sor"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

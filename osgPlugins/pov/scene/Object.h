@@ -164,6 +164,15 @@ struct Prism
     bool open = false;
 };
 
+/// `sor { N, <r, y> ... [open] }`: a surface of revolution about y whose squared radius is a
+/// cubic of the height between each two points (scene/Spline2.h), closed by discs at its base
+/// and cap unless `open`.
+struct Sor
+{
+    std::vector<glm::dvec2> points;
+    bool open = false;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -191,8 +200,9 @@ struct UnrenderedShape
 };
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, Polynomial, Superellipsoid, Blob, Lathe, Prism, UnrenderedShape>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg, Mesh,
+                 Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

@@ -493,6 +493,17 @@ StoredBox shapeBox(const Object& object)
                    [&](const Superellipsoid&)
                    { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
                    [&](const Prism& p) { return prismBox(p, m); },
+                   [&](const Sor& sor)
+                   {
+                       const std::vector<SorSegment> segments = sorSegments(sor.points);
+                       if (segments.empty())
+                       {
+                           return infinite();
+                       }
+                       const double r = sorMaxRadius(segments);
+                       return transformed(glm::dvec3(-r, segments.front().y1, -r),
+                                          glm::dvec3(r, segments.back().y2, r), m);
+                   },
                    [&](const Lathe& l)
                    {
                        // POV-Ray: the cylinder of the largest radius over the heights.

@@ -217,4 +217,63 @@ prismCurves(SplineType type, const std::vector<glm::dvec2>& points, bool& closed
     return curves;
 }
 
+std::vector<SorSegment> sorSegments(const std::vector<glm::dvec2>& points)
+{
+    std::vector<SorSegment> segments;
+    for (std::size_t i = 0; i + 3 < points.size(); ++i)
+    {
+        const glm::dvec2& p0 = points[i];
+        const glm::dvec2& p1 = points[i + 1];
+        const glm::dvec2& p2 = points[i + 2];
+        const glm::dvec2& p3 = points[i + 3];
+        if (std::abs(p2.y - p0.y) < 1e-10 || std::abs(p3.y - p1.y) < 1e-10 ||
+            std::abs(p2.y - p1.y) < 1e-10)
+        {
+            return {};
+        }
+        // r²(y1) = x1², r²(y2) = x2², and the slopes of r² at both ends: solve for a, b, c, d
+        // by eliminating d and c (the 4×4 system POV-Ray inverts, done by hand).
+        const double y1 = p1.y;
+        const double y2 = p2.y;
+        const double k0 = p1.x * p1.x;
+        const double k1 = p2.x * p2.x;
+        const double k2 = (p2.x - p0.x) / (p2.y - p0.y) * 2.0 * p1.x;
+        const double k3 = (p3.x - p1.x) / (p3.y - p1.y) * 2.0 * p2.x;
+        // In t = y − y1 over h = y2 − y1: the Hermite cubic, then back to powers of y.
+        const double h = y2 - y1;
+        const double c3 = (2.0 * (k0 - k1) + h * (k2 + k3)) / (h * h * h);
+        const double c2 = (3.0 * (k1 - k0) - h * (2.0 * k2 + k3)) / (h * h);
+        const double c1 = k2;
+        const double c0 = k0;
+        SorSegment s;
+        s.a = c3;
+        s.b = c2 - 3.0 * c3 * y1;
+        s.c = c1 - 2.0 * c2 * y1 + 3.0 * c3 * y1 * y1;
+        s.d = c0 - c1 * y1 + c2 * y1 * y1 - c3 * y1 * y1 * y1;
+        s.y1 = y1;
+        s.y2 = y2;
+        segments.push_back(s);
+    }
+    return segments;
+}
+
+double sorMaxRadius(const std::vector<SorSegment>& segments)
+{
+    double r2 = 0.0;
+    for (const SorSegment& s : segments)
+    {
+        r2 = std::max({r2, s.radiusSquared(s.y1), s.radiusSquared(s.y2)});
+        double roots[2];
+        const int n = solveQuadratic(3.0 * s.a, 2.0 * s.b, s.c, roots);
+        for (int k = 0; k < n; ++k)
+        {
+            if (roots[k] >= s.y1 && roots[k] <= s.y2)
+            {
+                r2 = std::max(r2, s.radiusSquared(roots[k]));
+            }
+        }
+    }
+    return std::sqrt(r2);
+}
+
 } // namespace osgPov::scene

@@ -63,4 +63,29 @@ prismCurves(SplineType type, const std::vector<glm::dvec2>& points, bool& closed
 /// The fewest points a prism of this type needs, as POV-Ray checks them.
 int prismMinimumPoints(SplineType type);
 
+/// A segment of a surface of revolution: the squared radius a cubic of the height,
+/// r² = a·y³ + b·y² + c·y + d for y from y1 to y2.
+struct SorSegment
+{
+    double a = 0.0;
+    double b = 0.0;
+    double c = 0.0;
+    double d = 0.0;
+    double y1 = 0.0;
+    double y2 = 0.0;
+
+    double radiusSquared(double y) const { return ((a * y + b) * y + c) * y + d; }
+    double slopeOfSquare(double y) const { return (3.0 * a * y + 2.0 * b) * y + c; }
+};
+
+/// The segments of `sor { N, <r, y> ... }`, as POV-Ray 3.7 fits them: segment i runs from
+/// point i + 1 to point i + 2 with those squared radii, and slopes 2r·Δr/Δy taken over the
+/// neighbouring points. Empty when a segment has no height to fit over (POV-Ray's "incorrect
+/// point" error, which the parser reports).
+std::vector<SorSegment> sorSegments(const std::vector<glm::dvec2>& points);
+
+/// The largest radius over the segments (POV-Ray's bounding cylinder): the ends and the
+/// extremes within each segment.
+double sorMaxRadius(const std::vector<SorSegment>& segments);
+
 } // namespace osgPov::scene

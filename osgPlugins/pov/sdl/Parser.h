@@ -248,6 +248,7 @@ private:
     Value parseBlob();
     scene::Lathe parseLathe();
     scene::Prism parsePrism(const Token& keyword);
+    scene::Sor parseSor();
     scene::SplineType parseSplineType(scene::SplineType fallback);
     scene::Blob::Component parseBlobComponent();
     std::vector<double> parseCoefficients(const Token& keyword, int count);

@@ -22,9 +22,9 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 10> untypedShapeWords = {
+constexpr std::array<std::string_view, 9> untypedShapeWords = {
     "bicubic_patch", "height_field", "isosurface", "julia_fractal", "light_group",
-    "ovus",          "parametric",   "polygon",    "sphere_sweep",  "sor"};
+    "ovus",          "parametric",   "polygon",    "sphere_sweep"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -60,6 +60,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Blob:
     case Keyword::Lathe:
     case Keyword::Prism:
+    case Keyword::Sor:
     case Keyword::Mesh:
     case Keyword::Mesh2:
     case Keyword::Union:
@@ -383,7 +384,8 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     }
     else if (t.is(Keyword::Open) && (std::holds_alternative<scene::Cylinder>(object.shape) ||
                                      std::holds_alternative<scene::Cone>(object.shape) ||
-                                     std::holds_alternative<scene::Prism>(object.shape)))
+                                     std::holds_alternative<scene::Prism>(object.shape) ||
+                                     std::holds_alternative<scene::Sor>(object.shape)))
     {
         next();
         if (auto* c = std::get_if<scene::Cylinder>(&object.shape))
@@ -393,6 +395,10 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         else if (auto* p = std::get_if<scene::Prism>(&object.shape))
         {
             p->open = true;
+        }
+        else if (auto* sor = std::get_if<scene::Sor>(&object.shape))
+        {
+            sor->open = true;
         }
         else
         {

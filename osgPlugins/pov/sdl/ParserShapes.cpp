@@ -60,6 +60,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Prism:
         object.shape = parsePrism(keyword);
         break;
+    case Keyword::Sor:
+        object.shape = parseSor();
+        break;
     case Keyword::Superellipsoid:
     {
         // superellipsoid { <e, n>
@@ -412,6 +415,37 @@ scene::Prism Parser::parsePrism(const Token& keyword)
                               : "prism not closed: ignoring its last curve");
     }
     return prism;
+}
+
+/// sor { N, V2 ...   (`open` is read with the modifiers). As POV-Ray: at least four points,
+/// no negative radius, heights rising from the second point to the one before last.
+scene::Sor Parser::parseSor()
+{
+    scene::Sor sor;
+    const scene::SourceLoc countLoc = peek().loc;
+    const double count = parseFloat();
+    if (!(count >= 4.0 && count <= 1e6))
+    {
+        fail(countLoc, "surface of revolution must have at least four points");
+    }
+    const auto n = static_cast<std::size_t>(count);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        accept(TokenKind::Comma);
+        const scene::SourceLoc loc = peek().loc;
+        const Vector v = toVector(parseAdditive(), 2, loc, "sor point");
+        if (v[0] < 0.0 || (i > 1 && i < n - 1 && v[1] <= sor.points.back().y))
+        {
+            fail(loc, "incorrect point in surface of revolution (a negative radius, or a height "
+                      "not above the point before)");
+        }
+        sor.points.emplace_back(v[0], v[1]);
+    }
+    if (scene::sorSegments(sor.points).empty())
+    {
+        fail(countLoc, "incorrect point in surface of revolution (two heights equal)");
+    }
+    return sor;
 }
 
 /// blob '{' { threshold F | sphere {...} | cylinder {...} | component F, F, V |
