@@ -209,3 +209,23 @@ TEST(SorParse, PointsAndPovRaysChecks)
     TestScene("sor { 4, <0, 0>, <-1, 1>, <1, 1.5>, <0, 2> }")
         .expectFirstError("1:18", "incorrect point in surface of revolution");
 }
+
+TEST(PolygonParse, LoopsCloseAndAnOpenLastLoopIsClosed)
+{
+    // A square with a square hole, then an open triangle (POV-Ray: "Polygon not closed.
+    // Closing it.").
+    const TestScene t("polygon { 10, <0, 0>, <4, 0>, <4, 4>, <0, 4>, <0, 0>,\n"
+                      "  <1, 1>, <3, 1>, <3, 3>, <1, 3>, <1, 1> }\n"
+                      "polygon { 3, <0, 0, 0>, <1, 0, 0>, <0, 0, 1> }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    scene::PolygonPlane plane;
+    ASSERT_TRUE(scene::polygonPlane(std::get<scene::Polygon>(t.object(0).shape), plane));
+    EXPECT_EQ(plane.loops.size(), 2u);
+    EXPECT_FALSE(plane.closedByUs);
+    EXPECT_NEAR(std::abs(plane.normal.z), 1.0, 1e-12);
+    ASSERT_TRUE(scene::polygonPlane(std::get<scene::Polygon>(t.object(1).shape), plane));
+    EXPECT_TRUE(plane.closedByUs);
+    EXPECT_NE(t.diagnostics().find("3:1: warning: polygon not closed"), std::string::npos)
+        << t.diagnostics();
+    TestScene("polygon { 2, <0, 0>, <1, 0> }").expectFirstError("1:11", "at least three points");
+}

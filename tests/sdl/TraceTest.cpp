@@ -357,6 +357,27 @@ TEST(Trace, SorExtentsAsPovRay)
                   {{-1.502663612, 0, -1.502663612}, {1.502663612, 2, 1.502663612}});
 }
 
+TEST(Trace, PolygonsAsPovRay)
+{
+    // povray: a flat box gets a thickness of 2e-3; the normal is the points' turn, whichever
+    // side the ray comes from; a polygon has no inside.
+    expectVectors(
+        "#declare N = <0,0,0>;\n"
+        "#declare P = polygon { 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> }\n"
+        "#declare Q = polygon { 5, <0, 0, 0>, <2, 0, 1>, <2, 1, 1>, <0, 1, 0>, <0, 0, 0> "
+        "translate y }\n"
+        "Show(min_extent(P)) Show(max_extent(P)) Show(min_extent(Q)) Show(max_extent(Q))\n"
+        "#declare T = trace(Q, <1, 1.5, -5>, z, N); Show(T) Show(N)\n"
+        "Show(<inside(P, <0.5, 0.5, 0>), 0, 0>)\n",
+        {{0, 0, -0.001},
+         {1, 1, 0.001},
+         {0, 1, 0},
+         {2, 2, 1},
+         {1, 1.5, 0.5},
+         {-0.447213595, 0, 0.894427191},
+         {0, 0, 0}});
+}
+
 TEST(Trace, LightSourcesInsideCsgArePassedThrough)
 {
     // povray: the sphere's top; the light makes the union's box infinite; inside() refuses it

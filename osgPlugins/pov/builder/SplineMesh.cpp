@@ -2,6 +2,7 @@
 #include "SplineMesh.h"
 
 #include "TextMesh.h"
+#include "scene/PolynomialShape.h"
 
 #include <glm/geometric.hpp>
 
@@ -321,6 +322,28 @@ TriangleMesh tessellateSor(const scene::Sor& sor, const Tessellation& tessellati
         }
     }
     mesh.solid = !sor.open;
+    return mesh;
+}
+
+TriangleMesh tessellatePolygon(const scene::Polygon& polygon)
+{
+    TriangleMesh mesh;
+    scene::PolygonPlane plane;
+    if (!scene::polygonPlane(polygon, plane))
+    {
+        return mesh;
+    }
+    // Counter-clockwise in (u, v) faces u × v, the normal.
+    for (const std::array<glm::dvec2, 3>& t : triangulateContours(plane.loops))
+    {
+        const auto first = static_cast<std::uint32_t>(mesh.positions.size());
+        for (const glm::dvec2& q : t)
+        {
+            mesh.positions.push_back(plane.origin + q.x * plane.u + q.y * plane.v);
+            mesh.normals.push_back(plane.normal);
+        }
+        mesh.triangles.push_back({first, first + 1, first + 2});
+    }
     return mesh;
 }
 

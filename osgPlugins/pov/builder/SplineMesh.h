@@ -26,4 +26,7 @@ TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tess
 /// its base and cap discs unless `open`.
 TriangleMesh tessellateSor(const scene::Sor& sor, const Tessellation& tessellation);
 
+/// A polygon: its loops triangulated in its plane (even-odd), one flat normal.
+TriangleMesh tessellatePolygon(const scene::Polygon& polygon);
+
 } // namespace osgPov::builder

@@ -473,6 +473,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Lathe& l) { return tessellateLathe(l, tessellation); },
             [&](const scene::Prism& p) { return tessellatePrism(p, tessellation); },
             [&](const scene::Sor& s) { return tessellateSor(s, tessellation); },
+            [&](const scene::Polygon& p) { return tessellatePolygon(p); },
             [&](const scene::Text& t)
             {
                 // The parser found the font; one it cannot read draws nothing.

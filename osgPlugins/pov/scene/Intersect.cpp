@@ -525,6 +525,41 @@ void implicitHits(const Function& f, const glm::dvec3& boxLo, const glm::dvec3& 
     }
 }
 
+/// A polygon is hit where the ray meets its plane inside an odd number of its loops; its
+/// normal is the plane's whichever side is hit, as a plane's.
+void polygonHits(const Polygon& polygon, const LocalRay& r, std::vector<RayHit>& out)
+{
+    PolygonPlane plane;
+    if (!polygonPlane(polygon, plane))
+    {
+        return;
+    }
+    const double along = glm::dot(r.d, plane.normal);
+    if (along == 0.0)
+    {
+        return;
+    }
+    const double t = glm::dot(plane.origin - r.o, plane.normal) / along;
+    const glm::dvec3 q = r.at(t) - plane.origin;
+    const glm::dvec2 p(glm::dot(q, plane.u), glm::dot(q, plane.v));
+    bool in = false;
+    for (const std::vector<glm::dvec2>& c : plane.loops)
+    {
+        for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
+        {
+            if ((c[i].y > p.y) != (c[j].y > p.y) &&
+                p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
+            {
+                in = !in;
+            }
+        }
+    }
+    if (in)
+    {
+        addHit(out, t, plane.normal);
+    }
+}
+
 void blobHits(const Blob& blob, const LocalRay& r, std::vector<RayHit>& out)
 {
     glm::dvec3 lo;
@@ -631,6 +666,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           [&](const Blob& b) { blobHits(b, r, out); },
                           [&](const Lathe&) {}, // reported by unsupportedPart()
                           [&](const Prism&) {}, [&](const Sor&) {},
+                          [&](const Polygon& p) { polygonHits(p, r, out); },
                           [&](const Mesh& m)
                           {
                               // A mesh's normals are its faces', inverted or not.
@@ -714,7 +750,8 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             // At the threshold counts as inside (povray: a field of exactly the threshold).
             [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
             [&](const Lathe&) { return false; }, [&](const Prism&) { return false; },
-            [&](const Sor&) { return false; }, [&](const UnrenderedShape&) { return false; }},
+            [&](const Sor&) { return false; }, [&](const Polygon&) { return false; },
+            [&](const UnrenderedShape&) { return false; }},
         shape);
 }
 

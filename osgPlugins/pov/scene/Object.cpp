@@ -34,6 +34,7 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Superellipsoid&) { return "superellipsoid"; },
                    [](const Blob&) { return "blob"; }, [](const Lathe&) { return "lathe"; },
                    [](const Prism&) { return "prism"; }, [](const Sor&) { return "sor"; },
+                   [](const Polygon&) { return "polygon"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

@@ -173,6 +173,14 @@ struct Sor
     bool open = false;
 };
 
+/// `polygon { N, <p> ... }`: flat loops, each closed where a point repeats the loop's first
+/// (POV-Ray closes an open last loop), filled by the even-odd rule in the plane of the points
+/// (Newell's normal through their centroid). A surface with no inside.
+struct Polygon
+{
+    std::vector<glm::dvec3> points;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -202,7 +210,7 @@ struct UnrenderedShape
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape =
     std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg, Mesh,
-                 Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, UnrenderedShape>;
+                 Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

@@ -493,6 +493,26 @@ StoredBox shapeBox(const Object& object)
                    [&](const Superellipsoid&)
                    { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
                    [&](const Prism& p) { return prismBox(p, m); },
+                   [&](const Polygon& p)
+                   {
+                       // The points' box; POV-Ray gives a flat one a thickness of 2e-3.
+                       glm::dvec3 lo(HUGE_VAL);
+                       glm::dvec3 hi(-HUGE_VAL);
+                       for (const glm::dvec3& q : p.points)
+                       {
+                           lo = glm::min(lo, q);
+                           hi = glm::max(hi, q);
+                       }
+                       for (int a = 0; a < 3 && lo.x <= hi.x; ++a)
+                       {
+                           if (hi[a] == lo[a])
+                           {
+                               lo[a] -= 1e-3;
+                               hi[a] += 1e-3;
+                           }
+                       }
+                       return lo.x <= hi.x ? transformed(lo, hi, m) : infinite();
+                   },
                    [&](const Sor& sor)
                    {
                        const std::vector<SorSegment> segments = sorSegments(sor.points);

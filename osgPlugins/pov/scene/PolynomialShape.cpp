@@ -280,4 +280,65 @@ double evaluate(const Superellipsoid& shape, const glm::dvec3& p)
     return std::pow(xy, e / n) + std::pow(std::abs(p.z), 2.0 / n) - 1.0;
 }
 
+bool polygonPlane(const Polygon& polygon, PolygonPlane& plane)
+{
+    const std::vector<glm::dvec3>& p = polygon.points;
+    if (p.size() < 3)
+    {
+        return false;
+    }
+    // Newell's normal of all points (their turn), and their centroid.
+    glm::dvec3 normal(0.0);
+    glm::dvec3 centre(0.0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const glm::dvec3& a = p[i];
+        const glm::dvec3& b = p[(i + 1) % p.size()];
+        normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
+                             (a.x - b.x) * (a.y + b.y));
+        centre += a / double(p.size());
+    }
+    const double length = glm::length(normal);
+    if (!(length > 0.0))
+    {
+        return false;
+    }
+    plane.normal = normal / length;
+    plane.origin = centre;
+    const glm::dvec3 helper =
+        std::abs(plane.normal.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    plane.u = glm::normalize(glm::cross(helper, plane.normal));
+    plane.v = glm::cross(plane.normal, plane.u);
+    const auto flat = [&](const glm::dvec3& q)
+    { return glm::dvec2(glm::dot(q - centre, plane.u), glm::dot(q - centre, plane.v)); };
+    // Loops close on a point equal to their first.
+    plane.loops.clear();
+    std::size_t start = 0;
+    for (std::size_t i = 1; i < p.size(); ++i)
+    {
+        if (p[i] == p[start] && i > start)
+        {
+            std::vector<glm::dvec2> loop;
+            for (std::size_t k = start; k < i; ++k)
+            {
+                loop.push_back(flat(p[k]));
+            }
+            plane.loops.push_back(std::move(loop));
+            start = i + 1;
+            ++i;
+        }
+    }
+    plane.closedByUs = start < p.size();
+    if (plane.closedByUs)
+    {
+        std::vector<glm::dvec2> loop;
+        for (std::size_t k = start; k < p.size(); ++k)
+        {
+            loop.push_back(flat(p[k]));
+        }
+        plane.loops.push_back(std::move(loop));
+    }
+    return true;
+}
+
 } // namespace osgPov::scene

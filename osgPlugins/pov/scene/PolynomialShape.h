@@ -57,4 +57,20 @@ glm::dvec3 gradient(const Blob& blob, const glm::dvec3& p);
 /// scale; otherwise the tight box of each transformed component.
 bool blobBounds(const Blob& blob, glm::dvec3& lo, glm::dvec3& hi, bool asPovRay = false);
 
+/// A polygon's plane and loops: its unit normal (from the first loop's turn, as POV-Ray
+/// orients it), two axes spanning it and its loops in those axes' coordinates.
+struct PolygonPlane
+{
+    glm::dvec3 origin{0.0};
+    glm::dvec3 u{1.0, 0.0, 0.0};
+    glm::dvec3 v{0.0, 1.0, 0.0};
+    glm::dvec3 normal{0.0, 0.0, 1.0};
+    std::vector<std::vector<glm::dvec2>> loops;
+    /// The last loop had to be closed (POV-Ray warns so).
+    bool closedByUs = false;
+};
+
+/// False when the points span no plane (fewer than three, or all on a line).
+bool polygonPlane(const Polygon& polygon, PolygonPlane& plane);
+
 } // namespace osgPov::scene

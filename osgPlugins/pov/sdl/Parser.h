@@ -249,6 +249,7 @@ private:
     scene::Lathe parseLathe();
     scene::Prism parsePrism(const Token& keyword);
     scene::Sor parseSor();
+    scene::Polygon parsePolygon(const Token& keyword);
     scene::SplineType parseSplineType(scene::SplineType fallback);
     scene::Blob::Component parseBlobComponent();
     std::vector<double> parseCoefficients(const Token& keyword, int count);

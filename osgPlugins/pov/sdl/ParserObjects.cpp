@@ -22,9 +22,9 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 9> untypedShapeWords = {
-    "bicubic_patch", "height_field", "isosurface", "julia_fractal", "light_group",
-    "ovus",          "parametric",   "polygon",    "sphere_sweep"};
+constexpr std::array<std::string_view, 8> untypedShapeWords = {
+    "bicubic_patch", "height_field", "isosurface", "julia_fractal",
+    "light_group",   "ovus",         "parametric", "sphere_sweep"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -61,6 +61,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Lathe:
     case Keyword::Prism:
     case Keyword::Sor:
+    case Keyword::Polygon:
     case Keyword::Mesh:
     case Keyword::Mesh2:
     case Keyword::Union:

@@ -63,6 +63,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Sor:
         object.shape = parseSor();
         break;
+    case Keyword::Polygon:
+        object.shape = parsePolygon(keyword);
+        break;
     case Keyword::Superellipsoid:
     {
         // superellipsoid { <e, n>
@@ -446,6 +449,34 @@ scene::Sor Parser::parseSor()
         fail(countLoc, "incorrect point in surface of revolution (two heights equal)");
     }
     return sor;
+}
+
+/// polygon { N, V ...   (a 2D point lies in z = 0)
+scene::Polygon Parser::parsePolygon(const Token& keyword)
+{
+    scene::Polygon polygon;
+    const scene::SourceLoc countLoc = peek().loc;
+    const double count = parseFloat();
+    if (!(count >= 3.0 && count <= 1e7))
+    {
+        fail(countLoc, "polygon must have at least three points");
+    }
+    const auto n = static_cast<std::size_t>(count);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        accept(TokenKind::Comma);
+        polygon.points.push_back(parseVector3());
+    }
+    scene::PolygonPlane plane;
+    if (!scene::polygonPlane(polygon, plane))
+    {
+        warn(keyword.loc, "degenerate polygon: its points span no plane");
+    }
+    else if (plane.closedByUs)
+    {
+        warn(keyword.loc, "polygon not closed: closing it");
+    }
+    return polygon;
 }
 
 /// blob '{' { threshold F | sphere {...} | cylinder {...} | component F, F, V |
