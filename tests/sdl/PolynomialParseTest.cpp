@@ -169,8 +169,11 @@ TEST(PrismParse, CurvesCloseAsPovRaySplitsThem)
                       "  <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }\n"
                       "prism { quadratic_spline conic_sweep 0, 1, 6, <0, 1>, <1, 0>, <0, -1>,\n"
                       "  <-1, 0>, <0, 1>, <1, 0> open }\n"
-                      "prism { 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }\n");
+                      "prism { 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }\n"
+                      "prism { -0.5, 0.5, 4 <-1, -0.3>, <1, 0>, <-1, 0.3>, <-1, -0.3> }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
+    // atten2.pov's count without a comma before the first point.
+    EXPECT_EQ(std::get<scene::Prism>(t.object(3).shape).points.size(), 4u);
     const auto& squares = std::get<scene::Prism>(t.object(0).shape);
     bool closed = false;
     const auto curves = scene::prismCurves(squares.spline, squares.points, closed);

@@ -251,6 +251,7 @@ private:
     scene::Sor parseSor();
     scene::Polygon parsePolygon(const Token& keyword);
     scene::SplineType parseSplineType(scene::SplineType fallback);
+    double parseCount();
     scene::Blob::Component parseBlobComponent();
     std::vector<double> parseCoefficients(const Token& keyword, int count);
     void parseObjectList(scene::Object& object, const Token& keyword);

@@ -300,6 +300,15 @@ std::vector<double> Parser::parseCoefficients(const Token& keyword, int count)
     return coefficients;
 }
 
+/// The number of points of a lathe, prism, sor or polygon: a sum of terms but no comparison,
+/// since the first point may follow without a comma (`4 <-1, 0>`, as atten2.pov writes it and
+/// POV-Ray reads it).
+double Parser::parseCount()
+{
+    const scene::SourceLoc loc = peek().loc;
+    return toFloat(parseAdditive(), loc, "number of points");
+}
+
 /// [linear_spline | quadratic_spline | cubic_spline | bezier_spline]
 scene::SplineType Parser::parseSplineType(scene::SplineType fallback)
 {
@@ -329,7 +338,7 @@ scene::Lathe Parser::parseLathe()
     scene::Lathe lathe;
     lathe.spline = parseSplineType(scene::SplineType::Linear);
     const scene::SourceLoc countLoc = peek().loc;
-    const double count = parseFloat();
+    const double count = parseCount();
     const int needed = scene::latheMinimumPoints(lathe.spline);
     if (!(count >= needed && count <= 1e6))
     {
@@ -391,7 +400,7 @@ scene::Prism Parser::parsePrism(const Token& keyword)
         std::swap(prism.height1, prism.height2);
     }
     const scene::SourceLoc countLoc = peek().loc;
-    const double count = parseFloat();
+    const double count = parseCount();
     const int needed = scene::prismMinimumPoints(prism.spline);
     if (!(count >= needed && count <= 1e6))
     {
@@ -426,7 +435,7 @@ scene::Sor Parser::parseSor()
 {
     scene::Sor sor;
     const scene::SourceLoc countLoc = peek().loc;
-    const double count = parseFloat();
+    const double count = parseCount();
     if (!(count >= 4.0 && count <= 1e6))
     {
         fail(countLoc, "surface of revolution must have at least four points");
@@ -456,7 +465,7 @@ scene::Polygon Parser::parsePolygon(const Token& keyword)
 {
     scene::Polygon polygon;
     const scene::SourceLoc countLoc = peek().loc;
-    const double count = parseFloat();
+    const double count = parseCount();
     if (!(count >= 3.0 && count <= 1e7))
     {
         fail(countLoc, "polygon must have at least three points");
