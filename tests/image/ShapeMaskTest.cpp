@@ -99,7 +99,7 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143},
                         {"blob.pov", 0.000182},       {"lathe.pov", 0.000365},
                         {"prism.pov", 0.000208},      {"sor.pov", 0.000352},
-                        {"polygon.pov", 0.0}};
+                        {"polygon.pov", 0.0},         {"clipped_plane.pov", 0.0}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -177,6 +177,7 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"prism.pov", "conic_sweep cubic_spline", "cubic_spline", "prismConicSweepIgnored"},
         Mistake{"sor.pov", "<0.6, 0>, <0.3, 0.5>", "<0.6, 0>, <0.36, 0.5>", "sorRadiusOff"},
         Mistake{"polygon.pov", "<0.4, -0.3>, <0.3, 0.4>, <-0.4, 0.3>",
-                "<-0.3, -0.4>, <-0.3, -0.4>, <-0.3, -0.4>", "polygonHoleFilled"}));
+                "<-0.3, -0.4>, <-0.3, -0.4>, <-0.3, -0.4>", "polygonHoleFilled"},
+        Mistake{"clipped_plane.pov", "0.4 inverse", "0.4", "planeClipInverseIgnored"}));
 
 } // namespace

@@ -181,4 +181,33 @@ void clipMesh(TriangleMesh& mesh, const std::function<bool(const glm::dvec3&)>& 
     Clipper(mesh, keep, maxEdge).run();
 }
 
+TriangleMesh planePatch(const scene::Plane& plane, const GridBox& box)
+{
+    const glm::dvec3 n = plane.normal;
+    const glm::dvec3 helper =
+        std::abs(n.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    const glm::dvec3 u = glm::normalize(glm::cross(helper, n));
+    const glm::dvec3 v = glm::cross(n, u);
+    const glm::dvec3 origin = n * plane.distance;
+    glm::dvec2 lo(HUGE_VAL);
+    glm::dvec2 hi(-HUGE_VAL);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+        const glm::dvec3 p(corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y,
+                           corner & 4 ? box.hi.z : box.lo.z);
+        const glm::dvec2 q(glm::dot(p - origin, u), glm::dot(p - origin, v));
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    }
+    TriangleMesh mesh;
+    for (const glm::dvec2& q : {lo, glm::dvec2(hi.x, lo.y), hi, glm::dvec2(lo.x, hi.y)})
+    {
+        mesh.positions.push_back(origin + q.x * u + q.y * v);
+        mesh.normals.push_back(n);
+    }
+    // Counter-clockwise in (u, v) faces u × v = n.
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return mesh;
+}
+
 } // namespace osgPov::builder

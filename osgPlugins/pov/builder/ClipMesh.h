@@ -5,6 +5,7 @@
 // inside test changes, and what lies outside them is dropped. The surface stays open there,
 // as POV-Ray leaves a clipped surface.
 
+#include "ImplicitSurface.h"
 #include "Tessellate.h"
 
 #include <glm/vec3.hpp>
@@ -20,5 +21,9 @@ namespace osgPov::builder
 /// (found by bisection). The result is no longer `solid`.
 void clipMesh(TriangleMesh& mesh, const std::function<bool(const glm::dvec3&)>& keep,
               double maxEdge);
+
+/// The square of `plane` that covers the box lo..hi seen along the plane's normal: two triangles
+/// facing along the normal, for clipped_by to cut.
+TriangleMesh planePatch(const scene::Plane& plane, const GridBox& box);
 
 } // namespace osgPov::builder

@@ -63,7 +63,10 @@ SearchRegion regionOf(const scene::Object& object)
     {
         for (const scene::Object& clip : *object.clippedBy)
         {
-            cut(scene::worldBounds(clip));
+            if (!clip.inverse) // an inverted object's inside reaches to infinity
+            {
+                cut(scene::worldBounds(clip));
+            }
         }
     }
     if (object.boundedBy && !object.boundedBy->empty())

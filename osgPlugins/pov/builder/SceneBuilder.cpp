@@ -646,9 +646,14 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         }
     }
     osg::ref_ptr<osg::Geometry> geometry;
-    if (object.clippedBy && !std::holds_alternative<scene::Plane>(object.shape))
+    const auto* plane = std::get_if<scene::Plane>(&object.shape);
+    const SearchRegion region = object.clippedBy ? regionOf(object) : SearchRegion{};
+    const bool boundedClip = region.bounded[0] && region.bounded[1] && region.bounded[2];
+    if (object.clippedBy && (!plane || boundedClip))
     {
-        TriangleMesh mesh = tessellate(object.shape, tessellationFor(object));
+        // A clipped plane is the part of it over its clipping objects' box, then cut.
+        TriangleMesh mesh = plane ? planePatch(*plane, region.box)
+                                  : tessellate(object.shape, tessellationFor(object));
         applyClip(object, mesh);
         if (!mesh.triangles.empty())
         {
@@ -659,7 +664,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
     {
         if (object.clippedBy)
         {
-            warnNotRendered("clipped_by on a plane (drawn whole)", object.loc);
+            warnNotRendered("clipped_by on a plane by infinite objects (drawn whole)", object.loc);
         }
         geometry = createShape(object.shape, tessellationFor(object));
     }
