@@ -82,11 +82,7 @@ std::function<bool(const glm::dvec3&)> clipTest(const scene::Object& object)
     {
         return nullptr;
     }
-    return [clips = object.clippedBy](const glm::dvec3& p)
-    {
-        return std::all_of(clips->begin(), clips->end(),
-                           [&](const scene::Object& clip) { return scene::inside(clip, p); });
-    };
+    return [&object](const glm::dvec3& p) { return scene::insideClip(object, p); };
 }
 
 PolynomialMesh tessellatePolynomial(const scene::Polynomial& polynomial, const SearchRegion& region,

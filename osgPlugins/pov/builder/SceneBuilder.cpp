@@ -708,13 +708,11 @@ osg::ref_ptr<osg::Node> SceneBuilder::createPolynomial(const scene::Object& obje
                                                        const scene::Polynomial& polynomial,
                                                        const scene::Texture& texture)
 {
-    // bounded_by only says where to look: POV-Ray keeps hits outside it (its box in the
-    // object's coordinates cuts an infinite surface here, as objects/quartic/hyptorus.pov shows
-    // within 28 dB).
-    const std::function<bool(const glm::dvec3&)> keep = clipTest(object);
-    const SearchRegion region = regionOf(object);
-    PolynomialMesh result = tessellatePolynomial(
-        polynomial, region, tessellationFor(object).implicitCells, false, keep);
+    // bounded_by only says where to look: its box in the object's coordinates cuts an infinite
+    // surface (objects/quartic/hyptorus.pov: POV-Ray's own cut lies elsewhere, 27.7 dB).
+    PolynomialMesh result =
+        tessellatePolynomial(polynomial, regionOf(object), tessellationFor(object).implicitCells,
+                             false, clipTest(object));
     if (result.cutAtLimit)
     {
         warnNotRendered(polynomial.keyword + " reaching infinity (drawn within " +
@@ -722,10 +720,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createPolynomial(const scene::Object& obje
                             " units of its origin)",
                         object.loc);
     }
-    if (keep)
-    {
-        clipMesh(result.mesh, keep, glm::length(region.box.hi - region.box.lo) / 48.0);
-    }
+    applyClip(object, result.mesh);
     if (result.mesh.triangles.empty())
     {
         warnNotRendered(polynomial.keyword + " with no surface where it is drawn", object.loc);

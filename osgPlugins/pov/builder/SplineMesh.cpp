@@ -61,6 +61,16 @@ bool closes(const glm::dvec2& start, const glm::dvec2& end)
     return glm::length(end - start) <= 1e-9 * std::max(1.0, glm::length(start));
 }
 
+/// Adds the triangle unless two of its corners coincide (an apex, a point on the axis).
+void addUnlessCollapsed(TriangleMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+    const auto& p = mesh.positions;
+    if (p[a] != p[b] && p[b] != p[c] && p[a] != p[c])
+    {
+        mesh.triangles.push_back({a, b, c});
+    }
+}
+
 /// The profile runs turned about y in `around` steps, into `mesh`.
 void revolve(const std::vector<std::vector<ProfilePoint>>& runs, int around, TriangleMesh& mesh)
 {
@@ -95,17 +105,8 @@ void revolve(const std::vector<std::vector<ProfilePoint>>& runs, int around, Tri
                     std::swap(v[1], v[3]);
                 }
                 // A corner on the axis collapses a triangle: leave it out.
-                const auto add = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r)
-                {
-                    if (mesh.positions[p] != mesh.positions[q] &&
-                        mesh.positions[q] != mesh.positions[r] &&
-                        mesh.positions[p] != mesh.positions[r])
-                    {
-                        mesh.triangles.push_back({p, q, r});
-                    }
-                };
-                add(v[0], v[1], v[2]);
-                add(v[0], v[2], v[3]);
+                addUnlessCollapsed(mesh, v[0], v[1], v[2]);
+                addUnlessCollapsed(mesh, v[0], v[2], v[3]);
             }
         }
     }
@@ -193,7 +194,7 @@ TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tess
         int inside = 0;
         for (const scene::Contour& contour : contours)
         {
-            inside += containsPoint(contour, probe) ? 1 : 0;
+            inside += scene::containsPoint(contour, probe) ? 1 : 0;
         }
         const double outward = inside % 2 == 1 ? -1.0 : 1.0; // q.n is the right side
         for (const auto& run : runs[c])
@@ -220,16 +221,8 @@ TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tess
                 {
                     std::swap(v[1], v[3]);
                 }
-                for (const auto& t : {std::array<std::uint32_t, 3>{v[0], v[1], v[2]},
-                                      std::array<std::uint32_t, 3>{v[0], v[2], v[3]}})
-                {
-                    if (mesh.positions[t[0]] != mesh.positions[t[1]] &&
-                        mesh.positions[t[1]] != mesh.positions[t[2]] &&
-                        mesh.positions[t[0]] != mesh.positions[t[2]])
-                    {
-                        mesh.triangles.push_back(t);
-                    }
-                }
+                addUnlessCollapsed(mesh, v[0], v[1], v[2]);
+                addUnlessCollapsed(mesh, v[0], v[2], v[3]);
             }
         }
     }

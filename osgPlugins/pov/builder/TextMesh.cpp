@@ -95,21 +95,6 @@ double signedArea(const Contour& c)
     return 0.5 * a;
 }
 
-/// Whether `p` lies inside `c` (even-odd crossing test).
-bool contains(const Contour& c, const glm::dvec2& p)
-{
-    bool in = false;
-    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
-    {
-        if ((c[i].y > p.y) != (c[j].y > p.y) &&
-            p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
-        {
-            in = !in;
-        }
-    }
-    return in;
-}
-
 } // namespace
 
 std::vector<std::array<glm::dvec2, 3>> triangulateContours(const std::vector<Contour>& contours)
@@ -150,11 +135,6 @@ std::vector<std::array<glm::dvec2, 3>> triangulateContours(const std::vector<Con
     return triangles;
 }
 
-bool containsPoint(const Contour& c, const glm::dvec2& p)
-{
-    return contains(c, p);
-}
-
 namespace
 {
 
@@ -190,7 +170,7 @@ void extrudeGlyph(const std::vector<Contour>& contours, double thickness, Triang
         int depth = 0;
         for (std::size_t other = 0; other < contours.size(); ++other)
         {
-            depth += other != k && contains(contours[other], c[0]) ? 1 : 0;
+            depth += other != k && scene::containsPoint(contours[other], c[0]) ? 1 : 0;
         }
         // An outer contour (even depth) turning counter-clockwise has the glyph on its left.
         const bool ccw = signedArea(c) > 0.0;

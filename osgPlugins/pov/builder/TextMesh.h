@@ -30,7 +30,4 @@ bool tessellateText(const scene::Text& text, const Tessellation& tessellation, T
 std::vector<std::array<glm::dvec2, 3>>
 triangulateContours(const std::vector<scene::Contour>& contours);
 
-/// Whether `p` lies inside the closed contour `c` (even-odd crossing test).
-bool containsPoint(const scene::Contour& c, const glm::dvec2& p);
-
 } // namespace osgPov::builder

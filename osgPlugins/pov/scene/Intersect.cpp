@@ -9,6 +9,7 @@
 #include "Overloaded.h"
 #include "Polynomial.h"
 #include "PolynomialShape.h"
+#include "TextLayout.h"
 
 #include <glm/geometric.hpp>
 
@@ -543,16 +544,9 @@ void polygonHits(const Polygon& polygon, const LocalRay& r, std::vector<RayHit>&
     const glm::dvec3 q = r.at(t) - plane.origin;
     const glm::dvec2 p(glm::dot(q, plane.u), glm::dot(q, plane.v));
     bool in = false;
-    for (const std::vector<glm::dvec2>& c : plane.loops)
+    for (const std::vector<glm::dvec2>& loop : plane.loops)
     {
-        for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
-        {
-            if ((c[i].y > p.y) != (c[j].y > p.y) &&
-                p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
-            {
-                in = !in;
-            }
-        }
+        in = in != containsPoint(loop, p); // even-odd over all loops
     }
     if (in)
     {
@@ -568,18 +562,6 @@ void blobHits(const Blob& blob, const LocalRay& r, std::vector<RayHit>& out)
     {
         implicitHits([&](const glm::dvec3& p) { return evaluate(blob, p); }, lo, hi, r, out);
     }
-}
-
-/// Inside every clipping object (true when there is none): clipped_by's test, `p` in the
-/// object's own space.
-bool insideClip(const Object& object, const glm::dvec3& p)
-{
-    if (!object.clippedBy)
-    {
-        return true;
-    }
-    return std::all_of(object.clippedBy->begin(), object.clippedBy->end(),
-                       [&](const Object& clip) { return inside(clip, p); });
 }
 
 /// Whether the ray meets the box lo..hi at some t ≥ 0.
@@ -870,6 +852,16 @@ std::optional<Hit> intersect(const Object& object, const Ray& ray)
         return std::nullopt;
     }
     return Hit{nearest->t, r.at(nearest->t), nearest->normal};
+}
+
+bool insideClip(const Object& object, const glm::dvec3& p)
+{
+    if (!object.clippedBy)
+    {
+        return true;
+    }
+    return std::all_of(object.clippedBy->begin(), object.clippedBy->end(),
+                       [&](const Object& clip) { return inside(clip, p); });
 }
 
 bool inside(const Object& object, const glm::dvec3& point)

@@ -69,6 +69,10 @@ std::optional<Hit> intersect(const Object& object, const Ray& ray);
 /// from; a triangle has none, inverted or not; CSG combines its children; `inverse` negates.
 bool inside(const Object& object, const glm::dvec3& point);
 
+/// Inside every one of `object`'s clipped_by objects (true when it has none), `p` in the
+/// object's own coordinates: clipped_by's test.
+bool insideClip(const Object& object, const glm::dvec3& p);
+
 /// The box min_extent() and max_extent() report: POV-Ray's bounding box of the object, with
 /// its rules (an oblique cylinder's box is the transformed box of its canonical form, a CSG
 /// box is transformed as a box, a CSG intersection clips at axis-aligned planes, an infinite

@@ -169,4 +169,18 @@ bool layoutText(const Text& text, int curveSegments, TextLayout& layout, std::st
     return true;
 }
 
+bool containsPoint(const Contour& c, const glm::dvec2& p)
+{
+    bool in = false;
+    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
+    {
+        if ((c[i].y > p.y) != (c[j].y > p.y) &&
+            p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
+        {
+            in = !in;
+        }
+    }
+    return in;
+}
+
 } // namespace osgPov::scene

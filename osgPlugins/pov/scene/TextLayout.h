@@ -31,6 +31,9 @@ struct TextLayout
 /// kerning) before it, plus `offset` once per glyph before it, less the first glyph's left
 /// side bearing (checked against povray's min_extent/max_extent). Curves become `curveSegments`
 /// segments each. False with `error` set when the font cannot be read.
+/// Whether `p` lies inside the closed contour `c` (even-odd crossing test).
+bool containsPoint(const Contour& c, const glm::dvec2& p);
+
 bool layoutText(const Text& text, int curveSegments, TextLayout& layout, std::string& error);
 
 } // namespace osgPov::scene
