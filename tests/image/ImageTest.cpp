@@ -39,6 +39,8 @@ constexpr double csgLitBound = 39.5;
 constexpr double polynomialLitBound = 52.5;
 // superellipsoid_lit.pov 52.80 dB, >8/255 0.06 %.
 constexpr double superellipsoidLitBound = 51.3;
+// isosurface_lit.pov 48.51 dB, >8/255 0.11 %: creases where containers cap the surface.
+constexpr double isosurfaceLitBound = 47.0;
 constexpr double maxShareOver8 = 0.005;
 
 } // namespace
@@ -88,6 +90,14 @@ TEST(ImageTest, LitSuperellipsoids)
     const ComparisonReport r = compareScene("superellipsoid_lit.pov", "superellipsoid_lit");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, superellipsoidLitBound);
+    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
+}
+
+TEST(ImageTest, LitIsosurfaces)
+{
+    const ComparisonReport r = compareScene("isosurface_lit.pov", "isosurface_lit");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, isosurfaceLitBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 
@@ -148,5 +158,10 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"polynomial_lit.pov", "<1, 4, 2>, <0, 0, 0>", "<1, 4, 2>, <0.3, 0, 0>",
                 polynomialLitBound, "quadricCrossTermOff"},
         Mistake{"superellipsoid_lit.pov", "<1, 0.5>", "<1, 0.55>", superellipsoidLitBound,
-                "superellipsoidExponentOff"}),
+                "superellipsoidExponentOff"},
+        // f_torus's minor radius 8 % off (35.06 dB), the noise's second sine along y (33.65 dB)
+        Mistake{"isosurface_lit.pov", "0.6, 0.25)", "0.6, 0.27)", isosurfaceLitBound,
+                "isosurfaceTorusThicker"},
+        Mistake{"isosurface_lit.pov", "0.06 * sin(9*x)", "0.06 * sin(9*y)", isosurfaceLitBound,
+                "isosurfaceFunctionTermOff"}),
     [](const testing::TestParamInfo<Mistake>& info) { return std::string(info.param.what); });

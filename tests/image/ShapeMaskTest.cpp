@@ -99,7 +99,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
                         {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143},
                         {"blob.pov", 0.000182},       {"lathe.pov", 0.000365},
                         {"prism.pov", 0.000208},      {"sor.pov", 0.000352},
-                        {"polygon.pov", 0.0},         {"clipped_plane.pov", 0.0}};
+                        {"polygon.pov", 0.0},         {"clipped_plane.pov", 0.0},
+                        {"isosurface.pov", 0.000326}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -178,6 +179,13 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"sor.pov", "<0.6, 0>, <0.3, 0.5>", "<0.6, 0>, <0.36, 0.5>", "sorRadiusOff"},
         Mistake{"polygon.pov", "<0.4, -0.3>, <0.3, 0.4>, <-0.4, 0.3>",
                 "<-0.3, -0.4>, <-0.3, -0.4>, <-0.3, -0.4>", "polygonHoleFilled"},
-        Mistake{"clipped_plane.pov", "0.4 inverse", "0.4", "planeClipInverseIgnored"}));
+        Mistake{"clipped_plane.pov", "0.4 inverse", "0.4", "planeClipInverseIgnored"},
+        // 0.76 %, 1.68 %, 1.35 %, 1.44 % of the pixels
+        Mistake{"isosurface.pov", "threshold 0.1", "threshold 0.13", "isosurfaceThresholdOff"},
+        Mistake{"isosurface.pov", "    open\n", "\n", "isosurfaceOpenIgnored"},
+        Mistake{"isosurface.pov", "sphere { 0, 0.75 }", "box { -0.75, 0.75 }",
+                "isosurfaceSphereContainerAsBox"},
+        Mistake{"isosurface.pov", "0.15, 0.6, 0.5, 0.5", "0.3, 0.6, 0.5, 0.5",
+                "internalFunctionParameterOff"}));
 
 } // namespace

@@ -150,36 +150,6 @@ TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
     EXPECT_EQ(sweep.entries[2].keyword, "tolerance");
 }
 
-TEST(GenericStatement, IsosurfaceFunctionIsKeptAsText)
-{
-    const Parsed p("#declare R = 0.75;\n"
-                   "isosurface {\n"
-                   "  function { sqrt(x*x + y*y + z*z) - R + f_noise3d(x, y, z) * 0.1 }\n"
-                   "  contained_by { box { -1, 1 } }\n"
-                   "  max_gradient 2.5\n"
-                   "}\n");
-    ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& iso = p.item(0);
-    ASSERT_EQ(iso.entries.size(), 3u);
-    const scene::GenericItem& f = blockOf(iso.entries[0]);
-    EXPECT_EQ(f.keyword, "function");
-    EXPECT_EQ(f.text, "sqrt ( x * x + y * y + z * z ) - 0.75 + f_noise3d ( x , y , z ) * 0.1");
-    EXPECT_EQ(blockOf(iso.entries[1]).entries[0].keyword, "box");
-    EXPECT_EQ(floatAt(iso.entries[2], 0), 2.5);
-}
-
-TEST(GenericStatement, DeclaredFunctionKeepsItsParameters)
-{
-    if (sdl::lookupKeyword("function") == sdl::Keyword::None)
-    {
-        GTEST_SKIP() << "'function' is not a keyword yet (Keywords.def is being completed)";
-    }
-    const Parsed p("#declare F = function(a, b) { a * b + max(a, 0) }\n"
-                   "isosurface { function { F(x, y) } }\n");
-    ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.items().size(), 1u);
-}
-
 // subsurface/subsurface.pov and qtvr/qtvrpanorama.pov
 TEST(GenericStatement, SkySphereWithMapsFromSampleScenes)
 {

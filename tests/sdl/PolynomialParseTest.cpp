@@ -232,3 +232,55 @@ TEST(PolygonParse, LoopsCloseAndAnOpenLastLoopIsClosed)
         << t.diagnostics();
     TestScene("polygon { 2, <0, 0>, <1, 0> }").expectFirstError("1:11", "at least three points");
 }
+
+TEST(IsosurfaceParse, ContainerThresholdOpenAndTheCompiledFunction)
+{
+    const TestScene t("#declare R = 0.75;\n"
+                      "#declare F = function(a, b, c) { a*a + b*b + c*c }\n"
+                      "isosurface { function { sqrt(F(x, y, z)) - R } threshold 0.1\n"
+                      "  contained_by { sphere { <0, 1, 0>, -2 } } max_gradient 2.5\n"
+                      "  accuracy 0.01 evaluate 1, 1.2, 0.95 max_trace 3 open }\n"
+                      "#declare R = 9;\n"
+                      "isosurface { function { y } all_intersections }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& iso = std::get<scene::Isosurface>(t.object(0).shape);
+    ASSERT_TRUE(iso.function);
+    // R is read when the function is written, as POV-Ray reads it.
+    EXPECT_DOUBLE_EQ(iso.function->at({0.0, 3.0, 4.0}), 5.0 - 0.75);
+    EXPECT_DOUBLE_EQ(iso.threshold, 0.1);
+    EXPECT_TRUE(iso.sphere);
+    EXPECT_EQ(iso.center, glm::dvec3(0.0, 1.0, 0.0));
+    EXPECT_DOUBLE_EQ(iso.radius, 2.0);
+    EXPECT_DOUBLE_EQ(iso.maxGradient, 2.5);
+    EXPECT_DOUBLE_EQ(iso.accuracy, 0.01);
+    EXPECT_EQ(iso.maxTrace, 3);
+    EXPECT_TRUE(iso.open);
+    const auto& plain = std::get<scene::Isosurface>(t.object(1).shape);
+    // POV-Ray's defaults: the box from -1 to 1, closed, threshold 0.
+    EXPECT_FALSE(plain.sphere);
+    EXPECT_EQ(plain.lo, glm::dvec3(-1.0));
+    EXPECT_EQ(plain.hi, glm::dvec3(1.0));
+    EXPECT_FALSE(plain.open);
+    EXPECT_TRUE(plain.allIntersections);
+    EXPECT_DOUBLE_EQ(plain.threshold, 0.0);
+}
+
+TEST(IsosurfaceParse, FunctionsNotCompiledYetLeaveItUnrenderedWithTheReason)
+{
+    const TestScene t("#declare F = function { pattern { crackle } }\n"
+                      "isosurface { function { F(x, y, z) } }\n"
+                      "isosurface { function(a, b) { a + b } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& crackle = std::get<scene::Isosurface>(t.object(0).shape);
+    EXPECT_FALSE(crackle.function);
+    EXPECT_NE(crackle.unsupported.find("no typed form yet"), std::string::npos)
+        << crackle.unsupported;
+    const auto& two = std::get<scene::Isosurface>(t.object(1).shape);
+    EXPECT_FALSE(two.function);
+    EXPECT_NE(two.unsupported.find("takes 2 parameters"), std::string::npos) << two.unsupported;
+    TestScene("isosurface { function { x } contained_by { cone { 0, 1, y, 0 } } }")
+        .expectFirstError("1:44", "contained_by takes a box or a sphere");
+    TestScene("isosurface { sphere { 0, 1 } }").expectFirstError("1:14", "'function' expected");
+    TestScene("isosurface { function { x } accuracy 0 }")
+        .expectFirstError("1:29", "accuracy must be positive");
+}

@@ -30,7 +30,10 @@ const std::string prelude =
 
 /// The #debug lines of `text` (after the prelude) as vectors, each compared with `expected`
 /// to POV-Ray's nine printed decimals.
-void expectVectors(const std::string& text, const std::vector<glm::dvec3>& expected)
+/// `tolerance`: how far a component may be from POV-Ray's (its isosurfaces find roots and
+/// normals only to their `accuracy`).
+void expectVectors(const std::string& text, const std::vector<glm::dvec3>& expected,
+                   double tolerance = 2e-9)
 {
     auto r = run(prelude + text);
     ASSERT_TRUE(r->scene) << r->firstError();
@@ -40,9 +43,9 @@ void expectVectors(const std::string& text, const std::vector<glm::dvec3>& expec
     {
         glm::dvec3 v(0.0);
         ASSERT_EQ(std::sscanf(lines[i].c_str(), "%lf, %lf, %lf", &v.x, &v.y, &v.z), 3) << lines[i];
-        EXPECT_NEAR(v.x, expected[i].x, 2e-9) << "line " << i << ": " << lines[i];
-        EXPECT_NEAR(v.y, expected[i].y, 2e-9) << "line " << i << ": " << lines[i];
-        EXPECT_NEAR(v.z, expected[i].z, 2e-9) << "line " << i << ": " << lines[i];
+        EXPECT_NEAR(v.x, expected[i].x, tolerance) << "line " << i << ": " << lines[i];
+        EXPECT_NEAR(v.y, expected[i].y, tolerance) << "line " << i << ": " << lines[i];
+        EXPECT_NEAR(v.z, expected[i].z, tolerance) << "line " << i << ": " << lines[i];
     }
 }
 
@@ -201,17 +204,18 @@ TEST(Trace, ArgumentsPovRayRejectsAreErrors)
 
 TEST(Trace, ShapesWithoutATypedFormAreReported)
 {
-    const std::string iso = "#declare I = isosurface { function { x*x + y*y + z*z - 1 } }\n";
+    const std::string iso =
+        "#declare I = sphere_sweep { linear_spline 2, <0,0,0>, 0.5, <1,0,0>, 0.5 }\n";
     expectError(iso + "#declare P = trace(I, <0,5,0>, -y);", "2:20",
-                "trace: 'isosurface' has no ray intersection yet");
+                "trace: 'sphere_sweep' has no ray intersection yet");
     expectError(iso + "#declare U = union { sphere { 0, 1 } object { I } }\n"
                       "#declare A = inside(U, 0);",
-                "3:21", "inside: 'isosurface' has no inside test yet");
+                "3:21", "inside: 'sphere_sweep' has no inside test yet");
     expectError(iso + "#declare A = max_extent(I);", "2:25",
-                "max_extent: 'isosurface' has no bounding box yet");
+                "max_extent: 'sphere_sweep' has no bounding box yet");
     expectError(iso + "#declare C = sphere { 0, 1 clipped_by { object { I } } }\n"
                       "#declare A = inside(C, 0);",
-                "3:21", "inside: 'isosurface' has no inside test yet");
+                "3:21", "inside: 'sphere_sweep' has no inside test yet");
 }
 
 TEST(Trace, PolynomialsAndClippedObjectsAsPovRay)
@@ -301,6 +305,47 @@ TEST(Trace, BlobsAsPovRay)
          {-1, -1.399999976, -1.399999976},
          {2.200000048, 1.399999976, 1.399999976},
          {1, 1, 0}});
+}
+
+TEST(Trace, IsosurfacesAsPovRay)
+{
+    // povray: every value below, to its accuracy of 0.001 (it finds the sphere at y = 0.499023,
+    // its normal <0.001002, 0.999999, 0.001002>; here both are exact). A closed isosurface is
+    // hit on its container where the function is below the threshold there; an open one not.
+    expectVectors(
+        "#declare N = <0,0,0>;\n"
+        "#declare A = isosurface { function { sqrt(x*x+y*y+z*z) - 0.5 } }\n"
+        "#declare P = trace(A, <0,5,0>, -y, N); Show(P) Show(N)\n"
+        "#declare B = isosurface { function { y } }\n"
+        "#declare P = trace(B, <5,-0.5,0>, -x, N); Show(P) Show(N)\n"
+        "#declare N = <0,0,0>;\n"
+        "#declare C = isosurface { function { y } open }\n"
+        "#declare P = trace(C, <5,-0.5,0>, -x, N); Show(P) Show(N)\n"
+        "#declare D = isosurface { function { x } threshold 0.3 contained_by { sphere { 0, 1 } } "
+        "translate <0,0,2> }\n"
+        "#declare P = trace(D, <0,0,-5>, z, N); Show(P) Show(N)\n"
+        "#declare P = trace(D, <5,0,2>, -x, N); Show(P) Show(N)\n"
+        "Show(<inside(A, <0,0,0>), inside(A, <0.6,0,0>), inside(D, <0.2,0,2>)>)\n"
+        "Show(<inside(D, <0.4,0,2>), inside(D, <0,0.99,2.99>), 0>)\n"
+        "#declare G = isosurface { function { x } contained_by { box { <-1,-2,-3>, <3,2,1> } } "
+        "scale 2 }\n"
+        "Show(min_extent(D)) Show(max_extent(D)) Show(max_extent(G))\n",
+        {{0, 0.499023, 0},
+         {0.001002, 0.999999, 0.001002},
+         {1, -0.5, 0},
+         {1, 0, 0},
+         {0, 0, 0},
+         {0, 0, 0},
+         {0, 0, 1},
+         {0, 0, -1},
+         {0.299805, 0, 2},
+         {1, 0, 0},
+         {1, 0, 1},
+         {0, 0, 0},
+         {-1, -1, 1},
+         {1, 1, 3},
+         {6, 4, 2}},
+        2e-3);
 }
 
 TEST(Trace, LatheExtentsAsPovRay)

@@ -77,6 +77,66 @@ TEST(UserFunction, ErrorsSayWhereTheyCameFrom)
               std::string::npos);
     EXPECT_NE(run("#declare F = function(a) { F(a) }\nsphere { 0, F(1) }")
                   ->error()
-                  .find("nested more than 200 deep"),
+                  .find("the function calls itself"),
+              std::string::npos);
+}
+
+TEST(UserFunction, PatternFunctionsAsPovRay)
+{
+    // povray 3.7.0.10: C 0 1, H 0 2 1, B 0.652129573, G 0.6 0.3 0.7, sine_wave 0.975528258.
+    const std::string decl = "#declare C = function { pattern { checker } }\n"
+                             "#declare H = function { pattern { hexagon } }\n"
+                             "#declare B = function { pattern { bozo scale 0.3 } }\n"
+                             "#declare G = function { pattern { gradient x frequency 2 } }\n"
+                             "#declare G2 = function { pattern { gradient x } }\n"
+                             "#declare S = function { pattern { gradient x sine_wave } }\n";
+    EXPECT_DOUBLE_EQ(radiusOf(decl, "C(0.5, 0.5, 0.5)"), 0.0);
+    EXPECT_DOUBLE_EQ(radiusOf(decl, "C(1.5, 0.5, 0.5)"), 1.0);
+    EXPECT_DOUBLE_EQ(radiusOf(decl, "H(1.5, 0.5, 0.5)"), 2.0);
+    EXPECT_DOUBLE_EQ(radiusOf(decl, "H(0.8, 0.5, 1.5)"), 1.0);
+    EXPECT_NEAR(radiusOf(decl, "B(0.1, 0.2, 0.3)"), 0.652129573, 1e-9);
+    EXPECT_NEAR(radiusOf(decl, "G(0.3, 0, 0)"), 0.6, 1e-12);
+    EXPECT_NEAR(radiusOf(decl, "G2(1.3, 0, 0)"), 0.3, 1e-12);
+    EXPECT_NEAR(radiusOf(decl, "G2(-0.3, 0, 0)"), 0.7, 1e-12);
+    EXPECT_NEAR(radiusOf(decl, "S(0.3, 0, 0)"), 0.975528258, 1e-9);
+}
+
+TEST(UserFunction, PigmentFunctionsGiveColours)
+{
+    // povray 3.7.0.10: P(0.25, 0, 0) = <0.75, 0, 0.25, 0, 0.125>, .gray 0.25125, Q 26.50125.
+    const std::string decl =
+        "#declare P = function { pigment { gradient x color_map { [0 rgb <1,0,0>] "
+        "[1 rgb <0,0,1> transmit 0.5] } } }\n"
+        "#declare Q = function { P(x,y,z).gray + P(x,y,z).transmit * 10 + P(x,y,z).blue * 100 "
+        "}\n";
+    EXPECT_NEAR(radiusOf(decl, "P(0.25, 0, 0).red"), 0.75, 1e-12);
+    EXPECT_NEAR(radiusOf(decl, "P(0.25, 0, 0).transmit"), 0.125, 1e-12);
+    EXPECT_NEAR(radiusOf(decl, "Q(0.25, 0, 0)"), 26.50125, 1e-9);
+    EXPECT_NE(run(decl + "#declare R = function { P(x, y, z) + 1 }\nsphere { 0, R(0, 0, 0) }")
+                  ->error()
+                  .find("'P' gives a colour"),
+              std::string::npos);
+}
+
+TEST(UserFunction, InternalFunctionsThroughFunctionsInc)
+{
+    // povray 3.7.0.10 prints f_sphere(0.3, 0.2, 0.1, 1) = -0.625834261 and
+    // f_rounded_box(0.6, 0.1, 0.2, 0.1, 0.5, 0.5, 0.5) = 0.1.
+    const std::string decl = "#include \"functions.inc\"\n";
+    EXPECT_NEAR(radiusOf(decl, "-f_sphere(0.3, 0.2, 0.1, 1)"), 0.625834261, 1e-9);
+    EXPECT_NE(run(decl + "sphere { 0, f_sphere(1, 2, 3) }")->error().find("takes 4 arguments"),
+              std::string::npos);
+}
+
+TEST(UserFunction, CallChainsTooDeepAreErrorsNotStackOverflows)
+{
+    std::string decl = "#declare F0 = function(a) { a + 1 }\n";
+    for (int i = 1; i <= 150; ++i)
+    {
+        decl += "#declare F" + std::to_string(i) + " = function(a) { F" + std::to_string(i - 1) +
+                "(a) }\n";
+    }
+    EXPECT_DOUBLE_EQ(radiusOf(decl, "F90(1)"), 2.0);
+    EXPECT_NE(run(decl + "sphere { 0, F150(1) }")->error().find("more than 100 deep"),
               std::string::npos);
 }

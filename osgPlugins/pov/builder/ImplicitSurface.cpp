@@ -31,9 +31,13 @@ public:
         const glm::dvec3 size = glm::max(box.hi - box.lo, glm::dvec3(0.0));
         const double longest = std::max({size.x, size.y, size.z, 1e-300});
         const double step = longest / std::max(1, cells);
+        // Cells about as long as wide, but at least four across a thin box (abyss.pov's cable
+        // is 0.06 by 100 units): a grid one cell thick would see nothing in it.
+        const int fewest = std::min(4, std::max(1, cells));
         for (int a = 0; a < 3; ++a)
         {
-            _n[a] = std::max(1, static_cast<int>(std::ceil(size[a] / step - 1e-9)));
+            _n[a] = std::max(size[a] > 0.0 ? fewest : 1,
+                             static_cast<int>(std::ceil(size[a] / step - 1e-9)));
             _step[a] = size[a] > 0.0 ? size[a] / _n[a] : 0.0;
         }
         _values.resize(nodeCount());

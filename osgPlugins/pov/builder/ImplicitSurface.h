@@ -32,9 +32,10 @@ struct GridBox
 };
 
 /// The surface f = 0 inside `box`, with `cells` grid cells along the box's longest side (the
-/// cells are cubes). `closed`: everything outside the box counts as outside, so the mesh is
-/// the boundary of {f < 0} ∩ box — closed, with caps on the box's faces where f < 0 reaches
-/// them (what CSG needs); otherwise it is left open where it leaves the box.
+/// cells about cubes, but at least four across every side). `closed`: everything outside the box
+/// counts as outside, so the mesh is the boundary of {f < 0} ∩ box — closed, with caps on the box's
+/// faces where f < 0 reaches them (what CSG needs); otherwise it is left open where it leaves the
+/// box.
 TriangleMesh meshImplicit(const ImplicitFunction& f, const GridBox& box, int cells, bool closed);
 
 /// The smallest box, made of whole cells of a `cells` grid over `box`, that holds every cell

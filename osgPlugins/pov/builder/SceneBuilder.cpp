@@ -637,6 +637,11 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
 osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
                                                  const scene::Texture& texture)
 {
+    if (const auto* iso = std::get_if<scene::Isosurface>(&object.shape); iso && !iso->function)
+    {
+        warnNotRendered("isosurface: " + iso->unsupported, object.loc);
+        return nullptr;
+    }
     if (const auto* blob = std::get_if<scene::Blob>(&object.shape))
     {
         if (std::any_of(blob->components.begin(), blob->components.end(),
@@ -670,7 +675,14 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
     }
     if (!geometry)
     {
-        warnNotRendered(std::string("degenerate ") + scene::shapeKeyword(object.shape), object.loc);
+        // A level set's grid may miss a surface thinner than its cells: that is no mistake
+        // of the scene's.
+        const bool levelSet = std::holds_alternative<scene::Blob>(object.shape) ||
+                              std::holds_alternative<scene::Isosurface>(object.shape);
+        warnNotRendered(
+            std::string(levelSet ? "" : "degenerate ") + scene::shapeKeyword(object.shape) +
+                (levelSet ? " with no surface found on its grid (thinner than a cell)" : ""),
+            object.loc);
         return nullptr;
     }
     return createSurfaceNode(object, geometry, texture);
@@ -827,6 +839,7 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Sor>(object.shape);
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
                           std::holds_alternative<scene::Blob>(object.shape) ||
+                          std::holds_alternative<scene::Isosurface>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);
     const bool perspective = _rays.type == scene::Camera::Type::Perspective;
     if (!_options.screenSizedTessellation || !(curved || implicit) ||

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Tessellate.h"
 
+#include "ClipMesh.h"
 #include "ImplicitSurface.h"
 #include "SplineMesh.h"
 #include "scene/PolynomialShape.h"
@@ -174,6 +175,82 @@ TriangleMesh blobMesh(const scene::Blob& blob, const Tessellation& t)
     const ImplicitFunction f{[&](const glm::dvec3& p) { return scene::evaluate(blob, p); },
                              [&](const glm::dvec3& p) { return scene::gradient(blob, p); }};
     return meshImplicit(f, {lo - margin, hi + margin}, t.implicitCells, true);
+}
+
+/// An isosurface: F − threshold's level set by marching tetrahedra over its container. Closed
+/// (POV-Ray's default), the surface is the boundary of {F < T} ∩ container: the level set of
+/// max(F − T, d), d the container's own distance-like field (negative inside), over a grid a
+/// little larger than the container, so that its caps lie on the container and the creases
+/// where they meet the surface are found by root finding too. An open one is cut there.
+TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
+{
+    if (!iso.function)
+    {
+        return {};
+    }
+    const scene::FunctionCode& code = *iso.function;
+    const double h = iso.accuracy; // POV-Ray's normals are differences of this step
+    const int cells = std::max(1, t.implicitCells);
+    const glm::dvec3 centre = iso.sphere ? iso.center : 0.5 * (iso.lo + iso.hi);
+    const glm::dvec3 half = iso.sphere ? glm::dvec3(iso.radius) : 0.5 * (iso.hi - iso.lo);
+    // The container's field, and its gradient (the outward normal of the nearest face).
+    const auto container = [&](const glm::dvec3& p, glm::dvec3* normal)
+    {
+        const glm::dvec3 q = p - centre;
+        if (iso.sphere)
+        {
+            if (normal)
+            {
+                *normal = q;
+            }
+            return glm::length(q) - iso.radius;
+        }
+        int axis = 0;
+        double d = -HUGE_VAL;
+        for (int a = 0; a < 3; ++a)
+        {
+            const double da = std::abs(q[a]) - half[a];
+            if (da > d)
+            {
+                d = da;
+                axis = a;
+            }
+        }
+        if (normal)
+        {
+            *normal = glm::dvec3(0.0);
+            (*normal)[axis] = q[axis] < 0.0 ? -1.0 : 1.0;
+        }
+        return d;
+    };
+    const ImplicitFunction f{[&](const glm::dvec3& p)
+                             {
+                                 const double v = code.at(p) - iso.threshold;
+                                 return iso.open ? v : std::max(v, container(p, nullptr));
+                             },
+                             [&](const glm::dvec3& p)
+                             {
+                                 glm::dvec3 n;
+                                 if (!iso.open && container(p, &n) > code.at(p) - iso.threshold)
+                                 {
+                                     return n;
+                                 }
+                                 return code.gradient(p, h);
+                             }};
+    if (iso.open && !iso.sphere)
+    {
+        return meshImplicit(f, {iso.lo, iso.hi}, cells, false);
+    }
+    const double margin = 2.0 * std::max({half.x, half.y, half.z}) / cells;
+    TriangleMesh mesh =
+        meshImplicit(f, {centre - half - margin, centre + half + margin}, cells, false);
+    if (iso.open)
+    {
+        clipMesh(
+            mesh, [&](const glm::dvec3& p) { return container(p, nullptr) <= 0.0; }, 2.0 * margin);
+    }
+    mesh.solid = !iso.open;
+    return mesh;
 }
 
 /// A cylinder or cone between two circles, closed by discs unless `open`. A radius of 0 makes
@@ -470,6 +547,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Mesh& m) { return meshMesh(m); },
             [&](const scene::Superellipsoid& e) { return superellipsoidMesh(e, tessellation); },
             [&](const scene::Blob& b) { return blobMesh(b, tessellation); },
+            [&](const scene::Isosurface& i) { return isosurfaceMesh(i, tessellation); },
             [&](const scene::Lathe& l) { return tessellateLathe(l, tessellation); },
             [&](const scene::Prism& p) { return tessellatePrism(p, tessellation); },
             [&](const scene::Sor& s) { return tessellateSor(s, tessellation); },

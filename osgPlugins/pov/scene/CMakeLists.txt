@@ -8,8 +8,10 @@ target_link_libraries(osgPov_noise PUBLIC glm::glm)
 add_library(osgPov_scene STATIC
     Camera.cpp
     Diagnostics.cpp
+    Function.cpp
     GenericItem.cpp
     Interior.cpp
+    InternalFunctions.cpp
     Intersect.cpp
     Math.cpp
     Object.cpp

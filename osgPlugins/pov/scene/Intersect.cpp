@@ -459,6 +459,10 @@ void polynomialHits(const Polynomial& polynomial, const LocalRay& r, std::vector
     }
 }
 
+template <class Function>
+void signChangeHits(const Function& f, double t0, double t1, const LocalRay& r,
+                    std::vector<RayHit>& out, double h = 1e-6);
+
 /// The hits of an implicit surface f = 0 (negative inside) with no closed form: f sampled along
 /// the part of the ray inside the box lo..hi, each sign change refined by bisection; the
 /// normal from central differences.
@@ -489,10 +493,18 @@ void implicitHits(const Function& f, const glm::dvec3& boxLo, const glm::dvec3& 
         t0 = std::max(t0, a);
         t1 = std::min(t1, b);
     }
-    if (!(t0 < t1))
+    if (t0 < t1)
     {
-        return;
+        signChangeHits(f, t0, t1, r, out);
     }
+}
+
+/// The sign changes of f (negative inside) along the ray from t0 to t1, found by sampling and
+/// refined by bisection; the normal from central differences of step `h`.
+template <class Function>
+void signChangeHits(const Function& f, double t0, double t1, const LocalRay& r,
+                    std::vector<RayHit>& out, double h)
+{
     constexpr int steps = 512;
     const auto along = [&](double t) { return f(r.at(t)); };
     double ta = t0;
@@ -515,9 +527,9 @@ void implicitHits(const Function& f, const glm::dvec3& boxLo, const glm::dvec3& 
             glm::dvec3 n(0.0);
             for (int a = 0; a < 3; ++a)
             {
-                glm::dvec3 h(0.0);
-                h[a] = 1e-6;
-                n[a] = f(p + h) - f(p - h);
+                glm::dvec3 step(0.0);
+                step[a] = h;
+                n[a] = f(p + step) - f(p - step);
             }
             addHit(out, t, glm::length(n) > 0.0 ? n : -r.d);
         }
@@ -562,6 +574,88 @@ void blobHits(const Blob& blob, const LocalRay& r, std::vector<RayHit>& out)
     {
         implicitHits([&](const glm::dvec3& p) { return evaluate(blob, p); }, lo, hi, r, out);
     }
+}
+
+/// Where the ray is inside an isosurface's container: from t0 to t1, with the container's
+/// normals there; false when it misses.
+bool containerSpan(const Isosurface& iso, const LocalRay& r, double& t0, double& t1, glm::dvec3& n0,
+                   glm::dvec3& n1)
+{
+    if (iso.sphere)
+    {
+        const glm::dvec3 oc = r.o - iso.center;
+        double t[2];
+        if (solveQuadratic(glm::dot(r.d, r.d), 2.0 * glm::dot(r.d, oc),
+                           glm::dot(oc, oc) - iso.radius * iso.radius, t) < 2)
+        {
+            return false;
+        }
+        t0 = std::min(t[0], t[1]);
+        t1 = std::max(t[0], t[1]);
+        n0 = r.at(t0) - iso.center;
+        n1 = r.at(t1) - iso.center;
+        return true;
+    }
+    t0 = -HUGE_VAL;
+    t1 = HUGE_VAL;
+    for (int i = 0; i < 3; ++i)
+    {
+        if (r.d[i] == 0.0)
+        {
+            if (r.o[i] < iso.lo[i] || r.o[i] > iso.hi[i])
+            {
+                return false;
+            }
+            continue;
+        }
+        double a = (iso.lo[i] - r.o[i]) / r.d[i];
+        double b = (iso.hi[i] - r.o[i]) / r.d[i];
+        const double side = r.d[i] > 0.0 ? -1.0 : 1.0; // the normal of the face entered
+        if (a > b)
+        {
+            std::swap(a, b);
+        }
+        if (a > t0)
+        {
+            t0 = a;
+            n0 = glm::dvec3(0.0);
+            n0[i] = side;
+        }
+        if (b < t1)
+        {
+            t1 = b;
+            n1 = glm::dvec3(0.0);
+            n1[i] = -side;
+        }
+    }
+    return t0 < t1;
+}
+
+/// An isosurface: the sign changes of F − threshold inside its container, and, unless `open`,
+/// the container's surface where F is below the threshold (as POV-Ray's closed isosurface).
+void isosurfaceHits(const Isosurface& iso, const LocalRay& r, std::vector<RayHit>& out)
+{
+    double t0 = 0.0;
+    double t1 = 0.0;
+    glm::dvec3 n0(0.0);
+    glm::dvec3 n1(0.0);
+    if (!iso.function || !containerSpan(iso, r, t0, t1, n0, n1) || t1 <= 0.0)
+    {
+        return;
+    }
+    const auto f = [&](const glm::dvec3& p) { return iso.function->at(p) - iso.threshold; };
+    if (!iso.open)
+    {
+        if (t0 > 0.0 && f(r.at(t0)) < 0.0)
+        {
+            addHit(out, t0, n0);
+        }
+        if (f(r.at(t1)) < 0.0)
+        {
+            addHit(out, t1, n1);
+        }
+    }
+    signChangeHits(f, std::max(t0, 0.0), t1, r, out, iso.accuracy);
 }
 
 /// Whether the ray meets the box lo..hi at some t ≥ 0.
@@ -646,8 +740,10 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                                            glm::dvec3(-1.0), glm::dvec3(1.0), r, out);
                           },
                           [&](const Blob& b) { blobHits(b, r, out); },
+                          [&](const Isosurface& i) { isosurfaceHits(i, r, out); },
                           [&](const Lathe&) {}, // reported by unsupportedPart()
-                          [&](const Prism&) {}, [&](const Sor&) {},
+                          [&](const Prism&) {},
+                          [&](const Sor&) {},
                           [&](const Polygon& p) { polygonHits(p, r, out); },
                           [&](const Mesh& m)
                           {
@@ -733,6 +829,14 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
             [&](const Lathe&) { return false; }, [&](const Prism&) { return false; },
             [&](const Sor&) { return false; }, [&](const Polygon&) { return false; },
+            [&](const Isosurface& iso)
+            {
+                const bool inContainer =
+                    iso.sphere ? glm::dot(p - iso.center, p - iso.center) <= iso.radius * iso.radius
+                               : p.x >= iso.lo.x && p.x <= iso.hi.x && p.y >= iso.lo.y &&
+                                     p.y <= iso.hi.y && p.z >= iso.lo.z && p.z <= iso.hi.z;
+                return inContainer && iso.function && iso.function->at(p) <= iso.threshold;
+            },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }

@@ -9,9 +9,12 @@ namespace osgPov::scene
 const char* shapeKeyword(const Shape& shape)
 {
     return std::visit(
-        Overloaded{[](const Sphere&) { return "sphere"; }, [](const Box&) { return "box"; },
-                   [](const Plane&) { return "plane"; }, [](const Cylinder&) { return "cylinder"; },
-                   [](const Cone&) { return "cone"; }, [](const Torus&) { return "torus"; },
+        Overloaded{[](const Sphere&) { return "sphere"; },
+                   [](const Box&) { return "box"; },
+                   [](const Plane&) { return "plane"; },
+                   [](const Cylinder&) { return "cylinder"; },
+                   [](const Cone&) { return "cone"; },
+                   [](const Torus&) { return "torus"; },
                    [](const Disc&) { return "disc"; },
                    [](const Triangle& t) { return t.smooth ? "smooth_triangle" : "triangle"; },
                    [](const Text&) { return "text"; },
@@ -32,9 +35,12 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Mesh& m) { return m.data && m.data->mesh2 ? "mesh2" : "mesh"; },
                    [](const Polynomial& p) { return p.keyword.c_str(); },
                    [](const Superellipsoid&) { return "superellipsoid"; },
-                   [](const Blob&) { return "blob"; }, [](const Lathe&) { return "lathe"; },
-                   [](const Prism&) { return "prism"; }, [](const Sor&) { return "sor"; },
+                   [](const Blob&) { return "blob"; },
+                   [](const Lathe&) { return "lathe"; },
+                   [](const Prism&) { return "prism"; },
+                   [](const Sor&) { return "sor"; },
                    [](const Polygon&) { return "polygon"; },
+                   [](const Isosurface&) { return "isosurface"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

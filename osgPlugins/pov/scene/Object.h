@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "Function.h"
 #include "GenericItem.h"
 #include "Math.h"
 #include "Mesh.h"
@@ -181,6 +182,30 @@ struct Polygon
     std::vector<glm::dvec3> points;
 };
 
+/// `isosurface { function { F } [contained_by { box | sphere }] [threshold T] [open] ... }`:
+/// the surface where F(x, y, z) = T within its container, inside where F < T. Closed by the
+/// container's surface where F < T meets it, unless `open`.
+struct Isosurface
+{
+    std::shared_ptr<const FunctionCode> function;
+    double threshold = 0.0;
+    /// The container: a box (lo..hi) or, when `sphere`, the sphere of `center` and `radius`.
+    bool sphere = false;
+    glm::dvec3 lo{-1.0};
+    glm::dvec3 hi{1.0};
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+    bool open = false;
+    /// POV-Ray's ray search: what it expects of the function's slope, the distance it finds
+    /// roots to, and how many surfaces a ray meets at most (`all_intersections`: every one).
+    double maxGradient = 1.1;
+    double accuracy = 0.001;
+    int maxTrace = 1;
+    bool allIntersections = false;
+    /// Why `function` is null: what of it cannot be compiled yet (the builder warns).
+    std::string unsupported;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -208,9 +233,9 @@ struct UnrenderedShape
 };
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
-using Shape =
-    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg, Mesh,
-                 Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon, UnrenderedShape>;
+using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
+                           Mesh, Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon,
+                           Isosurface, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

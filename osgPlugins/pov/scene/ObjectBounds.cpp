@@ -540,6 +540,13 @@ StoredBox shapeBox(const Object& object)
                        glm::dvec3 hi;
                        return blobBounds(b, lo, hi, true) ? transformed(lo, hi, m) : infinite();
                    },
+                   [&](const Isosurface& iso)
+                   {
+                       // POV-Ray's box of an isosurface is its container's.
+                       return iso.sphere
+                                  ? transformed(iso.center - iso.radius, iso.center + iso.radius, m)
+                                  : transformed(iso.lo, iso.hi, m);
+                   },
                    [&](const UnrenderedShape&) { return infinite(); }},
         object.shape);
 }

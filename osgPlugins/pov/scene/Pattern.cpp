@@ -390,10 +390,16 @@ const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind)
     }
 }
 
-Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
+double PigmentPattern::valueAt(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
 {
     const glm::dvec3 p = glm::dvec3(transform.inverse * glm::dvec4(objectPoint, 1.0));
     const double value = patternValue(pattern, p, sceneGenerator);
+    return listSize(pattern.kind) > 0 ? value : mapInput(pattern, value);
+}
+
+Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
+{
+    const double value = valueAt(objectPoint, sceneGenerator);
 
     if (listSize(pattern.kind) > 0)
     {
@@ -407,7 +413,7 @@ Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGene
     }
 
     const auto& map = colorMap.empty() ? defaultColorMap(pattern.kind) : colorMap;
-    return colorMapAt(map, mapInput(pattern, value));
+    return colorMapAt(map, value);
 }
 
 } // namespace osgPov::scene

@@ -137,6 +137,10 @@ struct PigmentPattern
     /// object transforms move the texture with the object, earlier ones do not).
     Transform transform;
 
+    /// What the colour map reads at a point of the object's own space (a list pattern: the
+    /// entry's index): the value of `function { pattern { ... } }`.
+    double valueAt(const glm::dvec3& objectPoint,
+                   NoiseGenerator sceneGenerator = NoiseGenerator::RangeCorrected) const;
     /// The pigment at a point of the object's own space.
     Color at(const glm::dvec3& objectPoint,
              NoiseGenerator sceneGenerator = NoiseGenerator::RangeCorrected) const;

@@ -131,13 +131,19 @@ private:
     FloatCache _floatCache;
 
     // User functions (ParserFunctions.cpp): `F(a, b)` of a declared function { ... }
-    /// The compiled form of a declared function item (compiled once); nullptr when `item` is
-    /// no function, or a kind not supported yet (with `why` set).
-    std::shared_ptr<const UserFunction> compiledFunction(const scene::GenericItem& item,
-                                                         std::string& why);
+    /// The code of a declared function item (compiled once, with the functions it calls);
+    /// nullptr when it cannot be compiled (with `why` set: a kind not supported yet, an error
+    /// in its body, a function that calls itself).
+    std::shared_ptr<const scene::FunctionCode> compiledFunction(const scene::GenericItem& item,
+                                                                std::string& why);
+    /// The same, not cached: for a function written in place (an isosurface's).
+    std::shared_ptr<const scene::FunctionCode> compileFunction(const scene::GenericItem& item,
+                                                               std::string& why);
     /// After the name of a declared function: '(' ARGUMENTS ')', evaluated.
     Value parseUserFunctionCall(const Token& name, const scene::GenericItem& item);
-    std::map<const scene::GenericItem*, std::shared_ptr<const UserFunction>> _functions;
+    std::map<const scene::GenericItem*, std::shared_ptr<const scene::FunctionCode>> _functions;
+    /// The functions being compiled now: one met again calls itself.
+    std::vector<const scene::GenericItem*> _compiling;
 
     // Files (ParserFiles.cpp): #fopen #read #write #fclose, sandboxed
     struct OpenFile
@@ -249,6 +255,7 @@ private:
     scene::Lathe parseLathe();
     scene::Prism parsePrism(const Token& keyword);
     scene::Sor parseSor();
+    scene::Isosurface parseIsosurface();
     scene::Polygon parsePolygon(const Token& keyword);
     scene::SplineType parseSplineType(scene::SplineType fallback);
     double parseCount();

@@ -6,6 +6,8 @@
 #include "BuiltinFunctions.h"
 #include "Lexer.h"
 
+#include <algorithm>
+
 namespace osgPov::sdl
 {
 
@@ -53,16 +55,56 @@ std::optional<double> Parser::cachedFloat()
     return result->first;
 }
 
-std::shared_ptr<const UserFunction> Parser::compiledFunction(const scene::GenericItem& item,
-                                                             std::string& why)
+std::shared_ptr<const scene::FunctionCode> Parser::compiledFunction(const scene::GenericItem& item,
+                                                                    std::string& why)
 {
     if (const auto it = _functions.find(&item); it != _functions.end())
     {
         return it->second;
     }
+    auto code = compileFunction(item, why);
+    if (code)
+    {
+        _functions[&item] = code;
+    }
+    return code;
+}
+
+std::shared_ptr<const scene::FunctionCode> Parser::compileFunction(const scene::GenericItem& item,
+                                                                   std::string& why)
+{
     if (!item.entries.empty())
     {
-        why = "image functions (function W, H { ... }) cannot be called";
+        const scene::GenericEntry& entry = item.entries.front();
+        const auto* pigment =
+            entry.values.empty()
+                ? nullptr
+                : std::get_if<std::shared_ptr<const scene::Pigment>>(&entry.values.front());
+        if (entry.keyword == "size" || !pigment)
+        {
+            why = "image functions (function W, H { ... }) cannot be called";
+            return nullptr;
+        }
+        if ((*pigment)->unrendered)
+        {
+            const auto& entries = (*pigment)->unrendered->entries;
+            why = "its " + entry.keyword + " has no typed form yet" +
+                  (entries.empty() ? std::string() : " (" + entries.front().keyword + ")");
+            return nullptr;
+        }
+        return std::make_shared<const scene::FunctionCode>(
+            **pigment, entry.keyword == "pigment",
+            static_cast<scene::NoiseGenerator>(_globals.noiseGenerator));
+    }
+    if (std::find(_compiling.begin(), _compiling.end(), &item) != _compiling.end())
+    {
+        why = "the function calls itself (POV-Ray's functions cannot recurse)";
+        return nullptr;
+    }
+    if (_compiling.size() >= static_cast<std::size_t>(scene::FunctionCode::maxCallDepth))
+    {
+        why = "functions call each other more than " +
+              std::to_string(scene::FunctionCode::maxCallDepth) + " deep";
         return nullptr;
     }
     const std::string name =
@@ -70,14 +112,35 @@ std::shared_ptr<const UserFunction> Parser::compiledFunction(const scene::Generi
     const std::uint32_t fileId = _sources.addVirtualFile(name, item.text);
     Lexer lexer(_sources, fileId, _diagnostics);
     const std::vector<Token> tokens = lexer.tokenize();
+    // A callee is whatever function its name holds now, compiled into this one's code.
+    const UserFunction::Resolve resolve =
+        [this](const std::string& other,
+               const scene::SourceLoc& where) -> std::shared_ptr<const scene::FunctionCode>
+    {
+        const Value* v = _symbols.find(other);
+        const ItemRef* callee = v ? std::get_if<ItemRef>(v) : nullptr;
+        if (!callee || !*callee || (*callee)->keyword != "function")
+        {
+            return nullptr;
+        }
+        std::string calleeWhy;
+        auto code = compiledFunction(**callee, calleeWhy);
+        if (!code)
+        {
+            throw UserFunctionError(where, "'" + other + "': " + calleeWhy);
+        }
+        return code;
+    };
+    _compiling.push_back(&item);
     try
     {
-        auto f = std::make_shared<const UserFunction>(tokens, item.parameters);
-        _functions[&item] = f;
-        return f;
+        auto code = UserFunction(tokens, item.parameters).compile(resolve);
+        _compiling.pop_back();
+        return code;
     }
     catch (const UserFunctionError& e)
     {
+        _compiling.pop_back();
         why = e.what();
         return nullptr;
     }
@@ -86,10 +149,10 @@ std::shared_ptr<const UserFunction> Parser::compiledFunction(const scene::Generi
 Value Parser::parseUserFunctionCall(const Token& name, const scene::GenericItem& item)
 {
     std::string why;
-    const std::shared_ptr<const UserFunction> f = compiledFunction(item, why);
+    const std::shared_ptr<const scene::FunctionCode> f = compiledFunction(item, why);
     if (!f)
     {
-        fail(name.loc, "function '" + std::string(name.text) + "' cannot be evaluated yet: " + why);
+        fail(name.loc, "function '" + std::string(name.text) + "' cannot be evaluated: " + why);
     }
     expect(TokenKind::LParen, "'('");
     std::vector<double> args;
@@ -101,47 +164,23 @@ Value Parser::parseUserFunctionCall(const Token& name, const scene::GenericItem&
         } while (accept(TokenKind::Comma));
     }
     expect(TokenKind::RParen, "')' to close the function's arguments");
-    if (args.size() != f->parameterCount())
+    if (args.size() != static_cast<std::size_t>(f->parameterCount()))
     {
         fail(name.loc, "function '" + std::string(name.text) + "' takes " +
                            std::to_string(f->parameterCount()) + " arguments, not " +
                            std::to_string(args.size()));
     }
-    UserFunction::Environment env;
-    env.builtin = [this](Keyword k, const std::vector<double>& values)
+    if (f->isColor())
     {
-        BuiltinContext context{_options, _randomStreams, {}, {}};
-        const Value r = callBuiltin(k, std::vector<Value>(values.begin(), values.end()), context);
-        const double* d = std::get_if<double>(&r);
-        if (!d)
-        {
-            throw std::runtime_error("does not return a float");
-        }
-        return *d;
-    };
-    env.function = [this](const std::string& other) -> std::shared_ptr<const UserFunction>
-    {
-        const Value* v = _symbols.find(other);
-        const ItemRef* item = v ? std::get_if<ItemRef>(v) : nullptr;
-        if (!item || !*item || (*item)->keyword != "function")
-        {
-            return nullptr;
-        }
-        std::string unused;
-        return compiledFunction(**item, unused);
-    };
-    try
-    {
-        return f->evaluate(args, env);
+        // A pigment function gives a colour, whose .red, .gray ... SDL reads as any colour's.
+        const scene::Color c = f->color(args.data());
+        Vector v;
+        v.c = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+        v.size = 5;
+        v.isColor = true;
+        return v;
     }
-    catch (const UserFunctionError& e)
-    {
-        fail(name.loc, "in function '" + std::string(name.text) + "': " + e.what());
-    }
-    catch (const BuiltinError& e)
-    {
-        fail(name.loc, "in function '" + std::string(name.text) + "': " + e.what());
-    }
+    return f->evaluate(args.data());
 }
 
 } // namespace osgPov::sdl

@@ -3,6 +3,8 @@
 // scene::GenericItem tree for everything the scene model has no typed form for yet.
 #include "Parser.h"
 
+#include "BuiltinFunctions.h"
+
 #include "DepthCounter.h"
 
 #include <algorithm>
@@ -339,6 +341,17 @@ void Parser::parseFunctionBody(scene::GenericItem& item)
         }
     }
     const Token open = expect(TokenKind::LBrace, "'{' after function");
+    if (peek().is(Keyword::Pattern) || peek().is(Keyword::Pigment))
+    {
+        // `function { pattern { P } }` / `function { pigment { P } }`: typed here, with the
+        // parser's pattern reader, and kept as an entry for compileFunction().
+        const Token word = peek();
+        scene::GenericEntry entry{std::string(word.text), {}, word.loc};
+        entry.values.emplace_back(std::make_shared<const scene::Pigment>(parsePigment({})));
+        item.entries.push_back(std::move(entry));
+        expect(TokenKind::RBrace, "'}' to close the function");
+        return;
+    }
     int depth = 1;
     for (;;)
     {
@@ -365,6 +378,15 @@ void Parser::parseFunctionBody(scene::GenericItem& item)
         if (v && std::holds_alternative<double>(*v))
         {
             item.text += formatNumber(std::get<double>(*v));
+        }
+        else if (token.is(TokenKind::Keyword) && isBuiltinConstant(token.keyword) &&
+                 (token.is(Keyword::Clock) || token.is(Keyword::ClockOn) ||
+                  token.is(Keyword::Now) || token.is(Keyword::ImageWidth) ||
+                  token.is(Keyword::ImageHeight)))
+        {
+            // The render's constants are numbers when the function is declared, as floats are.
+            const Value c = builtinConstant(token.keyword, _options);
+            item.text += formatNumber(std::get<double>(c));
         }
         else if (token.is(TokenKind::String))
         {

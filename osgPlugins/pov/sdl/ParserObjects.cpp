@@ -22,9 +22,9 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 8> untypedShapeWords = {
-    "bicubic_patch", "height_field", "isosurface", "julia_fractal",
-    "light_group",   "ovus",         "parametric", "sphere_sweep"};
+constexpr std::array<std::string_view, 7> untypedShapeWords = {
+    "bicubic_patch", "height_field", "julia_fractal", "light_group",
+    "ovus",          "parametric",   "sphere_sweep"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -57,6 +57,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Poly:
     case Keyword::Polynomial:
     case Keyword::Superellipsoid:
+    case Keyword::Isosurface:
     case Keyword::Blob:
     case Keyword::Lathe:
     case Keyword::Prism:
@@ -386,6 +387,7 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     else if (t.is(Keyword::Open) && (std::holds_alternative<scene::Cylinder>(object.shape) ||
                                      std::holds_alternative<scene::Cone>(object.shape) ||
                                      std::holds_alternative<scene::Prism>(object.shape) ||
+                                     std::holds_alternative<scene::Isosurface>(object.shape) ||
                                      std::holds_alternative<scene::Sor>(object.shape)))
     {
         next();
@@ -400,6 +402,10 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         else if (auto* sor = std::get_if<scene::Sor>(&object.shape))
         {
             sor->open = true;
+        }
+        else if (auto* iso = std::get_if<scene::Isosurface>(&object.shape))
+        {
+            iso->open = true;
         }
         else
         {

@@ -2,7 +2,10 @@
 // Pigment patterns: the pattern word with its list entries, and the pattern modifiers.
 #include "Parser.h"
 
+#include <algorithm>
+#include <iterator>
 #include <optional>
+#include <string_view>
 
 namespace osgPov::sdl
 {
@@ -48,8 +51,39 @@ bool isColorMapItem(const scene::GenericItem& item)
 void collectEntryValues(const scene::GenericItem& entry, std::vector<double>& numbers,
                         std::vector<scene::Color>& colors)
 {
+    static const std::pair<std::string_view, int> channels[] = {
+        {"red", 0}, {"green", 1}, {"blue", 2}, {"filter", 3}, {"transmit", 4}, {"gray", 5}};
     for (const scene::GenericEntry& e : entry.entries)
     {
+        const auto channel = std::find_if(std::begin(channels), std::end(channels),
+                                          [&](const auto& c) { return e.keyword == c.first; });
+        const double* amount =
+            e.values.size() == 1 ? std::get_if<double>(&e.values.front()) : nullptr;
+        if (channel != std::end(channels) && amount)
+        {
+            // `rgb <0, 0, 1> transmit 0.5`: a channel of the colour before (or of a new one).
+            if (colors.empty())
+            {
+                colors.emplace_back();
+            }
+            scene::Color& c = colors.back();
+            switch (channel->second)
+            {
+            case 3:
+                c.filter = *amount;
+                break;
+            case 4:
+                c.transmit = *amount;
+                break;
+            case 5:
+                c.rgb = glm::dvec3(*amount);
+                break;
+            default:
+                c.rgb[channel->second] = *amount;
+                break;
+            }
+            continue;
+        }
         for (const scene::GenericValue& v : e.values)
         {
             if (const auto* d = std::get_if<double>(&v))

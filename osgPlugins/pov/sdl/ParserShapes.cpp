@@ -66,6 +66,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Polygon:
         object.shape = parsePolygon(keyword);
         break;
+    case Keyword::Isosurface:
+        object.shape = parseIsosurface();
+        break;
     case Keyword::Superellipsoid:
     {
         // superellipsoid { <e, n>
@@ -458,6 +461,109 @@ scene::Sor Parser::parseSor()
         fail(countLoc, "incorrect point in surface of revolution (two heights equal)");
     }
     return sor;
+}
+
+/// isosurface { function { BODY } [contained_by { box { V, V } | sphere { V, F } }]
+///   [threshold F] [accuracy F] [max_gradient F] [evaluate F, F, F] [open]
+///   [max_trace N | all_intersections]
+/// A function that cannot be compiled yet leaves the isosurface unrendered, with the reason.
+scene::Isosurface Parser::parseIsosurface()
+{
+    scene::Isosurface iso;
+    const Token word = next();
+    if (!word.is(Keyword::Function))
+    {
+        fail(word.loc, "'function' expected to open the isosurface, found " + describeToken(word));
+    }
+    scene::GenericItem item;
+    item.keyword = "function";
+    item.loc = word.loc;
+    parseFunctionBody(item);
+    std::string why;
+    iso.function = compileFunction(item, why);
+    if (!iso.function)
+    {
+        iso.unsupported = why;
+    }
+    else if (iso.function->parameterCount() != 3)
+    {
+        iso.unsupported = "its function takes " + std::to_string(iso.function->parameterCount()) +
+                          " parameters, not x, y, z";
+        iso.function = nullptr;
+    }
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(Keyword::ContainedBy))
+        {
+            expect(TokenKind::LBrace, "'{' after contained_by");
+            const Token shape = next();
+            expect(TokenKind::LBrace, "'{' after the container's shape");
+            if (shape.is(Keyword::Box))
+            {
+                const scene::Box box = parseBox();
+                iso.sphere = false;
+                iso.lo = glm::min(box.corner1, box.corner2);
+                iso.hi = glm::max(box.corner1, box.corner2);
+            }
+            else if (shape.is(Keyword::Sphere))
+            {
+                const scene::Sphere sphere = parseSphere();
+                iso.sphere = true;
+                iso.center = sphere.center;
+                iso.radius = std::abs(sphere.radius);
+            }
+            else
+            {
+                fail(shape.loc,
+                     "contained_by takes a box or a sphere, not " + describeToken(shape));
+            }
+            expect(TokenKind::RBrace, "'}' to close the container's shape");
+            expect(TokenKind::RBrace, "'}' to close contained_by");
+        }
+        else if (accept(Keyword::Threshold))
+        {
+            iso.threshold = parseFloat();
+        }
+        else if (accept(Keyword::Accuracy))
+        {
+            iso.accuracy = parseFloat();
+            if (!(iso.accuracy > 0.0))
+            {
+                fail(t.loc, "isosurface accuracy must be positive");
+            }
+        }
+        else if (accept(Keyword::MaxGradient))
+        {
+            iso.maxGradient = parseFloat();
+        }
+        else if (accept(Keyword::Evaluate))
+        {
+            // POV-Ray's estimate of max_gradient as it renders: nothing to do for a mesh.
+            parseFloat();
+            accept(TokenKind::Comma);
+            parseFloat();
+            accept(TokenKind::Comma);
+            parseFloat();
+        }
+        else if (accept(Keyword::Open))
+        {
+            iso.open = true;
+        }
+        else if (accept(Keyword::MaxTrace))
+        {
+            iso.maxTrace = std::max(1, static_cast<int>(parseFloat()));
+        }
+        else if (accept(Keyword::AllIntersections))
+        {
+            iso.allIntersections = true;
+        }
+        else
+        {
+            break;
+        }
+    }
+    return iso;
 }
 
 /// polygon { N, V ...   (a 2D point lies in z = 0)

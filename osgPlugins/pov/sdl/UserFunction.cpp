@@ -3,7 +3,11 @@
 
 #include "BuiltinFunctions.h"
 
+#include "scene/InternalFunctions.h"
+
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace osgPov::sdl
 {
@@ -36,6 +40,26 @@ std::unique_ptr<FloatNode> readFunctionName(FloatExpressionParser& p,
         p.take();
         return n;
     }
+    if (t.is(Keyword::Internal))
+    {
+        // internal(N): POV-Ray's internal function N (functions.inc declares them so).
+        auto n = p.make(FloatNode::Kind::Builtin);
+        n->keyword = Keyword::Internal;
+        n->name = std::string(p.take().text);
+        const auto args = p.arguments();
+        if (args.size() != 1 || args[0]->kind != FloatNode::Kind::Number)
+        {
+            p.fail("internal() takes one number");
+        }
+        n->number = args[0]->number;
+        if (scene::internalFunctionArity(static_cast<int>(n->number)) < 0)
+        {
+            p.fail("internal function " + std::to_string(static_cast<int>(n->number)) + " (" +
+                   std::string(scene::internalFunctionName(static_cast<int>(n->number))) +
+                   ") is not implemented");
+        }
+        return n;
+    }
     if (t.kind == TokenKind::Keyword && isBuiltinFunction(t.keyword))
     {
         auto n = p.make(FloatNode::Kind::Builtin);
@@ -49,70 +73,243 @@ std::unique_ptr<FloatNode> readFunctionName(FloatExpressionParser& p,
         auto n = p.make(FloatNode::Kind::UserCall);
         n->name = std::string(p.take().text);
         n->children = p.arguments();
+        if (p.at().is(TokenKind::Dot))
+        {
+            // F(x, y, z).red: a channel of a pigment function's colour (op '.', number).
+            p.take();
+            const std::string member(p.take().text);
+            static const std::pair<const char*, int> channels[] = {
+                {"x", 0},        {"u", 0},    {"red", 0},  {"y", 1}, {"v", 1},
+                {"green", 1},    {"z", 2},    {"blue", 2}, {"t", 3}, {"filter", 3},
+                {"transmit", 4}, {"gray", 5}, {"grey", 5}};
+            const auto found = std::find_if(std::begin(channels), std::end(channels),
+                                            [&](const auto& c) { return member == c.first; });
+            if (found == std::end(channels))
+            {
+                p.fail("'." + member +
+                       "' is no colour channel (x, y, z, red, green, blue, "
+                       "filter, transmit, gray)");
+            }
+            n->op = '.';
+            n->number = found->second;
+        }
         return n;
     }
     p.fail("'" + std::string(t.text) + "' is not supported in functions yet");
 }
 
-double evaluateNode(const FloatNode& n, const std::vector<double>& args,
-                    const UserFunction::Environment& env, int depth)
+/// The float functions of function bodies, by their keyword.
+std::optional<scene::MathFunction> mathFunctionOf(Keyword keyword)
 {
-    if (depth > 200) // recursion between user functions
+    using M = scene::MathFunction;
+    switch (keyword)
     {
-        throw UserFunctionError(n.loc, "function calls nested more than 200 deep");
+    case Keyword::Abs:
+        return M::Abs;
+    case Keyword::Acos:
+        return M::Acos;
+    case Keyword::Acosh:
+        return M::Acosh;
+    case Keyword::Asin:
+        return M::Asin;
+    case Keyword::Asinh:
+        return M::Asinh;
+    case Keyword::Atan:
+        return M::Atan;
+    case Keyword::Atan2:
+        return M::Atan2;
+    case Keyword::Atanh:
+        return M::Atanh;
+    case Keyword::Ceil:
+        return M::Ceil;
+    case Keyword::Cos:
+        return M::Cos;
+    case Keyword::Cosh:
+        return M::Cosh;
+    case Keyword::Degrees:
+        return M::Degrees;
+    case Keyword::Exp:
+        return M::Exp;
+    case Keyword::Floor:
+        return M::Floor;
+    case Keyword::Int:
+        return M::Int;
+    case Keyword::Ln:
+        return M::Ln;
+    case Keyword::Log:
+        return M::Log;
+    case Keyword::Max:
+        return M::Max;
+    case Keyword::Min:
+        return M::Min;
+    case Keyword::Mod:
+        return M::Mod;
+    case Keyword::Pow:
+        return M::Pow;
+    case Keyword::Radians:
+        return M::Radians;
+    case Keyword::Select:
+        return M::Select;
+    case Keyword::Sin:
+        return M::Sin;
+    case Keyword::Sinh:
+        return M::Sinh;
+    case Keyword::Sqrt:
+        return M::Sqrt;
+    case Keyword::Tan:
+        return M::Tan;
+    case Keyword::Tanh:
+        return M::Tanh;
+    default:
+        return std::nullopt;
     }
-    auto child = [&](std::size_t i) { return evaluateNode(*n.children[i], args, env, depth); };
-    auto values = [&]
+}
+
+/// The arguments a math function takes: least and most (-1: any).
+std::pair<int, int> mathArity(scene::MathFunction f)
+{
+    using M = scene::MathFunction;
+    switch (f)
     {
-        std::vector<double> v;
-        for (std::size_t i = 0; i < n.children.size(); ++i)
-        {
-            v.push_back(child(i));
-        }
-        return v;
-    };
+    case M::Atan2:
+    case M::Mod:
+    case M::Pow:
+        return {2, 2};
+    case M::Max:
+    case M::Min:
+        return {2, -1};
+    case M::Select:
+        return {3, 4};
+    default:
+        return {1, 1};
+    }
+}
+
+/// `internal(N)`'s N, when `n` is that call.
+std::optional<int> internalIndex(const FloatNode& n)
+{
+    if (n.kind != FloatNode::Kind::Builtin || n.keyword != Keyword::Internal)
+    {
+        return std::nullopt;
+    }
+    return static_cast<int>(n.number);
+}
+
+using Op = scene::FunctionCode::Op;
+
+void emit(scene::FunctionCode& code, Op op, std::uint16_t count = 0, std::uint32_t index = 0,
+          double number = 0.0)
+{
+    code.push({op, count, index, number});
+}
+
+Op binaryOp(char op)
+{
+    switch (op)
+    {
+    case '+':
+        return Op::Add;
+    case '-':
+        return Op::Subtract;
+    case '*':
+        return Op::Multiply;
+    case '/':
+        return Op::Divide;
+    case '<':
+        return Op::Less;
+    case '>':
+        return Op::Greater;
+    case 'l':
+        return Op::LessEqual;
+    case 'g':
+        return Op::GreaterEqual;
+    case '=':
+        return Op::Equal;
+    case 'n':
+        return Op::NotEqual;
+    case '&':
+        return Op::And;
+    default:
+        return Op::Or;
+    }
+}
+
+std::string argumentCount(std::size_t n)
+{
+    return std::to_string(n) + (n == 1 ? " argument" : " arguments");
+}
+
+void compileNode(const FloatNode& n, const UserFunction::Resolve& resolve,
+                 scene::FunctionCode& code)
+{
+    for (const auto& child : n.children)
+    {
+        compileNode(*child, resolve, code);
+    }
+    const auto count = static_cast<std::uint16_t>(n.children.size());
     switch (n.kind)
     {
     case FloatNode::Kind::Number:
-        return n.number;
+        emit(code, Op::Number, 0, 0, n.number);
+        break;
     case FloatNode::Kind::Parameter:
-        return n.parameter < args.size() ? args[n.parameter] : 0.0;
-    case FloatNode::Kind::Symbol:
-        break; // function bodies have no symbols: declared floats were put in as numbers
+        emit(code, Op::Parameter, 0, static_cast<std::uint32_t>(n.parameter));
+        break;
+    case FloatNode::Kind::Symbol: // function bodies have none: declared floats are numbers
+        throw UserFunctionError(n.loc, "'" + n.name + "' is not known in functions");
     case FloatNode::Kind::Negate:
-        return -child(0);
+        emit(code, Op::Negate);
+        break;
     case FloatNode::Kind::Not:
-        return child(0) == 0.0 ? 1.0 : 0.0;
+        emit(code, Op::Not);
+        break;
     case FloatNode::Kind::Binary:
-    {
-        const double a = child(0);
-        const double b = child(1);
-        // As POV-Ray's function VM: a zero divisor gives inf or nan, no error.
-        return n.op == '/' ? a / b : applyFloatOperator(n.op, a, b);
-    }
+        emit(code, binaryOp(n.op));
+        break;
     case FloatNode::Kind::Builtin:
     {
-        const std::vector<double> arguments = values();
-        try
+        if (internalIndex(n))
         {
-            return env.builtin(n.keyword, arguments);
+            throw UserFunctionError(n.loc, "internal() must be a function's whole body");
         }
-        catch (const std::exception& e)
+        const std::optional<scene::MathFunction> f = mathFunctionOf(n.keyword);
+        if (!f)
         {
-            throw UserFunctionError(n.loc, n.name + ": " + e.what());
+            throw UserFunctionError(n.loc, n.name + "() is not supported in functions");
         }
+        const auto [least, most] = mathArity(*f);
+        if (count < least || (most >= 0 && count > most))
+        {
+            throw UserFunctionError(n.loc, n.name + "() does not take " + argumentCount(count));
+        }
+        emit(code, Op::Math, count, static_cast<std::uint32_t>(*f));
+        break;
     }
     case FloatNode::Kind::UserCall:
     {
-        const std::shared_ptr<const UserFunction> f = env.function(n.name);
-        if (!f)
+        std::shared_ptr<const scene::FunctionCode> callee = resolve(n.name, n.loc);
+        if (!callee)
         {
             throw UserFunctionError(n.loc, "'" + n.name + "' is not a function here");
         }
-        return f->evaluate(values(), env, depth + 1);
+        if (callee->parameterCount() != count)
+        {
+            throw UserFunctionError(n.loc, "function '" + n.name + "' takes " +
+                                               argumentCount(callee->parameterCount()) + ", not " +
+                                               std::to_string(count));
+        }
+        if (callee->isColor() != (n.op == '.'))
+        {
+            throw UserFunctionError(n.loc, callee->isColor()
+                                               ? "'" + n.name +
+                                                     "' gives a colour: take a channel of it "
+                                                     "(.red, .gray ...)"
+                                               : "'" + n.name + "' gives a float, not a colour");
+        }
+        emit(code, Op::Call, count, code.addCallee(std::move(callee)), n.number);
+        break;
     }
     }
-    return 0.0;
 }
 
 } // namespace
@@ -138,10 +335,36 @@ UserFunction::UserFunction(const std::vector<Token>& tokens, std::vector<std::st
     }
 }
 
-double UserFunction::evaluate(const std::vector<double>& args, const Environment& env,
-                              int depth) const
+std::size_t UserFunction::parameterCount() const
 {
-    return evaluateNode(*_root, args, env, depth);
+    const std::optional<int> internal = internalIndex(*_root);
+    return internal ? static_cast<std::size_t>(scene::internalFunctionArity(*internal))
+                    : _parameters.size();
+}
+
+std::shared_ptr<const scene::FunctionCode> UserFunction::compile(const Resolve& resolve) const
+{
+    auto code = std::make_shared<scene::FunctionCode>();
+    if (const std::optional<int> internal = internalIndex(*_root))
+    {
+        const int arity = scene::internalFunctionArity(*internal);
+        for (int i = 0; i < arity; ++i)
+        {
+            emit(*code, Op::Parameter, 0, static_cast<std::uint32_t>(i));
+        }
+        emit(*code, Op::Internal, static_cast<std::uint16_t>(arity),
+             static_cast<std::uint32_t>(*internal));
+    }
+    else
+    {
+        compileNode(*_root, resolve, *code);
+    }
+    std::string why;
+    if (!code->finish(static_cast<int>(parameterCount()), why))
+    {
+        throw UserFunctionError(_root->loc, why);
+    }
+    return code;
 }
 
 } // namespace osgPov::sdl

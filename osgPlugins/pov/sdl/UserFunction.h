@@ -4,6 +4,8 @@
 #include "FloatExpression.h"
 #include "Token.h"
 
+#include "scene/Function.h"
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -12,30 +14,29 @@
 namespace osgPov::sdl
 {
 
-/// A compile or evaluation error of a user function, and where in its text it arose.
+/// A compile error of a user function, and where in its text it arose.
 using UserFunctionError = FloatExpressionError;
 
-/// `function { ... }` / `function(a, b) { ... }` compiled once into an expression tree, then
-/// evaluated as often as called (from SDL now; by isosurfaces and function patterns later).
+/// `function { ... }` / `function(a, b) { ... }`: its body read once into an expression tree,
+/// then compiled into scene::FunctionCode, which SDL calls and isosurfaces run.
 /// Float-valued: numbers, the parameters (x, y, z by default), + - * /, comparisons, & | !,
-/// built-in float functions and calls of other user functions (POV-Ray's functions have no ?:).
+/// POV-Ray's float functions, calls of other user functions (POV-Ray's functions have no ?:),
+/// and `internal(N)`, one of POV-Ray's internal functions, as the whole body.
 class UserFunction
 {
 public:
-    /// What evaluation needs from outside: built-ins, and other user functions by name.
-    struct Environment
-    {
-        std::function<double(Keyword, const std::vector<double>&)> builtin;
-        /// nullptr when `name` is no function.
-        std::function<std::shared_ptr<const UserFunction>(const std::string& name)> function;
-    };
+    /// The compiled code of the function `name` a body calls, or nullptr when `name` is no
+    /// function (the compiler says so at `where`). It may throw UserFunctionError.
+    using Resolve = std::function<std::shared_ptr<const scene::FunctionCode>(
+        const std::string& name, const scene::SourceLoc& where)>;
 
-    /// Compiles `tokens` (the body, ending with an End token) for `parameters`.
+    /// Reads `tokens` (the body, ending with an End token) for `parameters`.
     UserFunction(const std::vector<Token>& tokens, std::vector<std::string> parameters);
 
-    std::size_t parameterCount() const { return _parameters.size(); }
-    /// `depth`: calls already open (recursion stops with an error past 200).
-    double evaluate(const std::vector<double>& args, const Environment& env, int depth = 0) const;
+    /// The parameters' count: an internal function's own, else the names' (x, y, z by default).
+    std::size_t parameterCount() const;
+    /// The body as code; throws UserFunctionError.
+    std::shared_ptr<const scene::FunctionCode> compile(const Resolve& resolve) const;
 
 private:
     std::vector<std::string> _parameters;
