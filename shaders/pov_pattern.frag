@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_SKY, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_NOISE, POV_TURBULENCE)
+#pragma import_defines(POV_SKY, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_NOISE, POV_TURBULENCE)
 
 #ifdef POV_PATTERN
 
@@ -17,7 +17,7 @@
 
 // frequency, phase, wave (PatternParams::Wave), poly_wave's exponent
 uniform vec4 povPatternWave;
-// gradient: its vector; brick: brick_size and (w) mortar
+// gradient: its vector; brick: brick_size and (w) mortar; crackle: its form
 uniform vec4 povPatternShape;
 // List patterns: one entry per index; map patterns: the colour map, values in .x of the second.
 uniform float povMapCount;
@@ -257,6 +257,80 @@ float povCycloidal(float v)
 }
 #endif
 
+#ifdef POV_PATTERN_CRACKLE
+// crackle (scene/CracklePattern.cpp): one point per unit cell, at the cell's corner plus the
+// texel of the cell's hash (POV-Ray's pattern random table entries s, s + 1, s + 2).
+uniform sampler1D povCrackleCells;
+// metric, offset, solid (0 or 1)
+uniform vec4 povPatternCrackle;
+
+// The distance in the metric, without its root: squared for 2, Manhattan for 1.
+float povCrackleSum(vec3 d, float metric)
+{
+    if (metric == 2.0)
+        return dot(d, d);
+    vec3 a = abs(d);
+    if (metric == 1.0)
+        return a.x + a.y + a.z;
+    return pow(a.x, metric) + pow(a.y, metric) + pow(a.z, metric);
+}
+
+float povCrackleRoot(float sum, float metric)
+{
+    return metric == 2.0 ? sqrt(sum) : (metric == 1.0 ? sum : pow(sum, 1.0 / metric));
+}
+
+float povCrackle(vec3 p)
+{
+    float metric = povPatternCrackle.x;
+    // The cells POV-Ray searches: offsets −2..2 with at most one ±2. Distances are taken from
+    // the point's place in its own cell, so that floats keep their precision far out.
+    vec3 cellOrigin = floor(p - vec3(1e-10));
+    ivec3 cell = ivec3(cellOrigin);
+    vec3 q = p - cellOrigin;
+    vec3 d = vec3(1e30); // the three smallest sums, in order
+    vec3 nearest = vec3(0.0);
+    for (int x = -2; x <= 2; ++x)
+    {
+        int hx = povHash((cell.x + x) & 0xFFF);
+        for (int y = -2; y <= 2; ++y)
+        {
+            if (abs(x) == 2 && abs(y) == 2)
+                continue;
+            int hxy = povHash(hx ^ ((cell.y + y) & 0xFFF));
+            for (int z = -2; z <= 2; ++z)
+            {
+                if (abs(z) == 2 && (abs(x) == 2 || abs(y) == 2))
+                    continue;
+                int seed = povHash(hxy ^ ((cell.z + z) & 0xFFF));
+                vec3 point = vec3(x, y, z) + texelFetch(povCrackleCells, seed, 0).rgb;
+                float sum = povCrackleSum(point - q, metric);
+                if (sum < d.x)
+                {
+                    d = vec3(sum, d.xy);
+                    nearest = point;
+                }
+                else if (sum < d.y)
+                    d.yz = vec2(sum, d.y);
+                else if (sum < d.z)
+                    d.z = sum;
+            }
+        }
+    }
+    float offset = povPatternCrackle.y;
+    if (offset != 0.0)
+        d += vec3(metric == 2.0 ? offset * offset : (metric == 1.0 ? offset : pow(offset, metric)));
+    float value;
+    if (povPatternCrackle.z > 0.5)
+        value = povNoise(cellOrigin + nearest); // one value per cell: its point's noise
+    else
+        value = dot(povPatternShape.xyz,
+                    vec3(povCrackleRoot(d.x, metric), povCrackleRoot(d.y, metric),
+                         povCrackleRoot(d.z, metric)));
+    return clamp(value, 0.0, 1.0);
+}
+#endif
+
 // The turbulence warp: after every transform, before the pattern reads the point.
 vec3 povPatternWarp(vec3 p)
 {
@@ -340,6 +414,8 @@ float povPatternValue(vec3 p)
         scale *= 2.0;
     }
     return value / 2.0;
+#elif defined(POV_PATTERN_CRACKLE)
+    return povCrackle(p);
 #else
     return 0.0;
 #endif

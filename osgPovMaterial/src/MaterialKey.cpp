@@ -124,17 +124,32 @@ std::vector<std::string> MaterialKey::defines() const
             out.emplace_back(names[i]);
         }
     }
-    // In PatternParams::Kind's order, after None.
-    static const char* const patterns[] = {
-        "POV_PATTERN_CHECKER",   "POV_PATTERN_HEXAGON",     "POV_PATTERN_BRICK",
-        "POV_PATTERN_GRADIENT",  "POV_PATTERN_RADIAL",      "POV_PATTERN_ONION",
-        "POV_PATTERN_SPHERICAL", "POV_PATTERN_CYLINDRICAL", "POV_PATTERN_BOXED",
-        "POV_PATTERN_PLANAR",    "POV_PATTERN_BOZO",        "POV_PATTERN_BOZO",
-        "POV_PATTERN_BOZO",      "POV_PATTERN_DENTS",       "POV_PATTERN_GRANITE",
-        "POV_PATTERN_LEOPARD",   "POV_PATTERN_MARBLE",      "POV_PATTERN_WOOD",
-        "POV_PATTERN_AGATE",     "POV_PATTERN_WRINKLES"};
+    // In PatternParams::Kind's order, after None; ripples and waves draw no pigment ("").
+    static const char* const patterns[] = {"POV_PATTERN_CHECKER",
+                                           "POV_PATTERN_HEXAGON",
+                                           "POV_PATTERN_BRICK",
+                                           "POV_PATTERN_GRADIENT",
+                                           "POV_PATTERN_RADIAL",
+                                           "POV_PATTERN_ONION",
+                                           "POV_PATTERN_SPHERICAL",
+                                           "POV_PATTERN_CYLINDRICAL",
+                                           "POV_PATTERN_BOXED",
+                                           "POV_PATTERN_PLANAR",
+                                           "POV_PATTERN_BOZO",
+                                           "POV_PATTERN_BOZO",
+                                           "POV_PATTERN_BOZO",
+                                           "POV_PATTERN_DENTS",
+                                           "POV_PATTERN_GRANITE",
+                                           "POV_PATTERN_LEOPARD",
+                                           "POV_PATTERN_MARBLE",
+                                           "POV_PATTERN_WOOD",
+                                           "POV_PATTERN_AGATE",
+                                           "POV_PATTERN_WRINKLES",
+                                           "",
+                                           "",
+                                           "POV_PATTERN_CRACKLE"};
     const unsigned kind = pattern();
-    if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]))
+    if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
         out.emplace_back("POV_PATTERN");
         out.emplace_back(patterns[kind - 1]);
@@ -162,7 +177,7 @@ std::vector<std::string> MaterialKey::defines() const
     static const char* const normals[] = {
         "CHECKER", "HEXAGON", "BRICK", "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
         "BOXED",   "PLANAR",  "BOZO",  "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
-        "MARBLE",  "WOOD",    "AGATE", "WRINKLES", "RIPPLES", "WAVES"};
+        "MARBLE",  "WOOD",    "AGATE", "WRINKLES", "RIPPLES", "WAVES", "CRACKLE"};
     const unsigned n = normal();
     if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]))
     {

@@ -90,6 +90,12 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
         osg::Vec4(p.frequency, p.phase, static_cast<float>(p.wave), p.waveExponent)));
     ss.addUniform(
         new osg::Uniform((prefix + "PatternShape").c_str(), osg::Vec4(p.vector, p.mortar)));
+    if (p.kind == PatternParams::Kind::Crackle)
+    {
+        ss.addUniform(new osg::Uniform(
+            (prefix + "PatternCrackle").c_str(),
+            osg::Vec4(p.crackleMetric, p.crackleOffset, p.crackleSolid ? 1.0f : 0.0f, 0.0f)));
+    }
     if (p.needsNoise())
     {
         ss.addUniform(

@@ -24,7 +24,8 @@ auto tie(const PatternParams& p)
 {
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
-                    p.colors, p.transmits, p.values);
+                    p.crackleMetric, p.crackleOffset, p.crackleSolid, p.colors, p.transmits,
+                    p.values);
 }
 } // namespace
 

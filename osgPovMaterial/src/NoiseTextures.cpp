@@ -57,6 +57,26 @@ osg::ref_ptr<osg::Texture1D> valuesTexture()
     return lookupTexture(image.get());
 }
 
+/// crackle's cell points: texel s holds the point's offset in its cell for a cell whose hash
+/// is s (scene::patternRandomTable entries s, s + 1, s + 2).
+osg::ref_ptr<osg::Texture1D> crackleTexture()
+{
+    const auto& random = osgPov::scene::patternRandomTable();
+    const int n = 4096;
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(n, 1, 1, GL_RGB, GL_FLOAT);
+    image->setInternalTextureFormat(GL_RGB32F_ARB);
+    auto* texels = reinterpret_cast<float*>(image->data());
+    for (int s = 0; s < n; ++s)
+    {
+        for (int c = 0; c < 3; ++c)
+        {
+            texels[3 * s + c] = static_cast<float>(random[s + c]);
+        }
+    }
+    return lookupTexture(image.get());
+}
+
 } // namespace
 
 void NoiseTextures::bind(osg::StateSet& ss, const std::string& prefix)
@@ -65,12 +85,16 @@ void NoiseTextures::bind(osg::StateSet& ss, const std::string& prefix)
     {
         _hash = hashTexture();
         _values = valuesTexture();
+        _crackle = crackleTexture();
     }
     // Bound as attributes only: the shader samples them, fixed-function texturing stays off.
     ss.setTextureAttribute(hashUnit, _hash.get(), osg::StateAttribute::ON);
     ss.setTextureAttribute(valuesUnit, _values.get(), osg::StateAttribute::ON);
+    ss.setTextureAttribute(crackleUnit, _crackle.get(), osg::StateAttribute::ON);
     ss.addUniform(new osg::Uniform((prefix + "NoiseHash").c_str(), static_cast<int>(hashUnit)));
     ss.addUniform(new osg::Uniform((prefix + "NoiseValues").c_str(), static_cast<int>(valuesUnit)));
+    ss.addUniform(
+        new osg::Uniform((prefix + "CrackleCells").c_str(), static_cast<int>(crackleUnit)));
 }
 
 } // namespace osgPovMaterial

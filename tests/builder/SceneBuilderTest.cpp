@@ -291,14 +291,14 @@ TEST(SceneBuilder, SmallOnScreenMeansFewerSegments)
 TEST(SceneBuilder, UntypedPatternsWarnByTheirWord)
 {
     auto b =
-        buildText("sphere { 0, 1 pigment { crackle color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
+        buildText("sphere { 0, 1 pigment { cells color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
                   "sphere { x, 1 pigment { gradient x warp { turbulence 0.3 } } }\n");
     std::vector<std::string> messages;
     for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
     {
         messages.push_back(d.message);
     }
-    EXPECT_EQ(messages, (std::vector<std::string>{"not rendered yet: pigment crackle",
+    EXPECT_EQ(messages, (std::vector<std::string>{"not rendered yet: pigment cells",
                                                   "not rendered yet: pigment warp"}));
 }
 

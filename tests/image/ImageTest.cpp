@@ -41,6 +41,10 @@ constexpr double polynomialLitBound = 52.5;
 constexpr double superellipsoidLitBound = 51.3;
 // isosurface_lit.pov 48.51 dB, >8/255 0.11 %: creases where containers cap the surface.
 constexpr double isosurfaceLitBound = 47.0;
+// crackle_lit.pov 57.86 dB, >8/255 0.04 %: crackle in four pigments and a normal.
+constexpr double crackleLitBound = 56.3;
+// height_field_lit.pov 55.34 dB, >8/255 0.01 %.
+constexpr double heightFieldLitBound = 53.8;
 constexpr double maxShareOver8 = 0.005;
 
 } // namespace
@@ -93,11 +97,27 @@ TEST(ImageTest, LitSuperellipsoids)
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 
+TEST(ImageTest, LitHeightFields)
+{
+    const ComparisonReport r = compareScene("height_field_lit.pov", "height_field_lit");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, heightFieldLitBound);
+    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
+}
+
 TEST(ImageTest, LitIsosurfaces)
 {
     const ComparisonReport r = compareScene("isosurface_lit.pov", "isosurface_lit");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GE(r.metrics.psnr, isosurfaceLitBound);
+    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
+}
+
+TEST(ImageTest, LitCrackle)
+{
+    const ComparisonReport r = compareScene("crackle_lit.pov", "crackle_lit");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GE(r.metrics.psnr, crackleLitBound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 
@@ -163,5 +183,15 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"isosurface_lit.pov", "0.6, 0.25)", "0.6, 0.27)", isosurfaceLitBound,
                 "isosurfaceTorusThicker"},
         Mistake{"isosurface_lit.pov", "0.06 * sin(9*x)", "0.06 * sin(9*y)", isosurfaceLitBound,
-                "isosurfaceFunctionTermOff"}),
+                "isosurfaceFunctionTermOff"},
+        Mistake{"height_field_lit.pov", "    smooth\n", "\n", heightFieldLitBound,
+                "heightFieldSmoothIgnored"},
+        Mistake{"height_field_lit.pov", "    water_level 0.3\n", "    water_level 0.3 smooth\n",
+                heightFieldLitBound, "heightFieldFlatNormalsSmoothed"},
+        // crackle's second distance taken for the nearest, as a wrong sort does (30.42 dB),
+        // and Manhattan distances drawn as Euclidean ones (30.43 dB)
+        Mistake{"crackle_lit.pov", "form <1, 0, 0>", "form <0, 1, 0>", crackleLitBound,
+                "crackleNearestDistanceOff"},
+        Mistake{"crackle_lit.pov", "metric 1 offset", "metric 2 offset", crackleLitBound,
+                "crackleMetricIgnored"}),
     [](const testing::TestParamInfo<Mistake>& info) { return std::string(info.param.what); });

@@ -84,23 +84,41 @@ TEST_P(ShapeMask, CoverageMatchesPovRay)
 
 // Measured with `build/bin/osgPov_image_tests --gtest_filter='Shapes/ShapeMask.*'` (the
 // figures it prints), 96 segments per circle.
-const Shape shapes[] = {{"sphere.pov", 0.000299},     {"box.pov", 0.0},
-                        {"cylinder.pov", 0.000039},   {"cylinder_open.pov", 0.000208},
-                        {"cone.pov", 0.000091},       {"cone_open.pov", 0.000117},
-                        {"torus.pov", 0.000534},      {"disc.pov", 0.000365},
-                        {"triangle.pov", 0.000013},   {"smooth_triangle.pov", 0.0},
-                        {"plane.pov", 0.0},           {"union.pov", 0.000065},
-                        {"merge.pov", 0.000247},      {"intersection.pov", 0.000234},
-                        {"difference.pov", 0.000482}, {"halfspace.pov", 0.000156},
-                        {"inverse.pov", 0.000391},    {"nested.pov", 0.000026},
-                        {"matrix.pov", 0.000013},     {"mesh.pov", 0.0},
-                        {"mesh2.pov", 0.000026},      {"text.pov", 0.000091},
-                        {"quartic.pov", 0.000065},    {"quadric.pov", 0.000026},
-                        {"clipped.pov", 0.000195},    {"superellipsoid.pov", 0.000143},
-                        {"blob.pov", 0.000182},       {"lathe.pov", 0.000365},
-                        {"prism.pov", 0.000208},      {"sor.pov", 0.000352},
-                        {"polygon.pov", 0.0},         {"clipped_plane.pov", 0.0},
-                        {"isosurface.pov", 0.000326}};
+const Shape shapes[] = {{"sphere.pov", 0.000299},
+                        {"box.pov", 0.0},
+                        {"cylinder.pov", 0.000039},
+                        {"cylinder_open.pov", 0.000208},
+                        {"cone.pov", 0.000091},
+                        {"cone_open.pov", 0.000117},
+                        {"torus.pov", 0.000534},
+                        {"disc.pov", 0.000365},
+                        {"triangle.pov", 0.000013},
+                        {"smooth_triangle.pov", 0.0},
+                        {"plane.pov", 0.0},
+                        {"union.pov", 0.000065},
+                        {"merge.pov", 0.000247},
+                        {"intersection.pov", 0.000234},
+                        {"difference.pov", 0.000482},
+                        {"halfspace.pov", 0.000156},
+                        {"inverse.pov", 0.000391},
+                        {"nested.pov", 0.000026},
+                        {"matrix.pov", 0.000013},
+                        {"mesh.pov", 0.0},
+                        {"mesh2.pov", 0.000026},
+                        {"text.pov", 0.000091},
+                        {"quartic.pov", 0.000065},
+                        {"quadric.pov", 0.000026},
+                        {"clipped.pov", 0.000195},
+                        {"superellipsoid.pov", 0.000143},
+                        {"blob.pov", 0.000182},
+                        {"lathe.pov", 0.000365},
+                        {"prism.pov", 0.000208},
+                        {"sor.pov", 0.000352},
+                        {"polygon.pov", 0.0},
+                        {"clipped_plane.pov", 0.0},
+                        {"isosurface.pov", 0.000326},
+                        {"height_field.pov", 0.000026},
+                        {"bicubic_patch.pov", 0.000052}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -186,6 +204,11 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"isosurface.pov", "sphere { 0, 0.75 }", "box { -0.75, 0.75 }",
                 "isosurfaceSphereContainerAsBox"},
         Mistake{"isosurface.pov", "0.15, 0.6, 0.5, 0.5", "0.3, 0.6, 0.5, 0.5",
-                "internalFunctionParameterOff"}));
+                "internalFunctionParameterOff"},
+        Mistake{"height_field.pov", "cos(y * 5)", "cos((1 - y) * 5)", "heightFieldRowsFlipped"},
+        Mistake{"height_field.pov", "water_level 0.35", "water_level 0", "waterLevelIgnored"},
+        Mistake{"bicubic_patch.pov", "u_steps 3 v_steps 2", "u_steps 0 v_steps 0",
+                "patchStepsIgnored"},
+        Mistake{"bicubic_patch.pov", "<3, 0, 3>", "<3, 0.8, 3>", "patchCornerOff"}));
 
 } // namespace

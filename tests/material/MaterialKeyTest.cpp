@@ -130,6 +130,37 @@ TEST(MaterialKey, NoiseCodeOnlyWhereThePatternReadsNoise)
     EXPECT_EQ(MaterialKey::fromParams(last).pattern(), static_cast<unsigned>(Kind::Wrinkles));
 }
 
+TEST(MaterialKey, CrackleReadsTheNoiseTablesAsPigmentAndAsNormal)
+{
+    using Kind = osgPovMaterial::PatternParams::Kind;
+    MaterialParams p;
+    p.pattern.kind = Kind::Crackle;
+    const MaterialKey key = MaterialKey::fromParams(p);
+    // The last kind still fits the key's pattern field.
+    EXPECT_EQ(key.pattern(), static_cast<unsigned>(Kind::Crackle));
+    // The noise code, for the hash its cell points are picked by (and solid's noise).
+    EXPECT_EQ(key.forLightCount(0).defines(),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_CRACKLE", "POV_NOISE"}));
+    MaterialParams bumpy;
+    bumpy.normal.pattern.kind = Kind::Crackle;
+    const std::vector<std::string> defines = MaterialKey::fromParams(bumpy).defines();
+    for (const char* define : {"POV_NORMAL", "POVN_PATTERN", "POVN_PATTERN_CRACKLE", "POVN_NOISE"})
+    {
+        EXPECT_NE(std::find(defines.begin(), defines.end(), define), defines.end()) << define;
+    }
+    // Ripples and waves, which sit before crackle, have no pigment code.
+    MaterialParams waves;
+    waves.pattern.kind = Kind::Waves;
+    EXPECT_TRUE(MaterialKey::fromParams(waves).forLightCount(0).defines().empty());
+    // Each crackle parameter is part of the material.
+    MaterialParams solid = p;
+    solid.pattern.crackleSolid = true;
+    EXPECT_FALSE(solid == p);
+    MaterialParams metric = p;
+    metric.pattern.crackleMetric = 1.0f;
+    EXPECT_FALSE(metric == p);
+}
+
 TEST(MaterialKey, TransparentWhereAnythingShowsThroughOrALayerLiesOver)
 {
     MaterialParams opaque;

@@ -717,3 +717,102 @@ TEST(PigmentPattern, ScaledBoxed)
     expectColorNear(pp.at({0.3, -1.2, 2.1}),
                     rgbft(0.6999999880790710, 0.3000000119209290, 0, 0, 0.3000000119209290));
 }
+
+namespace
+{
+
+Pattern crackle(const glm::dvec3& form = {-1, 1, 0}, double metric = 2.0, double offset = 0.0,
+                bool solid = false)
+{
+    Pattern p = make(PatternKind::Crackle);
+    p.crackleForm = form;
+    p.crackleMetric = metric;
+    p.crackleOffset = offset;
+    p.crackleSolid = solid;
+    return p;
+}
+
+/// The probe points of the crackle tests below.
+const std::array<glm::dvec3, 4> cracklePoints = {
+    glm::dvec3(0.3, 0.2, 0.1), glm::dvec3(-1.5, 2.5, 7.5), glm::dvec3(100.5, -30.2, 5.1),
+    glm::dvec3(-7.25, 11.125, -0.6)};
+
+/// crackle agrees with povray to this (its values are printed with 16 decimals).
+constexpr double crackleEps = 1e-9;
+
+} // namespace
+
+// Probe c1: povray's cells pattern returns the pattern random entry of the cell's hash
+// (`#debug str(F(x, y, z), 0, 15)` with F = function { pattern { cells } }), the same entries
+// crackle places its cell points with.
+TEST(Crackle, CellPointsUsePovRaysRandomTable)
+{
+    const auto& random = scene::patternRandomTable();
+    EXPECT_NEAR(random[scene::cellHash(0, 0, 0)], 0.711818915326148, 1e-14);
+    EXPECT_NEAR(random[scene::cellHash(-2, 2, 7)], 0.124025915982202, 1e-14);
+    EXPECT_NEAR(random[scene::cellHash(100, -31, 5)], 0.800330577651039, 1e-14);
+}
+
+// Probe c2: povray 3.7.0's values of `#declare F = function { pattern { crackle ... } }`
+// (`#debug concat(str(F(x, y, z), 0, 16), "\n")`) at cracklePoints, one row per set-up, the
+// modifiers as in each row's comment.
+TEST(Crackle, MatchesPovray)
+{
+    struct Setup
+    {
+        Pattern pattern;
+        std::array<double, 4> values;
+    };
+    Pattern turbulent = crackle({1, 0, 0}, 1.5); // `metric <1.5, 7, 7>`: only x counts
+    turbulent.turbulence = glm::dvec3(0.4);
+    Pattern original = crackle({-1, 1, 0}, 2.0, 0.0, true);
+    original.noiseGenerator = 1;
+    const Setup setups[] = {
+        // crackle
+        {crackle(),
+         {0.2722952319060178, 0.1860335092876905, 0.1755276292089590, 0.2443947134243097}},
+        // form <1,0,0>
+        {crackle({1, 0, 0}),
+         {0.5397607105176202, 0.4500437464327919, 0.5678692862302561, 0.4635513144169394}},
+        // form <0,0,0.3> metric 1
+        {crackle({0, 0, 0.3}, 1.0),
+         {0.4375477943429723, 0.3748173687374219, 0.3738066687528045, 0.3061296083545312}},
+        // metric 3 offset 0.5
+        {crackle({-1, 1, 0}, 3.0, 0.5),
+         {0.2159697808816226, 0.1391228536926360, 0.1552044483708074, 0.1572459004063058}},
+        // solid
+        {crackle({-1, 1, 0}, 2.0, 0.0, true),
+         {0.4325156869469544, 0.7372702522614049, 0.2721198174618515, 0.6800729758737121}},
+        // form <0.5,-0.3,0.8> offset 0.2
+        {crackle({0.5, -0.3, 0.8}, 2.0, 0.2),
+         {0.7888093880771745, 0.6586045432310342, 0.7593470026400668, 0.6436738840052482}},
+        // solid noise_generator 1
+        {original,
+         {0.3305248774273101, 0.9526560288229399, 0.0030900222384855, 0.8358925362759029}},
+        // form <1,0,0> metric <1.5,7,7> turbulence 0.4
+        {turbulent,
+         {0.8376051190855128, 0.4353693184732128, 0.6626558968455479, 0.5360120255562217}},
+    };
+    for (std::size_t s = 0; s < std::size(setups); ++s)
+    {
+        for (std::size_t i = 0; i < cracklePoints.size(); ++i)
+        {
+            EXPECT_NEAR(functionValue(setups[s].pattern, cracklePoints[i]), setups[s].values[i],
+                        crackleEps)
+                << "set-up " << s << ", point " << i;
+        }
+    }
+}
+
+// At a cell's point the nearest distance (form <1,0,0>) is 0, and solid gives the same value on
+// both sides of it (one value per cell).
+TEST(Crackle, DistanceVanishesAtACellPoint)
+{
+    const auto& random = scene::patternRandomTable();
+    const int seed = scene::cellHash(3, -4, 5);
+    const glm::dvec3 point(3 + random[seed], -4 + random[seed + 1], 5 + random[seed + 2]);
+    EXPECT_NEAR(scene::patternValue(crackle({1, 0, 0}), point), 0.0, 1e-12);
+    const Pattern solid = crackle({-1, 1, 0}, 2.0, 0.0, true);
+    EXPECT_EQ(scene::patternValue(solid, point + glm::dvec3(0.01, 0, 0)),
+              scene::patternValue(solid, point - glm::dvec3(0.01, 0, 0)));
+}

@@ -71,13 +71,6 @@ scene::GenericVector vectorAt(const scene::GenericEntry& entry, std::size_t i)
     return v ? *v : scene::GenericVector{};
 }
 
-std::string stringAt(const scene::GenericEntry& entry, std::size_t i)
-{
-    const std::string* s = std::get_if<std::string>(&entry.values.at(i));
-    EXPECT_NE(s, nullptr) << entry.keyword << " value " << i;
-    return s ? *s : std::string();
-}
-
 void expectError(const Parsed& p, const std::string& place, const std::string& inMessage)
 {
     p.expectFirstError(place, inMessage);
@@ -362,22 +355,16 @@ TEST(GenericStatement, MatrixKeepsTwelveNumbers)
     EXPECT_EQ(component.entries.at(0).values.size(), 3u);
 }
 
-TEST(GenericStatement, HeightFieldJuliaAndBicubicPatch)
+TEST(GenericStatement, JuliaFractalKeepsItsValues)
 {
-    const Parsed p("height_field { png \"plasma3.png\" smooth water_level 0.1 scale <10, 1, 10> }\n"
-                   "julia_fractal { <-0.083, 0.0, -0.83, -0.025> quaternion sqr "
-                   "max_iteration 8 precision 15 }\n"
-                   "bicubic_patch { type 1 flatness 0.01 u_steps 4 v_steps 4\n"
-                   "  <0, 0, 2>, <1, 0, 0>, <2, 0, 0>, <3, 0, -2> }\n");
+    const Parsed p("julia_fractal { <-0.083, 0.0, -0.83, -0.025> quaternion sqr "
+                   "max_iteration 8 precision 15 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.items().size(), 3u);
-    EXPECT_EQ(stringAt(*p.item(0).find("png"), 0), "plasma3.png");
-    EXPECT_EQ(vectorAt(p.item(1).entries.at(0), 0).size, 4);
-    const scene::GenericItem& patch = p.item(2);
-    const scene::GenericEntry* vSteps = patch.find("v_steps");
-    ASSERT_NE(vSteps, nullptr);
-    EXPECT_EQ(vSteps->values.size(), 1u);
-    EXPECT_EQ(patch.entries.back().values.size(), 4u);
+    ASSERT_EQ(p.items().size(), 1u);
+    EXPECT_EQ(vectorAt(p.item(0).entries.at(0), 0).size, 4);
+    const scene::GenericEntry* iterations = p.item(0).find("max_iteration");
+    ASSERT_NE(iterations, nullptr);
+    EXPECT_EQ(iterations->values.size(), 1u);
 }
 
 TEST(GenericStatement, TypedStatementsKeepTheirUntypedParts)

@@ -76,7 +76,7 @@ TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
     const TestScene t("#declare N = normal { bumps 0.4 }\n"
                       "sphere { 0, 1 normal { N } }\n"
                       "sphere { 0, 1 normal { checker normal { bumps }, normal { dents } } }\n"
-                      "sphere { 0, 1 normal { crackle 0.5 } }\n"
+                      "sphere { 0, 1 normal { cells 0.5 } }\n"
                       "sphere { 0, 1 normal { granite slope_map { [0 <0, 1>] [1 <1, 0>] } } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     for (std::size_t i = 0; i < 3; ++i)
@@ -84,7 +84,7 @@ TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
         EXPECT_FALSE(t.object(i).texture.normal.pattern) << i;
         ASSERT_TRUE(t.object(i).texture.normal.unrendered) << i;
     }
-    EXPECT_EQ(t.object(2).texture.normal.unrendered->entries.at(0).keyword, "crackle");
+    EXPECT_EQ(t.object(2).texture.normal.unrendered->entries.at(0).keyword, "cells");
     // A typed pattern keeps what it cannot type beside it.
     EXPECT_TRUE(t.object(3).texture.normal.pattern);
     ASSERT_TRUE(t.object(3).texture.normal.unrendered);

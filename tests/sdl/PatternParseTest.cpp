@@ -139,9 +139,40 @@ TEST(PatternParse, TurbulenceAndNoiseModifiers)
         .expectFirstError("1:46", "noise_generator must be 1, 2 or 3");
 }
 
+TEST(PatternParse, CrackleAndItsModifiers)
+{
+    const TestScene t("sphere { 0, 1 pigment { crackle } }\n"
+                      "sphere { 0, 1 pigment { crackle form <0, 1, -1> metric 3 offset 0.4 "
+                      "solid turbulence 0.2 } }\n"
+                      "sphere { 0, 1 pigment { crackle metric <1, 5, 5> } }\n"
+                      "sphere { 0, 1 normal { crackle 0.7 form x scale 0.5 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Pattern& plain = t.object(0).texture.pigment.pattern->pattern;
+    EXPECT_EQ(plain.kind, scene::PatternKind::Crackle);
+    // POV-Ray's defaults
+    EXPECT_EQ(plain.crackleForm, glm::dvec3(-1, 1, 0));
+    EXPECT_EQ(plain.crackleMetric, 2.0);
+    EXPECT_EQ(plain.crackleOffset, 0.0);
+    EXPECT_FALSE(plain.crackleSolid);
+    const scene::Pattern& all = t.object(1).texture.pigment.pattern->pattern;
+    EXPECT_FALSE(t.object(1).texture.pigment.unrendered);
+    EXPECT_EQ(all.crackleForm, glm::dvec3(0, 1, -1));
+    EXPECT_EQ(all.crackleMetric, 3.0);
+    EXPECT_EQ(all.crackleOffset, 0.4);
+    EXPECT_TRUE(all.crackleSolid);
+    EXPECT_EQ(all.turbulence, glm::dvec3(0.2));
+    // A vector metric, as older scenes write it: POV-Ray reads its x.
+    EXPECT_EQ(t.object(2).texture.pigment.pattern->pattern.crackleMetric, 1.0);
+    const auto& normal = t.object(3).texture.normal.pattern;
+    ASSERT_TRUE(normal);
+    EXPECT_EQ(normal->pattern.pattern.kind, scene::PatternKind::Crackle);
+    EXPECT_EQ(normal->pattern.pattern.crackleForm, glm::dvec3(1, 0, 0));
+    EXPECT_DOUBLE_EQ(normal->amount, 0.7);
+}
+
 TEST(PatternParse, UntypedPatternsStayGeneric)
 {
-    const TestScene t("sphere { 0, 1 pigment { crackle color_map { [0 rgb 0] [1 rgb 1] } } }");
+    const TestScene t("sphere { 0, 1 pigment { cells color_map { [0 rgb 0] [1 rgb 1] } } }");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     EXPECT_FALSE(t.object(0).texture.pigment.pattern);
     EXPECT_TRUE(t.object(0).texture.pigment.unrendered);

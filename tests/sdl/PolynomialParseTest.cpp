@@ -267,14 +267,13 @@ TEST(IsosurfaceParse, ContainerThresholdOpenAndTheCompiledFunction)
 
 TEST(IsosurfaceParse, FunctionsNotCompiledYetLeaveItUnrenderedWithTheReason)
 {
-    const TestScene t("#declare F = function { pattern { crackle } }\n"
+    const TestScene t("#declare F = function { pattern { cells } }\n"
                       "isosurface { function { F(x, y, z) } }\n"
                       "isosurface { function(a, b) { a + b } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
-    const auto& crackle = std::get<scene::Isosurface>(t.object(0).shape);
-    EXPECT_FALSE(crackle.function);
-    EXPECT_NE(crackle.unsupported.find("no typed form yet"), std::string::npos)
-        << crackle.unsupported;
+    const auto& cells = std::get<scene::Isosurface>(t.object(0).shape);
+    EXPECT_FALSE(cells.function);
+    EXPECT_NE(cells.unsupported.find("no typed form yet"), std::string::npos) << cells.unsupported;
     const auto& two = std::get<scene::Isosurface>(t.object(1).shape);
     EXPECT_FALSE(two.function);
     EXPECT_NE(two.unsupported.find("takes 2 parameters"), std::string::npos) << two.unsupported;
@@ -283,4 +282,43 @@ TEST(IsosurfaceParse, FunctionsNotCompiledYetLeaveItUnrenderedWithTheReason)
     TestScene("isosurface { sphere { 0, 1 } }").expectFirstError("1:14", "'function' expected");
     TestScene("isosurface { function { x } accuracy 0 }")
         .expectFirstError("1:29", "accuracy must be positive");
+}
+
+TEST(HeightFieldParse, ImagesFunctionsAndTheirModifiers)
+{
+    const TestScene t("height_field { png \"plasma2.png\" gamma 1.0 smooth water_level 0.25 }\n"
+                      "height_field { \"plasma3.png\" hierarchy off }\n"
+                      "height_field { function 4, 3 { x } smooth off }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& png = std::get<scene::HeightField>(t.object(0).shape);
+    ASSERT_TRUE(png.grid);
+    EXPECT_EQ(png.grid->width, 100);
+    EXPECT_EQ(png.grid->depth, 100);
+    EXPECT_TRUE(png.smooth);
+    EXPECT_DOUBLE_EQ(png.waterLevel, 0.25);
+    // No kind written: the extension says PNG.
+    EXPECT_TRUE(std::get<scene::HeightField>(t.object(1).shape).grid);
+    const auto& f = std::get<scene::HeightField>(t.object(2).shape);
+    ASSERT_TRUE(f.grid);
+    EXPECT_FALSE(f.smooth);
+    EXPECT_EQ(f.grid->width, 4);
+    EXPECT_EQ(f.grid->depth, 3);
+    // Sample (i, j) of the function is stored in row z = depth − 1 − j: x grows along a row.
+    EXPECT_EQ(f.grid->at(0, 0), 0);
+    EXPECT_EQ(f.grid->at(3, 2), 65535);
+    EXPECT_EQ(f.grid->at(1, 1), static_cast<std::uint16_t>(65535.0 / 3.0));
+}
+
+TEST(HeightFieldParse, UnreadImagesAreUnrenderedAndMissingOnesAreErrors)
+{
+    const TestScene t("height_field { tga \"plasma2.png\" }\n"
+                      "height_field { function 8, 8 { pattern { spiral1 3 } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& tga = std::get<scene::HeightField>(t.object(0).shape);
+    EXPECT_FALSE(tga.grid);
+    EXPECT_NE(tga.unsupported.find("tga images"), std::string::npos) << tga.unsupported;
+    EXPECT_FALSE(std::get<scene::HeightField>(t.object(1).shape).grid);
+    TestScene("height_field { png \"no_such_file.png\" }")
+        .expectFirstError("1:20", "cannot find height field image");
+    TestScene("height_field { function 1, 8 { x } }").expectFirstError("1:25", "size must be 2");
 }

@@ -348,6 +348,62 @@ TEST(Trace, IsosurfacesAsPovRay)
         2e-3);
 }
 
+TEST(Trace, HeightFieldsAsPovRay)
+{
+    // povray: every value below. A function's samples are the integer part of F · 65535, at
+    // x = i / (W − 1) and y = 1 − z; plasma2.png's palette indices × 256 are its heights; the
+    // smoothed normals blend POV-Ray's 16-bit vertex normals; the water level raises the box.
+    expectVectors("#declare N = <0,0,0>;\n"
+                  "#declare H = height_field { function 3, 3 { x * 0.5 + y * 0.25 } }\n"
+                  "#declare P = trace(H, <0.3, 5, 0.6>, -y, N); Show(P) Show(N)\n"
+                  "Show(min_extent(H)) Show(max_extent(H))\n"
+                  "#declare G = height_field { png \"plasma2.png\" smooth water_level 0.3 }\n"
+                  "#declare P = trace(G, <0.3, 5, 0.6>, -y, N); Show(P) Show(N)\n"
+                  "#declare P = trace(G, <0.71, 5, 0.13>, -y, N); Show(P) Show(N)\n"
+                  "Show(min_extent(G)) Show(max_extent(G))\n"
+                  "Show(<inside(G, <0.3, 0.1, 0.6>), inside(G, <0.3, 0.99, 0.6>), 0>)\n"
+                  "Show(<inside(H, <0.5, 0.3, 0.5>), inside(H, <0.5, 0.45, 0.5>), 0>)\n",
+                  {{0.3, 0.249987793, 0.6},
+                   {-0.436438317, 0.872876635, 0.218192521},
+                   {0, -0.000000015, 0},
+                   {1, 0.749984801, 1},
+                   {0.3, 0.571484375, 0.6},
+                   {0.699897186, 0.261272382, 0.664741056},
+                   {0.71, 0.485859375, 0.13},
+                   {0.603965404, 0.421305380, -0.676555664},
+                   {0, 0.299999982, 0},
+                   {1, 0.988281250, 1},
+                   {1, 0, 0},
+                   {1, 0, 0}});
+}
+
+TEST(Trace, BicubicPatchesAsPovRay)
+{
+    // povray: every value below. POV-Ray draws a patch as the triangles of its halvings (here
+    // as flat as 0.05, or 3 and 2 halvings at most), normals blended from the patch's own; with
+    // no steps it is two triangles.
+    expectVectors("#declare N = <0,0,0>;\n"
+                  "#declare B = bicubic_patch { type 1 flatness 0.05 u_steps 3 v_steps 2\n"
+                  "   < 0.0, 0.0, 2.0>, < 1.0, 0.0, 0.0>, < 2.0, 0.0, 0.0>, < 3.0, 0.0, -2.0>,\n"
+                  "   < 0.0, 1.0, 0.0>, < 1.0, 1.0, 0.0>, < 2.0, 1.0, 0.0>, < 3.0, 1.0,  0.0>,\n"
+                  "   < 0.0, 2.0, 0.0>, < 1.0, 2.0, 0.0>, < 2.0, 2.0, 0.0>, < 3.0, 2.0,  0.0>,\n"
+                  "   < 0.0, 3.0, 2.0>, < 1.0, 3.0, 0.0>, < 2.0, 3.0, 0.0>, < 3.0, 3.0, -2.0> }\n"
+                  "#declare P = trace(B, <1.3, 0.7, -5>, z, N); Show(P) Show(N)\n"
+                  "#declare P = trace(B, <0.2, 2.9, 5>, -z, N); Show(P) Show(N)\n"
+                  "#declare C = bicubic_patch { type 0 u_steps 0 v_steps 0\n"
+                  "   < 0.0, 0.0, 2.0>, < 1.0, 0.0, 0.0>, < 2.0, 0.0, 0.0>, < 3.0, 0.0, -2.0>,\n"
+                  "   < 0.0, 1.0, 0.0>, < 1.0, 1.0, 0.0>, < 2.0, 1.0, 0.0>, < 3.0, 1.0,  0.0>,\n"
+                  "   < 0.0, 2.0, 0.0>, < 1.0, 2.0, 0.0>, < 2.0, 2.0, 0.0>, < 3.0, 2.0,  0.0>,\n"
+                  "   < 0.0, 3.0, 2.0>, < 1.0, 3.0, 0.0>, < 2.0, 3.0, 0.0>, < 3.0, 3.0, -2.0> }\n"
+                  "#declare P = trace(C, <1.3, 0.7, -5>, z, N); Show(P) Show(N)\n",
+                  {{1.3, 0.7, 0.120182292},
+                   {-0.440432566, -0.103145503, -0.891840883},
+                   {0.2, 2.9, 1.508333333},
+                   {-0.662498026, 0.615591378, -0.426782873},
+                   {1.3, 0.7, 0.266666667},
+                   {-0.788110406, -0.472866244, -0.394055203}});
+}
+
 TEST(Trace, LatheExtentsAsPovRay)
 {
     // povray: a cubic spline bulges past its points (1.000506639); the first and last points

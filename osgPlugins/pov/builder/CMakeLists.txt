@@ -4,6 +4,7 @@ add_library(osgPov_builder STATIC
     CameraMatrices.cpp
     ClipMesh.cpp
     CsgMesh.cpp
+    HeightFieldMesh.cpp
     ImplicitSurface.cpp
     PolynomialMesh.cpp
     SceneBuilder.cpp

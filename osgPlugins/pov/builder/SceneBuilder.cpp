@@ -103,7 +103,7 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 namespace
 {
 
-/// The distance from `eye` to the nearest finite object's box, 0 when the eye is inside one,
+/// The distance from `eye` to the nearest finite object's box that does not hold the eye,
 /// infinity when there is none.
 double nearestFiniteObject(const scene::Scene& scene, const glm::dvec3& eye)
 {
@@ -117,7 +117,12 @@ double nearestFiniteObject(const scene::Scene& scene, const glm::dvec3& eye)
             continue; // planes and other infinite objects: the scene's sphere holds them
         }
         const glm::dvec3 outside = glm::max(glm::max(b.min - eye, eye - b.max), glm::dvec3(0.0));
-        nearest = std::min(nearest, glm::length(outside));
+        // An object around the eye (objects/csg/hfclip.pov's sky sphere of radius 10^5) says
+        // nothing of how near the others are.
+        if (outside != glm::dvec3(0.0))
+        {
+            nearest = std::min(nearest, glm::length(outside));
+        }
     }
     return nearest;
 }
@@ -642,6 +647,11 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         warnNotRendered("isosurface: " + iso->unsupported, object.loc);
         return nullptr;
     }
+    if (const auto* field = std::get_if<scene::HeightField>(&object.shape); field && !field->grid)
+    {
+        warnNotRendered("height_field: " + field->unsupported, object.loc);
+        return nullptr;
+    }
     if (const auto* blob = std::get_if<scene::Blob>(&object.shape))
     {
         if (std::any_of(blob->components.begin(), blob->components.end(),
@@ -915,7 +925,12 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     // geometry → wearer's space → pattern space
     p.toPattern = toOsg(pattern.transform.inverse * glm::inverse(textureToGeometry));
     const scene::Pattern& shape = pattern.pattern;
-    p.vector = toOsg(shape.kind == scene::PatternKind::Brick ? shape.brickSize : shape.gradient);
+    p.vector = toOsg(shape.kind == scene::PatternKind::Brick     ? shape.brickSize
+                     : shape.kind == scene::PatternKind::Crackle ? shape.crackleForm
+                                                                 : shape.gradient);
+    p.crackleMetric = static_cast<float>(shape.crackleMetric);
+    p.crackleOffset = static_cast<float>(shape.crackleOffset);
+    p.crackleSolid = shape.crackleSolid;
     p.mortar = static_cast<float>(shape.mortar);
     p.wave = static_cast<osgPovMaterial::PatternParams::Wave>(static_cast<int>(shape.wave));
     p.waveExponent = static_cast<float>(shape.waveExponent);

@@ -2,6 +2,7 @@
 #include "Tessellate.h"
 
 #include "ClipMesh.h"
+#include "HeightFieldMesh.h"
 #include "ImplicitSurface.h"
 #include "SplineMesh.h"
 #include "scene/PolynomialShape.h"
@@ -548,6 +549,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Superellipsoid& e) { return superellipsoidMesh(e, tessellation); },
             [&](const scene::Blob& b) { return blobMesh(b, tessellation); },
             [&](const scene::Isosurface& i) { return isosurfaceMesh(i, tessellation); },
+            [&](const scene::HeightField& h) { return tessellateHeightField(h); },
             [&](const scene::Lathe& l) { return tessellateLathe(l, tessellation); },
             [&](const scene::Prism& p) { return tessellatePrism(p, tessellation); },
             [&](const scene::Sor& s) { return tessellateSor(s, tessellation); },

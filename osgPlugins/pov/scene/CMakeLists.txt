@@ -6,13 +6,18 @@ target_link_libraries(osgPov_noise PUBLIC glm::glm)
 
 # The scene model: plain C++ values, GLM maths, no OSG.
 add_library(osgPov_scene STATIC
+    BezierPatch.cpp
     Camera.cpp
+    CracklePattern.cpp
     Diagnostics.cpp
     Function.cpp
     GenericItem.cpp
+    HeightFieldShape.cpp
+    HeightGrid.cpp
     Interior.cpp
     InternalFunctions.cpp
     Intersect.cpp
+    JuliaFractal.cpp
     Math.cpp
     Object.cpp
     ObjectBounds.cpp
@@ -28,6 +33,9 @@ add_library(osgPov_scene STATIC
     Utf8.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(osgPov_scene PUBLIC glm::glm osgPov_noise)
+# libpng reads height fields' images (HeightGrid.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(osgPov_scene PRIVATE PNG::PNG)
 # FreeType reads the glyphs of text {} (TextLayout.cpp).
 find_package(Freetype REQUIRED)
 target_link_libraries(osgPov_scene PRIVATE Freetype::Freetype)

@@ -6,6 +6,9 @@
 // object-to-world transform (the inverse transpose) where it is found.
 #include "Intersect.h"
 
+#include "HeightFieldShape.h"
+#include "JuliaFractal.h"
+
 #include "Overloaded.h"
 #include "Polynomial.h"
 #include "PolynomialShape.h"
@@ -741,6 +744,23 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const Blob& b) { blobHits(b, r, out); },
                           [&](const Isosurface& i) { isosurfaceHits(i, r, out); },
+                          [&](const HeightField& h)
+                          {
+                              for (const HeightFieldHit& hit : heightFieldHits(h, r.o, r.d))
+                              {
+                                  addHit(out, hit.t, hit.normal);
+                              }
+                          },
+                          [&](const JuliaFractal& j)
+                          {
+                              if (j.unsupported.empty())
+                              {
+                                  for (const JuliaHit& hit : juliaHits(j, r.o, r.d))
+                                  {
+                                      addHit(out, hit.t, hit.normal);
+                                  }
+                              }
+                          },
                           [&](const Lathe&) {}, // reported by unsupportedPart()
                           [&](const Prism&) {},
                           [&](const Sor&) {},
@@ -837,6 +857,8 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
                                      p.y <= iso.hi.y && p.z >= iso.lo.z && p.z <= iso.hi.z;
                 return inContainer && iso.function && iso.function->at(p) <= iso.threshold;
             },
+            [&](const HeightField& h) { return insideHeightField(h, p); },
+            [&](const JuliaFractal& j) { return j.unsupported.empty() && insideJulia(j, p); },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace osgPov::scene
 {
@@ -254,6 +255,30 @@ const std::array<std::uint16_t, 8192>& noiseHashTable()
 const std::array<double, 267>& noiseValueTable()
 {
     return kValues;
+}
+
+const std::array<double, 4098>& patternRandomTable()
+{
+    static const std::array<double, 4098> table = []
+    {
+        // POV-Ray draws the table once with boost's mt19937 (default seed 5489, as
+        // std::mt19937's) through uniform_real(0, 1): one 32-bit draw over 2^32 per value.
+        // Checked against povray's cells pattern, which returns the entry itself.
+        std::mt19937 twister;
+        std::array<double, 4098> values{};
+        for (double& v : values)
+        {
+            v = static_cast<double>(twister()) / 4294967296.0;
+        }
+        return values;
+    }();
+    return table;
+}
+
+int cellHash(int ix, int iy, int iz)
+{
+    const std::array<std::uint16_t, 8192>& hash = noiseHashTable();
+    return hash[hash[hash[ix & 0xFFF] ^ (iy & 0xFFF)] ^ (iz & 0xFFF)];
 }
 
 double noise(const glm::dvec3& p, NoiseGenerator generator)

@@ -67,4 +67,12 @@ std::vector<WaveSource> waveSources(int count = 10);
 const std::array<std::uint16_t, 8192>& noiseHashTable();
 const std::array<double, 267>& noiseValueTable();
 
+/// The start of POV-Ray's pattern random table (`gPatternRands`, 32768 uniform doubles in
+/// [0, 1) from a Mersenne twister with its default seed), which the crackle and cells patterns
+/// index by a cell's hash (at most 4095, plus 2 for the third coordinate): all they ever read.
+const std::array<double, 4098>& patternRandomTable();
+
+/// POV-Ray's Hash3d(): the hash of cell (ix, iy, iz), each wrapped to 12 bits (0..4095).
+int cellHash(int ix, int iy, int iz);
+
 } // namespace osgPov::scene

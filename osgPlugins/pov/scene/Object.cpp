@@ -41,6 +41,8 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Sor&) { return "sor"; },
                    [](const Polygon&) { return "polygon"; },
                    [](const Isosurface&) { return "isosurface"; },
+                   [](const HeightField&) { return "height_field"; },
+                   [](const JuliaFractal&) { return "julia_fractal"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

@@ -3,13 +3,16 @@
 
 #include "Function.h"
 #include "GenericItem.h"
+#include "HeightGrid.h"
 #include "Math.h"
 #include "Mesh.h"
 #include "SourceManager.h"
 #include "Spline2.h"
 #include "Texture.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <array>
 #include <memory>
@@ -206,6 +209,61 @@ struct Isosurface
     std::string unsupported;
 };
 
+/// `height_field { png "file" | function W, H { F } [smooth] [water_level L] }`: a grid of
+/// heights over the unit square of x and z, y the height (sample / 65536), each cell two
+/// triangles as POV-Ray cuts it; below the water level nothing is drawn.
+struct HeightField
+{
+    /// The samples, shared between copies (a declared height field drawn many times).
+    std::shared_ptr<const HeightGrid> grid;
+    bool smooth = false;
+    double waterLevel = 0.0; ///< in y units (0 .. 1)
+    /// Why `grid` is null: an image kind not read yet, a function not compiled yet.
+    std::string unsupported;
+};
+
+/// The iterated map of a julia_fractal: z² or z³ (both algebras), 1/z or a complex function
+/// applied in hypercomplex algebra (POV-Ray's order; pwr takes `exponent`).
+enum class JuliaFunction
+{
+    Sqr,
+    Cube,
+    Reciprocal,
+    Exp,
+    Ln,
+    Sin,
+    Asin,
+    Cos,
+    Acos,
+    Tan,
+    Atan,
+    Sinh,
+    Asinh,
+    Cosh,
+    Acosh,
+    Tanh,
+    Atanh,
+    Pwr
+};
+
+/// `julia_fractal { <c> [quaternion | hypercomplex] [FUNCTION] [max_iteration N] [precision P]
+/// [slice <n>, d] }`: the 3D slice n·(x, y, z, w) = d of the 4D points whose orbit z → f(z) + c
+/// stays within the bailout for N iterations (scene/JuliaFractal.h has the maths).
+struct JuliaFractal
+{
+    glm::dvec4 parameter{1.0, 0.0, 0.0, 0.0};
+    bool hypercomplex = false;
+    JuliaFunction function = JuliaFunction::Sqr;
+    glm::dvec2 exponent{0.0}; ///< pwr(X, Y)
+    int maxIteration = 20;
+    /// POV-Ray's ray-marching step, 1 / `precision` (at least 1).
+    double step = 1.0 / 20.0;
+    glm::dvec4 slice{0.0, 0.0, 0.0, 1.0}; ///< unit length, t component non-zero
+    double sliceDistance = 0.0;
+    /// Why it is not rendered (a combination POV-Ray rejects or that is not done yet).
+    std::string unsupported;
+};
+
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;
 /// intersection keeps what lies inside every child; difference the first child less the rest.
 enum class CsgKind
@@ -235,7 +293,7 @@ struct UnrenderedShape
 /// The closed set of shapes: std::visit makes every layer handle each one.
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
                            Mesh, Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon,
-                           Isosurface, UnrenderedShape>;
+                           Isosurface, HeightField, JuliaFractal, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

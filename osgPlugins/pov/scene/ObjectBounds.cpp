@@ -4,6 +4,8 @@
 // torus by its canonical box mapped through the shape's transform, keeps boxes in single
 // precision, and has rules of its own for CSG and for very large boxes. Each rule here was
 // matched against what POV-Ray 3.7.0.10 printed (tests/scene/IntersectTest.cpp).
+#include "HeightFieldShape.h"
+#include "JuliaFractal.h"
 #include "Intersect.h"
 
 #include "Overloaded.h"
@@ -540,12 +542,33 @@ StoredBox shapeBox(const Object& object)
                        glm::dvec3 hi;
                        return blobBounds(b, lo, hi, true) ? transformed(lo, hi, m) : infinite();
                    },
+                   [&](const HeightField& h)
+                   {
+                       if (!h.grid)
+                       {
+                           return infinite();
+                       }
+                       // POV-Ray's box: the grid, from its lowest point (or the water) to its
+                       // highest, 0.001 sample units beyond.
+                       double lo = 0.0;
+                       double hi = 0.0;
+                       heightFieldRange(h, lo, hi);
+                       const double margin = 0.001 / 65536.0;
+                       return transformed(glm::dvec3(0.0, lo - margin, 0.0),
+                                          glm::dvec3(1.0, hi + margin, 1.0), m);
+                   },
                    [&](const Isosurface& iso)
                    {
                        // POV-Ray's box of an isosurface is its container's.
                        return iso.sphere
                                   ? transformed(iso.center - iso.radius, iso.center + iso.radius, m)
                                   : transformed(iso.lo, iso.hi, m);
+                   },
+                   [&](const JuliaFractal& j)
+                   {
+                       // POV-Ray's box: its bounding sphere's, stored, then transformed.
+                       const double r = juliaBoundRadius(j);
+                       return transformed(store(glm::dvec3(-r), glm::dvec3(r)), m);
                    },
                    [&](const UnrenderedShape&) { return infinite(); }},
         object.shape);

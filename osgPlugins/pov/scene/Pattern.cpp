@@ -260,7 +260,8 @@ bool Pattern::displacedByTurbulence() const
 
 bool Pattern::needsNoise() const
 {
-    return usesNoise(kind) || turbulence != glm::dvec3(0.0);
+    return usesNoise(kind) || turbulence != glm::dvec3(0.0) ||
+           (kind == PatternKind::Crackle && crackleSolid);
 }
 
 NoiseGenerator Pattern::generator(NoiseGenerator sceneGenerator) const
@@ -302,6 +303,8 @@ double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenera
         return clipDensity(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
     case PatternKind::Planar:
         return clipDensity(std::abs(p.y));
+    case PatternKind::Crackle:
+        return cracklePatternValue(pattern, p, pattern.generator(sceneGenerator));
     default:
         return 0.0;
     }

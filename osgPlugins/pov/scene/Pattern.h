@@ -37,6 +37,7 @@ enum class PatternKind
     Wrinkles,    ///< ten octaves of noise
     Ripples,     ///< normals only here: rings around POV-Ray's ten wave sources
     Waves,       ///< normals only here: the same with each source's own frequency
+    Crackle,     ///< cellular: a blend of the distances to the 3 nearest cell points
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -71,6 +72,13 @@ struct Pattern
     double agateTurb = 1.0; ///< agate's own turbulence weight
     /// `noise_generator N` of the pattern; 0: the scene's (global_settings).
     int noiseGenerator = 0;
+    /// crackle's `form` (weights of the 1st, 2nd and 3rd nearest distance), `metric` (the
+    /// exponent of its distance), `offset` (added to each distance) and `solid` (each cell one
+    /// noise value instead).
+    glm::dvec3 crackleForm{-1.0, 1.0, 0.0};
+    double crackleMetric = 2.0;
+    double crackleOffset = 0.0;
+    bool crackleSolid = false;
 
     bool operator==(const Pattern& o) const
     {
@@ -78,7 +86,9 @@ struct Pattern
                mortar == o.mortar && wave == o.wave && waveExponent == o.waveExponent &&
                frequency == o.frequency && phase == o.phase && turbulence == o.turbulence &&
                turbulenceParams == o.turbulenceParams && agateTurb == o.agateTurb &&
-               noiseGenerator == o.noiseGenerator;
+               noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
+               crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
+               crackleSolid == o.crackleSolid;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;
@@ -104,6 +114,9 @@ double patternValue(const Pattern& pattern, const glm::dvec3& p,
 
 /// The raw value of a noise pattern at the (already warped) point `p`.
 double noisePatternValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator generator);
+
+/// crackle's raw value at the (already warped) point `p`, in [0, 1] (scene/CracklePattern.cpp).
+double cracklePatternValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator generator);
 
 /// Frequency, phase and the wave applied to a map pattern's raw value: what the colour map
 /// reads.

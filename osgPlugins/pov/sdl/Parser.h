@@ -256,6 +256,8 @@ private:
     scene::Prism parsePrism(const Token& keyword);
     scene::Sor parseSor();
     scene::Isosurface parseIsosurface();
+    scene::HeightField parseHeightField();
+    scene::Mesh parseBicubicPatch();
     scene::Polygon parsePolygon(const Token& keyword);
     scene::SplineType parseSplineType(scene::SplineType fallback);
     double parseCount();
@@ -309,6 +311,8 @@ private:
     bool parsePatternModifier(scene::PigmentPattern& pattern);
     /// noise_generator N (the keyword is next): 1, 2 or 3.
     int parseNoiseGenerator();
+    /// crackle's own modifiers: form V, metric M, offset F, solid.
+    bool parseCrackleModifier(scene::Pattern& pattern);
     /// The entries of a color_map block, parsed generically (inline or declared).
     std::vector<scene::ColorMapEntry> colorMapFrom(const scene::GenericItem& map);
     bool parseColorKeyword(Vector& color);

@@ -40,6 +40,7 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Wood, scene::PatternKind::Wood},
     {Keyword::Agate, scene::PatternKind::Agate},
     {Keyword::Wrinkles, scene::PatternKind::Wrinkles},
+    {Keyword::Crackle, scene::PatternKind::Crackle},
 };
 
 bool isColorMapItem(const scene::GenericItem& item)
@@ -213,6 +214,10 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         return false;
     }
     scene::Pattern& pattern = p.pattern;
+    if (pattern.kind == scene::PatternKind::Crackle && parseCrackleModifier(pattern))
+    {
+        return true;
+    }
     if (accept(Keyword::Frequency))
     {
         pattern.frequency = parseFloat();
@@ -283,6 +288,32 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
     {
         next();
         pattern.mortar = parseFloat();
+    }
+    else
+    {
+        return false;
+    }
+    return true;
+}
+
+bool Parser::parseCrackleModifier(scene::Pattern& pattern)
+{
+    if (accept(Keyword::Form))
+    {
+        pattern.crackleForm = parseVector3();
+    }
+    else if (accept(Keyword::Metric))
+    {
+        // A vector for backward compatibility: POV-Ray reads only its x.
+        pattern.crackleMetric = parseVector3().x;
+    }
+    else if (accept(Keyword::Offset))
+    {
+        pattern.crackleOffset = parseFloat();
+    }
+    else if (accept(Keyword::Solid))
+    {
+        pattern.crackleSolid = true;
     }
     else
     {

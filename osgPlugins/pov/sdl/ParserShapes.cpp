@@ -2,11 +2,13 @@
 // The parameters of each typed shape, up to its modifiers (ParserObjects.cpp reads those).
 #include "Parser.h"
 
+#include "scene/BezierPatch.h"
 #include "scene/PolynomialShape.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace osgPov::sdl
@@ -68,6 +70,12 @@ scene::Object Parser::parseShapeParameters()
         break;
     case Keyword::Isosurface:
         object.shape = parseIsosurface();
+        break;
+    case Keyword::HeightField:
+        object.shape = parseHeightField();
+        break;
+    case Keyword::BicubicPatch:
+        object.shape = parseBicubicPatch();
         break;
     case Keyword::Superellipsoid:
     {
@@ -564,6 +572,201 @@ scene::Isosurface Parser::parseIsosurface()
         }
     }
     return iso;
+}
+
+/// height_field { [png | gif | tga | ...] "FILE" [gamma F] [premultiplied B]
+///                | function W, H { BODY }   [water_level F] [smooth [B]] [hierarchy [B]]
+/// PNG images and functions are read here; another image kind or a function not compiled yet
+/// leaves it unrendered with the reason.
+scene::HeightField Parser::parseHeightField()
+{
+    scene::HeightField field;
+    const Token& first = peek();
+    if (accept(Keyword::Function))
+    {
+        const scene::SourceLoc sizeLoc = peek().loc;
+        const double width = std::floor(parseFloat() + 0.5);
+        accept(TokenKind::Comma);
+        const double height = std::floor(parseFloat() + 0.5);
+        if (!(width >= 2.0 && height >= 2.0 && width * height <= 64e6))
+        {
+            fail(sizeLoc, "a height field function's size must be 2 × 2 to 8000 × 8000 samples");
+        }
+        scene::GenericItem item;
+        item.keyword = "function";
+        item.loc = first.loc;
+        parseFunctionBody(item);
+        std::string why;
+        const std::shared_ptr<const scene::FunctionCode> f = compileFunction(item, why);
+        if (!f)
+        {
+            field.unsupported = why;
+        }
+        else if (f->parameterCount() != 3)
+        {
+            field.unsupported = "its function takes " + std::to_string(f->parameterCount()) +
+                                " parameters, not x, y, z";
+        }
+        else
+        {
+            field.grid = std::make_shared<const scene::HeightGrid>(
+                scene::heightsFromFunction(*f, static_cast<int>(width), static_cast<int>(height)));
+        }
+    }
+    else
+    {
+        static const Keyword kinds[] = {Keyword::Png, Keyword::Gif,  Keyword::Tga,  Keyword::Pgm,
+                                        Keyword::Ppm, Keyword::Jpeg, Keyword::Tiff, Keyword::Sys,
+                                        Keyword::Pot, Keyword::Iff,  Keyword::Exr,  Keyword::Hdr,
+                                        Keyword::Bmp};
+        std::string kind;
+        for (Keyword k : kinds)
+        {
+            if (peek().is(k))
+            {
+                kind = std::string(next().text);
+                break;
+            }
+        }
+        const scene::SourceLoc nameLoc = peek().loc;
+        const Value name = parseAdditive();
+        if (!std::holds_alternative<std::string>(name))
+        {
+            fail(nameLoc, "height_field: the image file name must be a string");
+        }
+        const std::string file = std::get<std::string>(name);
+        if (kind.empty())
+        {
+            // No kind: the file's extension says it (POV-Ray's rule).
+            const std::size_t dot = file.find_last_of('.');
+            kind = dot == std::string::npos ? std::string() : file.substr(dot + 1);
+            std::transform(kind.begin(), kind.end(), kind.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        }
+        for (;;)
+        {
+            // The image's decoding gamma and alpha change nothing in its heights.
+            if (accept(Keyword::Gamma))
+            {
+                if (!accept(Keyword::Srgb))
+                {
+                    parseFloat();
+                }
+            }
+            else if (accept(Keyword::Premultiplied))
+            {
+                parseOptionalBool();
+            }
+            else
+            {
+                break;
+            }
+        }
+        const std::string path = findIncludeFile(file, nameLoc.fileId);
+        if (path.empty())
+        {
+            fail(nameLoc, "cannot find height field image \"" + file + "\"");
+        }
+        if (kind != "png")
+        {
+            field.unsupported =
+                (kind.empty() ? std::string("an image of no known kind") : kind + " images") +
+                " (PNG and functions are read)";
+        }
+        else
+        {
+            auto grid = std::make_shared<scene::HeightGrid>();
+            std::string error;
+            if (!scene::readPngHeights(path, *grid, error))
+            {
+                fail(nameLoc, "height_field: " + error);
+            }
+            field.grid = std::move(grid);
+        }
+    }
+    for (;;)
+    {
+        if (accept(Keyword::WaterLevel))
+        {
+            field.waterLevel = parseFloat();
+        }
+        else if (accept(Keyword::Smooth))
+        {
+            field.smooth = parseOptionalBool();
+        }
+        else if (accept(Keyword::Hierarchy))
+        {
+            parseOptionalBool(); // POV-Ray's bounding blocks: nothing to do for a mesh
+        }
+        else
+        {
+            break;
+        }
+    }
+    return field;
+}
+
+/// bicubic_patch { type 0|1 [flatness F] [u_steps N] [v_steps N] V [,] V ... (16 points)
+/// Read into the mesh of triangles POV-Ray renders it as (scene/BezierPatch.h).
+scene::Mesh Parser::parseBicubicPatch()
+{
+    // Values are additive expressions: in `u_steps 3 <0, 0, 2>` the '<' opens the first point.
+    const auto number = [this](const char* what)
+    {
+        const scene::SourceLoc loc = peek().loc;
+        return toFloat(parseAdditive(), loc, what);
+    };
+    int type = -1;
+    double flatness = 0.0;
+    int steps[2] = {0, 0};
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(Keyword::Type))
+        {
+            const double v = number("type");
+            if (v != 0.0 && v != 1.0)
+            {
+                fail(t.loc, "bicubic_patch type must be 0 or 1");
+            }
+            type = static_cast<int>(v);
+        }
+        else if (accept(Keyword::Flatness))
+        {
+            flatness = number("flatness");
+        }
+        else if (t.is(Keyword::USteps) || t.is(Keyword::VSteps))
+        {
+            next();
+            const double v = number("steps");
+            // 2^10 halvings each way are a million pieces: plenty, and a bound on the work.
+            if (!(v >= 0.0 && v <= 10.0))
+            {
+                fail(t.loc, std::string(t.text) + " must be 0 to 10");
+            }
+            steps[t.is(Keyword::USteps) ? 0 : 1] = static_cast<int>(v);
+        }
+        else
+        {
+            break;
+        }
+        accept(TokenKind::Comma);
+    }
+    if (type < 0)
+    {
+        fail(peek().loc, "bicubic_patch needs its type (0 or 1) first");
+    }
+    scene::BezierControlPoints points;
+    for (glm::dvec3& p : points)
+    {
+        const scene::SourceLoc loc = peek().loc;
+        const Vector v = toVector(parseAdditive(), 3, loc, "control point");
+        p = {v[0], v[1], v[2]};
+        accept(TokenKind::Comma);
+    }
+    scene::Mesh mesh;
+    mesh.data = scene::bicubicPatchMesh(points, steps[0], steps[1], flatness);
+    return mesh;
 }
 
 /// polygon { N, V ...   (a 2D point lies in z = 0)

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+#include "HeightGrid.h"
+
+#include "Function.h"
+
+#include <png.h>
+
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <memory>
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+/// The sample of one pixel (its channels, each 0 .. max) as POV-Ray's image_height_at.
+std::uint16_t heightOf(const unsigned* c, int channels, bool palette, bool sixteen)
+{
+    if (palette)
+    {
+        return static_cast<std::uint16_t>(c[0] * 256u); // POV-Ray's ×256 (not 257), kept
+    }
+    if (channels < 3) // grey, grey + alpha: the grey value as a float, then × 65535
+    {
+        const float grey =
+            sixteen ? static_cast<float>(c[0]) / 65535.0f : static_cast<float>(c[0]) / 255.0f;
+        return static_cast<std::uint16_t>(grey * 65535.0f);
+    }
+    const float r = static_cast<float>(c[0]) / (sixteen ? 65535.0f : 255.0f);
+    const float g = static_cast<float>(c[1]) / (sixteen ? 65535.0f : 255.0f);
+    const float b = static_cast<float>(c[2]) / (sixteen ? 65535.0f : 255.0f);
+    if (sixteen)
+    {
+        return static_cast<std::uint16_t>((0.297f * r + 0.589f * g + 0.114f * b) * 65535.0f);
+    }
+    // 8-bit colour: red the high byte, green the low one (old 16-bit height field images).
+    return static_cast<std::uint16_t>((r * 255.0 + g) * 255.0);
+}
+
+struct PngReader
+{
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    ~PngReader() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
+};
+
+} // namespace
+
+bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& error)
+{
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                               &std::fclose);
+    if (!file)
+    {
+        error = "cannot open '" + path + "'";
+        return false;
+    }
+    unsigned char signature[8];
+    if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    {
+        error = "'" + path + "' is no PNG image";
+        return false;
+    }
+    PngReader r;
+    r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    r.info = r.png ? png_create_info_struct(r.png) : nullptr;
+    if (!r.info)
+    {
+        error = "out of memory reading '" + path + "'";
+        return false;
+    }
+    std::vector<png_bytep> rows;
+    std::vector<png_byte> data;
+    // libpng reports errors by longjmp: nothing with a destructor is created past this point.
+    if (setjmp(png_jmpbuf(r.png)))
+    {
+        error = "'" + path + "' is a damaged PNG image";
+        return false;
+    }
+    png_init_io(r.png, file.get());
+    png_set_sig_bytes(r.png, 8);
+    png_read_info(r.png, r.info);
+    const png_uint_32 width = png_get_image_width(r.png, r.info);
+    const png_uint_32 height = png_get_image_height(r.png, r.info);
+    const int colorType = png_get_color_type(r.png, r.info);
+    const int bitDepth = png_get_bit_depth(r.png, r.info);
+    if (width < 2 || height < 2 || width > 16384 || height > 16384)
+    {
+        error = "'" + path + "' is " + std::to_string(width) + " × " + std::to_string(height) +
+                " pixels: a height field takes 2 to 16384 along each side";
+        return false;
+    }
+    const bool palette = colorType == PNG_COLOR_TYPE_PALETTE;
+    if (bitDepth < 8)
+    {
+        if (palette)
+        {
+            png_set_packing(r.png); // one index a byte
+        }
+        else
+        {
+            png_set_expand_gray_1_2_4_to_8(r.png);
+        }
+    }
+    png_read_update_info(r.png, r.info);
+    const int channels = png_get_channels(r.png, r.info);
+    const bool sixteen = png_get_bit_depth(r.png, r.info) == 16;
+    const std::size_t rowBytes = png_get_rowbytes(r.png, r.info);
+    data.resize(rowBytes * height);
+    rows.resize(height);
+    for (png_uint_32 y = 0; y < height; ++y)
+    {
+        rows[y] = data.data() + y * rowBytes;
+    }
+    png_read_image(r.png, rows.data());
+    grid.width = static_cast<int>(width);
+    grid.depth = static_cast<int>(height);
+    grid.heights.assign(static_cast<std::size_t>(width) * height, 0);
+    const int bytes = sixteen ? 2 : 1;
+    for (png_uint_32 y = 0; y < height; ++y)
+    {
+        // Row z = 0 is the image's bottom row, as in POV-Ray.
+        const std::size_t z = height - 1 - y;
+        for (png_uint_32 x = 0; x < width; ++x)
+        {
+            unsigned c[4] = {0, 0, 0, 0};
+            const png_byte* p = rows[y] + static_cast<std::size_t>(x) * channels * bytes;
+            for (int k = 0; k < std::min(channels, 4); ++k)
+            {
+                c[k] = sixteen ? (unsigned(p[2 * k]) << 8) | p[2 * k + 1] : p[k];
+            }
+            grid.heights[z * width + x] = heightOf(c, channels, palette, sixteen);
+        }
+    }
+    return true;
+}
+
+HeightGrid heightsFromFunction(const FunctionCode& function, int width, int height)
+{
+    HeightGrid grid;
+    grid.width = width;
+    grid.depth = height;
+    grid.heights.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+    for (int j = 0; j < height; ++j)
+    {
+        for (int i = 0; i < width; ++i)
+        {
+            const double args[3] = {static_cast<double>(i) / (width - 1),
+                                    static_cast<double>(j) / (height - 1), 0.0};
+            double v = 0.0;
+            if (function.isColor())
+            {
+                const Color c = function.color(args);
+                v = 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b;
+            }
+            else
+            {
+                v = function.evaluate(args);
+            }
+            const double scaled = std::trunc(v * 65535.0);
+            // Out of range wraps to 16 bits as POV-Ray's conversion does; NaN gives 0.
+            const auto h = std::isfinite(scaled) && std::abs(scaled) < 9e15
+                               ? static_cast<std::uint16_t>(static_cast<long long>(scaled) & 0xffff)
+                               : std::uint16_t(0);
+            grid.heights[static_cast<std::size_t>(height - 1 - j) * width + i] = h;
+        }
+    }
+    return grid;
+}
+
+} // namespace osgPov::scene
