@@ -118,7 +118,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},
                         {"clipped_plane.pov", 0.0},
                         {"isosurface.pov", 0.000326},
                         {"height_field.pov", 0.000026},
-                        {"bicubic_patch.pov", 0.000052}};
+                        {"bicubic_patch.pov", 0.000052},
+                        {"julia.pov", 0.001159}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -209,6 +210,9 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"height_field.pov", "water_level 0.35", "water_level 0", "waterLevelIgnored"},
         Mistake{"bicubic_patch.pov", "u_steps 3 v_steps 2", "u_steps 0 v_steps 0",
                 "patchStepsIgnored"},
-        Mistake{"bicubic_patch.pov", "<3, 0, 3>", "<3, 0.8, 3>", "patchCornerOff"}));
+        Mistake{"bicubic_patch.pov", "<3, 0, 3>", "<3, 0.8, 3>", "patchCornerOff"},
+        // 0.46 %, 2.36 % of the pixels
+        Mistake{"julia.pov", "-0.83, -0.025", "-0.78, -0.025", "juliaParameterOff"},
+        Mistake{"julia.pov", "quaternion cube", "quaternion sqr", "juliaCubeAsSqr"}));
 
 } // namespace

@@ -315,7 +315,7 @@ TEST(GenericStatement, TypedObjectsInsideCsgAreCopiedWithTheirModifiers)
 TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
 {
     const Parsed p("#declare T = texture { pigment { rgb 1 } finish { phong 1 } }\n"
-                   "julia_fractal { <1, 0.25, 0, 0>\n"
+                   "ovus { 1, 0.25\n"
                    "  texture { T }\n"
                    "  texture { pigment { checker color rgb 1 color rgbt <0, 0, 0, 1> "
                    "scale 0.1 } }\n"
@@ -353,18 +353,6 @@ TEST(GenericStatement, MatrixKeepsTwelveNumbers)
     EXPECT_EQ(floatAt(*m, 6), 0.5);
     const scene::GenericItem& component = blockOf(p.item(0).entries.at(1));
     EXPECT_EQ(component.entries.at(0).values.size(), 3u);
-}
-
-TEST(GenericStatement, JuliaFractalKeepsItsValues)
-{
-    const Parsed p("julia_fractal { <-0.083, 0.0, -0.83, -0.025> quaternion sqr "
-                   "max_iteration 8 precision 15 }\n");
-    ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.items().size(), 1u);
-    EXPECT_EQ(vectorAt(p.item(0).entries.at(0), 0).size, 4);
-    const scene::GenericEntry* iterations = p.item(0).find("max_iteration");
-    ASSERT_NE(iterations, nullptr);
-    EXPECT_EQ(iterations->values.size(), 1u);
 }
 
 TEST(GenericStatement, TypedStatementsKeepTheirUntypedParts)

@@ -322,3 +322,48 @@ TEST(HeightFieldParse, UnreadImagesAreUnrenderedAndMissingOnesAreErrors)
         .expectFirstError("1:20", "cannot find height field image");
     TestScene("height_field { function 1, 8 { x } }").expectFirstError("1:25", "size must be 2");
 }
+
+TEST(JuliaFractalParse, ParametersInAnyOrderAndPovRaysDefaultsAndChecks)
+{
+    const TestScene t("#declare J = julia_fractal { <-0.083, 0, -0.83, -0.025> max_iteration 8.7\n"
+                      "  precision 15 quaternion cube slice <0, 0, 3, 4>, 0.5 translate x }\n"
+                      "object { J }\n"
+                      "julia_fractal { 0.5 hypercomplex pwr(2.5, -1) precision 0.2 max_iteration "
+                      "-3 }\n"
+                      "julia_fractal { <0.2, 0.1, 0.59, -0.2> hypercomplex atanh }\n"
+                      "julia_fractal { <1, 0, 0, 0> }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto& a = std::get<scene::JuliaFractal>(t.object(0).shape);
+    EXPECT_EQ(a.parameter, glm::dvec4(-0.083, 0.0, -0.83, -0.025));
+    EXPECT_FALSE(a.hypercomplex);
+    EXPECT_EQ(a.function, scene::JuliaFunction::Cube);
+    EXPECT_EQ(a.maxIteration, 8); // POV-Ray floors it
+    EXPECT_DOUBLE_EQ(a.step, 1.0 / 15.0);
+    EXPECT_EQ(a.slice, glm::dvec4(0.0, 0.0, 0.6, 0.8)); // normalised
+    EXPECT_DOUBLE_EQ(a.sliceDistance, 0.5);
+    EXPECT_EQ(t.object(0).transform.matrix[3][0], 1.0);
+    const auto& b = std::get<scene::JuliaFractal>(t.object(1).shape);
+    EXPECT_EQ(b.parameter, glm::dvec4(0.5)); // a float is promoted
+    EXPECT_TRUE(b.hypercomplex);
+    EXPECT_EQ(b.function, scene::JuliaFunction::Pwr);
+    EXPECT_EQ(b.exponent, glm::dvec2(2.5, -1.0));
+    EXPECT_DOUBLE_EQ(b.step, 1.0); // precision below 1 is 1
+    EXPECT_EQ(b.maxIteration, 1);
+    EXPECT_EQ(std::get<scene::JuliaFractal>(t.object(2).shape).function,
+              scene::JuliaFunction::Atanh);
+    // POV-Ray's defaults: quaternion z², 20 iterations, precision 20, the slice w = 0.
+    const auto& d = std::get<scene::JuliaFractal>(t.object(3).shape);
+    EXPECT_FALSE(d.hypercomplex);
+    EXPECT_EQ(d.function, scene::JuliaFunction::Sqr);
+    EXPECT_EQ(d.maxIteration, 20);
+    EXPECT_DOUBLE_EQ(d.step, 1.0 / 20.0);
+    EXPECT_EQ(d.slice, glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    EXPECT_DOUBLE_EQ(d.sliceDistance, 0.0);
+    // povray rejects these three.
+    TestScene("julia_fractal { <1, 0, 0, 0> quaternion exp }")
+        .expectFirstError("1:17", "quaternion only supports sqr and cube");
+    TestScene("julia_fractal { <1, 0, 0, 0> slice <1, 0, 0, 0>, 0 }")
+        .expectFirstError("1:36", "Slice t component is zero");
+    TestScene("julia_fractal { <1, 0, 0, 0> slice 0, 0 }")
+        .expectFirstError("1:36", "Slice vector is zero");
+}

@@ -348,6 +348,88 @@ TEST(Trace, IsosurfacesAsPovRay)
         2e-3);
 }
 
+TEST(Trace, JuliaFractalsAsPovRay)
+{
+    // povray: every value below, to its nine printed decimals: the march (steps of at least
+    // 1 / precision, distance estimates, bisection to 1e-7) is POV-Ray's step for step, so the
+    // hits are the same points, not just the same surface. A quaternion z², a scaled z³, a
+    // hypercomplex z² (scaled unevenly) and a sliced one; the box is the bounding sphere's.
+    expectVectors(
+        "#declare N = <0,0,0>;\n"
+        "#declare A = julia_fractal { <-0.083,0.0,-0.83,-0.025> quaternion sqr max_iteration 8 "
+        "precision 15 }\n"
+        "#declare P = trace(A, <0.1,5,0.2>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(A, <-5,0.3,0.1>, x, N); Show(P) Show(N)\n"
+        "#declare B = julia_fractal { <-0.03,0.5,-0.2,-0.5> quaternion cube max_iteration 8 "
+        "precision 15 scale 1.5 translate <1,0,0> }\n"
+        "#declare P = trace(B, <1.1,5,0.2>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(B, <1.2,-0.1,-5>, z, N); Show(P) Show(N)\n"
+        "#declare C = julia_fractal { <-.745,0,.113,.05> max_iteration 9 precision 20 "
+        "hypercomplex scale <1,2,1> }\n"
+        "#declare P = trace(C, <0.3,5,0.1>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(C, <-5,0.2,0.05>, x, N); Show(P) Show(N)\n"
+        "#declare D = julia_fractal { <0.2,0.1,0.59,-0.2> hypercomplex sqr max_iteration 7 "
+        "precision 20 slice <0.1,0.2,0.3,1>, 0.1 }\n"
+        "#declare P = trace(D, <0.1,5,0.05>, -y, N); Show(P) Show(N)\n"
+        "Show(<inside(A, <0,0,0>), inside(A, <0.5,0.5,0.5>), inside(B, <1,0,0>)>)\n"
+        "Show(<inside(C, <0,0,0>), inside(C, <0.9,0.9,0>), inside(D, <0,0,0>)>)\n"
+        "Show(min_extent(A)) Show(max_extent(A)) Show(min_extent(B)) Show(max_extent(C))\n",
+        {{0.1, 0.962490145, 0.2},
+         {-0.047445549, 0.980486458, 0.190775326},
+         {-0.494185292, 0.3, 0.1},
+         {-0.906364058, -0.347298994, 0.240598426},
+         {1.1, 1.445883763, 0.2},
+         {0.849202120, 0.505042676, 0.154232469},
+         {1.2, -0.1, -1.200405001},
+         {0.865157993, -0.089084561, -0.493523644},
+         {0.3, 0.951127860, 0.1},
+         {-0.039109782, 0.446871582, 0.893742812},
+         {-1.320269812, 0.2, 0.05},
+         {-0.904824251, 0.190416485, -0.380834133},
+         {0.1, 0.804839269, 0.05},
+         {0.911771633, 0.290406662, 0.290407404},
+         {1, 1, 1},
+         {1, 0, 1},
+         {-1.834514380, -1.834514380, -1.834514380},
+         {1.834514380, 1.834514380, 1.834514380},
+         {-1.603188634, -2.603188515, -2.603188515},
+         {4, 8, 4}});
+}
+
+TEST(Trace, HypercomplexJuliaFunctionsAsPovRay)
+{
+    // povray: every value below. sin, reciprocal, "cube" (POV-Ray 3.7 iterates z² for it, with
+    // its own normal) and pwr; inside() of a complex function reads z from y, as povray's does.
+    expectVectors(
+        "#declare N = <0,0,0>;\n"
+        "#declare E = julia_fractal { <-0.2,0.1,0.3,0> hypercomplex sin max_iteration 6 "
+        "precision 30 }\n"
+        "#declare P = trace(E, <0.1,5,0.2>, -y, N); Show(P) Show(N)\n"
+        "#declare F = julia_fractal { <-0.2,0.1,0.3,0> hypercomplex reciprocal max_iteration 6 "
+        "precision 30 }\n"
+        "#declare P = trace(F, <0.1,5,0.2>, -y, N); Show(P) Show(N)\n"
+        "#declare G = julia_fractal { <0.2,0.1,0.59,-0.2> hypercomplex cube max_iteration 7 "
+        "precision 20 }\n"
+        "#declare P = trace(G, <0.1,5,0.05>, -y, N); Show(P) Show(N)\n"
+        "#declare H = julia_fractal { <-0.2,0.1,0.3,0> hypercomplex pwr(2.5,0.3) max_iteration 6 "
+        "precision 30 }\n"
+        "#declare P = trace(H, <0.1,5,0.2>, -y, N); Show(P) Show(N)\n"
+        "Show(<inside(E, <0.2,0.3,0>), inside(E, <0.2,0.3,1.4>), inside(F, <0.1, 0.2, 0.3>)>)\n"
+        "Show(<inside(E, <0.1,0.07,0.2>), inside(E, <0.1,0.07,0.07>), inside(E, <0.1,0.2,0.07>)>)\n"
+        "Show(<inside(F, <0.1,2.4,0.2>), inside(H, <0.1,0.8,0.2>), inside(G, <0.1,1.0,0.05>)>)\n",
+        {{0.1, 0.077074503, 0.2},
+         {-0.939262339, 0.244286864, 0.241060543},
+         {0.1, 2.470120362, 0.2},
+         {-0.663152112, 0.744066023, 0.081209795},
+         {0.1, 1.073274410, 0.05},
+         {0.554590473, 0.589920443, -0.586875862},
+         {0.1, 0.827078443, 0.2},
+         {-0.788317076, 0.435061013, 0.435061033},
+         {0, 0, 0},
+         {1, 1, 0},
+         {0, 0, 1}});
+}
+
 TEST(Trace, HeightFieldsAsPovRay)
 {
     // povray: every value below. A function's samples are the integer part of F · 65535, at

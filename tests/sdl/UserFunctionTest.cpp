@@ -140,3 +140,13 @@ TEST(UserFunction, CallChainsTooDeepAreErrorsNotStackOverflows)
     EXPECT_NE(run(decl + "sphere { 0, F150(1) }")->error().find("more than 100 deep"),
               std::string::npos);
 }
+
+TEST(UserFunction, NoiseReadsTheScenesGenerator)
+{
+    // povray 3.7.0.10 prints 1.710621975176 and 0.855310987588 (generator 1, not 2).
+    const std::string decl = "#include \"functions.inc\"\n"
+                             "global_settings { noise_generator 1 }\n"
+                             "#declare F = function { f_noise3d(x, y, z) * 2 }\n";
+    EXPECT_NEAR(radiusOf(decl, "F(0.3, 0.7, 1.1)"), 1.710621975176, 1e-11);
+    EXPECT_NEAR(radiusOf(decl, "f_noise3d(0.3, 0.7, 1.1)"), 0.855310987588, 1e-11);
+}

@@ -6,6 +6,7 @@ add_library(osgPov_builder STATIC
     CsgMesh.cpp
     HeightFieldMesh.cpp
     ImplicitSurface.cpp
+    JuliaFractalMesh.cpp
     PolynomialMesh.cpp
     SceneBuilder.cpp
     SplineMesh.cpp

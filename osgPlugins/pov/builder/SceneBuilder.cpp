@@ -688,7 +688,8 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         // A level set's grid may miss a surface thinner than its cells: that is no mistake
         // of the scene's.
         const bool levelSet = std::holds_alternative<scene::Blob>(object.shape) ||
-                              std::holds_alternative<scene::Isosurface>(object.shape);
+                              std::holds_alternative<scene::Isosurface>(object.shape) ||
+                              std::holds_alternative<scene::JuliaFractal>(object.shape);
         warnNotRendered(
             std::string(levelSet ? "" : "degenerate ") + scene::shapeKeyword(object.shape) +
                 (levelSet ? " with no surface found on its grid (thinner than a cell)" : ""),
@@ -850,6 +851,7 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
                           std::holds_alternative<scene::Blob>(object.shape) ||
                           std::holds_alternative<scene::Isosurface>(object.shape) ||
+                          std::holds_alternative<scene::JuliaFractal>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);
     const bool perspective = _rays.type == scene::Camera::Type::Perspective;
     if (!_options.screenSizedTessellation || !(curved || implicit) ||

@@ -4,6 +4,7 @@
 #include "ClipMesh.h"
 #include "HeightFieldMesh.h"
 #include "ImplicitSurface.h"
+#include "JuliaFractalMesh.h"
 #include "SplineMesh.h"
 #include "scene/PolynomialShape.h"
 
@@ -550,6 +551,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Blob& b) { return blobMesh(b, tessellation); },
             [&](const scene::Isosurface& i) { return isosurfaceMesh(i, tessellation); },
             [&](const scene::HeightField& h) { return tessellateHeightField(h); },
+            [&](const scene::JuliaFractal& j) { return tessellateJuliaFractal(j, tessellation); },
             [&](const scene::Lathe& l) { return tessellateLathe(l, tessellation); },
             [&](const scene::Prism& p) { return tessellatePrism(p, tessellation); },
             [&](const scene::Sor& s) { return tessellateSor(s, tessellation); },

@@ -753,12 +753,9 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const JuliaFractal& j)
                           {
-                              if (j.unsupported.empty())
+                              for (const JuliaHit& hit : juliaHits(j, r.o, r.d))
                               {
-                                  for (const JuliaHit& hit : juliaHits(j, r.o, r.d))
-                                  {
-                                      addHit(out, hit.t, hit.normal);
-                                  }
+                                  addHit(out, hit.t, hit.normal);
                               }
                           },
                           [&](const Lathe&) {}, // reported by unsupportedPart()
@@ -858,7 +855,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
                 return inContainer && iso.function && iso.function->at(p) <= iso.threshold;
             },
             [&](const HeightField& h) { return insideHeightField(h, p); },
-            [&](const JuliaFractal& j) { return j.unsupported.empty() && insideJulia(j, p); },
+            [&](const JuliaFractal& j) { return insideJulia(j, p); },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }

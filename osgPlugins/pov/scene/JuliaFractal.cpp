@@ -329,7 +329,8 @@ public:
             const double f = norm(z);
             if (f > _exit)
             {
-                distance = _f.hypercomplex ? hypercomplexStep(f, i, direction) : quaternionStep(f, i);
+                distance =
+                    _f.hypercomplex ? hypercomplexStep(f, i, direction) : quaternionStep(f, i);
                 return false;
             }
             z = _z[static_cast<std::size_t>(i)] = next(z);
@@ -342,7 +343,7 @@ public:
     /// stops where it overflows. Returns the last step filled.
     int iterateAll(const glm::dvec3& p)
     {
-        Quad z = _z[0] = start(p, true);
+        Quad z = _z[0] = start(p, false);
         const int n = iterations();
         for (int i = 1; i <= n; ++i)
         {
@@ -355,10 +356,12 @@ public:
         return n;
     }
 
-    /// The orbit's largest squared norm over the bailout's, up to its escape (log).
+    /// The orbit's largest squared norm over the bailout's, up to its escape (log). Without
+    /// the slip: POV-Ray's march finds the true set's surface (to within a step) and only
+    /// bisects with the slipped test.
     double field(const glm::dvec3& p) const
     {
-        Quad z = start(p, true);
+        Quad z = start(p, false);
         double largest = 0.0;
         const int n = iterations();
         for (int i = 1; i <= n; ++i)
@@ -505,8 +508,8 @@ double juliaBoundRadius(const JuliaFractal& julia)
         return 4.0;
     }
     const glm::dvec4& c = julia.parameter;
-    return std::min(2.0, 1.0 + std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z + c.w * c.w) +
-                             tolerance);
+    return std::min(2.0,
+                    1.0 + std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z + c.w * c.w) + tolerance);
 }
 
 bool insideJulia(const JuliaFractal& julia, const glm::dvec3& p)
@@ -527,8 +530,7 @@ glm::dvec3 juliaNormal(const JuliaFractal& julia, const glm::dvec3& p)
     return orbit.normal(last);
 }
 
-std::vector<JuliaHit> juliaHits(const JuliaFractal& julia, const glm::dvec3& o,
-                                const glm::dvec3& d)
+std::vector<JuliaHit> juliaHits(const JuliaFractal& julia, const glm::dvec3& o, const glm::dvec3& d)
 {
     std::vector<JuliaHit> hits;
     const double length = glm::length(d);

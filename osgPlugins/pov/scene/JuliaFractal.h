@@ -24,11 +24,13 @@ double juliaBoundRadius(const JuliaFractal& julia);
 bool insideJulia(const JuliaFractal& julia, const glm::dvec3& p);
 
 /// A field negative inside the set and positive outside, continuous across its surface (the
-/// log of the largest squared orbit norm over the bailout, up to the escape), for meshing.
+/// log of the largest squared orbit norm over the bailout, up to the escape), for meshing. A
+/// complex function's z is read as z here (see insideJulia's slip in the .cpp).
 double juliaField(const JuliaFractal& julia, const glm::dvec3& p);
 
 /// POV-Ray's normal at `p` (not normalised, may be zero): its formula for a point inside,
-/// applied near the surface from either side (the orbit run to the end past the bailout).
+/// applied near the surface from either side (the orbit run to the end past the bailout), on
+/// the same orbit as juliaField.
 glm::dvec3 juliaNormal(const JuliaFractal& julia, const glm::dvec3& p);
 
 struct JuliaHit

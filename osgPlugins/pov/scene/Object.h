@@ -260,8 +260,6 @@ struct JuliaFractal
     double step = 1.0 / 20.0;
     glm::dvec4 slice{0.0, 0.0, 0.0, 1.0}; ///< unit length, t component non-zero
     double sliceDistance = 0.0;
-    /// Why it is not rendered (a combination POV-Ray rejects or that is not done yet).
-    std::string unsupported;
 };
 
 /// The four CSG operations. Union is a group; merge a union without the inner surfaces;

@@ -257,6 +257,7 @@ private:
     scene::Sor parseSor();
     scene::Isosurface parseIsosurface();
     scene::HeightField parseHeightField();
+    scene::JuliaFractal parseJuliaFractal();
     scene::Mesh parseBicubicPatch();
     scene::Polygon parsePolygon(const Token& keyword);
     scene::SplineType parseSplineType(scene::SplineType fallback);

@@ -134,7 +134,7 @@ std::shared_ptr<const scene::FunctionCode> Parser::compileFunction(const scene::
     _compiling.push_back(&item);
     try
     {
-        auto code = UserFunction(tokens, item.parameters).compile(resolve);
+        auto code = UserFunction(tokens, item.parameters).compile(resolve, _globals.noiseGenerator);
         _compiling.pop_back();
         return code;
     }

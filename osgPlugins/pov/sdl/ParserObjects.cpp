@@ -22,8 +22,8 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 5> untypedShapeWords = {
-    "julia_fractal", "light_group", "ovus", "parametric", "sphere_sweep"};
+constexpr std::array<std::string_view, 4> untypedShapeWords = {"light_group", "ovus", "parametric",
+                                                               "sphere_sweep"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -58,6 +58,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Superellipsoid:
     case Keyword::Isosurface:
     case Keyword::HeightField:
+    case Keyword::JuliaFractal:
     case Keyword::BicubicPatch:
     case Keyword::Blob:
     case Keyword::Lathe:

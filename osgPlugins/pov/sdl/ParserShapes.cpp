@@ -74,6 +74,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::HeightField:
         object.shape = parseHeightField();
         break;
+    case Keyword::JuliaFractal:
+        object.shape = parseJuliaFractal();
+        break;
     case Keyword::BicubicPatch:
         object.shape = parseBicubicPatch();
         break;
@@ -572,6 +575,100 @@ scene::Isosurface Parser::parseIsosurface()
         }
     }
     return iso;
+}
+
+/// julia_fractal { V4 [quaternion | hypercomplex] [sqr | cube | reciprocal | exp | ln | sin
+///   | asin | cos | acos | tan | atan | sinh | asinh | cosh | acosh | tanh | atanh | pwr(F, F)]
+///   [max_iteration N] [precision F] [slice V4, F]   (any order, before the modifiers)
+scene::JuliaFractal Parser::parseJuliaFractal()
+{
+    using scene::JuliaFunction;
+    static const std::pair<Keyword, JuliaFunction> functions[] = {
+        {Keyword::Sqr, JuliaFunction::Sqr},
+        {Keyword::Cube, JuliaFunction::Cube},
+        {Keyword::Reciprocal, JuliaFunction::Reciprocal},
+        {Keyword::Exp, JuliaFunction::Exp},
+        {Keyword::Ln, JuliaFunction::Ln},
+        {Keyword::Sin, JuliaFunction::Sin},
+        {Keyword::Asin, JuliaFunction::Asin},
+        {Keyword::Cos, JuliaFunction::Cos},
+        {Keyword::Acos, JuliaFunction::Acos},
+        {Keyword::Tan, JuliaFunction::Tan},
+        {Keyword::Atan, JuliaFunction::Atan},
+        {Keyword::Sinh, JuliaFunction::Sinh},
+        {Keyword::Asinh, JuliaFunction::Asinh},
+        {Keyword::Cosh, JuliaFunction::Cosh},
+        {Keyword::Acosh, JuliaFunction::Acosh},
+        {Keyword::Tanh, JuliaFunction::Tanh},
+        {Keyword::Atanh, JuliaFunction::Atanh}};
+    scene::JuliaFractal julia;
+    const scene::SourceLoc start = peek().loc;
+    const Vector c = toVector(parseAdditive(), 4, start, "4D vector");
+    julia.parameter = {c[0], c[1], c[2], c[3]};
+    for (;;)
+    {
+        const Token& t = peek();
+        const auto function = std::find_if(std::begin(functions), std::end(functions),
+                                           [&](const auto& f) { return t.is(f.first); });
+        if (function != std::end(functions))
+        {
+            next();
+            julia.function = function->second;
+        }
+        else if (accept(Keyword::Pwr))
+        {
+            expect(TokenKind::LParen, "'(' after pwr");
+            julia.exponent.x = parseFloat();
+            expect(TokenKind::Comma, "',' between pwr's exponents");
+            julia.exponent.y = parseFloat();
+            expect(TokenKind::RParen, "')' to close pwr");
+            julia.function = JuliaFunction::Pwr;
+        }
+        else if (accept(Keyword::Quaternion))
+        {
+            julia.hypercomplex = false;
+        }
+        else if (accept(Keyword::Hypercomplex))
+        {
+            julia.hypercomplex = true;
+        }
+        else if (accept(Keyword::MaxIteration))
+        {
+            julia.maxIteration = std::max(1, static_cast<int>(std::floor(parseFloat())));
+        }
+        else if (accept(Keyword::Precision))
+        {
+            julia.step = 1.0 / std::max(1.0, parseFloat());
+        }
+        else if (accept(Keyword::Slice))
+        {
+            const scene::SourceLoc loc = peek().loc;
+            const Vector n = toVector(parseAdditive(), 4, loc, "4D vector");
+            accept(TokenKind::Comma);
+            julia.sliceDistance = parseFloat();
+            const glm::dvec4 s(n[0], n[1], n[2], n[3]);
+            // POV-Ray's checks, then the unit normal.
+            if (std::abs(glm::dot(s, s)) < 1e-10)
+            {
+                fail(loc, "Slice vector is zero.");
+            }
+            if (std::abs(s.w) < 1e-10)
+            {
+                fail(loc, "Slice t component is zero.");
+            }
+            julia.slice = s / std::sqrt(glm::dot(s, s));
+        }
+        else
+        {
+            break;
+        }
+    }
+    if (!julia.hypercomplex && julia.function != JuliaFunction::Sqr &&
+        julia.function != JuliaFunction::Cube)
+    {
+        fail(start, "Illegal function: quaternion only supports sqr and cube");
+    }
+    return julia;
 }
 
 /// height_field { [png | gif | tga | ...] "FILE" [gamma F] [premultiplied B]

@@ -342,10 +342,23 @@ std::size_t UserFunction::parameterCount() const
                     : _parameters.size();
 }
 
-std::shared_ptr<const scene::FunctionCode> UserFunction::compile(const Resolve& resolve) const
+std::shared_ptr<const scene::FunctionCode> UserFunction::compile(const Resolve& resolve,
+                                                                 int noiseGenerator) const
 {
     auto code = std::make_shared<scene::FunctionCode>();
-    if (const std::optional<int> internal = internalIndex(*_root))
+    constexpr int noise3d = 76;
+    constexpr int noiseWithGenerator = 78;
+    if (internalIndex(*_root) == noise3d && noiseGenerator != 2)
+    {
+        // f_noise3d reads the scene's noise generator: f_noise_generator with it.
+        for (std::uint32_t i = 0; i < 3; ++i)
+        {
+            emit(*code, Op::Parameter, 0, i);
+        }
+        emit(*code, Op::Number, 0, 0, noiseGenerator);
+        emit(*code, Op::Internal, 4, noiseWithGenerator);
+    }
+    else if (const std::optional<int> internal = internalIndex(*_root))
     {
         const int arity = scene::internalFunctionArity(*internal);
         for (int i = 0; i < arity; ++i)

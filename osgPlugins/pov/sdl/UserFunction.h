@@ -35,8 +35,10 @@ public:
 
     /// The parameters' count: an internal function's own, else the names' (x, y, z by default).
     std::size_t parameterCount() const;
-    /// The body as code; throws UserFunctionError.
-    std::shared_ptr<const scene::FunctionCode> compile(const Resolve& resolve) const;
+    /// The body as code; throws UserFunctionError. `noiseGenerator`: the scene's (1, 2 or 3)
+    /// when compiled, which f_noise3d reads.
+    std::shared_ptr<const scene::FunctionCode> compile(const Resolve& resolve,
+                                                       int noiseGenerator = 2) const;
 
 private:
     std::vector<std::string> _parameters;
