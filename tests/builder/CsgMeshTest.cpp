@@ -114,3 +114,35 @@ TEST(CsgMesh, DisjointIntersectionIsEmpty)
     EXPECT_TRUE(e.result.problems.empty());
     EXPECT_TRUE(e.result.parts.empty());
 }
+
+TEST(CsgMesh, PastTheDeadlineEveryChildIsDrawnAsItIsAndSaidSo)
+{
+    scene::SourceManager sources;
+    scene::CollectingSink sink;
+    const auto scene =
+        sdl::parseSceneText("late.pov",
+                            "difference { isosurface { function { sqrt(x*x + y*y + z*z) - 0.9 } }\n"
+                            "  sphere { <1, 0, 0>, 0.5 } sphere { <-1, 0, 0>, 0.5 } }",
+                            {}, sources, sink);
+    ASSERT_TRUE(scene.has_value());
+    const scene::Object& o = scene->objects.at(0);
+    builder::Tessellation coarse{32};
+    coarse.implicitCells = 20;
+    const builder::CsgResult late =
+        builder::evaluateCsg(o, o.texture, coarse, std::chrono::steady_clock::time_point::min());
+    ASSERT_FALSE(late.problems.empty());
+    EXPECT_NE(late.problems.front().first.find("time limit"), std::string::npos);
+    // The isosurface is drawn whole (no boolean cut it): some vertex lies inside a sphere.
+    bool uncut = false;
+    for (const builder::CsgPart& p : late.parts)
+    {
+        for (const glm::dvec3& v : p.mesh.positions)
+        {
+            uncut = uncut || (scene::shapeKeyword(p.object->shape) == std::string("isosurface") &&
+                              glm::length(v - glm::dvec3(1, 0, 0)) < 0.45);
+        }
+    }
+    EXPECT_TRUE(uncut);
+    const builder::CsgResult onTime = builder::evaluateCsg(o, o.texture, coarse);
+    EXPECT_TRUE(onTime.problems.empty());
+}

@@ -483,7 +483,11 @@ private:
             origin[f] = {leafIndex, static_cast<std::uint32_t>(i)};
         }
         _leaves.push_back({&object, &texture, textureToRoot, std::move(mesh)});
-        if (!isValidSolid(solid))
+        // Past the deadline no boolean runs (combine() refuses), so the costly check of the
+        // corefinement's preconditions has nothing left to protect (stackergold.pov: 319
+        // differences of isosurfaces spent most of their time here).
+        const bool pastDeadline = std::chrono::steady_clock::now() > _deadline;
+        if (!pastDeadline && !isValidSolid(solid))
         {
             problem(std::string(scene::shapeKeyword(object.shape)) +
                         " inside CSG (degenerate or self-intersecting)",

@@ -5,8 +5,10 @@
 // POV-Ray caches each cell's neighbour points by the cell's coordinates, which only saves time:
 // the values are the same as computed afresh. Agrees with povray to 1e-9
 // (tests/scene/PatternTest.cpp).
+#include "Math.h"
 #include "Pattern.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -78,7 +80,12 @@ double cracklePatternValue(const Pattern& pattern, const glm::dvec3& p, NoiseGen
 {
     const double metric = pattern.crackleMetric;
     // floor, not truncation, so the cells do not mirror about 0; 1e-10 below, as POV-Ray.
-    const glm::ivec3 cell(glm::floor(p - glm::dvec3(1e-10)));
+    // Cells past ±10^9 (and NaN) are held there, so that the neighbours' indices cannot
+    // overflow an int; the pattern has no meaning that far out anyway.
+    const glm::dvec3 corner = glm::floor(p - glm::dvec3(1e-10));
+    const auto index = [](double v)
+    { return std::isnan(v) ? 0 : x86Int(std::clamp(v, -1e9, 1e9)); };
+    const glm::ivec3 cell(index(corner.x), index(corner.y), index(corner.z));
     // The three smallest distance sums, in order, and the first cell that has the smallest.
     double d[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
     glm::dvec3 nearest(0.0);

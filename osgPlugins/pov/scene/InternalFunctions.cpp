@@ -6,6 +6,8 @@
 // divisions) are kept, since scenes are tuned to them.
 #include "InternalFunctions.h"
 
+#include "Math.h"
+
 #include <algorithm>
 #include <array>
 #include <climits>
@@ -22,21 +24,10 @@ constexpr double kDegree = kPi / 180.0;
 const double kSqrt2 = std::sqrt(2.0);
 const double kSqrt3 = std::sqrt(3.0);
 
-/// A parameter converted to int as POV-Ray's C cast does it on x86: truncation, and INT_MIN
-/// for NaN and values out of range (where C++ leaves the cast undefined).
-int toInt(double v)
-{
-    if (v > -2147483649.0 && v < 2147483648.0)
-    {
-        return static_cast<int>(v);
-    }
-    return INT_MIN;
-}
-
 /// The noise generator that POV-Ray picks from a parameter: int(p) & 3, 0 acting as 1.
 NoiseGenerator generatorOf(double p)
 {
-    const int g = toInt(p) & 3;
+    const int g = x86Int(p) & 3;
     return g == 0 ? NoiseGenerator::Original : static_cast<NoiseGenerator>(g);
 }
 
@@ -469,7 +460,7 @@ double heteroMf(const double* a)
     v *= p[1];
     const double step = std::pow(p[1], -p[0]);
     double weight = step;
-    const int power = toInt(p[4]);
+    const int power = x86Int(p[4]);
     for (int i = 1; i < p[2] && i <= kMaxOctaves; ++i)
     {
         double inc = (signedNoise(v, g) + p[3]) * weight;
@@ -481,7 +472,7 @@ double heteroMf(const double* a)
         v *= p[1];
         weight *= step;
     }
-    const double rem = p[2] - toInt(p[2]);
+    const double rem = p[2] - x86Int(p[2]);
     if (rem != 0.0)
     {
         const double inc = (signedNoise(v, g) + p[3]) * weight;
@@ -684,7 +675,7 @@ double polytubes(const double* a)
     const double *p = a + 3, y = a[1], y2 = y * y;
     const double d = p[1] + p[2] * y + p[3] * y2 + p[4] * y2 * y + p[5] * y2 * y2;
     double r = -10000;
-    const int n = toInt(p[0]);
+    const int n = x86Int(p[0]);
     for (int i = 0; i < n; ++i)
     {
         const double t = 2 * kPi / p[0] * i;
@@ -745,7 +736,7 @@ double ridge(const double* a)
     const NoiseGenerator g = generatorOf(p[5]);
     const glm::dvec3 point(a[0], a[1], a[2]);
     const double lambda = p[0], omega = p[2], off = p[3], rdg = p[4];
-    const int octaves = toInt(p[1]);
+    const int octaves = x86Int(p[1]);
     const double rscale = 1.0 / std::max(rdg, 1.0 - rdg);
     const double scale = 1.0 / std::max(off, 1.0 - off);
     const double resid = p[1] - static_cast<double>(octaves);

@@ -26,6 +26,13 @@ inline double asStoredFloat(double v)
     return static_cast<double>(stored);
 }
 
+/// C's (int) conversion as POV-Ray's x86 builds do it, without C++'s undefined behaviour:
+/// truncation, and INT_MIN for NaN and values out of range (f_noise3d(1e300, 0, 0) meets it).
+inline int x86Int(double v)
+{
+    return v > -2147483649.0 && v < 2147483648.0 ? static_cast<int>(v) : -2147483647 - 1;
+}
+
 /// An affine object-to-world transform with its inverse, kept together so normals and
 /// patterns never invert at use time.
 struct Transform

@@ -69,8 +69,10 @@ struct LatticeAxis
 
 LatticeAxis latticeAxis(double v)
 {
-    const int t = v >= 0.0 ? static_cast<int>(v) : static_cast<int>(v - (1.0 - 1e-10));
-    return {(t - kLatticeOffset) & 0xFFF, v - t};
+    const int t = v >= 0.0 ? x86Int(v) : x86Int(v - (1.0 - 1e-10));
+    // In 64 bits: INT_MIN less the offset must not overflow.
+    const auto cell = static_cast<int>((static_cast<long long>(t) - kLatticeOffset) & 0xFFF);
+    return {cell, v - t};
 }
 
 double sCurve(double t)
@@ -176,7 +178,7 @@ double perlinNoise(const glm::dvec3& p)
     for (int i = 0; i < 3; ++i)
     {
         const double t = p[i] + kPerlinRollover;
-        const int it = static_cast<int>(std::floor(t));
+        const int it = x86Int(std::floor(t));
         b0[i] = it & (kPerlinEntries - 1);
         b1[i] = (b0[i] + 1) & (kPerlinEntries - 1);
         r0[i] = t - it;
