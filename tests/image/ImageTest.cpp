@@ -49,77 +49,46 @@ constexpr double maxShareOver8 = 0.005;
 
 } // namespace
 
-TEST(ImageTest, AmbientOnly)
+/// One scene against its POV-Ray render: its PSNR bound, and what it checks (the test's name).
+struct Bounded
 {
-    const ComparisonReport r = compareScene("ambient.pov", "ambient");
+    const char* scene;
+    double bound;
+    const char* what;
+};
+
+void PrintTo(const Bounded& b, std::ostream* os)
+{
+    *os << b.scene;
+}
+
+class ImageTest : public testing::TestWithParam<Bounded>
+{
+};
+
+TEST_P(ImageTest, MatchesPovRay)
+{
+    const Bounded& b = GetParam();
+    const std::string stem = std::string(b.scene).substr(0, std::string(b.scene).rfind('.'));
+    const ComparisonReport r = compareScene(b.scene, stem);
     ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, ambientBound);
+    EXPECT_GE(r.metrics.psnr, b.bound);
     EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
 }
 
-TEST(ImageTest, PointLightWithPhongAndSpecular)
-{
-    const ComparisonReport r = compareScene("lit.pov", "lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, litBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, CameraWithRightUpSkyAndAngle)
-{
-    const ComparisonReport r = compareScene("camera.pov", "camera");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, cameraBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, LitShapesAndCsgNormals)
-{
-    const ComparisonReport r = compareScene("csg_lit.pov", "csg_lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, csgLitBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, LitPolynomialsAndTheirGradientNormals)
-{
-    const ComparisonReport r = compareScene("polynomial_lit.pov", "polynomial_lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, polynomialLitBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, LitSuperellipsoids)
-{
-    const ComparisonReport r = compareScene("superellipsoid_lit.pov", "superellipsoid_lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, superellipsoidLitBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, LitHeightFields)
-{
-    const ComparisonReport r = compareScene("height_field_lit.pov", "height_field_lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, heightFieldLitBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, LitIsosurfaces)
-{
-    const ComparisonReport r = compareScene("isosurface_lit.pov", "isosurface_lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, isosurfaceLitBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
-
-TEST(ImageTest, LitCrackle)
-{
-    const ComparisonReport r = compareScene("crackle_lit.pov", "crackle_lit");
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_GE(r.metrics.psnr, crackleLitBound);
-    EXPECT_LE(r.metrics.shareOver8, maxShareOver8);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, ImageTest,
+    testing::Values(Bounded{"ambient.pov", ambientBound, "AmbientOnly"},
+                    Bounded{"lit.pov", litBound, "PointLightWithPhongAndSpecular"},
+                    Bounded{"camera.pov", cameraBound, "CameraWithRightUpSkyAndAngle"},
+                    Bounded{"csg_lit.pov", csgLitBound, "LitShapesAndCsgNormals"},
+                    Bounded{"polynomial_lit.pov", polynomialLitBound,
+                            "LitPolynomialsAndTheirGradientNormals"},
+                    Bounded{"superellipsoid_lit.pov", superellipsoidLitBound, "LitSuperellipsoids"},
+                    Bounded{"height_field_lit.pov", heightFieldLitBound, "LitHeightFields"},
+                    Bounded{"isosurface_lit.pov", isosurfaceLitBound, "LitIsosurfaces"},
+                    Bounded{"crackle_lit.pov", crackleLitBound, "LitCrackle"}),
+    [](const testing::TestParamInfo<Bounded>& info) { return std::string(info.param.what); });
 
 struct Mistake
 {
