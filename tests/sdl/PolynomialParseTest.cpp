@@ -367,3 +367,16 @@ TEST(JuliaFractalParse, ParametersInAnyOrderAndPovRaysDefaultsAndChecks)
     TestScene("julia_fractal { <1, 0, 0, 0> slice 0, 0 }")
         .expectFirstError("1:36", "Slice vector is zero");
 }
+
+TEST(JuliaFractalParse, HugeIterationCountsAreBoundedWithAWarning)
+{
+    const TestScene t("julia_fractal { <0, 0, 0, 0> max_iteration 1e8 }\n"
+                      "isosurface { function { x } max_trace 1e300 }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(std::get<scene::JuliaFractal>(t.object(0).shape).maxIteration, 1000);
+    EXPECT_NE(t.diagnostics().find("1:44: warning: julia_fractal max_iteration 100000000 is "
+                                   "drawn as 1000"),
+              std::string::npos)
+        << t.diagnostics();
+    EXPECT_EQ(std::get<scene::Isosurface>(t.object(1).shape).maxTrace, 1);
+}

@@ -150,3 +150,18 @@ TEST(UserFunction, NoiseReadsTheScenesGenerator)
     EXPECT_NEAR(radiusOf(decl, "F(0.3, 0.7, 1.1)"), 1.710621975176, 1e-11);
     EXPECT_NEAR(radiusOf(decl, "f_noise3d(0.3, 0.7, 1.1)"), 0.855310987588, 1e-11);
 }
+
+TEST(UserFunction, BadInternalIndicesAndEmptyBodiesSayWhy)
+{
+    // internal(1e300) once converted to an int the way C++ leaves undefined (UBSan found it).
+    EXPECT_NE(run("#declare F = function { internal(1e300) }\nsphere { 0, F(1, 2, 3) }")
+                  ->error()
+                  .find("is none of POV-Ray's"),
+              std::string::npos);
+    EXPECT_NE(run("#declare F = function { internal(77) }\nsphere { 0, F(1, 2, 3) }")
+                  ->error()
+                  .find("internal function 77"),
+              std::string::npos);
+    EXPECT_NE(run("#declare F = function { }\nsphere { 0, F(1, 2, 3) }")->error().find("empty"),
+              std::string::npos);
+}

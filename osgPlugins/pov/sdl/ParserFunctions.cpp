@@ -107,6 +107,11 @@ std::shared_ptr<const scene::FunctionCode> Parser::compileFunction(const scene::
               std::to_string(scene::FunctionCode::maxCallDepth) + " deep";
         return nullptr;
     }
+    if (item.text.empty())
+    {
+        why = "the function is empty";
+        return nullptr;
+    }
     const std::string name =
         "function at " + _sources.name(item.loc.fileId) + ":" + std::to_string(item.loc.line);
     const std::uint32_t fileId = _sources.addVirtualFile(name, item.text);

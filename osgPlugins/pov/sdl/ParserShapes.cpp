@@ -3,6 +3,7 @@
 #include "Parser.h"
 
 #include "scene/BezierPatch.h"
+#include "scene/Math.h"
 #include "scene/PolynomialShape.h"
 
 #include <glm/geometric.hpp>
@@ -563,7 +564,7 @@ scene::Isosurface Parser::parseIsosurface()
         }
         else if (accept(Keyword::MaxTrace))
         {
-            iso.maxTrace = std::max(1, static_cast<int>(parseFloat()));
+            iso.maxTrace = std::clamp(scene::x86Int(parseFloat()), 1, 1000);
         }
         else if (accept(Keyword::AllIntersections))
         {
@@ -634,7 +635,19 @@ scene::JuliaFractal Parser::parseJuliaFractal()
         }
         else if (accept(Keyword::MaxIteration))
         {
-            julia.maxIteration = std::max(1, static_cast<int>(std::floor(parseFloat())));
+            const scene::SourceLoc loc = peek().loc;
+            const double n = std::floor(parseFloat());
+            // Each sample of the mesh's grid runs the whole orbit: a bound keeps the build
+            // finite (the sample scenes use 5 to 20).
+            constexpr int mostIterations = 1000;
+            if (n > mostIterations)
+            {
+                warn(loc, "julia_fractal max_iteration " +
+                              std::to_string(static_cast<long long>(std::min(n, 9e18))) +
+                              " is drawn as " + std::to_string(mostIterations));
+            }
+            julia.maxIteration =
+                n >= 1.0 ? static_cast<int>(std::min<double>(n, mostIterations)) : 1;
         }
         else if (accept(Keyword::Precision))
         {

@@ -4,6 +4,7 @@
 #include "BuiltinFunctions.h"
 
 #include "scene/InternalFunctions.h"
+#include "scene/Math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,11 +53,12 @@ std::unique_ptr<FloatNode> readFunctionName(FloatExpressionParser& p,
             p.fail("internal() takes one number");
         }
         n->number = args[0]->number;
-        if (scene::internalFunctionArity(static_cast<int>(n->number)) < 0)
+        if (scene::internalFunctionArity(scene::x86Int(n->number)) < 0)
         {
-            p.fail("internal function " + std::to_string(static_cast<int>(n->number)) + " (" +
-                   std::string(scene::internalFunctionName(static_cast<int>(n->number))) +
-                   ") is not implemented");
+            const std::string_view known = scene::internalFunctionName(scene::x86Int(n->number));
+            p.fail("internal function " + std::to_string(scene::x86Int(n->number)) +
+                   (known.empty() ? std::string(" is none of POV-Ray's")
+                                  : " (" + std::string(known) + ") is not implemented"));
         }
         return n;
     }
@@ -192,7 +194,7 @@ std::optional<int> internalIndex(const FloatNode& n)
     {
         return std::nullopt;
     }
-    return static_cast<int>(n.number);
+    return scene::x86Int(n.number);
 }
 
 using Op = scene::FunctionCode::Op;
