@@ -486,6 +486,25 @@ TEST(Trace, BicubicPatchesAsPovRay)
                    {-0.788110406, -0.472866244, -0.394055203}});
 }
 
+TEST(Trace, JpegHeightFieldsCloseToPovRay)
+{
+    // povray's values; libjpeg here decodes some pixels a level off from POV-Ray's reader, and
+    // a level of red is 255 / 65536 of height (HeightGrid.h), hence the tolerance.
+    const std::string dir = "/usr/share/povray-3.7/scenes/textures/patterns/";
+    expectVectors("#declare N = <0,0,0>;\n"
+                  "#declare H = height_field { jpeg \"" +
+                      dir +
+                      "slopemt_dat_36.jpg\" smooth }\n"
+                      "#declare P = trace(H, <0.3, 5, 0.6>, -y, N); Show(P)\n"
+                      "#declare P = trace(H, <0.77, 5, 0.21>, -y, N); Show(P) Show(N)\n"
+                      "Show(max_extent(H))\n",
+                  {{0.3, 0.187448120, 0.6},
+                   {0.77, 0.105959167, 0.21},
+                   {0.243034475, 0.534744990, 0.809309607},
+                   {1, 0.968612731, 1}},
+                  0.004);
+}
+
 TEST(Trace, LatheExtentsAsPovRay)
 {
     // povray: a cubic spline bulges past its points (1.000506639); the first and last points

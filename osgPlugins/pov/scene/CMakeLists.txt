@@ -33,9 +33,10 @@ add_library(osgPov_scene STATIC
     Utf8.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(osgPov_scene PUBLIC glm::glm osgPov_noise)
-# libpng reads height fields' images (HeightGrid.cpp).
+# libpng and libjpeg read height fields' images (HeightGrid.cpp).
 find_package(PNG REQUIRED)
-target_link_libraries(osgPov_scene PRIVATE PNG::PNG)
+find_package(JPEG REQUIRED)
+target_link_libraries(osgPov_scene PRIVATE PNG::PNG JPEG::JPEG)
 # FreeType reads the glyphs of text {} (TextLayout.cpp).
 find_package(Freetype REQUIRED)
 target_link_libraries(osgPov_scene PRIVATE Freetype::Freetype)

@@ -4,6 +4,10 @@
 #include "Function.h"
 
 #include <png.h>
+// jpeglib.h needs size_t and FILE declared first.
+#include <cstddef>
+#include <cstdio>
+#include <jpeglib.h>
 
 #include <cmath>
 #include <csetjmp>
@@ -135,6 +139,87 @@ bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& erro
             grid.heights[z * width + x] = heightOf(c, channels, palette, sixteen);
         }
     }
+    return true;
+}
+
+namespace
+{
+
+/// libjpeg reports errors through error_exit, which must not return: back to the reader.
+struct JpegErrors
+{
+    jpeg_error_mgr manager;
+    std::jmp_buf back;
+    char message[JMSG_LENGTH_MAX];
+};
+
+void jpegErrorExit(j_common_ptr info)
+{
+    auto* errors = reinterpret_cast<JpegErrors*>(info->err);
+    (*info->err->format_message)(info, errors->message);
+    std::longjmp(errors->back, 1);
+}
+
+} // namespace
+
+bool readJpegHeights(const std::string& path, HeightGrid& grid, std::string& error)
+{
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                               &std::fclose);
+    if (!file)
+    {
+        error = "cannot open '" + path + "'";
+        return false;
+    }
+    jpeg_decompress_struct info{};
+    JpegErrors errors{};
+    info.err = jpeg_std_error(&errors.manager);
+    errors.manager.error_exit = &jpegErrorExit;
+    std::vector<unsigned char> row;
+    // Nothing with a destructor is created past this point but before the longjmp target.
+    if (setjmp(errors.back))
+    {
+        jpeg_destroy_decompress(&info);
+        error = "'" + path + "' is no readable JPEG image (" + errors.message + ")";
+        return false;
+    }
+    jpeg_create_decompress(&info);
+    jpeg_stdio_src(&info, file.get());
+    jpeg_read_header(&info, TRUE);
+    info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
+    jpeg_start_decompress(&info);
+    const JDIMENSION width = info.output_width;
+    const JDIMENSION height = info.output_height;
+    const int channels = info.output_components;
+    if (width < 2 || height < 2 || width > 16384 || height > 16384)
+    {
+        jpeg_destroy_decompress(&info);
+        error = "'" + path + "' is " + std::to_string(width) + " × " + std::to_string(height) +
+                " pixels: a height field takes 2 to 16384 along each side";
+        return false;
+    }
+    grid.width = static_cast<int>(width);
+    grid.depth = static_cast<int>(height);
+    grid.heights.assign(static_cast<std::size_t>(width) * height, 0);
+    row.resize(static_cast<std::size_t>(width) * channels);
+    while (info.output_scanline < height)
+    {
+        const JDIMENSION y = info.output_scanline;
+        unsigned char* rows[1] = {row.data()};
+        jpeg_read_scanlines(&info, rows, 1);
+        const std::size_t z = height - 1 - y; // row z = 0 is the image's bottom row
+        for (JDIMENSION x = 0; x < width; ++x)
+        {
+            unsigned c[4] = {0, 0, 0, 0};
+            for (int k = 0; k < std::min(channels, 3); ++k)
+            {
+                c[k] = row[static_cast<std::size_t>(x) * channels + k];
+            }
+            grid.heights[z * width + x] = heightOf(c, channels, false, false);
+        }
+    }
+    jpeg_finish_decompress(&info);
+    jpeg_destroy_decompress(&info);
     return true;
 }
 

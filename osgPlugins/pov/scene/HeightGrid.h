@@ -33,6 +33,12 @@ struct HeightGrid
 /// read or is smaller than 2 × 2.
 bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& error);
 
+/// The heights of a JPEG image, by the same rules (a grey image's value × 257, a colour
+/// image's red × 255 + green). False with `error` set as readPngHeights. libjpeg's decoding
+/// is not POV-Ray's to the last bit: a red one level off moves a height by 255 / 65536
+/// (slopemt_dat_36.jpg: trace() within 0.004 of povray's).
+bool readJpegHeights(const std::string& path, HeightGrid& grid, std::string& error);
+
 /// `function W, H { F }`: the image pixel (i, j) is F(i / (W − 1), j / (H − 1), 0) (a colour
 /// function's grey), stored as POV-Ray stores it: the integer part of F · 65535, wrapped to 16
 /// bits (povray: 1.5 gives 32766, −0.2 gives 52429). W and H must be at least 2.

@@ -686,8 +686,8 @@ scene::JuliaFractal Parser::parseJuliaFractal()
 
 /// height_field { [png | gif | tga | ...] "FILE" [gamma F] [premultiplied B]
 ///                | function W, H { BODY }   [water_level F] [smooth [B]] [hierarchy [B]]
-/// PNG images and functions are read here; another image kind or a function not compiled yet
-/// leaves it unrendered with the reason.
+/// PNG and JPEG images and functions are read here; another image kind or a function not compiled
+/// yet leaves it unrendered with the reason.
 scene::HeightField Parser::parseHeightField()
 {
     scene::HeightField field;
@@ -777,17 +777,19 @@ scene::HeightField Parser::parseHeightField()
         {
             fail(nameLoc, "cannot find height field image \"" + file + "\"");
         }
-        if (kind != "png")
+        const bool jpeg = kind == "jpeg" || kind == "jpg";
+        if (kind != "png" && !jpeg)
         {
             field.unsupported =
                 (kind.empty() ? std::string("an image of no known kind") : kind + " images") +
-                " (PNG and functions are read)";
+                " (PNG, JPEG and functions are read)";
         }
         else
         {
             auto grid = std::make_shared<scene::HeightGrid>();
             std::string error;
-            if (!scene::readPngHeights(path, *grid, error))
+            if (!(jpeg ? scene::readJpegHeights(path, *grid, error)
+                       : scene::readPngHeights(path, *grid, error)))
             {
                 fail(nameLoc, "height_field: " + error);
             }
