@@ -64,8 +64,7 @@ TriangleMesh tessellateHeightField(const scene::HeightField& field)
             }
         }
     }
-    const auto lowest = std::min_element(g.heights.begin(), g.heights.end());
-    if (field.waterLevel > *lowest / 65536.0)
+    if (field.waterLevel > g.lowest / 65536.0)
     {
         // The plane cuts every triangle straight: no need to split them first.
         clipMesh(

@@ -690,10 +690,11 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         const bool levelSet = std::holds_alternative<scene::Blob>(object.shape) ||
                               std::holds_alternative<scene::Isosurface>(object.shape) ||
                               std::holds_alternative<scene::JuliaFractal>(object.shape);
-        warnNotRendered(
-            std::string(levelSet ? "" : "degenerate ") + scene::shapeKeyword(object.shape) +
-                (levelSet ? " with no surface found on its grid (thinner than a cell)" : ""),
-            object.loc);
+        const std::string keyword = scene::shapeKeyword(object.shape);
+        warnNotRendered(levelSet
+                            ? keyword + " with no surface found on its grid (thinner than a cell)"
+                            : "degenerate " + keyword,
+                        object.loc);
         return nullptr;
     }
     return createSurfaceNode(object, geometry, texture);

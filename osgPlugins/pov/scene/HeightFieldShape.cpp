@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "HeightFieldShape.h"
 
+#include "Math.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -76,10 +78,8 @@ glm::dvec3 heightFieldVertexNormal(const HeightGrid& grid, int x, int z)
 
 void heightFieldRange(const HeightField& field, double& lo, double& hi)
 {
-    const HeightGrid& g = *field.grid;
-    const auto [mn, mx] = std::minmax_element(g.heights.begin(), g.heights.end());
-    lo = std::max(*mn / heightUnits, field.waterLevel);
-    hi = *mx / heightUnits;
+    lo = std::max(field.grid->lowest / heightUnits, field.waterLevel);
+    hi = field.grid->highest / heightUnits;
 }
 
 std::vector<HeightFieldHit> heightFieldHits(const HeightField& field, const glm::dvec3& o,
@@ -99,30 +99,12 @@ std::vector<HeightFieldHit> heightFieldHits(const HeightField& field, const glm:
     const glm::dvec3 boxLo(0.0, lo * heightUnits - 1e-3, 0.0);
     const glm::dvec3 boxHi(g.width - 1, hi * heightUnits + 1e-3, g.depth - 1);
     double t0 = 0.0;
-    double t1 = HUGE_VAL;
-    for (int a = 0; a < 3; ++a)
-    {
-        if (D[a] == 0.0)
-        {
-            if (O[a] < boxLo[a] || O[a] > boxHi[a])
-            {
-                return hits;
-            }
-            continue;
-        }
-        double ta = (boxLo[a] - O[a]) / D[a];
-        double tb = (boxHi[a] - O[a]) / D[a];
-        if (ta > tb)
-        {
-            std::swap(ta, tb);
-        }
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-    }
-    if (!(t0 <= t1))
+    double t1 = 0.0;
+    if (!rayBoxSpan(O, D, boxLo, boxHi, t0, t1) || t1 < 0.0)
     {
         return hits;
     }
+    t0 = std::max(t0, 0.0);
     const double water = field.waterLevel * heightUnits;
     const auto testCell = [&](int i, int k)
     {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <jpeglib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -42,6 +43,14 @@ std::uint16_t heightOf(const unsigned* c, int channels, bool palette, bool sixte
     }
     // 8-bit colour: red the high byte, green the low one (old 16-bit height field images).
     return static_cast<std::uint16_t>((r * 255.0 + g) * 255.0);
+}
+
+/// Records the grid's lowest and highest sample once its heights are in.
+void keepRange(HeightGrid& grid)
+{
+    const auto [lo, hi] = std::minmax_element(grid.heights.begin(), grid.heights.end());
+    grid.lowest = lo == grid.heights.end() ? 0 : *lo;
+    grid.highest = hi == grid.heights.end() ? 0 : *hi;
 }
 
 struct PngReader
@@ -139,6 +148,7 @@ bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& erro
             grid.heights[z * width + x] = heightOf(c, channels, palette, sixteen);
         }
     }
+    keepRange(grid);
     return true;
 }
 
@@ -220,6 +230,7 @@ bool readJpegHeights(const std::string& path, HeightGrid& grid, std::string& err
     }
     jpeg_finish_decompress(&info);
     jpeg_destroy_decompress(&info);
+    keepRange(grid);
     return true;
 }
 
@@ -253,6 +264,7 @@ HeightGrid heightsFromFunction(const FunctionCode& function, int width, int heig
             grid.heights[static_cast<std::size_t>(height - 1 - j) * width + i] = h;
         }
     }
+    keepRange(grid);
     return grid;
 }
 

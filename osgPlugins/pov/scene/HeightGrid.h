@@ -19,6 +19,9 @@ struct HeightGrid
     int depth = 0; ///< samples along z
     /// heights[z · width + x], 0 .. 65535 (the height field's y is the value / 65536).
     std::vector<std::uint16_t> heights;
+    /// The lowest and highest sample, kept with them (every ray test and box reads them).
+    std::uint16_t lowest = 0;
+    std::uint16_t highest = 0;
 
     std::uint16_t at(int x, int z) const
     {

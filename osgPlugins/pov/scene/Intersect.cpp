@@ -71,50 +71,16 @@ void sphereHits(const Sphere& s, const LocalRay& r, std::vector<RayHit>& out)
 
 void boxHits(const Box& box, const LocalRay& r, std::vector<RayHit>& out)
 {
-    const glm::dvec3 lo = glm::min(box.corner1, box.corner2);
-    const glm::dvec3 hi = glm::max(box.corner1, box.corner2);
-    double tNear = -HUGE_VAL;
-    double tFar = HUGE_VAL;
+    double tNear = 0.0;
+    double tFar = 0.0;
     glm::dvec3 nNear(0.0);
     glm::dvec3 nFar(0.0);
-    for (int i = 0; i < 3; ++i)
+    if (rayBoxSpan(r.o, r.d, glm::min(box.corner1, box.corner2), glm::max(box.corner1, box.corner2),
+                   tNear, tFar, &nNear, &nFar))
     {
-        if (r.d[i] == 0.0)
-        {
-            if (r.o[i] < lo[i] || r.o[i] > hi[i])
-            {
-                return;
-            }
-            continue;
-        }
-        double t0 = (lo[i] - r.o[i]) / r.d[i];
-        double t1 = (hi[i] - r.o[i]) / r.d[i];
-        glm::dvec3 n0(0.0);
-        n0[i] = -1.0;
-        glm::dvec3 n1(0.0);
-        n1[i] = 1.0;
-        if (t0 > t1)
-        {
-            std::swap(t0, t1);
-            std::swap(n0, n1);
-        }
-        if (t0 > tNear)
-        {
-            tNear = t0;
-            nNear = n0;
-        }
-        if (t1 < tFar)
-        {
-            tFar = t1;
-            nFar = n1;
-        }
+        addHit(out, tNear, nNear);
+        addHit(out, tFar, nFar);
     }
-    if (tNear > tFar)
-    {
-        return;
-    }
-    addHit(out, tNear, nNear);
-    addHit(out, tFar, nFar);
 }
 
 void planeHits(const Plane& p, const LocalRay& r, std::vector<RayHit>& out)
@@ -474,31 +440,10 @@ void implicitHits(const Function& f, const glm::dvec3& boxLo, const glm::dvec3& 
                   const LocalRay& r, std::vector<RayHit>& out)
 {
     double t0 = 0.0;
-    double t1 = HUGE_VAL;
-    for (int i = 0; i < 3; ++i)
+    double t1 = 0.0;
+    if (rayBoxSpan(r.o, r.d, boxLo - 1e-9, boxHi + 1e-9, t0, t1) && std::max(t0, 0.0) < t1)
     {
-        const double lo = boxLo[i] - 1e-9;
-        const double hi = boxHi[i] + 1e-9;
-        if (r.d[i] == 0.0)
-        {
-            if (r.o[i] < lo || r.o[i] > hi)
-            {
-                return;
-            }
-            continue;
-        }
-        double a = (lo - r.o[i]) / r.d[i];
-        double b = (hi - r.o[i]) / r.d[i];
-        if (a > b)
-        {
-            std::swap(a, b);
-        }
-        t0 = std::max(t0, a);
-        t1 = std::min(t1, b);
-    }
-    if (t0 < t1)
-    {
-        signChangeHits(f, t0, t1, r, out);
+        signChangeHits(f, std::max(t0, 0.0), t1, r, out);
     }
 }
 
@@ -599,39 +544,7 @@ bool containerSpan(const Isosurface& iso, const LocalRay& r, double& t0, double&
         n1 = r.at(t1) - iso.center;
         return true;
     }
-    t0 = -HUGE_VAL;
-    t1 = HUGE_VAL;
-    for (int i = 0; i < 3; ++i)
-    {
-        if (r.d[i] == 0.0)
-        {
-            if (r.o[i] < iso.lo[i] || r.o[i] > iso.hi[i])
-            {
-                return false;
-            }
-            continue;
-        }
-        double a = (iso.lo[i] - r.o[i]) / r.d[i];
-        double b = (iso.hi[i] - r.o[i]) / r.d[i];
-        const double side = r.d[i] > 0.0 ? -1.0 : 1.0; // the normal of the face entered
-        if (a > b)
-        {
-            std::swap(a, b);
-        }
-        if (a > t0)
-        {
-            t0 = a;
-            n0 = glm::dvec3(0.0);
-            n0[i] = side;
-        }
-        if (b < t1)
-        {
-            t1 = b;
-            n1 = glm::dvec3(0.0);
-            n1[i] = -side;
-        }
-    }
-    return t0 < t1;
+    return rayBoxSpan(r.o, r.d, iso.lo, iso.hi, t0, t1, &n0, &n1) && t0 < t1;
 }
 
 /// An isosurface: the sign changes of F − threshold inside its container, and, unless `open`,
@@ -665,27 +578,8 @@ void isosurfaceHits(const Isosurface& iso, const LocalRay& r, std::vector<RayHit
 bool meetsBox(const glm::dvec3& lo, const glm::dvec3& hi, const LocalRay& r)
 {
     double t0 = 0.0;
-    double t1 = HUGE_VAL;
-    for (int i = 0; i < 3; ++i)
-    {
-        if (r.d[i] == 0.0)
-        {
-            if (r.o[i] < lo[i] || r.o[i] > hi[i])
-            {
-                return false;
-            }
-            continue;
-        }
-        double a = (lo[i] - r.o[i]) / r.d[i];
-        double b = (hi[i] - r.o[i]) / r.d[i];
-        if (a > b)
-        {
-            std::swap(a, b);
-        }
-        t0 = std::max(t0, a);
-        t1 = std::min(t1, b);
-    }
-    return t0 <= t1;
+    double t1 = 0.0;
+    return rayBoxSpan(r.o, r.d, lo, hi, t0, t1) && t1 >= 0.0;
 }
 
 /// All hits of `object` along `outer` (a ray in its parent's space), normals in world space

@@ -12,6 +12,8 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <cmath>
+#include <utility>
 
 namespace osgPov::scene
 {
@@ -31,6 +33,54 @@ inline double asStoredFloat(double v)
 inline int x86Int(double v)
 {
     return v > -2147483649.0 && v < 2147483648.0 ? static_cast<int>(v) : -2147483647 - 1;
+}
+
+/// Where the line o + t·d lies inside the box lo..hi (slabs): from t0 to t1, false when it
+/// misses (t0 > t1, or parallel to a face and outside it). `n0`/`n1`, when given, get the
+/// outward normals of the faces entered and left.
+inline bool rayBoxSpan(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo,
+                       const glm::dvec3& hi, double& t0, double& t1, glm::dvec3* n0 = nullptr,
+                       glm::dvec3* n1 = nullptr)
+{
+    t0 = -HUGE_VAL;
+    t1 = HUGE_VAL;
+    for (int i = 0; i < 3; ++i)
+    {
+        if (d[i] == 0.0)
+        {
+            if (o[i] < lo[i] || o[i] > hi[i])
+            {
+                return false;
+            }
+            continue;
+        }
+        double a = (lo[i] - o[i]) / d[i];
+        double b = (hi[i] - o[i]) / d[i];
+        if (a > b)
+        {
+            std::swap(a, b);
+        }
+        const double side = d[i] > 0.0 ? -1.0 : 1.0; // the normal of the face entered
+        if (a > t0)
+        {
+            t0 = a;
+            if (n0)
+            {
+                *n0 = glm::dvec3(0.0);
+                (*n0)[i] = side;
+            }
+        }
+        if (b < t1)
+        {
+            t1 = b;
+            if (n1)
+            {
+                *n1 = glm::dvec3(0.0);
+                (*n1)[i] = -side;
+            }
+        }
+    }
+    return t0 <= t1;
 }
 
 /// An affine object-to-world transform with its inverse, kept together so normals and
