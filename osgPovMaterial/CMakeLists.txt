@@ -13,6 +13,7 @@ add_library(osgPovMaterial SHARED
     src/NoiseTextures.cpp
     src/PlanarMirror.cpp
     src/ProgramStats.cpp
+    src/ShaderPrefix.cpp
     src/TransparencyDraw.cpp
     ${generated})
 target_include_directories(osgPovMaterial

@@ -9,11 +9,17 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_SKY, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_NOISE, POV_TURBULENCE)
+#pragma import_defines(POV_SKY, POV_LONG_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_NOISE, POV_TURBULENCE)
 
 #ifdef POV_PATTERN
 
+// A colour map of more than 64 entries (POV-Ray allows 256) selects the long arrays; the rest
+// keep the short ones, which every GL 3 fragment stage holds beside the other uniforms.
+#ifdef POV_LONG_MAP
+#define POV_MAP_ENTRIES 256
+#else
 #define POV_MAP_ENTRIES 64
+#endif
 
 // frequency, phase, wave (PatternParams::Wave), poly_wave's exponent
 uniform vec4 povPatternWave;
@@ -21,8 +27,10 @@ uniform vec4 povPatternWave;
 uniform vec4 povPatternShape;
 // List patterns: one entry per index; map patterns: the colour map, values in .x of the second.
 uniform float povMapCount;
-uniform vec4 povMapColor[POV_MAP_ENTRIES];         // rgb, filter
-uniform vec2 povMapValueTransmit[POV_MAP_ENTRIES]; // value, transmit
+uniform vec4 povMapColor[POV_MAP_ENTRIES]; // rgb, filter
+// Two entries per element, (value, transmit) of entry 2k then of 2k + 1: arrays of vec2 take a
+// whole vec4 slot each on most GPUs.
+uniform vec4 povMapValueTransmit[POV_MAP_ENTRIES / 2];
 
 const float POV_PI = 3.14159265358979;
 
@@ -452,10 +460,22 @@ float povMapInput(float raw)
     return pow(v, povPatternWave.w);
 }
 
+// Entry i's (value, transmit).
+vec2 povMapValueTransmitOf(int i)
+{
+    vec4 pair = povMapValueTransmit[i / 2];
+    return (i - 2 * (i / 2)) == 0 ? pair.xy : pair.zw;
+}
+
+float povMapValue(int i)
+{
+    return povMapValueTransmitOf(i).x;
+}
+
 void povMapEntry(int i, out vec3 rgb, out vec2 ft)
 {
     rgb = povMapColor[i].rgb;
-    ft = vec2(povMapColor[i].a, povMapValueTransmit[i].y);
+    ft = vec2(povMapColor[i].a, povMapValueTransmitOf(i).y);
 }
 
 // POV-Ray's colour map: the entries in the order written, blended linearly in all five
@@ -463,7 +483,7 @@ void povMapEntry(int i, out vec3 rgb, out vec2 ft)
 void povColorMap(float v, out vec3 rgb, out vec2 ft)
 {
     int last = int(povMapCount) - 1;
-    if (v >= povMapValueTransmit[last].x)
+    if (v >= povMapValue(last))
     {
         povMapEntry(last, rgb, ft);
         return;
@@ -471,17 +491,17 @@ void povColorMap(float v, out vec3 rgb, out vec2 ft)
     int i = 0;
     for (int k = 0; k < POV_MAP_ENTRIES; ++k)
     {
-        if (k >= last || v <= povMapValueTransmit[k].x)
+        if (k >= last || v <= povMapValue(k))
             break;
         i = k + 1;
     }
-    if (i == 0 || v == povMapValueTransmit[i].x)
+    if (i == 0 || v == povMapValue(i))
     {
         povMapEntry(i, rgb, ft);
         return;
     }
-    float w = (povMapValueTransmit[i].x - v) /
-              (povMapValueTransmit[i].x - povMapValueTransmit[i - 1].x);
+    float w = (povMapValue(i) - v) /
+              (povMapValue(i) - povMapValue(i - 1));
     vec3 rgb0;
     vec2 ft0;
     povMapEntry(i - 1, rgb0, ft0);

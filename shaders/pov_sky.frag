@@ -1,12 +1,20 @@
 #version 120
-// osgPovMaterial sky: the sky_sphere's pigment at the ray's unit direction, composed in
-// POV-Ray 3.7's way over the background: P.rgb · (1 − f − t) · emission + background · (P.rgb·f + t)
-// (pov-model.md §8). The sky is not lit.
-#pragma import_defines(POV_PATTERN, POV_FOG_COUNT, POV_MIRROR)
+// osgPovMaterial sky: the sky_sphere's pigments at the ray's unit direction, composed as
+// POV-Ray composes them over the background (pov-model.md §8), from the last pigment written
+// (on top) down: 3.7 adds each layer's P.rgb · (1 − f − t) · emission through what the layers
+// above let through, and multiplies that by P.rgb·f + t; before 3.7 (POV_SKY_LEGACY) the
+// opacity is scaled by the summed filter and transmit of all layers above, and the colour they
+// let through by their product's filter colour. With one layer both give
+// P.rgb · (1 − f − t) · emission + background · (P.rgb·f + t). The sky is not lit.
+#pragma import_defines(POV_SKY_LAYERS, POV_SKY_LEGACY, POV_FOG_COUNT, POV_MIRROR)
+
+// osgUtil's GLObjectsVisitor compiles a program once without its StateSet's defines; that
+// copy is never drawn, but it must compile.
+#ifndef POV_SKY_LAYERS
+#define POV_SKY_LAYERS 1
+#endif
 
 uniform mat4 osg_ViewMatrixInverse;
-uniform vec3 povPigment;
-uniform vec2 povFilterTransmit;
 uniform vec3 povSkyEmission;
 uniform vec3 povSkyBackground; // linear, composed over black
 
@@ -19,16 +27,12 @@ vec3 povEncodeOutput(vec3 c);
 #ifdef POV_FOG_COUNT
 vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth);
 #endif
-#ifdef POV_PATTERN
-// Unit world direction, taken as a point through the inverse sky and pigment transforms.
-uniform mat4 povPatternMatrix;
-void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
-#endif
+// Pigment k (0 is the first written) at the unit direction; the program's generated
+// dispatcher calls layer k's copy of pov_sky_layer.frag.
+void povSkyPigment(int k, vec3 direction, out vec3 rgb, out vec2 ft);
 
 void main()
 {
-    vec3 rgb = povPigment;
-    vec2 ft = povFilterTransmit;
     vec3 direction;
     // Where the ray starts: the eye, or this pixel on the image plane (orthographic).
     vec3 origin = osg_ViewMatrixInverse[3].xyz;
@@ -44,11 +48,34 @@ void main()
     {
         direction = normalize((povSkyPoint.xyz - origin * povSkyPoint.w) * sign(povSkyPoint.w));
     }
-#ifdef POV_PATTERN
-    povPatternPigmentAt((povPatternMatrix * vec4(direction, 1.0)).xyz, rgb, ft);
+    vec3 c = vec3(0.0);
+#ifdef POV_SKY_LEGACY
+    vec3 filterColour = vec3(1.0);
+    vec2 filterTransmit = vec2(1.0);
+    float through = 1.0;
+#else
+    vec3 through = vec3(1.0);
 #endif
-    vec3 transmitted = rgb * ft.x + vec3(ft.y);
-    vec3 c = rgb * (1.0 - ft.x - ft.y) * povSkyEmission + povSkyBackground * transmitted;
+    for (int i = 0; i < POV_SKY_LAYERS; ++i)
+    {
+        vec3 rgb;
+        vec2 ft;
+        povSkyPigment(POV_SKY_LAYERS - 1 - i, direction, rgb, ft);
+        c += rgb * (1.0 - ft.x - ft.y) * through;
+#ifdef POV_SKY_LEGACY
+        filterColour *= rgb;
+        filterTransmit *= ft;
+        through = abs(filterTransmit.x) + abs(filterTransmit.y);
+#else
+        through *= rgb * ft.x + vec3(ft.y);
+#endif
+    }
+#ifdef POV_SKY_LEGACY
+    c = c * povSkyEmission +
+        povSkyBackground * (filterColour * filterTransmit.x + vec3(filterTransmit.y));
+#else
+    c = c * povSkyEmission + povSkyBackground * through;
+#endif
 #ifdef POV_FOG_COUNT
 #ifdef POV_MIRROR
     // A reflected ray starts on the mirror (PlanarMirror), or at a CubeMirror's centre.

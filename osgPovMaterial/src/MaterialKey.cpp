@@ -62,6 +62,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Turbulence;
     }
+    if (p.pattern.colors.size() > PatternParams::shortMapEntries)
+    {
+        bits |= LongMap;
+    }
     if (p.normal.pattern.kind != Kind::None && p.normal.amount != 0.0f)
     {
         bits |= static_cast<std::uint32_t>(p.normal.pattern.kind) << normalShift;
@@ -107,8 +111,8 @@ MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
     return lightCount > 0
                ? *this
-               : MaterialKey(_bits & (patternMask | Turbulence | Reflection | ReflectionCube |
-                                      Transparent | Refraction | Select));
+               : MaterialKey(_bits & (patternMask | Turbulence | LongMap | Reflection |
+                                      ReflectionCube | Transparent | Refraction | Select));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -165,7 +169,8 @@ std::vector<std::string> MaterialKey::defines() const
                                                            {Refraction, "POV_REFRACTION"},
                                                            {Select, "POV_SELECT"},
                                                            {Transparent, "POV_TRANSPARENT"},
-                                                           {Crand, "POV_CRAND"}};
+                                                           {Crand, "POV_CRAND"},
+                                                           {LongMap, "POV_LONG_MAP"}};
     for (const auto& [bit, name] : switches)
     {
         if (has(bit))

@@ -3,6 +3,7 @@
 
 #include "BackToFrontBin.h"
 #include "NoiseTextures.h"
+#include "ShaderPrefix.h"
 #include "ShaderSources.h"
 #include "TransparencyDraw.h"
 #include "scene/Noise.h"
@@ -112,17 +113,29 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
         return; // a normal's pattern: no colours
     }
     ss.addUniform(new osg::Uniform((prefix + "MapCount").c_str(), static_cast<float>(n)));
-    osg::ref_ptr<osg::Uniform> colors = new osg::Uniform(
-        osg::Uniform::FLOAT_VEC4, (prefix + "MapColor").c_str(), PatternParams::maxEntries);
+    // The array sizes of the variant: pov_pattern.frag's POV_MAP_ENTRIES.
+    const unsigned slots = n > PatternParams::shortMapEntries ? PatternParams::maxEntries
+                                                              : PatternParams::shortMapEntries;
+    osg::ref_ptr<osg::Uniform> colors =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, (prefix + "MapColor").c_str(), slots);
     osg::ref_ptr<osg::Uniform> valueTransmit = new osg::Uniform(
-        osg::Uniform::FLOAT_VEC2, (prefix + "MapValueTransmit").c_str(), PatternParams::maxEntries);
-    for (unsigned i = 0; i < PatternParams::maxEntries; ++i)
+        osg::Uniform::FLOAT_VEC4, (prefix + "MapValueTransmit").c_str(), slots / 2);
+    // Slots past the last entry repeat it, so no index can read an unset colour.
+    auto entry = [&](unsigned i) { return std::min(i, n - 1); };
+    auto valueAndTransmit = [&](unsigned i)
     {
-        // Slots past the last entry repeat it, so no index can read an unset colour.
-        const unsigned k = std::min(i, n - 1);
-        colors->setElement(i, p.colors[k]);
-        valueTransmit->setElement(
-            i, osg::Vec2(k < p.values.size() ? p.values[k] : 0.0f, p.transmits[k]));
+        const unsigned k = entry(i);
+        return osg::Vec2(k < p.values.size() ? p.values[k] : 0.0f, p.transmits[k]);
+    };
+    for (unsigned i = 0; i < slots; ++i)
+    {
+        colors->setElement(i, p.colors[entry(i)]);
+    }
+    for (unsigned i = 0; i < slots / 2; ++i)
+    {
+        const osg::Vec2 even = valueAndTransmit(2 * i);
+        const osg::Vec2 odd = valueAndTransmit(2 * i + 1);
+        valueTransmit->setElement(i, osg::Vec4(even.x(), even.y(), odd.x(), odd.y()));
     }
     ss.addUniform(colors.get());
     ss.addUniform(valueTransmit.get());
@@ -224,29 +237,55 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_sky_vert));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_sky_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
-    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
 
     osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
     ss->setAttributeAndModes(program.get(), osg::StateAttribute::ON);
-    ss->setDefine("POV_SKY");
-    MaterialParams pigment;
-    pigment.pattern = sky.pattern;
-    for (const std::string& define : MaterialKey::fromParams(pigment).forLightCount(0).defines())
+    const std::vector<SkyLayer> layers =
+        sky.layers.empty() ? std::vector<SkyLayer>{SkyLayer{}} : sky.layers;
+    ss->setDefine("POV_SKY_LAYERS", std::to_string(layers.size()));
+    if (sky.legacy)
     {
-        ss->setDefine(define);
+        ss->setDefine("POV_SKY_LEGACY");
     }
-    ss->addUniform(new osg::Uniform("povPigment", sky.pigment));
-    ss->addUniform(new osg::Uniform("povFilterTransmit", osg::Vec2(sky.filter, sky.transmit)));
+    // Layer k's code under the prefix povS<k>, and the dispatcher pov_sky.frag calls.
+    std::string dispatcher = "#version 120\n";
+    std::string calls;
+    for (std::size_t k = 0; k < layers.size(); ++k)
+    {
+        const SkyLayer& layer = layers[k];
+        const std::string prefix = "povS" + std::to_string(k);
+        program->addShader(new osg::Shader(osg::Shader::FRAGMENT,
+                                           withPrefix(shaders::pov_sky_layer_frag, prefix)));
+        ss->addUniform(new osg::Uniform((prefix + "Pigment").c_str(), layer.pigment));
+        ss->addUniform(new osg::Uniform((prefix + "FilterTransmit").c_str(),
+                                        osg::Vec2(layer.filter, layer.transmit)));
+        if (layer.pattern.kind != PatternParams::Kind::None)
+        {
+            program->addShader(new osg::Shader(osg::Shader::FRAGMENT,
+                                               withPrefix(shaders::pov_pattern_frag, prefix)));
+            ss->setDefine(defineWithPrefix("POV_SKY", prefix));
+            MaterialParams pigment;
+            pigment.pattern = layer.pattern;
+            for (const std::string& define :
+                 MaterialKey::fromParams(pigment).forLightCount(0).defines())
+            {
+                ss->setDefine(defineWithPrefix(define, prefix));
+            }
+            addPatternUniforms(*ss, layer.pattern, prefix);
+            if (layer.pattern.needsNoise())
+            {
+                bindNoise(*ss, prefix);
+            }
+        }
+        dispatcher += "void " + prefix + "SkyLayerPigment(vec3 d, out vec3 rgb, out vec2 ft);\n";
+        calls += (k == 0 ? "    if" : "    else if") + std::string(" (k == ") + std::to_string(k) +
+                 ") " + prefix + "SkyLayerPigment(d, rgb, ft);\n";
+    }
+    dispatcher += "void povSkyPigment(int k, vec3 d, out vec3 rgb, out vec2 ft)\n{\n" + calls +
+                  "    else { rgb = vec3(0.0); ft = vec2(0.0); }\n}\n";
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, dispatcher));
     ss->addUniform(new osg::Uniform("povSkyEmission", sky.emission));
     ss->addUniform(new osg::Uniform("povSkyBackground", sky.background));
-    if (sky.pattern.kind != PatternParams::Kind::None)
-    {
-        addPatternUniforms(*ss, sky.pattern, "pov");
-        if (sky.pattern.needsNoise())
-        {
-            bindNoise(*ss, "pov");
-        }
-    }
     // After the surfaces, only where none is: depth 1 passes LEQUAL against the cleared depth.
     ss->setRenderBinDetails(10, "RenderBin");
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false),

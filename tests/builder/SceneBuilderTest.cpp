@@ -235,6 +235,21 @@ TEST(SceneBuilder, NearPlaneStaysInFrontOfTheNearestObjectDespiteAFarOne)
     EXPECT_LT(b->result.camera.nearDistance, 119.0);
 }
 
+TEST(SceneBuilder, NearPlaneStaysInFrontOfAPlaneFarFromItsCentre)
+{
+    // The floor passes 1 unit under the eye, 100 units from the point its box is drawn at
+    // (textures/pigments/skies/s_cloud5.pov lost its foreground to the near plane).
+    auto b = buildText("camera { location <0, 1, -100> look_at <0, 20, 0> angle 57 }\n"
+                       "plane { y, 0 }\n");
+    EXPECT_GT(b->result.camera.nearDistance, 0.0);
+    EXPECT_LE(b->result.camera.nearDistance, 1.0);
+    // Turned and moved, the plane's own distance counts: here 3 units under the eye.
+    auto moved = buildText("camera { location <0, 1, -100> look_at <0, 20, 0> angle 57 }\n"
+                           "plane { y, 0.5 translate -y*1.5 scale 2 }\n");
+    EXPECT_LE(moved->result.camera.nearDistance, 3.0);
+    EXPECT_GT(moved->result.camera.nearDistance, 1.0);
+}
+
 TEST(SceneBuilder, MeshDrawsOneGeometryPerTextureAndSharesDeclaredCopies)
 {
     auto b = buildText("#version 3.7;\n"
@@ -352,24 +367,73 @@ TEST(SceneBuilder, FogOnlyWherePovRayDrawsIt)
     EXPECT_EQ(fogCount("fog { distance 10 rgb 1 } sphere { 0, 1 }"), "1");
 }
 
-TEST(SceneBuilder, ColourMapsBeyondTheShaderLimitWarn)
+TEST(SceneBuilder, LongColourMapsGetTheLongArraysWithEveryEntry)
 {
-    const auto warnings = [](int entries)
+    const auto build = [](int entries)
     {
         std::string map;
         for (int i = 0; i < entries; ++i)
         {
-            map +=
-                "[" + std::to_string(i / double(entries)) + " rgb " + std::to_string(i % 2) + "] ";
+            map += "[" + std::to_string(i / double(entries - 1)) + " rgb " +
+                   std::to_string(i / 1000.0) + "] ";
         }
-        auto b = buildText("sphere { 0, 1 pigment { gradient y color_map { " + map + "} } }");
-        int count = 0;
-        for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
-        {
-            count += d.message.find("colour maps of more than 64 entries") != std::string::npos;
-        }
-        return count;
+        return buildText("sphere { 0, 1 pigment { gradient y color_map { " + map + "} } }");
     };
-    EXPECT_EQ(warnings(64), 0);
-    EXPECT_EQ(warnings(65), 1);
+    auto shortMap = build(64);
+    const osg::StateSet* ss = geometryOf(shortMap->result.objects->getChild(0))->getStateSet();
+    EXPECT_EQ(defineValue(ss, "POV_LONG_MAP"), "<unset>");
+    ASSERT_NE(ss->getUniform("povMapColor"), nullptr);
+    EXPECT_EQ(ss->getUniform("povMapColor")->getNumElements(), 64u);
+    EXPECT_EQ(ss->getUniform("povMapValueTransmit")->getNumElements(), 32u);
+
+    auto longMap = build(256);
+    EXPECT_TRUE(longMap->diagnostics.diagnostics().empty());
+    ss = geometryOf(longMap->result.objects->getChild(0))->getStateSet();
+    EXPECT_EQ(defineValue(ss, "POV_LONG_MAP"), "");
+    const osg::Uniform* colours = ss->getUniform("povMapColor");
+    const osg::Uniform* values = ss->getUniform("povMapValueTransmit");
+    ASSERT_NE(colours, nullptr);
+    ASSERT_NE(values, nullptr);
+    ASSERT_EQ(colours->getNumElements(), 256u);
+    ASSERT_EQ(values->getNumElements(), 128u);
+    // The last entry is there: its colour, and its value in the odd half of the last pair.
+    osg::Vec4 last;
+    colours->getElement(255, last);
+    EXPECT_NEAR(last.x(), 0.255, 1e-6);
+    osg::Vec4 pair;
+    values->getElement(127, pair);
+    EXPECT_NEAR(pair.z(), 1.0, 1e-6);
+    values->getElement(0, pair);
+    EXPECT_NEAR(pair.z(), 1.0 / 255.0, 1e-6);
+}
+
+TEST(SceneBuilder, SkyLayersGetOneRenamedPatternCopyEach)
+{
+    auto b = buildText("#version 3.7;\n"
+                       "sky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb 0] } }\n"
+                       "  pigment { rgbt <1, 0, 0, 0.5> }\n"
+                       "  pigment { bozo color_map { [0 rgbf 1] [1 rgb 0.5] } } }\n");
+    const osg::Node* sky = b->result.root->getChild(0);
+    ASSERT_EQ(sky->getName(), "sky_sphere");
+    const osg::StateSet* ss = sky->asGeode()->getDrawable(0)->getStateSet();
+    EXPECT_EQ(defineValue(ss, "POV_SKY_LAYERS"), "3");
+    EXPECT_EQ(defineValue(ss, "POV_SKY_LEGACY"), "<unset>");
+    EXPECT_EQ(defineValue(ss, "POVS0_PATTERN_GRADIENT"), "");
+    EXPECT_EQ(defineValue(ss, "POVS1_PATTERN"), "<unset>");
+    EXPECT_EQ(defineValue(ss, "POVS2_PATTERN_BOZO"), "");
+    EXPECT_EQ(defineValue(ss, "POVS2_NOISE"), "");
+    EXPECT_NE(ss->getUniform("povS2NoiseHash"), nullptr);
+    EXPECT_NE(ss->getUniform("povS1Pigment"), nullptr);
+    EXPECT_NE(ss->getUniform("povS0MapColor"), nullptr);
+    bool warned = false;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        warned = warned || d.message.find("sky_sphere") != std::string::npos;
+    }
+    EXPECT_FALSE(warned);
+    // Before 3.7 several pigments compose another way.
+    auto legacy = buildText("#version 3.6;\nsky_sphere { pigment { rgbt 0.5 } pigment { rgb 1 } }");
+    const osg::Node* legacySky = legacy->result.root->getChild(0);
+    EXPECT_EQ(defineValue(legacySky->asGeode()->getDrawable(0)->getStateSet(), "POV_SKY_LEGACY"),
+              "");
 }

@@ -22,18 +22,21 @@ namespace
 // left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
 // and shadow edges.
 const std::vector<BoundedScene> patternScenes = {
-    {"checker", 40.0},         // 41.49 dB
-    {"gradient", 44.5},        // 46.08 dB
-    {"shapes", 44.5},          // 46.01 dB
-    {"waves", 69.0},           // 70.54 dB: flat boxes seen from above, no silhouettes
-    {"bricks", 42.9},          // 44.39 dB
-    {"csg", 40.0},             // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
-    {"sky", 48.8},             // 50.34 dB: a gradient sky_sphere, turned, with emission
-    {"sky_solid", 67.9},       // 69.39 dB: a transmitting sky over the background
-    {"sky_legacy", 68.0},      // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
-    {"texture_checker", 41.9}, // 43.45 dB: a checker of whole textures
-    {"noise", 35.4},           // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
-    {"turbulence", 35.1},      // 36.63 dB
+    {"checker", 40.0},    // 41.49 dB
+    {"gradient", 44.5},   // 46.08 dB
+    {"shapes", 44.5},     // 46.01 dB
+    {"waves", 69.0},      // 70.54 dB: flat boxes seen from above, no silhouettes
+    {"bricks", 42.9},     // 44.39 dB
+    {"csg", 40.0},        // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
+    {"sky", 48.8},        // 50.34 dB: a gradient sky_sphere, turned, with emission
+    {"sky_solid", 67.9},  // 69.39 dB: a transmitting sky over the background
+    {"sky_legacy", 68.0}, // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
+    {"sky_layers", 44.2}, // 45.72 dB: three sky pigments, filter and transmit over lower ones
+    {"sky_layers_legacy", 47.7}, // 49.22 dB: the same under #version 3.6's compositing
+    {"long_map", 38.4},          // 39.94 dB: colour maps of 200 and 90 entries
+    {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
+    {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
+    {"turbulence", 35.1},        // 36.63 dB
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -129,6 +132,20 @@ INSTANTIATE_TEST_SUITE_P(
         // the legacy sky's filter taken for transmit (29.72 dB)
         SceneMistake{"sky_legacy", "rgbft <0.2, 0.4, 0.6, 0.3, 0.2>",
                      "rgbft <0.2, 0.4, 0.6, 0, 0.5>", "legacySkyFilterAsTransmit"},
+        // only the top pigments of a layered sky drawn: the lowest left out (15.32 dB)
+        SceneMistake{
+            "sky_layers",
+            "  pigment { gradient y color_map { [0 rgb <0.9, 0.7, 0.5>] [0.4 rgb <0.3, "
+            "0.5, 0.9>]\n                                   [1 rgb <0.05, 0.1, 0.4>] } }\n",
+            "", "lowestSkyLayerLeftOut"},
+        // the filtering middle layer left out (27.46 dB)
+        SceneMistake{"sky_layers",
+                     "[0.0 rgbf <0.9, 0.9, 0.8, 0.2>] [0.5 rgbf <0.7, 0.7, 0.7, 0.7>]",
+                     "[0.0 rgbf 1] [0.5 rgbf 1]", "middleSkyLayerLeftOut"},
+        // a #version 3.6 sky composed as 3.7 composes it (15.32 dB)
+        SceneMistake{"sky_layers_legacy", "#version 3.6;", "#version 3.7;", "legacySkyLayersAs37"},
+        // a colour map cut after 64 entries (14.77 dB)
+        SceneMistake{"long_map", "#for (I, 0, 199)", "#for (I, 0, 63)", "longMapCutAt64"},
         // the checker's two textures swapped (19.86 dB)
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",

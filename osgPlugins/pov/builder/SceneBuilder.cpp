@@ -103,13 +103,28 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 namespace
 {
 
-/// The distance from `eye` to the nearest finite object's box that does not hold the eye,
-/// infinity when there is none.
-double nearestFiniteObject(const scene::Scene& scene, const glm::dvec3& eye)
+/// The distance from `eye` to the nearest finite object's box that does not hold the eye, or
+/// to the nearest plane, infinity when there is none.
+double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
 {
     double nearest = std::numeric_limits<double>::infinity();
     for (const scene::Object& object : scene.objects)
     {
+        if (const auto* plane = std::get_if<scene::Plane>(&object.shape))
+        {
+            // Its box is a small one at its centre point, but every point of it may be in
+            // view: the eye's own distance to it bounds how near it comes (a plane through
+            // the eye is seen edge-on: nothing of it to keep).
+            const glm::dvec3 n = glm::normalize(object.transform.normal(plane->normal));
+            const glm::dvec3 onPlane = object.transform.point(
+                plane->normal * plane->distance / glm::dot(plane->normal, plane->normal));
+            const double height = std::abs(glm::dot(n, eye - onPlane));
+            if (height > 0.0)
+            {
+                nearest = std::min(nearest, height);
+            }
+            continue;
+        }
         const scene::Bounds b = scene::worldBounds(object);
         const glm::dvec3 size = b.max - b.min;
         if (!(glm::max(size.x, glm::max(size.y, size.z)) < scene::infiniteBound))
@@ -194,7 +209,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         // The fog lies over the background too, per pixel (a ground fog's depends on the ray):
         // the background becomes a solid sky that the fog code draws over.
         osgPovMaterial::SkyParams solid;
-        solid.pigment = toOsg(bg);
+        solid.layers.front().pigment = toOsg(bg);
         sky = _materials->createSky(solid);
     }
     if (sky)
@@ -336,7 +351,7 @@ CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::
     double nearDistance = chooseNearDistance(rays, center, radius);
     // One object far off (advanced/float5.pov puts a sphere at 6e14) makes the scene's sphere
     // huge and that choice far too deep: the near plane must stay in front of every object.
-    const double nearest = nearestFiniteObject(scene, rays.location);
+    const double nearest = nearestObject(scene, rays.location);
     if (nearest > 0.0 && nearest < std::numeric_limits<double>::infinity())
     {
         nearDistance = std::min(nearDistance, 0.5 * nearest);
@@ -970,13 +985,7 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     }
     const std::vector<scene::ColorMapEntry>& map =
         pattern.colorMap.empty() ? scene::defaultColorMap(shape.kind) : pattern.colorMap;
-    if (map.size() > osgPovMaterial::PatternParams::maxEntries)
-    {
-        warnNotRendered("colour maps of more than " +
-                            std::to_string(osgPovMaterial::PatternParams::maxEntries) +
-                            " entries (the rest are left out)",
-                        loc);
-    }
+    // The parser holds a map to POV-Ray's 256 entries, which the node kit's arrays hold too.
     for (std::size_t i = 0; i < map.size() && i < osgPovMaterial::PatternParams::maxEntries; ++i)
     {
         add(map[i].color, map[i].value);
@@ -1136,32 +1145,33 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,
     {
         return nullptr; // POV-Ray's sky without a pigment shows the background
     }
-    // With one pigment POV-Ray's pre-3.7 compositing gives 3.7's result (filter, transmit and
-    // emission measured: tests/image/patterns/sky_legacy.pov); with several they differ.
-    if (sky.pigments.size() > 1)
-    {
-        warnNotRendered("sky_sphere with more than one pigment (the last, on top, is drawn)",
-                        sky.loc);
-        if (version < 370)
-        {
-            warnNotRendered("sky_sphere's pre-3.7 compositing of several pigments", sky.loc);
-        }
-    }
-    const scene::Pigment& top = sky.pigments.back();
-    warnUntypedPattern("pigment", top.pattern != nullptr, top.unrendered);
-    if (top.unrendered && !top.pattern)
-    {
-        return nullptr; // an untyped pattern: leave the background rather than guess a colour
-    }
     osgPovMaterial::SkyParams p;
-    p.pigment = toOsg(top.color.rgb);
-    p.filter = static_cast<float>(top.color.filter);
-    p.transmit = static_cast<float>(top.color.transmit);
-    if (top.pattern)
+    p.layers.clear();
+    for (const scene::Pigment& pigment : sky.pigments)
     {
-        // The sky's transform stands where an object's would: directions go through its inverse.
-        p.pattern = createPattern(*top.pattern, sky.transform.matrix, sky.loc);
+        warnUntypedPattern("pigment", pigment.pattern != nullptr, pigment.unrendered);
+        if (pigment.unrendered && !pigment.pattern)
+        {
+            // An untyped pattern: leave it out rather than guess a colour.
+            continue;
+        }
+        osgPovMaterial::SkyLayer layer;
+        layer.pigment = toOsg(pigment.color.rgb);
+        layer.filter = static_cast<float>(pigment.color.filter);
+        layer.transmit = static_cast<float>(pigment.color.transmit);
+        if (pigment.pattern)
+        {
+            // The sky's transform stands where an object's would: directions go through its
+            // inverse.
+            layer.pattern = createPattern(*pigment.pattern, sky.transform.matrix, sky.loc);
+        }
+        p.layers.push_back(layer);
     }
+    if (p.layers.empty())
+    {
+        return nullptr; // the background shows
+    }
+    p.legacy = version < 370;
     p.emission = toOsg(sky.emission);
     p.background = toOsg(background);
     return _materials->createSky(p);

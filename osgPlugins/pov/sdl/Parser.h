@@ -54,6 +54,9 @@ private:
     void parseGlobalSettings();
     void parseBackground();
     void parseSkySphere();
+    /// `sky_sphere { ... }`: the typed sky, or none when a part has no typed form (the block
+    /// is then kept whole in `untyped`).
+    std::optional<scene::SkySphere> parseSkySphereBlock(ItemRef& untyped);
     void parseFog();
     /// Whether `token` names a declared vector or colour.
     bool declaresVector(const Token& token);

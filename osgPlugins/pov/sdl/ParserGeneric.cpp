@@ -444,6 +444,10 @@ scene::GenericValue Parser::toGenericValue(const Value& value, const scene::Sour
             {
                 fail(loc, "a camera cannot be used here");
             }
+            else if constexpr (std::is_same_v<T, Boxed<scene::SkySphere>>)
+            {
+                fail(loc, "a sky_sphere cannot be used here");
+            }
             else
             {
                 return v.pointer; // a boxed pigment, finish, texture or object, shared
@@ -480,6 +484,12 @@ Value Parser::parseItemForDeclare()
         // The camera's untyped parts (focal blur, ...) are not kept in a declared camera.
         scene::GenericItem untyped;
         return parseCameraBlock(untyped);
+    }
+    if (t.is(Keyword::SkySphere))
+    {
+        ItemRef untyped;
+        std::optional<scene::SkySphere> sky = parseSkySphereBlock(untyped);
+        return sky ? Value(std::move(*sky)) : Value(untyped);
     }
     if (startsGenericStatement(t))
     {

@@ -475,9 +475,22 @@ void Parser::parseGlobalSettings()
     emitUntyped(std::move(untyped));
 }
 
-/// sky_sphere { pigment {...}... | emission COLOUR | TRANSFORM }   (pov-model.md §8)
-/// A sky with parts of no typed form (a declared sky, ...) is kept whole, untyped.
+/// sky_sphere { [SKY_IDENTIFIER] pigment {...}... | emission COLOUR | TRANSFORM }
+/// (pov-model.md §8). A sky with parts of no typed form is kept whole, untyped.
 void Parser::parseSkySphere()
+{
+    ItemRef untyped;
+    if (std::optional<scene::SkySphere> sky = parseSkySphereBlock(untyped))
+    {
+        _sink.setSkySphere(*sky);
+    }
+    else
+    {
+        _sink.addGenericItem(untyped);
+    }
+}
+
+std::optional<scene::SkySphere> Parser::parseSkySphereBlock(ItemRef& untyped)
 {
     const Token word = next();
     const Token open = expect(TokenKind::LBrace, "'{' after sky_sphere");
@@ -488,14 +501,22 @@ void Parser::parseSkySphere()
         const Token& t = peek();
         if (accept(TokenKind::RBrace))
         {
-            _sink.setSkySphere(sky);
-            return;
+            return sky;
         }
         if (t.is(TokenKind::End))
         {
             fail(open.loc, "'}' expected to close 'sky_sphere {'");
         }
-        if (t.is(Keyword::Pigment))
+        const Value* declared =
+            t.is(TokenKind::Identifier) ? _symbols.find(std::string(t.text)) : nullptr;
+        if (declared && std::holds_alternative<Boxed<scene::SkySphere>>(*declared))
+        {
+            // A declared sky, then what this block adds to it.
+            sky = std::get<Boxed<scene::SkySphere>>(*declared).get();
+            sky.loc = word.loc;
+            next();
+        }
+        else if (t.is(Keyword::Pigment))
         {
             // The sky's transforms move all its pigments, wherever they are written.
             sky.pigments.push_back(parsePigment(_defaultTexture.pigment));
@@ -510,8 +531,8 @@ void Parser::parseSkySphere()
             item->keyword = "sky_sphere";
             item->loc = word.loc;
             parseGenericEntries(*item, TokenKind::RBrace, open);
-            _sink.addGenericItem(item);
-            return;
+            untyped = item;
+            return std::nullopt;
         }
     }
 }

@@ -30,6 +30,8 @@ const char* valueKindName(const Value& value)
         return "object";
     case 9:
         return "camera";
+    case 10:
+        return "sky_sphere";
     }
     return "value";
 }

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+namespace osgPovMaterial
+{
+
+/// A copy of a shader's source whose names start with `prefix` instead of "pov", and whose
+/// defines start with the prefix in capitals instead of "POV" ("povS1": povS1Pattern…,
+/// POVS1_PATTERN…): GLSL has no templates, so a program that needs the same code twice (a
+/// sky's pigment layers) links renamed copies. The same rule as shaders/CMakeLists.txt's
+/// normal-pattern copy.
+std::string withPrefix(const std::string& source, const std::string& prefix);
+
+/// A define's name under `prefix` ("POV_PATTERN" → "POVS1_PATTERN").
+std::string defineWithPrefix(const std::string& define, const std::string& prefix);
+
+} // namespace osgPovMaterial
