@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_SKY, POV_LONG_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_NOISE, POV_TURBULENCE)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_NOISE, POV_TURBULENCE)
 
 #ifdef POV_PATTERN
 
@@ -478,16 +478,25 @@ void povMapEntry(int i, out vec3 rgb, out vec2 ft)
     ft = vec2(povMapColor[i].a, povMapValueTransmitOf(i).y);
 }
 
-// POV-Ray's colour map: the entries in the order written, blended linearly in all five
-// channels; below the first or at and above the last, that entry's colour.
-void povColorMap(float v, out vec3 rgb, out vec2 ft)
+#ifdef POV_PIGMENT_MAP
+// A pigment map's entries i0 and i1 at this pattern's point p, weighted w0 and w1, summed; or
+// every entry weighted by its value (average). The generated dispatcher of MaterialLibrary's
+// pigment-map code, which holds each entry's pattern once.
+void povPigmentMapBlend(int i0, float w0, int i1, float w1, vec3 p, out vec3 rgb, out vec2 ft);
+void povPigmentMapAverage(vec3 p, out vec3 rgb, out vec2 ft);
+#endif
+
+// Which entries POV-Ray's map blends at v: the entries in the order written, the first whose
+// value is not below v (i1) and the one before (i0) weighted w; below the first or at and
+// above the last, that entry alone (w = 1).
+void povMapBlend(float v, out int i0, out int i1, out float w)
 {
     int last = int(povMapCount) - 1;
+    i0 = last;
+    i1 = last;
+    w = 1.0;
     if (v >= povMapValue(last))
-    {
-        povMapEntry(last, rgb, ft);
         return;
-    }
     int i = 0;
     for (int k = 0; k < POV_MAP_ENTRIES; ++k)
     {
@@ -495,33 +504,55 @@ void povColorMap(float v, out vec3 rgb, out vec2 ft)
             break;
         i = k + 1;
     }
+    i1 = i;
     if (i == 0 || v == povMapValue(i))
     {
-        povMapEntry(i, rgb, ft);
+        i0 = i;
         return;
     }
-    float w = (povMapValue(i) - v) /
-              (povMapValue(i) - povMapValue(i - 1));
+    i0 = i - 1;
+    w = (povMapValue(i) - v) / (povMapValue(i) - povMapValue(i - 1));
+}
+
+// The colour or pigment map at v, blended linearly in all five channels.
+void povColorMap(float v, vec3 p, out vec3 rgb, out vec2 ft)
+{
+    int i0;
+    int i1;
+    float w;
+    povMapBlend(v, i0, i1, w);
+#ifdef POV_PIGMENT_MAP
+    povPigmentMapBlend(i0, w, i1, 1.0 - w, p, rgb, ft);
+#else
     vec3 rgb0;
     vec2 ft0;
-    povMapEntry(i - 1, rgb0, ft0);
-    povMapEntry(i, rgb, ft);
+    povMapEntry(i0, rgb0, ft0);
+    povMapEntry(i1, rgb, ft);
     rgb = rgb0 * w + rgb * (1.0 - w);
     ft = ft0 * w + ft * (1.0 - w);
+#endif
 }
 
 // The pigment at pattern-space point p: colour and (filter, transmit).
 void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft)
 {
-    float raw = povPatternRaw(p);
-#if defined(POV_PATTERN_CHECKER) || defined(POV_PATTERN_HEXAGON) || defined(POV_PATTERN_BRICK)
-    povMapEntry(int(raw + 0.5), rgb, ft);
+#if defined(POV_PATTERN_AVERAGE) && defined(POV_PIGMENT_MAP)
+    povPigmentMapAverage(p, rgb, ft);
+#elif defined(POV_PATTERN_CHECKER) || defined(POV_PATTERN_HEXAGON) || defined(POV_PATTERN_BRICK)
+    int i = int(povPatternRaw(p) + 0.5);
+#ifdef POV_PIGMENT_MAP
+    povPigmentMapBlend(i, 1.0, i, 0.0, p, rgb, ft);
 #else
-    povColorMap(povMapInput(raw), rgb, ft);
+    povMapEntry(i, rgb, ft);
+#endif
+#else
+    float raw = povPatternRaw(p);
+    povColorMap(povMapInput(raw), p, rgb, ft);
 #endif
 }
 
-#ifndef POV_SKY
+// A sky layer or a pigment map's entry is evaluated only at the points it is given.
+#ifndef POV_NO_VARYING
 // Homogeneous, like povWorldPosition: planes have vertices at infinity.
 varying vec4 povPatternPosition;
 

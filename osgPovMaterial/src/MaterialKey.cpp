@@ -66,6 +66,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= LongMap;
     }
+    if (!p.pattern.pigmentMap.empty() && kind != Kind::None)
+    {
+        bits |= PigmentMap;
+    }
     if (p.normal.pattern.kind != Kind::None && p.normal.amount != 0.0f)
     {
         bits |= static_cast<std::uint32_t>(p.normal.pattern.kind) << normalShift;
@@ -111,7 +115,7 @@ MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
     return lightCount > 0
                ? *this
-               : MaterialKey(_bits & (patternMask | Turbulence | LongMap | Reflection |
+               : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap | Reflection |
                                       ReflectionCube | Transparent | Refraction | Select));
 }
 
@@ -151,7 +155,8 @@ std::vector<std::string> MaterialKey::defines() const
                                            "POV_PATTERN_WRINKLES",
                                            "",
                                            "",
-                                           "POV_PATTERN_CRACKLE"};
+                                           "POV_PATTERN_CRACKLE",
+                                           "POV_PATTERN_AVERAGE"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
@@ -170,7 +175,8 @@ std::vector<std::string> MaterialKey::defines() const
                                                            {Select, "POV_SELECT"},
                                                            {Transparent, "POV_TRANSPARENT"},
                                                            {Crand, "POV_CRAND"},
-                                                           {LongMap, "POV_LONG_MAP"}};
+                                                           {LongMap, "POV_LONG_MAP"},
+                                                           {PigmentMap, "POV_PIGMENT_MAP"}};
     for (const auto& [bit, name] : switches)
     {
         if (has(bit))
@@ -182,7 +188,7 @@ std::vector<std::string> MaterialKey::defines() const
     static const char* const normals[] = {
         "CHECKER", "HEXAGON", "BRICK", "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
         "BOXED",   "PLANAR",  "BOZO",  "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
-        "MARBLE",  "WOOD",    "AGATE", "WRINKLES", "RIPPLES", "WAVES", "CRACKLE"};
+        "MARBLE",  "WOOD",    "AGATE", "WRINKLES", "RIPPLES", "WAVES", "CRACKLE",   "AVERAGE"};
     const unsigned n = normal();
     if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]))
     {

@@ -230,6 +230,122 @@ void MaterialLibrary::bindNoise(osg::StateSet& ss, const std::string& prefix)
     _noise->bind(ss, prefix);
 }
 
+std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
+                                                     const PatternParams& pattern,
+                                                     const std::string& prefix)
+{
+    addPatternUniforms(ss, pattern, prefix);
+    if (pattern.needsNoise())
+    {
+        bindNoise(ss, prefix);
+    }
+    std::vector<std::string> sources;
+    if (pattern.pigmentMap.empty())
+    {
+        return sources;
+    }
+    // The dispatcher holds each patterned entry's pattern once (Mesa inlines every call):
+    // blend gives entries i0 and i1 their weights, average every entry its value. A solid
+    // entry's colour is the map's own (its arrays).
+    const std::string p = prefix;
+    std::string declarations = "#version 120\nvoid " + p +
+                               "MapEntry(int i, out vec3 rgb, out vec2 ft);\nfloat " + p +
+                               "MapValue(int i);\n";
+    std::string blend;
+    std::string average;
+    std::string patterned = "false";
+    for (std::size_t i = 0; i < pattern.pigmentMap.size(); ++i)
+    {
+        const PatternParams& entry = pattern.pigmentMap[i];
+        const std::string k = std::to_string(i);
+        if (entry.kind == PatternParams::Kind::None)
+        {
+            average += "    " + p + "MapEntry(" + k + ", c, f);\n";
+        }
+        else
+        {
+            const std::string e = prefix + "P" + k;
+            sources.push_back(withPrefix(shaders::pov_pattern_frag, e));
+            ss.setDefine(defineWithPrefix("POV_NO_VARYING", e));
+            MaterialParams pigment;
+            pigment.pattern = entry;
+            for (const std::string& define :
+                 MaterialKey::fromParams(pigment).forLightCount(0).defines())
+            {
+                ss.setDefine(defineWithPrefix(define, e));
+            }
+            const std::vector<std::string> nested = addPattern(ss, entry, e);
+            sources.insert(sources.end(), nested.begin(), nested.end());
+            declarations += "uniform mat4 " + e + "PatternMatrix;\nvoid " + e +
+                            "PatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);\n";
+            const std::string at =
+                e + "PatternPigmentAt((" + e + "PatternMatrix * vec4(p, 1.0)).xyz, c, f);\n";
+            blend += "    w = (i0 == " + k + " ? w0 : 0.0) + (i1 == " + k +
+                     " ? w1 : 0.0);\n    if (w > 0.0)\n    {\n        " + at +
+                     "        rgb += c * w;\n        ft += f * w;\n    }\n";
+            average += "    " + at;
+            patterned += " || i == " + k;
+        }
+        average += "    w = " + p + "MapValue(" + k +
+                   ");\n    rgb += c * w;\n    ft += f * w;\n    total += w;\n";
+    }
+    std::string code = declarations;
+    code += "bool " + p + "MapEntryPatterned(int i)\n{\n    return " + patterned + ";\n}\n";
+    code += "void " + p +
+            "PigmentMapBlend(int i0, float w0, int i1, float w1, vec3 p, out vec3 rgb, out vec2 "
+            "ft)\n{\n    rgb = vec3(0.0);\n    ft = vec2(0.0);\n    vec3 c;\n    vec2 f;\n"
+            "    float w;\n" +
+            blend + "    if (!" + p + "MapEntryPatterned(i0))\n    {\n        " + p +
+            "MapEntry(i0, c, f);\n        rgb += c * w0;\n        ft += f * w0;\n    }\n" +
+            "    if (!" + p + "MapEntryPatterned(i1))\n    {\n        " + p +
+            "MapEntry(i1, c, f);\n        rgb += c * w1;\n        ft += f * w1;\n    }\n}\n";
+    if (pattern.kind == PatternParams::Kind::Average)
+    {
+        code += "void " + p +
+                "PigmentMapAverage(vec3 p, out vec3 rgb, out vec2 ft)\n{\n    rgb = vec3(0.0);\n"
+                "    ft = vec2(0.0);\n    vec3 c;\n    vec2 f;\n    float w;\n"
+                "    float total = 0.0;\n" +
+                average +
+                "    if (total != 0.0)\n    {\n        rgb /= total;\n        ft /= total;\n"
+                "    }\n}\n";
+    }
+    sources.push_back(code);
+    return sources;
+}
+
+osg::Program* MaterialLibrary::surfaceProgramWith(const std::vector<std::string>& sources)
+{
+    osg::ref_ptr<osg::Program>& program = _mapPrograms[sources];
+    if (!program)
+    {
+        program = new osg::Program;
+        program->setName("osgPovMaterial surface with a pigment map");
+        for (unsigned i = 0; i < _program->getNumShaders(); ++i)
+        {
+            program->addShader(_program->getShader(i));
+        }
+        for (const auto& [name, index] : _program->getAttribBindingList())
+        {
+            program->addBindAttribLocation(name, index);
+        }
+        for (const std::string& source : sources)
+        {
+            program->addShader(new osg::Shader(osg::Shader::FRAGMENT, source));
+        }
+    }
+    return program.get();
+}
+
+std::vector<osg::Program*> MaterialLibrary::programs() const
+{
+    std::vector<osg::Program*> out{_program.get()};
+    for (const auto& [sources, program] : _mapPrograms)
+    {
+        out.push_back(program.get());
+    }
+    return out;
+}
+
 osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
 {
     osg::ref_ptr<osg::Program> program = new osg::Program;
@@ -263,7 +379,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
         {
             program->addShader(new osg::Shader(osg::Shader::FRAGMENT,
                                                withPrefix(shaders::pov_pattern_frag, prefix)));
-            ss->setDefine(defineWithPrefix("POV_SKY", prefix));
+            ss->setDefine(defineWithPrefix("POV_NO_VARYING", prefix));
             MaterialParams pigment;
             pigment.pattern = layer.pattern;
             for (const std::string& define :
@@ -271,10 +387,9 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
             {
                 ss->setDefine(defineWithPrefix(define, prefix));
             }
-            addPatternUniforms(*ss, layer.pattern, prefix);
-            if (layer.pattern.needsNoise())
+            for (const std::string& source : addPattern(*ss, layer.pattern, prefix))
             {
-                bindNoise(*ss, prefix);
+                program->addShader(new osg::Shader(osg::Shader::FRAGMENT, source));
             }
         }
         dispatcher += "void " + prefix + "SkyLayerPigment(vec3 d, out vec3 rgb, out vec2 ft);\n";
@@ -426,10 +541,10 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     }
     if (p.pattern.kind != PatternParams::Kind::None)
     {
-        addPatternUniforms(*slot, p.pattern, "pov");
-        if (key.needsNoise())
+        const std::vector<std::string> mapSources = addPattern(*slot, p.pattern, "pov");
+        if (!mapSources.empty())
         {
-            bindNoise(*slot, "pov");
+            slot->setAttributeAndModes(surfaceProgramWith(mapSources), osg::StateAttribute::ON);
         }
     }
     if (key.has(MaterialKey::Reflection))

@@ -25,17 +25,22 @@ auto tie(const PatternParams& p)
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
                     p.crackleMetric, p.crackleOffset, p.crackleSolid, p.colors, p.transmits,
-                    p.values);
+                    p.values, p.pigmentMap);
 }
 } // namespace
 
 bool MaterialParams::seeThrough() const
 {
-    const auto seeThrough = [](const osg::Vec4& c) { return c.a() != 0.0f; };
-    return filter != 0.0f || transmit != 0.0f ||
-           std::any_of(pattern.colors.begin(), pattern.colors.end(), seeThrough) ||
-           std::any_of(pattern.transmits.begin(), pattern.transmits.end(),
-                       [](float t) { return t != 0.0f; });
+    return filter != 0.0f || transmit != 0.0f || pattern.seeThrough();
+}
+
+bool PatternParams::seeThrough() const
+{
+    return std::any_of(colors.begin(), colors.end(),
+                       [](const osg::Vec4& c) { return c.a() != 0.0f; }) ||
+           std::any_of(transmits.begin(), transmits.end(), [](float t) { return t != 0.0f; }) ||
+           std::any_of(pigmentMap.begin(), pigmentMap.end(),
+                       [](const PatternParams& entry) { return entry.seeThrough(); });
 }
 
 bool PatternParams::operator<(const PatternParams& o) const

@@ -34,6 +34,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"sky_layers", 44.2}, // 45.72 dB: three sky pigments, filter and transmit over lower ones
     {"sky_layers_legacy", 47.7}, // 49.22 dB: the same under #version 3.6's compositing
     {"long_map", 38.4},          // 39.94 dB: colour maps of 200 and 90 entries
+    {"pigment_map", 36.5},       // 38.04 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
     {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1},        // 36.63 dB
@@ -146,6 +147,29 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"sky_layers_legacy", "#version 3.6;", "#version 3.7;", "legacySkyLayersAs37"},
         // a colour map cut after 64 entries (14.77 dB)
         SceneMistake{"long_map", "#for (I, 0, 199)", "#for (I, 0, 63)", "longMapCutAt64"},
+        // a pigment map entry's own scale ignored (27.91 dB)
+        SceneMistake{"pigment_map", "rgb <0.6, 0.2, 0.1> scale 0.2]", "rgb <0.6, 0.2, 0.1>]",
+                     "entryTransformIgnored"},
+        // the map's transforms written after it not moving its entries (27.48 dB)
+        SceneMistake{"pigment_map",
+                     "pigment { wood turbulence 0.1\n    pigment_map { [0.3 Rings] [0.7 checker "
+                     "rgb 1, rgb <0.6, 0.2, 0.1> scale 0.2] }\n    scale 0.4 rotate x*60 }",
+                     "pigment { wood turbulence 0.1 scale 0.4 rotate x*60\n    pigment_map { "
+                     "[0.3 Rings] [0.7 checker rgb 1, rgb <0.6, 0.2, 0.1> scale 0.2] } }",
+                     "entriesNotMovedByTheMap"},
+        // average's weights ignored (34.05 dB)
+        SceneMistake{"pigment_map", "[4 gradient y", "[1 gradient y", "averageWeightsIgnored"},
+        // a checker's patterned pigments drawn with one colour each (17.74 dB)
+        SceneMistake{"pigment_map", "checker pigment { Rings } pigment { Clouds rotate y*30 }",
+                     "checker rgb <0.9, 0.8, 0.1>, rgb <0.3, 0.4, 0.9>", "listPigmentsFlat"},
+        // a nested pigment map drawn with its entries' first colours (33.77 dB)
+        SceneMistake{
+            "pigment_map", "[0.8 gradient x pigment_map { [0 Rings] [1 rgb <0.1, 0.1, 0.6>] }",
+            "[0.8 gradient x color_map { [0 rgb <0.9, 0.8, 0.1>] [1 rgb <0.1, 0.1, 0.6>] }",
+            "nestedMapFlat"},
+        // the sky's cloud entry drawn as one colour (23.80 dB)
+        SceneMistake{"pigment_map", "[0.3 Clouds scale <1, 0.3, 1>]", "[0.3 rgb <0.3, 0.4, 0.9>]",
+                     "skyEntryFlat"},
         // the checker's two textures swapped (19.86 dB)
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",

@@ -168,6 +168,60 @@ TEST(MaterialLibrary, ProgramVariantsFollowDistinctKeysNotColours)
     EXPECT_EQ(countProgramVariants(*root), 2u);
 }
 
+TEST(MaterialLibrary, PigmentMapsGetAProgramWithEachPatternedEntrysCode)
+{
+    osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
+    lib->createSceneStateSet(SceneShading{});
+    const auto mapOf = [](float red)
+    {
+        MaterialParams m;
+        m.pattern.kind = PatternParams::Kind::Gradient;
+        for (float value : {0.0f, 0.5f, 1.0f})
+        {
+            m.pattern.colors.emplace_back(red, 0.0f, 0.0f, 0.0f);
+            m.pattern.transmits.push_back(0.0f);
+            m.pattern.values.push_back(value);
+        }
+        PatternParams bozo;
+        bozo.kind = PatternParams::Kind::Bozo;
+        bozo.colors = {osg::Vec4(0, 0, 0, 0), osg::Vec4(1, 1, 1, 0)};
+        bozo.transmits = {0.0f, 0.0f};
+        bozo.values = {0.0f, 1.0f};
+        m.pattern.pigmentMap = {PatternParams{}, bozo, PatternParams{}};
+        return m;
+    };
+    const osg::StateSet* ss = lib->getOrCreateMaterialStateSet(mapOf(1.0f));
+    const auto* program =
+        dynamic_cast<const osg::Program*>(ss->getAttribute(osg::StateAttribute::PROGRAM));
+    ASSERT_NE(program, nullptr);
+    EXPECT_NE(program, lib->program());
+    // The shared program's shaders, then entry 1's copy of the pattern code and the dispatcher.
+    ASSERT_EQ(program->getNumShaders(), lib->program()->getNumShaders() + 2);
+    EXPECT_NE(program->getShader(program->getNumShaders() - 2)
+                  ->getShaderSource()
+                  .find("void povP1PatternPigmentAt"),
+              std::string::npos);
+    EXPECT_NE(program->getShader(program->getNumShaders() - 1)
+                  ->getShaderSource()
+                  .find("void povPigmentMapBlend"),
+              std::string::npos);
+    EXPECT_EQ(program->getAttribBindingList().count("povVertexW"), 1u);
+    const auto& defines = ss->getDefineList();
+    for (const char* define :
+         {"POV_PIGMENT_MAP", "POVP1_PATTERN_BOZO", "POVP1_NO_VARYING", "POVP1_NOISE"})
+    {
+        EXPECT_EQ(defines.count(define), 1u) << define;
+    }
+    EXPECT_EQ(defines.count("POVP0_PATTERN"), 0u); // a solid entry has no code
+    EXPECT_NE(ss->getUniform("povP1PatternMatrix"), nullptr);
+    EXPECT_NE(ss->getUniform("povP1NoiseHash"), nullptr);
+    // Another material with the same map code shares the program.
+    const osg::StateSet* other = lib->getOrCreateMaterialStateSet(mapOf(0.5f));
+    EXPECT_NE(other, ss);
+    EXPECT_EQ(other->getAttribute(osg::StateAttribute::PROGRAM), program);
+    EXPECT_EQ(lib->programs().size(), 2u);
+}
+
 TEST(ActiveGlsl, CountsOnlyTheBranchesADefineSetCompiles)
 {
     const std::string source = "#version 120\n"

@@ -171,23 +171,23 @@ TEST(GenericStatement, SkySphereWithMapsFromSampleScenes)
                    "  }\n"
                    "}\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    // Skies are typed now (the later one replaces the earlier, as in POV-Ray); a pigment whose
-    // pattern has no typed form keeps it generically, values evaluated.
+    // Skies are typed (the later one replaces the earlier, as in POV-Ray), and so is the
+    // average of a pigment map whose weights are left out (1 each).
     EXPECT_TRUE(p.scene->unrendered.empty());
     ASSERT_TRUE(p.scene->skySphere);
     ASSERT_EQ(p.scene->skySphere->pigments.size(), 1u);
     const scene::Pigment& sky = p.scene->skySphere->pigments[0];
-    EXPECT_FALSE(sky.pattern);
-    ASSERT_TRUE(sky.unrendered);
-    const scene::GenericItem& average = *sky.unrendered;
-    ASSERT_EQ(average.entries.size(), 2u);
-    EXPECT_EQ(average.entries[0].keyword, "average");
-    const scene::GenericItem& pigmentMap = blockOf(average.entries[1]);
-    ASSERT_EQ(pigmentMap.entries.size(), 2u);
-    const scene::GenericItem& clouds = blockOf(pigmentMap.entries[1]);
-    ASSERT_EQ(clouds.entries.size(), 4u);
-    EXPECT_EQ(clouds.entries[0].keyword, "bozo");
-    EXPECT_EQ(floatAt(clouds.entries[1], 0), 0.7);
+    ASSERT_TRUE(sky.pattern);
+    EXPECT_FALSE(sky.unrendered);
+    EXPECT_EQ(sky.pattern->pattern.kind, scene::PatternKind::Average);
+    ASSERT_EQ(sky.pattern->pigmentMap.size(), 2u);
+    EXPECT_EQ(sky.pattern->pigmentMap[0].value, 1.0);
+    EXPECT_EQ(sky.pattern->pigmentMap[1].value, 1.0);
+    const scene::Pigment& clouds = *sky.pattern->pigmentMap[1].pigment;
+    ASSERT_TRUE(clouds.pattern);
+    EXPECT_EQ(clouds.pattern->pattern.kind, scene::PatternKind::Bozo);
+    EXPECT_EQ(clouds.pattern->pattern.turbulence, glm::dvec3(0.7));
+    EXPECT_EQ(clouds.pattern->colorMap.size(), 3u);
 }
 
 TEST(GenericStatement, FogRainbowAndAtmosphericMedia)

@@ -203,3 +203,69 @@ TEST(PatternParse, SkySphereKeepsItsPigmentsEmissionAndTransform)
     EXPECT_FALSE(sky.transform.isIdentity());
     EXPECT_TRUE(t.scene->unrendered.empty());
 }
+
+TEST(PatternParse, PigmentMapsBlendWholePigmentsAsPovRay)
+{
+    // Colours povray 3.7.0.10 printed for the same pigments through `function { pigment {} }`:
+    // a gradient over a solid, a declared bozo turned, and a checker (each entry's own
+    // transforms, then the map's scale and translate written after it); average with weights,
+    // one left out (1); checker with pigment entries.
+    const TestScene t(
+        "#declare PA = pigment { bozo color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 1, 0>] } "
+        "scale 0.3 }\n"
+        "sphere { 0, 1 pigment { gradient x\n"
+        "  pigment_map { [0.2 rgb <0, 0, 1>] [0.5 PA rotate z*30]\n"
+        "                [0.9 checker rgb 1, rgb <0.2, 0.3, 0.4> scale 0.25] }\n"
+        "  scale 2 translate 0.3 } }\n"
+        "sphere { 0, 1 pigment { average\n"
+        "  pigment_map { [1 rgb <1, 0, 0>] [3 gradient y color_map { [0 rgb 0] [1 rgb <0, 0, 1>] "
+        "}]\n"
+        "                [0.5 rgbt <0, 1, 0, 0.5>] [PA] } } }\n"
+        "sphere { 0, 1 pigment { checker pigment { gradient x color_map { [0 rgb 0] [1 rgb 1] } "
+        "},\n"
+        "                       pigment { rgb <1, 0.5, 0> } scale 0.5 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto colourAt = [&](std::size_t object, const glm::dvec3& p)
+    { return patternOf(t, object).at(p); };
+    const auto expectColour = [](const scene::Color& c, const glm::dvec3& rgb, double transmit)
+    {
+        EXPECT_NEAR(c.rgb.r, rgb.r, 1e-6);
+        EXPECT_NEAR(c.rgb.g, rgb.g, 1e-6);
+        EXPECT_NEAR(c.rgb.b, rgb.b, 1e-6);
+        EXPECT_NEAR(c.transmit, transmit, 1e-6);
+    };
+    expectColour(colourAt(0, {0.1, 0.2, 0.3}), {1, 1, 1}, 0);
+    expectColour(colourAt(0, {0.9, 0.4, 0.1}), {0.194988519, 0.138344809, 0.666666687}, 0);
+    expectColour(colourAt(0, {1.2, 0.7, -0.2}), {0.454117149, 0.379216164, 0.166666687}, 0);
+    expectColour(colourAt(0, {1.75, 0.1, 0.35}), {0.364412814, 0.354337186, 0.225000024}, 0);
+    expectColour(colourAt(0, {2.05, 0.3, 0.2}), {0.960492551, 0.977007508, 0.937500060}, 0);
+    expectColour(colourAt(1, {0.3, 0.4, 0.2}), {0.291740209, 0.162805229, 0.218181834},
+                 0.045454547);
+    expectColour(colourAt(1, {0.1, 0.85, 0.7}), {0.285880238, 0.168665215, 0.463636398},
+                 0.045454547);
+    expectColour(colourAt(2, {0.2, 0.1, 0.1}), {0.4, 0.4, 0.4}, 0);
+    expectColour(colourAt(2, {0.7, 0.1, 0.1}), {1, 0.5, 0}, 0);
+    // The weight left out is 1; the checker's pigments became a map over its two cells.
+    EXPECT_DOUBLE_EQ(patternOf(t, 1).pigmentMap.at(3).value, 1.0);
+    EXPECT_EQ(patternOf(t, 2).pigmentMap.size(), 2u);
+}
+
+TEST(PatternParse, PigmentMapMistakesAreDiagnosed)
+{
+    EXPECT_NE(TestScene("sphere { 0, 1 pigment { gradient x pigment_map { } } }\n")
+                  .diagnostics()
+                  .find("1:48: error: empty pigment map"),
+              std::string::npos);
+    EXPECT_NE(TestScene("sphere { 0, 1 pigment { gradient x pigment_map { [0.5 rgb 1 } } }\n")
+                  .diagnostics()
+                  .find("1:61: error: unexpected '}'"),
+              std::string::npos);
+    // An entry of no typed form keeps the whole pigment untyped, as before it was typed.
+    const TestScene untyped(
+        "sphere { 0, 1 pigment { average pigment_map { [function { x } color_map { [0 rgb 0] "
+        "[1 rgb 1] }] } } }\n");
+    ASSERT_TRUE(untyped.scene) << untyped.diagnostics();
+    EXPECT_EQ(untyped.object(0).texture.pigment.pattern, nullptr);
+    ASSERT_NE(untyped.object(0).texture.pigment.unrendered, nullptr);
+    EXPECT_EQ(untyped.object(0).texture.pigment.unrendered->entries.at(0).keyword, "function");
+}

@@ -975,6 +975,26 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         p.transmits.push_back(static_cast<float>(c.transmit));
         p.values.push_back(static_cast<float>(value));
     };
+    // A pigment map, or a list pattern with patterned pigments (values: the indices).
+    if (!pattern.pigmentMap.empty())
+    {
+        for (const scene::PigmentMapEntry& entry : pattern.pigmentMap)
+        {
+            const scene::Pigment& pigment = *entry.pigment;
+            warnUntypedPattern("pigment", pigment.pattern != nullptr, pigment.unrendered);
+            add(pigment.color, entry.value);
+            osgPovMaterial::PatternParams entryPattern;
+            if (pigment.pattern)
+            {
+                entryPattern = createPattern(*pigment.pattern, textureToGeometry, loc);
+                // From this pattern's space to the entry's: both start from the same point.
+                entryPattern.toPattern =
+                    toOsg(pigment.pattern->transform.inverse * pattern.transform.matrix);
+            }
+            p.pigmentMap.push_back(entryPattern);
+        }
+        return p;
+    }
     if (p.isList())
     {
         for (const scene::Color& c : pattern.list)
@@ -1319,7 +1339,10 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
     atlas->setLights(lights);
     atlas->setCasterBounds(casters);
     shadowed->setShadowTechnique(atlas.get());
-    osgShadowExt::ShadowAtlas::addReceiverShader(*_materials->program());
+    for (osg::Program* program : _materials->programs())
+    {
+        osgShadowExt::ShadowAtlas::addReceiverShader(*program);
+    }
     return shadowed;
 }
 

@@ -3,6 +3,7 @@
 // checked against povray 3.7.0 with `function { pattern {...} }` / `function { pigment {...} }`
 // probes; the noise patterns are in NoisePattern.cpp (docs/noise-patterns.md).
 #include "Pattern.h"
+#include "Texture.h"
 
 #include <glm/geometric.hpp>
 
@@ -351,24 +352,19 @@ Color colorMapAt(const std::vector<ColorMapEntry>& map, double input)
     // POV-Ray stores the entries' values as 32-bit floats: [0.3 ...] sits at 0.300000012, so an
     // input of 0.300000005 is still below it. Comparing against the same numbers puts hard edges
     // where povray puts them.
-    const auto valueAt = [&map](size_t i) { return asStoredFloat(map[i].value); };
-    if (input >= valueAt(map.size() - 1))
+    const MapBlend blend = mapBlendAt(
+        map.size(), [&map](size_t i) { return asStoredFloat(map[i].value); }, input);
+    if (blend.previous == blend.next)
     {
-        return map.back().color;
+        return map[blend.next].color;
     }
-    // POV-Ray never sorts a colour map: it walks the entries as written to the first whose value
-    // is not below the input, and blends it with the one before.
-    size_t next = 0;
-    while (input > valueAt(next))
-    {
-        ++next;
-    }
-    if (next == 0 || input == valueAt(next))
-    {
-        return map[next].color;
-    }
-    const double weightPrev = (valueAt(next) - input) / (valueAt(next) - valueAt(next - 1));
-    return lerp(map[next - 1].color, map[next].color, weightPrev);
+    return lerp(map[blend.previous].color, map[blend.next].color, blend.weightPrevious);
+}
+
+bool PigmentMapEntry::operator==(const PigmentMapEntry& o) const
+{
+    return value == o.value &&
+           (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment));
 }
 
 const std::vector<ColorMapEntry>& defaultColorMap()
@@ -404,9 +400,18 @@ Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGene
 {
     const double value = valueAt(objectPoint, sceneGenerator);
 
+    const auto entryAt = [&](size_t i)
+    {
+        const Pigment& p = *pigmentMap[i].pigment;
+        return p.pattern ? p.pattern->at(objectPoint, sceneGenerator) : p.color;
+    };
     if (listSize(pattern.kind) > 0)
     {
         const int index = static_cast<int>(value);
+        if (static_cast<size_t>(index) < pigmentMap.size())
+        {
+            return entryAt(static_cast<size_t>(index));
+        }
         // Entries the scene leaves out keep POV-Ray's defaults (`checker rgb 1` is white/green).
         if (static_cast<size_t>(index) < list.size())
         {
@@ -415,6 +420,39 @@ Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGene
         return defaultListColor(pattern.kind, index);
     }
 
+    if (!pigmentMap.empty())
+    {
+        if (pattern.kind == PatternKind::Average)
+        {
+            // Each entry weighted by its value (POV-Ray's average).
+            Color sum{};
+            double total = 0.0;
+            for (size_t i = 0; i < pigmentMap.size(); ++i)
+            {
+                const double weight = asStoredFloat(pigmentMap[i].value);
+                const Color c = entryAt(i);
+                sum.rgb += c.rgb * weight;
+                sum.filter += c.filter * weight;
+                sum.transmit += c.transmit * weight;
+                total += weight;
+            }
+            if (total != 0.0)
+            {
+                sum.rgb /= total;
+                sum.filter /= total;
+                sum.transmit /= total;
+            }
+            return sum;
+        }
+        const MapBlend blend = mapBlendAt(
+            pigmentMap.size(), [this](size_t i) { return asStoredFloat(pigmentMap[i].value); },
+            value);
+        if (blend.previous == blend.next)
+        {
+            return entryAt(blend.next);
+        }
+        return lerp(entryAt(blend.previous), entryAt(blend.next), blend.weightPrevious);
+    }
     const auto& map = colorMap.empty() ? defaultColorMap(pattern.kind) : colorMap;
     return colorMapAt(map, value);
 }

@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace osgPov::scene
@@ -38,6 +40,7 @@ enum class PatternKind
     Ripples,     ///< normals only here: rings around POV-Ray's ten wave sources
     Waves,       ///< normals only here: the same with each source's own frequency
     Crackle,     ///< cellular: a blend of the distances to the 3 nearest cell points
+    Average,     ///< its pigment map's entries, each weighted by its value
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -134,6 +137,48 @@ struct ColorMapEntry
 /// The colour a colour map gives at `input`, blended as POV-Ray blends (all five channels).
 Color colorMapAt(const std::vector<ColorMapEntry>& map, double input);
 
+/// Which entries of a colour or pigment map an input blends: `previous` weighted
+/// `weightPrevious`, `next` the rest (one entry: both the same, weight 0).
+struct MapBlend
+{
+    std::size_t previous = 0;
+    std::size_t next = 0;
+    double weightPrevious = 0.0;
+};
+
+/// POV-Ray's walk of a map of `count` (> 0) entries whose values `valueAt(i)` gives: never
+/// sorted, the first entry whose value is not below the input, blended with the one before.
+/// POV-Ray stores the values as 32-bit floats, which `valueAt` must give (asStoredFloat).
+template <class ValueAt> MapBlend mapBlendAt(std::size_t count, ValueAt valueAt, double input)
+{
+    if (input >= valueAt(count - 1))
+    {
+        return {count - 1, count - 1, 0.0};
+    }
+    std::size_t next = 0;
+    while (input > valueAt(next))
+    {
+        ++next;
+    }
+    if (next == 0 || input == valueAt(next))
+    {
+        return {next, next, 0.0};
+    }
+    return {next - 1, next, (valueAt(next) - input) / (valueAt(next) - valueAt(next - 1))};
+}
+
+struct Pigment;
+
+/// One entry of a `pigment_map`: the pigment that lies at `value` of the map's pattern. Its
+/// pattern's transform is, like the map's own, pattern space → the object's own space.
+struct PigmentMapEntry
+{
+    double value = 0.0;
+    std::shared_ptr<const Pigment> pigment;
+
+    bool operator==(const PigmentMapEntry& o) const;
+};
+
 /// The map POV-Ray uses for a map pattern that has none: the grey ramp [0 rgb 0] [1 rgb 1].
 const std::vector<ColorMapEntry>& defaultColorMap();
 /// The same for `kind`: radial, bozo, marble, wood and agate have their own, the rest the ramp.
@@ -144,7 +189,9 @@ struct PigmentPattern
 {
     Pattern pattern;
     std::vector<ColorMapEntry> colorMap; ///< map patterns (empty: defaultColorMap())
-    std::vector<Color> list;             ///< list patterns: one colour per entry
+    /// `pigment_map`: map patterns whose entries are pigments (then `colorMap` is unused).
+    std::vector<PigmentMapEntry> pigmentMap;
+    std::vector<Color> list; ///< list patterns: one colour per entry
     /// Pattern space → the object's own space: the pigment's and texture's transforms, then the
     /// inverse of the object transforms written before the texture (pov-model.md §7: later
     /// object transforms move the texture with the object, earlier ones do not).
@@ -160,8 +207,8 @@ struct PigmentPattern
 
     bool operator==(const PigmentPattern& o) const
     {
-        return pattern == o.pattern && colorMap == o.colorMap && list == o.list &&
-               transform.matrix == o.transform.matrix;
+        return pattern == o.pattern && colorMap == o.colorMap && pigmentMap == o.pigmentMap &&
+               list == o.list && transform.matrix == o.transform.matrix;
     }
 };
 

@@ -169,6 +169,13 @@ inline void transformPigment(Pigment& pigment, const Transform& transform)
     {
         auto moved = std::make_shared<PigmentPattern>(*pigment.pattern);
         moved->transform.append(transform);
+        // A pigment map's entries move with it (POV-Ray transforms the whole blend map).
+        for (PigmentMapEntry& entry : moved->pigmentMap)
+        {
+            auto entryMoved = std::make_shared<Pigment>(*entry.pigment);
+            transformPigment(*entryMoved, transform);
+            entry.pigment = entryMoved;
+        }
         pigment.pattern = moved;
     }
 }

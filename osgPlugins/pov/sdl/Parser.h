@@ -292,13 +292,18 @@ private:
     // Textures (ParserTextures.cpp)
     /// A pigment or finish block edits `base`: the object's current one, or the default.
     scene::Pigment parsePigment(const scene::Pigment& base);
+    /// What a pigment block holds, after its opening `open`, up to `closer` (consumed): '}' of
+    /// `pigment {`, or ']' of a pigment map's entry.
+    scene::Pigment parsePigmentBody(const scene::Pigment& base, TokenKind closer,
+                                    const Token& open);
     scene::Finish parseFinish(const scene::Finish& base);
     scene::Normal parseNormal(const scene::Normal& base);
     void parseReflection(scene::Finish& finish);
     /// The rest of a `KEYWORD { ... }` block (up to its '}') kept generically after the
     /// entries `before` held, for a pattern or map without a typed form starting at `loc`.
     scene::GenericItemRef keepRestUntyped(const char* keyword, const scene::SourceLoc& loc,
-                                          const scene::GenericItemRef& before, const Token& open);
+                                          const scene::GenericItemRef& before, const Token& open,
+                                          TokenKind closer = TokenKind::RBrace);
     scene::Texture parseTexture();
     /// Puts `layer` on top of `base` (kept untyped until layered textures render, #5).
     void addTextureLayer(scene::Texture& base, const scene::Texture& layer);
@@ -317,6 +322,9 @@ private:
     int parseNoiseGenerator();
     /// crackle's own modifiers: form V, metric M, offset F, solid.
     bool parseCrackleModifier(scene::Pattern& pattern);
+    /// pigment_map { [VALUE PIGMENT_BODY]... } (the keyword is next); `average` pattern's
+    /// values are weights, 1 where left out.
+    std::vector<scene::PigmentMapEntry> parsePigmentMap(bool average);
     /// The entries of a color_map block, parsed generically (inline or declared).
     std::vector<scene::ColorMapEntry> colorMapFrom(const scene::GenericItem& map);
     bool parseColorKeyword(Vector& color);

@@ -41,6 +41,7 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Agate, scene::PatternKind::Agate},
     {Keyword::Wrinkles, scene::PatternKind::Wrinkles},
     {Keyword::Crackle, scene::PatternKind::Crackle},
+    {Keyword::Average, scene::PatternKind::Average},
 };
 
 bool isColorMapItem(const scene::GenericItem& item)
@@ -142,8 +143,10 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
         p.list.push_back(scene::defaultListColor(word->kind, i));
     }
     // `checker C1, C2`, `hexagon C1, C2, C3`, `brick C1, C2`: colours or pigments, commas
-    // optional, each replacing a default in turn.
+    // optional, each replacing a default in turn. Patterned pigments make the list a pigment
+    // map whose values are the entries' indices.
     const std::size_t size = static_cast<std::size_t>(scene::listSize(word->kind));
+    std::vector<std::shared_ptr<const scene::Pigment>> entries;
     for (std::size_t i = 0; i < size; ++i)
     {
         if (i > 0)
@@ -154,12 +157,17 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
         {
             const scene::SourceLoc loc = peek().loc;
             const scene::Pigment entry = parsePigment(_defaultTexture.pigment);
-            if (entry.pattern || entry.unrendered)
+            if (entry.unrendered && !entry.pattern)
             {
-                warn(loc, "a patterned pigment inside a list pattern is drawn with one colour "
-                          "(not rendered yet: nested pigment patterns)");
+                warn(loc, "a pigment of no typed form inside a list pattern is drawn with one "
+                          "colour");
             }
             p.list[i] = entry.color;
+            if (entry.pattern)
+            {
+                entries.resize(size);
+                entries[i] = std::make_shared<const scene::Pigment>(entry);
+            }
         }
         else if (startsColor(peek()) && !peek().is(TokenKind::Identifier))
         {
@@ -171,7 +179,13 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
             const Value* v = _symbols.find(std::string(peek().text));
             if (v && std::holds_alternative<Boxed<scene::Pigment>>(*v))
             {
-                p.list[i] = std::get<Boxed<scene::Pigment>>(*v).get().color;
+                const scene::Pigment& entry = std::get<Boxed<scene::Pigment>>(*v).get();
+                p.list[i] = entry.color;
+                if (entry.pattern)
+                {
+                    entries.resize(size);
+                    entries[i] = std::get<Boxed<scene::Pigment>>(*v).pointer;
+                }
                 next();
             }
             else if (v && std::holds_alternative<Vector>(*v))
@@ -188,6 +202,14 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
             break;
         }
     }
+    for (std::size_t i = 0; i < entries.size(); ++i)
+    {
+        scene::Pigment solid;
+        solid.color = p.list[i];
+        p.pigmentMap.push_back(
+            {static_cast<double>(i),
+             entries[i] ? entries[i] : std::make_shared<const scene::Pigment>(solid)});
+    }
     pattern = std::move(p);
     return true;
 }
@@ -200,6 +222,13 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         const Token word = next();
         const scene::GenericItemRef map = parseGenericBlock(word);
         p.colorMap = colorMapFrom(*map);
+        p.pigmentMap.clear(); // a pattern has one map: the last written
+        return true;
+    }
+    if (t.is(Keyword::PigmentMap) && scene::listSize(p.pattern.kind) == 0)
+    {
+        p.pigmentMap = parsePigmentMap(p.pattern.kind == scene::PatternKind::Average);
+        p.colorMap.clear();
         return true;
     }
     if (t.is(TokenKind::Identifier) && !isMacroCall())
@@ -332,6 +361,44 @@ int Parser::parseNoiseGenerator()
         fail(loc, "noise_generator must be 1, 2 or 3");
     }
     return static_cast<int>(n);
+}
+
+std::vector<scene::PigmentMapEntry> Parser::parsePigmentMap(bool average)
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after pigment_map");
+    std::vector<scene::PigmentMapEntry> map;
+    while (!accept(TokenKind::RBrace))
+    {
+        if (peek().is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'pigment_map {'");
+        }
+        const Token bracket = expect(TokenKind::LBracket, "'[' to start a pigment map entry");
+        scene::PigmentMapEntry entry;
+        // average's weights may be left out: 1 each.
+        const Token& t = peek();
+        const Value* declared =
+            t.is(TokenKind::Identifier) ? _symbols.find(std::string(t.text)) : nullptr;
+        const bool weightless =
+            average && (!startsExpression(t) ||
+                        (declared && std::holds_alternative<Boxed<scene::Pigment>>(*declared)));
+        entry.value = weightless ? 1.0 : parseFloat();
+        accept(TokenKind::Comma);
+        // Each entry starts from the default pigment, as a pigment block does.
+        entry.pigment = std::make_shared<const scene::Pigment>(
+            parsePigmentBody(_defaultTexture.pigment, TokenKind::RBracket, bracket));
+        map.push_back(std::move(entry));
+    }
+    if (map.empty())
+    {
+        fail(open.loc, "empty pigment map");
+    }
+    if (map.size() > 256)
+    {
+        fail(open.loc, "a pigment map holds at most 256 entries");
+    }
+    return map;
 }
 
 std::vector<scene::ColorMapEntry> Parser::colorMapFrom(const scene::GenericItem& map)

@@ -14,6 +14,12 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after pigment");
+    return parsePigmentBody(base, TokenKind::RBrace, open);
+}
+
+scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind closer,
+                                        const Token& open)
+{
     scene::Pigment pigment = base;
     std::optional<scene::PigmentPattern> pattern;
     if (base.pattern)
@@ -38,17 +44,18 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
         }
         return pigment;
     };
-    scene::Transform solidTransform; // moves a pattern only: a solid colour has none
     for (;;)
     {
         const Token& t = peek();
-        if (accept(TokenKind::RBrace))
+        if (accept(closer))
         {
             return finish();
         }
         if (t.is(TokenKind::End))
         {
-            fail(open.loc, "'}' expected to close 'pigment {'");
+            fail(open.loc, closer == TokenKind::RBrace
+                               ? "'}' expected to close 'pigment {'"
+                               : "']' expected to close the pigment map entry");
         }
         if (t.is(TokenKind::Identifier))
         {
@@ -65,8 +72,17 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
                 continue;
             }
         }
-        if (parseTransform(pattern ? pattern->transform : solidTransform))
+        scene::Transform moved;
+        if (parseTransform(moved))
         {
+            if (pattern)
+            {
+                // The pattern, and a pigment map's entries with it.
+                scene::Pigment whole;
+                whole.pattern = std::make_shared<const scene::PigmentPattern>(*pattern);
+                scene::transformPigment(whole, moved);
+                pattern = *whole.pattern;
+            }
             continue;
         }
         if (parsePatternStart(pattern))
@@ -76,6 +92,22 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
         }
         if (pattern && parsePatternModifier(*pattern))
         {
+            // A pigment map with an entry of no typed form is kept untyped whole, as if the
+            // map were not typed at all: drawing the other entries would not be the pigment.
+            for (const scene::PigmentMapEntry& entry : pattern->pigmentMap)
+            {
+                const scene::Pigment& p = *entry.pigment;
+                if (p.unrendered && !p.pattern && !p.unrendered->entries.empty())
+                {
+                    auto untyped = std::make_shared<scene::GenericItem>();
+                    untyped->keyword = "pigment";
+                    untyped->loc = p.unrendered->loc;
+                    untyped->entries.push_back(p.unrendered->entries.front());
+                    pigment.unrendered = untyped;
+                    pattern.reset();
+                    break;
+                }
+            }
             continue;
         }
         if (!pattern && startsColor(t))
@@ -91,7 +123,7 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
         }
         // A pattern, map or warp without a typed form: from here on the block is kept as
         // written, since the colours that follow belong to the pattern.
-        pigment.unrendered = keepRestUntyped("pigment", t.loc, pigment.unrendered, open);
+        pigment.unrendered = keepRestUntyped("pigment", t.loc, pigment.unrendered, open, closer);
         return finish();
     }
 }
@@ -293,7 +325,7 @@ void Parser::addUntypedEntry(scene::GenericItemRef& untyped, const char* block, 
 
 scene::GenericItemRef Parser::keepRestUntyped(const char* keyword, const scene::SourceLoc& loc,
                                               const scene::GenericItemRef& before,
-                                              const Token& open)
+                                              const Token& open, TokenKind closer)
 {
     auto untyped = std::make_shared<scene::GenericItem>();
     untyped->keyword = keyword;
@@ -302,7 +334,7 @@ scene::GenericItemRef Parser::keepRestUntyped(const char* keyword, const scene::
     {
         untyped->entries = before->entries;
     }
-    parseGenericEntries(*untyped, TokenKind::RBrace, open);
+    parseGenericEntries(*untyped, closer, open);
     return untyped;
 }
 
