@@ -4,7 +4,7 @@
 // fragment stage encodes shaded colours, and surfaces without any light (the ambient-only
 // "level 0" of the paper) get their constant colour computed and encoded per vertex.
 
-#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT, POV_RAW_OUTPUT, POV_MIRROR)
+#pragma import_defines(POV_GAMMA, POV_GAMMA_NEUTRAL, POV_WORKING_GAMMA_ONE, POV_LEGACY_TRANSPARENCY, POV_FOG_COUNT, POV_FOG_TURBULENCE, POV_RAW_OUTPUT, POV_MIRROR)
 
 uniform vec3 povAmbientLight;
 uniform float povWorkingGamma;
@@ -75,7 +75,7 @@ float povGroundFogIntegral(float h)
 
 // The optical depth of fog i along the ray origin + t·dir, t from 0 to depth; depth < 0: the
 // ray hits nothing (POV-Ray's 2·10^10, taken to its limit so that floats keep their precision).
-float povFogDepth(int i, vec3 origin, vec3 dir, float depth)
+float povFogDepthUnstirred(int i, vec3 origin, vec3 dir, float depth)
 {
     float distance = povFogParams[i].y;
     bool miss = depth < 0.0;
@@ -110,6 +110,54 @@ float povFogDepth(int i, vec3 origin, vec3 dir, float depth)
                         ? (povGroundFogIntegral(s) - povGroundFogIntegral(e)) / (s - e)
                         : (s <= 0.0 ? 1.0 : 1.0 / (1.0 + s * s));
     return depth * density / distance;
+}
+
+#ifdef POV_FOG_TURBULENCE
+// Fog i's turbulence: (lambda, omega, octaves, turb_depth), and its vector (w: 1 when the fog
+// has turbulence). The noise is the povF copy of pov_pattern.frag's (MaterialLibrary).
+uniform vec4 povFogTurbulence[POV_FOG_COUNT];
+uniform vec4 povFogTurbulenceVector[POV_FOG_COUNT];
+uniform vec4 povFNoiseParams; // (w) the scene's noise generator
+float povFNoise(vec3 p);
+
+// POV-Ray's Turbulence(): octaves of noise, lambda times finer and omega times weaker each;
+// with the range-corrected generators 2·noise − 0.5, the first octave clamped to [0, 1].
+float povFogTurbulenceValue(int i, vec3 q)
+{
+    vec4 t = povFogTurbulence[i];
+    bool corrected = povFNoiseParams.w > 1.5;
+    float n = povFNoise(q);
+    float value = corrected ? clamp(2.0 * n - 0.5, 0.0, 1.0) : n;
+    float l = t.x;
+    float o = t.y;
+    for (int k = 2; k <= 10; ++k)
+    {
+        if (float(k) > t.z)
+            break;
+        n = povFNoise(q * l);
+        value += o * (corrected ? 2.0 * n - 0.5 : n);
+        l *= t.x;
+        o *= t.y;
+    }
+    return value;
+}
+#endif
+
+// With turbulence POV-Ray thins the fog along a ray that ends on a surface by the noise at the
+// segment's midpoint, scaled per axis by the turbulence vector, less so the longer the ray
+// (docs/fog.md): the optical depth times 1 − e^(−depth/distance) · min(1, T · turb_depth).
+float povFogDepth(int i, vec3 origin, vec3 dir, float depth)
+{
+    float opticalDepth = povFogDepthUnstirred(i, origin, dir, depth);
+#ifdef POV_FOG_TURBULENCE
+    if (depth >= 0.0 && povFogTurbulenceVector[i].w > 0.5)
+    {
+        vec3 q = (origin + dir * (0.5 * depth)) * povFogTurbulenceVector[i].xyz;
+        float k = exp(-depth / povFogParams[i].y);
+        opticalDepth *= 1.0 - k * min(1.0, povFogTurbulenceValue(i, q) * povFogTurbulence[i].w);
+    }
+#endif
+    return opticalDepth;
 }
 
 // The ray's colour seen through every fog, in linear working colour: each fog lets

@@ -22,6 +22,13 @@ namespace osgPovMaterial
 namespace
 {
 
+/// The noise of fog turbulence: the pattern code's copy under "povF", compiled to nothing
+/// unless a fog has turbulence (POVF_PATTERN, POVF_NOISE; createSceneStateSet).
+osg::ref_ptr<osg::Shader> fogNoiseShader()
+{
+    return new osg::Shader(osg::Shader::FRAGMENT, withPrefix(shaders::pov_pattern_frag, "povF"));
+}
+
 osg::ref_ptr<osg::Program> createSurfaceProgram()
 {
     osg::ref_ptr<osg::Program> program = new osg::Program;
@@ -35,6 +42,7 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_pattern_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_transparency_frag));
+    program->addShader(fogNoiseShader());
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
     return program;
 }
@@ -161,6 +169,25 @@ void addFogUniforms(osg::StateSet& ss, const std::vector<FogParams>& fogs)
     ss.addUniform(color.get());
     ss.addUniform(params.get());
     ss.addUniform(up.get());
+    if (std::none_of(fogs.begin(), fogs.begin() + n,
+                     [](const FogParams& f) { return f.turbulent; }))
+    {
+        return;
+    }
+    ss.setDefine("POV_FOG_TURBULENCE");
+    osg::ref_ptr<osg::Uniform> turbulence =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povFogTurbulence", n);
+    osg::ref_ptr<osg::Uniform> vector =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povFogTurbulenceVector", n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const FogParams& f = fogs[i];
+        turbulence->setElement(
+            i, osg::Vec4(f.lambda, f.omega, static_cast<float>(f.octaves), f.turbDepth));
+        vector->setElement(i, osg::Vec4(f.turbulence, f.turbulent ? 1.0f : 0.0f));
+    }
+    ss.addUniform(turbulence.get());
+    ss.addUniform(vector.get());
 }
 
 /// pov_normal.frag's uniforms: the pattern's (in its "povN" copy), the inverse transpose of its
@@ -353,6 +380,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_sky_vert));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_sky_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
+    program->addShader(fogNoiseShader());
 
     osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
     ss->setAttributeAndModes(program.get(), osg::StateAttribute::ON);
@@ -478,6 +506,18 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
     if (!shading.fogs.empty())
     {
         addFogUniforms(*ss, shading.fogs);
+        if (ss->getDefineList().count("POV_FOG_TURBULENCE"))
+        {
+            // The fog's noise: the pattern code's povF copy, noise only.
+            for (const char* define : {"POVF_PATTERN", "POVF_NOISE", "POVF_NO_VARYING"})
+            {
+                ss->setDefine(define);
+            }
+            ss->addUniform(new osg::Uniform(
+                "povFNoiseParams",
+                osg::Vec4(2.0f, 0.5f, 1.0f, shading.noiseGenerator == 1 ? 1.0f : 2.0f)));
+            bindNoise(*ss, "povF");
+        }
     }
     if (shading.legacyTransparency)
     {

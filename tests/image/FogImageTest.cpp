@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Fog image tests: fog { } blended into every camera ray as POV-Ray 3.7 does (docs/fog.md):
 // constant fogs with filter and transmit over surfaces, the horizon and the background, and a
-// ground fog with fog_offset, fog_alt and a turned up vector over a sky_sphere, rendered by
-// POV-Ray and by osgPov at 160×120. Each bound is the PSNR measured on the project's machine
-// less 1.5 dB; FogBoundCatches renders each scene as a wrong implementation would, and the PSNR
-// must fall below the bound.
+// ground fog with fog_offset, fog_alt and a turned up vector over a sky_sphere, and both with
+// turbulence, rendered by POV-Ray and by osgPov at 160×120. Each bound is the PSNR measured on the
+// project's machine less 1.5 dB; FogBoundCatches renders each scene as a wrong implementation
+// would, and the PSNR must fall below the bound.
 
 #include "BoundedScenes.h"
 
@@ -18,8 +18,9 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/fog/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> fogScenes = {
-    {"constant", 49.7}, // 51.29 dB
-    {"ground", 59.9},   // 61.46 dB
+    {"constant", 49.7},   // 51.29 dB
+    {"ground", 59.9},     // 61.46 dB
+    {"turbulence", 65.5}, // 67.06 dB: a constant and a ground fog, each with turbulence
 };
 
 class FogImage : public testing::TestWithParam<BoundedScene>
@@ -56,6 +57,18 @@ INSTANTIATE_TEST_SUITE_P(
         // the second fog's transmit ignored (40.32 dB)
         SceneMistake{"constant", "<0.3, 0.5, 0.3, 0.5, 0.2>", "<0.3, 0.5, 0.3, 0.5, 0>",
                      "transmitIgnored"},
+        // fog turbulence left out, as before it was drawn (31.88 dB)
+        SceneMistake{"turbulence",
+                     "turbulence <0.6, 0.3, 0.6> octaves 4 omega 0.6 lambda 2.2 turb_depth 0.8", "",
+                     "turbulenceIgnored"},
+        // octaves ignored (50.57 dB)
+        SceneMistake{"turbulence", "octaves 4", "octaves 6", "turbulenceOctavesIgnored"},
+        // turb_depth ignored: its default 0.5 (39.32 dB)
+        SceneMistake{"turbulence", "turb_depth 0.8", "", "turbDepthIgnored"},
+        // the turbulence vector taken for one scale (45.04 dB)
+        SceneMistake{"turbulence", "<0.6, 0.3, 0.6>", "<0.6, 0.6, 0.6>", "turbulenceVectorAsScale"},
+        // the ground fog's turbulence left out (45.40 dB)
+        SceneMistake{"turbulence", "turbulence 0.9 turb_depth 0.5", "", "groundTurbulenceIgnored"},
         // a ground fog drawn as a constant one (27.69 dB)
         SceneMistake{"ground", "fog_type 2", "fog_type 1", "groundAsConstant"},
         // fog_offset ignored (29.15 dB)

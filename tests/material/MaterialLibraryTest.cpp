@@ -32,11 +32,12 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
 {
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
-    // surface, common in each stage, patterns, normals, the normals' copy of the patterns and
-    // what lies behind see-through surfaces
-    ASSERT_EQ(program->getNumShaders(), 8u);
-    const std::regex tested(R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POVN?_[A-Z0-9_]+))");
-    const std::regex localDefine(R"(#\s*define\s+(POVN?_[A-Z0-9_]+))");
+    // surface, common in each stage, patterns, normals, the normals' copy of the patterns,
+    // what lies behind see-through surfaces and the fog turbulence's copy of the patterns
+    ASSERT_EQ(program->getNumShaders(), 9u);
+    const std::regex tested(
+        R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POV[NF]?_[A-Z0-9_]+))");
+    const std::regex localDefine(R"(#\s*define\s+(POV[NF]?_[A-Z0-9_]+))");
     std::set<std::string> everyImport;
     for (unsigned i = 0; i < program->getNumShaders(); ++i)
     {
@@ -106,7 +107,14 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
                                "POV_PATTERN_SPHERICAL",
                                "POV_PATTERN_CYLINDRICAL",
                                "POV_PATTERN_BOXED",
-                               "POV_PATTERN_PLANAR"})
+                               "POV_PATTERN_PLANAR",
+                               "POV_PATTERN_AVERAGE",
+                               "POV_LONG_MAP",
+                               "POV_PIGMENT_MAP",
+                               "POV_FOG_TURBULENCE",
+                               "POVF_PATTERN",
+                               "POVF_NOISE",
+                               "POVF_NO_VARYING"})
     {
         EXPECT_EQ(everyImport.count(define), 1u) << define;
     }

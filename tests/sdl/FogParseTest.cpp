@@ -39,13 +39,24 @@ TEST(FogParse, EveryFieldAndPovRaysDefaults)
     EXPECT_EQ(c.alt, 0.0);
 }
 
-TEST(FogParse, TranslateWarnsAndTurbulenceIsKept)
+TEST(FogParse, TranslateWarnsAndTurbulenceIsRead)
 {
     const TestScene t("fog { distance 5 translate y turbulence 0.3 octaves 4 turb_depth 0.2 }");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     ASSERT_EQ(t.scene->fogs.size(), 1u);
     EXPECT_TRUE(t.scene->fogs[0].turbulent);
     EXPECT_EQ(t.scene->fogs[0].turbulence, glm::dvec3(0.3));
+    EXPECT_EQ(t.scene->fogs[0].turbulenceParams.octaves, 4);
+    EXPECT_DOUBLE_EQ(t.scene->fogs[0].turbDepth, 0.2);
     EXPECT_NE(t.diagnostics().find("cannot be translated"), std::string::npos);
+    // Octaves as POV-Ray keeps them (1 to 10); omega, lambda and turb_depth's defaults.
+    const TestScene u("fog { distance 5 omega 0.7 octaves 40 }\nfog { distance 5 lambda 3 }");
+    ASSERT_TRUE(u.scene) << u.diagnostics();
+    EXPECT_EQ(u.scene->fogs[0].turbulenceParams.octaves, 10);
+    EXPECT_DOUBLE_EQ(u.scene->fogs[0].turbulenceParams.omega, 0.7);
+    EXPECT_DOUBLE_EQ(u.scene->fogs[0].turbulenceParams.lambda, 2.0);
+    EXPECT_DOUBLE_EQ(u.scene->fogs[1].turbulenceParams.lambda, 3.0);
+    EXPECT_DOUBLE_EQ(u.scene->fogs[1].turbDepth, 0.5);
+    EXPECT_TRUE(u.scene->fogs[1].turbulent);
     TestScene("fog { distance 5 ").expectFirstError("1:5", "'}' expected");
 }

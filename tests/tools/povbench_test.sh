@@ -14,8 +14,8 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
 
 cp "$scenes/lit.pov" "$out/scenes/lit.pov"
-printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\nfog { distance 5 color rgb 0.5 turbulence 0.2 }\nsphere { 0, 1 pigment { rgb 1 } }\n' \
-    >"$out/scenes/fog.pov"
+printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\nsphere { 0, 1 pigment { rgbt 1 } interior { media { emission 0.5 } } hollow }\n' \
+    >"$out/scenes/media.pov"
 printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\n#declare B = lathe { 3, <0, -1>, <1, 0>, <0, 1> }\n#declare P = trace(B, <0,0,-5>, z);\nsphere { P, 0.3 pigment { rgb 1 } }\n' \
     >"$out/scenes/trace_lathe.pov"
 printf '#version 3.7;\n#error "stop here"\n' >"$out/scenes/povray_error.pov"
@@ -26,7 +26,7 @@ printf '#version 3.7;\ncamera { location <0,0,-6> look_at 0 }\nlight_source { <2
 cat >"$out/test.manifest" <<'MANIFEST'
 # every status once, and a knob
 scenes/lit.pov
-scenes/fog.pov
+scenes/media.pov
 scenes/trace_lathe.pov
 scenes/povray_error.pov
 scenes/endless.pov
@@ -43,8 +43,8 @@ report="$out/report/report.json"
 statuses=$(json "$report" "' '.join(x['status'].replace(' ', '_') for x in r['runs'])")
 want="rendered rendered_with_warnings diagnosed povray_failed timed_out rendered rendered"
 [[ $statuses == "$want" ]] || fail "statuses '$statuses', expected '$want'"
-[[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'fog turbulence': 1}" ]] ||
-    fail "fog not listed as not rendered"
+[[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'interior media': 1}" ]] ||
+    fail "media not listed as not rendered"
 json "$report" "r['runs'][2]['message']" |
     grep -q "^$out/scenes/trace_lathe.pov:5:20: error: trace: 'lathe'" ||
     fail "diagnosed run lacks its file:line:column message: $(json "$report" "r['runs'][2]")"

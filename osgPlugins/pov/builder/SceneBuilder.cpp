@@ -188,6 +188,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     shading.rawOutput = _options.rawOutput;
     shading.farGeometry = reachesMaxRayLength(scene, _rays.location);
     shading.fogs = createFogs(scene);
+    shading.noiseGenerator = _noiseGenerator == scene::NoiseGenerator::Original ? 1 : 2;
 
     result.root = new osg::ClearNode;
     result.root->setName("povScene");
@@ -1123,11 +1124,20 @@ std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Sce
         {
             continue; // POV-Ray skips a fog without a distance
         }
+        osgPovMaterial::FogParams f;
         if (fog.turbulent)
         {
-            warnNotRendered("fog turbulence", fog.loc);
+            if (_noiseGenerator == scene::NoiseGenerator::Perlin)
+            {
+                warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", fog.loc);
+            }
+            f.turbulent = true;
+            f.turbulence = toOsg(fog.turbulence);
+            f.octaves = fog.turbulenceParams.octaves;
+            f.lambda = static_cast<float>(fog.turbulenceParams.lambda);
+            f.omega = static_cast<float>(fog.turbulenceParams.omega);
+            f.turbDepth = static_cast<float>(fog.turbDepth);
         }
-        osgPovMaterial::FogParams f;
         f.ground = fog.type == 2;
         f.distance = static_cast<float>(fog.distance);
         f.color = toOsg(fog.color.rgb);

@@ -53,8 +53,11 @@ struct Fog
     double offset = 0.0;   ///< ground fog: the height where its density starts to fall
     double alt = 0.0;      ///< ground fog: the height scale of that fall
     glm::dvec3 up{0.0, 1.0, 0.0}; ///< unit; rotate, scale and matrix turn it
-    /// `turbulence` and its parameters (not rendered yet: warned).
+    /// `turbulence` and its parameters (docs/fog.md): the field's scale, POV-Ray's fractal sum
+    /// and how deep it thins the fog. Made by any of the words.
     glm::dvec3 turbulence{0.0};
+    TurbulenceParams turbulenceParams;
+    double turbDepth = 0.5;
     bool turbulent = false;
     SourceLoc loc;
 };

@@ -81,11 +81,26 @@ void Parser::parseFog()
             fog.turbulence = parseVector3();
             fog.turbulent = true;
         }
-        else if (t.is(Keyword::Octaves) || t.is(Keyword::Omega) || t.is(Keyword::Lambda) ||
-                 t.is(Keyword::TurbDepth))
+        else if (accept(Keyword::Octaves))
         {
-            next();
-            parseFloat();
+            // POV-Ray truncates and keeps 1 to 10.
+            const double n = parseFloat();
+            fog.turbulenceParams.octaves = !(n >= 1.0) ? 1 : n > 10.0 ? 10 : static_cast<int>(n);
+            fog.turbulent = true;
+        }
+        else if (accept(Keyword::Omega))
+        {
+            fog.turbulenceParams.omega = parseFloat();
+            fog.turbulent = true;
+        }
+        else if (accept(Keyword::Lambda))
+        {
+            fog.turbulenceParams.lambda = parseFloat();
+            fog.turbulent = true;
+        }
+        else if (accept(Keyword::TurbDepth))
+        {
+            fog.turbDepth = parseFloat();
             fog.turbulent = true;
         }
         else if (t.is(TokenKind::Number))
