@@ -11,6 +11,7 @@ add_library(osgPovMaterial SHARED
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp
     src/NoiseTextures.cpp
+    src/PigmentMapCode.cpp
     src/PlanarMirror.cpp
     src/ProgramStats.cpp
     src/ShaderPrefix.cpp

@@ -3,6 +3,7 @@
 
 #include "BackToFrontBin.h"
 #include "NoiseTextures.h"
+#include "PigmentMapCode.h"
 #include "ShaderPrefix.h"
 #include "ShaderSources.h"
 #include "TransparencyDraw.h"
@@ -271,72 +272,33 @@ std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
     {
         return sources;
     }
-    // The dispatcher holds each patterned entry's pattern once (Mesa inlines every call):
-    // blend gives entries i0 and i1 their weights, average every entry its value. A solid
-    // entry's colour is the map's own (its arrays).
-    const std::string p = prefix;
-    std::string declarations = "#version 120\nvoid " + p +
-                               "MapEntry(int i, out vec3 rgb, out vec2 ft);\nfloat " + p +
-                               "MapValue(int i);\n";
-    std::string blend;
-    std::string average;
-    std::string patterned = "false";
     for (std::size_t i = 0; i < pattern.pigmentMap.size(); ++i)
     {
-        const PatternParams& entry = pattern.pigmentMap[i];
-        const std::string k = std::to_string(i);
-        if (entry.kind == PatternParams::Kind::None)
+        if (pattern.pigmentMap[i].kind != PatternParams::Kind::None)
         {
-            average += "    " + p + "MapEntry(" + k + ", c, f);\n";
+            const std::vector<std::string> entry =
+                addPatternCopy(ss, pattern.pigmentMap[i], prefix + "P" + std::to_string(i));
+            sources.insert(sources.end(), entry.begin(), entry.end());
         }
-        else
-        {
-            const std::string e = prefix + "P" + k;
-            sources.push_back(withPrefix(shaders::pov_pattern_frag, e));
-            ss.setDefine(defineWithPrefix("POV_NO_VARYING", e));
-            MaterialParams pigment;
-            pigment.pattern = entry;
-            for (const std::string& define :
-                 MaterialKey::fromParams(pigment).forLightCount(0).defines())
-            {
-                ss.setDefine(defineWithPrefix(define, e));
-            }
-            const std::vector<std::string> nested = addPattern(ss, entry, e);
-            sources.insert(sources.end(), nested.begin(), nested.end());
-            declarations += "uniform mat4 " + e + "PatternMatrix;\nvoid " + e +
-                            "PatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);\n";
-            const std::string at =
-                e + "PatternPigmentAt((" + e + "PatternMatrix * vec4(p, 1.0)).xyz, c, f);\n";
-            blend += "    w = (i0 == " + k + " ? w0 : 0.0) + (i1 == " + k +
-                     " ? w1 : 0.0);\n    if (w > 0.0)\n    {\n        " + at +
-                     "        rgb += c * w;\n        ft += f * w;\n    }\n";
-            average += "    " + at;
-            patterned += " || i == " + k;
-        }
-        average += "    w = " + p + "MapValue(" + k +
-                   ");\n    rgb += c * w;\n    ft += f * w;\n    total += w;\n";
     }
-    std::string code = declarations;
-    code += "bool " + p + "MapEntryPatterned(int i)\n{\n    return " + patterned + ";\n}\n";
-    code += "void " + p +
-            "PigmentMapBlend(int i0, float w0, int i1, float w1, vec3 p, out vec3 rgb, out vec2 "
-            "ft)\n{\n    rgb = vec3(0.0);\n    ft = vec2(0.0);\n    vec3 c;\n    vec2 f;\n"
-            "    float w;\n" +
-            blend + "    if (!" + p + "MapEntryPatterned(i0))\n    {\n        " + p +
-            "MapEntry(i0, c, f);\n        rgb += c * w0;\n        ft += f * w0;\n    }\n" +
-            "    if (!" + p + "MapEntryPatterned(i1))\n    {\n        " + p +
-            "MapEntry(i1, c, f);\n        rgb += c * w1;\n        ft += f * w1;\n    }\n}\n";
-    if (pattern.kind == PatternParams::Kind::Average)
+    sources.push_back(pigmentMapDispatcher(pattern, prefix));
+    return sources;
+}
+
+std::vector<std::string> MaterialLibrary::addPatternCopy(osg::StateSet& ss,
+                                                         const PatternParams& pattern,
+                                                         const std::string& prefix)
+{
+    std::vector<std::string> sources{withPrefix(shaders::pov_pattern_frag, prefix)};
+    ss.setDefine(defineWithPrefix("POV_NO_VARYING", prefix));
+    MaterialParams pigment;
+    pigment.pattern = pattern;
+    for (const std::string& define : MaterialKey::fromParams(pigment).forLightCount(0).defines())
     {
-        code += "void " + p +
-                "PigmentMapAverage(vec3 p, out vec3 rgb, out vec2 ft)\n{\n    rgb = vec3(0.0);\n"
-                "    ft = vec2(0.0);\n    vec3 c;\n    vec2 f;\n    float w;\n"
-                "    float total = 0.0;\n" +
-                average +
-                "    if (total != 0.0)\n    {\n        rgb /= total;\n        ft /= total;\n"
-                "    }\n}\n";
+        ss.setDefine(defineWithPrefix(define, prefix));
     }
-    sources.push_back(code);
+    const std::vector<std::string> more = addPattern(ss, pattern, prefix);
+    sources.insert(sources.end(), more.begin(), more.end());
     return sources;
 }
 
@@ -405,17 +367,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
                                         osg::Vec2(layer.filter, layer.transmit)));
         if (layer.pattern.kind != PatternParams::Kind::None)
         {
-            program->addShader(new osg::Shader(osg::Shader::FRAGMENT,
-                                               withPrefix(shaders::pov_pattern_frag, prefix)));
-            ss->setDefine(defineWithPrefix("POV_NO_VARYING", prefix));
-            MaterialParams pigment;
-            pigment.pattern = layer.pattern;
-            for (const std::string& define :
-                 MaterialKey::fromParams(pigment).forLightCount(0).defines())
-            {
-                ss->setDefine(defineWithPrefix(define, prefix));
-            }
-            for (const std::string& source : addPattern(*ss, layer.pattern, prefix))
+            for (const std::string& source : addPatternCopy(*ss, layer.pattern, prefix))
             {
                 program->addShader(new osg::Shader(osg::Shader::FRAGMENT, source));
             }
