@@ -523,8 +523,9 @@ TEST(Trace, LatheExtentsAsPovRay)
                    {2.5, 2, 1.5},
                    {-2, 0, -2},
                    {2, 2, 2}});
-    expectError("#declare L = lathe { 2, <0, 0>, <1, 1> }\n#declare P = trace(L, <0, 5, 0>, -y);",
-                "2:20", "trace: 'lathe' has no ray intersection yet");
+    expectError("#declare L = prism { 0, 1, 4, <0, 0>, <1, 0>, <0, 1>, <0, 0> }\n"
+                "#declare P = trace(L, <0, 5, 0>, -y);",
+                "2:20", "trace: 'prism' has no ray intersection yet");
 }
 
 TEST(Trace, PrismExtentsAsPovRay)
@@ -609,4 +610,87 @@ TEST(Trace, TextExtentsAreTheGlyphBoxesAsPovRayLaysThemOut)
                  "#declare P = trace(A, <0.3, 0.3, -5>, z);\n");
     EXPECT_NE(t->firstError().find("trace: 'text' has no ray intersection yet"), std::string::npos)
         << t->firstError();
+}
+
+TEST(Trace, InsideOfLathesPrismsAndSorsAsPovRay)
+{
+    // povray 3.7.0.10 printed these (1 inside, 0 outside), three to a line: a cubic lathe, a
+    // linear one closed into a ring, a quadratic prism, a conic one, a linear one with a hole
+    // (its second curve), a sor. A point level with a prism joint counts that crossing twice.
+    const std::string shapes =
+        "#declare L = lathe { cubic_spline 6, <0.1, -0.2>, <0, 0>, <1, 0.2>, <0.5, 1>, "
+        "<0.8, 1.5>, <0.2, 2> }\n"
+        "#declare LQ = lathe { linear_spline 5, <0.2, 0>, <1, 0>, <1, 1>, <0.4, 1>, <0.2, 0> }\n"
+        "#declare P = prism { quadratic_spline 0, 1, 6, <0, -1>, <1, 0>, <0, 1>, <-1, 0>, "
+        "<0, -1>, <1, 0> }\n"
+        "#declare PC = prism { conic_sweep linear_spline 0.5, 1, 5, <-1, -1>, <1, -1>, <1, 1>, "
+        "<-1, 1>, <-1, -1> }\n"
+        "#declare PH = prism { linear_spline -1, 1, 10, <-2, -2>, <2, -2>, <2, 2>, <-2, 2>, "
+        "<-2, -2>, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }\n"
+        "#declare S = sor { 5, <0, 0>, <1, 0>, <0.5, 1>, <0.8, 2>, <0, 3> }\n";
+    expectVectors(shapes + "Show(<inside(L, <0.3, 0.1, 0.2>), inside(L, <0.9, 0.25, 0>), "
+                           "inside(L, <0.5, 1.2, 0.3>)>)\n"
+                           "Show(<inside(L, <0, 1.9, 0>), inside(L, <0.1, 2.5, 0>), "
+                           "inside(L, <0.6, 0.6, 0>)>)\n"
+                           "Show(<inside(LQ, <0.5, 0.5, 0>), inside(LQ, <0.1, 0.5, 0>), "
+                           "inside(LQ, <0, 0.9, 0.9>)>)\n"
+                           "Show(<inside(LQ, <0.3, 0.05, 0.1>), inside(LQ, <0.3, 0.9, 0>), "
+                           "inside(P, <0, 0.5, 0>)>)\n"
+                           "Show(<inside(P, <0.1, 0.5, 0.15>), inside(P, <0.6, 0.5, 0.6>), "
+                           "inside(P, <0.2, 1.5, 0>)>)\n"
+                           "Show(<inside(PC, <0.4, 0.6, 0.4>), inside(PC, <0.4, 0.3, 0.4>), "
+                           "inside(PC, <0.7, 0.6, 0>)>)\n"
+                           "Show(<inside(PC, <0.7, 0.9, 0>), inside(PC, <-0.45, 0.5, 0.45>), "
+                           "inside(PH, <0, 0, 0>)>)\n"
+                           "Show(<inside(PH, <1.5, 0, 0>), inside(PH, <1.5, 0.9, -1.5>), "
+                           "inside(PH, <0.5, -1.2, 0>)>)\n"
+                           "Show(<inside(S, <0.5, 0.5, 0>), inside(S, <0.75, 0.5, 0>), "
+                           "inside(S, <0.7, 1.5, 0>)>)\n",
+                  {{1, 1, 1},
+                   {0, 0, 1},
+                   {1, 0, 1},
+                   {1, 0, 0},
+                   {1, 1, 0},
+                   {1, 0, 0},
+                   {1, 1, 0},
+                   {1, 1, 0},
+                   {1, 1, 0}});
+}
+
+TEST(Trace, LathesAsPovRay)
+{
+    // povray 3.7.0.10: each hit point, then its normal (the curve's (y', -r') turned about y:
+    // the inner wall of a ring faces the axis); a miss inside a lathe's smallest radius.
+    const std::string shapes =
+        "#declare L = lathe { cubic_spline 6, <0.1, -0.2>, <0.3, 0>, <1, 0.2>, <0.5, 1>, "
+        "<0.8, 1.5>, <0.2, 2> }\n"
+        "#declare LQ = lathe { linear_spline 5, <0.2, 0>, <1, 0>, <1, 1>, <0.4, 1>, <0.2, 0> }\n"
+        "#declare B = lathe { bezier_spline 4, <0, 0>, <2, 0.5>, <0.2, 1>, <0.5, 2> }\n"
+        "#macro T(O, P, D)\n"
+        "  #local N = <0, 0, 0>;\n"
+        "  #local H = trace(O, P, D, N);\n"
+        "  Show(H) Show(N)\n"
+        "#end\n";
+    expectVectors(shapes + "T(L, <5, 0.6, 0>, <-1, 0, 0>)\n"
+                           "T(L, <5, 1.3, 0.2>, <-1, 0, 0>)\n"
+                           "T(L, <0, 5, 0.1>, <0, -1, 0>)\n"
+                           "T(LQ, <5, 0.5, 0>, <-1, 0, 0>)\n"
+                           "T(LQ, <0.5, 5, 0.1>, <0, -1, 0>)\n"
+                           "T(LQ, <0, 0.5, 0>, <1, 0, 0.2>)\n"
+                           "T(B, <3, 0.7, 1>, <-1, 0, -0.3>)\n",
+                  {{0.759578340, 0.600000000, 0.000000000},
+                   {0.772218602, 0.635356932, 0.000000000},
+                   {0.661241870, 1.300000000, 0.200000000},
+                   {0.645685712, -0.738207204, 0.195294866},
+                   {0, 0, 0},
+                   {0, 0, 0},
+                   {1.000000000, 0.500000000, 0.000000000},
+                   {1.000000000, 0.000000000, 0.000000000},
+                   {0.500000000, 1.000000000, 0.100000000},
+                   {0.000000000, 1.000000000, 0.000000000},
+                   {0.294174203, 0.500000000, 0.058834841},
+                   {-0.961538462, 0.196116135, -0.192307692},
+                   {0.864695338, 0.700000000, 0.359408601},
+                   {0.876227561, 0.315566485, 0.364201943}},
+                  5e-8);
 }

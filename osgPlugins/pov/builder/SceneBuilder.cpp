@@ -1159,8 +1159,9 @@ std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Sce
     // such an object (a sky sphere without `hollow`) sees no fog at all.
     for (const scene::Object& object : scene.objects)
     {
-        if (!fogs.empty() && !object.hollow && !scene::unsupportedPart(object) &&
-            !scene::patchPart(object) && scene::inside(object, _rays.location))
+        if (!fogs.empty() && !object.hollow &&
+            !scene::unsupportedPart(object, scene::Query::Inside) && !scene::patchPart(object) &&
+            scene::inside(object, _rays.location))
         {
             fogs.clear();
         }

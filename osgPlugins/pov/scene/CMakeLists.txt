@@ -28,6 +28,7 @@ add_library(osgPov_scene STATIC
     Polynomial.cpp
     PolynomialShape.cpp
     Spline2.cpp
+    SplineInside.cpp
     SourceManager.cpp
     TextLayout.cpp
     Utf8.cpp)

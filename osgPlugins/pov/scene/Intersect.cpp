@@ -5,6 +5,7 @@
 // ray's origin + t * direction there. Each surface's normal goes to world space by its
 // object-to-world transform (the inverse transpose) where it is found.
 #include "Intersect.h"
+#include "SplineInside.h"
 
 #include "HeightFieldShape.h"
 #include "JuliaFractal.h"
@@ -12,6 +13,7 @@
 #include "Overloaded.h"
 #include "Polynomial.h"
 #include "PolynomialShape.h"
+#include "Spline2.h"
 #include "TextLayout.h"
 
 #include <glm/geometric.hpp>
@@ -149,6 +151,85 @@ void coneHits(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap, 
     {
         capHit(base, a, baseRadius, -a, r, out);
         capHit(cap, a, capRadius, a, r, out);
+    }
+}
+
+/// A lathe: each spline segment's surface of revolution. A linear segment is a cone frustum
+/// (or a flat ring), hit exactly; a curved one is found on 256 frusta along it, then Newton's
+/// method on the curve itself (radius² and height along the ray against r(t)² and y(t)) takes
+/// the hit onto it. The normal is POV-Ray's, from the curve's tangent: (y', −r') in (radius,
+/// height), which faces outwards of the region the curve bounds when it runs anticlockwise.
+void latheHits(const Lathe& lathe, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const int pieces = lathe.spline == SplineType::Linear ? 1 : 256;
+    std::vector<RayHit> found;
+    for (const SplineSegment& segment : latheSegments(lathe.spline, lathe.points))
+    {
+        glm::dvec2 a = segment.at(0.0);
+        for (int k = 1; k <= pieces; ++k)
+        {
+            const double t0 = static_cast<double>(k - 1) / pieces;
+            const double t1 = static_cast<double>(k) / pieces;
+            const glm::dvec2 b = segment.at(t1);
+            found.clear();
+            if (a.y != b.y)
+            {
+                coneHits({0.0, a.y, 0.0}, std::abs(a.x), {0.0, b.y, 0.0}, std::abs(b.x), true, r,
+                         found);
+            }
+            else if (r.d.y != 0.0)
+            {
+                // A flat ring between the two radii.
+                const double t = (a.y - r.o.y) / r.d.y;
+                const glm::dvec3 p = r.at(t);
+                const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+                if (rho >= std::min(std::abs(a.x), std::abs(b.x)) &&
+                    rho <= std::max(std::abs(a.x), std::abs(b.x)))
+                {
+                    addHit(found, t, {0.0, 1.0, 0.0});
+                }
+            }
+            for (RayHit hit : found)
+            {
+                // Where along the piece, then onto the curve.
+                const glm::dvec3 p = r.at(hit.t);
+                const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+                double u = a.y != b.y ? (p.y - a.y) / (b.y - a.y)
+                                      : (rho - std::abs(a.x)) / (std::abs(b.x) - std::abs(a.x));
+                double t = t0 + std::clamp(std::isfinite(u) ? u : 0.0, 0.0, 1.0) * (t1 - t0);
+                double s = hit.t;
+                for (int i = 0; i < 4 && pieces > 1; ++i)
+                {
+                    const glm::dvec3 q = r.at(s);
+                    const glm::dvec2 c = segment.at(t);
+                    const glm::dvec2 dc = segment.tangent(t);
+                    const double f1 = q.x * q.x + q.z * q.z - c.x * c.x;
+                    const double f2 = q.y - c.y;
+                    const double a11 = 2.0 * (q.x * r.d.x + q.z * r.d.z);
+                    const double a12 = -2.0 * c.x * dc.x;
+                    const double a21 = r.d.y;
+                    const double a22 = -dc.y;
+                    const double det = a11 * a22 - a12 * a21;
+                    if (det == 0.0)
+                    {
+                        break;
+                    }
+                    s -= (f1 * a22 - f2 * a12) / det;
+                    t -= (a11 * f2 - a21 * f1) / det;
+                }
+                const glm::dvec3 q = r.at(s);
+                const double radius = std::sqrt(q.x * q.x + q.z * q.z);
+                const glm::dvec2 dc = segment.tangent(std::clamp(t, 0.0, 1.0));
+                const glm::dvec2 n = glm::dvec2(dc.y, -dc.x);
+                if (radius == 0.0 || n == glm::dvec2(0.0))
+                {
+                    continue; // on the axis, or a curve that stops: no normal
+                }
+                addHit(out, s,
+                       glm::normalize(glm::dvec3(q.x / radius * n.x, n.y, q.z / radius * n.x)));
+            }
+            a = b;
+        }
     }
 }
 
@@ -652,7 +733,7 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                                   addHit(out, hit.t, hit.normal);
                               }
                           },
-                          [&](const Lathe&) {}, // reported by unsupportedPart()
+                          [&](const Lathe& l) { latheHits(l, r, out); },
                           [&](const Prism&) {},
                           [&](const Sor&) {},
                           [&](const Polygon& p) { polygonHits(p, r, out); },
@@ -738,8 +819,9 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Superellipsoid& e) { return evaluate(e, p) < 0.0; },
             // At the threshold counts as inside (povray: a field of exactly the threshold).
             [&](const Blob& b) { return evaluate(b, p) < 1e-6; },
-            [&](const Lathe&) { return false; }, [&](const Prism&) { return false; },
-            [&](const Sor&) { return false; }, [&](const Polygon&) { return false; },
+            [&](const Lathe& l) { return insideLathe(l, p); },
+            [&](const Prism& pr) { return insidePrism(pr, p); },
+            [&](const Sor& s) { return insideSor(s, p); }, [&](const Polygon&) { return false; },
             [&](const Isosurface& iso)
             {
                 const bool inContainer =
@@ -812,38 +894,39 @@ template <class Predicate> const Object* findPart(const Object& object, Predicat
 
 } // namespace
 
-const Object* unsupportedPart(const Object& object, bool boundsOnly)
+const Object* unsupportedPart(const Object& object, Query query)
 {
     const Object* clipPart = nullptr;
-    const Object* part = findPart(
-        object,
-        [&](const Object& o)
-        {
-            // Text, lathe, prism and sor have their bounds, not
-            // their rays yet.
-            const bool untyped =
-                std::holds_alternative<UnrenderedShape>(o.shape) ||
-                ((std::holds_alternative<Text>(o.shape) || std::holds_alternative<Lathe>(o.shape) ||
-                  std::holds_alternative<Prism>(o.shape) || std::holds_alternative<Sor>(o.shape)) &&
-                 !boundsOnly);
-            if (untyped && !isLightSource(o))
-            {
-                return true;
-            }
-            if (!o.clippedBy)
-            {
-                return false;
-            }
-            for (const Object& clip : *o.clippedBy)
-            {
-                clipPart = unsupportedPart(clip, boundsOnly);
-                if (clipPart)
-                {
-                    return true;
-                }
-            }
-            return false;
-        });
+    const Object* part =
+        findPart(object,
+                 [&](const Object& o)
+                 {
+                     // Text has its bounds, not its inside or rays yet; prism and sor their
+                     // inside too, lathe its rays as well.
+                     const bool spline = std::holds_alternative<Prism>(o.shape) ||
+                                         std::holds_alternative<Sor>(o.shape);
+                     const bool untyped =
+                         std::holds_alternative<UnrenderedShape>(o.shape) ||
+                         (std::holds_alternative<Text>(o.shape) && query != Query::Bounds) ||
+                         (spline && query == Query::Trace);
+                     if (untyped && !isLightSource(o))
+                     {
+                         return true;
+                     }
+                     if (!o.clippedBy)
+                     {
+                         return false;
+                     }
+                     for (const Object& clip : *o.clippedBy)
+                     {
+                         clipPart = unsupportedPart(clip, query);
+                         if (clipPart)
+                         {
+                             return true;
+                         }
+                     }
+                     return false;
+                 });
     return clipPart ? clipPart : part;
 }
 

@@ -47,8 +47,15 @@ constexpr double infiniteBound = 1e10;
 /// for: an UnrenderedShape (a light_source aside: POV-Ray's queries pass through those), or
 /// an object that keeps a `clipped_by` they do not apply. Null when there is none; the queries
 /// treat such a part as empty, so check this first and report.
-/// `boundsOnly`: for worldBounds() alone, which answers for more shapes (text).
-const Object* unsupportedPart(const Object& object, bool boundsOnly = false);
+/// The query asked: worldBounds() answers for more shapes (text), inside() for more than
+/// intersect() (lathe, prism and sor).
+enum class Query
+{
+    Trace,
+    Inside,
+    Bounds,
+};
+const Object* unsupportedPart(const Object& object, Query query = Query::Trace);
 
 /// The first part of `object` POV-Ray's inside() refuses ("solid object expected"): a
 /// triangle, smooth_triangle or light_source, which has no inside. Null when there is none.

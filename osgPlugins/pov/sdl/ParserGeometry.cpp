@@ -66,8 +66,10 @@ Value Parser::parseGeometryQuery(const Token& name)
     const char* missing = tracing                    ? "ray intersection"
                           : name.is(Keyword::Inside) ? "inside test"
                                                      : "bounding box";
-    const bool boundsOnly = name.is(Keyword::MinExtent) || name.is(Keyword::MaxExtent);
-    if (const scene::Object* part = scene::unsupportedPart(*object, boundsOnly))
+    const scene::Query query = tracing                    ? scene::Query::Trace
+                               : name.is(Keyword::Inside) ? scene::Query::Inside
+                                                          : scene::Query::Bounds;
+    if (const scene::Object* part = scene::unsupportedPart(*object, query))
     {
         fail(objectLoc, unsupportedMessage(function, *part, missing));
     }
