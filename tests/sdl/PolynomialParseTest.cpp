@@ -28,14 +28,16 @@ double term(const scene::Polynomial& p, int i, int j, int k)
 
 TEST(PolynomialParse, EverySpellingGivesTheSameTerms)
 {
-    // The same surface five ways: x² + 2y² + 3z² + 4xy + 5xz + 6yz + 7x + 8y + 9z − 10.
+    // The same surface four ways: x² + 2y² + 3z² + 4xy + 5xz + 6yz + 7x + 8y + 9z − 10.
     const TestScene t(
         "quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, -10 }\n"
         "poly { 2, <1, 4, 5, 7, 2, 6, 8, 3, 9, -10> }\n"
+        // No comma after the order, as objects/primitiv.pov writes it: not a comparison.
+        "poly { 2 <1, 4, 5, 7, 2, 6, 8, 3, 9, -10> }\n"
         "polynomial { 2, xyz(2,0,0):1, xyz(0,2,0):2, xyz(0,0,2):3, xyz(1,1,0):4, xyz(1,0,1):5,\n"
         "  xyz(0,1,1):6, xyz(1,0,0):7, xyz(0,1,0):8, xyz(0,0,1):9, xyz(0,0,0):-10 }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
-    for (int n = 0; n < 3; ++n)
+    for (int n = 0; n < 4; ++n)
     {
         const scene::Polynomial& p = polynomialOf(t.object(n));
         ASSERT_EQ(p.order, 2);

@@ -235,8 +235,10 @@ scene::Polynomial Parser::parsePolynomial(const Token& keyword)
             parseCoefficients(keyword, scene::polynomialTermCount(polynomial.order));
         return polynomial;
     }
+    // A sum but no comparison: the coefficients may follow without a comma (`poly { 4 <1, ...`,
+    // as objects/primitiv.pov writes it and POV-Ray reads it).
     const scene::SourceLoc orderLoc = peek().loc;
-    const double order = parseFloat();
+    const double order = toFloat(parseAdditive(), orderLoc, "order");
     accept(TokenKind::Comma);
     if (!(order >= 2.0 && order <= scene::maxPolynomialOrder) || order != std::floor(order))
     {
