@@ -103,6 +103,15 @@ SceneBuilder::SceneBuilder(const BuildOptions& options, scene::DiagnosticSink& d
 namespace
 {
 
+/// A plane of the scene in world space: its unit normal n (xyz) and w = d with n·p = d.
+glm::dvec4 worldPlane(const scene::Object& object, const scene::Plane& plane)
+{
+    const glm::dvec3 n = glm::normalize(object.transform.normal(plane.normal));
+    const glm::dvec3 onPlane = object.transform.point(plane.normal * plane.distance /
+                                                      glm::dot(plane.normal, plane.normal));
+    return glm::dvec4(n, glm::dot(n, onPlane));
+}
+
 /// The distance from `eye` to the nearest finite object's box that does not hold the eye, or
 /// to the nearest plane, infinity when there is none.
 double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
@@ -115,10 +124,8 @@ double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
             // Its box is a small one at its centre point, but every point of it may be in
             // view: the eye's own distance to it bounds how near it comes (a plane through
             // the eye is seen edge-on: nothing of it to keep).
-            const glm::dvec3 n = glm::normalize(object.transform.normal(plane->normal));
-            const glm::dvec3 onPlane = object.transform.point(
-                plane->normal * plane->distance / glm::dot(plane->normal, plane->normal));
-            const double height = std::abs(glm::dot(n, eye - onPlane));
+            const glm::dvec4 p = worldPlane(object, *plane);
+            const double height = std::abs(glm::dot(glm::dvec3(p), eye) - p.w);
             if (height > 0.0)
             {
                 nearest = std::min(nearest, height);
@@ -1035,9 +1042,9 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
             break;
         }
         // The plane in world space, facing the camera: the reflection shows the camera's side.
-        glm::dvec3 n = glm::normalize(object.transform.normal(plane->normal));
-        double d = glm::dot(n, object.transform.point(plane->normal * plane->distance /
-                                                      glm::dot(plane->normal, plane->normal)));
+        const glm::dvec4 p = worldPlane(object, *plane);
+        glm::dvec3 n(p);
+        double d = p.w;
         if (glm::dot(n, _rays.location) < d)
         {
             n = -n;

@@ -163,19 +163,27 @@ struct Texture
 
 /// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
 /// does not move). The shared pattern is copied, not changed.
+inline void transformPigment(Pigment& pigment, const Transform& transform);
+
+/// Moves a pattern by `transform`, after its own transforms, and a pigment map's entries with
+/// it (POV-Ray transforms the whole blend map); the entries are copied, not changed.
+inline void transformPattern(PigmentPattern& pattern, const Transform& transform)
+{
+    pattern.transform.append(transform);
+    for (PigmentMapEntry& entry : pattern.pigmentMap)
+    {
+        auto entryMoved = std::make_shared<Pigment>(*entry.pigment);
+        transformPigment(*entryMoved, transform);
+        entry.pigment = entryMoved;
+    }
+}
+
 inline void transformPigment(Pigment& pigment, const Transform& transform)
 {
     if (pigment.pattern && !transform.isIdentity())
     {
         auto moved = std::make_shared<PigmentPattern>(*pigment.pattern);
-        moved->transform.append(transform);
-        // A pigment map's entries move with it (POV-Ray transforms the whole blend map).
-        for (PigmentMapEntry& entry : moved->pigmentMap)
-        {
-            auto entryMoved = std::make_shared<Pigment>(*entry.pigment);
-            transformPigment(*entryMoved, transform);
-            entry.pigment = entryMoved;
-        }
+        transformPattern(*moved, transform);
         pigment.pattern = moved;
     }
 }

@@ -77,11 +77,7 @@ scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind cl
         {
             if (pattern)
             {
-                // The pattern, and a pigment map's entries with it.
-                scene::Pigment whole;
-                whole.pattern = std::make_shared<const scene::PigmentPattern>(*pattern);
-                scene::transformPigment(whole, moved);
-                pattern = *whole.pattern;
+                scene::transformPattern(*pattern, moved); // a pigment map's entries with it
             }
             continue;
         }
