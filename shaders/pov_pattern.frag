@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_NOISE, POV_TURBULENCE)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_NOISE, POV_TURBULENCE)
 
 #ifdef POV_PATTERN
 
@@ -348,6 +348,11 @@ vec3 povPatternWarp(vec3 p)
     return p;
 }
 
+#ifdef POV_PATTERN_FUNCTION
+// The user function's value: MaterialLibrary's copy of the GLSL the pattern holds.
+float povFunctionPattern(vec3 p);
+#endif
+
 // The raw value at an already warped point.
 float povPatternValue(vec3 p)
 {
@@ -424,6 +429,8 @@ float povPatternValue(vec3 p)
     return value / 2.0;
 #elif defined(POV_PATTERN_CRACKLE)
     return povCrackle(p);
+#elif defined(POV_PATTERN_FUNCTION)
+    return povFunctionPattern(p);
 #else
     return 0.0;
 #endif
@@ -548,6 +555,17 @@ void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft)
 #else
     float raw = povPatternRaw(p);
     povColorMap(povMapInput(raw), p, rgb, ft);
+#endif
+}
+
+// What `function { pattern { P } }` gives at pattern-space point p: what the colour map reads
+// (a list pattern: the entry's index).
+float povPatternFunctionValue(vec3 p)
+{
+#if defined(POV_PATTERN_CHECKER) || defined(POV_PATTERN_HEXAGON) || defined(POV_PATTERN_BRICK)
+    return floor(povPatternRaw(p) + 0.5);
+#else
+    return povMapInput(povPatternRaw(p));
 #endif
 }
 

@@ -268,6 +268,17 @@ std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
         bindNoise(ss, prefix);
     }
     std::vector<std::string> sources;
+    if (pattern.kind == PatternParams::Kind::Function)
+    {
+        // The function's code, and a copy of the pattern code for each pattern it reads.
+        for (std::size_t i = 0; i < pattern.functionPatterns.size(); ++i)
+        {
+            const std::vector<std::string> callee =
+                addPatternCopy(ss, pattern.functionPatterns[i], prefix + "C" + std::to_string(i));
+            sources.insert(sources.end(), callee.begin(), callee.end());
+        }
+        sources.push_back(withPrefix(pattern.function, prefix));
+    }
     if (pattern.pigmentMap.empty())
     {
         return sources;

@@ -25,7 +25,7 @@ auto tie(const PatternParams& p)
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
                     p.crackleMetric, p.crackleOffset, p.crackleSolid, p.colors, p.transmits,
-                    p.values, p.pigmentMap);
+                    p.values, p.pigmentMap, p.function, p.functionPatterns);
 }
 } // namespace
 

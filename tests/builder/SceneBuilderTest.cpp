@@ -437,3 +437,51 @@ TEST(SceneBuilder, SkyLayersGetOneRenamedPatternCopyEach)
     EXPECT_EQ(defineValue(legacySky->asGeode()->getDrawable(0)->getStateSet(), "POV_SKY_LEGACY"),
               "");
 }
+
+// A function pattern's program holds its GLSL and a copy of the pattern code for each pigment
+// or pattern function it reads, once however often it calls it; what has no GLSL form warns.
+TEST(SceneBuilder, FunctionPatternsGetTheirCodeAndOneCopyPerPatternRead)
+{
+    auto b = buildText(
+        "#declare F = function { pigment { onion color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+        "#declare C = function { pattern { checker } }\n"
+        "sphere { 0, 1 pigment { function { F(x, y, z).x * F(x, y, z).y + C(x, y, z) } } }\n");
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        ADD_FAILURE() << d.message;
+    }
+    const osg::Geometry* g = geometryOf(b->result.root->getChild(0));
+    ASSERT_NE(g, nullptr);
+    const osg::StateSet* ss = g->getStateSet();
+    EXPECT_EQ(defineValue(ss, "POV_PATTERN_FUNCTION"), "");
+    EXPECT_EQ(defineValue(ss, "POVC0_PATTERN_ONION"), "");
+    EXPECT_EQ(defineValue(ss, "POVC1_PATTERN_CHECKER"), "");
+    EXPECT_EQ(defineValue(ss, "POVC2_PATTERN"), "<unset>");
+    EXPECT_NE(ss->getUniform("povC0PatternMatrix"), nullptr);
+    const auto* program =
+        dynamic_cast<const osg::Program*>(ss->getAttribute(osg::StateAttribute::PROGRAM));
+    ASSERT_NE(program, nullptr);
+    int functions = 0;
+    for (unsigned i = 0; i < program->getNumShaders(); ++i)
+    {
+        functions += program->getShader(i)->getShaderSource().find(
+                         "float povFunctionPattern(vec3 p)\n{") != std::string::npos;
+    }
+    EXPECT_EQ(functions, 1);
+
+    auto unsupported = buildText("#include \"functions.inc\"\n"
+                                 "sphere { 0, 1 pigment { function { f_sphere(x, y, z, 1) } } }\n"
+                                 "sphere { 0, 1 normal { function { x } } }\n"
+                                 "sphere { 0, 1 pigment { function { Nowhere(x) } } }\n");
+    std::vector<std::string> messages;
+    for (const scene::Diagnostic& d : unsupported->diagnostics.diagnostics())
+    {
+        messages.push_back(d.message);
+    }
+    EXPECT_EQ(messages,
+              (std::vector<std::string>{
+                  "not rendered yet: pigment function (internal function f_sphere)",
+                  "not rendered yet: normal function",
+                  "not rendered yet: pigment function ('Nowhere' is not a function here)"}))
+        << unsupported->diagnostics.diagnostics().size();
+}

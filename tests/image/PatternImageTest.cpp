@@ -36,6 +36,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"long_map", 38.4},          // 39.94 dB: colour maps of 200 and 90 entries
     {"pigment_map", 36.5},       // 38.04 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
+    {"function", 46.9},          // 48.47 dB: function patterns, pigment and pattern functions
     {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1},        // 36.63 dB
 };
@@ -170,6 +171,26 @@ INSTANTIATE_TEST_SUITE_P(
         // the sky's cloud entry drawn as one colour (23.80 dB)
         SceneMistake{"pigment_map", "[0.3 Clouds scale <1, 0.3, 1>]", "[0.3 rgb <0.3, 0.4, 0.9>]",
                      "skyEntryFlat"},
+        // a function's value above 1 clamped instead of wrapped (20.78 dB)
+        SceneMistake{"function", "mod(abs(x), 1.5) * 0.6 + select(z - 1, 0.2, 0.7) }",
+                     "min(mod(abs(x), 1.5) * 0.6 + select(z - 1, 0.2, 0.7), 1) }",
+                     "functionValueClamped"},
+        // a colour function's .y read as its .x (34.94 dB)
+        SceneMistake{"function", "Pig_fn(x, y, z).y, New_G", "Pig_fn(x, y, z).x, New_G",
+                     "colourChannelIgnored"},
+        // a pigment function's own transforms ignored (26.52 dB)
+        SceneMistake{"function", "scale 0.4 rotate z*30 translate <0.2, 0, 0> }", "}",
+                     "calleeTransformIgnored"},
+        // pow ignored (26.45 dB)
+        SceneMistake{"function", ", 2.2) }", ", 1) }", "powIgnored"},
+        // select's branches swapped (16.19 dB)
+        SceneMistake{"function", "select(z - 1, 0.2, 0.7)", "select(z - 1, 0.7, 0.2)",
+                     "selectSwapped"},
+        // the checker's pattern function taken as 0 (34.16 dB)
+        SceneMistake{"function", "(1 - Chk(x, y, z))", "(1 - Chk(x, y, z) * 0)",
+                     "patternFunctionIgnored"},
+        // the comparison in the sky's function taken as false (37.86 dB)
+        SceneMistake{"function", "abs(y) * 2 + 0.1 * (x > 0)", "abs(y) * 2", "comparisonIgnored"},
         // the checker's two textures swapped (19.86 dB)
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",

@@ -262,10 +262,70 @@ TEST(PatternParse, PigmentMapMistakesAreDiagnosed)
               std::string::npos);
     // An entry of no typed form keeps the whole pigment untyped, as before it was typed.
     const TestScene untyped(
-        "sphere { 0, 1 pigment { average pigment_map { [function { x } color_map { [0 rgb 0] "
+        "sphere { 0, 1 pigment { average pigment_map { [mandel 25 color_map { [0 rgb 0] "
         "[1 rgb 1] }] } } }\n");
     ASSERT_TRUE(untyped.scene) << untyped.diagnostics();
     EXPECT_EQ(untyped.object(0).texture.pigment.pattern, nullptr);
     ASSERT_NE(untyped.object(0).texture.pigment.unrendered, nullptr);
-    EXPECT_EQ(untyped.object(0).texture.pigment.unrendered->entries.at(0).keyword, "function");
+    EXPECT_EQ(untyped.object(0).texture.pigment.unrendered->entries.at(0).keyword, "mandel");
+}
+
+TEST(PatternParse, FunctionPatternsAsPovRay)
+{
+    // What povray 3.7.0.10 printed through `function { pigment {} }` for the same pigments:
+    // `function { x }` keeps the fraction of values above 1 (1 stays 1) and the colour map wraps
+    // the negative ones, frequency applying after; a function of a pigment function's channel,
+    // select and a pattern function.
+    const TestScene t(
+        "sphere { 0, 1 pigment { function { x } color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+        "sphere { 0, 1 pigment { function { x } color_map { [0 rgb 0] [1 rgb 1] } frequency 2 } }\n"
+        "#declare F = function { pigment { onion color_map { [0 rgb <0.9, 0.7, 0.2>] "
+        "[1 rgb <0.2, 0.1, 0.6>] } scale 0.4 rotate z*30 } }\n"
+        "#declare C = function { pattern { checker scale 0.5 } }\n"
+        "sphere { 0, 1 pigment { function { pow(F(x, y, z).y, 2) + select(x, 0.3, 1.2) + "
+        "C(x, y, z) * 0.25 } color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.25>] } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_EQ(patternOf(t).pattern.kind, scene::PatternKind::Function);
+    ASSERT_NE(patternOf(t).pattern.function, nullptr);
+    const std::pair<double, double> plain[] = {{-1.75, 0.250010014}, {-1.0, 0.0}, {-0.25, 0.75},
+                                               {0.5, 0.5},           {1.0, 1.0},  {1.25, 0.25},
+                                               {2.0, 0.0},           {2.5, 0.5}};
+    for (const auto& [x, red] : plain)
+    {
+        EXPECT_NEAR(patternOf(t, 0).at({x, 0, 0}).rgb.r, red, 1e-6) << x;
+    }
+    const std::pair<double, double> doubled[] = {{-1.5, 0.00002},     {-0.25, 0.5},
+                                                 {0.5, 1.0},          {1.0, 0.999989986},
+                                                 {1.75, 0.499989986}, {2.0, 0.0}};
+    for (const auto& [x, red] : doubled)
+    {
+        EXPECT_NEAR(patternOf(t, 1).at({x, 0, 0}).rgb.r, red, 1e-6) << x;
+    }
+    const std::pair<glm::dvec3, double> called[] = {{{0.1, 0.2, 0.3}, 0.219251946},
+                                                    {{-0.4, 0.35, 0.1}, 0.788877487},
+                                                    {{0.7, -0.2, 0.45}, 0.579710782},
+                                                    {{1.3, 0.6, -0.8}, 0.859365880},
+                                                    {{-0.05, -0.9, 0.2}, 0.815262198}};
+    for (const auto& [p, red] : called)
+    {
+        const scene::Color c = patternOf(t, 2).at(p);
+        EXPECT_NEAR(c.rgb.r, red, 1e-6) << p.x;
+        EXPECT_NEAR(c.rgb.g, red * 0.5, 1e-6) << p.x;
+    }
+}
+
+TEST(PatternParse, FunctionPatternsThatCannotCompileSayWhy)
+{
+    // The pattern stays typed (its colour map and modifiers read on) with no code and the
+    // reason, which the builder warns with.
+    const TestScene t("sphere { 0, 1 pigment { function { Nowhere(x) } color_map { [0 rgb 0] "
+                      "[1 rgb 1] } scale 2 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::PigmentPattern& p = patternOf(t);
+    EXPECT_EQ(p.pattern.kind, scene::PatternKind::Function);
+    EXPECT_EQ(p.pattern.function, nullptr);
+    EXPECT_NE(p.pattern.functionProblem.find("Nowhere"), std::string::npos)
+        << p.pattern.functionProblem;
+    EXPECT_EQ(p.colorMap.size(), 2u);
+    EXPECT_DOUBLE_EQ(p.transform.matrix[0][0], 2.0);
 }

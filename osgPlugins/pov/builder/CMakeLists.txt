@@ -4,6 +4,7 @@ add_library(osgPov_builder STATIC
     CameraMatrices.cpp
     ClipMesh.cpp
     CsgMesh.cpp
+    FunctionShader.cpp
     HeightFieldMesh.cpp
     ImplicitSurface.cpp
     JuliaFractalMesh.cpp

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "SceneBuilder.h"
 
-#include "Convert.h"
 #include "ClipMesh.h"
+#include "Convert.h"
 #include "CsgMesh.h"
+#include "FunctionShader.h"
 #include "PolynomialMesh.h"
 #include "scene/Intersect.h"
 #include "scene/OutputEncoding.h"
@@ -973,6 +974,10 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", loc);
     }
     p.noiseGenerator = generator == scene::NoiseGenerator::Original ? 1 : 2;
+    if (shape.kind == scene::PatternKind::Function && !functionPattern(p, shape, withColours, loc))
+    {
+        return {}; // drawn as the pigment's one colour
+    }
     if (!withColours)
     {
         return p;
@@ -1019,6 +1024,37 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         add(map[i].color, map[i].value);
     }
     return p;
+}
+
+bool SceneBuilder::functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,
+                                   bool pigment, const scene::SourceLoc& loc)
+{
+    const std::string block = pigment ? "pigment function" : "normal function";
+    if (!shape.function)
+    {
+        warnNotRendered(block + " (" + shape.functionProblem + ")", loc);
+        return false;
+    }
+    if (!pigment)
+    {
+        warnNotRendered(block, loc); // the normal's copy of the pattern code has no callees
+        return false;
+    }
+    const FunctionShader glsl = functionShader(*shape.function);
+    if (!glsl.unsupported.empty())
+    {
+        warnNotRendered(block + " (" + glsl.unsupported + ")", loc);
+        return false;
+    }
+    p.function = glsl.source;
+    for (const scene::PigmentPattern* callee : glsl.patterns)
+    {
+        // Evaluated at the function's arguments: the callee's transform alone places it.
+        osgPovMaterial::PatternParams c = createPattern(*callee, glm::dmat4(1.0), loc);
+        c.toPattern = toOsg(callee->transform.inverse);
+        p.functionPatterns.push_back(c);
+    }
+    return true;
 }
 
 std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>

@@ -140,6 +140,10 @@ protected:
                                                 const glm::dmat4& textureToGeometry,
                                                 const scene::SourceLoc& loc,
                                                 bool withColours = true);
+    /// Kind Function's GLSL and the patterns it reads into `p`; false (and a warning) when the
+    /// function has none here: not compiled, with a part of no GLSL form, or in a normal.
+    bool functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,
+                         bool pigment, const scene::SourceLoc& loc);
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// Adds the geometry to the geode with its material and shadow role (transparent
     /// materials filter the light instead of blocking it), and one more drawable sharing its

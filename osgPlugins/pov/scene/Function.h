@@ -120,6 +120,12 @@ public:
     /// The gradient by central differences of step `h`, for functions of x, y, z.
     glm::dvec3 gradient(const glm::dvec3& p, double h) const;
 
+    /// What a translator (the GLSL of function patterns) reads: the instructions, the callees
+    /// of Op::Call, and a pattern or pigment function's pigment (null for code).
+    const std::vector<Instruction>& code() const { return _code; }
+    const std::vector<std::shared_ptr<const FunctionCode>>& callees() const { return _callees; }
+    const Pigment* pigment() const { return _pigment ? &*_pigment : nullptr; }
+
     static constexpr int maxStack = 64;
     /// How deep calls may nest (each level evaluates on the machine's stack).
     static constexpr int maxCallDepth = 100;

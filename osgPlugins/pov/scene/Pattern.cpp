@@ -3,6 +3,7 @@
 // checked against povray 3.7.0 with `function { pattern {...} }` / `function { pigment {...} }`
 // probes; the noise patterns are in NoisePattern.cpp (docs/noise-patterns.md).
 #include "Pattern.h"
+#include "Function.h"
 #include "Texture.h"
 
 #include <glm/geometric.hpp>
@@ -306,6 +307,13 @@ double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenera
         return clipDensity(std::abs(p.y));
     case PatternKind::Crackle:
         return cracklePatternValue(pattern, p, pattern.generator(sceneGenerator));
+    case PatternKind::Function:
+    {
+        // POV-Ray keeps the fraction of values above 1 (povray 3.7: 1 → 1, 1.25 → 0.25, 2 → 0);
+        // mapInput wraps the negative ones.
+        const double v = pattern.function ? pattern.function->at(p) : 0.0;
+        return v > 1.0 ? std::fmod(v, 1.0) : v;
+    }
     default:
         return 0.0;
     }

@@ -9,10 +9,13 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace osgPov::scene
 {
+
+class FunctionCode;
 
 /// POV-Ray 3.7's pigment patterns, as it evaluates them (the noise ones through scene/Noise.h).
 enum class PatternKind
@@ -41,6 +44,7 @@ enum class PatternKind
     Waves,       ///< normals only here: the same with each source's own frequency
     Crackle,     ///< cellular: a blend of the distances to the 3 nearest cell points
     Average,     ///< its pigment map's entries, each weighted by its value
+    Function,    ///< `function { ... }`: the user function's value (above 1: its fraction)
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -82,6 +86,10 @@ struct Pattern
     double crackleMetric = 2.0;
     double crackleOffset = 0.0;
     bool crackleSolid = false;
+    /// `function { ... }`: its code, null when it could not be compiled (`functionProblem`
+    /// says why; the pattern is 0 then).
+    std::shared_ptr<const FunctionCode> function;
+    std::string functionProblem;
 
     bool operator==(const Pattern& o) const
     {
@@ -91,7 +99,8 @@ struct Pattern
                turbulenceParams == o.turbulenceParams && agateTurb == o.agateTurb &&
                noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
                crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
-               crackleSolid == o.crackleSolid;
+               crackleSolid == o.crackleSolid && function == o.function &&
+               functionProblem == o.functionProblem;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;

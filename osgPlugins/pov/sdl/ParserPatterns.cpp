@@ -110,6 +110,29 @@ void collectEntryValues(const scene::GenericItem& entry, std::vector<double>& nu
 bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
 {
     const Token& t = peek();
+    if (t.is(Keyword::Function))
+    {
+        // `function { ... }`: the user function's value, compiled now while the names it
+        // calls (a macro's locals among them) are in scope.
+        const Token word = next();
+        scene::GenericItem item;
+        item.keyword = "function";
+        item.loc = word.loc;
+        parseFunctionBody(item);
+        scene::PigmentPattern p;
+        p.pattern.kind = scene::PatternKind::Function;
+        p.pattern.function = compileFunction(item, p.pattern.functionProblem);
+        if (p.pattern.function)
+        {
+            p.pattern.functionProblem.clear();
+        }
+        else if (p.pattern.functionProblem.empty())
+        {
+            p.pattern.functionProblem = "it cannot be compiled";
+        }
+        pattern = std::move(p);
+        return true;
+    }
     const PatternWord* word = nullptr;
     for (const PatternWord& w : patternWords)
     {
