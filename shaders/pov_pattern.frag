@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_NOISE, POV_TURBULENCE)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -241,21 +241,26 @@ float povTurbulenceValue(vec3 p)
     return value;
 }
 
-vec3 povDTurbulence(vec3 p)
+// DTurbulence() of `octaves` octaves, each `lambda` times finer and `omega` times weaker.
+vec3 povDTurbulenceOf(vec3 p, int octaves, float lambda, float omega)
 {
     vec3 value = povDNoise(p);
-    float l = povNoiseParams.x;
-    float o = povNoiseParams.y;
-    int octaves = int(povTurbulence.w);
+    float l = lambda;
+    float o = omega;
     for (int i = 2; i <= 10; ++i)
     {
         if (i > octaves)
             break;
         value += o * povDNoise(p * l);
-        l *= povNoiseParams.x;
-        o *= povNoiseParams.y;
+        l *= lambda;
+        o *= omega;
     }
     return value;
+}
+
+vec3 povDTurbulence(vec3 p)
+{
+    return povDTurbulenceOf(p, int(povTurbulence.w), povNoiseParams.x, povNoiseParams.y);
 }
 
 // POV-Ray's cycloidal(): sin(2πv) of the fractional part.
@@ -339,9 +344,48 @@ float povCrackle(vec3 p)
 }
 #endif
 
-// The turbulence warp: after every transform, before the pattern reads the point.
+#ifdef POV_WARPS
+// The pattern's warps (WarpParams): A = (kind: 0 turbulence, 1 repeat; axis; width; octaves),
+// B = (turbulence amount or repeat offset), C = (lambda, omega) or the repeat's flip;
+// povWarpMatrix undoes the transforms written before each.
+uniform mat4 povWarpMatrix[POV_WARPS];
+uniform vec4 povWarpA[POV_WARPS];
+uniform vec4 povWarpB[POV_WARPS];
+uniform vec4 povWarpC[POV_WARPS];
+
+vec3 povWarpPoint(int i, vec3 p)
+{
+    vec4 a = povWarpA[i];
+    if (a.x < 0.5)
+    {
+#ifdef POV_NOISE
+        p += povDTurbulenceOf(p, int(a.w), povWarpC[i].x, povWarpC[i].y) * povWarpB[i].xyz;
+#endif
+        return p;
+    }
+    // repeat: the first slab's copy, flipped in odd slabs within the slab, offset per slab.
+    vec3 e = vec3(a.y < 0.5 ? 1.0 : 0.0, a.y > 0.5 && a.y < 1.5 ? 1.0 : 0.0, a.y > 1.5 ? 1.0 : 0.0);
+    float slab = floor(dot(p, e) / a.z);
+    p -= e * (slab * a.z);
+    if (mod(slab, 2.0) != 0.0)
+    {
+        vec3 flip = povWarpC[i].xyz;
+        p *= flip;
+        if (dot(flip, e) < 0.0)
+            p += e * a.z;
+    }
+    return p + slab * povWarpB[i].xyz;
+}
+#endif
+
+// The warps, the last written first, each followed by the transforms written before it; then
+// the classic turbulence warp, after every transform, before the pattern reads the point.
 vec3 povPatternWarp(vec3 p)
 {
+#ifdef POV_WARPS
+    for (int i = POV_WARPS - 1; i >= 0; --i)
+        p = (povWarpMatrix[i] * vec4(povWarpPoint(i, p), 1.0)).xyz;
+#endif
 #ifdef POV_TURBULENCE
     p += povDTurbulence(p) * povTurbulence.xyz;
 #endif
@@ -540,21 +584,22 @@ void povColorMap(float v, vec3 p, out vec3 rgb, out vec2 ft)
 #endif
 }
 
-// The pigment at pattern-space point p: colour and (filter, transmit).
+// The pigment at pattern-space point p: colour and (filter, transmit). A pigment map's entries
+// lie in this pattern's space and are evaluated at the point it reads, after its warps.
 void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft)
 {
+    vec3 w = povPatternWarp(p);
 #if defined(POV_PATTERN_AVERAGE) && defined(POV_PIGMENT_MAP)
-    povPigmentMapAverage(p, rgb, ft);
+    povPigmentMapAverage(w, rgb, ft);
 #elif defined(POV_PATTERN_CHECKER) || defined(POV_PATTERN_HEXAGON) || defined(POV_PATTERN_BRICK)
-    int i = int(povPatternRaw(p) + 0.5);
+    int i = int(povPatternValue(w) + 0.5);
 #ifdef POV_PIGMENT_MAP
-    povPigmentMapBlend(i, 1.0, i, 0.0, p, rgb, ft);
+    povPigmentMapBlend(i, 1.0, i, 0.0, w, rgb, ft);
 #else
     povMapEntry(i, rgb, ft);
 #endif
 #else
-    float raw = povPatternRaw(p);
-    povColorMap(povMapInput(raw), p, rgb, ft);
+    povColorMap(povMapInput(povPatternValue(w)), w, rgb, ft);
 #endif
 }
 

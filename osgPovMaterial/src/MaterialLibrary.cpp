@@ -91,6 +91,42 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
     ss.addUniform(cone);
 }
 
+/// A pattern's warps: POV_WARPS (their count) and their arrays, under `prefix`. A turbulence
+/// warp reads the noise (POV_NOISE) whether or not the pattern does.
+void addWarpUniforms(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
+{
+    const unsigned n =
+        std::min<unsigned>(static_cast<unsigned>(p.warps.size()), PatternParams::maxWarps);
+    ss.setDefine(defineWithPrefix("POV_WARPS", prefix), std::to_string(n));
+    if (p.warpsReadNoise())
+    {
+        ss.setDefine(defineWithPrefix("POV_NOISE", prefix));
+    }
+    osg::ref_ptr<osg::Uniform> matrix =
+        new osg::Uniform(osg::Uniform::FLOAT_MAT4, (prefix + "WarpMatrix").c_str(), n);
+    osg::ref_ptr<osg::Uniform> a =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, (prefix + "WarpA").c_str(), n);
+    osg::ref_ptr<osg::Uniform> b =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, (prefix + "WarpB").c_str(), n);
+    osg::ref_ptr<osg::Uniform> c =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, (prefix + "WarpC").c_str(), n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const WarpParams& w = p.warps[i];
+        const bool turbulence = w.kind == WarpParams::Kind::Turbulence;
+        matrix->setElement(i, w.toBefore);
+        a->setElement(i, osg::Vec4(turbulence ? 0.0f : 1.0f, static_cast<float>(w.axis), w.width,
+                                   static_cast<float>(w.octaves)));
+        b->setElement(i, osg::Vec4(w.vector, 0.0f));
+        c->setElement(i, turbulence ? osg::Vec4(w.lambda, w.omega, 0.0f, 0.0f)
+                                    : osg::Vec4(w.flip, 0.0f));
+    }
+    ss.addUniform(matrix);
+    ss.addUniform(a);
+    ss.addUniform(b);
+    ss.addUniform(c);
+}
+
 /// The uniforms of pov_pattern.frag (prefix "pov") or of its normal copy ("povN").
 void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
 {
@@ -105,6 +141,10 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
         ss.addUniform(new osg::Uniform(
             (prefix + "PatternCrackle").c_str(),
             osg::Vec4(p.crackleMetric, p.crackleOffset, p.crackleSolid ? 1.0f : 0.0f, 0.0f)));
+    }
+    if (!p.warps.empty())
+    {
+        addWarpUniforms(ss, p, prefix);
     }
     if (p.needsNoise())
     {
@@ -608,7 +648,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     if (key.normal() != 0)
     {
         addNormalUniforms(*slot, p.normal);
-        if (key.normalNeedsNoise())
+        if (key.normalNeedsNoise() || p.normal.pattern.warpsReadNoise())
         {
             bindNoise(*slot, "povN");
         }

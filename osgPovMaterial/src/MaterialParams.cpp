@@ -25,7 +25,7 @@ auto tie(const PatternParams& p)
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
                     p.crackleMetric, p.crackleOffset, p.crackleSolid, p.colors, p.transmits,
-                    p.values, p.pigmentMap, p.function, p.functionPatterns);
+                    p.values, p.pigmentMap, p.function, p.functionPatterns, p.warps);
 }
 } // namespace
 
@@ -41,6 +41,23 @@ bool PatternParams::seeThrough() const
            std::any_of(transmits.begin(), transmits.end(), [](float t) { return t != 0.0f; }) ||
            std::any_of(pigmentMap.begin(), pigmentMap.end(),
                        [](const PatternParams& entry) { return entry.seeThrough(); });
+}
+
+bool WarpParams::operator<(const WarpParams& o) const
+{
+    const auto t = [](const WarpParams& w)
+    { return std::tie(w.kind, w.vector, w.axis, w.width, w.flip, w.octaves, w.lambda, w.omega); };
+    if (t(*this) != t(o))
+    {
+        return t(*this) < t(o);
+    }
+    return toBefore.compare(o.toBefore) < 0;
+}
+
+bool PatternParams::warpsReadNoise() const
+{
+    return std::any_of(warps.begin(), warps.end(),
+                       [](const WarpParams& w) { return w.kind == WarpParams::Kind::Turbulence; });
 }
 
 bool PatternParams::operator<(const PatternParams& o) const

@@ -307,7 +307,7 @@ TEST(SceneBuilder, UntypedPatternsWarnByTheirWord)
 {
     auto b =
         buildText("sphere { 0, 1 pigment { cells color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
-                  "sphere { x, 1 pigment { gradient x warp { turbulence 0.3 } } }\n");
+                  "sphere { x, 1 pigment { gradient x warp { black_hole 0, 0.5 } } }\n");
     std::vector<std::string> messages;
     for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
     {

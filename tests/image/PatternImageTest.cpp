@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Pattern image tests (issue #5): the pigment patterns without noise (checker, hexagon, brick,
 // gradient, radial, onion, spherical, cylindrical, boxed, planar) and with it (bozo, spotted,
-// granite, dents, wrinkles, leopard, marble, wood, agate), turbulence and the noise generators,
+// granite, dents, wrinkles, leopard, marble, wood, agate), function patterns, warps,
+// turbulence and the noise generators,
 // colour maps, frequency, phase and every wave, with the transforms of pigments, textures and
 // objects, rendered by POV-Ray and by osgPov at 160×120. Each bound is the PSNR measured on the
 // project's machine (llvmpipe, POV-Ray 3.7.0.10) less a margin, written next to it.
@@ -37,6 +38,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"pigment_map", 36.5},       // 38.04 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
     {"function", 46.9},          // 48.47 dB: function patterns, pigment and pattern functions
+    {"warps", 41.7},             // 43.21 dB: repeat and turbulence warps among transforms
     {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1},        // 36.63 dB
 };
@@ -151,13 +153,6 @@ INSTANTIATE_TEST_SUITE_P(
         // a pigment map entry's own scale ignored (27.91 dB)
         SceneMistake{"pigment_map", "rgb <0.6, 0.2, 0.1> scale 0.2]", "rgb <0.6, 0.2, 0.1>]",
                      "entryTransformIgnored"},
-        // the map's transforms written after it not moving its entries (27.48 dB)
-        SceneMistake{"pigment_map",
-                     "pigment { wood turbulence 0.1\n    pigment_map { [0.3 Rings] [0.7 checker "
-                     "rgb 1, rgb <0.6, 0.2, 0.1> scale 0.2] }\n    scale 0.4 rotate x*60 }",
-                     "pigment { wood turbulence 0.1 scale 0.4 rotate x*60\n    pigment_map { "
-                     "[0.3 Rings] [0.7 checker rgb 1, rgb <0.6, 0.2, 0.1> scale 0.2] } }",
-                     "entriesNotMovedByTheMap"},
         // average's weights ignored (34.05 dB)
         SceneMistake{"pigment_map", "[4 gradient y", "[1 gradient y", "averageWeightsIgnored"},
         // a checker's patterned pigments drawn with one colour each (17.74 dB)
@@ -191,6 +186,22 @@ INSTANTIATE_TEST_SUITE_P(
                      "patternFunctionIgnored"},
         // the comparison in the sky's function taken as false (37.86 dB)
         SceneMistake{"function", "abs(y) * 2 + 0.1 * (x > 0)", "abs(y) * 2", "comparisonIgnored"},
+        // the repeat's flip ignored (20.12 dB)
+        SceneMistake{"warps", "offset <0.4, 0, 0> flip x", "offset <0, 0, 0.4>",
+                     "repeatFlipIgnored"},
+        // the repeat's offset ignored (19.56 dB)
+        SceneMistake{"warps", "offset <0.4, 0, 0> flip x", "flip x", "repeatOffsetIgnored"},
+        // a warp applied after the transforms written after it (21.04 dB)
+        SceneMistake{"warps",
+                     "scale 1.3 warp { repeat x*1.5 offset <0.4, 0, 0> flip x } rotate y*15",
+                     "scale 1.3 rotate y*15 warp { repeat x*1.5 offset <0.4, 0, 0> flip x }",
+                     "warpOrderIgnored"},
+        // the turbulence warp's own octaves, omega and lambda ignored (29.50 dB)
+        SceneMistake{"warps", " octaves 4 omega 0.6 lambda 2.5 }", " }",
+                     "warpTurbulenceParamsIgnored"},
+        // the warp of an average's entries left out (33.32 dB)
+        SceneMistake{"warps", "warp { repeat x*0.6 offset y*0.2 } translate 2.3*x",
+                     "translate 2.3*x", "averageWarpIgnored"},
         // the checker's two textures swapped (19.86 dB)
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",

@@ -329,3 +329,41 @@ TEST(PatternParse, FunctionPatternsThatCannotCompileSayWhy)
     EXPECT_EQ(p.colorMap.size(), 2u);
     EXPECT_DOUBLE_EQ(p.transform.matrix[0][0], 2.0);
 }
+
+TEST(PatternParse, WarpsAndMapEntriesAsPovRay)
+{
+    // What povray 3.7.0.10 printed through `function { pigment {} }`: repeat with offset and
+    // flip, a warp between transforms, a turbulence warp beside classic turbulence, and pigment
+    // map entries read at the point the map's pattern reads (after all its transforms and
+    // warps, wherever written).
+    const TestScene t(
+        "#declare G = function { (x + 3) * 0.1 + (y + 3) * 0.01 + (z + 3) * 0.001 }\n"
+        "#declare E = pigment { function { G(x, y, z) } color_map { [0 rgb 0] [1 rgb 1] } }\n"
+        "sphere { 0, 1 pigment { E warp { repeat x * 0.5 offset <0, 0.3, 0> flip x } } }\n"
+        "sphere { 0, 1 pigment { E scale 2 warp { repeat x * 0.5 } translate 0.2 } }\n"
+        "sphere { 0, 1 pigment { E turbulence 0.3 warp { turbulence <0.2, 0.5, 0.1> } "
+        "rotate y*20 warp { repeat x*0.7 flip y } } }\n"
+        "sphere { 0, 1 pigment { gradient x scale 2 pigment_map { [0 E] [1 E] } } }\n"
+        "sphere { 0, 1 pigment { gradient x turbulence 0.5 pigment_map { [0 E] [1 E] } } }\n"
+        "sphere { 0, 1 pigment { average pigment_map { [1 E] [1 E] } translate x*0.3 "
+        "warp { repeat x * 0.5 } scale 2 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {{0.1, 0.2, 0.3}, {0.7, -0.4, 0.1}, {-1.3, 0.9, -0.6}};
+    const double expected[6][3] = {
+        {0.345299989, 0.362100005, 0.362399995}, {0.353049994, 0.354950011, 0.336100012},
+        {0.319181055, 0.299759239, 0.373555630}, {0.339150012, 0.366050005, 0.272199988},
+        {0.341527045, 0.397089362, 0.221413493}, {0.309150010, 0.336050004, 0.342200011}};
+    for (std::size_t o = 0; o < 6; ++o)
+    {
+        for (std::size_t i = 0; i < 3; ++i)
+        {
+            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[o][i], 1e-6)
+                << "object " << o << ", point " << i;
+        }
+    }
+    EXPECT_EQ(patternOf(t, 2).warps.size(), 2u);
+    EXPECT_NE(TestScene("sphere { 0, 1 pigment { gradient x warp { repeat <1, 1, 0> } } }\n")
+                  .diagnostics()
+                  .find("1:43: error: the repeat vector must be parallel to x, y or z"),
+              std::string::npos);
+}

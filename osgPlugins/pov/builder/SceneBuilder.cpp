@@ -974,6 +974,30 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", loc);
     }
     p.noiseGenerator = generator == scene::NoiseGenerator::Original ? 1 : 2;
+    for (const scene::Warp& w : pattern.warps)
+    {
+        if (p.warps.size() == osgPovMaterial::PatternParams::maxWarps)
+        {
+            warnNotRendered("more than " + std::to_string(osgPovMaterial::PatternParams::maxWarps) +
+                                " warps on a pattern (the last are left out)",
+                            loc);
+            break;
+        }
+        osgPovMaterial::WarpParams warp;
+        const bool turbulence = w.kind == scene::Warp::Kind::Turbulence;
+        warp.kind = turbulence ? osgPovMaterial::WarpParams::Kind::Turbulence
+                               : osgPovMaterial::WarpParams::Kind::Repeat;
+        warp.toBefore = toOsg(w.before.inverse);
+        warp.vector = toOsg(turbulence ? w.turbulence : w.offset);
+        warp.axis = w.axis;
+        warp.width = static_cast<float>(w.width);
+        warp.flip = toOsg(w.flip);
+        const scene::TurbulenceParams t = scene::storedTurbulence(w.turbulenceParams);
+        warp.octaves = t.octaves;
+        warp.lambda = static_cast<float>(t.lambda);
+        warp.omega = static_cast<float>(t.omega);
+        p.warps.push_back(warp);
+    }
     if (shape.kind == scene::PatternKind::Function && !functionPattern(p, shape, withColours, loc))
     {
         return {}; // drawn as the pigment's one colour
@@ -1000,9 +1024,8 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
             if (pigment.pattern)
             {
                 entryPattern = createPattern(*pigment.pattern, textureToGeometry, loc);
-                // From this pattern's space to the entry's: both start from the same point.
-                entryPattern.toPattern =
-                    toOsg(pigment.pattern->transform.inverse * pattern.transform.matrix);
+                // The entry lies in this pattern's space, at the point it reads.
+                entryPattern.toPattern = toOsg(pigment.pattern->transform.inverse);
             }
             p.pigmentMap.push_back(entryPattern);
         }

@@ -397,9 +397,52 @@ const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind)
     }
 }
 
+glm::dvec3 Warp::apply(const glm::dvec3& point) const
+{
+    glm::dvec3 p = point;
+    if (kind == Kind::Turbulence)
+    {
+        return p + dturbulence(p, storedTurbulence(turbulenceParams)) * turbulence;
+    }
+    // POV-Ray's repeat (povray 3.7 checked): the slab's copy of the first, flipped in odd slabs
+    // (a flipped axis stays within the slab), moved by the offset once per slab.
+    const double slab = std::floor(p[axis] / width);
+    p[axis] -= slab * width;
+    if (static_cast<long long>(slab) & 1)
+    {
+        p *= flip;
+        if (flip[axis] < 0.0)
+        {
+            p[axis] += width;
+        }
+    }
+    return p + slab * offset;
+}
+
+glm::dvec3 PigmentPattern::toPatternSpace(const glm::dvec3& objectPoint) const
+{
+    glm::dvec3 p = glm::dvec3(transform.inverse * glm::dvec4(objectPoint, 1.0));
+    for (std::size_t k = warps.size(); k-- > 0;)
+    {
+        p = warps[k].apply(p);
+        p = glm::dvec3(warps[k].before.inverse * glm::dvec4(p, 1.0));
+    }
+    return p;
+}
+
+glm::dvec3 PigmentPattern::warpedPoint(const glm::dvec3& objectPoint) const
+{
+    const glm::dvec3 p = toPatternSpace(objectPoint);
+    if (!pattern.displacedByTurbulence())
+    {
+        return p;
+    }
+    return p + dturbulence(p, storedTurbulence(pattern.turbulenceParams)) * pattern.turbulence;
+}
+
 double PigmentPattern::valueAt(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
 {
-    const glm::dvec3 p = glm::dvec3(transform.inverse * glm::dvec4(objectPoint, 1.0));
+    const glm::dvec3 p = toPatternSpace(objectPoint);
     const double value = patternValue(pattern, p, sceneGenerator);
     return listSize(pattern.kind) > 0 ? value : mapInput(pattern, value);
 }
@@ -408,10 +451,11 @@ Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGene
 {
     const double value = valueAt(objectPoint, sceneGenerator);
 
+    const glm::dvec3 entryPoint = pigmentMap.empty() ? objectPoint : warpedPoint(objectPoint);
     const auto entryAt = [&](size_t i)
     {
         const Pigment& p = *pigmentMap[i].pigment;
-        return p.pattern ? p.pattern->at(objectPoint, sceneGenerator) : p.color;
+        return p.pattern ? p.pattern->at(entryPoint, sceneGenerator) : p.color;
     };
     if (listSize(pattern.kind) > 0)
     {

@@ -193,18 +193,58 @@ const std::vector<ColorMapEntry>& defaultColorMap();
 /// The same for `kind`: radial, bozo, marble, wood and agate have their own, the rest the ramp.
 const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind);
 
+/// `warp { ... }`: moves the point before the pattern reads it, in its place among the
+/// pattern's transforms (POV-Ray undoes the last written first).
+struct Warp
+{
+    enum class Kind
+    {
+        Turbulence, ///< `turbulence V octaves N omega F lambda F`: the point moves by DTurbulence·V
+        Repeat, ///< `repeat V offset V flip V`: slabs of V's width along its axis, the same copy
+    };
+    Kind kind = Kind::Turbulence;
+    /// The pattern's transforms written before this warp (since the previous one).
+    Transform before;
+    glm::dvec3 turbulence{0.0};
+    TurbulenceParams turbulenceParams;
+    int axis = 0; ///< repeat: the axis of V and its width
+    double width = 1.0;
+    glm::dvec3 offset{0.0}; ///< added once per slab
+    glm::dvec3 flip{1.0};   ///< −1 on the axes flipped in odd slabs
+
+    /// The point the pattern reads in place of `p` (pattern space after this warp).
+    glm::dvec3 apply(const glm::dvec3& p) const;
+    bool operator==(const Warp& o) const
+    {
+        return kind == o.kind && before.matrix == o.before.matrix && turbulence == o.turbulence &&
+               turbulenceParams == o.turbulenceParams && axis == o.axis && width == o.width &&
+               offset == o.offset && flip == o.flip;
+    }
+};
+
 /// A patterned pigment: the pattern, its colours, and where it lies on the object.
 struct PigmentPattern
 {
     Pattern pattern;
     std::vector<ColorMapEntry> colorMap; ///< map patterns (empty: defaultColorMap())
     /// `pigment_map`: map patterns whose entries are pigments (then `colorMap` is unused).
+    /// Its entries lie in this pattern's space: POV-Ray evaluates them at the point the pattern
+    /// reads, after every transform and warp of this pattern (classic turbulence included), and
+    /// its transforms are not copied into them (povray 3.7 checked).
     std::vector<PigmentMapEntry> pigmentMap;
     std::vector<Color> list; ///< list patterns: one colour per entry
     /// Pattern space → the object's own space: the pigment's and texture's transforms, then the
     /// inverse of the object transforms written before the texture (pov-model.md §7: later
-    /// object transforms move the texture with the object, earlier ones do not).
+    /// object transforms move the texture with the object, earlier ones do not). With warps,
+    /// only those written after the last warp; the rest lie in the warps.
     Transform transform;
+    /// The warps in the order written, each with the transforms written before it.
+    std::vector<Warp> warps;
+    /// A point of the object's own space taken through the transforms and warps into the
+    /// space the pattern reads (before its classic turbulence).
+    glm::dvec3 toPatternSpace(const glm::dvec3& objectPoint) const;
+    /// The same with the classic turbulence warp: where a pigment map's entries are evaluated.
+    glm::dvec3 warpedPoint(const glm::dvec3& objectPoint) const;
 
     /// What the colour map reads at a point of the object's own space (a list pattern: the
     /// entry's index): the value of `function { pattern { ... } }`.
@@ -217,7 +257,7 @@ struct PigmentPattern
     bool operator==(const PigmentPattern& o) const
     {
         return pattern == o.pattern && colorMap == o.colorMap && pigmentMap == o.pigmentMap &&
-               list == o.list && transform.matrix == o.transform.matrix;
+               list == o.list && transform.matrix == o.transform.matrix && warps == o.warps;
     }
 };
 

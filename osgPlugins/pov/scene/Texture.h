@@ -165,17 +165,11 @@ struct Texture
 /// does not move). The shared pattern is copied, not changed.
 inline void transformPigment(Pigment& pigment, const Transform& transform);
 
-/// Moves a pattern by `transform`, after its own transforms, and a pigment map's entries with
-/// it (POV-Ray transforms the whole blend map); the entries are copied, not changed.
+/// Moves a pattern by `transform`, after its own transforms. A pigment map's entries move with
+/// it: they lie in its pattern space (PigmentPattern::at).
 inline void transformPattern(PigmentPattern& pattern, const Transform& transform)
 {
     pattern.transform.append(transform);
-    for (PigmentMapEntry& entry : pattern.pigmentMap)
-    {
-        auto entryMoved = std::make_shared<Pigment>(*entry.pigment);
-        transformPigment(*entryMoved, transform);
-        entry.pigment = entryMoved;
-    }
 }
 
 inline void transformPigment(Pigment& pigment, const Transform& transform)

@@ -318,6 +318,11 @@ private:
     bool parsePatternStart(std::optional<scene::PigmentPattern>& pattern);
     /// A modifier of a typed pattern (colour map, frequency, phase, wave, brick size, mortar).
     bool parsePatternModifier(scene::PigmentPattern& pattern);
+    /// warp { repeat V [offset V] [flip V] } or warp { turbulence V [octaves N] [omega F]
+    /// [lambda F] } (the keyword is next) into the pattern's warps, taking the transforms
+    /// written so far with it; other warps go to `untyped` (made for `block` when null).
+    bool parseWarp(scene::PigmentPattern& pattern, scene::GenericItemRef& untyped,
+                   const char* block);
     /// noise_generator N (the keyword is next): 1, 2 or 3.
     int parseNoiseGenerator();
     /// crackle's own modifiers: form V, metric M, offset F, solid.

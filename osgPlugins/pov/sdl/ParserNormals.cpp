@@ -92,6 +92,10 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         {
             continue;
         }
+        if (pattern && !listPattern && parseWarp(pattern->pattern, normal.unrendered, "normal"))
+        {
+            continue;
+        }
         if (pattern && !listPattern && !t.is(TokenKind::Identifier))
         {
             // no_bump_scale, slope_map, warp {}, ...: kept, and warned by the builder.

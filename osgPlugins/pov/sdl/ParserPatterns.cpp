@@ -237,6 +237,135 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
     return true;
 }
 
+namespace
+{
+
+/// The typed form of a `warp { ... }` entry's block, or none when it has kinds or modifiers we
+/// do not hold (black_hole, the mapping warps, ...).
+/// `badRepeat`: where a repeat vector lies along no single axis (POV-Ray's error).
+std::optional<scene::Warp> typedWarp(const scene::GenericItem& block,
+                                     std::optional<scene::SourceLoc>& badRepeat)
+{
+    if (block.entries.empty())
+    {
+        return std::nullopt;
+    }
+    const auto vectorOf = [](const scene::GenericEntry& e) -> std::optional<glm::dvec3>
+    {
+        if (e.values.size() != 1)
+        {
+            return std::nullopt;
+        }
+        if (const auto* d = std::get_if<double>(&e.values.front()))
+        {
+            return glm::dvec3(*d);
+        }
+        if (const auto* v = std::get_if<scene::GenericVector>(&e.values.front()))
+        {
+            return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
+        }
+        return std::nullopt;
+    };
+    scene::Warp w;
+    const std::string& kind = block.entries.front().keyword;
+    if (kind != "repeat" && kind != "turbulence")
+    {
+        return std::nullopt;
+    }
+    w.kind = kind == "repeat" ? scene::Warp::Kind::Repeat : scene::Warp::Kind::Turbulence;
+    for (const scene::GenericEntry& e : block.entries)
+    {
+        const std::optional<glm::dvec3> v = vectorOf(e);
+        if (!v)
+        {
+            return std::nullopt;
+        }
+        if (e.keyword == kind && &e == &block.entries.front())
+        {
+            if (w.kind == scene::Warp::Kind::Turbulence)
+            {
+                w.turbulence = *v;
+                continue;
+            }
+            const int axes = (v->x != 0.0) + (v->y != 0.0) + (v->z != 0.0);
+            if (axes != 1)
+            {
+                badRepeat = e.loc;
+                return std::nullopt;
+            }
+            w.axis = v->x != 0.0 ? 0 : v->y != 0.0 ? 1 : 2;
+            w.width = (*v)[w.axis];
+        }
+        else if (w.kind == scene::Warp::Kind::Repeat && e.keyword == "offset")
+        {
+            w.offset = *v;
+        }
+        else if (w.kind == scene::Warp::Kind::Repeat && e.keyword == "flip")
+        {
+            for (int a = 0; a < 3; ++a)
+            {
+                w.flip[a] = (*v)[a] != 0.0 ? -1.0 : 1.0;
+            }
+        }
+        else if (w.kind == scene::Warp::Kind::Turbulence && e.keyword == "octaves")
+        {
+            w.turbulenceParams.octaves = std::clamp(static_cast<int>(v->x), 1, 10);
+        }
+        else if (w.kind == scene::Warp::Kind::Turbulence && e.keyword == "omega")
+        {
+            w.turbulenceParams.omega = v->x;
+        }
+        else if (w.kind == scene::Warp::Kind::Turbulence && e.keyword == "lambda")
+        {
+            w.turbulenceParams.lambda = v->x;
+        }
+        else
+        {
+            return std::nullopt;
+        }
+    }
+    return w;
+}
+
+} // namespace
+
+bool Parser::parseWarp(scene::PigmentPattern& p, scene::GenericItemRef& untyped, const char* block)
+{
+    const Token at = peek();
+    if (!at.is(Keyword::Warp))
+    {
+        return false;
+    }
+    auto item = std::make_shared<scene::GenericItem>();
+    if (untyped)
+    {
+        *item = *untyped;
+    }
+    else
+    {
+        item->keyword = block;
+        item->loc = at.loc;
+    }
+    parseGenericEntry(*item);
+    const scene::GenericItem* warpBlock =
+        item->entries.empty() ? nullptr : item->entries.back().block();
+    std::optional<scene::SourceLoc> badRepeat;
+    std::optional<scene::Warp> warp = warpBlock ? typedWarp(*warpBlock, badRepeat) : std::nullopt;
+    if (badRepeat)
+    {
+        fail(*badRepeat, "the repeat vector must be parallel to x, y or z");
+    }
+    if (!warp)
+    {
+        untyped = item; // warned by the builder
+        return true;
+    }
+    warp->before = p.transform;
+    p.transform = scene::Transform{};
+    p.warps.push_back(*warp);
+    return true;
+}
+
 bool Parser::parsePatternModifier(scene::PigmentPattern& p)
 {
     const Token& t = peek();

@@ -111,6 +111,10 @@ scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind cl
             pigment.color = parseColor();
             continue;
         }
+        if (pattern && parseWarp(*pattern, pigment.unrendered, "pigment"))
+        {
+            continue;
+        }
         if (pattern)
         {
             // turbulence, octaves, warp {}, quick_color ...: kept, and warned by the builder.
