@@ -336,19 +336,11 @@ bool Parser::parseWarp(scene::PigmentPattern& p, scene::GenericItemRef& untyped,
     {
         return false;
     }
-    auto item = std::make_shared<scene::GenericItem>();
-    if (untyped)
-    {
-        *item = *untyped;
-    }
-    else
-    {
-        item->keyword = block;
-        item->loc = at.loc;
-    }
-    parseGenericEntry(*item);
+    // Read as an untyped entry; dropped again when it has a typed form.
+    const scene::GenericItemRef before = untyped;
+    addUntypedEntry(untyped, block, at);
     const scene::GenericItem* warpBlock =
-        item->entries.empty() ? nullptr : item->entries.back().block();
+        untyped->entries.empty() ? nullptr : untyped->entries.back().block();
     std::optional<scene::SourceLoc> badRepeat;
     std::optional<scene::Warp> warp = warpBlock ? typedWarp(*warpBlock, badRepeat) : std::nullopt;
     if (badRepeat)
@@ -357,9 +349,9 @@ bool Parser::parseWarp(scene::PigmentPattern& p, scene::GenericItemRef& untyped,
     }
     if (!warp)
     {
-        untyped = item; // warned by the builder
-        return true;
+        return true; // warned by the builder
     }
+    untyped = before;
     warp->before = p.transform;
     p.transform = scene::Transform{};
     p.warps.push_back(*warp);
