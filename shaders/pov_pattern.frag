@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_NOISE, POV_TURBULENCE, POV_WARPS)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -392,6 +392,118 @@ vec3 povPatternWarp(vec3 p)
     return p;
 }
 
+#ifdef POV_PATTERN_IMAGE
+// image_map (scene/ImageMap.cpp, POV-Ray's mappings and pixel lookup): the picture in linear
+// float texels, nearest, repeated (clamped with `once`); interpolation by four fetches.
+uniform sampler2D povImage;
+uniform vec4 povImageParams; // mapping (0 planar, 1 spherical, 2 cylindrical, 5 torus), once,
+                             // interpolate
+uniform vec4 povImageSizeFT; // width, height, filter all, transmit all
+
+// The angle of (x, z) from +x towards +z, in [0, 2π).
+float povImageLongitude(float x, float z)
+{
+    float theta = acos(clamp(x / sqrt(x * x + z * z), -1.0, 1.0));
+    return z < 0.0 ? 2.0 * POV_PI - theta : theta;
+}
+
+// The pixel (column, row from the top) at pattern-space point p; false off the image.
+bool povImagePixel(vec3 p, out vec2 xy)
+{
+    float w = povImageSizeFT.x;
+    float h = povImageSizeFT.y;
+    bool once = povImageParams.y > 0.5;
+    float u = 0.0;
+    float v = 0.0;
+    xy = vec2(0.0);
+    if (povImageParams.x < 0.5)
+    {
+        if (once && (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0))
+            return false;
+        u = povFmod(p.x * w, w);
+        v = povFmod(p.y * h, h);
+    }
+    else if (povImageParams.x < 1.5)
+    {
+        float len = length(p);
+        if (len == 0.0)
+            return false;
+        vec3 n = p / len;
+        u = (length(n.xz) == 0.0 ? 0.0 : povImageLongitude(n.x, n.z) / (2.0 * POV_PI)) * w;
+        v = (0.5 + asin(clamp(n.y, -1.0, 1.0)) / POV_PI) * h;
+    }
+    else if (povImageParams.x < 2.5)
+    {
+        if (once && (p.y < 0.0 || p.y > 1.0))
+            return false;
+        v = povFmod(p.y * h, h);
+        float len = length(p);
+        if (len == 0.0 || (p.x == 0.0 && p.z == 0.0))
+            return false;
+        u = povImageLongitude(p.x / len, p.z / len) / (2.0 * POV_PI) * w;
+    }
+    else
+    {
+        float across = length(p.xz);
+        if (across == 0.0)
+            return false;
+        float theta = -povImageLongitude(p.x, p.z);
+        float ring = across - 1.0;
+        float phi = acos(clamp(-ring / length(vec2(ring, p.y)), -1.0, 1.0));
+        if (p.y > 0.0)
+            phi = 2.0 * POV_PI - phi;
+        u = -theta / (2.0 * POV_PI) * w;
+        v = phi / (2.0 * POV_PI) * h;
+    }
+    if (once && (u >= w || v >= h || u < 0.0 || v < 0.0))
+        return false;
+    xy = vec2(u - w * floor(u / w), -v - h * floor(-v / h));
+    return true;
+}
+
+// Pixel ij, wrapped or clamped by the texture's own wrap mode.
+vec4 povImageTexel(vec2 ij)
+{
+    return texture2D(povImage, (ij + 0.5) / povImageSizeFT.xy);
+}
+
+void povImagePigment(vec3 p, out vec3 rgb, out vec2 ft)
+{
+    vec2 xy;
+    if (!povImagePixel(p, xy))
+    {
+        rgb = vec3(1.0); // off the image: clear
+        ft = vec2(0.0, 1.0);
+        return;
+    }
+    vec4 c;
+    if (povImageParams.z < 0.5)
+    {
+        c = povImageTexel(floor(xy));
+    }
+    else
+    {
+        vec2 s = xy + 0.5;
+        vec2 i = floor(s);
+        vec2 f = s - i;
+        vec4 w = vec4(f.x * f.y, (1.0 - f.x) * f.y, f.x * (1.0 - f.y), (1.0 - f.x) * (1.0 - f.y));
+        if (povImageParams.z > 3.5)
+        {
+            // interpolate 4: each corner by its inverse squared distance
+            vec2 g = 1.0 - f;
+            w = 1.0 / max(vec4(dot(g, g), dot(vec2(f.x, g.y), vec2(f.x, g.y)),
+                               dot(vec2(g.x, f.y), vec2(g.x, f.y)), dot(f, f)),
+                          vec4(1e-30));
+            w /= w.x + w.y + w.z + w.w;
+        }
+        c = povImageTexel(i) * w.x + povImageTexel(i - vec2(1.0, 0.0)) * w.y +
+            povImageTexel(i - vec2(0.0, 1.0)) * w.z + povImageTexel(i - 1.0) * w.w;
+    }
+    rgb = c.rgb;
+    ft = vec2(povImageSizeFT.z, 1.0 - c.a + povImageSizeFT.w);
+}
+#endif
+
 #ifdef POV_PATTERN_FUNCTION
 // The user function's value: MaterialLibrary's copy of the GLSL the pattern holds.
 float povFunctionPattern(vec3 p);
@@ -589,7 +701,9 @@ void povColorMap(float v, vec3 p, out vec3 rgb, out vec2 ft)
 void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft)
 {
     vec3 w = povPatternWarp(p);
-#if defined(POV_PATTERN_AVERAGE) && defined(POV_PIGMENT_MAP)
+#if defined(POV_PATTERN_IMAGE)
+    povImagePigment(w, rgb, ft);
+#elif defined(POV_PATTERN_AVERAGE) && defined(POV_PIGMENT_MAP)
     povPigmentMapAverage(w, rgb, ft);
 #elif defined(POV_PATTERN_CHECKER) || defined(POV_PATTERN_HEXAGON) || defined(POV_PATTERN_BRICK)
     int i = int(povPatternValue(w) + 0.5);

@@ -157,7 +157,8 @@ std::vector<std::string> MaterialKey::defines() const
                                            "",
                                            "POV_PATTERN_CRACKLE",
                                            "POV_PATTERN_AVERAGE",
-                                           "POV_PATTERN_FUNCTION"};
+                                           "POV_PATTERN_FUNCTION",
+                                           "POV_PATTERN_IMAGE"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {

@@ -127,6 +127,28 @@ void addWarpUniforms(osg::StateSet& ss, const PatternParams& p, const std::strin
     ss.addUniform(c);
 }
 
+/// An image map's picture on the first unit from `firstImageUnit` that the StateSet leaves free
+/// (a pigment map or a function may read several), and its uniforms under `prefix`.
+void bindImage(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
+{
+    unsigned unit = MaterialLibrary::firstImageUnit;
+    while (ss.getTextureAttribute(unit, osg::StateAttribute::TEXTURE))
+    {
+        ++unit;
+    }
+    ss.setTextureAttribute(unit, p.image.get(), osg::StateAttribute::ON);
+    ss.addUniform(new osg::Uniform((prefix + "Image").c_str(), static_cast<int>(unit)));
+    ss.addUniform(
+        new osg::Uniform((prefix + "ImageParams").c_str(),
+                         osg::Vec4(static_cast<float>(p.imageMapping), p.imageOnce ? 1.0f : 0.0f,
+                                   static_cast<float>(p.imageInterpolate), 0.0f)));
+    const osg::Image* picture = p.image->getImage();
+    ss.addUniform(new osg::Uniform((prefix + "ImageSizeFT").c_str(),
+                                   osg::Vec4(picture ? static_cast<float>(picture->s()) : 1.0f,
+                                             picture ? static_cast<float>(picture->t()) : 1.0f,
+                                             p.imageFilter, p.imageTransmit)));
+}
+
 /// The uniforms of pov_pattern.frag (prefix "pov") or of its normal copy ("povN").
 void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
 {
@@ -306,6 +328,10 @@ std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
     if (pattern.needsNoise())
     {
         bindNoise(ss, prefix);
+    }
+    if (pattern.kind == PatternParams::Kind::Image && pattern.image)
+    {
+        bindImage(ss, pattern, prefix);
     }
     std::vector<std::string> sources;
     if (pattern.kind == PatternParams::Kind::Function)

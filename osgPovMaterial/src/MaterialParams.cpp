@@ -25,7 +25,9 @@ auto tie(const PatternParams& p)
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
                     p.crackleMetric, p.crackleOffset, p.crackleSolid, p.colors, p.transmits,
-                    p.values, p.pigmentMap, p.function, p.functionPatterns, p.warps);
+                    p.values, p.pigmentMap, p.function, p.functionPatterns, p.warps, p.image,
+                    p.imageMapping, p.imageOnce, p.imageInterpolate, p.imageFilter, p.imageTransmit,
+                    p.imageSeeThrough);
 }
 } // namespace
 
@@ -36,7 +38,8 @@ bool MaterialParams::seeThrough() const
 
 bool PatternParams::seeThrough() const
 {
-    return std::any_of(colors.begin(), colors.end(),
+    return (kind == Kind::Image && imageSeeThrough) ||
+           std::any_of(colors.begin(), colors.end(),
                        [](const osg::Vec4& c) { return c.a() != 0.0f; }) ||
            std::any_of(transmits.begin(), transmits.end(), [](float t) { return t != 0.0f; }) ||
            std::any_of(pigmentMap.begin(), pigmentMap.end(),

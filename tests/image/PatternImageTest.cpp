@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Pattern image tests (issue #5): the pigment patterns without noise (checker, hexagon, brick,
 // gradient, radial, onion, spherical, cylindrical, boxed, planar) and with it (bozo, spotted,
-// granite, dents, wrinkles, leopard, marble, wood, agate), function patterns, warps,
+// granite, dents, wrinkles, leopard, marble, wood, agate), function patterns, warps, image maps,
 // turbulence and the noise generators,
 // colour maps, frequency, phase and every wave, with the transforms of pigments, textures and
 // objects, rendered by POV-Ray and by osgPov at 160×120. Each bound is the PSNR measured on the
@@ -39,6 +39,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
     {"function", 46.9},          // 48.47 dB: function patterns, pigment and pattern functions
     {"warps", 41.7},             // 43.21 dB: repeat and turbulence warps among transforms
+    {"image_map", 31.0},         // 32.51 dB: every image mapping, once, alpha, interpolation
     {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1},        // 36.63 dB
 };
@@ -202,6 +203,22 @@ INSTANTIATE_TEST_SUITE_P(
         // the warp of an average's entries left out (33.32 dB)
         SceneMistake{"warps", "warp { repeat x*0.6 offset y*0.2 } translate 2.3*x",
                      "translate 2.3*x", "averageWarpIgnored"},
+        // the picture's rows read from the bottom (14.19 dB)
+        SceneMistake{"image_map", "rotate x*90 scale 3", "scale <1, -1, 1> rotate x*90 scale 3",
+                     "imageRowsFlipped"},
+        // `once` ignored: the picture repeated along the cylinder (26.78 dB)
+        SceneMistake{"image_map", "map_type 2 once", "map_type 2", "imageOnceIgnored"},
+        // interpolation ignored (21.33 dB)
+        SceneMistake{"image_map", "png \"image_rgb.png\" interpolate 2 } rotate",
+                     "png \"image_rgb.png\" } rotate", "imageInterpolationIgnored"},
+        // the spherical mapping taken for the planar one (26.37 dB)
+        SceneMistake{"image_map", "map_type 1 } rotate y*40", "map_type 0 } rotate y*40",
+                     "imageSphericalAsPlanar"},
+        // transmit all ignored (30.37 dB)
+        SceneMistake{"image_map", " transmit all 0.2", "", "imageTransmitAllIgnored"},
+        // a function of an image's channel inverted (29.26 dB)
+        SceneMistake{"image_map", "Picture(x, y, z).green", "1 - Picture(x, y, z).green",
+                     "imageFunctionInverted"},
         // the checker's two textures swapped (19.86 dB)
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",

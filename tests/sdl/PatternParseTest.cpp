@@ -4,6 +4,7 @@
 // transforms of the pigment and texture move it, object transforms only when written after the
 // texture (pov-model.md §7), and a child of a CSG wears its parent's pattern where the parent is.
 #include "TestScene.h"
+#include "scene/ImageMap.h"
 
 #include <gtest/gtest.h>
 
@@ -366,4 +367,87 @@ TEST(PatternParse, WarpsAndMapEntriesAsPovRay)
                   .diagnostics()
                   .find("1:43: error: the repeat vector must be parallel to x, y or z"),
               std::string::npos);
+}
+
+TEST(PatternParse, ImageMapsAsPovRay)
+{
+    // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }` for two small
+    // PNGs of the image tests (8 × 6 RGB, 4 × 4 RGBA): the planar, cylindrical, spherical and
+    // torus mappings, no interpolation, bilinear, normalised distance, `once` (clear off the
+    // image), transmit all over the alpha, sRGB decoded to the linear working space.
+    const std::string dir = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/patterns/";
+    const std::string rgb = "\"" + dir + "image_rgb.png\"";
+    const std::string alpha = "\"" + dir + "image_alpha.png\"";
+    const TestScene t("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      rgb +
+                      " } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      rgb +
+                      " interpolate 2 } scale 2 } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      alpha +
+                      " once transmit all 0.2 } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      rgb +
+                      " map_type 2 } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      rgb +
+                      " map_type 1 interpolate 2 } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      rgb +
+                      " map_type 5 interpolate 2 } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      rgb + " map_type 2 interpolate 4 once } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {
+        {0.1, 0.2, 0.3}, {0.7, -0.4, 0.1}, {-1.3, 0.9, -0.6}, {0.45, 0.55, 0.2}};
+    const double expected[7][4][5] = {{{0.003035, 0.456411, 0, 0, 0},
+                                       {0.401978, 0.127438, 0.061246, 0, 0},
+                                       {0.401978, 0.006995, 0, 0, 0},
+                                       {0.144128, 0.127438, 0.023153, 0, 0}},
+                                      {{0.085010, 0.689765, 0.087699, 0, 0},
+                                       {0.091173, 0.033729, 0.003727, 0, 0},
+                                       {0.091173, 0.235288, 0.027910, 0, 0},
+                                       {0.036751, 0.427287, 0.018823, 0, 0}},
+                                      {{0.577581, 0, 0.187821, 0, 0.2},
+                                       {1, 1, 1, 0, 1},
+                                       {1, 1, 1, 0, 1},
+                                       {0.577581, 0.045186, 0.021219, 0, 0.847059}},
+                                      {{0.023153, 0.456411, 0.011612, 0, 0},
+                                       {0.003035, 0.127438, 0, 0, 0},
+                                       {0.254152, 0.006995, 0, 0, 0},
+                                       {0.003035, 0.127438, 0, 0, 0}},
+                                      {{0.027248, 0.079974, 0.003477, 0, 0},
+                                       {0.264807, 0.356070, 0.133327, 0, 0},
+                                       {0.261626, 0.080409, 0.024195, 0, 0},
+                                       {0.003689, 0.041163, 0.000062, 0, 0}},
+                                      {{0.027248, 0.168768, 0.004753, 0, 0},
+                                       {0.264807, 0.612900, 0.245867, 0, 0},
+                                       {0.261626, 0.080321, 0.024164, 0, 0},
+                                       {0.003689, 0.018006, 0.000020, 0, 0}},
+                                      {{0.029121, 0.507486, 0.017205, 0, 0},
+                                       {1, 1, 1, 0, 1},
+                                       {0.257163, 0.007835, 0.000292, 0, 0},
+                                       {0.004246, 0.138166, 0.000336, 0, 0}}};
+    for (std::size_t o = 0; o < 7; ++o)
+    {
+        for (std::size_t i = 0; i < 4; ++i)
+        {
+            const scene::Color c = patternOf(t, o).at(points[i]);
+            const double got[5] = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+            for (int k = 0; k < 5; ++k)
+            {
+                EXPECT_NEAR(got[k], expected[o][i][k], 1.5e-6)
+                    << "object " << o << ", point " << i << ", channel " << k;
+            }
+        }
+    }
+    // What cannot be drawn says why; a missing file is an error.
+    const TestScene gif("sphere { 0, 1 pigment { image_map { gif \"x.gif\" } } }\n");
+    EXPECT_NE(gif.diagnostics().find("cannot find image_map image \"x.gif\""), std::string::npos);
+    const TestScene palette("sphere { 0, 1 pigment { image_map { png " + rgb +
+                            " transmit 3, 0.5 } } }\n");
+    ASSERT_TRUE(palette.scene) << palette.diagnostics();
+    EXPECT_EQ(patternOf(palette).pattern.imageMap->problem, "transmit of one palette entry");
 }

@@ -6,6 +6,7 @@
 #include "CsgMesh.h"
 #include "FunctionShader.h"
 #include "PolynomialMesh.h"
+#include "scene/ImageMap.h"
 #include "scene/Intersect.h"
 #include "scene/OutputEncoding.h"
 #include "scene/Overloaded.h"
@@ -1002,6 +1003,25 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     {
         return {}; // drawn as the pigment's one colour
     }
+    if (shape.kind == scene::PatternKind::ImageMap)
+    {
+        const scene::ImageMap* map = shape.imageMap.get();
+        if (!map || !map->image || !withColours)
+        {
+            warnNotRendered(std::string(withColours ? "pigment" : "normal") + " image_map" +
+                                (map && !map->problem.empty() ? " (" + map->problem + ")" : ""),
+                            loc);
+            return {};
+        }
+        p.image = imageTexture(*map);
+        p.imageMapping = static_cast<int>(map->mapping);
+        p.imageOnce = map->once;
+        p.imageInterpolate = map->interpolate;
+        p.imageFilter = static_cast<float>(map->filterAll);
+        p.imageTransmit = static_cast<float>(map->transmitAll);
+        p.imageSeeThrough = map->seeThrough();
+        return p;
+    }
     if (!withColours)
     {
         return p;
@@ -1047,6 +1067,30 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         add(map[i].color, map[i].value);
     }
     return p;
+}
+
+osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& map)
+{
+    osg::ref_ptr<osg::Texture2D>& texture = _imageTextures[{map.image.get(), map.once}];
+    if (texture)
+    {
+        return texture;
+    }
+    const scene::RasterImage& picture = *map.image;
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(picture.width, picture.height, 1, GL_RGBA, GL_FLOAT);
+    image->setInternalTextureFormat(GL_RGBA32F_ARB);
+    std::copy(picture.rgba.begin(), picture.rgba.end(), reinterpret_cast<float*>(image->data()));
+    texture = new osg::Texture2D(image.get());
+    // POV-Ray's own lookup and interpolation run in the shader: nearest texels, no mipmaps.
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    texture->setResizeNonPowerOfTwoHint(false);
+    const osg::Texture::WrapMode wrap =
+        map.once ? osg::Texture::CLAMP_TO_EDGE : osg::Texture::REPEAT;
+    texture->setWrap(osg::Texture::WRAP_S, wrap);
+    texture->setWrap(osg::Texture::WRAP_T, wrap);
+    return texture;
 }
 
 bool SceneBuilder::functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,

@@ -8,6 +8,7 @@
 
 #include <osgPovMaterial/CubeMirror>
 
+#include "scene/ImageMap.h"
 #include "scene/Interior.h"
 #include <osgPovMaterial/MaterialLibrary>
 #include <osgPovMaterial/PlanarMirror>
@@ -144,6 +145,10 @@ protected:
     /// function has none here: not compiled, with a part of no GLSL form, or in a normal.
     bool functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,
                          bool pigment, const scene::SourceLoc& loc);
+    /// An image map's picture as a texture, one per picture and wrap mode.
+    osg::ref_ptr<osg::Texture2D> imageTexture(const scene::ImageMap& map);
+    std::map<std::pair<const scene::RasterImage*, bool>, osg::ref_ptr<osg::Texture2D>>
+        _imageTextures;
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// Adds the geometry to the geode with its material and shadow role (transparent
     /// materials filter the light instead of blocking it), and one more drawable sharing its

@@ -14,6 +14,7 @@ add_library(osgPov_scene STATIC
     GenericItem.cpp
     HeightFieldShape.cpp
     HeightGrid.cpp
+    ImageMap.cpp
     Interior.cpp
     InternalFunctions.cpp
     Intersect.cpp
@@ -25,8 +26,10 @@ add_library(osgPov_scene STATIC
     OutputEncoding.cpp
     NoisePattern.cpp
     Pattern.cpp
+    PngFile.cpp
     Polynomial.cpp
     PolynomialShape.cpp
+    RasterImage.cpp
     Spline2.cpp
     SplineInside.cpp
     SourceManager.cpp

@@ -3,7 +3,8 @@
 
 #include "Function.h"
 
-#include <png.h>
+#include "PngFile.h"
+
 // jpeglib.h needs size_t and FILE declared first.
 #include <cstddef>
 #include <cstdio>
@@ -53,99 +54,38 @@ void keepRange(HeightGrid& grid)
     grid.highest = hi == grid.heights.end() ? 0 : *hi;
 }
 
-struct PngReader
-{
-    png_structp png = nullptr;
-    png_infop info = nullptr;
-    ~PngReader() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
-};
-
 } // namespace
 
 bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& error)
 {
-    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                               &std::fclose);
-    if (!file)
+    PngPixels png;
+    if (!readPngPixels(path, PngExpansion::Indices, png, error))
     {
-        error = "cannot open '" + path + "'";
         return false;
     }
-    unsigned char signature[8];
-    if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    if (png.width < 2 || png.height < 2)
     {
-        error = "'" + path + "' is no PNG image";
+        error = "'" + path + "' is " + std::to_string(png.width) + " × " +
+                std::to_string(png.height) +
+                " pixels: a height field takes 2 or more along each side";
         return false;
     }
-    PngReader r;
-    r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    r.info = r.png ? png_create_info_struct(r.png) : nullptr;
-    if (!r.info)
-    {
-        error = "out of memory reading '" + path + "'";
-        return false;
-    }
-    std::vector<png_bytep> rows;
-    std::vector<png_byte> data;
-    // libpng reports errors by longjmp: nothing with a destructor is created past this point.
-    if (setjmp(png_jmpbuf(r.png)))
-    {
-        error = "'" + path + "' is a damaged PNG image";
-        return false;
-    }
-    png_init_io(r.png, file.get());
-    png_set_sig_bytes(r.png, 8);
-    png_read_info(r.png, r.info);
-    const png_uint_32 width = png_get_image_width(r.png, r.info);
-    const png_uint_32 height = png_get_image_height(r.png, r.info);
-    const int colorType = png_get_color_type(r.png, r.info);
-    const int bitDepth = png_get_bit_depth(r.png, r.info);
-    if (width < 2 || height < 2 || width > 16384 || height > 16384)
-    {
-        error = "'" + path + "' is " + std::to_string(width) + " × " + std::to_string(height) +
-                " pixels: a height field takes 2 to 16384 along each side";
-        return false;
-    }
-    const bool palette = colorType == PNG_COLOR_TYPE_PALETTE;
-    if (bitDepth < 8)
-    {
-        if (palette)
-        {
-            png_set_packing(r.png); // one index a byte
-        }
-        else
-        {
-            png_set_expand_gray_1_2_4_to_8(r.png);
-        }
-    }
-    png_read_update_info(r.png, r.info);
-    const int channels = png_get_channels(r.png, r.info);
-    const bool sixteen = png_get_bit_depth(r.png, r.info) == 16;
-    const std::size_t rowBytes = png_get_rowbytes(r.png, r.info);
-    data.resize(rowBytes * height);
-    rows.resize(height);
-    for (png_uint_32 y = 0; y < height; ++y)
-    {
-        rows[y] = data.data() + y * rowBytes;
-    }
-    png_read_image(r.png, rows.data());
-    grid.width = static_cast<int>(width);
-    grid.depth = static_cast<int>(height);
-    grid.heights.assign(static_cast<std::size_t>(width) * height, 0);
-    const int bytes = sixteen ? 2 : 1;
-    for (png_uint_32 y = 0; y < height; ++y)
+    grid.width = png.width;
+    grid.depth = png.height;
+    grid.heights.assign(static_cast<std::size_t>(png.width) * png.height, 0);
+    for (int y = 0; y < png.height; ++y)
     {
         // Row z = 0 is the image's bottom row, as in POV-Ray.
-        const std::size_t z = height - 1 - y;
-        for (png_uint_32 x = 0; x < width; ++x)
+        const std::size_t z = static_cast<std::size_t>(png.height - 1 - y);
+        for (int x = 0; x < png.width; ++x)
         {
             unsigned c[4] = {0, 0, 0, 0};
-            const png_byte* p = rows[y] + static_cast<std::size_t>(x) * channels * bytes;
-            for (int k = 0; k < std::min(channels, 4); ++k)
+            for (int k = 0; k < std::min(png.channels, 4); ++k)
             {
-                c[k] = sixteen ? (unsigned(p[2 * k]) << 8) | p[2 * k + 1] : p[k];
+                c[k] = png.sample(x, y, k);
             }
-            grid.heights[z * width + x] = heightOf(c, channels, palette, sixteen);
+            grid.heights[z * static_cast<std::size_t>(png.width) + static_cast<std::size_t>(x)] =
+                heightOf(c, png.channels, png.palette, png.sixteen);
         }
     }
     keepRange(grid);

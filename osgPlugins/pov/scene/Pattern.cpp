@@ -4,6 +4,7 @@
 // probes; the noise patterns are in NoisePattern.cpp (docs/noise-patterns.md).
 #include "Pattern.h"
 #include "Function.h"
+#include "ImageMap.h"
 #include "Texture.h"
 
 #include <glm/geometric.hpp>
@@ -449,6 +450,11 @@ double PigmentPattern::valueAt(const glm::dvec3& objectPoint, NoiseGenerator sce
 
 Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
 {
+    if (pattern.kind == PatternKind::ImageMap)
+    {
+        // POV-Ray's image map: the picture at the warped point, no colour map.
+        return pattern.imageMap ? pattern.imageMap->colorAt(warpedPoint(objectPoint)) : Color{};
+    }
     const double value = valueAt(objectPoint, sceneGenerator);
 
     const glm::dvec3 entryPoint = pigmentMap.empty() ? objectPoint : warpedPoint(objectPoint);

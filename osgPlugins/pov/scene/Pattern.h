@@ -16,6 +16,7 @@ namespace osgPov::scene
 {
 
 class FunctionCode;
+struct ImageMap;
 
 /// POV-Ray 3.7's pigment patterns, as it evaluates them (the noise ones through scene/Noise.h).
 enum class PatternKind
@@ -45,6 +46,7 @@ enum class PatternKind
     Crackle,     ///< cellular: a blend of the distances to the 3 nearest cell points
     Average,     ///< its pigment map's entries, each weighted by its value
     Function,    ///< `function { ... }`: the user function's value (above 1: its fraction)
+    ImageMap,    ///< `image_map { ... }`: a picture's colours (no colour map)
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -90,6 +92,8 @@ struct Pattern
     /// says why; the pattern is 0 then).
     std::shared_ptr<const FunctionCode> function;
     std::string functionProblem;
+    /// `image_map { ... }`: the picture and how it lies.
+    std::shared_ptr<const ImageMap> imageMap;
 
     bool operator==(const Pattern& o) const
     {
@@ -100,7 +104,7 @@ struct Pattern
                noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
                crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
                crackleSolid == o.crackleSolid && function == o.function &&
-               functionProblem == o.functionProblem;
+               functionProblem == o.functionProblem && imageMap == o.imageMap;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;

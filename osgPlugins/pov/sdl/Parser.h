@@ -8,6 +8,7 @@
 #include "UserFunction.h"
 #include "Value.h"
 #include "scene/Diagnostics.h"
+#include "scene/ImageMap.h"
 #include "scene/SceneSink.h"
 
 #include <chrono>
@@ -323,6 +324,13 @@ private:
     /// written so far with it; other warps go to `untyped` (made for `block` when null).
     bool parseWarp(scene::PigmentPattern& pattern, scene::GenericItemRef& untyped,
                    const char* block);
+    /// image_map { [TYPE] "file" | function W, H {...} { map_type N | once | interpolate N |
+    /// gamma G | filter all F | transmit all F | ... } } (the keyword is next).
+    std::shared_ptr<const scene::ImageMap> parseImageMap();
+    /// An image file's kind keyword (png, jpeg, ...) if one is next, else "".
+    std::string parseImageKind();
+    /// The pictures read, by path and decoding.
+    std::map<std::string, std::shared_ptr<const scene::RasterImage>> _images;
     /// noise_generator N (the keyword is next): 1, 2 or 3.
     int parseNoiseGenerator();
     /// crackle's own modifiers: form V, metric M, offset F, solid.
@@ -407,5 +415,8 @@ private:
     /// Files #write made, by name: later #fopen read sees them; the disk is never written.
     std::map<std::string, std::string> _writtenFiles;
 };
+
+/// An image file's kind from its extension, lower case ("" without one).
+std::string imageKindOf(const std::string& file);
 
 } // namespace osgPov::sdl

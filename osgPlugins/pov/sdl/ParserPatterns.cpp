@@ -2,6 +2,8 @@
 // Pigment patterns: the pattern word with its list entries, and the pattern modifiers.
 #include "Parser.h"
 
+#include "scene/ImageMap.h"
+
 #include <algorithm>
 #include <iterator>
 #include <optional>
@@ -110,6 +112,14 @@ void collectEntryValues(const scene::GenericItem& entry, std::vector<double>& nu
 bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
 {
     const Token& t = peek();
+    if (t.is(Keyword::ImageMap))
+    {
+        scene::PigmentPattern p;
+        p.pattern.kind = scene::PatternKind::ImageMap;
+        p.pattern.imageMap = parseImageMap();
+        pattern = std::move(p);
+        return true;
+    }
     if (t.is(Keyword::Function))
     {
         // `function { ... }`: the user function's value, compiled now while the names it
@@ -328,6 +338,169 @@ std::optional<scene::Warp> typedWarp(const scene::GenericItem& block,
 }
 
 } // namespace
+
+std::string Parser::parseImageKind()
+{
+    static const Keyword kinds[] = {Keyword::Png, Keyword::Gif,  Keyword::Tga,  Keyword::Pgm,
+                                    Keyword::Ppm, Keyword::Jpeg, Keyword::Tiff, Keyword::Sys,
+                                    Keyword::Pot, Keyword::Iff,  Keyword::Exr,  Keyword::Hdr,
+                                    Keyword::Bmp};
+    for (Keyword k : kinds)
+    {
+        if (peek().is(k))
+        {
+            return std::string(next().text);
+        }
+    }
+    return {};
+}
+
+std::string imageKindOf(const std::string& file)
+{
+    // No kind written: the file's extension says it (POV-Ray's rule).
+    const std::size_t dot = file.find_last_of('.');
+    std::string kind = dot == std::string::npos ? std::string() : file.substr(dot + 1);
+    std::transform(kind.begin(), kind.end(), kind.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return kind;
+}
+
+std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after image_map");
+    auto map = std::make_shared<scene::ImageMap>();
+    std::string kind = parseImageKind();
+    std::string file;
+    scene::SourceLoc nameLoc = peek().loc;
+    if (peek().is(Keyword::Function))
+    {
+        next();
+        scene::GenericItem image;
+        image.keyword = "function";
+        parseFunctionBody(image);
+        map->problem = "image functions";
+    }
+    else
+    {
+        const Value name = parseAdditive();
+        if (!std::holds_alternative<std::string>(name))
+        {
+            fail(nameLoc, "image_map: the image file name must be a string");
+        }
+        file = std::get<std::string>(name);
+    }
+    if (kind.empty())
+    {
+        kind = imageKindOf(file);
+    }
+    scene::ImageDecoding decoding;
+    // POV-Ray 3.7 decodes the picture to the working gamma; older scenes only with assumed_gamma.
+    decoding.workingGamma = _globals.assumedGamma   ? *_globals.assumedGamma
+                            : _version.value >= 370 ? 1.0
+                                                    : 0.0;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            break;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'image_map {'");
+        }
+        if (accept(Keyword::MapType))
+        {
+            const scene::SourceLoc loc = peek().loc;
+            const int type = static_cast<int>(parseFloat());
+            if (type != 0 && type != 1 && type != 2 && type != 5)
+            {
+                map->problem = "map_type " + std::to_string(type);
+                (void)loc;
+            }
+            else
+            {
+                map->mapping = static_cast<scene::ImageMap::Mapping>(type);
+            }
+        }
+        else if (accept(Keyword::Once))
+        {
+            map->once = true;
+        }
+        else if (accept(Keyword::Interpolate))
+        {
+            map->interpolate = static_cast<int>(parseFloat());
+        }
+        else if (accept(Keyword::Gamma))
+        {
+            decoding.fileGammaGiven = true;
+            decoding.fileGamma = accept(Keyword::Srgb) ? 0.0 : parseFloat();
+        }
+        else if (accept(Keyword::Premultiplied))
+        {
+            parseOptionalBool();
+        }
+        else if (peek().is(Keyword::Filter) || peek().is(Keyword::Transmit))
+        {
+            const bool filter = next().is(Keyword::Filter);
+            if (accept(Keyword::All))
+            {
+                (filter ? map->filterAll : map->transmitAll) = parseFloat();
+            }
+            else
+            {
+                parseFloat();
+                accept(TokenKind::Comma);
+                parseFloat();
+                map->problem =
+                    std::string(filter ? "filter" : "transmit") + " of one palette entry";
+            }
+        }
+        else if (peek().is(Keyword::UseColor) || peek().is(Keyword::UseColour) ||
+                 peek().is(Keyword::UseIndex) || peek().is(Keyword::UseAlpha))
+        {
+            next(); // what an image pattern reads; the pigment takes the colours
+        }
+        else
+        {
+            fail(t.loc, "unexpected " + describeToken(t) + " in image_map");
+        }
+    }
+    if (!map->problem.empty() || file.empty())
+    {
+        return map;
+    }
+    const std::string path = findIncludeFile(file, nameLoc.fileId);
+    if (path.empty())
+    {
+        fail(nameLoc, "cannot find image_map image \"" + file + "\"");
+    }
+    if (kind != "png")
+    {
+        map->problem =
+            (kind.empty() ? std::string("an image of no known kind") : kind + " images") +
+            " (PNG is read)";
+        return map;
+    }
+    // One picture per file and decoding, however often the scene maps it.
+    const std::string key = path + "|" + std::to_string(decoding.fileGammaGiven) + "|" +
+                            std::to_string(decoding.fileGamma) + "|" +
+                            std::to_string(decoding.workingGamma);
+    std::shared_ptr<const scene::RasterImage>& image = _images[key];
+    if (!image)
+    {
+        auto read = std::make_shared<scene::RasterImage>();
+        std::string error;
+        if (!scene::readPngImage(path, decoding, *read, error))
+        {
+            fail(nameLoc, "image_map: " + error);
+        }
+        image = std::move(read);
+    }
+    map->image = image;
+    return map;
+}
 
 bool Parser::parseWarp(scene::PigmentPattern& p, scene::GenericItemRef& untyped, const char* block)
 {

@@ -727,19 +727,7 @@ scene::HeightField Parser::parseHeightField()
     }
     else
     {
-        static const Keyword kinds[] = {Keyword::Png, Keyword::Gif,  Keyword::Tga,  Keyword::Pgm,
-                                        Keyword::Ppm, Keyword::Jpeg, Keyword::Tiff, Keyword::Sys,
-                                        Keyword::Pot, Keyword::Iff,  Keyword::Exr,  Keyword::Hdr,
-                                        Keyword::Bmp};
-        std::string kind;
-        for (Keyword k : kinds)
-        {
-            if (peek().is(k))
-            {
-                kind = std::string(next().text);
-                break;
-            }
-        }
+        std::string kind = parseImageKind();
         const scene::SourceLoc nameLoc = peek().loc;
         const Value name = parseAdditive();
         if (!std::holds_alternative<std::string>(name))
@@ -749,11 +737,7 @@ scene::HeightField Parser::parseHeightField()
         const std::string file = std::get<std::string>(name);
         if (kind.empty())
         {
-            // No kind: the file's extension says it (POV-Ray's rule).
-            const std::size_t dot = file.find_last_of('.');
-            kind = dot == std::string::npos ? std::string() : file.substr(dot + 1);
-            std::transform(kind.begin(), kind.end(), kind.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            kind = imageKindOf(file);
         }
         for (;;)
         {

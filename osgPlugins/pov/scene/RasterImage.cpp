@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#include "RasterImage.h"
+
+#include "PngFile.h"
+
+#include <cmath>
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+double srgbToLinear(double v)
+{
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+} // namespace
+
+bool readPngImage(const std::string& path, const ImageDecoding& decoding, RasterImage& image,
+                  std::string& error)
+{
+    PngPixels png;
+    if (!readPngPixels(path, PngExpansion::Rgba, png, error))
+    {
+        return false;
+    }
+    // The file's encoding: its gAMA or sRGB chunk, else sRGB (POV-Ray 3.7's default for PNG).
+    const double fileGamma = decoding.fileGammaGiven ? decoding.fileGamma : png.fileGamma;
+    image.palette = png.palette;
+    image.hasAlpha = png.hasAlpha;
+    image.width = png.width;
+    image.height = png.height;
+    image.rgba.assign(static_cast<std::size_t>(png.width) * png.height * 4, 0.0f);
+    const double maxValue = png.sixteen ? 65535.0 : 255.0;
+    const auto decode = [&](double v)
+    {
+        if (decoding.workingGamma <= 0.0)
+        {
+            return v;
+        }
+        const double linear = fileGamma <= 0.0 ? srgbToLinear(v) : std::pow(v, fileGamma);
+        return decoding.workingGamma == 1.0 ? linear
+                                            : std::pow(linear, 1.0 / decoding.workingGamma);
+    };
+    for (int y = 0; y < png.height; ++y)
+    {
+        for (int x = 0; x < png.width; ++x)
+        {
+            float* out = &image.rgba[(static_cast<std::size_t>(y) * png.width + x) * 4];
+            for (int k = 0; k < 4; ++k)
+            {
+                const double v = png.sample(x, y, k) / maxValue;
+                out[k] = static_cast<float>(k < 3 ? decode(v) : v);
+            }
+        }
+    }
+    return true;
+}
+
+} // namespace osgPov::scene

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// An image_map's picture as POV-Ray 3.7 reads it: RGBA, each channel 0 .. 1, the colour
+// decoded from the file's gamma to the scene's working gamma, row 0 the image's top row.
+
+#include <string>
+#include <vector>
+
+namespace osgPov::scene
+{
+
+struct RasterImage
+{
+    int width = 0;
+    int height = 0;
+    /// rgba[(row · width + column) · 4 + channel]; alpha 1 is opaque (POV-Ray's transmit is
+    /// 1 − alpha).
+    std::vector<float> rgba;
+    bool hasAlpha = false;
+    /// `filter N` / `transmit N` address a palette image's entries.
+    bool palette = false;
+};
+
+/// How an image's stored values become the scene's: decoded from the file's encoding (the PNG's
+/// own gAMA or sRGB chunk, sRGB when it has neither, or `fileGamma` when the scene gives one;
+/// a gamma ≤ 0 is sRGB), then encoded to `workingGamma` (0: left as stored, POV-Ray's rule for
+/// legacy scenes without assumed_gamma).
+struct ImageDecoding
+{
+    double fileGamma = 0.0;
+    bool fileGammaGiven = false;
+    double workingGamma = 1.0;
+};
+
+/// A PNG file (any bit depth, grey, palette, alpha). False with `error` set when it cannot be
+/// read.
+bool readPngImage(const std::string& path, const ImageDecoding& decoding, RasterImage& image,
+                  std::string& error);
+
+} // namespace osgPov::scene
