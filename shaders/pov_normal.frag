@@ -93,10 +93,13 @@ vec3 povNormalTilt(vec3 p)
 #endif
 }
 
-// The perturbed world-space shading normal at this pixel (not yet turned to face the ray).
-vec3 povPerturbedNormal()
+// The perturbed world-space shading normal at this pixel: the surface's normal turned to face
+// the ray where `back`, then tilted, as POV-Ray orders the two.
+vec3 povPerturbedNormal(bool back)
 {
     vec3 n = normalize(povNormalToPattern * povLocalNormal);
+    if (back)
+        n = -n;
     vec3 p = povNPatternWarp(povNPatternPosition.xyz / povNPatternPosition.w);
     n += povNormalTilt(p);
     // Pattern space → the geometry's (transpose of the point map) → world, as the vertex stage

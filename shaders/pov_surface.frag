@@ -237,7 +237,7 @@ vec3 povEncodeOutput(vec3 c);
 float povOpacity(vec3 pigment, vec2 ft);
 vec3 povAmbientColor(vec3 pigment, float opacity);
 #ifdef POV_NORMAL
-vec3 povPerturbedNormal();
+vec3 povPerturbedNormal(bool back);
 #endif
 #ifdef POV_MIRROR
 // The mirror (unit normal, d): n·p = d, reflecting towards n·p > d (PlanarMirror).
@@ -479,10 +479,12 @@ void main()
     // POV-Ray shades the side that faces the ray: the surface's own normal decides the side.
     bool back = dot(N, D) > 0.0;
 #ifdef POV_NORMAL
-    N = povPerturbedNormal();
-#endif
+    // POV-Ray turns the surface's normal to the ray first, then tilts it (pov-model.md §1).
+    N = povPerturbedNormal(back);
+#else
     if (back)
         N = -N;
+#endif
 #endif
 #if POV_LIGHT_COUNT > 0
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)

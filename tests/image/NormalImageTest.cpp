@@ -20,8 +20,9 @@ namespace
 // Measured with `build/bin/povcompare tests/image/normals/X.pov -W 160 -H 120`: what is left
 // lies on silhouettes and where a highlight's edge falls between float and double.
 const std::vector<BoundedScene> normalScenes = {
-    {"bumps", 38.3},  // 39.82 dB
-    {"slopes", 37.5}, // 39.04 dB
+    {"bumps", 38.3},     // 39.82 dB
+    {"slopes", 37.5},    // 39.04 dB
+    {"back_side", 37.5}, // 39.02 dB: bumped surfaces seen from their back
 };
 
 class NormalImage : public testing::TestWithParam<BoundedScene>
@@ -48,6 +49,10 @@ INSTANTIATE_TEST_SUITE_P(
     ImageTest, NormalBoundCatches,
     testing::Values(
         // no normal at all (31.39 dB)
+        // a back-facing wall tilted before its normal is turned to the ray, which reverses the
+        // tilt: what osgPov drew before (29.17 dB)
+        SceneMistake{"back_side", "bumps 0.8 scale 0.3", "bumps -0.8 scale 0.3",
+                     "tiltedBeforeTurned"},
         SceneMistake{"bumps", "normal { bumps 1.6 scale 0.2 }", "", "bumpsIgnored"},
         // the amount after the pattern word ignored: the default 0.5 (34.05 dB)
         SceneMistake{"bumps", "bumps 1.6 scale 0.2", "bumps scale 0.2", "amountIgnored"},
