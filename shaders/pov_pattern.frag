@@ -48,6 +48,14 @@ float povClip(float r)
 }
 
 // C's fmod: the remainder has the sign of x.
+// The angle of (x, z) from +x towards +z as a share of a turn, in [0, 1): the longitude of the
+// image maps and the mapping warps.
+float povTurnAroundY(float x, float z)
+{
+    float theta = acos(clamp(x / sqrt(x * x + z * z), -1.0, 1.0));
+    return (z < 0.0 ? 2.0 * POV_PI - theta : theta) / (2.0 * POV_PI);
+}
+
 float povFmod(float x, float y)
 {
     float q = x / y;
@@ -345,17 +353,101 @@ float povCrackle(vec3 p)
 #endif
 
 #ifdef POV_WARPS
-// The pattern's warps (WarpParams): A = (kind: 0 turbulence, 1 repeat; axis; width; octaves),
-// B = (turbulence amount or repeat offset), C = (lambda, omega) or the repeat's flip;
-// povWarpMatrix undoes the transforms written before each.
+// The pattern's warps (WarpParams, scene/Pattern.cpp's Warp::apply): A = (kind, axis, width,
+// octaves), B = the vector, C = (lambda, omega) or the repeat's flip; povWarpMatrix undoes the
+// transforms written before each.
 uniform mat4 povWarpMatrix[POV_WARPS];
 uniform vec4 povWarpA[POV_WARPS];
 uniform vec4 povWarpB[POV_WARPS];
 uniform vec4 povWarpC[POV_WARPS];
 
+// A mapping warp's result turned by its orientation o (none for z).
+vec3 povWarpOriented(vec3 p, vec3 o)
+{
+    if (o == vec3(0.0, 0.0, 1.0))
+        return p;
+    return vec3(o.x * p.z + o.y * p.x + o.z * p.x, o.x * p.y - o.y * p.z + o.z * p.y,
+                -o.x * p.x + o.y * p.y + o.z * p.z);
+}
+
+float povWarpDistanceScale(float d, float e)
+{
+    return e == 0.0 ? 1.0 : e == 1.0 ? d : pow(d, e);
+}
+
+vec3 povWarpCubic(vec3 p)
+{
+    vec3 a = abs(p);
+    const float third = 1.0 / 3.0;
+    if (p.x >= 0.0 && p.x >= a.y && p.x >= a.z)
+        return vec3(0.75 - 0.125 * (p.z / p.x + 1.0), third + third * 0.5 * (p.y / p.x + 1.0), p.x);
+    if (p.y >= 0.0 && p.y >= a.x && p.y >= a.z)
+        return vec3(0.25 + 0.125 * (p.x / p.y + 1.0), 1.0 - third * 0.5 * (p.z / p.y + 1.0), p.y);
+    if (p.z >= 0.0 && p.z >= a.x && p.z >= a.y)
+        return vec3(0.25 + 0.125 * (p.x / p.z + 1.0), third + third * 0.5 * (p.y / p.z + 1.0), p.z);
+    if (p.x < 0.0 && p.x <= -a.y && p.x <= -a.z)
+        return vec3(0.125 * (p.z / -p.x + 1.0), third + third * 0.5 * (p.y / -p.x + 1.0), -p.x);
+    if (p.y < 0.0 && p.y <= -a.x && p.y <= -a.z)
+        return vec3(0.25 + 0.125 * (p.x / -p.y + 1.0), third * 0.5 * (p.z / -p.y + 1.0), -p.y);
+    return vec3(1.0 - 0.125 * (p.x / -p.z + 1.0), third + third * 0.5 * (p.y / -p.z + 1.0), -p.z);
+}
+
+// The mapping warps and the black hole (kinds 2 .. 7).
+vec3 povWarpMapped(int i, vec3 p)
+{
+    vec4 a = povWarpA[i];
+    vec3 o = povWarpB[i].xyz;
+    float e = povWarpC[i].x;
+    if (a.x < 2.5) // planar
+        return povWarpOriented(vec3(p.xy, a.z), o);
+    if (a.x < 3.5) // cylindrical
+    {
+        float across = length(p.xz);
+        if (across == 0.0)
+            return p;
+        return povWarpOriented(
+            vec3(povTurnAroundY(p.x, p.z) * povWarpDistanceScale(across, e), p.y, across), o);
+    }
+    if (a.x < 4.5) // spherical
+    {
+        float d = length(p);
+        if (d == 0.0)
+            return p;
+        vec3 n = p / d;
+        float latitude = 0.5 + asin(clamp(n.y, -1.0, 1.0)) / POV_PI;
+        float longitude = n.x == 0.0 && n.z == 0.0 ? 0.0 : povTurnAroundY(n.x, n.z);
+        float s = povWarpDistanceScale(d, e);
+        return povWarpOriented(vec3(longitude * s, latitude * s, d), o);
+    }
+    if (a.x < 5.5) // toroidal
+    {
+        float across = length(p.xz);
+        if (across == 0.0)
+            return p;
+        float ring = across - a.z;
+        float d = length(vec2(ring, p.y));
+        float phi = acos(clamp(-ring / d, -1.0, 1.0));
+        if (p.y > 0.0)
+            phi = 2.0 * POV_PI - phi;
+        float s = povWarpDistanceScale(d, e);
+        return povWarpOriented(vec3(povTurnAroundY(p.x, p.z) * s, phi / (2.0 * POV_PI) * s, d), o);
+    }
+    if (a.x < 6.5)
+        return povWarpCubic(p);
+    // black hole: a share of the way to the centre (away from it, inverse)
+    vec3 delta = p - o;
+    float l = length(delta);
+    if (l >= a.z)
+        return p;
+    float pull = min(pow((a.z - l) / a.z, e) * povWarpC[i].y, 1.0);
+    return p + delta * (a.y > 0.5 ? -pull : pull);
+}
+
 vec3 povWarpPoint(int i, vec3 p)
 {
     vec4 a = povWarpA[i];
+    if (a.x > 1.5)
+        return povWarpMapped(i, p);
     if (a.x < 0.5)
     {
 #ifdef POV_NOISE
@@ -400,13 +492,6 @@ uniform vec4 povImageParams; // mapping (0 planar, 1 spherical, 2 cylindrical, 5
                              // interpolate
 uniform vec4 povImageSizeFT; // width, height, filter all, transmit all
 
-// The angle of (x, z) from +x towards +z, in [0, 2π).
-float povImageLongitude(float x, float z)
-{
-    float theta = acos(clamp(x / sqrt(x * x + z * z), -1.0, 1.0));
-    return z < 0.0 ? 2.0 * POV_PI - theta : theta;
-}
-
 // The pixel (column, row from the top) at pattern-space point p; false off the image.
 bool povImagePixel(vec3 p, out vec2 xy)
 {
@@ -429,7 +514,7 @@ bool povImagePixel(vec3 p, out vec2 xy)
         if (len == 0.0)
             return false;
         vec3 n = p / len;
-        u = (length(n.xz) == 0.0 ? 0.0 : povImageLongitude(n.x, n.z) / (2.0 * POV_PI)) * w;
+        u = (length(n.xz) == 0.0 ? 0.0 : povTurnAroundY(n.x, n.z)) * w;
         v = (0.5 + asin(clamp(n.y, -1.0, 1.0)) / POV_PI) * h;
     }
     else if (povImageParams.x < 2.5)
@@ -440,19 +525,19 @@ bool povImagePixel(vec3 p, out vec2 xy)
         float len = length(p);
         if (len == 0.0 || (p.x == 0.0 && p.z == 0.0))
             return false;
-        u = povImageLongitude(p.x / len, p.z / len) / (2.0 * POV_PI) * w;
+        u = povTurnAroundY(p.x / len, p.z / len) * w;
     }
     else
     {
         float across = length(p.xz);
         if (across == 0.0)
             return false;
-        float theta = -povImageLongitude(p.x, p.z);
+        float turn = povTurnAroundY(p.x, p.z);
         float ring = across - 1.0;
         float phi = acos(clamp(-ring / length(vec2(ring, p.y)), -1.0, 1.0));
         if (p.y > 0.0)
             phi = 2.0 * POV_PI - phi;
-        u = -theta / (2.0 * POV_PI) * w;
+        u = turn * w;
         v = phi / (2.0 * POV_PI) * h;
     }
     if (once && (u >= w || v >= h || u < 0.0 || v < 0.0))

@@ -113,13 +113,13 @@ void addWarpUniforms(osg::StateSet& ss, const PatternParams& p, const std::strin
     for (unsigned i = 0; i < n; ++i)
     {
         const WarpParams& w = p.warps[i];
-        const bool turbulence = w.kind == WarpParams::Kind::Turbulence;
         matrix->setElement(i, w.toBefore);
-        a->setElement(i, osg::Vec4(turbulence ? 0.0f : 1.0f, static_cast<float>(w.axis), w.width,
+        a->setElement(i, osg::Vec4(static_cast<float>(w.kind), static_cast<float>(w.axis), w.width,
                                    static_cast<float>(w.octaves)));
         b->setElement(i, osg::Vec4(w.vector, 0.0f));
-        c->setElement(i, turbulence ? osg::Vec4(w.lambda, w.omega, 0.0f, 0.0f)
-                                    : osg::Vec4(w.flip, 0.0f));
+        c->setElement(i, w.kind == WarpParams::Kind::Repeat
+                             ? osg::Vec4(w.flip, 0.0f)
+                             : osg::Vec4(w.lambda, w.omega, 0.0f, 0.0f));
     }
     ss.addUniform(matrix);
     ss.addUniform(a);

@@ -305,9 +305,9 @@ TEST(SceneBuilder, SmallOnScreenMeansFewerSegments)
 // pattern's untyped modifiers warn one by one.
 TEST(SceneBuilder, UntypedPatternsWarnByTheirWord)
 {
-    auto b =
-        buildText("sphere { 0, 1 pigment { cells color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
-                  "sphere { x, 1 pigment { gradient x warp { black_hole 0, 0.5 } } }\n");
+    auto b = buildText(
+        "sphere { 0, 1 pigment { cells color_map { [0 rgb 0] [1 rgb 1] } scale 2 } }\n"
+        "sphere { x, 1 pigment { gradient x warp { black_hole 0, 0.5 turbulence 0.2 } } }\n");
     std::vector<std::string> messages;
     for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
     {

@@ -39,6 +39,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
     {"function", 46.9},          // 48.47 dB: function patterns, pigment and pattern functions
     {"warps", 41.7},             // 43.21 dB: repeat and turbulence warps among transforms
+    {"warps_mapping", 41.4},     // 42.93 dB: black hole, spherical, toroidal, cylindrical, cubic
     {"image_map", 31.0},         // 32.51 dB: every image mapping, once, alpha, interpolation
     {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1},        // 36.63 dB
@@ -203,6 +204,18 @@ INSTANTIATE_TEST_SUITE_P(
         // the warp of an average's entries left out (33.32 dB)
         SceneMistake{"warps", "warp { repeat x*0.6 offset y*0.2 } translate 2.3*x",
                      "translate 2.3*x", "averageWarpIgnored"},
+        // the black hole's falloff ignored (26.37 dB)
+        SceneMistake{"warps_mapping", "falloff 1.5 strength", "strength",
+                     "blackHoleFalloffIgnored"},
+        // the spherical warp's orientation ignored (26.15 dB)
+        SceneMistake{"warps_mapping", "spherical orientation y dist_exp 1", "spherical dist_exp 1",
+                     "warpOrientationIgnored"},
+        // dist_exp ignored (25.93 dB)
+        SceneMistake{"warps_mapping", "spherical orientation y dist_exp 1",
+                     "spherical orientation y", "distExpIgnored"},
+        // the toroidal warp's major radius ignored (23.95 dB)
+        SceneMistake{"warps_mapping", "toroidal major_radius 0.8", "toroidal",
+                     "majorRadiusIgnored"},
         // the picture's rows read from the bottom (14.19 dB)
         SceneMistake{"image_map", "rotate x*90 scale 3", "scale <1, -1, 1> rotate x*90 scale 3",
                      "imageRowsFlipped"},

@@ -451,3 +451,45 @@ TEST(PatternParse, ImageMapsAsPovRay)
     ASSERT_TRUE(palette.scene) << palette.diagnostics();
     EXPECT_EQ(patternOf(palette).pattern.imageMap->problem, "transmit of one palette entry");
 }
+
+TEST(PatternParse, MappingWarpsAndBlackHolesAsPovRay)
+{
+    // povray 3.7.0.10's values through `function { pigment {} }`: planar (turned, at a
+    // distance), cylindrical (dist_exp 0.5), spherical (turned, dist_exp 1), toroidal (major
+    // radius, turned), cubic, and black holes (falloff, strength; inverse).
+    const TestScene t(
+        "#declare G = function { (x + 3) * 0.1 + (y + 3) * 0.01 + (z + 3) * 0.001 }\n"
+        "#declare E = pigment { function { G(x, y, z) } color_map { [0 rgb 0] [1 rgb 1] } }\n"
+        "sphere { 0, 1 pigment { E warp { planar <0, 1, 0>, 0.3 } } }\n"
+        "sphere { 0, 1 pigment { E warp { cylindrical dist_exp 0.5 } } }\n"
+        "sphere { 0, 1 pigment { E warp { spherical orientation <1, 0, 0> dist_exp 1 } } }\n"
+        "sphere { 0, 1 pigment { E warp { toroidal major_radius 0.8 orientation y } } }\n"
+        "sphere { 0, 1 pigment { E warp { cubic } } }\n"
+        "sphere { 0, 1 pigment { E warp { black_hole <0.2, 0.1, 0>, 1.5 falloff 1.5 "
+        "strength 0.8 } } }\n"
+        "sphere { 0, 1 pigment { E warp { black_hole <0, 0, 0>, 0.4 inverse } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {
+        {0.1, 0.2, 0.3}, {0.7, -0.4, 0.1}, {-1.3, 0.9, -0.6}, {0.45, 0.55, 0.2}};
+    const double expected[7][4] = {{0.340200007, 0.399599999, 0.200900003, 0.375550002},
+                                   {0.346495122, 0.331606150, 0.411495119, 0.343663424},
+                                   {0.372884691, 0.416952789, 0.512629986, 0.412441403},
+                                   {0.348581940, 0.331365585, 0.379538447, 0.334185869},
+                                   {0.381077766, 0.398461908, 0.347184628, 0.389004558},
+                                   {0.340515643, 0.412781864, 0.211400002, 0.395632684},
+                                   {0.345248699, 0.399100006, 0.211400002, 0.383700013}};
+    for (std::size_t o = 0; o < 7; ++o)
+    {
+        for (std::size_t i = 0; i < 4; ++i)
+        {
+            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[o][i], 1e-6)
+                << "object " << o << ", point " << i;
+        }
+    }
+    // A black hole's repeat has no typed form: the warp stays untyped (and is warned).
+    const TestScene repeated("sphere { 0, 1 pigment { gradient x warp { black_hole 0, 0.4 "
+                             "repeat <1, 1, 0> } } }\n");
+    ASSERT_TRUE(repeated.scene) << repeated.diagnostics();
+    EXPECT_TRUE(patternOf(repeated).warps.empty());
+    ASSERT_NE(repeated.object(0).texture.pigment.unrendered, nullptr);
+}

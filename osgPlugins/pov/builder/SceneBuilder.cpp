@@ -984,20 +984,7 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
                             loc);
             break;
         }
-        osgPovMaterial::WarpParams warp;
-        const bool turbulence = w.kind == scene::Warp::Kind::Turbulence;
-        warp.kind = turbulence ? osgPovMaterial::WarpParams::Kind::Turbulence
-                               : osgPovMaterial::WarpParams::Kind::Repeat;
-        warp.toBefore = toOsg(w.before.inverse);
-        warp.vector = toOsg(turbulence ? w.turbulence : w.offset);
-        warp.axis = w.axis;
-        warp.width = static_cast<float>(w.width);
-        warp.flip = toOsg(w.flip);
-        const scene::TurbulenceParams t = scene::storedTurbulence(w.turbulenceParams);
-        warp.octaves = t.octaves;
-        warp.lambda = static_cast<float>(t.lambda);
-        warp.omega = static_cast<float>(t.omega);
-        p.warps.push_back(warp);
+        p.warps.push_back(createWarp(w));
     }
     if (shape.kind == scene::PatternKind::Function && !functionPattern(p, shape, withColours, loc))
     {
@@ -1067,6 +1054,47 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         add(map[i].color, map[i].value);
     }
     return p;
+}
+
+osgPovMaterial::WarpParams SceneBuilder::createWarp(const scene::Warp& w)
+{
+    using Kind = scene::Warp::Kind;
+    osgPovMaterial::WarpParams warp;
+    // The same kinds in the same order.
+    warp.kind = static_cast<osgPovMaterial::WarpParams::Kind>(static_cast<int>(w.kind));
+    warp.toBefore = toOsg(w.before.inverse);
+    switch (w.kind)
+    {
+    case Kind::Turbulence:
+    {
+        warp.vector = toOsg(w.turbulence);
+        const scene::TurbulenceParams t = scene::storedTurbulence(w.turbulenceParams);
+        warp.octaves = t.octaves;
+        warp.lambda = static_cast<float>(t.lambda);
+        warp.omega = static_cast<float>(t.omega);
+        break;
+    }
+    case Kind::Repeat:
+        warp.vector = toOsg(w.offset);
+        warp.axis = w.axis;
+        warp.width = static_cast<float>(w.width);
+        warp.flip = toOsg(w.flip);
+        break;
+    case Kind::BlackHole:
+        warp.vector = toOsg(w.center);
+        warp.width = static_cast<float>(w.radius);
+        warp.lambda = static_cast<float>(w.falloff);
+        warp.omega = static_cast<float>(w.strength);
+        warp.axis = w.inverted ? 1 : 0;
+        break;
+    default: // the mapping warps
+        warp.vector = toOsg(w.orientation);
+        warp.lambda = static_cast<float>(w.distExp);
+        warp.width =
+            static_cast<float>(w.kind == Kind::Toroidal ? w.majorRadius : w.planarDistance);
+        break;
+    }
+    return warp;
 }
 
 osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& map)

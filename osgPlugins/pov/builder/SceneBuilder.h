@@ -145,6 +145,8 @@ protected:
     /// function has none here: not compiled, with a part of no GLSL form, or in a normal.
     bool functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,
                          bool pigment, const scene::SourceLoc& loc);
+    /// A warp in the node kit's terms.
+    static osgPovMaterial::WarpParams createWarp(const scene::Warp& w);
     /// An image map's picture as a texture, one per picture and wrap mode.
     osg::ref_ptr<osg::Texture2D> imageTexture(const scene::ImageMap& map);
     std::map<std::pair<const scene::RasterImage*, bool>, osg::ref_ptr<osg::Texture2D>>

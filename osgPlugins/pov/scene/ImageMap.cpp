@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ImageMap.h"
 
+#include "Math.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
@@ -14,14 +16,6 @@ namespace
 {
 
 constexpr double pi = 3.14159265358979323846;
-
-/// The angle of (x, z) from +x towards +z, in [0, 2π).
-double longitude(double x, double z)
-{
-    const double r = std::sqrt(x * x + z * z);
-    const double theta = std::acos(std::clamp(x / r, -1.0, 1.0));
-    return z < 0.0 ? 2.0 * pi - theta : theta;
-}
 
 /// `v` brought into [0, period).
 double wrapped(double v, double period)
@@ -72,7 +66,7 @@ std::optional<glm::dvec2> ImageMap::pixelAt(const glm::dvec3& p) const
         }
         const glm::dvec3 n = p / len;
         const double across = std::sqrt(n.x * n.x + n.z * n.z);
-        u = (across == 0.0 ? 0.0 : longitude(n.x, n.z) / (2.0 * pi)) * w;
+        u = (across == 0.0 ? 0.0 : turnAroundY(n.x, n.z)) * w;
         v = (0.5 + std::asin(std::clamp(n.y, -1.0, 1.0)) / pi) * h;
         break;
     }
@@ -88,7 +82,7 @@ std::optional<glm::dvec2> ImageMap::pixelAt(const glm::dvec3& p) const
         {
             return std::nullopt;
         }
-        u = longitude(p.x / len, p.z / len) / (2.0 * pi) * w;
+        u = turnAroundY(p.x / len, p.z / len) * w;
         break;
     }
     case Mapping::Torus:
@@ -98,7 +92,7 @@ std::optional<glm::dvec2> ImageMap::pixelAt(const glm::dvec3& p) const
         {
             return std::nullopt;
         }
-        const double theta = -longitude(p.x, p.z);
+        const double turn = turnAroundY(p.x, p.z);
         const double ring = across - 1.0; // the major radius: POV-Ray's default 1
         const double len = std::sqrt(ring * ring + p.y * p.y);
         double phi = std::acos(std::clamp(-ring / len, -1.0, 1.0));
@@ -106,7 +100,7 @@ std::optional<glm::dvec2> ImageMap::pixelAt(const glm::dvec3& p) const
         {
             phi = 2.0 * pi - phi;
         }
-        u = -theta / (2.0 * pi) * w;
+        u = turn * w;
         v = phi / (2.0 * pi) * h;
         break;
     }

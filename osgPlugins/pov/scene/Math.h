@@ -11,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -30,6 +31,15 @@ inline double asStoredFloat(double v)
 
 /// C's (int) conversion as POV-Ray's x86 builds do it, without C++'s undefined behaviour:
 /// truncation, and INT_MIN for NaN and values out of range (f_noise3d(1e300, 0, 0) meets it).
+/// The angle of (x, z) from +x towards +z as a share of a turn, in [0, 1): what POV-Ray's
+/// image maps and mapping warps take as their longitude. (x, z) must not be (0, 0).
+inline double turnAroundY(double x, double z)
+{
+    const double theta = std::acos(std::clamp(x / std::sqrt(x * x + z * z), -1.0, 1.0));
+    return (z < 0.0 ? 2.0 * 3.14159265358979323846 - theta : theta) /
+           (2.0 * 3.14159265358979323846);
+}
+
 inline int x86Int(double v)
 {
     return v > -2147483649.0 && v < 2147483648.0 ? static_cast<int>(v) : -2147483647 - 1;

@@ -398,12 +398,120 @@ const std::vector<ColorMapEntry>& defaultColorMap(PatternKind kind)
     }
 }
 
+namespace
+{
+
+/// POV-Ray's turn of a mapping warp's result by its orientation (none for z).
+glm::dvec3 oriented(const glm::dvec3& p, const glm::dvec3& o)
+{
+    if (o == glm::dvec3(0.0, 0.0, 1.0))
+    {
+        return p;
+    }
+    return {o.x * p.z + o.y * p.x + o.z * p.x, o.x * p.y - o.y * p.z + o.z * p.y,
+            -o.x * p.x + o.y * p.y + o.z * p.z};
+}
+
+/// dist_exp: the distance to that power (1 for 0).
+double distanceScale(double distance, double exponent)
+{
+    return exponent == 0.0 ? 1.0 : exponent == 1.0 ? distance : std::pow(distance, exponent);
+}
+
+/// The cubic warp: each face of the cube around the origin to its place on the xy plane.
+glm::dvec3 cubicWarp(const glm::dvec3& p)
+{
+    const glm::dvec3 a = glm::abs(p);
+    const double third = 1.0 / 3.0;
+    if (p.x >= 0 && p.x >= a.y && p.x >= a.z)
+    {
+        return {0.75 - 0.125 * (p.z / p.x + 1.0), third + third * 0.5 * (p.y / p.x + 1.0), p.x};
+    }
+    if (p.y >= 0 && p.y >= a.x && p.y >= a.z)
+    {
+        return {0.25 + 0.125 * (p.x / p.y + 1.0), 1.0 - third * 0.5 * (p.z / p.y + 1.0), p.y};
+    }
+    if (p.z >= 0 && p.z >= a.x && p.z >= a.y)
+    {
+        return {0.25 + 0.125 * (p.x / p.z + 1.0), third + third * 0.5 * (p.y / p.z + 1.0), p.z};
+    }
+    if (p.x < 0 && p.x <= -a.y && p.x <= -a.z)
+    {
+        return {0.125 * (p.z / -p.x + 1.0), third + third * 0.5 * (p.y / -p.x + 1.0), -p.x};
+    }
+    if (p.y < 0 && p.y <= -a.x && p.y <= -a.z)
+    {
+        return {0.25 + 0.125 * (p.x / -p.y + 1.0), third * 0.5 * (p.z / -p.y + 1.0), -p.y};
+    }
+    return {1.0 - 0.125 * (p.x / -p.z + 1.0), third + third * 0.5 * (p.y / -p.z + 1.0), -p.z};
+}
+
+} // namespace
+
 glm::dvec3 Warp::apply(const glm::dvec3& point) const
 {
     glm::dvec3 p = point;
-    if (kind == Kind::Turbulence)
+    switch (kind)
     {
+    case Kind::Turbulence:
         return p + dturbulence(p, storedTurbulence(turbulenceParams)) * turbulence;
+    case Kind::Repeat:
+        break;
+    case Kind::Planar:
+        return oriented({p.x, p.y, planarDistance}, orientation);
+    case Kind::Cylindrical:
+    {
+        const double across = std::sqrt(p.x * p.x + p.z * p.z);
+        if (across == 0.0)
+        {
+            return p; // POV-Ray leaves the axis as it is
+        }
+        return oriented({turnAroundY(p.x, p.z) * distanceScale(across, distExp), p.y, across},
+                        orientation);
+    }
+    case Kind::Spherical:
+    {
+        const double distance = glm::length(p);
+        if (distance == 0.0)
+        {
+            return p;
+        }
+        const glm::dvec3 n = p / distance;
+        const double latitude = 0.5 + std::asin(std::clamp(n.y, -1.0, 1.0)) / M_PI;
+        const double longitude = n.x == 0.0 && n.z == 0.0 ? 0.0 : turnAroundY(n.x, n.z);
+        const double s = distanceScale(distance, distExp);
+        return oriented({longitude * s, latitude * s, distance}, orientation);
+    }
+    case Kind::Toroidal:
+    {
+        const double across = std::sqrt(p.x * p.x + p.z * p.z);
+        if (across == 0.0)
+        {
+            return p;
+        }
+        const double ring = across - majorRadius;
+        const double distance = std::sqrt(ring * ring + p.y * p.y);
+        double phi = std::acos(std::clamp(-ring / distance, -1.0, 1.0));
+        if (p.y > 0.0)
+        {
+            phi = 2.0 * M_PI - phi;
+        }
+        const double s = distanceScale(distance, distExp);
+        return oriented({turnAroundY(p.x, p.z) * s, phi / (2.0 * M_PI) * s, distance}, orientation);
+    }
+    case Kind::Cubic:
+        return cubicWarp(p);
+    case Kind::BlackHole:
+    {
+        const glm::dvec3 delta = p - center;
+        const double length = glm::length(delta);
+        if (length >= radius)
+        {
+            return p;
+        }
+        const double pull = std::min(std::pow((radius - length) / radius, falloff) * strength, 1.0);
+        return p + delta * (inverted ? -pull : pull);
+    }
     }
     // POV-Ray's repeat (povray 3.7 checked): the slab's copy of the first, flipped in odd slabs
     // (a flipped axis stays within the slab), moved by the offset once per slab.

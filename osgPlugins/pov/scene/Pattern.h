@@ -205,6 +205,12 @@ struct Warp
     {
         Turbulence, ///< `turbulence V octaves N omega F lambda F`: the point moves by DTurbulence·V
         Repeat, ///< `repeat V offset V flip V`: slabs of V's width along its axis, the same copy
+        Planar, ///< `planar [V [, F]]`: the xy plane at z = F, turned by the orientation V
+        Cylindrical, ///< `cylindrical`: (angle around y / 2π, y, distance from y)
+        Spherical,   ///< `spherical`: (longitude / 2π, latitude, distance from the origin)
+        Toroidal,    ///< `toroidal`: (the angles around y and around the ring, distance from it)
+        Cubic,     ///< `cubic`: the six faces of a cube around the origin laid out on the xy plane
+        BlackHole, ///< `black_hole C, R falloff F strength S repeat V inverse`
     };
     Kind kind = Kind::Turbulence;
     /// The pattern's transforms written before this warp (since the previous one).
@@ -215,6 +221,20 @@ struct Warp
     double width = 1.0;
     glm::dvec3 offset{0.0}; ///< added once per slab
     glm::dvec3 flip{1.0};   ///< −1 on the axes flipped in odd slabs
+    /// The mapping warps: `orientation` (POV-Ray turns the result unless it is z), `dist_exp`
+    /// (scales the angles by the distance to this power; 0 leaves them), toroidal's
+    /// `major_radius`, planar's distance.
+    glm::dvec3 orientation{0.0, 0.0, 1.0};
+    double distExp = 0.0;
+    double majorRadius = 1.0;
+    double planarDistance = 0.0;
+    /// black_hole: its centre and radius, `falloff`, `strength`, `inverse` (its `repeat` and
+    /// `turbulence` have no typed form).
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+    double falloff = 2.0;
+    double strength = 1.0;
+    bool inverted = false;
 
     /// The point the pattern reads in place of `p` (pattern space after this warp).
     glm::dvec3 apply(const glm::dvec3& p) const;
@@ -222,7 +242,10 @@ struct Warp
     {
         return kind == o.kind && before.matrix == o.before.matrix && turbulence == o.turbulence &&
                turbulenceParams == o.turbulenceParams && axis == o.axis && width == o.width &&
-               offset == o.offset && flip == o.flip;
+               offset == o.offset && flip == o.flip && orientation == o.orientation &&
+               distExp == o.distExp && majorRadius == o.majorRadius &&
+               planarDistance == o.planarDistance && center == o.center && radius == o.radius &&
+               falloff == o.falloff && strength == o.strength && inverted == o.inverted;
     }
 };
 

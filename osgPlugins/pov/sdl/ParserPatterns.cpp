@@ -252,85 +252,167 @@ namespace
 
 /// The typed form of a `warp { ... }` entry's block, or none when it has kinds or modifiers we
 /// do not hold (black_hole, the mapping warps, ...).
-/// `badRepeat`: where a repeat vector lies along no single axis (POV-Ray's error).
+/// A generic value as a vector (a float promoted), or none.
+std::optional<glm::dvec3> vectorOf(const scene::GenericValue& value)
+{
+    if (const auto* d = std::get_if<double>(&value))
+    {
+        return glm::dvec3(*d);
+    }
+    if (const auto* v = std::get_if<scene::GenericVector>(&value))
+    {
+        return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
+    }
+    return std::nullopt;
+}
+
+/// The typed form of a `warp { ... }` entry's block, or none when it has modifiers we do not
+/// hold (a black hole's turbulence, ...). `badRepeat`: where a repeat vector lies along no
+/// single axis (POV-Ray's error).
 std::optional<scene::Warp> typedWarp(const scene::GenericItem& block,
                                      std::optional<scene::SourceLoc>& badRepeat)
 {
+    using Kind = scene::Warp::Kind;
+    static const std::pair<std::string_view, Kind> kinds[] = {
+        {"turbulence", Kind::Turbulence}, {"repeat", Kind::Repeat},
+        {"planar", Kind::Planar},         {"cylindrical", Kind::Cylindrical},
+        {"spherical", Kind::Spherical},   {"toroidal", Kind::Toroidal},
+        {"cubic", Kind::Cubic},           {"black_hole", Kind::BlackHole}};
     if (block.entries.empty())
     {
         return std::nullopt;
     }
-    const auto vectorOf = [](const scene::GenericEntry& e) -> std::optional<glm::dvec3>
-    {
-        if (e.values.size() != 1)
-        {
-            return std::nullopt;
-        }
-        if (const auto* d = std::get_if<double>(&e.values.front()))
-        {
-            return glm::dvec3(*d);
-        }
-        if (const auto* v = std::get_if<scene::GenericVector>(&e.values.front()))
-        {
-            return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
-        }
-        return std::nullopt;
-    };
-    scene::Warp w;
-    const std::string& kind = block.entries.front().keyword;
-    if (kind != "repeat" && kind != "turbulence")
+    const scene::GenericEntry& first = block.entries.front();
+    const auto known = std::find_if(std::begin(kinds), std::end(kinds),
+                                    [&](const auto& k) { return first.keyword == k.first; });
+    if (known == std::end(kinds))
     {
         return std::nullopt;
     }
-    w.kind = kind == "repeat" ? scene::Warp::Kind::Repeat : scene::Warp::Kind::Turbulence;
-    for (const scene::GenericEntry& e : block.entries)
+    scene::Warp w;
+    w.kind = known->second;
+    // The kind's own values: turbulence V, repeat V, planar [V [, F]], black_hole C, R.
+    std::vector<glm::dvec3> values;
+    for (const scene::GenericValue& v : first.values)
     {
-        const std::optional<glm::dvec3> v = vectorOf(e);
+        const std::optional<glm::dvec3> vector = vectorOf(v);
+        if (!vector)
+        {
+            return std::nullopt;
+        }
+        values.push_back(*vector);
+    }
+    switch (w.kind)
+    {
+    case Kind::Turbulence:
+        if (values.size() != 1)
+        {
+            return std::nullopt;
+        }
+        w.turbulence = values[0];
+        break;
+    case Kind::Repeat:
+    {
+        if (values.size() != 1)
+        {
+            return std::nullopt;
+        }
+        const glm::dvec3 v = values[0];
+        if ((v.x != 0.0) + (v.y != 0.0) + (v.z != 0.0) != 1)
+        {
+            badRepeat = first.loc;
+            return std::nullopt;
+        }
+        w.axis = v.x != 0.0 ? 0 : v.y != 0.0 ? 1 : 2;
+        w.width = v[w.axis];
+        break;
+    }
+    case Kind::Planar:
+        if (values.size() > 2)
+        {
+            return std::nullopt;
+        }
+        w.orientation = values.empty() ? w.orientation : values[0];
+        w.planarDistance = values.size() == 2 ? values[1].x : 0.0;
+        break;
+    case Kind::BlackHole:
+        if (values.size() != 2)
+        {
+            return std::nullopt;
+        }
+        w.center = values[0];
+        w.radius = values[1].x;
+        break;
+    default:
+        if (!values.empty())
+        {
+            return std::nullopt;
+        }
+        break;
+    }
+    const bool mapping =
+        w.kind == Kind::Cylindrical || w.kind == Kind::Spherical || w.kind == Kind::Toroidal;
+    for (std::size_t i = 1; i < block.entries.size(); ++i)
+    {
+        const scene::GenericEntry& e = block.entries[i];
+        if (w.kind == Kind::BlackHole && e.keyword == "inverse" && e.values.empty())
+        {
+            w.inverted = true;
+            continue;
+        }
+        const std::optional<glm::dvec3> v =
+            e.values.size() == 1 ? vectorOf(e.values.front()) : std::nullopt;
         if (!v)
         {
             return std::nullopt;
         }
-        if (e.keyword == kind && &e == &block.entries.front())
-        {
-            if (w.kind == scene::Warp::Kind::Turbulence)
-            {
-                w.turbulence = *v;
-                continue;
-            }
-            const int axes = (v->x != 0.0) + (v->y != 0.0) + (v->z != 0.0);
-            if (axes != 1)
-            {
-                badRepeat = e.loc;
-                return std::nullopt;
-            }
-            w.axis = v->x != 0.0 ? 0 : v->y != 0.0 ? 1 : 2;
-            w.width = (*v)[w.axis];
-        }
-        else if (w.kind == scene::Warp::Kind::Repeat && e.keyword == "offset")
+        if (w.kind == Kind::Repeat && e.keyword == "offset")
         {
             w.offset = *v;
         }
-        else if (w.kind == scene::Warp::Kind::Repeat && e.keyword == "flip")
+        else if (w.kind == Kind::Repeat && e.keyword == "flip")
         {
             for (int a = 0; a < 3; ++a)
             {
                 w.flip[a] = (*v)[a] != 0.0 ? -1.0 : 1.0;
             }
         }
-        else if (w.kind == scene::Warp::Kind::Turbulence && e.keyword == "octaves")
+        else if (w.kind == Kind::Turbulence && e.keyword == "octaves")
         {
             w.turbulenceParams.octaves = std::clamp(static_cast<int>(v->x), 1, 10);
         }
-        else if (w.kind == scene::Warp::Kind::Turbulence && e.keyword == "omega")
+        else if (w.kind == Kind::Turbulence && e.keyword == "omega")
         {
             w.turbulenceParams.omega = v->x;
         }
-        else if (w.kind == scene::Warp::Kind::Turbulence && e.keyword == "lambda")
+        else if (w.kind == Kind::Turbulence && e.keyword == "lambda")
         {
             w.turbulenceParams.lambda = v->x;
         }
+        else if (mapping && e.keyword == "orientation")
+        {
+            w.orientation = *v;
+        }
+        else if (mapping && e.keyword == "dist_exp")
+        {
+            w.distExp = v->x;
+        }
+        else if (w.kind == Kind::Toroidal && e.keyword == "major_radius")
+        {
+            w.majorRadius = v->x;
+        }
+        else if (w.kind == Kind::BlackHole && e.keyword == "falloff")
+        {
+            w.falloff = v->x;
+        }
+        else if (w.kind == Kind::BlackHole && e.keyword == "strength")
+        {
+            w.strength = v->x;
+        }
         else
         {
+            // A black hole's repeat (its copies do not lie where POV-Ray's do yet), turbulence
+            // and type 1, ...: untyped.
             return std::nullopt;
         }
     }
