@@ -273,13 +273,22 @@ NoiseGenerator Pattern::generator(NoiseGenerator sceneGenerator) const
                                                       : sceneGenerator;
 }
 
-double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenerator sceneGenerator)
+glm::dvec3 Pattern::turbulenceWarped(const glm::dvec3& p) const
 {
-    glm::dvec3 p = point;
-    if (pattern.displacedByTurbulence())
+    if (!displacedByTurbulence())
     {
-        p += dturbulence(p, storedTurbulence(pattern.turbulenceParams)) * pattern.turbulence;
+        return p;
     }
+    return p + dturbulence(p, storedTurbulence(turbulenceParams)) * turbulence;
+}
+
+namespace
+{
+
+/// The raw value at a point already through the classic turbulence warp.
+double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
+                          NoiseGenerator sceneGenerator)
+{
     if (usesNoise(pattern.kind) || pattern.kind == PatternKind::Leopard)
     {
         return noisePatternValue(pattern, p, pattern.generator(sceneGenerator));
@@ -318,6 +327,21 @@ double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenera
     default:
         return 0.0;
     }
+}
+
+/// What the colour map reads at a point already through the classic turbulence warp (a list
+/// pattern: the entry's index).
+double warpedMapValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator sceneGenerator)
+{
+    const double value = warpedPatternValue(pattern, p, sceneGenerator);
+    return listSize(pattern.kind) > 0 ? value : mapInput(pattern, value);
+}
+
+} // namespace
+
+double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenerator sceneGenerator)
+{
+    return warpedPatternValue(pattern, pattern.turbulenceWarped(point), sceneGenerator);
 }
 
 double mapInput(const Pattern& pattern, double raw)
@@ -446,17 +470,33 @@ glm::dvec3 cubicWarp(const glm::dvec3& p)
     return {1.0 - 0.125 * (p.x / -p.z + 1.0), third + third * 0.5 * (p.y / -p.z + 1.0), -p.z};
 }
 
+/// POV-Ray's repeat warp (povray 3.7 checked): the slab's copy of the first, flipped in odd
+/// slabs (a flipped axis stays within the slab), moved by the offset once per slab.
+glm::dvec3 repeated(const Warp& w, glm::dvec3 p)
+{
+    const double slab = std::floor(p[w.axis] / w.width);
+    p[w.axis] -= slab * w.width;
+    if (static_cast<long long>(slab) & 1)
+    {
+        p *= w.flip;
+        if (w.flip[w.axis] < 0.0)
+        {
+            p[w.axis] += w.width;
+        }
+    }
+    return p + slab * w.offset;
+}
+
 } // namespace
 
-glm::dvec3 Warp::apply(const glm::dvec3& point) const
+glm::dvec3 Warp::apply(const glm::dvec3& p) const
 {
-    glm::dvec3 p = point;
     switch (kind)
     {
     case Kind::Turbulence:
         return p + dturbulence(p, storedTurbulence(turbulenceParams)) * turbulence;
     case Kind::Repeat:
-        break;
+        return repeated(*this, p);
     case Kind::Planar:
         return oriented({p.x, p.y, planarDistance}, orientation);
     case Kind::Cylindrical:
@@ -513,19 +553,7 @@ glm::dvec3 Warp::apply(const glm::dvec3& point) const
         return p + delta * (inverted ? -pull : pull);
     }
     }
-    // POV-Ray's repeat (povray 3.7 checked): the slab's copy of the first, flipped in odd slabs
-    // (a flipped axis stays within the slab), moved by the offset once per slab.
-    const double slab = std::floor(p[axis] / width);
-    p[axis] -= slab * width;
-    if (static_cast<long long>(slab) & 1)
-    {
-        p *= flip;
-        if (flip[axis] < 0.0)
-        {
-            p[axis] += width;
-        }
-    }
-    return p + slab * offset;
+    return p;
 }
 
 glm::dvec3 PigmentPattern::toPatternSpace(const glm::dvec3& objectPoint) const
@@ -541,19 +569,12 @@ glm::dvec3 PigmentPattern::toPatternSpace(const glm::dvec3& objectPoint) const
 
 glm::dvec3 PigmentPattern::warpedPoint(const glm::dvec3& objectPoint) const
 {
-    const glm::dvec3 p = toPatternSpace(objectPoint);
-    if (!pattern.displacedByTurbulence())
-    {
-        return p;
-    }
-    return p + dturbulence(p, storedTurbulence(pattern.turbulenceParams)) * pattern.turbulence;
+    return pattern.turbulenceWarped(toPatternSpace(objectPoint));
 }
 
 double PigmentPattern::valueAt(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
 {
-    const glm::dvec3 p = toPatternSpace(objectPoint);
-    const double value = patternValue(pattern, p, sceneGenerator);
-    return listSize(pattern.kind) > 0 ? value : mapInput(pattern, value);
+    return warpedMapValue(pattern, warpedPoint(objectPoint), sceneGenerator);
 }
 
 Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGenerator) const
@@ -563,9 +584,9 @@ Color PigmentPattern::at(const glm::dvec3& objectPoint, NoiseGenerator sceneGene
         // POV-Ray's image map: the picture at the warped point, no colour map.
         return pattern.imageMap ? pattern.imageMap->colorAt(warpedPoint(objectPoint)) : Color{};
     }
-    const double value = valueAt(objectPoint, sceneGenerator);
-
-    const glm::dvec3 entryPoint = pigmentMap.empty() ? objectPoint : warpedPoint(objectPoint);
+    // The pattern and its map's entries read the same point.
+    const glm::dvec3 entryPoint = warpedPoint(objectPoint);
+    const double value = warpedMapValue(pattern, entryPoint, sceneGenerator);
     const auto entryAt = [&](size_t i)
     {
         const Pigment& p = *pigmentMap[i].pigment;

@@ -108,6 +108,8 @@ struct Pattern
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;
+    /// `p` moved by the classic turbulence warp where the pattern takes it (else `p`).
+    glm::dvec3 turbulenceWarped(const glm::dvec3& p) const;
     /// Whether anything of the pattern reads noise.
     bool needsNoise() const;
     /// The generator the pattern uses in a scene whose global one is `sceneGenerator`.

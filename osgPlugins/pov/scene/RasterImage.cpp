@@ -28,7 +28,6 @@ bool readPngImage(const std::string& path, const ImageDecoding& decoding, Raster
     }
     // The file's encoding: its gAMA or sRGB chunk, else sRGB (POV-Ray 3.7's default for PNG).
     const double fileGamma = decoding.fileGammaGiven ? decoding.fileGamma : png.fileGamma;
-    image.palette = png.palette;
     image.hasAlpha = png.hasAlpha;
     image.width = png.width;
     image.height = png.height;

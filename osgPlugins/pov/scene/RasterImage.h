@@ -18,8 +18,6 @@ struct RasterImage
     /// 1 − alpha).
     std::vector<float> rgba;
     bool hasAlpha = false;
-    /// `filter N` / `transmit N` address a palette image's entries.
-    bool palette = false;
 };
 
 /// How an image's stored values become the scene's: decoded from the file's encoding (the PNG's

@@ -494,12 +494,10 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
         }
         if (accept(Keyword::MapType))
         {
-            const scene::SourceLoc loc = peek().loc;
             const int type = static_cast<int>(parseFloat());
             if (type != 0 && type != 1 && type != 2 && type != 5)
             {
                 map->problem = "map_type " + std::to_string(type);
-                (void)loc;
             }
             else
             {
