@@ -14,6 +14,8 @@ add_library(osgPovMaterial SHARED
     src/PigmentMapCode.cpp
     src/PlanarMirror.cpp
     src/ProgramStats.cpp
+    src/ProjectionCube.cpp
+    src/ScreenTriangle.cpp
     src/ShaderPrefix.cpp
     src/TransparencyDraw.cpp
     ${generated})

@@ -22,6 +22,8 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky_layer.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_projection.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_projection.frag
     PARENT_SCOPE)
 set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag

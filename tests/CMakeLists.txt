@@ -22,7 +22,7 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/ReflectionParseTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
@@ -76,7 +76,7 @@ add_dependencies(osgPov_plugin_tests osgdb_pov)
 
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
-    SOURCES image/CrandImageTest.cpp image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp
+    SOURCES image/CameraImageTest.cpp image/CrandImageTest.cpp image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp
             image/PatternImageTest.cpp image/ReflectionImageTest.cpp
             image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp

@@ -20,9 +20,12 @@ namespace fs = std::filesystem;
 /// The osgPov options a manifest may give (they go to povview only), and the values each takes.
 bool isOsgPovOption(const std::string& name)
 {
-    static const std::set<std::string> names = {"--shadows", "--shadow-map-size",
-                                                "--shadow-area-samples", "--shadow-area-method",
-                                                "--tessellation-tolerance"};
+    static const std::set<std::string> names = {"--shadows",
+                                                "--shadow-map-size",
+                                                "--shadow-area-samples",
+                                                "--shadow-area-method",
+                                                "--tessellation-tolerance",
+                                                "--projection-texels"};
     return names.count(name) != 0;
 }
 

@@ -15,7 +15,8 @@ const char* usage()
     return "usage: povcompare SCENE.pov [-W WIDTH] [-H HEIGHT] [--out DIR] [-D NAME=VALUE]...\n"
            "                  [-L DIR]... [--frames N] [--backend osmesa|egl]\n"
            "                  [--shadows on|off|dynamic] [--shadow-map-size N]\n"
-           "                  [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n";
+           "                  [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
+           "                  [--projection-texels N]\n";
 }
 
 bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std::string& error)
@@ -45,7 +46,7 @@ bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std
             r.libraryPaths.push_back(argv[++i]);
         }
         else if ((a == "--shadows" || a == "--shadow-map-size" || a == "--shadow-area-samples" ||
-                  a == "--shadow-area-method") &&
+                  a == "--shadow-area-method" || a == "--projection-texels") &&
                  hasValue)
         {
             r.povviewArgs.insert(r.povviewArgs.end(), {a, argv[++i]});

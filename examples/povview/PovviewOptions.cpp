@@ -55,7 +55,8 @@ const char* povviewUsage()
            "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
            "               [--shadows on|off|dynamic] [--shadow-map-size N]\n"
            "               [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
-           "               [--tessellation-tolerance PX] [--raw] [--float-check]\n"
+           "               [--tessellation-tolerance PX] [--projection-texels N]\n"
+           "               [--raw] [--float-check]\n"
            "               [--uber]\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
 }
@@ -151,6 +152,18 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
                 return false;
             }
             options.tessellationTolerance = number;
+        }
+        else if (a == "--projection-texels")
+        {
+            if (!value(v))
+                return false;
+            double number = 0.0;
+            if (!scene::parseNumber(v, number) || !(number >= 0.25 && number <= 16.0))
+            {
+                error = "--projection-texels expects 0.25 to 16 (cube texels per pixel)";
+                return false;
+            }
+            options.projectionTexels = number;
         }
         else if (a == "--raw")
         {

@@ -34,6 +34,7 @@ struct PovviewOptions
     unsigned shadowAreaSamples = 64; ///< --shadow-area-samples N: exact area grids up to N
     bool shadowAreaFiltered = false; ///< --shadow-area-method grid|filtered
     double tessellationTolerance = 0.01; ///< --tessellation-tolerance PX (BuildOptions)
+    double projectionTexels = 2.0;       ///< --projection-texels N (BuildOptions)
     /// --raw: the same triangles with one trivial program and no shadows, the raster cost that
     /// the shading is measured against (povbench --table3).
     bool raw = false;

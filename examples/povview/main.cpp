@@ -160,6 +160,7 @@ int run(const povview::PovviewOptions& options)
     buildOptions.csgSeconds = options.csgSeconds;
     buildOptions.shadows = options.shadows && !options.raw;
     buildOptions.tessellationTolerancePixels = options.tessellationTolerance;
+    buildOptions.projectionTexelsPerPixel = options.projectionTexels;
     buildOptions.shadowsEveryFrame = options.shadowsEveryFrame;
     buildOptions.shadowMapSize = options.shadowMapSize;
     buildOptions.maxAreaSamples = options.shadowAreaSamples;

@@ -108,6 +108,15 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
             }
             out.build.tessellationTolerancePixels = number;
         }
+        else if (key == optionKeys::projectionTexels)
+        {
+            if (!scene::parseNumber(value, number) || !(number >= 0.25 && number <= 16.0))
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (0.25 to 16 expected)");
+                continue;
+            }
+            out.build.projectionTexelsPerPixel = number;
+        }
         else if (key == optionKeys::shadows)
         {
             if (oneOf("on", "off"))

@@ -68,6 +68,10 @@ public:
         supportsOption("tessellation_tolerance=<px>",
                        "How far a curved silhouette may lie off the true curve, in pixels "
                        "(default 0.01)");
+        supportsOption("projection_texels=<n>",
+                       "Cube texels across the angle between two pixels' rays of a fisheye, "
+                       "panoramic, cylinder, spherical, omnimax or ultra_wide_angle camera "
+                       "(default 2)");
         supportsOption("csg_seconds=<s>",
                        "Time limit of the CSG booleans of one scene (default 30)");
         supportsOption("shadows=<on|off>", "Shadow maps for every light that casts shadows "

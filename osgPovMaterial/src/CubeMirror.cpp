@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/CubeMirror>
 
+#include "CubeFaces.h"
 #include "MirrorPass.h"
 
 #include <osg/Uniform>
@@ -29,24 +30,6 @@ private:
     bool _done = false;
 };
 
-/// GL's cube map faces, each seen along its axis with the up vector that gives the face's
-/// texel orientation (OpenGL 4.6 §8.13, Table 8.19).
-struct Face
-{
-    osg::TextureCubeMap::Face face;
-    osg::Vec3d axis;
-    osg::Vec3d up;
-};
-
-const Face faces[] = {
-    {osg::TextureCubeMap::POSITIVE_X, {1, 0, 0}, {0, -1, 0}},
-    {osg::TextureCubeMap::NEGATIVE_X, {-1, 0, 0}, {0, -1, 0}},
-    {osg::TextureCubeMap::POSITIVE_Y, {0, 1, 0}, {0, 0, 1}},
-    {osg::TextureCubeMap::NEGATIVE_Y, {0, -1, 0}, {0, 0, -1}},
-    {osg::TextureCubeMap::POSITIVE_Z, {0, 0, 1}, {0, -1, 0}},
-    {osg::TextureCubeMap::NEGATIVE_Z, {0, 0, -1}, {0, -1, 0}},
-};
-
 } // namespace
 
 CubeMirror::CubeMirror(const osg::Vec3d& centre, double nearDistance, double farDistance, int size)
@@ -63,30 +46,13 @@ CubeMirror::CubeMirror(const osg::Vec3d& centre, double nearDistance, double far
     // Reflected rays start here: no plane to clip at or start the fog on (pov_surface.frag).
     osg::StateSet* ss = _passes->getOrCreateStateSet();
     ss->setDefine("POV_MIRROR");
-    ss->addUniform(new osg::Uniform("povMirrorPlane", osg::Vec4(0.0f, 0.0f, 0.0f, -1.0f)));
-    const osg::Matrixd projection = osg::Matrixd::perspective(90.0, 1.0, nearDistance, farDistance);
-    for (const Face& f : faces)
+    _plane = new osg::Uniform("povMirrorPlane", osg::Vec4(0.0f, 0.0f, 0.0f, -1.0f));
+    ss->addUniform(_plane.get());
+    for (const CubeFace& f : cubeFaces)
     {
-        osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+        osg::ref_ptr<osg::Camera> camera =
+            createCubeFaceCamera(*_texture, f, centre, nearDistance, farDistance, size);
         camera->setName(mirrorPassName);
-        camera->setRenderOrder(osg::Camera::PRE_RENDER);
-        camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
-        camera->attach(osg::Camera::COLOR_BUFFER, _texture.get(), 0, f.face);
-        camera->setViewport(0, 0, size, size);
-        camera->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        camera->setClearColor(osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f));
-        camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-        const osg::Matrixd view = osg::Matrixd::lookAt(centre, centre + f.axis, f.up);
-        camera->setViewMatrix(view);
-        camera->setProjectionMatrix(projection);
-        camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
-        // The shaders rebuild world positions and the eye from these.
-        osg::StateSet* face = camera->getOrCreateStateSet();
-        face->addUniform(new osg::Uniform("osg_ViewMatrix", osg::Matrixf(view)),
-                         osg::StateAttribute::OVERRIDE | osg::StateAttribute::ON);
-        face->addUniform(
-            new osg::Uniform("osg_ViewMatrixInverse", osg::Matrixf(osg::Matrixd::inverse(view))),
-            osg::StateAttribute::OVERRIDE | osg::StateAttribute::ON);
         _passes->addChild(camera.get());
         _cameras.push_back(camera);
     }
@@ -104,6 +70,11 @@ void CubeMirror::setInside()
     {
         camera->setClearColor(osg::Vec4(0.0f, 0.0f, 0.0f, 0.0f)); // no surface: distance 0
     }
+}
+
+void CubeMirror::setPlane(const osg::Vec4d& plane)
+{
+    _plane->set(osg::Vec4(plane));
 }
 
 void CubeMirror::hideInThisMirror(osg::Node& node)

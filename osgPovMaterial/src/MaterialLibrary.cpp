@@ -4,6 +4,7 @@
 #include "BackToFrontBin.h"
 #include "NoiseTextures.h"
 #include "PigmentMapCode.h"
+#include "ScreenTriangle.h"
 #include "ShaderPrefix.h"
 #include "ShaderSources.h"
 #include "TransparencyDraw.h"
@@ -284,15 +285,6 @@ void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
     }
 }
 
-/// The sky's triangle has no place in the scene: an empty box keeps it out of near/far.
-struct SkyBound : osg::Drawable::ComputeBoundingBoxCallback
-{
-    osg::BoundingBox computeBound(const osg::Drawable&) const override
-    {
-        return osg::BoundingBox();
-    }
-};
-
 bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))
 {
     for (const LightParams& l : lights)
@@ -463,16 +455,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false),
                              osg::StateAttribute::ON);
 
-    osg::ref_ptr<osg::Geometry> triangle = new osg::Geometry;
-    osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    corners->push_back(osg::Vec3(-1.0f, -1.0f, 0.0f));
-    corners->push_back(osg::Vec3(3.0f, -1.0f, 0.0f));
-    corners->push_back(osg::Vec3(-1.0f, 3.0f, 0.0f));
-    triangle->setVertexArray(corners.get());
-    triangle->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, 3));
-    triangle->setCullingActive(false);
-    // Its vertices are clip coordinates, not places: no bound for culling or near/far.
-    triangle->setComputeBoundingBoxCallback(new SkyBound);
+    osg::ref_ptr<osg::Geometry> triangle = createScreenTriangle();
     triangle->setStateSet(ss.get());
 
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;

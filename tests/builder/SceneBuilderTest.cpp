@@ -485,3 +485,71 @@ TEST(SceneBuilder, FunctionPatternsGetTheirCodeAndOneCopyPerPatternRead)
                   "not rendered yet: pigment function ('Nowhere' is not a function here)"}))
         << unsupported->diagnostics.diagnostics().size();
 }
+
+namespace
+{
+
+/// The root's child named `name`, or null.
+osg::Node* childNamed(osg::Group& root, const std::string& name)
+{
+    for (unsigned i = 0; i < root.getNumChildren(); ++i)
+    {
+        if (root.getChild(i)->getName() == name)
+        {
+            return root.getChild(i);
+        }
+    }
+    return nullptr;
+}
+
+} // namespace
+
+// A projection that forms no plane image draws the view into the cube faces its rays read, and
+// the root itself draws only the screen pass; a reflecting plane gets a cube mirror seen from
+// the eye's mirror image, its passes clipped at the plane.
+TEST(SceneBuilder, WideProjectionsDrawTheViewIntoTheCubeFacesTheirRaysRead)
+{
+    const std::string room = "sky_sphere { pigment { rgb <0.2, 0.3, 0.8> } }\n"
+                             "light_source { <5, 5, -5> rgb 1 }\n"
+                             "sphere { <0, 1, 0>, 1 pigment { rgb 1 } }\n"
+                             "plane { y, 0 pigment { rgb 0.5 } finish { reflection 0.3 } }\n";
+    auto narrow = buildText(room + "camera { cylinder 1 angle 100 location <0, 1, -5> "
+                                   "look_at <0, 1, 0> }\n");
+    osg::ClearNode& root = *narrow->result.root;
+    auto* faces = dynamic_cast<osg::Group*>(childNamed(root, "osgPovMaterial projection cube"));
+    ASSERT_NE(faces, nullptr);
+    // 100 degrees around +z: +z and, 50 degrees to either side, ±x; half a unit up and down
+    // a unit direction, less than 27 degrees, never ±y; nothing looks back to −z.
+    EXPECT_EQ(faces->getNumChildren(), 3u);
+    for (unsigned k = 0; k < faces->getNumChildren(); ++k)
+    {
+        auto* face = dynamic_cast<osg::Camera*>(faces->getChild(k));
+        ASSERT_NE(face, nullptr);
+        EXPECT_EQ(face->getRenderOrder(), osg::Camera::PRE_RENDER);
+        EXPECT_EQ(face->getNumChildren(), 2u); // the sky and the shadowed scene
+    }
+    EXPECT_NE(childNamed(root, "osgPovMaterial projection screen"), nullptr);
+    EXPECT_EQ(childNamed(root, "sky_sphere"), nullptr);
+    for (unsigned i = 0; i < root.getNumChildren(); ++i)
+    {
+        EXPECT_EQ(dynamic_cast<osgShadow::ShadowedScene*>(root.getChild(i)), nullptr);
+    }
+    // The plane's mirror: a cube mirror whose passes clip at the plane, none drawn flat.
+    auto* mirror = dynamic_cast<osg::Group*>(childNamed(root, "osgPovMaterial cube mirror"));
+    ASSERT_NE(mirror, nullptr);
+    osg::Vec4 plane;
+    ASSERT_TRUE(mirror->getStateSet()->getUniform("povMirrorPlane")->get(plane));
+    EXPECT_EQ(plane, osg::Vec4(0.0f, 1.0f, 0.0f, 0.0f));
+
+    auto all = buildText(room + "camera { fisheye angle 360 location <0, 1, -5> "
+                                "look_at <0, 1, 0> }\n");
+    auto* allFaces =
+        dynamic_cast<osg::Group*>(childNamed(*all->result.root, "osgPovMaterial projection cube"));
+    ASSERT_NE(allFaces, nullptr);
+    EXPECT_EQ(allFaces->getNumChildren(), 6u); // a full sphere of rays
+    // A plane image keeps the plane's flat mirror pass and draws its objects itself.
+    auto flat = buildText(room + "camera { location <0, 1, -5> look_at <0, 1, 0> }\n");
+    EXPECT_EQ(childNamed(*flat->result.root, "osgPovMaterial projection cube"), nullptr);
+    EXPECT_EQ(childNamed(*flat->result.root, "osgPovMaterial cube mirror"), nullptr);
+    EXPECT_NE(childNamed(*flat->result.root, "sky_sphere"), nullptr);
+}

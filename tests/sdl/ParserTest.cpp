@@ -519,6 +519,37 @@ TEST(Parser, OrthographicCameraAndTransforms)
     EXPECT_NEAR(glm::length(rays.up), 5.0, 1e-12);
 }
 
+TEST(Parser, WideProjectionsKeepTheirAngles)
+{
+    // Only perspective and orthographic turn angle into the direction's length; the others read
+    // it as written, up to 360 (tests/sdl/CameraRayTest.cpp checks their rays against povray).
+    const Parsed p("camera { fisheye location <0, 0, -5> look_at 0 angle 270 }\n");
+    ASSERT_TRUE(p.scene.has_value()) << p.allDiagnostics();
+    EXPECT_EQ(p.scene->camera->type, scene::Camera::Type::Fisheye);
+    const scene::CameraRays fisheye = scene::resolveCamera(*p.scene->camera);
+    EXPECT_DOUBLE_EQ(fisheye.angle, 270.0);
+    EXPECT_NEAR(glm::length(fisheye.direction), 1.0, 1e-12);
+
+    const Parsed q("camera { spherical angle 300 }\n");
+    ASSERT_TRUE(q.scene.has_value()) << q.allDiagnostics();
+    EXPECT_EQ(q.scene->camera->type, scene::Camera::Type::Spherical);
+    const scene::CameraRays spherical = scene::resolveCamera(*q.scene->camera);
+    EXPECT_DOUBLE_EQ(spherical.angle, 300.0);
+    EXPECT_DOUBLE_EQ(spherical.verticalAngle, 150.0); // half the horizontal one by default
+    const Parsed r("camera { cylinder 3 }\n");
+    EXPECT_EQ(r.scene->camera->type, scene::Camera::Type::Cylinder3);
+    EXPECT_DOUBLE_EQ(scene::resolveCamera(*r.scene->camera).angle, 90.0);
+}
+
+TEST(Parser, WrongProjectionsAreErrors)
+{
+    expectErrorAt(Parsed("camera { cylinder 5 }\n"), "1:19", "cylinder camera type");
+    expectErrorAt(Parsed("camera { cylinder 0 }\n"), "1:19", "cylinder camera type");
+    // A plane image cannot be 180 degrees wide; a fisheye can.
+    expectErrorAt(Parsed("camera { angle 200 }\n"), "1:10", "less than 180");
+    EXPECT_TRUE(Parsed("camera { fisheye angle 200 }\n").scene.has_value());
+}
+
 TEST(Parser, SkyParallelToDirectionWarns)
 {
     const Parsed p("camera { location 0 look_at <0, 5, 0> }\n");

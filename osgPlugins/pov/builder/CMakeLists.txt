@@ -9,6 +9,7 @@ add_library(osgPov_builder STATIC
     ImplicitSurface.cpp
     JuliaFractalMesh.cpp
     PolynomialMesh.cpp
+    ProjectionRays.cpp
     SceneBuilder.cpp
     SplineMesh.cpp
     ShapeGeometry.cpp

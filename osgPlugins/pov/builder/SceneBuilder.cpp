@@ -6,6 +6,7 @@
 #include "CsgMesh.h"
 #include "FunctionShader.h"
 #include "PolynomialMesh.h"
+#include "ProjectionRays.h"
 #include "scene/ImageMap.h"
 #include "scene/Intersect.h"
 #include "scene/OutputEncoding.h"
@@ -339,6 +340,24 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         }
     }
     result.camera = createCamera(scene, *result.root);
+    if (!scene::isPlanarProjection(_rays.type))
+    {
+        // What the main camera would draw is drawn around the eye instead.
+        std::vector<osg::ref_ptr<osg::Node>> viewed;
+        if (sky)
+        {
+            viewed.push_back(sky);
+        }
+        if (objects != result.root)
+        {
+            viewed.push_back(objects);
+        }
+        else
+        {
+            viewed.insert(viewed.end(), objectNodes.begin(), objectNodes.end());
+        }
+        projectThroughCube(result, viewed, scene.camera ? scene.camera->loc : scene::SourceLoc{});
+    }
     result.triangles = _triangles;
     result.lights = static_cast<unsigned>(scene.lights.size());
 
@@ -368,6 +387,39 @@ CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::
     }
     const double farDistance = glm::length(center - rays.location) + radius * 1e3;
     return cameraMatrices(rays, nearDistance, farDistance);
+}
+
+void SceneBuilder::projectThroughCube(BuildResult& result,
+                                      const std::vector<osg::ref_ptr<osg::Node>>& viewed,
+                                      const scene::SourceLoc& loc)
+{
+    if (!scene::raysShareOneOrigin(_rays.type))
+    {
+        const bool three = _rays.type == scene::Camera::Type::Cylinder3;
+        warnNotRendered(std::string("camera cylinder ") +
+                            (three ? "3 (drawn as cylinder 1" : "4 (drawn as cylinder 2") +
+                            ": every ray from the location)",
+                        loc);
+    }
+    const ProjectionRays rays = projectionRays(_rays, _options.imageWidth, _options.imageHeight,
+                                               _options.projectionTexelsPerPixel);
+    // Anything drawn lies within 10^7 of the eye (POV-Ray's longest ray; planes end there).
+    osg::ref_ptr<osgPovMaterial::ProjectionCube> cube = new osgPovMaterial::ProjectionCube(
+        toOsgd(_rays.location), rays.image.get(), rays.faces, rays.faceSize,
+        result.camera.nearDistance, 2e7, result.root->getClearColor(), _options.rawOutput);
+    for (const osg::ref_ptr<osg::Camera>& face : cube->cameras())
+    {
+        for (const osg::ref_ptr<osg::Node>& node : viewed)
+        {
+            face->addChild(node.get());
+        }
+    }
+    for (const osg::ref_ptr<osg::Node>& node : viewed)
+    {
+        result.root->removeChild(node.get());
+    }
+    result.root->addChild(cube->passes());
+    result.root->addChild(cube->screen());
 }
 
 void SceneBuilder::warnInterior(const scene::Object& object)
@@ -862,6 +914,29 @@ bool SceneBuilder::needsRayLengthCut(const scene::Object& object) const
     return !(height / 1e7 < 0.01 * pixelAngle);
 }
 
+std::optional<double> SceneBuilder::pixelsPerUnitAt(const glm::dvec3& centre, double radius) const
+{
+    const double rightLength = glm::length(_rays.right);
+    const double directionLength = glm::length(_rays.direction);
+    if (!scene::isPlanarProjection(_rays.type) || !(radius < scene::infiniteBound) ||
+        !(rightLength > 0.0) || !(directionLength > 0.0))
+    {
+        return std::nullopt;
+    }
+    // The image width over the width of the view there.
+    double pixelsPerUnit = _options.imageWidth / rightLength;
+    if (_rays.type == scene::Camera::Type::Perspective)
+    {
+        const double depth = glm::dot(centre - _rays.location, _rays.direction / directionLength);
+        if (depth <= radius)
+        {
+            return std::nullopt;
+        }
+        pixelsPerUnit *= directionLength / depth;
+    }
+    return pixelsPerUnit;
+}
+
 Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
 {
     Tessellation t = _options.tessellation;
@@ -879,33 +954,19 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                           std::holds_alternative<scene::Isosurface>(object.shape) ||
                           std::holds_alternative<scene::JuliaFractal>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);
-    const bool perspective = _rays.type == scene::Camera::Type::Perspective;
-    if (!_options.screenSizedTessellation || !(curved || implicit) ||
-        !(perspective || _rays.type == scene::Camera::Type::Orthographic))
+    if (!_options.screenSizedTessellation || !(curved || implicit))
     {
         return t;
     }
     const scene::Bounds b = scene::worldBounds(object);
     const glm::dvec3 centre = 0.5 * (b.min + b.max);
     const double radius = 0.5 * glm::length(b.max - b.min);
-    const double rightLength = glm::length(_rays.right);
-    const double directionLength = glm::length(_rays.direction);
-    if (!(radius < scene::infiniteBound) || !(rightLength > 0.0) || !(directionLength > 0.0))
+    const std::optional<double> pixelsPerUnit = pixelsPerUnitAt(centre, radius);
+    if (!pixelsPerUnit)
     {
-        return t;
+        return t; // around or behind the eye, or a wide projection: keep every segment
     }
-    // Pixels per scene unit at the object: image width over the width of the view there.
-    double pixelsPerUnit = _options.imageWidth / rightLength;
-    if (perspective)
-    {
-        const double depth = glm::dot(centre - _rays.location, _rays.direction / directionLength);
-        if (depth <= radius)
-        {
-            return t; // around or behind the eye: keep every segment
-        }
-        pixelsPerUnit *= directionLength / depth;
-    }
-    const double r = radius * pixelsPerUnit;
+    const double r = radius * *pixelsPerUnit;
     // An implicit surface's grid: a cell per two pixels of the box's diagonal.
     t.implicitCells =
         std::clamp(static_cast<int>(std::ceil(r)), std::min(16, t.implicitCells), t.implicitCells);
@@ -1152,6 +1213,12 @@ bool SceneBuilder::functionPattern(osgPovMaterial::PatternParams& p, const scene
     return true;
 }
 
+glm::dvec4 SceneBuilder::mirrorPlane(const scene::Object& object, const scene::Plane& plane) const
+{
+    const glm::dvec4 p = worldPlane(object, plane);
+    return glm::dot(glm::dvec3(p), _rays.location) < p.w ? -p : p;
+}
+
 std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
 SceneBuilder::createMirrors(const scene::Scene& scene)
 {
@@ -1161,9 +1228,9 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
     {
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
         if (!plane || !object.texture.finish.reflects() || object.noImage ||
-            scene.globals.maxTraceLevel < 2)
+            scene.globals.maxTraceLevel < 2 || !scene::isPlanarProjection(_rays.type))
         {
-            continue;
+            continue; // other projections see planes in cube mirrors (createCubeMirrors)
         }
         if (mirrors.size() == maxMirrors)
         {
@@ -1172,17 +1239,9 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
                             object.loc);
             break;
         }
-        // The plane in world space, facing the camera: the reflection shows the camera's side.
-        const glm::dvec4 p = worldPlane(object, *plane);
-        glm::dvec3 n(p);
-        double d = p.w;
-        if (glm::dot(n, _rays.location) < d)
-        {
-            n = -n;
-            d = -d;
-        }
+        const glm::dvec4 p = mirrorPlane(object, *plane);
         osg::ref_ptr<osgPovMaterial::PlanarMirror> mirror = new osgPovMaterial::PlanarMirror(
-            osg::Vec4d(n.x, n.y, n.z, d), _options.imageWidth, _options.imageHeight);
+            osg::Vec4d(p.x, p.y, p.z, p.w), _options.imageWidth, _options.imageHeight);
         _mirrors[&object] = mirror.get();
         mirrors.push_back(mirror);
     }
@@ -1211,14 +1270,17 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
         const auto interior = _objectInteriors.find(&object);
         const bool refracts = interior != _objectInteriors.end() && interior->second.refracts() &&
                               pigmentSeeThrough(object.texture.pigment);
-        if (std::holds_alternative<scene::Plane>(object.shape) || object.noImage ||
-            !(reflectsAnywhere(object) || refracts))
+        const auto* plane = std::get_if<scene::Plane>(&object.shape);
+        // Planes have their own mirror pass, unless the projection forms no plane image.
+        const bool planeCube = plane && !scene::isPlanarProjection(_rays.type) &&
+                               object.texture.finish.reflects() && !object.noImage;
+        if (!planeCube && (plane || object.noImage || !(reflectsAnywhere(object) || refracts)))
         {
             continue;
         }
         const scene::Bounds b = scene::worldBounds(object);
         const glm::dvec3 half = 0.5 * (b.max - b.min);
-        if (!(glm::length(half) < scene::infiniteBound))
+        if (!planeCube && !(glm::length(half) < scene::infiniteBound))
         {
             continue; // infinite: createMaterial warns
         }
@@ -1228,6 +1290,20 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
                                 " reflecting curved objects (the first reflect)",
                             object.loc);
             break;
+        }
+        if (planeCube)
+        {
+            // Seen from the eye's mirror image, the plane's reflection has no parallax.
+            const glm::dvec4 p = mirrorPlane(object, *plane);
+            const glm::dvec3 n(p);
+            const double height = glm::dot(n, _rays.location) - p.w;
+            const glm::dvec3 image = _rays.location - 2.0 * height * n;
+            osg::ref_ptr<osgPovMaterial::CubeMirror> cube =
+                new osgPovMaterial::CubeMirror(toOsgd(image), 0.5 * height, 1e7, size);
+            cube->setPlane(osg::Vec4d(p.x, p.y, p.z, p.w));
+            registerTree(object, cube.get(), _cubeMirrors);
+            cubes.push_back(cube);
+            continue;
         }
         // Nothing outside the object lies nearer its centre than its smallest half extent;
         // the near plane's corners lie √3 times as far as its centre.

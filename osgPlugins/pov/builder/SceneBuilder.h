@@ -12,6 +12,7 @@
 #include "scene/Interior.h"
 #include <osgPovMaterial/MaterialLibrary>
 #include <osgPovMaterial/PlanarMirror>
+#include <osgPovMaterial/ProjectionCube>
 #include <osgShadowExt/ShadowLight>
 
 #include <osg/ClearNode>
@@ -55,6 +56,9 @@ struct BuildOptions
     double csgSeconds = 30.0;
     /// Write working colour values as they are, neither clamped nor encoded (SceneShading).
     bool rawOutput = false;
+    /// Cameras that form no plane image (fisheye, panoramic, ...): the cube texels across the
+    /// angle between neighbouring pixels' rays (ProjectionRays), the quality knob.
+    double projectionTexelsPerPixel = 2.0;
 };
 
 /// What a build produces: the graph, which carries its own programs, uniforms, lights and
@@ -113,6 +117,9 @@ protected:
     /// 0.01 pixel of the true curve through the scene's camera, up to
     /// tessellation.sphereSegments (an object far away or small needs far fewer).
     Tessellation tessellationFor(const scene::Object& object) const;
+    /// How many pixels of the image one scene unit covers at a sphere (centre, radius) the
+    /// camera sees whole; none for a wide projection or a sphere around or behind the eye.
+    std::optional<double> pixelsPerUnitAt(const glm::dvec3& centre, double radius) const;
     /// Whether a plane can be seen beyond POV-Ray's 10^7 ray length at some pixel centre (true
     /// for anything that is not a plane seen through a perspective camera).
     bool needsRayLengthCut(const scene::Object& object) const;
@@ -129,8 +136,13 @@ protected:
     /// _mirrors for the planes' materials and nodes.
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
     createMirrors(const scene::Scene& scene);
+    /// A reflecting plane in world space as (unit normal, d), n·p = d, its normal towards the
+    /// eye: the reflection shows the eye's side.
+    glm::dvec4 mirrorPlane(const scene::Object& object, const scene::Plane& plane) const;
     /// A CubeMirror for each other reflecting object of finite size (up to maxCubeMirrors),
-    /// centred on it; in _cubeMirrors for its own and its CSG children's materials.
+    /// centred on it, and, for a projection that forms no plane image, for each reflecting
+    /// plane, seen from the eye's mirror image; in _cubeMirrors for its own and its CSG
+    /// children's materials.
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
     createCubeMirrors(const scene::Scene& scene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
@@ -184,6 +196,10 @@ protected:
 
 private:
     CameraMatrices createCamera(const scene::Scene& scene, const osg::Node& root);
+    /// A projection that forms no plane image (scene::isPlanarProjection false): the `viewed`
+    /// nodes move from the root into a ProjectionCube's faces, and the root draws its screen.
+    void projectThroughCube(BuildResult& result, const std::vector<osg::ref_ptr<osg::Node>>& viewed,
+                            const scene::SourceLoc& loc);
 
     /// A built CSG (null when nothing of it is drawn), for the instances that share its
     /// children and texture.

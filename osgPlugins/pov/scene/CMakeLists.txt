@@ -8,6 +8,7 @@ target_link_libraries(osgPov_noise PUBLIC glm::glm)
 add_library(osgPov_scene STATIC
     BezierPatch.cpp
     Camera.cpp
+    CameraRay.cpp
     CracklePattern.cpp
     Diagnostics.cpp
     Function.cpp

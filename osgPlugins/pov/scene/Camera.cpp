@@ -9,6 +9,17 @@
 namespace osgPov::scene
 {
 
+bool isPlanarProjection(Camera::Type type)
+{
+    return type == Camera::Type::Perspective || type == Camera::Type::Orthographic;
+}
+
+bool raysShareOneOrigin(Camera::Type type)
+{
+    return type != Camera::Type::Orthographic && type != Camera::Type::Cylinder3 &&
+           type != Camera::Type::Cylinder4;
+}
+
 CameraRays resolveCamera(const Camera& camera, bool* skyParallel)
 {
     CameraRays rays;
@@ -22,7 +33,17 @@ CameraRays resolveCamera(const Camera& camera, bool* skyParallel)
         *skyParallel = false;
     }
 
-    if (camera.angle)
+    if (camera.type == Camera::Type::Spherical)
+    {
+        rays.angle = camera.angle.value_or(360.0);
+        rays.verticalAngle = camera.verticalAngle.value_or(0.5 * rays.angle);
+    }
+    else if (camera.angle)
+    {
+        rays.angle = *camera.angle;
+    }
+
+    if (camera.angle && isPlanarProjection(camera.type))
     {
         const double lengthD = glm::length(direction);
         const glm::dvec3 unitD = lengthD > 0.0 ? direction / lengthD : glm::dvec3(0, 0, 1);

@@ -14,9 +14,27 @@ namespace
 
 /// What POV-Ray 3.7 accepts in these statements beyond what their typed form holds.
 const std::initializer_list<std::string_view> untypedCameraWords = {
-    "aperture",         "blur_samples", "bokeh",    "confidence", "cylinder",  "fisheye",
-    "focal_point",      "mesh_camera",  "normal",   "omnimax",    "panoramic", "spherical",
-    "ultra_wide_angle", "user_defined", "variance", "h_angle",    "v_angle",   "transform"};
+    "aperture", "blur_samples", "bokeh",    "confidence", "focal_point", "mesh_camera",
+    "normal",   "user_defined", "variance", "h_angle",    "v_angle",     "transform"};
+
+/// The projection a camera keyword names (`cylinder` takes its number after it).
+std::optional<scene::Camera::Type> cameraType(const Token& t)
+{
+    using Type = scene::Camera::Type;
+    static const std::pair<Keyword, Type> types[] = {
+        {Keyword::Perspective, Type::Perspective}, {Keyword::Orthographic, Type::Orthographic},
+        {Keyword::Fisheye, Type::Fisheye},         {Keyword::UltraWideAngle, Type::UltraWideAngle},
+        {Keyword::Omnimax, Type::Omnimax},         {Keyword::Panoramic, Type::Panoramic},
+        {Keyword::Cylinder, Type::Cylinder1},      {Keyword::Spherical, Type::Spherical}};
+    for (const auto& [keyword, type] : types)
+    {
+        if (t.is(keyword))
+        {
+            return type;
+        }
+    }
+    return std::nullopt;
+}
 const std::initializer_list<std::string_view> untypedLightWords = {
     "media_attenuation", "media_interaction", "photons", "projected_through"};
 const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout",
@@ -132,13 +150,21 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
                 continue;
             }
         }
-        if (accept(Keyword::Perspective))
+        if (const std::optional<scene::Camera::Type> type = cameraType(t))
         {
-            camera.type = scene::Camera::Type::Perspective;
-        }
-        else if (accept(Keyword::Orthographic))
-        {
-            camera.type = scene::Camera::Type::Orthographic;
+            next();
+            camera.type = *type;
+            if (t.is(Keyword::Cylinder))
+            {
+                const Token& number = peek();
+                const double n = parseFloat();
+                if (!(n >= 1.0 && n < 5.0))
+                {
+                    fail(number.loc, "invalid cylinder camera type: valid are types 1 to 4");
+                }
+                camera.type = static_cast<scene::Camera::Type>(
+                    static_cast<int>(scene::Camera::Type::Cylinder1) + static_cast<int>(n) - 1);
+            }
         }
         else if (accept(Keyword::Location))
         {
@@ -152,11 +178,11 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
         {
             angleLoc = next().loc;
             camera.angle = parseFloat();
-            // `angle H, V` (spherical cameras): the vertical angle has no typed form yet.
+            // `angle H, V`: a spherical camera's vertical angle.
             if (peek().is(TokenKind::Comma) && startsExpression(_tokens.peekSecond()))
             {
                 next();
-                parseFloat();
+                camera.verticalAngle = parseFloat();
             }
         }
         else if (accept(Keyword::Right))
@@ -183,16 +209,12 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
             unexpected(t, "camera");
         }
     }
-    // Fisheye, spherical and the other untyped projections take angles up to 360.
+    // Fisheye, spherical and the other wide projections take angles up to 360.
     const bool planarProjection =
+        scene::isPlanarProjection(camera.type) &&
         std::none_of(untyped.entries.begin(), untyped.entries.end(),
                      [](const scene::GenericEntry& e)
-                     {
-                         return e.keyword == "fisheye" || e.keyword == "ultra_wide_angle" ||
-                                e.keyword == "omnimax" || e.keyword == "panoramic" ||
-                                e.keyword == "spherical" || e.keyword == "cylinder" ||
-                                e.keyword == "mesh_camera" || e.keyword == "user_defined";
-                     });
+                     { return e.keyword == "mesh_camera" || e.keyword == "user_defined"; });
     if (camera.angle && planarProjection && !(*camera.angle > 0.0 && *camera.angle < 180.0))
     {
         fail(angleLoc, "camera angle must be more than 0 and less than 180 degrees");

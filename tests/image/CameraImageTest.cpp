@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// Camera image tests: POV-Ray's projections that form no plane image (fisheye,
+// ultra_wide_angle, omnimax, panoramic, cylinder 1 and 2, spherical), drawn through a cube map
+// around the eye that each pixel reads along POV-Ray's own ray for it (ProjectionCube), the
+// floor's reflection through a cube seen from the eye's mirror image; rendered by POV-Ray and by
+// osgPov at 160×120. Each bound is the PSNR measured on the project's machine less 1.5 dB
+// (a perspective view of the same room reaches 45.7 dB: the cube's sampling, 2 texels a pixel
+// by default, costs 12 to 15 dB on the aliased checker edges); CameraBoundCatches renders each
+// scene as a wrong implementation would, and the PSNR must fall below the bound.
+
+#include "BoundedScenes.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov::compare;
+using namespace osgPov::imagetest;
+
+namespace
+{
+
+// Measured with `build/bin/povcompare tests/image/cameras/X.pov -W 160 -H 120`.
+const std::vector<BoundedScene> cameraScenes = {
+    {"fisheye", 30.1},          // 31.62 dB
+    {"ultra_wide_angle", 29.2}, // 30.74 dB
+    {"omnimax", 30.4},          // 31.96 dB
+    {"panoramic", 29.9},        // 31.46 dB
+    {"cylinder1", 28.5},        // 30.03 dB
+    {"cylinder2", 31.6},        // 33.15 dB
+    {"spherical", 28.7},        // 30.20 dB
+};
+
+class CameraImage : public testing::TestWithParam<BoundedScene>
+{
+};
+
+TEST_P(CameraImage, MatchesPovRay)
+{
+    expectWithinBound("cameras", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(ImageTest, CameraImage, testing::ValuesIn(cameraScenes), sceneName);
+
+class CameraBoundCatches : public testing::TestWithParam<SceneMistake>
+{
+};
+
+TEST_P(CameraBoundCatches, WrongProjection)
+{
+    expectCaught("cameras", cameraScenes, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ImageTest, CameraBoundCatches,
+    testing::Values(
+        SceneMistake{"fisheye", "fisheye angle 270", "fisheye angle 260",
+                     "fisheyeAngleOff"}, // 21.74 dB
+        SceneMistake{"fisheye", "Floor_Reflection = 0.25", "Floor_Reflection = 0",
+                     "floorReflectionLeftOut"},                                          // 23.02 dB
+        SceneMistake{"ultra_wide_angle", "angle 200", "angle 190", "ultraWideAngleOff"}, // 20.38 dB
+        SceneMistake{"omnimax", "    omnimax", "    fisheye angle 180",
+                     "omnimaxAsFisheye"}, // 9.53 dB
+        SceneMistake{"panoramic", "    panoramic", "    cylinder 1 angle 180",
+                     "panoramicAsCylinder"}, // 12.54 dB
+        SceneMistake{"cylinder1", "    cylinder 1", "    cylinder 2",
+                     "cylinderAxisSwapped"},                                     // 10.74 dB
+        SceneMistake{"cylinder2", "angle 150", "angle 140", "cylinderAngleOff"}, // 24.27 dB
+        SceneMistake{"spherical", "angle 360, 160", "angle 360",
+                     "verticalAngleIgnored"}), // 16.92 dB
+    mistakeName);
+
+} // namespace
