@@ -553,3 +553,39 @@ TEST(SceneBuilder, WideProjectionsDrawTheViewIntoTheCubeFacesTheirRaysRead)
     EXPECT_EQ(childNamed(*flat->result.root, "osgPovMaterial cube mirror"), nullptr);
     EXPECT_NE(childNamed(*flat->result.root, "sky_sphere"), nullptr);
 }
+
+// Each reflecting object of finite size gets its cube, up to 32, each face as many texels as
+// the object is pixels wide on screen (one or two texels a pixel), not the image's height.
+TEST(SceneBuilder, CubeMirrorsAreSizedByTheirObjectOnScreen)
+{
+    std::string scene = "camera { location <0, 0, -20> look_at 0 angle 60 }\n"
+                        "light_source { <5, 5, -5> rgb 1 }\n"
+                        "sphere { <0, 0, 0>, 4 pigment { rgb 1 } finish { reflection 0.5 } }\n";
+    for (int k = 0; k < 11; ++k)
+    {
+        scene += "sphere { <" + std::to_string(k - 5) +
+                 ", 6, 0>, 0.2 pigment { rgb 1 } finish { reflection 0.5 } }\n";
+    }
+    auto b = buildText(scene);
+    std::vector<int> sizes;
+    osg::ClearNode& root = *b->result.root;
+    for (unsigned i = 0; i < root.getNumChildren(); ++i)
+    {
+        if (root.getChild(i)->getName() != "osgPovMaterial cube mirror")
+        {
+            continue;
+        }
+        auto* face = dynamic_cast<osg::Camera*>(root.getChild(i)->asGroup()->getChild(0));
+        ASSERT_NE(face, nullptr);
+        sizes.push_back(static_cast<int>(face->getViewport()->width()));
+    }
+    ASSERT_EQ(sizes.size(), 12u);
+    // 320 pixels across 2·20·tan 30° = 23.1 units: 13.9 pixels a unit. The big sphere's box
+    // has a half diagonal of 4·√3 = 6.9 units, 96 pixels: a face between 96 and 192 texels,
+    // 128 (the largest at 240 pixels high is 256); a small one's 4.8 pixels: 16, the least.
+    EXPECT_EQ(sizes.front(), 128);
+    for (std::size_t k = 1; k < sizes.size(); ++k)
+    {
+        EXPECT_EQ(sizes[k], 16) << k;
+    }
+}

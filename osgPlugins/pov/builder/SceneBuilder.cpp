@@ -1259,12 +1259,15 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
     {
         return cubes;
     }
-    // The face size: about half the image's height (a curved mirror shrinks what it shows).
-    int size = 64;
-    while (size < 512 && size < _options.imageHeight)
+    // The largest face: about half the image's height (a curved mirror shrinks what it shows).
+    int largest = 64;
+    while (largest < 512 && largest < _options.imageHeight)
     {
-        size *= 2;
+        largest *= 2;
     }
+    // All the cubes together hold no more than eight of the largest would.
+    constexpr std::size_t texelBudget = 8 * 6 * 512 * 512;
+    std::size_t texels = 0;
     for (const scene::Object& object : scene.objects)
     {
         const auto interior = _objectInteriors.find(&object);
@@ -1291,6 +1294,25 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
                             object.loc);
             break;
         }
+        int size = largest;
+        const glm::dvec3 centre = 0.5 * (b.min + b.max);
+        if (const std::optional<double> perUnit = pixelsPerUnitAt(centre, glm::length(half)))
+        {
+            // A sphere r pixels wide on screen turns its reflected rays 2/r radians a pixel at
+            // its centre: a face's 90 degrees then span about 0.8 r pixels. Between r and 2r
+            // texels keep one or two a pixel.
+            const double r = glm::length(half) * *perUnit;
+            while (size > 16 && size >= 2.0 * r)
+            {
+                size /= 2;
+            }
+        }
+        const std::size_t cubeTexels = (refracts && !planeCube ? 12u : 6u);
+        while (size > 16 && texels + cubeTexels * size * size > texelBudget)
+        {
+            size /= 2;
+        }
+        texels += cubeTexels * size * size;
         if (planeCube)
         {
             // Seen from the eye's mirror image, the plane's reflection has no parallax.
@@ -1309,7 +1331,6 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
         // the near plane's corners lie √3 times as far as its centre.
         const double smallest = std::max(std::min({half.x, half.y, half.z}), 0.0);
         const double nearDistance = std::max(0.5 * smallest, 1e-4 * glm::length(half));
-        const glm::dvec3 centre = 0.5 * (b.min + b.max);
         osg::ref_ptr<osgPovMaterial::CubeMirror> cube = new osgPovMaterial::CubeMirror(
             osg::Vec3d(centre.x, centre.y, centre.z), nearDistance, 1e7, size);
         registerTree(object, cube.get(), _cubeMirrors);

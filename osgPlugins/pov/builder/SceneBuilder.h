@@ -220,7 +220,7 @@ private:
     /// During build(): each reflecting plane's mirror (owned by the mirrors build() keeps).
     std::map<const scene::Object*, osgPovMaterial::PlanarMirror*> _mirrors;
     /// Each cube mirror renders the scene six times (once for a static scene).
-    static constexpr std::size_t maxCubeMirrors = 8;
+    static constexpr std::size_t maxCubeMirrors = 32;
     int _maxTraceLevel = 5;
     /// During build(): the cube mirror of each reflecting object and of its CSG children.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _cubeMirrors;
