@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_NOISE, POV_TURBULENCE, POV_WARPS)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -45,6 +45,13 @@ float povCell(float x)
 float povClip(float r)
 {
     return r < 0.0 ? 1.0 : (r > 1.0 ? 0.0 : 1.0 - r);
+}
+
+// POV-Ray's triangle wave: 0 at the integers, 1 halfway.
+float povTriangleWave(float v)
+{
+    float t = v - floor(v);
+    return t >= 0.5 ? 2.0 * (1.0 - t) : 2.0 * t;
 }
 
 // C's fmod: the remainder has the sign of x.
@@ -670,6 +677,23 @@ float povPatternValue(vec3 p)
     return value / 2.0;
 #elif defined(POV_PATTERN_CRACKLE)
     return povCrackle(p);
+#elif defined(POV_PATTERN_SPIRAL1) || defined(POV_PATTERN_SPIRAL2)
+    // The angle around z from −y, as POV-Ray's asin form gives it; the arms in .x. The
+    // turbulence counts twice, as in POV-Ray: p has moved by it, and its value is added.
+    float r = length(p.xy);
+    float angle = 0.0;
+    if (r != 0.0)
+    {
+        float a = asin(clamp(p.y / r, -1.0, 1.0));
+        angle = p.x < 0.0 ? 1.5 * POV_PI - a : 0.5 * POV_PI + a;
+    }
+    float turb = povTurbulence.x == 0.0 ? 0.0 : povTurbulence.x * povTurbulenceValue(p);
+    float value = p.z + r + povPatternShape.x * angle / (2.0 * POV_PI) + turb;
+#if defined(POV_PATTERN_SPIRAL1)
+    return value;
+#else
+    return povTriangleWave(value) + povTriangleWave(r);
+#endif
 #elif defined(POV_PATTERN_FUNCTION)
     return povFunctionPattern(p);
 #else

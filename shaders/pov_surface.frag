@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -325,7 +325,7 @@ varying vec4 povScreenPosition;
 
 // What the reflected ray adds (pov-model.md §1.10): the reflectivity from its minimum facing
 // the ray to its maximum at grazing angles, tinted by the pigment with metallic.
-vec3 povReflected(vec3 D, vec3 N)
+vec3 povReflected(vec3 D, vec3 N, out vec3 reflectivity)
 {
     float c = clamp(-dot(D, N), 0.0, 1.0);
     float frac = pow(1.0 - c, povReflectionParams.x);
@@ -345,7 +345,7 @@ vec3 povReflected(vec3 D, vec3 N)
             frac = clamp(0.5 * a * a * (1.0 + b * b), 0.0, 1.0);
         }
     }
-    vec3 reflectivity = frac * povReflectionMax + (1.0 - frac) * povReflectionMin;
+    reflectivity = frac * povReflectionMax + (1.0 - frac) * povReflectionMin;
     if (povReflectionParams.z != 0.0)
     {
         float x = acos(c) / 1.5707963267948966;
@@ -491,7 +491,8 @@ void main()
         color += povShadeLight(i, P, N, D, att);
 #endif
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
-    color += povReflected(D, N);
+    vec3 reflectivity;
+    color += povReflected(D, N, reflectivity);
 #endif
 #ifdef POV_TRANSPARENT
     // What lies behind (or the layers below) shows through the pigment's filter and transmit
@@ -499,6 +500,9 @@ void main()
     // colour, fog(x) = T·x + A, and the colour behind was fogged from the eye already:
     // fog(C + f·fogFromHere(B)) = fog(C) + f·(behind − A), with A = fog(0).
     vec3 through = povSurfacePigment * ft.x + vec3(ft.y);
+#if defined(POV_CONSERVE_ENERGY) && defined(POV_REFLECTION) && !defined(POV_MIRROR)
+    through *= min(vec3(1.0), vec3(1.0) - reflectivity);
+#endif
 #if defined(POV_REFRACTION) && !defined(POV_MIRROR)
     // The far side is shaded where the ray leaves (lit through the object's own shadow) and
     // filters what lies beyond; the cube's colours are fogged from its centre.

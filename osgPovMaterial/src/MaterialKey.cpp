@@ -93,6 +93,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     if (p.seeThrough() || p.layer > 0)
     {
         bits |= Transparent;
+        if (p.conserveEnergy && (bits & Reflection))
+        {
+            bits |= ConserveEnergy;
+        }
         if (p.ior != 1.0f && p.insideCube && p.mirrorCube && p.layer == 0)
         {
             bits |= Refraction;
@@ -113,10 +117,10 @@ bool MaterialKey::needsNoise() const
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0
-               ? *this
-               : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap | Reflection |
-                                      ReflectionCube | Transparent | Refraction | Select));
+    return lightCount > 0 ? *this
+                          : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap |
+                                                 Reflection | ReflectionCube | Transparent |
+                                                 Refraction | Select | ConserveEnergy));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -158,7 +162,9 @@ std::vector<std::string> MaterialKey::defines() const
                                            "POV_PATTERN_CRACKLE",
                                            "POV_PATTERN_AVERAGE",
                                            "POV_PATTERN_FUNCTION",
-                                           "POV_PATTERN_IMAGE"};
+                                           "POV_PATTERN_IMAGE",
+                                           "POV_PATTERN_SPIRAL1",
+                                           "POV_PATTERN_SPIRAL2"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
@@ -178,7 +184,8 @@ std::vector<std::string> MaterialKey::defines() const
                                                            {Transparent, "POV_TRANSPARENT"},
                                                            {Crand, "POV_CRAND"},
                                                            {LongMap, "POV_LONG_MAP"},
-                                                           {PigmentMap, "POV_PIGMENT_MAP"}};
+                                                           {PigmentMap, "POV_PIGMENT_MAP"},
+                                                           {ConserveEnergy, "POV_CONSERVE_ENERGY"}};
     for (const auto& [bit, name] : switches)
     {
         if (has(bit))
@@ -188,11 +195,12 @@ std::vector<std::string> MaterialKey::defines() const
     }
     // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
     static const char* const normals[] = {
-        "CHECKER", "HEXAGON", "BRICK", "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
-        "BOXED",   "PLANAR",  "BOZO",  "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
-        "MARBLE",  "WOOD",    "AGATE", "WRINKLES", "RIPPLES", "WAVES", "CRACKLE",   "AVERAGE"};
+        "CHECKER", "HEXAGON", "BRICK",   "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
+        "BOXED",   "PLANAR",  "BOZO",    "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
+        "MARBLE",  "WOOD",    "AGATE",   "WRINKLES", "RIPPLES", "WAVES", "CRACKLE",   "AVERAGE",
+        "",        "",        "SPIRAL1", "SPIRAL2"}; // function and image maps: no normal
     const unsigned n = normal();
-    if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]))
+    if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]) && *normals[n - 1])
     {
         out.emplace_back("POV_NORMAL");
         out.emplace_back("POVN_PATTERN");

@@ -41,6 +41,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"warps", 41.7},             // 43.21 dB: repeat and turbulence warps among transforms
     {"warps_mapping", 41.4},     // 42.93 dB: black hole, spherical, toroidal, cylindrical, cubic
     {"image_map", 31.0},         // 32.51 dB: every image mapping, once, alpha, interpolation
+    {"spirals", 47.6},           // 49.10 dB: spiral1 and spiral2, a spiral normal, turbulence
     {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 35.1},        // 36.63 dB
 };
@@ -204,6 +205,19 @@ INSTANTIATE_TEST_SUITE_P(
         // the warp of an average's entries left out (33.32 dB)
         SceneMistake{"warps", "warp { repeat x*0.6 offset y*0.2 } translate 2.3*x",
                      "translate 2.3*x", "averageWarpIgnored"},
+        // one arm too few (20.95 dB)
+        SceneMistake{"spirals", "spiral1 5", "spiral1 4", "spiralArmsOff"},
+        // spiral2 drawn as spiral1 (29.68 dB)
+        SceneMistake{"spirals", "spiral2 3", "spiral1 3", "spiral2AsSpiral1"},
+        // the ramp wave instead of the spirals' default triangle wave (18.73 dB)
+        SceneMistake{"spirals", "spiral1 5 color_map", "spiral1 5 ramp_wave color_map",
+                     "spiralWaveRamp"},
+        // the classic turbulence taken once (as a warp), not also added to the value (30.47 dB)
+        SceneMistake{"spirals", "turbulence 0.6 octaves 4", "warp { turbulence 0.6 octaves 4 }",
+                     "spiralTurbulenceOnce"},
+        // the spiral normal drawn flat (40.21 dB)
+        SceneMistake{"spirals", "normal { spiral1 6 bump_size 0.5 scale 0.5 }", "",
+                     "spiralNormalFlat"},
         // the black hole's falloff ignored (26.37 dB)
         SceneMistake{"warps_mapping", "falloff 1.5 strength", "strength",
                      "blackHoleFalloffIgnored"},

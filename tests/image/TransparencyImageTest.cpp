@@ -18,10 +18,11 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/transparency/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> transparencyScenes = {
-    {"see_through", 40.2},   // 41.71 dB
-    {"layers", 38.6},        // 40.11 dB
-    {"layered_plane", 48.7}, // 50.19 dB
-    {"refraction", 32.5},    // 34.07 dB
+    {"see_through", 40.2},     // 41.71 dB
+    {"layers", 38.6},          // 40.11 dB
+    {"layered_plane", 48.7},   // 50.19 dB
+    {"refraction", 32.5},      // 34.07 dB
+    {"conserve_energy", 30.5}, // 32.06 dB: reflecting see-through surfaces, coloured, variable
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -48,6 +49,12 @@ TEST_P(TransparencyBoundCatches, WrongComposition)
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, TransparencyBoundCatches,
     testing::Values(
+        // conserve_energy ignored on the coloured mirror sphere (28.36 dB)
+        SceneMistake{"conserve_energy", "reflection rgb <0.5, 0.3, 0.1> conserve_energy",
+                     "reflection rgb <0.5, 0.3, 0.1>", "conserveEnergyIgnored"},
+        // on the box, whose reflectivity varies with the angle (29.17 dB)
+        SceneMistake{"conserve_energy", "falloff 2 } conserve_energy", "falloff 2 }",
+                     "variableConserveEnergyIgnored"},
         // filter taken for transmit: white light through instead of the pigment's colour (26.34 dB)
         SceneMistake{"see_through", "rgbf <1, 0.45, 0.3, 0.7>", "rgbt <1, 0.45, 0.3, 0.7>",
                      "filterAsTransmit"},

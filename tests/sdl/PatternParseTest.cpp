@@ -369,6 +369,40 @@ TEST(PatternParse, WarpsAndMapEntriesAsPovRay)
               std::string::npos);
 }
 
+TEST(PatternParse, SpiralsAsPovRay)
+{
+    // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }`: both
+    // spirals with their arms (negative and fractional ones truncated), the triangle wave they
+    // default to, the classic turbulence they read inside (the point is not moved), frequency,
+    // phase, other waves and transforms.
+    const TestScene t(
+        "#version 3.7;\n"
+        "#declare M = color_map { [0 rgb 0] [1 rgb 1] }\n"
+        "sphere { 0, 1 pigment { spiral1 3 color_map { M } } }\n"
+        "sphere { 0, 1 pigment { spiral2 5 color_map { M } } }\n"
+        "sphere { 0, 1 pigment { spiral1 2 turbulence 0.4 color_map { M } } }\n"
+        "sphere { 0, 1 pigment { spiral2 -3 frequency 2 phase 0.3 ramp_wave color_map { M } } }\n"
+        "sphere { 0, 1 pigment { spiral1 4.7 sine_wave scale 0.5 rotate x*30 color_map { M } } "
+        "}\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {{0.3, 0.7, 0.2},   {-1.2, 0.4, -0.5}, {0.9, -1.7, 2.2},
+                                 {-0.4, -0.6, 1.3}, {2.5, 0.1, -3.1},  {0, 0, 0.45}};
+    const double expected[6][5] = {{0.536471, 0.488811, 0.035520, 0.634075, 0.273713},
+                                   {0.277467, 0.095105, 0.800731, 0.685482, 0.769583},
+                                   {0.711951, 0.261824, 0.684466, 0.041592, 0.983219},
+                                   {0.519361, 0.902768, 0.203731, 0.622982, 0.523761},
+                                   {0.342175, 0.743270, 0.653660, 0.760330, 0.459602},
+                                   {0.900000, 0.200000, 0.045764, 0.099980, 0.995815}};
+    for (std::size_t o = 0; o < 5; ++o)
+    {
+        for (std::size_t i = 0; i < 6; ++i)
+        {
+            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[i][o], 1.5e-6)
+                << "object " << o << ", point " << i;
+        }
+    }
+}
+
 TEST(PatternParse, ImageMapsAsPovRay)
 {
     // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }` for two small

@@ -43,6 +43,20 @@ TEST(ReflectionParse, EverySpelling)
     EXPECT_TRUE(finish(5).reflectionFresnel);
     // The default finish reflects nothing.
     EXPECT_FALSE(TestScene("sphere { 0, 1 }").object(0).texture.finish.reflects());
+    EXPECT_FALSE(finish(0).conserveEnergy);
+}
+
+TEST(ReflectionParse, ConserveEnergyTakesAnOptionalBoolean)
+{
+    const TestScene t("sphere { 0, 1 finish { reflection 0.3 conserve_energy } }\n"
+                      "sphere { 0, 1 finish { conserve_energy off reflection 0.3 } }\n"
+                      "sphere { 0, 1 finish { conserve_energy 1 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_TRUE(t.object(0).texture.finish.conserveEnergy);
+    EXPECT_FALSE(t.object(0).texture.finish.unrendered); // typed: no warning
+    EXPECT_FALSE(t.object(1).texture.finish.conserveEnergy);
+    EXPECT_EQ(t.object(1).texture.finish.reflectionMax, glm::dvec3(0.3));
+    EXPECT_TRUE(t.object(2).texture.finish.conserveEnergy);
 }
 
 TEST(ReflectionParse, MistakesAreErrorsWithTheirPlace)

@@ -1014,8 +1014,11 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     // geometry → wearer's space → pattern space
     p.toPattern = toOsg(pattern.transform.inverse * glm::inverse(textureToGeometry));
     const scene::Pattern& shape = pattern.pattern;
+    const bool spiral =
+        shape.kind == scene::PatternKind::Spiral1 || shape.kind == scene::PatternKind::Spiral2;
     p.vector = toOsg(shape.kind == scene::PatternKind::Brick     ? shape.brickSize
                      : shape.kind == scene::PatternKind::Crackle ? shape.crackleForm
+                     : spiral                                    ? glm::dvec3(shape.arms, 0, 0)
                                                                  : shape.gradient);
     p.crackleMetric = static_cast<float>(shape.crackleMetric);
     p.crackleOffset = static_cast<float>(shape.crackleOffset);
@@ -1477,6 +1480,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.specularExponent = static_cast<float>(t.finish.roughnessExponent);
     m.metallic = static_cast<float>(t.finish.metallic);
     m.crand = static_cast<float>(t.finish.crand);
+    m.conserveEnergy = t.finish.conserveEnergy;
     // With max_trace_level 1 POV-Ray traces no reflected ray either.
     if (t.finish.reflects() && _maxTraceLevel >= 2)
     {

@@ -5,6 +5,7 @@
 #include "Pattern.h"
 #include "Function.h"
 #include "ImageMap.h"
+#include "Noise.h"
 #include "Texture.h"
 
 #include <glm/geometric.hpp>
@@ -285,6 +286,29 @@ glm::dvec3 Pattern::turbulenceWarped(const glm::dvec3& p) const
 namespace
 {
 
+/// spiral1 and spiral2: around the z axis, `arms` turns of the value per turn of the angle
+/// (measured from −y, as POV-Ray's asin form gives it). Unlike marble they take the classic
+/// turbulence twice: the point has moved by it, and its x amount times the turbulence there
+/// is added (checked with povray).
+double spiralValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator generator)
+{
+    const double radius = std::sqrt(p.x * p.x + p.y * p.y);
+    double angle = 0.0;
+    if (radius != 0.0)
+    {
+        const double a = std::asin(std::clamp(p.y / radius, -1.0, 1.0));
+        angle = p.x < 0.0 ? 1.5 * kPi - a : 0.5 * kPi + a;
+    }
+    const double turb =
+        pattern.turbulence.x == 0.0
+            ? 0.0
+            : pattern.turbulence.x *
+                  turbulence(p, storedTurbulence(pattern.turbulenceParams), generator);
+    const double value = p.z + radius + pattern.arms * angle / (2.0 * kPi) + turb;
+    return pattern.kind == PatternKind::Spiral1 ? value
+                                                : triangleWave(value) + triangleWave(radius);
+}
+
 /// The raw value at a point already through the classic turbulence warp.
 double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
                           NoiseGenerator sceneGenerator)
@@ -317,6 +341,9 @@ double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
         return clipDensity(std::abs(p.y));
     case PatternKind::Crackle:
         return cracklePatternValue(pattern, p, pattern.generator(sceneGenerator));
+    case PatternKind::Spiral1:
+    case PatternKind::Spiral2:
+        return spiralValue(pattern, p, pattern.generator(sceneGenerator));
     case PatternKind::Function:
     {
         // POV-Ray keeps the fraction of values above 1 (povray 3.7: 1 → 1, 1.25 → 0.25, 2 → 0);

@@ -47,6 +47,8 @@ enum class PatternKind
     Average,     ///< its pigment map's entries, each weighted by its value
     Function,    ///< `function { ... }`: the user function's value (above 1: its fraction)
     ImageMap,    ///< `image_map { ... }`: a picture's colours (no colour map)
+    Spiral1,     ///< z + distance from the z axis + arms · the angle around it (in turns)
+    Spiral2,     ///< the same through a triangle wave, plus a triangle wave of the distance
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -94,6 +96,8 @@ struct Pattern
     std::string functionProblem;
     /// `image_map { ... }`: the picture and how it lies.
     std::shared_ptr<const ImageMap> imageMap;
+    /// `spiral1 N`, `spiral2 N`: the number of arms (POV-Ray truncates it to an integer).
+    int arms = 0;
 
     bool operator==(const Pattern& o) const
     {
@@ -104,7 +108,7 @@ struct Pattern
                noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
                crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
                crackleSolid == o.crackleSolid && function == o.function &&
-               functionProblem == o.functionProblem && imageMap == o.imageMap;
+               functionProblem == o.functionProblem && imageMap == o.imageMap && arms == o.arms;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;

@@ -58,7 +58,10 @@ struct Finish
     double reflectionPower = 1.0;
     double reflectionMetallic = 0.0;
     bool reflectionFresnel = false;
-    /// Finish terms without a typed form yet (irid, conserve_energy, ...).
+    /// `conserve_energy`: what shows through the surface is dimmed by what it reflects
+    /// (pov-model.md §1.10; nothing changes on an opaque surface).
+    bool conserveEnergy = false;
+    /// Finish terms without a typed form yet (irid, ...).
     GenericItemRef unrendered;
 
     bool reflects() const
@@ -75,7 +78,7 @@ struct Finish
                crand == o.crand && reflectionMin == o.reflectionMin &&
                reflectionMax == o.reflectionMax && reflectionFalloff == o.reflectionFalloff &&
                reflectionPower == o.reflectionPower && reflectionMetallic == o.reflectionMetallic &&
-               reflectionFresnel == o.reflectionFresnel;
+               reflectionFresnel == o.reflectionFresnel && conserveEnergy == o.conserveEnergy;
     }
 };
 

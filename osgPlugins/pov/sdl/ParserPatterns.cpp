@@ -44,6 +44,8 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Wrinkles, scene::PatternKind::Wrinkles},
     {Keyword::Crackle, scene::PatternKind::Crackle},
     {Keyword::Average, scene::PatternKind::Average},
+    {Keyword::Spiral1, scene::PatternKind::Spiral1},
+    {Keyword::Spiral2, scene::PatternKind::Spiral2},
 };
 
 bool isColorMapItem(const scene::GenericItem& item)
@@ -158,9 +160,16 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
     next();
     scene::PigmentPattern p;
     p.pattern.kind = word->kind;
-    if (word->kind == scene::PatternKind::Marble || word->kind == scene::PatternKind::Wood)
+    const bool spiral =
+        word->kind == scene::PatternKind::Spiral1 || word->kind == scene::PatternKind::Spiral2;
+    if (word->kind == scene::PatternKind::Marble || word->kind == scene::PatternKind::Wood ||
+        spiral)
     {
-        p.pattern.wave = scene::Wave::Triangle; // POV-Ray's default for these two
+        p.pattern.wave = scene::Wave::Triangle; // POV-Ray's default for these
+    }
+    if (spiral)
+    {
+        p.pattern.arms = static_cast<int>(std::clamp(parseFloat(), -32768.0, 32767.0));
     }
     if (word->kind == scene::PatternKind::Gradient)
     {

@@ -286,6 +286,10 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         {
             finish.crand = parseFloat();
         }
+        else if (accept(Keyword::ConserveEnergy))
+        {
+            finish.conserveEnergy = !startsExpression(peek()) || parseFloat() != 0.0;
+        }
         else if (t.is(Keyword::Reflection))
         {
             parseReflection(finish);
