@@ -554,8 +554,8 @@ TEST(SceneBuilder, WideProjectionsDrawTheViewIntoTheCubeFacesTheirRaysRead)
     EXPECT_NE(childNamed(*flat->result.root, "sky_sphere"), nullptr);
 }
 
-// Each reflecting object of finite size gets its cube, up to 32, each face as many texels as
-// the object is pixels wide on screen (one or two texels a pixel), not the image's height.
+// Each reflecting object of finite size gets its cube, up to 32, each face 2 to 4 texels for a
+// pixel of the object's radius on screen, not the image's height when it is small.
 TEST(SceneBuilder, CubeMirrorsAreSizedByTheirObjectOnScreen)
 {
     std::string scene = "camera { location <0, 0, -20> look_at 0 angle 60 }\n"
@@ -581,9 +581,9 @@ TEST(SceneBuilder, CubeMirrorsAreSizedByTheirObjectOnScreen)
     }
     ASSERT_EQ(sizes.size(), 12u);
     // 320 pixels across 2·20·tan 30° = 23.1 units: 13.9 pixels a unit. The big sphere's box
-    // has a half diagonal of 4·√3 = 6.9 units, 96 pixels: a face between 96 and 192 texels,
-    // 128 (the largest at 240 pixels high is 256); a small one's 4.8 pixels: 16, the least.
-    EXPECT_EQ(sizes.front(), 128);
+    // has a half diagonal of 4·√3 = 6.9 units, 96 pixels: the largest face at 240 pixels high,
+    // 256, is less than 4 · 96; a small one's 4.8 pixels: 16, the least.
+    EXPECT_EQ(sizes.front(), 256);
     for (std::size_t k = 1; k < sizes.size(); ++k)
     {
         EXPECT_EQ(sizes[k], 16) << k;

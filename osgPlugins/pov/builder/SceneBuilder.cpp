@@ -1299,13 +1299,16 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
         }
         int size = largest;
         const glm::dvec3 centre = 0.5 * (b.min + b.max);
-        if (const std::optional<double> perUnit = pixelsPerUnitAt(centre, glm::length(half)))
+        const std::optional<double> perUnit = pixelsPerUnitAt(centre, glm::length(half));
+        if (perUnit && !refracts) // a refracting object magnifies what lies beyond it
         {
-            // A sphere r pixels wide on screen turns its reflected rays 2/r radians a pixel at
-            // its centre: a face's 90 degrees then span about 0.8 r pixels. Between r and 2r
-            // texels keep one or two a pixel.
+            // A sphere of radius r pixels on screen turns its reflected rays 2/r radians a
+            // pixel at its centre: a face's 90 degrees then span about 0.8 r pixels. Faces of
+            // 2r to 4r texels (r from the bound's half diagonal) keep what larger ones showed:
+            // halving to r..2r cost templates/Basic_Scenes/Checkered_plane 1.3 dB, and
+            // interior/atten1's glass spheres 2.1 dB.
             const double r = glm::length(half) * *perUnit;
-            while (size > 16 && size >= 2.0 * r)
+            while (size > 16 && size >= 4.0 * r)
             {
                 size /= 2;
             }
