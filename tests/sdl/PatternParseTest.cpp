@@ -62,6 +62,18 @@ TEST(PatternParse, ListPatternsTakeColoursAndPigments)
     EXPECT_EQ(b.list[1].rgb, glm::dvec3(0.5, 0.2, 0.1));
 }
 
+TEST(PatternParse, QuickColourIsReadAndLeftAsPovRayLeavesIt)
+{
+    // povray draws quick_color only below +Q6; at its default +Q9 the pigment is unchanged.
+    const TestScene t("sphere { 0, 1 pigment { checker rgb 1, rgb 0 quick_color rgb <1, 0, 0> } }\n"
+                      "sphere { 0, 1 pigment { rgb 0.5 quick_colour rgb <0, 1, 0> } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_FALSE(t.object(0).texture.pigment.unrendered);
+    EXPECT_EQ(patternOf(t, 0).list[0].rgb, glm::dvec3(1.0));
+    EXPECT_FALSE(t.object(1).texture.pigment.unrendered);
+    EXPECT_EQ(t.object(1).texture.pigment.color.rgb, glm::dvec3(0.5));
+}
+
 TEST(PatternParse, ColourMapsInlineDeclaredAndTwoValued)
 {
     const TestScene t("#declare M = color_map { [0 rgb 0] [0.5 rgbft <1, 0, 0, 0.2, 0.3>] }\n"

@@ -111,6 +111,11 @@ scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind cl
             pigment.color = parseColor();
             continue;
         }
+        if (accept(Keyword::QuickColor) || accept(Keyword::QuickColour))
+        {
+            parseColor(); // povray draws it only below +Q6: at its default +Q9, as here, never
+            continue;
+        }
         if (pattern && parseWarp(*pattern, pigment.unrendered, "pigment"))
         {
             continue;
