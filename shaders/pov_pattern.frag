@@ -719,10 +719,7 @@ float povMapInput(float raw)
     if (wave < 0.5)
         return v; // ramp
     if (wave < 1.5)
-    {
-        float t = fract(v);
-        return t >= 0.5 ? 2.0 * (1.0 - t) : 2.0 * t;
-    }
+        return povTriangleWave(v);
     if (wave < 2.5)
         return 0.5 * (1.0 + sin(2.0 * POV_PI * v));
     if (wave < 3.5)

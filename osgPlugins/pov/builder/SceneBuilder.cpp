@@ -274,21 +274,26 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             objects->addChild(node.get());
         }
     }
-    // The reflected rays see the sky and every object, shadows included (the shadowed scene
-    // keeps its maps: they are rendered once per frame at most).
+    // What the main camera draws: the sky and every object, shadows included.
+    std::vector<osg::ref_ptr<osg::Node>> viewed;
+    if (sky)
+    {
+        viewed.push_back(sky);
+    }
+    if (objects != result.root)
+    {
+        viewed.push_back(objects);
+    }
+    else
+    {
+        viewed.insert(viewed.end(), objectNodes.begin(), objectNodes.end());
+    }
+    // The reflected rays see the same (the shadowed scene keeps its maps: they are rendered
+    // once per frame at most).
     const auto showReflectedScene = [&](osg::Camera& pass)
     {
         pass.setClearColor(osg::Vec4(toOsg(bg), 1.0f));
-        if (sky)
-        {
-            pass.addChild(sky.get());
-        }
-        if (objects != result.root)
-        {
-            pass.addChild(objects.get());
-            return;
-        }
-        for (const osg::ref_ptr<osg::Node>& node : objectNodes)
+        for (const osg::ref_ptr<osg::Node>& node : viewed)
         {
             pass.addChild(node.get());
         }
@@ -343,19 +348,6 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     if (!scene::isPlanarProjection(_rays.type))
     {
         // What the main camera would draw is drawn around the eye instead.
-        std::vector<osg::ref_ptr<osg::Node>> viewed;
-        if (sky)
-        {
-            viewed.push_back(sky);
-        }
-        if (objects != result.root)
-        {
-            viewed.push_back(objects);
-        }
-        else
-        {
-            viewed.insert(viewed.end(), objectNodes.begin(), objectNodes.end());
-        }
         projectThroughCube(result, viewed, scene.camera ? scene.camera->loc : scene::SourceLoc{});
     }
     result.triangles = _triangles;
@@ -1337,16 +1329,15 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
         // the near plane's corners lie √3 times as far as its centre.
         const double smallest = std::max(std::min({half.x, half.y, half.z}), 0.0);
         const double nearDistance = std::max(0.5 * smallest, 1e-4 * glm::length(half));
-        osg::ref_ptr<osgPovMaterial::CubeMirror> cube = new osgPovMaterial::CubeMirror(
-            osg::Vec3d(centre.x, centre.y, centre.z), nearDistance, 1e7, size);
+        osg::ref_ptr<osgPovMaterial::CubeMirror> cube =
+            new osgPovMaterial::CubeMirror(toOsgd(centre), nearDistance, 1e7, size);
         registerTree(object, cube.get(), _cubeMirrors);
         cubes.push_back(cube);
         if (refracts)
         {
             // Its own surface from the same centre, however close to it.
             osg::ref_ptr<osgPovMaterial::CubeMirror> inside = new osgPovMaterial::CubeMirror(
-                osg::Vec3d(centre.x, centre.y, centre.z), 1e-4 * glm::length(half),
-                4.0 * glm::length(half), size);
+                toOsgd(centre), 1e-4 * glm::length(half), 4.0 * glm::length(half), size);
             inside->setInside();
             registerTree(object, inside.get(), _insideCubes);
             _insideCubeOwners.emplace_back(&object, inside);

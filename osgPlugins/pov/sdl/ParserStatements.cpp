@@ -17,6 +17,22 @@ const std::initializer_list<std::string_view> untypedCameraWords = {
     "aperture", "blur_samples", "bokeh",    "confidence", "focal_point", "mesh_camera",
     "normal",   "user_defined", "variance", "h_angle",    "v_angle",     "transform"};
 
+const std::initializer_list<std::string_view> untypedLightWords = {
+    "media_attenuation", "media_interaction", "photons", "projected_through"};
+const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout",
+                                                                    "charset",
+                                                                    "hf_gray_16",
+                                                                    "irid_wavelength",
+                                                                    "max_intersections",
+                                                                    "mm_per_unit",
+                                                                    "number_of_waves",
+                                                                    "photons",
+                                                                    "radiosity",
+                                                                    "subsurface",
+                                                                    "ascii",
+                                                                    "sys",
+                                                                    "utf8"};
+
 /// The projection a camera keyword names (`cylinder` takes its number after it).
 std::optional<scene::Camera::Type> cameraType(const Token& t)
 {
@@ -35,21 +51,6 @@ std::optional<scene::Camera::Type> cameraType(const Token& t)
     }
     return std::nullopt;
 }
-const std::initializer_list<std::string_view> untypedLightWords = {
-    "media_attenuation", "media_interaction", "photons", "projected_through"};
-const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout",
-                                                                    "charset",
-                                                                    "hf_gray_16",
-                                                                    "irid_wavelength",
-                                                                    "max_intersections",
-                                                                    "mm_per_unit",
-                                                                    "number_of_waves",
-                                                                    "photons",
-                                                                    "radiosity",
-                                                                    "subsurface",
-                                                                    "ascii",
-                                                                    "sys",
-                                                                    "utf8"};
 
 } // namespace
 
