@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT)
+#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -401,9 +401,23 @@ varying vec3 povFlatColor;
 #endif
 
 #ifdef POV_SELECT
+varying vec4 povSelectPosition;
+#ifdef POV_SELECT_MAP
+// An entry of a texture_map: the map's pattern (its POVS_ copy) gives, in red, this entry's
+// weight and, in green, the weight of the entries drawn before it (MaterialParams::selectMap).
+// An average's entry has one weight everywhere instead (povSelectWeight ≥ 0).
+#ifdef POVS_PATTERN
+void povSPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
+#endif
+#ifdef POVG_PATTERN
+// An entry of a texture map that is an entry of another: drawn only where the outer weighs.
+void povGPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
+uniform mat4 povGPatternMatrix;
+#endif
+uniform float povSelectWeight;
+#else
 // A checker of textures: this material is drawn in the cells whose parity is povSelectCell.
 uniform float povSelectCell;
-varying vec4 povSelectPosition;
 
 // POV-Ray's checker cell, its boundaries shifted as pov_pattern.frag's povCell does.
 float povSelectParity(vec3 p)
@@ -412,6 +426,7 @@ float povSelectParity(vec3 p)
     vec3 cell = floor(shifted);
     return mod(cell.x + cell.y + cell.z, 2.0);
 }
+#endif
 #endif
 
 #ifdef POV_TRANSPARENT
@@ -433,8 +448,35 @@ void main()
     return;
 #endif
 #ifdef POV_SELECT
+#ifdef POV_SELECT_MAP
+    // POV-Ray blends the shaded colours of the two entries around the pattern's value.
+    float mapWeight = povSelectWeight;
+#ifdef POVG_PATTERN
+    {
+        vec4 gatePoint = povGPatternMatrix * povSelectPosition;
+        vec3 gate;
+        vec2 unused;
+        povGPatternPigmentAt(gatePoint.xyz / gatePoint.w, gate, unused);
+        if (gate.r <= 0.0)
+            discard;
+    }
+#endif
+#ifdef POVS_PATTERN
+    if (mapWeight < 0.0)
+    {
+        vec3 weights;
+        vec2 unused;
+        povSPatternPigmentAt(povSelectPosition.xyz / povSelectPosition.w, weights, unused);
+        if (weights.r <= 0.0)
+            discard;
+        // Where no entry before it weighs, it is the first drawn here: all of it.
+        mapWeight = weights.g > 0.0 ? weights.r : 1.0;
+    }
+#endif
+#else
     if (abs(povSelectParity(povSelectPosition.xyz / povSelectPosition.w) - povSelectCell) > 0.5)
         discard;
+#endif
 #endif
 #ifdef POV_MIRROR
     // The mirror pass shows only what lies in front of the mirror.
@@ -524,6 +566,10 @@ void main()
 #endif
 #elif defined(POV_FOG_COUNT)
     color = povFogged(color);
+#endif
+#if defined(POV_SELECT_MAP) && defined(POV_TRANSPARENT)
+    // Over the entries drawn before it (fogged alike: the blend of fogged colours is exact).
+    color = mix(povBehind(), color, mapWeight);
 #endif
     gl_FragColor = vec4(povEncodeOutput(color), 1.0);
 #endif

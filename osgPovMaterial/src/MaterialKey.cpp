@@ -90,6 +90,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Select;
     }
+    else if (p.selectMap.kind != Kind::None || p.selectWeight >= 0.0f)
+    {
+        bits |= Select | SelectMap;
+    }
     if (p.seeThrough() || p.layer > 0)
     {
         bits |= Transparent;
@@ -120,7 +124,7 @@ MaterialKey MaterialKey::forLightCount(int lightCount) const
     return lightCount > 0 ? *this
                           : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap |
                                                  Reflection | ReflectionCube | Transparent |
-                                                 Refraction | Select | ConserveEnergy));
+                                                 Refraction | Select | ConserveEnergy | SelectMap));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -181,6 +185,7 @@ std::vector<std::string> MaterialKey::defines() const
                                                            {ReflectionCube, "POV_REFLECTION_CUBE"},
                                                            {Refraction, "POV_REFRACTION"},
                                                            {Select, "POV_SELECT"},
+                                                           {SelectMap, "POV_SELECT_MAP"},
                                                            {Transparent, "POV_TRANSPARENT"},
                                                            {Crand, "POV_CRAND"},
                                                            {LongMap, "POV_LONG_MAP"},

@@ -591,13 +591,25 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     {
         slot->addUniform(new osg::Uniform("povCrand", p.crand));
     }
+    // Code beyond the surface program's: a pigment map's entries, a texture map's pattern.
+    std::vector<std::string> moreSources;
     if (p.pattern.kind != PatternParams::Kind::None)
     {
-        const std::vector<std::string> mapSources = addPattern(*slot, p.pattern, "pov");
-        if (!mapSources.empty())
-        {
-            slot->setAttributeAndModes(surfaceProgramWith(mapSources), osg::StateAttribute::ON);
-        }
+        moreSources = addPattern(*slot, p.pattern, "pov");
+    }
+    if (key.has(MaterialKey::SelectMap) && p.selectMap.kind != PatternParams::Kind::None)
+    {
+        const std::vector<std::string> select = addPatternCopy(*slot, p.selectMap, "povS");
+        moreSources.insert(moreSources.end(), select.begin(), select.end());
+    }
+    if (key.has(MaterialKey::SelectMap) && p.selectGate.kind != PatternParams::Kind::None)
+    {
+        const std::vector<std::string> gate = addPatternCopy(*slot, p.selectGate, "povG");
+        moreSources.insert(moreSources.end(), gate.begin(), gate.end());
+    }
+    if (!moreSources.empty())
+    {
+        slot->setAttributeAndModes(surfaceProgramWith(moreSources), osg::StateAttribute::ON);
     }
     if (key.has(MaterialKey::Reflection))
     {
@@ -623,6 +635,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     {
         slot->addUniform(new osg::Uniform("povSelectMatrix", p.selectMatrix));
         slot->addUniform(new osg::Uniform("povSelectCell", static_cast<float>(p.selectCell)));
+        slot->addUniform(new osg::Uniform("povSelectWeight", p.selectWeight));
     }
     if (key.has(MaterialKey::Refraction))
     {
@@ -641,9 +654,12 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         }
         else
         {
-            // Drawn only where the layers below are the nearest surface: at their depth.
-            slot->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false),
-                                       osg::StateAttribute::ON);
+            // Drawn only where the layers below are the nearest surface: at their depth. A
+            // texture map's entry is also the first drawn where no entry before it weighs:
+            // there it keeps its depth, so that its far sides do not show.
+            slot->setAttributeAndModes(
+                new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, key.has(MaterialKey::SelectMap)),
+                osg::StateAttribute::ON);
             if (p.belowSeeThrough)
             {
                 slot->setRenderBinDetails(transparentBin + p.layer, backToFrontBinName());

@@ -37,6 +37,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"long_map", 38.4},          // 39.94 dB: colour maps of 200 and 90 entries
     {"pigment_map", 36.5},       // 38.04 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
+    {"texture_map", 43.5},       // 45.08 dB: texture maps, nested, average, hexagon of textures
     {"function", 46.9},          // 48.47 dB: function patterns, pigment and pattern functions
     {"warps", 41.7},             // 43.21 dB: repeat and turbulence warps among transforms
     {"warps_mapping", 41.4},     // 42.93 dB: black hole, spherical, toroidal, cylindrical, cubic
@@ -255,7 +256,24 @@ INSTANTIATE_TEST_SUITE_P(
                      "textureCheckerTransformIgnored"},
         // a layered entry drawn with its bottom layer only (29.31 dB)
         SceneMistake{"texture_checker", "texture { Layered }",
-                     "texture { pigment { rgb <0.2, 0.6, 0.2> } }", "entryLayerIgnored"}),
+                     "texture { pigment { rgb <0.2, 0.6, 0.2> } }", "entryLayerIgnored"},
+        // one finish for the whole map (the shiny entries without their highlight) (36.27 dB)
+        SceneMistake{"texture_map", "finish { phong 0.9 phong_size 60 }", "",
+                     "mapEntryFinishIgnored"},
+        // the map's transform moves its pattern only, not its entries (40.40 dB)
+        SceneMistake{"texture_map", "[0.45 Striped]", "[0.45 Striped scale 2]",
+                     "mapEntriesNotMoved"},
+        // a sharp boundary (two entries at one value) drawn as a blend (40.49 dB)
+        SceneMistake{"texture_map", "[0.5 Dull]", "[0.58 Dull]", "sharpBoundaryBlended"},
+        // an average's weights ignored (38.43 dB)
+        SceneMistake{"texture_map", "[3 pigment { rgb <0.2, 0.4, 1> }] [2 Striped]",
+                     "[1 pigment { rgb <0.2, 0.4, 1> }] [1 Striped]",
+                     "textureAverageWeightsIgnored"},
+        // a map inside a map drawn as its first entry (29.28 dB)
+        SceneMistake{"texture_map", "[0.45 Inner]", "[0.45 Shiny]", "innerMapAsFirstEntry"},
+        // the hexagon's first two textures swapped (20.90 dB)
+        SceneMistake{"texture_map", "texture { pigment { rgb 0.85 } } texture { Dull }",
+                     "texture { Dull } texture { pigment { rgb 0.85 } }", "hexagonCellsSwapped"}),
     mistakeName);
 
 } // namespace

@@ -23,6 +23,7 @@ const std::vector<BoundedScene> transparencyScenes = {
     {"layered_plane", 48.7},   // 50.19 dB
     {"refraction", 32.5},      // 34.07 dB
     {"conserve_energy", 30.5}, // 32.06 dB: reflecting see-through surfaces, coloured, variable
+    {"materials", 31.1},       // 32.66 dB: material { } with textures, interiors, layers
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -49,6 +50,17 @@ TEST_P(TransparencyBoundCatches, WrongComposition)
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, TransparencyBoundCatches,
     testing::Values(
+        // the glass material's interior ignored: drawn straight through (25.69 dB)
+        SceneMistake{"materials", "interior { ior 1.5 }", "", "materialInteriorIgnored"},
+        // a material from an array left out: the default texture (18.42 dB)
+        SceneMistake{"materials", "material { Mats[1] }", "", "arrayMaterialIgnored"},
+        // a material put on a pigment replaces it instead of lying on top (28.69 dB)
+        SceneMistake{"materials", "pigment { rgb <0.2, 0.8, 0.3> }", "", "materialReplacesPigment"},
+        // the layer added to a declared material replaces its texture (25.40 dB)
+        SceneMistake{"materials", "material { M_Red texture", "material { texture",
+                     "materialLayerReplaces"},
+        // the material's transform ignored (24.40 dB)
+        SceneMistake{"materials", "scale 0.25 }", "}", "materialTransformIgnored"},
         // conserve_energy ignored on the coloured mirror sphere (28.36 dB)
         SceneMistake{"conserve_energy", "reflection rgb <0.5, 0.3, 0.1> conserve_energy",
                      "reflection rgb <0.5, 0.3, 0.1>", "conserveEnergyIgnored"},

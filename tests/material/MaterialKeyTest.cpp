@@ -243,3 +243,30 @@ TEST(MaterialKey, RefractionNeedsAnIorBothCubesAndSeeThrough)
     noCube.insideCube = nullptr;
     EXPECT_FALSE(MaterialKey::fromParams(noCube).has(MaterialKey::Refraction));
 }
+
+// A texture map's entry is weighed by the map's pattern (POV_SELECT_MAP with the pattern's
+// POVS_ copy) or, in an average, by one weight; either way also without lights.
+TEST(MaterialKey, TextureMapEntriesSelectTheirOwnDefines)
+{
+    const auto has = [](const MaterialKey& key, const std::string& define)
+    {
+        const std::vector<std::string> defines = key.defines();
+        return std::find(defines.begin(), defines.end(), define) != defines.end();
+    };
+    MaterialParams plain;
+    EXPECT_FALSE(has(MaterialKey::fromParams(plain), "POV_SELECT_MAP"));
+    MaterialParams mapped;
+    mapped.selectMap.kind = osgPovMaterial::PatternParams::Kind::Bozo;
+    const MaterialKey key = MaterialKey::fromParams(mapped);
+    EXPECT_TRUE(key.has(MaterialKey::Select));
+    EXPECT_TRUE(has(key, "POV_SELECT_MAP"));
+    EXPECT_TRUE(has(key.forLightCount(0), "POV_SELECT_MAP"));
+    EXPECT_FALSE(has(key, "POV_PATTERN")) << "the entry's own pigment is solid";
+    MaterialParams averaged;
+    averaged.selectWeight = 0.25f;
+    EXPECT_TRUE(has(MaterialKey::fromParams(averaged), "POV_SELECT_MAP"));
+    MaterialParams cell;
+    cell.selectCell = 1;
+    EXPECT_TRUE(has(MaterialKey::fromParams(cell), "POV_SELECT"));
+    EXPECT_FALSE(has(MaterialKey::fromParams(cell), "POV_SELECT_MAP"));
+}

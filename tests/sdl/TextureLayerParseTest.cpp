@@ -85,3 +85,63 @@ TEST(TextureLayerParse, CheckerOfTexturesKeepsBothEntriesAndMovesWithTheTexture)
     EXPECT_EQ(t.object(1).texture.list->entries[1]->finish.phong, 0.0);
     EXPECT_EQ(t.object(1).texture.list->entries[1]->pigment.color.rgb, glm::dvec3(0.0));
 }
+
+// texture { PATTERN texture_map {...} }: the pattern, each entry's value and texture; the
+// entries lie in the pattern's space, moved by its transforms before and after the map.
+TEST(TextureLayerParse, TextureMapsKeepPatternValuesAndEntries)
+{
+    const TestScene t(
+        "#declare A = texture { pigment { gradient x } finish { phong 1 } }\n"
+        "sphere { 0, 1 texture { gradient y scale 3 turbulence 0.2\n"
+        "  texture_map { [0.25 A] [0.5, pigment { rgb 1 } finish { diffuse 0.2 }] [0.5 A] }\n"
+        "  scale 2 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Texture& texture = t.object(0).texture;
+    ASSERT_TRUE(texture.list);
+    ASSERT_TRUE(texture.list->pattern);
+    EXPECT_FALSE(texture.unrendered) << "typed";
+    const scene::PigmentPattern& pattern = *texture.list->pattern;
+    EXPECT_EQ(pattern.pattern.kind, scene::PatternKind::Gradient);
+    EXPECT_EQ(pattern.pattern.turbulence, glm::dvec3(0.2));
+    EXPECT_DOUBLE_EQ(pattern.transform.inverse[0][0], 1.0 / 6.0) << "both scales";
+    ASSERT_EQ(texture.list->values, (std::vector<double>{0.25, 0.5, 0.5}));
+    ASSERT_EQ(texture.list->entries.size(), 3u);
+    EXPECT_EQ(texture.list->entries[0]->finish.phong, 1.0);
+    EXPECT_EQ(texture.list->entries[1]->finish.diffuse, 0.2);
+    ASSERT_TRUE(texture.list->entries[2]->pigment.pattern);
+    EXPECT_DOUBLE_EQ(texture.list->entries[2]->pigment.pattern->transform.inverse[0][0], 1.0 / 6.0)
+        << "both scales";
+    EXPECT_TRUE(texture.patterned());
+}
+
+// average's weights may be left out (1 each); hexagon and brick take one texture per cell,
+// the missing ones the default texture.
+TEST(TextureLayerParse, AveragesAndCellsOfTextures)
+{
+    const TestScene t(
+        "#declare A = texture { pigment { rgb <1, 0, 0> } }\n"
+        "sphere { 0, 1 texture { average texture_map { [A] [3 pigment { rgb 1 }] } } }\n"
+        "plane { y, 0 texture { hexagon texture { A } texture { pigment { rgb 1 } } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::TextureList& average = *t.object(0).texture.list;
+    EXPECT_EQ(average.pattern->pattern.kind, scene::PatternKind::Average);
+    EXPECT_EQ(average.values, (std::vector<double>{1.0, 3.0}));
+    const scene::TextureList& cells = *t.object(1).texture.list;
+    EXPECT_EQ(cells.pattern->pattern.kind, scene::PatternKind::Hexagon);
+    ASSERT_EQ(cells.entries.size(), 3u);
+    EXPECT_EQ(cells.entries[0]->pigment.color.rgb, glm::dvec3(1, 0, 0));
+    EXPECT_EQ(cells.entries[2]->pigment.color.rgb, glm::dvec3(0.0)) << "the default texture";
+}
+
+TEST(TextureLayerParse, APatternedTextureNeedsItsMap)
+{
+    const TestScene missing("sphere { 0, 1\n  texture { bozo scale 2 } }\n");
+    EXPECT_FALSE(missing.scene);
+    EXPECT_NE(missing.firstError().find("2:11: error: a patterned texture needs a texture_map"),
+              std::string::npos)
+        << missing.firstError();
+    const TestScene empty("sphere { 0, 1 texture { bozo texture_map { } } }\n");
+    EXPECT_FALSE(empty.scene);
+    EXPECT_NE(empty.firstError().find("1:30: error: empty texture map"), std::string::npos)
+        << empty.firstError();
+}

@@ -460,6 +460,19 @@ void SceneBuilder::warnUntyped(const scene::GenericItemRef& untyped, bool modifi
         {
             continue; // read as scene::Interior (warnInterior says what is not drawn)
         }
+        if (const scene::GenericItem* material = entry.block();
+            material && entry.keyword == "material" && untyped->supplementsTyped)
+        {
+            // A typed object's material: its texture is typed, its interior read as above.
+            for (const scene::GenericEntry& part : material->entries)
+            {
+                if (!part.keyword.empty() && part.keyword != "interior")
+                {
+                    warnNotRendered(untyped->keyword + " material " + part.keyword, part.loc);
+                }
+            }
+            continue;
+        }
         // The modifiers of an unrendered shape: only those it would share with typed shapes.
         const bool modifier = entry.keyword == "interior" || entry.keyword == "normal" ||
                               entry.keyword == "photons" || entry.keyword == "material";
@@ -631,6 +644,11 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
                               const scene::Object& object, const scene::Texture& texture,
                               const glm::dmat4& textureToGeometry, const SelectedCell* cell)
 {
+    if (texture.list && texture.list->pattern)
+    {
+        addTextureMap(geode, geometry, object, texture, textureToGeometry, cell);
+        return;
+    }
     if (texture.list)
     {
         // A checker of textures: each entry is the same vertices drawn in its own cells.
@@ -648,7 +666,7 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
         {
             osg::ref_ptr<osg::Geometry> copy =
                 k == 0 ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
-            const SelectedCell entryCell{toPattern, k};
+            const SelectedCell entryCell{toPattern, k, {}, {}, -1.0f, 0};
             addSurface(geode, *copy, object, *texture.list->entries[std::size_t(k)],
                        textureToGeometry, &entryCell);
         }
@@ -669,6 +687,9 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
         {
             params.back().selectCell = cell->cell;
             params.back().selectMatrix = cell->toPattern;
+            params.back().selectMap = cell->map;
+            params.back().selectGate = cell->gate;
+            params.back().selectWeight = cell->weight;
         }
     }
     std::size_t base = params.size() - 1;
@@ -677,13 +698,16 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
         --base;
     }
     const bool baseSeeThrough = params[base].seeThrough();
+    // A texture map's entry that blends with those before it is drawn over them.
+    const int firstLayer = cell ? cell->layer : 0;
+    params[base].layer = firstLayer;
     _materials->applyMaterial(geometry, params[base]);
     geode.addDrawable(&geometry);
     for (std::size_t k = base + 1; k < params.size(); ++k)
     {
         // The same vertices again, drawn over the layers below.
         osg::ref_ptr<osg::Geometry> layer = new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
-        params[k].layer = static_cast<int>(k - base);
+        params[k].layer = firstLayer + static_cast<int>(k - base);
         params[k].belowSeeThrough = baseSeeThrough;
         _materials->applyMaterial(*layer, params[k]);
         if (_shadows)
@@ -705,6 +729,116 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
     else
     {
         geometry.setNodeMask(~transmitsShadowMask);
+    }
+}
+
+void SceneBuilder::addTextureMap(osg::Geode& geode, osg::Geometry& geometry,
+                                 const scene::Object& object, const scene::Texture& texture,
+                                 const glm::dmat4& textureToGeometry, const SelectedCell* cell)
+{
+    const scene::TextureList& map = *texture.list;
+    if (!texture.layers.empty())
+    {
+        warnNotRendered("layers over a texture_map", object.loc);
+    }
+    // A map inside an entry of another is drawn where that entry is the first drawn (a run
+    // that does not blend with the one before it): its entries are gated by the outer weight.
+    const bool gated = cell && cell->cell < 0 && cell->layer == 0 &&
+                       cell->map.kind != osgPovMaterial::PatternParams::Kind::None &&
+                       cell->gate.kind == osgPovMaterial::PatternParams::Kind::None;
+    if (cell && !gated)
+    {
+        // One weight per pixel is all a pass reads: the inner map draws its first entry.
+        warnNotRendered("a texture_map inside a blended texture_map entry, a checker of "
+                        "textures or a third map (its first entry drawn)",
+                        object.loc);
+        addSurface(geode, geometry, object, *map.entries.front(), textureToGeometry, cell);
+        return;
+    }
+    const std::size_t n = map.entries.size();
+    const scene::PigmentPattern& pattern = *map.pattern;
+    if ((!pattern.warps.empty() || pattern.pattern.turbulence != glm::dvec3(0.0)) &&
+        std::any_of(map.entries.begin(), map.entries.end(),
+                    [](const scene::TextureRef& e) { return e->patterned(); }))
+    {
+        warnNotRendered("texture_map entries' patterns under its warps or turbulence (drawn "
+                        "unwarped)",
+                        object.loc);
+    }
+    const bool average = pattern.pattern.kind == scene::PatternKind::Average;
+    const bool list = scene::listSize(pattern.pattern.kind) > 0;
+    const auto same = [&](std::size_t a, std::size_t b)
+    { return map.entries[a] == map.entries[b] || *map.entries[a] == *map.entries[b]; };
+    double weightSoFar = 0.0;
+    bool firstDrawn = false;
+    for (std::size_t first = 0; first < n;)
+    {
+        // A run of equal entries weighs as one (list patterns: each cell is its own).
+        std::size_t last = first;
+        while (!list && !average && last + 1 < n && same(last + 1, first))
+        {
+            ++last;
+        }
+        SelectedCell entry{osg::Matrixf(), -1, {}, {}, -1.0f, 0};
+        if (average)
+        {
+            // The running mean: each entry over the mean of those before, by its share.
+            weightSoFar += map.values[first];
+            if (map.values[first] <= 0.0 || weightSoFar <= 0.0)
+            {
+                first = last + 1;
+                continue;
+            }
+            entry.weight = static_cast<float>(map.values[first] / weightSoFar);
+            entry.layer = firstDrawn ? static_cast<int>(first) : 0;
+        }
+        else
+        {
+            // The map's pattern with a colour map of weights: red this run's, green the
+            // entries' before it, blended as POV-Ray blends the entries' colours.
+            scene::PigmentPattern weights = pattern;
+            weights.pigmentMap.clear();
+            weights.colorMap.clear();
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                scene::Color c;
+                c.rgb = glm::dvec3(i >= first && i <= last ? 1.0 : 0.0, i < first ? 1.0 : 0.0, 0.0);
+                if (list)
+                {
+                    if (i < weights.list.size())
+                    {
+                        weights.list[i] = c;
+                    }
+                }
+                else
+                {
+                    weights.colorMap.push_back({map.values[i], c});
+                }
+            }
+            entry.map = createPattern(weights, textureToGeometry, object.loc);
+            entry.toPattern = entry.map.toPattern;
+            entry.map.toPattern = osg::Matrixf();
+
+            // It blends with the entry before it where their values differ.
+            const bool blends = !list && first > 0 && map.values[first - 1] < map.values[first];
+            entry.layer = blends ? static_cast<int>(first) : 0;
+        }
+        if (gated)
+        {
+            // From this map's pattern space to the outer's (OSG's row vectors: the first
+            // applied first).
+            entry.gate = cell->map;
+            entry.gate.toPattern = osg::Matrixf::inverse(entry.toPattern) * cell->toPattern;
+        }
+        osg::ref_ptr<osg::Geometry> copy =
+            !firstDrawn ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
+        addSurface(geode, *copy, object, *map.entries[first], textureToGeometry, &entry);
+        if (firstDrawn && _shadows)
+        {
+            copy->setNodeMask(copy->getNodeMask() & ~(castsShadowMask | transmitsShadowMask));
+        }
+        firstDrawn = true;
+        first = last + 1;
     }
 }
 

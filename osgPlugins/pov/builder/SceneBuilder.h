@@ -167,16 +167,26 @@ protected:
     /// Adds the geometry to the geode with its material and shadow role (transparent
     /// materials filter the light instead of blocking it), and one more drawable sharing its
     /// vertices for each texture layer above the topmost opaque one.
-    /// A checker of textures draws each entry through addSurface in its own cells.
+    /// A checker of textures draws each entry through addSurface in its own cells; a texture
+    /// map (addTextureMap) each entry where it weighs, over the entries drawn before it.
     struct SelectedCell
     {
         osg::Matrixf toPattern; ///< the geometry's coordinates → the checker's pattern space
-        int cell;               ///< 0 or 1
+        int cell;               ///< 0 or 1; −1: a texture map's entry
+        osgPovMaterial::PatternParams map;  ///< MaterialParams::selectMap
+        osgPovMaterial::PatternParams gate; ///< MaterialParams::selectGate
+        float weight = -1.0f;               ///< MaterialParams::selectWeight
+        int layer = 0;                      ///< drawn over the entries before it (> 0)
     };
     void addSurface(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
                     const scene::Texture& texture,
                     const glm::dmat4& textureToGeometry = glm::dmat4(1.0),
                     const SelectedCell* cell = nullptr);
+    /// `texture { PATTERN texture_map {...} }`, a list pattern of textures, or `average`: each
+    /// run of equal entries is the same vertices drawn again where it weighs.
+    void addTextureMap(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
+                       const scene::Texture& texture, const glm::dmat4& textureToGeometry,
+                       const SelectedCell* cell);
     /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
     virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
     /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.

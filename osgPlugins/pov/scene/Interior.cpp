@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <vector>
 
 namespace osgPov::scene
 {
@@ -90,8 +91,9 @@ void apply(const GenericItem& block, Interior& interior)
     }
 }
 
-/// The interior block among `item`'s entries, or inside its material block.
-const GenericItem* findInterior(const GenericItem& item)
+/// The interior blocks among `item`'s entries and inside its material blocks, in the order
+/// written: each later one changes the interior the ones before made (as POV-Ray parses them).
+void collectInteriors(const GenericItem& item, std::vector<const GenericItem*>& blocks)
 {
     for (const GenericEntry& entry : item.entries)
     {
@@ -99,31 +101,24 @@ const GenericItem* findInterior(const GenericItem& item)
         {
             if (block->keyword == "interior")
             {
-                return block;
+                blocks.push_back(block);
             }
-            if (block->keyword == "material")
+            else if (block->keyword == "material")
             {
-                if (const GenericItem* inside = findInterior(*block))
-                {
-                    return inside;
-                }
+                collectInteriors(*block, blocks);
             }
+            continue;
         }
-        // `material { M }`, `interior { I }` with a declared item directly.
+        // A declared material: `material { M }` (its value inside the material block).
         for (const GenericValue& v : entry.values)
         {
             if (const auto* declared = std::get_if<GenericItemRef>(&v);
-                declared && *declared && entry.keyword == "material" &&
-                (*declared)->keyword == "material")
+                declared && *declared && (*declared)->keyword == "material")
             {
-                if (const GenericItem* inside = findInterior(**declared))
-                {
-                    return inside;
-                }
+                collectInteriors(**declared, blocks);
             }
         }
     }
-    return nullptr;
 }
 
 } // namespace
@@ -148,13 +143,17 @@ std::optional<Interior> interiorOf(const Object& object)
     {
         return std::nullopt;
     }
-    const GenericItem* block = findInterior(*object.unrendered);
-    if (!block)
+    std::vector<const GenericItem*> blocks;
+    collectInteriors(*object.unrendered, blocks);
+    if (blocks.empty())
     {
         return std::nullopt;
     }
     Interior interior;
-    apply(*block, interior);
+    for (const GenericItem* block : blocks)
+    {
+        apply(*block, interior);
+    }
     return interior;
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace osgPov::scene
@@ -117,12 +118,18 @@ struct Normal
 struct Texture;
 using TextureRef = std::shared_ptr<const Texture>;
 
-/// `texture { checker texture {A} texture {B} }`: a pattern whose cells wear whole textures.
+/// `texture { checker texture {A} texture {B} }`: a pattern whose cells wear whole textures;
+/// `texture { PATTERN texture_map { [V T]... } }`: a pattern whose value picks the textures and
+/// blends the shaded colours of the two around it, as a colour map blends colours.
 struct TextureList
 {
-    /// Pattern space → the object's own space (as PigmentPattern::transform).
+    /// checker: pattern space → the object's own space (as PigmentPattern::transform).
     Transform transform;
     std::vector<TextureRef> entries; ///< two for checker
+    /// texture_map: the pattern (its own transform and warps) and each entry's value; for
+    /// `average`, the entries' weights. Null for checker.
+    std::shared_ptr<const PigmentPattern> pattern;
+    std::vector<double> values;
 };
 
 /// A texture: one plain layer (pigment, normal and finish) and the layers written after it,
@@ -162,6 +169,17 @@ struct Texture
                std::any_of(layers.begin(), layers.end(),
                            [](const TextureRef& l) { return l->patterned(); });
     }
+};
+
+/// `material { texture {...} interior {...} }`: a texture and an interior given together.
+struct Material
+{
+    /// Laid on the object as a `texture {}` written in its place would be; absent when the
+    /// material has none (the object keeps its own).
+    std::optional<Texture> texture;
+    /// The rest (its interior, interior_texture), kept as a "material" block, which
+    /// scene::interiorOf reads.
+    GenericItemRef rest;
 };
 
 /// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
@@ -205,6 +223,12 @@ inline void transformTexture(Texture& texture, const Transform& transform)
     {
         auto moved = std::make_shared<TextureList>(*texture.list);
         moved->transform.append(transform);
+        if (moved->pattern)
+        {
+            auto pattern = std::make_shared<PigmentPattern>(*moved->pattern);
+            transformPattern(*pattern, transform);
+            moved->pattern = pattern;
+        }
         for (TextureRef& entry : moved->entries)
         {
             auto entryMoved = std::make_shared<Texture>(*entry);

@@ -306,6 +306,15 @@ private:
                                           const scene::GenericItemRef& before, const Token& open,
                                           TokenKind closer = TokenKind::RBrace);
     scene::Texture parseTexture();
+    /// A texture's statements up to `close` (consumed), from the default texture.
+    scene::Texture parseTextureBody(TokenKind close, const Token& open);
+    /// The rest of `texture { PATTERN ...` after the pattern's word: its modifiers, its
+    /// texture_map and transforms, up to the '}' (consumed).
+    void parseTextureMap(scene::Texture& texture, scene::PigmentPattern pattern, const Token& open);
+    scene::Material parseMaterial();
+    /// Lays `texture`, written on `object` after its transforms so far, on it: the first
+    /// replaces the default texture, each further one is a layer on top.
+    void putTexture(scene::Object& object, scene::Texture texture);
     /// Puts `layer` on top of `base` (kept untyped until layered textures render, #5).
     void addTextureLayer(scene::Texture& base, const scene::Texture& layer);
     /// Parses the entry at `at` generically into `untyped` (made for `block` when null).

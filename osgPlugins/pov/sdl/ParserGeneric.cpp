@@ -448,6 +448,11 @@ scene::GenericValue Parser::toGenericValue(const Value& value, const scene::Sour
             {
                 fail(loc, "a sky_sphere cannot be used here");
             }
+            else if constexpr (std::is_same_v<T, Boxed<scene::Material>>)
+            {
+                // Inside a statement kept generically: what findInterior reads of it.
+                return v.get().rest;
+            }
             else
             {
                 return v.pointer; // a boxed pigment, finish, texture or object, shared
@@ -478,6 +483,10 @@ Value Parser::parseItemForDeclare()
             addTextureLayer(texture, parseTexture());
         }
         return texture;
+    }
+    if (t.is(Keyword::Material))
+    {
+        return parseMaterial();
     }
     if (t.is(Keyword::Camera))
     {

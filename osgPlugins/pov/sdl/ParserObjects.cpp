@@ -17,7 +17,7 @@ namespace
 
 /// Modifiers every object accepts that have no typed form yet.
 const std::initializer_list<std::string_view> untypedModifiers = {
-    "cutaway_textures", "hierarchy", "interior",  "interior_texture", "material",  "no_radiosity",
+    "cutaway_textures", "hierarchy", "interior",  "interior_texture", "no_radiosity",
     "normal",           "photons",   "radiosity", "split_union",      "uv_mapping"};
 
 /// Statement words that make an object without a typed form yet; the other generic
@@ -347,19 +347,19 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     }
     else if (t.is(Keyword::Texture))
     {
-        // Each further texture is a layer on top of the ones before (the last is on top).
-        if (object.textured)
+        putTexture(object, parseTexture());
+    }
+    else if (t.is(Keyword::Material))
+    {
+        const scene::SourceLoc loc = t.loc;
+        scene::Material material = parseMaterial();
+        if (material.texture)
         {
-            // Like the first, it is not moved by the transforms written before it.
-            scene::Texture layer = parseTexture();
-            scene::transformTexture(layer, object.transform.inverted());
-            addTextureLayer(object.texture, layer);
+            putTexture(object, std::move(*material.texture));
         }
-        else
+        if (!material.rest->entries.empty())
         {
-            object.texture = parseTexture();
-            scene::transformTexture(object.texture, object.transform.inverted());
-            object.textured = true;
+            untyped.entries.push_back({"material", {material.rest}, loc});
         }
     }
     else if (accept(Keyword::NoShadow))

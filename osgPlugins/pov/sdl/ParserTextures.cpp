@@ -356,22 +356,223 @@ void Parser::addTextureLayer(scene::Texture& base, const scene::Texture& layer)
     base.layers.insert(base.layers.end(), layer.layers.begin(), layer.layers.end());
 }
 
-/// texture { [TEXTURE_ID] { pigment {...} | finish {...} | TRANSFORM } }
-scene::Texture Parser::parseTexture()
+/// material { [MATERIAL_ID] { texture {...} | interior {...} | interior_texture {...} |
+///            TRANSFORM } }
+/// Each texture is a layer on top of those before it, as on an object; a transform moves the
+/// textures written before it.
+scene::Material Parser::parseMaterial()
 {
-    next();
-    const Token open = expect(TokenKind::LBrace, "'{' after texture");
-    scene::Texture texture = _defaultTexture;
+    const Token keyword = next();
+    const Token open = expect(TokenKind::LBrace, "'{' after material");
+    scene::Material material;
+    auto rest = std::make_shared<scene::GenericItem>();
+    rest->keyword = "material";
+    rest->loc = keyword.loc;
     for (;;)
     {
         const Token& t = peek();
         if (accept(TokenKind::RBrace))
         {
-            return texture;
+            material.rest = rest;
+            return material;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'material {'");
+        }
+        scene::Transform transform;
+        if (t.is(TokenKind::Identifier) && !isMacroCall())
+        {
+            const Token name = next();
+            const Value value = parseIdentifierValue(name); // an element too: MArr[i]
+            const auto* declared = std::get_if<Boxed<scene::Material>>(&value);
+            if (!declared)
+            {
+                fail(name.loc, "a material identifier was expected in material {}, found a " +
+                                   std::string(valueKindName(value)));
+            }
+            material.texture = declared->get().texture;
+            rest = std::make_shared<scene::GenericItem>(*declared->get().rest);
+            rest->loc = keyword.loc;
+        }
+        else if (t.is(Keyword::Texture))
+        {
+            scene::Texture texture = parseTexture();
+            if (material.texture)
+            {
+                addTextureLayer(*material.texture, texture);
+            }
+            else
+            {
+                material.texture = std::move(texture);
+            }
+        }
+        else if (t.is(Keyword::Interior) || t.is(Keyword::InteriorTexture))
+        {
+            parseGenericEntry(*rest);
+        }
+        else if (parseTransform(transform))
+        {
+            if (material.texture)
+            {
+                scene::transformTexture(*material.texture, transform);
+            }
+        }
+        else
+        {
+            unexpected(t, "material {");
+        }
+    }
+}
+
+void Parser::putTexture(scene::Object& object, scene::Texture texture)
+{
+    // A texture put on an object is not moved by the object's transforms written before it:
+    // its pattern is kept relative to the object's own space (Texture.h).
+    scene::transformTexture(texture, object.transform.inverted());
+    if (object.textured)
+    {
+        addTextureLayer(object.texture, texture);
+    }
+    else
+    {
+        object.texture = std::move(texture);
+        object.textured = true;
+    }
+}
+
+/// texture { PATTERN { PATTERN_MODIFIER | WARP | TRANSFORM } texture_map { ENTRY... }
+///           { PATTERN_MODIFIER | WARP | TRANSFORM } }
+/// ENTRY := '[' V [','] (TEXTURE_ID | pigment {...} | normal {...} | finish {...} ...) ']'
+/// The entries lie in the pattern's space: POV-Ray evaluates them at the point the pattern
+/// reads, after all its transforms and warps wherever they are written (povray 3.7 checked),
+/// as it does a pigment map's. Their patterns take the transforms; warps and turbulence the
+/// builder warns about.
+void Parser::parseTextureMap(scene::Texture& texture, scene::PigmentPattern pattern,
+                             const Token& open)
+{
+    auto list = std::make_shared<scene::TextureList>();
+    const bool average = pattern.pattern.kind == scene::PatternKind::Average;
+    // hexagon texture {A} texture {B} texture {C}, brick texture {A} texture {B}: one per cell.
+    const std::size_t cells = static_cast<std::size_t>(scene::listSize(pattern.pattern.kind));
+    bool mapped = false;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(TokenKind::RBrace))
+        {
+            break;
         }
         if (t.is(TokenKind::End))
         {
             fail(open.loc, "'}' expected to close 'texture {'");
+        }
+        scene::Transform transform;
+        if (cells > 0 && t.is(Keyword::Texture) && list->entries.size() < cells)
+        {
+            list->values.push_back(static_cast<double>(list->entries.size()));
+            list->entries.push_back(std::make_shared<const scene::Texture>(parseTexture()));
+            mapped = true;
+        }
+        else if (cells == 0 && t.is(Keyword::TextureMap))
+        {
+            const Token word = next();
+            const Token mapOpen = expect(TokenKind::LBrace, "'{' after texture_map");
+            list->entries.clear();
+            list->values.clear();
+            while (!accept(TokenKind::RBrace))
+            {
+                if (peek().is(TokenKind::End))
+                {
+                    fail(mapOpen.loc, "'}' expected to close 'texture_map {'");
+                }
+                const Token bracket =
+                    expect(TokenKind::LBracket, "'[' to start a texture map entry");
+                // average's weights may be left out: 1 each.
+                const Token& first = peek();
+                const Value* declared = first.is(TokenKind::Identifier)
+                                            ? _symbols.find(std::string(first.text))
+                                            : nullptr;
+                const bool weightless =
+                    average &&
+                    (!startsExpression(first) ||
+                     (declared && std::holds_alternative<Boxed<scene::Texture>>(*declared)));
+                list->values.push_back(weightless ? 1.0 : parseFloat());
+                accept(TokenKind::Comma);
+                list->entries.push_back(std::make_shared<const scene::Texture>(
+                    parseTextureBody(TokenKind::RBracket, bracket)));
+            }
+            if (list->entries.empty())
+            {
+                fail(word.loc, "empty texture map");
+            }
+            if (list->entries.size() > 256)
+            {
+                fail(word.loc, "a texture map holds at most 256 entries");
+            }
+            mapped = true;
+        }
+        else if (parseTransform(transform))
+        {
+            scene::transformPattern(pattern, transform);
+        }
+        else if (!parseWarp(pattern, texture.unrendered, "texture") &&
+                 !parsePatternModifier(pattern))
+        {
+            addUntypedEntry(texture.unrendered, "texture", t);
+        }
+    }
+    if (!mapped)
+    {
+        fail(open.loc, cells > 0 ? "a texture of cells needs its textures"
+                                 : "a patterned texture needs a texture_map");
+    }
+    // A missing cell's texture is the default one, as povray draws it.
+    while (list->entries.size() < cells)
+    {
+        list->values.push_back(static_cast<double>(list->entries.size()));
+        list->entries.push_back(std::make_shared<const scene::Texture>(_defaultTexture));
+    }
+    // The pattern's space → the object's: every transform, the warps left out.
+    scene::Transform toTexture;
+    for (const scene::Warp& warp : pattern.warps)
+    {
+        toTexture.append(warp.before);
+    }
+    toTexture.append(pattern.transform);
+    for (scene::TextureRef& entry : list->entries)
+    {
+        auto moved = std::make_shared<scene::Texture>(*entry);
+        scene::transformTexture(*moved, toTexture);
+        entry = moved;
+    }
+    list->pattern = std::make_shared<const scene::PigmentPattern>(std::move(pattern));
+    texture.list = list;
+}
+
+/// texture { [TEXTURE_ID] { pigment {...} | finish {...} | TRANSFORM } }
+scene::Texture Parser::parseTexture()
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after texture");
+    return parseTextureBody(TokenKind::RBrace, open);
+}
+
+scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
+{
+    scene::Texture texture = _defaultTexture;
+    std::optional<scene::PigmentPattern> pattern;
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(close))
+        {
+            return texture;
+        }
+        if (t.is(TokenKind::End))
+        {
+            fail(open.loc, close == TokenKind::RBrace ? "'}' expected to close 'texture {'"
+                                                      : "']' expected to close '['");
         }
         if (t.is(TokenKind::Identifier))
         {
@@ -412,6 +613,11 @@ scene::Texture Parser::parseTexture()
                 list->entries.push_back(std::make_shared<const scene::Texture>(_defaultTexture));
             }
             texture.list = list;
+        }
+        else if (close == TokenKind::RBrace && !texture.list && parsePatternStart(pattern))
+        {
+            parseTextureMap(texture, std::move(*pattern), open);
+            return texture;
         }
         else
         {

@@ -32,6 +32,8 @@ const char* valueKindName(const Value& value)
         return "camera";
     case 10:
         return "sky_sphere";
+    case 11:
+        return "material";
     }
     return "value";
 }
