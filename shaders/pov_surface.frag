@@ -323,6 +323,39 @@ uniform vec3 povReflectionMax;
 uniform vec4 povReflectionParams; // falloff, 1 / exponent, metallic, fresnel's ior (0: none)
 varying vec4 povScreenPosition;
 
+#if defined(POV_NORMAL) && !defined(POV_REFLECTION_CUBE)
+uniform mat4 osg_ViewMatrix;
+
+// A bumped planar mirror: where the ray reflected by the tilted normal N meets the mirrored
+// scene. The mirror image holds, with each colour, the reflected ray's length from the eye's
+// mirror image (the eye's way to the mirror, then beyond); walked along the tilted ray from the
+// flat reflection's length, mirrored back through the plane and projected as the image was,
+// twice (the second from the length found there). Exact for a flat normal.
+vec2 povBumpedMirrorUv(vec2 uv, vec3 D, vec3 N)
+{
+    vec3 P = povWorldPosition.xyz / povWorldPosition.w;
+    vec3 plane = normalize(povWorldNormal);
+    if (dot(plane, D) > 0.0)
+        plane = -plane;
+    vec3 R = D - 2.0 * dot(D, N) * N;
+    // A normal tilted past the plane still reflects to the eye's side.
+    R -= 2.0 * min(dot(R, plane), 0.0) * plane;
+    float toMirror = length(P - osg_ViewMatrixInverse[3].xyz);
+    for (int i = 0; i < 2; ++i)
+    {
+        float beyond = texture2D(povMirrorMap, uv).a - toMirror;
+        beyond = beyond > 0.0 ? beyond : 6.0e4;
+        vec3 Q = P + R * beyond;
+        vec3 image = Q - 2.0 * dot(Q - P, plane) * plane;
+        vec4 clip = gl_ProjectionMatrix * (osg_ViewMatrix * vec4(image, 1.0));
+        if (clip.w <= 0.0)
+            break;
+        uv = clamp(clip.xy / clip.w * 0.5 + 0.5, vec2(0.0), vec2(1.0));
+    }
+    return uv;
+}
+#endif
+
 // What the reflected ray adds (pov-model.md §1.10): the reflectivity from its minimum facing
 // the ray to its maximum at grazing angles, tinted by the pigment with metallic.
 vec3 povReflected(vec3 D, vec3 N, out vec3 reflectivity)
@@ -359,6 +392,9 @@ vec3 povReflected(vec3 D, vec3 N, out vec3 reflectivity)
                                       D - 2.0 * dot(D, N) * N);
 #else
     vec2 uv = povScreenPosition.xy / povScreenPosition.w * 0.5 + 0.5;
+#ifdef POV_NORMAL
+    uv = povBumpedMirrorUv(uv, D, N);
+#endif
     vec3 reflected = texture2D(povMirrorMap, uv).rgb;
 #endif
     if (povReflectionParams.y != 1.0)

@@ -20,6 +20,7 @@ const std::vector<BoundedScene> reflectionScenes = {
     {"floor", 46.7},   // 48.26 dB
     {"curved", 31.9},  // 33.44 dB (33.11 before the shadow atlas kept its layout)
     {"fresnel", 34.8}, // 36.32 dB (34.62 before)
+    {"bumped", 23.4},  // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
@@ -76,7 +77,12 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"fresnel", "finish { reflection { 0, 1 fresnel } } interior { ior 1.5 }",
                      "finish { reflection { 0, 1 fresnel } }", "fresnelIorIgnored"},
         // the sphere's ior taken as glass's (29.69 dB)
-        SceneMistake{"fresnel", "interior { ior 2.4 }", "interior { ior 1.5 }", "fresnelIorOff"}),
+        SceneMistake{"fresnel", "interior { ior 2.4 }", "interior { ior 1.5 }", "fresnelIorOff"},
+        // the bumps ignored, in the shading and the reflection (21.74 dB)
+        SceneMistake{"bumped", "normal { ripples 0.5 frequency 4 translate <0.5, 0, -2> }", "",
+                     "mirrorBumpsIgnored"},
+        // the ripples' centre ignored (19.82 dB)
+        SceneMistake{"bumped", " translate <0.5, 0, -2> }", " }", "mirrorBumpTransformIgnored"}),
     mistakeName);
 
 } // namespace

@@ -1629,11 +1629,6 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
                 m.reflectionFresnelIor = static_cast<float>(
                     interior == _objectInteriors.end() ? 1.0 : interior->second.ior);
             }
-            if (t.normal.pattern && mirror != _mirrors.end())
-            {
-                warnNotRendered("reflection of a bumped plane (drawn as a flat mirror)",
-                                object.loc);
-            }
             if (mirror != _mirrors.end())
             {
                 m.mirror = mirror->second->texture();
