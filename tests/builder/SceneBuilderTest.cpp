@@ -589,3 +589,26 @@ TEST(SceneBuilder, CubeMirrorsAreSizedByTheirObjectOnScreen)
         EXPECT_EQ(sizes[k], 16) << k;
     }
 }
+
+// A plane reflects where any texture it wears does: a layer, or an entry of a checker of
+// textures or of a texture map, gets the plane's mirror pass.
+TEST(SceneBuilder, PlanesMirrorWhereAnEntryOfTheirTextureReflects)
+{
+    const std::string scene = "camera { location <0, 1, -5> look_at <0, 1, 0> }\n"
+                              "light_source { <5, 5, -5> rgb 1 }\n"
+                              "sphere { <0, 1, 0>, 1 pigment { rgb 1 } }\n";
+    const std::string shiny = "texture { pigment { rgb 1 } finish { reflection 0.4 } }";
+    const std::string dull = "texture { pigment { rgb 0.2 } }";
+    for (const std::string& texture :
+         {"texture { checker " + dull + " " + shiny + " }",
+          "texture { gradient x texture_map { [0 " + dull.substr(10, dull.size() - 12) + "] [1 " +
+              shiny.substr(10, shiny.size() - 12) + "] } }",
+          dull + " texture { pigment { rgbt 1 } finish { reflection 0.4 } }"})
+    {
+        auto built = buildText(scene + "plane { y, 0 " + texture + " }\n");
+        EXPECT_NE(childNamed(*built->result.root, "osgPovMaterial mirror pass"), nullptr)
+            << texture;
+    }
+    auto none = buildText(scene + "plane { y, 0 texture { checker " + dull + " " + dull + " } }\n");
+    EXPECT_EQ(childNamed(*none->result.root, "osgPovMaterial mirror pass"), nullptr);
+}

@@ -114,6 +114,22 @@ TEST(PatternParse, ObjectTransformsMoveOnlyTexturesWrittenBeforeThem)
     EXPECT_EQ(colorAtWorld(t, {12.1, 0.5, 0.5}).rgb, glm::dvec3(0));
 }
 
+// An object without a texture wears the default texture current when the statement that puts
+// it in the scene ends, in world space: neither a #default written after its #declare nor the
+// object's own transforms are lost or move it (povray 3.7 checked).
+TEST(PatternParse, TheDefaultTextureIsGivenWhenTheObjectEntersTheScene)
+{
+    const TestScene t("#default { pigment { rgb <1, 0, 0> } }\n"
+                      "#declare A = box { -100, 100 scale 3 }\n"
+                      "#default { pigment { checker rgb 0, rgb 1 } }\n"
+                      "object { A translate x*0.5 }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_TRUE(t.object(0).texture.pigment.pattern) << "the later default";
+    // The cell boundary stays at world x = 1, whatever the box's scale and translation.
+    EXPECT_EQ(colorAtWorld(t, {0.9, 0.5, 0.5}).rgb, glm::dvec3(0));
+    EXPECT_EQ(colorAtWorld(t, {1.1, 0.5, 0.5}).rgb, glm::dvec3(1));
+}
+
 TEST(PatternParse, TextureTransformsMoveItsPigment)
 {
     const TestScene t("box { -100, 100 texture { pigment { checker rgb 0, rgb 1 } scale 4 } }");

@@ -145,3 +145,28 @@ TEST(TextureLayerParse, APatternedTextureNeedsItsMap)
     EXPECT_NE(empty.firstError().find("1:30: error: empty texture map"), std::string::npos)
         << empty.firstError();
 }
+
+// Elements of arrays of textures, pigments and finishes stand where declared ones do.
+TEST(TextureLayerParse, ArrayElementsOfTexturesPigmentsAndFinishes)
+{
+    const TestScene t("#declare T = array[1][2] { { texture { pigment { rgb <1, 0, 0> } },\n"
+                      "                             texture { pigment { rgb <0, 1, 0> } } } }\n"
+                      "#declare P = array[2] { pigment { rgb <0, 0, 1> }, rgb <0.5, 0.5, 0> }\n"
+                      "#declare F = array[1] { finish { phong 0.7 } }\n"
+                      "sphere { 0, 1 texture { T[0][1] } }\n"
+                      "sphere { 0, 1 pigment { P[0] } finish { F[0] } }\n"
+                      "sphere { 0, 1 pigment { P[1] } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(t.object(0).texture.pigment.color.rgb, glm::dvec3(0, 1, 0));
+    EXPECT_FALSE(t.object(0).texture.unrendered);
+    EXPECT_EQ(t.object(1).texture.pigment.color.rgb, glm::dvec3(0, 0, 1));
+    EXPECT_EQ(t.object(1).texture.finish.phong, 0.7);
+    EXPECT_EQ(t.object(2).texture.pigment.color.rgb, glm::dvec3(0.5, 0.5, 0));
+    const TestScene wrong("#declare F = array[1] { finish { phong 0.7 } }\n"
+                          "sphere { 0, 1 texture { F[0] } }\n");
+    EXPECT_FALSE(wrong.scene);
+    EXPECT_NE(wrong.firstError().find("2:25: error: a texture was expected in texture {}, found "
+                                      "a finish"),
+              std::string::npos)
+        << wrong.firstError();
+}

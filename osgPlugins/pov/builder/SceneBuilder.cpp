@@ -46,12 +46,16 @@ bool pigmentSeeThrough(const scene::Pigment& pigment)
            std::any_of(pigment.pattern->list.begin(), pigment.pattern->list.end(), clear);
 }
 
-/// Whether the texture or a layer of it reflects.
+/// Whether the texture, a layer of it or an entry of its checker or map reflects.
 bool textureReflects(const scene::Texture& texture)
 {
-    return texture.finish.reflects() ||
-           std::any_of(texture.layers.begin(), texture.layers.end(),
-                       [](const scene::TextureRef& l) { return l->finish.reflects(); });
+    const auto any = [](const std::vector<scene::TextureRef>& textures)
+    {
+        return std::any_of(textures.begin(), textures.end(),
+                           [](const scene::TextureRef& t) { return textureReflects(*t); });
+    };
+    return texture.finish.reflects() || any(texture.layers) ||
+           (texture.list && any(texture.list->entries));
 }
 
 /// Whether the object, or a CSG child that wears its own texture or the object's, reflects.
@@ -1356,7 +1360,7 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
     for (const scene::Object& object : scene.objects)
     {
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
-        if (!plane || !object.texture.finish.reflects() || object.noImage ||
+        if (!plane || !textureReflects(object.texture) || object.noImage ||
             scene.globals.maxTraceLevel < 2 || !scene::isPlanarProjection(_rays.type))
         {
             continue; // other projections see planes in cube mirrors (createCubeMirrors)
@@ -1405,7 +1409,7 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
         // Planes have their own mirror pass, unless the projection forms no plane image.
         const bool planeCube = plane && !scene::isPlanarProjection(_rays.type) &&
-                               object.texture.finish.reflects() && !object.noImage;
+                               textureReflects(object.texture) && !object.noImage;
         if (!planeCube && (plane || object.noImage || !(reflectsAnywhere(object) || refracts)))
         {
             continue;

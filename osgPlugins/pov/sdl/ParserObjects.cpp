@@ -175,7 +175,18 @@ void Parser::emitObject(const Value& value)
 {
     if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&value))
     {
-        _sink.addObject(boxed->get());
+        if (boxed->get().textured)
+        {
+            _sink.addObject(boxed->get());
+            return;
+        }
+        // POV-Ray gives an object without a texture the default texture when the statement
+        // that puts it in the scene ends (a #default after its #declare counts), unmoved by
+        // the object's transforms (povray 3.7 checked).
+        scene::Object object = boxed->get();
+        object.texture = _defaultTexture;
+        scene::transformTexture(object.texture, object.transform.inverted());
+        _sink.addObject(object);
         return;
     }
     _sink.addGenericItem(std::get<ItemRef>(value));

@@ -4,6 +4,30 @@
 namespace osgPov::sdl
 {
 
+namespace
+{
+
+/// Whether `value` is an array whose elements are of type T (read by its first one set): in a
+/// pigment an array of colours is read as an expression instead (`C[i] * 0.5`).
+template <class T> bool isArrayOf(const Value* value)
+{
+    const ArrayRef* array = value ? std::get_if<ArrayRef>(value) : nullptr;
+    if (!array || !*array)
+    {
+        return false;
+    }
+    for (const std::optional<Value>& element : (*array)->elements)
+    {
+        if (element)
+        {
+            return std::holds_alternative<T>(*element);
+        }
+    }
+    return false;
+}
+
+} // namespace
+
 /// pigment { [PIGMENT_ID] [COLOUR | PATTERN [LIST_ENTRIES]] { PATTERN_MODIFIER | TRANSFORM } }
 /// PATTERN := checker | hexagon | brick | gradient V | radial | onion | spherical | cylindrical |
 ///            boxed | planar
@@ -60,6 +84,19 @@ scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind cl
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
+            std::optional<Value> element;
+            if (isArrayOf<Boxed<scene::Pigment>>(v))
+            {
+                // An element of an array of pigments (a colour among them): pigment { P[i] }.
+                const Token name = next();
+                element = parseIdentifierValue(name);
+                if (!std::holds_alternative<Boxed<scene::Pigment>>(*element))
+                {
+                    pigment.color = toColor(*element, name.loc);
+                    continue;
+                }
+                v = &*element;
+            }
             if (v && std::holds_alternative<Boxed<scene::Pigment>>(*v))
             {
                 pigment = std::get<Boxed<scene::Pigment>>(*v).get();
@@ -68,7 +105,10 @@ scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind cl
                 {
                     pattern = *pigment.pattern;
                 }
-                next();
+                if (!element)
+                {
+                    next();
+                }
                 continue;
             }
         }
@@ -228,6 +268,20 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
+            if (v && std::holds_alternative<ArrayRef>(*v) && !isMacroCall())
+            {
+                // An element of an array of finishes: finish { F[i] }.
+                const Token name = next();
+                const Value element = parseIdentifierValue(name);
+                const auto* declared = std::get_if<Boxed<scene::Finish>>(&element);
+                if (!declared)
+                {
+                    fail(name.loc, "a finish was expected in finish {}, found a " +
+                                       std::string(valueKindName(element)));
+                }
+                finish = declared->get();
+                continue;
+            }
             if (v && std::holds_alternative<Boxed<scene::Finish>>(*v))
             {
                 finish = std::get<Boxed<scene::Finish>>(*v).get();
@@ -577,6 +631,20 @@ scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
         if (t.is(TokenKind::Identifier))
         {
             const Value* v = _symbols.find(std::string(t.text));
+            if (v && std::holds_alternative<ArrayRef>(*v) && !isMacroCall())
+            {
+                // An element of an array of textures: texture { T[i][j] }.
+                const Token name = next();
+                const Value element = parseIdentifierValue(name);
+                const auto* declared = std::get_if<Boxed<scene::Texture>>(&element);
+                if (!declared)
+                {
+                    fail(name.loc, "a texture was expected in texture {}, found a " +
+                                       std::string(valueKindName(element)));
+                }
+                texture = declared->get();
+                continue;
+            }
             if (v && std::holds_alternative<Boxed<scene::Texture>>(*v))
             {
                 texture = std::get<Boxed<scene::Texture>>(*v).get();
