@@ -156,8 +156,12 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
         return maps; // no map: nothing can shadow what the light reaches
     }
 
-    // The farthest caster from any sample bounds every depth range.
+    // The farthest caster from any sample bounds every depth range; half the nearest (when
+    // every sample lies outside the casters' sphere, and no unbounded caster is nearer)
+    // starts it. A range from 10^-3 to 1400 units left every caster out of the map in float
+    // clip space (tests/image/shadows/far_light.pov: no shadow at all).
     double farthest = 0.0;
+    double nearest = DBL_MAX;
     for (const osg::Vec4d& sample : samples)
     {
         const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
@@ -165,8 +169,10 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
         {
             farthest = std::max(farthest, (osg::Vec3d(box.corner(c)) - p).length());
         }
+        nearest = std::min(nearest, (osg::Vec3d(box.center()) - p).length() - box.radius());
     }
-    const double nearPlane = std::max(double(tolerance), farthest * 1e-7);
+    const double nearPlane = std::max({double(tolerance), farthest * 1e-7,
+                                       0.5 * std::min(nearest, light.unboundedCasterDistance)});
     const double farPlane = std::max(farthest * 1.01, nearPlane * 2.0);
     const float first = static_cast<float>(firstSample);
     const float tile0 = static_cast<float>(firstTile);

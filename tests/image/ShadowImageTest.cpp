@@ -42,6 +42,8 @@ const ShadowScene shadowScenes[] = {
     {"small", 42.5},         // 44.05 dB
     {"tiny", 32.5},          // 34.09 dB: no shadow at all, in POV-Ray as here
     {"transparent", 39.0},   // 40.49 dB: shadows filtered by each transparent surface crossed
+    {"far_light", 40.4},     // 41.97 dB: a light 1400 units from its casters (20.46 without
+                             // shadows, which its map's depth range from 10^-3 units gave)
 };
 
 class ShadowImage : public testing::TestWithParam<ShadowScene>
@@ -156,7 +158,9 @@ INSTANTIATE_TEST_SUITE_P(
                       "transmitIgnored"},
         // POV-Ray's 10^7 ray length not applied: the plane reaches the horizon (18.29 dB)
         ShadowMistake{"huge", "#declare S = 1e6;", "#declare S = 1;", nullptr,
-                      "rayLengthUnlimited"}),
+                      "rayLengthUnlimited"},
+        // the far light's shadows lost (20.46 dB)
+        ShadowMistake{"far_light", nullptr, nullptr, "--shadows off", "farLightShadowsLost"}),
     [](const testing::TestParamInfo<ShadowMistake>& info) { return std::string(info.param.what); });
 
 } // namespace

@@ -410,6 +410,22 @@ TEST(Directives, BareIdentifierArgumentsArePassedByReference)
     EXPECT_EQ(r->debug(), std::vector<std::string>{"2 6"});
 }
 
+// povray 3.7.0.10 prints "0.50 -1.00" (language/macros/macro2.pov): the object declared last
+// in the macro, with no ';' after it, still changes the caller's identifier, though looking for
+// the ';' reads the macro's #end.
+TEST(Directives, AnObjectDeclaredLastInAMacroReachesTheCaller)
+{
+    auto r = run("#macro Turn(Stuff, Degrees, Axis)\n"
+                 "  #declare Stuff = object { Stuff rotate Axis * Degrees }\n"
+                 "#end\n"
+                 "#declare Thing = cone { 0, 1/2, y, 0 }\n"
+                 "Turn(Thing, -90, x)\n"
+                 "#debug concat(str(max_extent(Thing).y, 0, 2), \" \",\n"
+                 "              str(min_extent(Thing).z, 0, 2))\n");
+    ASSERT_TRUE(r->scene) << r->firstError();
+    EXPECT_EQ(r->debug(), std::vector<std::string>{"0.50 -1.00"});
+}
+
 TEST(Directives, CommaAfterAnObjectArgumentIsOptional)
 {
     // povray 3.7.0.10 prints B=2.0 and B=-3.0 (incdemo/shapes.pov writes such a call).

@@ -119,6 +119,35 @@ glm::dvec4 worldPlane(const scene::Object& object, const scene::Plane& plane)
     return glm::dvec4(n, glm::dot(n, onPlane));
 }
 
+/// How far `light` is from an unbounded caster: from a plane, from the nearest part of a union
+/// or merge (a finite part: its box); 0 where it is not known.
+double unboundedCasterDistance(const scene::Object& object, const glm::dvec3& light)
+{
+    if (const auto* plane = std::get_if<scene::Plane>(&object.shape))
+    {
+        const glm::dvec4 p = worldPlane(object, *plane);
+        return std::abs(glm::dot(glm::dvec3(p), light) - p.w);
+    }
+    const auto* csg = std::get_if<scene::Csg>(&object.shape);
+    if (!csg || !csg->children ||
+        (csg->kind != scene::CsgKind::Union && csg->kind != scene::CsgKind::Merge))
+    {
+        return 0.0;
+    }
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const scene::Object& child : *csg->children)
+    {
+        scene::Object placed = child;
+        placed.transform.append(object.transform);
+        const scene::Bounds b = scene::worldBounds(placed);
+        const bool finite = glm::all(glm::lessThan(b.max, glm::dvec3(scene::infiniteBound))) &&
+                            glm::all(glm::greaterThan(b.min, glm::dvec3(-scene::infiniteBound)));
+        nearest = std::min(nearest, finite ? glm::length(light - glm::clamp(light, b.min, b.max))
+                                           : unboundedCasterDistance(placed, light));
+    }
+    return nearest;
+}
+
 /// The distance from `eye` to the nearest finite object's box that does not hold the eye, or
 /// to the nearest plane, infinity when there is none.
 double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
@@ -1683,7 +1712,7 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
         return nullptr;
     }
     // What casts: every finite object that is not no_shadow (infinite ones would give the
-    // orthographic maps an infinite window).
+    // orthographic maps an infinite window); the maps start before the infinite ones.
     osg::BoundingBox casters;
     for (const scene::Object& object : scene.objects)
     {
@@ -1692,11 +1721,20 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
             continue;
         }
         const scene::Bounds b = scene::worldBounds(object);
-        if (glm::length(b.max - b.min) <= 0.0 || b.min.x <= -scene::infiniteBound ||
-            b.min.y <= -scene::infiniteBound || b.min.z <= -scene::infiniteBound ||
-            b.max.x >= scene::infiniteBound || b.max.y >= scene::infiniteBound ||
-            b.max.z >= scene::infiniteBound)
+        if (glm::length(b.max - b.min) <= 0.0)
         {
+            continue;
+        }
+        if (b.min.x <= -scene::infiniteBound || b.min.y <= -scene::infiniteBound ||
+            b.min.z <= -scene::infiniteBound || b.max.x >= scene::infiniteBound ||
+            b.max.y >= scene::infiniteBound || b.max.z >= scene::infiniteBound)
+        {
+            for (std::size_t i = 0; i < lights.size(); ++i)
+            {
+                lights[i].unboundedCasterDistance =
+                    std::min(lights[i].unboundedCasterDistance,
+                             unboundedCasterDistance(object, scene.lights[i].position));
+            }
             continue;
         }
         casters.expandBy(toOsg(b.min));

@@ -306,6 +306,8 @@ private:
                                           const scene::GenericItemRef& before, const Token& open,
                                           TokenKind closer = TokenKind::RBrace);
     scene::Texture parseTexture();
+    /// The element of the array named next, where a declared T must stand in `block {}`.
+    template <class T> T parseArrayElement(const char* block);
     /// A texture's statements up to `close` (consumed), from the default texture.
     scene::Texture parseTextureBody(TokenKind close, const Token& open);
     /// The rest of `texture { PATTERN ...` after the pattern's word: its modifiers, its

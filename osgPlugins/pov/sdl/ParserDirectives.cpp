@@ -205,7 +205,9 @@ void Parser::parseDeclareDirective(bool local)
             value = std::make_shared<ArrayValue>(**array);
         }
     }
-    accept(TokenKind::Semicolon);
+    // Assigned before the optional ';' is looked for: looking may run the `#end` of the macro
+    // this is written in, and a macro's `#declare Param = ...` changes the caller's variable
+    // (the argument passed by reference) only while the macro is open.
     if (local)
     {
         _symbols.localIn(scope, key, std::move(value));
@@ -214,6 +216,7 @@ void Parser::parseDeclareDirective(bool local)
     {
         _symbols.declare(key, std::move(value));
     }
+    accept(TokenKind::Semicolon);
 }
 
 Value Parser::parseDeclarableValue()

@@ -28,6 +28,19 @@ template <class T> bool isArrayOf(const Value* value)
 
 } // namespace
 
+template <class T> T Parser::parseArrayElement(const char* block)
+{
+    const Token name = next();
+    const Value element = parseIdentifierValue(name);
+    const auto* declared = std::get_if<Boxed<T>>(&element);
+    if (!declared)
+    {
+        fail(name.loc, std::string("a ") + block + " was expected in " + block + " {}, found a " +
+                           valueKindName(element));
+    }
+    return declared->get();
+}
+
 /// pigment { [PIGMENT_ID] [COLOUR | PATTERN [LIST_ENTRIES]] { PATTERN_MODIFIER | TRANSFORM } }
 /// PATTERN := checker | hexagon | brick | gradient V | radial | onion | spherical | cylindrical |
 ///            boxed | planar
@@ -271,15 +284,7 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
             if (v && std::holds_alternative<ArrayRef>(*v) && !isMacroCall())
             {
                 // An element of an array of finishes: finish { F[i] }.
-                const Token name = next();
-                const Value element = parseIdentifierValue(name);
-                const auto* declared = std::get_if<Boxed<scene::Finish>>(&element);
-                if (!declared)
-                {
-                    fail(name.loc, "a finish was expected in finish {}, found a " +
-                                       std::string(valueKindName(element)));
-                }
-                finish = declared->get();
+                finish = parseArrayElement<scene::Finish>("finish");
                 continue;
             }
             if (v && std::holds_alternative<Boxed<scene::Finish>>(*v))
@@ -634,15 +639,7 @@ scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
             if (v && std::holds_alternative<ArrayRef>(*v) && !isMacroCall())
             {
                 // An element of an array of textures: texture { T[i][j] }.
-                const Token name = next();
-                const Value element = parseIdentifierValue(name);
-                const auto* declared = std::get_if<Boxed<scene::Texture>>(&element);
-                if (!declared)
-                {
-                    fail(name.loc, "a texture was expected in texture {}, found a " +
-                                       std::string(valueKindName(element)));
-                }
-                texture = declared->get();
+                texture = parseArrayElement<scene::Texture>("texture");
                 continue;
             }
             if (v && std::holds_alternative<Boxed<scene::Texture>>(*v))
