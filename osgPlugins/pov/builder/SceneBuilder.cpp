@@ -119,6 +119,13 @@ glm::dvec4 worldPlane(const scene::Object& object, const scene::Plane& plane)
     return glm::dvec4(n, glm::dot(n, onPlane));
 }
 
+/// Whether a box lies within POV-Ray's infinite bounds on every axis.
+bool boundsFinite(const scene::Bounds& b)
+{
+    return glm::all(glm::lessThan(b.max, glm::dvec3(scene::infiniteBound))) &&
+           glm::all(glm::greaterThan(b.min, glm::dvec3(-scene::infiniteBound)));
+}
+
 /// How far `light` is from an unbounded caster: from a plane, from the nearest part of a union
 /// or merge (a finite part: its box); 0 where it is not known.
 double unboundedCasterDistance(const scene::Object& object, const glm::dvec3& light)
@@ -140,10 +147,9 @@ double unboundedCasterDistance(const scene::Object& object, const glm::dvec3& li
         scene::Object placed = child;
         placed.transform.append(object.transform);
         const scene::Bounds b = scene::worldBounds(placed);
-        const bool finite = glm::all(glm::lessThan(b.max, glm::dvec3(scene::infiniteBound))) &&
-                            glm::all(glm::greaterThan(b.min, glm::dvec3(-scene::infiniteBound)));
-        nearest = std::min(nearest, finite ? glm::length(light - glm::clamp(light, b.min, b.max))
-                                           : unboundedCasterDistance(placed, light));
+        nearest =
+            std::min(nearest, boundsFinite(b) ? glm::length(light - glm::clamp(light, b.min, b.max))
+                                              : unboundedCasterDistance(placed, light));
     }
     return nearest;
 }
@@ -699,7 +705,9 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
         {
             osg::ref_ptr<osg::Geometry> copy =
                 k == 0 ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
-            const SelectedCell entryCell{toPattern, k, {}, {}, -1.0f, 0};
+            SelectedCell entryCell;
+            entryCell.toPattern = toPattern;
+            entryCell.cell = k;
             addSurface(geode, *copy, object, *texture.list->entries[std::size_t(k)],
                        textureToGeometry, &entryCell);
         }
@@ -812,7 +820,7 @@ void SceneBuilder::addTextureMap(osg::Geode& geode, osg::Geometry& geometry,
         {
             ++last;
         }
-        SelectedCell entry{osg::Matrixf(), -1, {}, {}, -1.0f, 0};
+        SelectedCell entry;
         if (average)
         {
             // The running mean: each entry over the mean of those before, by its share.
@@ -1725,9 +1733,7 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
         {
             continue;
         }
-        if (b.min.x <= -scene::infiniteBound || b.min.y <= -scene::infiniteBound ||
-            b.min.z <= -scene::infiniteBound || b.max.x >= scene::infiniteBound ||
-            b.max.y >= scene::infiniteBound || b.max.z >= scene::infiniteBound)
+        if (!boundsFinite(b))
         {
             for (std::size_t i = 0; i < lights.size(); ++i)
             {

@@ -172,7 +172,7 @@ protected:
     struct SelectedCell
     {
         osg::Matrixf toPattern; ///< the geometry's coordinates → the checker's pattern space
-        int cell;               ///< 0 or 1; −1: a texture map's entry
+        int cell = -1;          ///< 0 or 1; −1: a texture map's entry
         osgPovMaterial::PatternParams map;  ///< MaterialParams::selectMap
         osgPovMaterial::PatternParams gate; ///< MaterialParams::selectGate
         float weight = -1.0f;               ///< MaterialParams::selectWeight

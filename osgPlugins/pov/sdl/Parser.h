@@ -308,6 +308,9 @@ private:
     scene::Texture parseTexture();
     /// The element of the array named next, where a declared T must stand in `block {}`.
     template <class T> T parseArrayElement(const char* block);
+    /// A map entry's value and the optional ',' after it; in an `average`'s map of T
+    /// (pigments, textures) a left-out weight is 1.
+    template <class T> double parseMapEntryValue(bool average);
     /// A texture's statements up to `close` (consumed), from the default texture.
     scene::Texture parseTextureBody(TokenKind close, const Token& open);
     /// The rest of `texture { PATTERN ...` after the pattern's word: its modifiers, its

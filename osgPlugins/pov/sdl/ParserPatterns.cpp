@@ -782,15 +782,7 @@ std::vector<scene::PigmentMapEntry> Parser::parsePigmentMap(bool average)
         }
         const Token bracket = expect(TokenKind::LBracket, "'[' to start a pigment map entry");
         scene::PigmentMapEntry entry;
-        // average's weights may be left out: 1 each.
-        const Token& t = peek();
-        const Value* declared =
-            t.is(TokenKind::Identifier) ? _symbols.find(std::string(t.text)) : nullptr;
-        const bool weightless =
-            average && (!startsExpression(t) ||
-                        (declared && std::holds_alternative<Boxed<scene::Pigment>>(*declared)));
-        entry.value = weightless ? 1.0 : parseFloat();
-        accept(TokenKind::Comma);
+        entry.value = parseMapEntryValue<scene::Pigment>(average);
         // Each entry starts from the default pigment, as a pigment block does.
         entry.pigment = std::make_shared<const scene::Pigment>(
             parsePigmentBody(_defaultTexture.pigment, TokenKind::RBracket, bracket));

@@ -28,6 +28,22 @@ template <class T> bool isArrayOf(const Value* value)
 
 } // namespace
 
+template <class T> double Parser::parseMapEntryValue(bool average)
+{
+    const Token& t = peek();
+    const Value* declared =
+        t.is(TokenKind::Identifier) ? _symbols.find(std::string(t.text)) : nullptr;
+    const bool weightless = average && (!startsExpression(t) ||
+                                        (declared && std::holds_alternative<Boxed<T>>(*declared)));
+    const double value = weightless ? 1.0 : parseFloat();
+    accept(TokenKind::Comma);
+    return value;
+}
+
+// Pigment maps are read in ParserPatterns.cpp, texture maps here.
+template double Parser::parseMapEntryValue<scene::Pigment>(bool);
+template double Parser::parseMapEntryValue<scene::Texture>(bool);
+
 template <class T> T Parser::parseArrayElement(const char* block)
 {
     const Token name = next();
@@ -547,17 +563,7 @@ void Parser::parseTextureMap(scene::Texture& texture, scene::PigmentPattern patt
                 }
                 const Token bracket =
                     expect(TokenKind::LBracket, "'[' to start a texture map entry");
-                // average's weights may be left out: 1 each.
-                const Token& first = peek();
-                const Value* declared = first.is(TokenKind::Identifier)
-                                            ? _symbols.find(std::string(first.text))
-                                            : nullptr;
-                const bool weightless =
-                    average &&
-                    (!startsExpression(first) ||
-                     (declared && std::holds_alternative<Boxed<scene::Texture>>(*declared)));
-                list->values.push_back(weightless ? 1.0 : parseFloat());
-                accept(TokenKind::Comma);
+                list->values.push_back(parseMapEntryValue<scene::Texture>(average));
                 list->entries.push_back(std::make_shared<const scene::Texture>(
                     parseTextureBody(TokenKind::RBracket, bracket)));
             }
