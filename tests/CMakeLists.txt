@@ -74,6 +74,12 @@ osgpov_test(osgPov_plugin_tests
     LIBS osgPov_osg)
 add_dependencies(osgPov_plugin_tests osgdb_pov)
 
+# The writer: its parts, then scenes read and written again and stock graphs against POV-Ray.
+osgpov_test(osgPov_writer_tests
+    SOURCES writer/WriterUnitTest.cpp writer/WriterRenderTest.cpp
+    LIBS osgPov_writer osgPov_compare osgPov_headless)
+add_dependencies(osgPov_writer_tests osgdb_pov)
+
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
     SOURCES image/CameraImageTest.cpp image/CrandImageTest.cpp image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp

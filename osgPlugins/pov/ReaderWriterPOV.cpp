@@ -6,12 +6,16 @@
 #include "ReadOptions.h"
 #include "builder/SceneBuilder.h"
 #include "sdl/Parse.h"
+#include "writer/SceneExport.h"
 
 #include <osg/Notify>
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
+#include <osgDB/WriteFile>
 #include <osgDB/Registry>
 
+#include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <sstream>
 
@@ -83,6 +87,14 @@ public:
         supportsOption("shadow_area_method=<grid|filtered>",
                        "Larger area lights: a coarser grid of maps, or one map with soft "
                        "filtering (default grid)");
+        supportsOption("camera=<ex,ey,ez,cx,cy,cz,ux,uy,uz[,fovy]>",
+                       "Writer: a look-at camera for a graph that has none of its own, in the "
+                       "graph's coordinates (fovy in degrees, default 30)");
+        supportsOption("split", "Writer: the objects into NAME_geometry.inc, camera and lights "
+                                "into NAME.pov, which includes it");
+        supportsOption("view_only", "Writer: as split, but an existing NAME_geometry.inc is "
+                                    "kept (re-exporting a view rewrites only NAME.pov)");
+        supportsOption("copy_images", "Writer: copy image maps' files beside the scene");
     }
 
     const char* className() const override { return "POV-Ray scene reader/writer (osgPov)"; }
@@ -129,22 +141,89 @@ public:
         return readScene(fileId, sources, options);
     }
 
-    WriteResult writeNode(const osg::Node&, const std::string& file, const Options*) const override
+    WriteResult writeNode(const osg::Node& node, const std::string& file,
+                          const Options* options) const override
     {
         if (!acceptsExtension(osgDB::getLowerCaseFileExtension(file)))
         {
             return WriteResult::FILE_NOT_HANDLED;
         }
-        // TODO(export): the POV-Ray writer arrives with the exporter issue (#7).
-        return WriteResult("osgdb_pov: writing POV-Ray scenes is not implemented yet");
+        const writer::WriteOptions writeOptions = writer::parseWriteOptions(options);
+        if (!writeOptions.errors.empty())
+        {
+            return WriteResult("osgdb_pov: " + writeOptions.errors.front());
+        }
+        const std::string include = osgDB::getStrippedName(file) + "_geometry.inc";
+        const writer::SceneText text =
+            writer::exportScene(node, writeOptions, include, osgDB::getStrippedName(file));
+        reportWarnings(text.warnings);
+        const std::string folder = osgDB::getFilePath(file);
+        const auto beside = [&](const std::string& name)
+        { return folder.empty() ? name : osgDB::concatPaths(folder, name); };
+        if (!writeFile(file, text.main))
+        {
+            return WriteResult(WriteResult::ERROR_IN_WRITING_FILE);
+        }
+        const std::string includePath = beside(include);
+        if (writeOptions.split && !(writeOptions.viewOnly && osgDB::fileExists(includePath)) &&
+            !writeFile(includePath, text.geometry))
+        {
+            return WriteResult(WriteResult::ERROR_IN_WRITING_FILE);
+        }
+        for (const auto& [name, picture] : text.images)
+        {
+            if (!osgDB::writeImageFile(*picture, beside(name)))
+            {
+                return WriteResult("osgdb_pov: cannot write the image map " + beside(name));
+            }
+        }
+        for (const auto& [from, to] : text.imageCopies)
+        {
+            std::error_code same;
+            if (std::filesystem::equivalent(from, beside(to), same))
+            {
+                continue; // already beside the scene
+            }
+            if (osgDB::copyFile(from, beside(to)) != osgDB::COPY_FILE_OK)
+            {
+                return WriteResult("osgdb_pov: cannot copy the image " + from);
+            }
+        }
+        return WriteResult::FILE_SAVED;
     }
 
-    WriteResult writeNode(const osg::Node&, std::ostream&, const Options*) const override
+    WriteResult writeNode(const osg::Node& node, std::ostream& out,
+                          const Options* options) const override
     {
-        return WriteResult("osgdb_pov: writing POV-Ray scenes is not implemented yet");
+        writer::WriteOptions writeOptions = writer::parseWriteOptions(options);
+        if (!writeOptions.errors.empty())
+        {
+            return WriteResult("osgdb_pov: " + writeOptions.errors.front());
+        }
+        writeOptions.split = false; // one stream holds one file
+        writeOptions.copyImages = false;
+        const writer::SceneText text = writer::exportScene(node, writeOptions, {});
+        reportWarnings(text.warnings);
+        out << text.main;
+        return out ? WriteResult::FILE_SAVED : WriteResult::ERROR_IN_WRITING_FILE;
     }
 
 private:
+    static void reportWarnings(const std::vector<std::string>& warnings)
+    {
+        for (const std::string& w : warnings)
+        {
+            OSG_NOTICE << "osgdb_pov: warning: not written exactly: " << w << std::endl;
+        }
+    }
+
+    static bool writeFile(const std::string& path, const std::string& text)
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << text;
+        return static_cast<bool>(out);
+    }
+
     ReadResult readScene(std::uint32_t fileId, scene::SourceManager& sources,
                          const Options* options) const
     {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <osgPovMaterial/MaterialLibrary>
+#include <osgPovMaterial/ParamsRecord>
 
 #include "BackToFrontBin.h"
 #include "NoiseTextures.h"
@@ -414,6 +415,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
     program->addShader(fogNoiseShader());
 
     osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+    ss->setUserData(new SkyRecord(sky));
     ss->setAttributeAndModes(program.get(), osg::StateAttribute::ON);
     const std::vector<SkyLayer> layers =
         sky.layers.empty() ? std::vector<SkyLayer>{SkyLayer{}} : sky.layers;
@@ -468,6 +470,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createSky(const SkyParams& sky)
 osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShading& shading)
 {
     osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+    ss->setUserData(new SceneShadingRecord(shading));
     ss->setAttributeAndModes(_program.get(), osg::StateAttribute::ON);
     // POV-Ray shades both sides of every surface.
     ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
@@ -570,6 +573,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         return slot.get();
     }
     slot = new osg::StateSet;
+    slot->setUserData(new MaterialRecord(p));
     const MaterialKey key = keyFor(p);
     for (const std::string& define : key.defines())
     {

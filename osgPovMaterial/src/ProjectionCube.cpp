@@ -5,6 +5,8 @@
 #include "ScreenTriangle.h"
 #include "ShaderSources.h"
 
+#include <osgPovMaterial/ParamsRecord>
+
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Program>
@@ -42,6 +44,7 @@ ProjectionCube::ProjectionCube(const osg::Vec3d& eye, osg::Image* rays, unsigned
         osg::ref_ptr<osg::Camera> camera =
             createCubeFaceCamera(*_texture, cubeFaces[k], eye, nearDistance, farDistance, size);
         camera->setName("osgPovMaterial projection face");
+        camera->setUserValue(projectionFaceKey, true);
         camera->setClearColor(background);
         _passes->addChild(camera.get());
         _cameras.push_back(camera);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ScreenTriangle.h"
 
+#include <osgPovMaterial/ParamsRecord>
+
 namespace osgPovMaterial
 {
 
@@ -27,6 +29,7 @@ osg::ref_ptr<osg::Geometry> createScreenTriangle()
     triangle->setVertexArray(corners.get());
     triangle->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, 3));
     triangle->setCullingActive(false);
+    triangle->setUserValue(screenTriangleKey, true);
     triangle->setComputeBoundingBoxCallback(new NoBound);
     return triangle;
 }

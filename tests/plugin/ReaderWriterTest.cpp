@@ -121,12 +121,16 @@ TEST(ReaderWriterPOV, IntersectorsWorkOnInfinitePlanes)
     EXPECT_NEAR(picker->getFirstIntersection().getWorldIntersectPoint().y(), 2.0, 0.01);
 }
 
-TEST(ReaderWriterPOV, WriterSaysNotImplementedYet)
+TEST(ReaderWriterPOV, WritesScenesToStreamsAndRefusesOtherExtensions)
 {
     osg::ref_ptr<osg::Node> node = new osg::Node;
-    osgDB::ReaderWriter::WriteResult r = povPlugin()->writeNode(*node, "out.pov", nullptr);
-    EXPECT_FALSE(r.success());
-    EXPECT_NE(r.message().find("not implemented yet"), std::string::npos);
+    EXPECT_EQ(povPlugin()->writeNode(*node, "out.osgt", nullptr).status(),
+              osgDB::ReaderWriter::WriteResult::FILE_NOT_HANDLED);
+    std::ostringstream out;
+    osgDB::ReaderWriter::WriteResult r = povPlugin()->writeNode(*node, out, nullptr);
+    EXPECT_TRUE(r.success()) << r.message();
+    EXPECT_NE(out.str().find("#version 3.7;"), std::string::npos);
+    EXPECT_NE(out.str().find("camera {"), std::string::npos);
 }
 
 TEST(ReaderWriterPOV, ShadowOptionsReachTheBuilder)

@@ -93,6 +93,38 @@ using scene::Overloaded;
 namespace
 {
 
+/// POV-Ray's keyword of a projection that no matrix draws.
+std::string projectionKeyword(scene::Camera::Type type)
+{
+    using Type = scene::Camera::Type;
+    switch (type)
+    {
+    case Type::Fisheye:
+        return "fisheye";
+    case Type::UltraWideAngle:
+        return "ultra_wide_angle";
+    case Type::Omnimax:
+        return "omnimax";
+    case Type::Panoramic:
+        return "panoramic";
+    case Type::Cylinder1:
+        return "cylinder 1";
+    case Type::Cylinder2:
+        return "cylinder 2";
+    case Type::Cylinder3:
+        return "cylinder 3";
+    case Type::Cylinder4:
+        return "cylinder 4";
+    case Type::Spherical:
+        return "spherical";
+    case Type::Perspective:
+        return "perspective";
+    case Type::Orthographic:
+        break;
+    }
+    return "orthographic";
+}
+
 /// Node mask bits: the camera draws what has receivesShadowMask, shadow maps what has
 /// castsShadowMask (osgShadow's convention). Nodes default to every bit.
 constexpr unsigned receivesShadowMask = 0x1;
@@ -395,6 +427,18 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     // Any OSG application can pick the exact POV-Ray camera up from the graph.
     result.root->setUserValue("povViewMatrix", result.camera.view);
     result.root->setUserValue("povProjectionMatrix", result.camera.projection);
+    {
+        // The camera itself, as POV-Ray resolved it, for applications (and the writer) that
+        // need more than the view drawn: no matrix says a fisheye or a panorama, and the
+        // matrices' inverse is not the location to the last bit.
+        result.root->setUserValue("povCameraProjection", projectionKeyword(_rays.type));
+        result.root->setUserValue("povCameraLocation", toOsgd(_rays.location));
+        result.root->setUserValue("povCameraDirection", toOsgd(_rays.direction));
+        result.root->setUserValue("povCameraRight", toOsgd(_rays.right));
+        result.root->setUserValue("povCameraUp", toOsgd(_rays.up));
+        result.root->setUserValue("povCameraAngle", _rays.angle);
+        result.root->setUserValue("povCameraVerticalAngle", _rays.verticalAngle);
+    }
     return result;
 }
 
