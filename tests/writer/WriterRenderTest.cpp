@@ -6,6 +6,10 @@
 #include "OffscreenRenderer.h"
 #include "Process.h"
 
+#include <osgPovMaterial/MaterialParams>
+#include <osgPovMaterial/ParamsRecord>
+
+#include <osg/Camera>
 #include <osg/ClearNode>
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -222,6 +226,101 @@ INSTANTIATE_TEST_SUITE_P(Writer, ReadAndWrittenAgain, testing::ValuesIn(roundTri
                              for (char ch : n.substr(0, n.size() - 4))
                              {
                                  out += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+                             }
+                             return out;
+                         });
+
+/// The node kit's parameters of every drawable below `node`, in traversal order.
+void collectMaterials(const osg::Node& node, std::vector<osgPovMaterial::MaterialParams>& out)
+{
+    if (const osg::Geode* geode = node.asGeode())
+    {
+        for (unsigned i = 0; i < geode->getNumDrawables(); ++i)
+        {
+            const auto* p = osgPovMaterial::paramsOf<osgPovMaterial::MaterialParams>(
+                geode->getDrawable(i)->getStateSet());
+            if (p)
+            {
+                out.push_back(*p);
+            }
+        }
+    }
+    else if (const osg::Group* group = node.asGroup())
+    {
+        if (dynamic_cast<const osg::Camera*>(&node))
+        {
+            return; // mirror and shadow passes draw the same drawables again
+        }
+        for (unsigned i = 0; i < group->getNumChildren(); ++i)
+        {
+            collectMaterials(*group->getChild(i), out);
+        }
+    }
+}
+
+class MaterialsWrittenBack : public testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(MaterialsWrittenBack, ReadAgainAreTheSameParameters)
+{
+    const std::string scene = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/" + GetParam();
+    std::string name = std::string("materials_") + GetParam();
+    std::replace(name.begin(), name.end(), '/', '_');
+    const std::string dir = outDir(name);
+    osg::ref_ptr<osg::Node> graph = osgDB::readNodeFile(scene);
+    ASSERT_TRUE(graph);
+    ASSERT_TRUE(osgDB::writeNodeFile(*graph, dir + "/export.pov"));
+    osg::ref_ptr<osg::Node> again = osgDB::readNodeFile(dir + "/export.pov");
+    ASSERT_TRUE(again);
+    std::vector<osgPovMaterial::MaterialParams> before, after;
+    collectMaterials(*graph, before);
+    collectMaterials(*again, after);
+    ASSERT_FALSE(before.empty());
+    ASSERT_EQ(before.size(), after.size());
+    const auto same = [](float a, float b)
+    { return a == b || std::abs(a - b) <= 1e-6f * std::abs(a); };
+    for (std::size_t i = 0; i < before.size(); ++i)
+    {
+        const osgPovMaterial::MaterialParams& a = before[i];
+        const osgPovMaterial::MaterialParams& b = after[i];
+        SCOPED_TRACE("drawable " + std::to_string(i));
+        EXPECT_EQ(a.pigment, b.pigment);
+        EXPECT_EQ(a.filter, b.filter);
+        EXPECT_EQ(a.transmit, b.transmit);
+        EXPECT_EQ(a.ambient, b.ambient);
+        EXPECT_EQ(a.emission, b.emission);
+        EXPECT_EQ(a.diffuse, b.diffuse);
+        EXPECT_EQ(a.backDiffuse, b.backDiffuse);
+        EXPECT_EQ(a.brilliance, b.brilliance);
+        EXPECT_EQ(a.phong, b.phong);
+        EXPECT_EQ(a.phongSize, b.phongSize);
+        EXPECT_EQ(a.specular, b.specular);
+        EXPECT_TRUE(same(a.specularExponent, b.specularExponent))
+            << a.specularExponent << " " << b.specularExponent;
+        EXPECT_EQ(a.metallic, b.metallic);
+        EXPECT_EQ(a.reflectionMin, b.reflectionMin);
+        EXPECT_EQ(a.reflectionMax, b.reflectionMax);
+        EXPECT_EQ(a.reflectionFresnelIor, b.reflectionFresnelIor);
+        EXPECT_EQ(a.ior, b.ior);
+        EXPECT_EQ(a.pattern.kind, b.pattern.kind);
+        EXPECT_EQ(a.pattern.colors, b.pattern.colors);
+        EXPECT_EQ(a.pattern.values, b.pattern.values);
+        EXPECT_EQ(a.normal.pattern.kind, b.normal.pattern.kind);
+        EXPECT_EQ(a.normal.amount, b.normal.amount);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Writer, MaterialsWrittenBack,
+                         testing::Values("scenes/lit.pov", "stability/finish.pov",
+                                         "patterns/bricks.pov", "normals/bumps.pov",
+                                         "reflection/fresnel.pov", "transparency/refraction.pov"),
+                         [](const auto& info)
+                         {
+                             std::string out;
+                             for (const char* c = info.param; *c && *c != '.'; ++c)
+                             {
+                                 out += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
                              }
                              return out;
                          });

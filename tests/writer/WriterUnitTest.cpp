@@ -7,7 +7,10 @@
 #include "writer/SdlText.h"
 #include "writer/WriteOptions.h"
 
+#include <osg/Camera>
 #include <osg/Geode>
+#include <osg/LOD>
+#include <osg/Light>
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
 #include <osg/Switch>
@@ -278,6 +281,34 @@ TEST(WriterScene, SharedGeometryIsDeclaredOnceAndSwitchesWriteTheirActiveChildre
         << text.main;
     EXPECT_NE(text.main.find("#version 3.7;"), std::string::npos);
     EXPECT_NE(text.main.find("assumed_gamma 1"), std::string::npos);
+}
+
+TEST(WriterScene, LodsWriteTheirNearestChildAndTheGraphsOwnCameraAndStateLightsAreUsed)
+{
+    osg::ref_ptr<osg::LOD> lod = new osg::LOD;
+    osg::ref_ptr<osg::Geode> far = new osg::Geode;
+    far->addDrawable(ring(new osg::DrawArrays(GL_TRIANGLES, 0, 3)));
+    osg::ref_ptr<osg::Geode> near = new osg::Geode;
+    near->addDrawable(ring(new osg::DrawArrays(GL_TRIANGLE_FAN, 0, 8)));
+    lod->addChild(far.get(), 50.0f, 1000.0f);
+    lod->addChild(near.get(), 0.0f, 50.0f);
+    osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+    camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+    camera->setRenderOrder(osg::Camera::NESTED_RENDER);
+    camera->setViewMatrixAsLookAt(osg::Vec3d(2, -20, 3), osg::Vec3d(), osg::Vec3d(0, 0, 1));
+    camera->setProjectionMatrixAsPerspective(45.0, 1.5, 1.0, 100.0);
+    camera->addChild(lod.get());
+    osg::ref_ptr<osg::Light> sun = new osg::Light;
+    sun->setPosition(osg::Vec4(0.0f, 0.0f, 1.0f, 0.0f));
+    camera->getOrCreateStateSet()->setAttributeAndModes(sun.get());
+    const SceneText text = exportScene(*camera, WriteOptions{}, {});
+    EXPECT_NE(text.main.find("face_indices { 6,"), std::string::npos) << "the fan of 8";
+    EXPECT_EQ(text.main.find("face_indices { 1,"), std::string::npos) << "not the far child";
+    // The camera's eye in POV-Ray's coordinates, (x, z, y).
+    EXPECT_NE(text.main.find("location <2, 3, -20>"), std::string::npos) << text.main;
+    // The state's light is parallel, from +z in OSG: +y in POV-Ray.
+    EXPECT_NE(text.main.find("parallel point_at"), std::string::npos) << text.main;
+    EXPECT_EQ(text.main.find("head light"), std::string::npos);
 }
 
 } // namespace

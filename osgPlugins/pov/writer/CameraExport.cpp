@@ -18,6 +18,22 @@ osg::Vec3d unproject(const osg::Matrixd& inverseViewProjection, double x, double
     return osg::Vec3d(h.x(), h.y(), h.z()) / h.w();
 }
 
+/// Twelve significant digits: what inverting the matrices leaves past them is rounding noise
+/// (a look-at from <2, -20, 3> comes back as 2.0000000000000004).
+osg::Vec3d tidy(const osg::Vec3d& v)
+{
+    const auto round = [](double x)
+    {
+        if (x == 0.0 || !std::isfinite(x))
+        {
+            return x;
+        }
+        const double scale = std::pow(10.0, 11 - std::floor(std::log10(std::abs(x))));
+        return std::round(x * scale) / scale;
+    };
+    return {round(v.x()), round(v.y()), round(v.z())};
+}
+
 } // namespace
 
 std::string cameraText(const osg::Matrixd& view, const osg::Matrixd& projection,
@@ -48,8 +64,9 @@ std::string cameraText(const osg::Matrixd& view, const osg::Matrixd& projection,
     // Directions go through the 3×3 part only.
     const auto v = [&](const osg::Vec3d& d) { return osg::Matrixd::transform3x3(d, toPov); };
     return std::string("camera { ") + (perspective ? "perspective" : "orthographic") +
-           "\n  location " + vec3(location * toPov) + "\n  direction " + vec3(v(direction)) +
-           "\n  right " + vec3(v(right)) + "\n  up " + vec3(v(up)) + "\n}\n";
+           "\n  location " + vec3(tidy(location * toPov)) + "\n  direction " +
+           vec3(tidy(v(direction))) + "\n  right " + vec3(tidy(v(right))) + "\n  up " +
+           vec3(tidy(v(up))) + "\n}\n";
 }
 
 } // namespace osgPov::writer

@@ -188,6 +188,7 @@ private:
             viewCamera = &camera;
         }
         path.push_back(camera.getStateSet());
+        collectStateLights(camera.getStateSet(), toWorld);
         osg::Matrixd m = toWorld;
         if (camera.getReferenceFrame() != osg::Transform::RELATIVE_RF)
         {
