@@ -242,6 +242,12 @@ TEST(WriterOptions, BadValuesAreErrorsAndOthersBelongToTheReader)
     EXPECT_TRUE(w.split);
     EXPECT_TRUE(w.copyImages);
     EXPECT_FALSE(w.viewOnly);
+    // POV-Ray's INI spelling works too.
+    osg::ref_ptr<osgDB::Options> ini = new osgDB::Options("Camera=0,-5,1,0,0,0,0,0,1,40");
+    const WriteOptions c = parseWriteOptions(ini.get());
+    ASSERT_TRUE(c.camera);
+    EXPECT_EQ(c.camera->size(), 10u);
+    EXPECT_TRUE(c.errors.empty());
 }
 
 TEST(WriterScene, SharedGeometryIsDeclaredOnceAndSwitchesWriteTheirActiveChildren)

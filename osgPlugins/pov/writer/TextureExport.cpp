@@ -593,18 +593,16 @@ FixedFunctionState fixedFunctionStateOf(const std::vector<const osg::StateSet*>&
         {
             state.material = m;
         }
+        // A mode a StateSet does not set (INHERIT) leaves what is above it.
         const osg::StateAttribute::GLModeValue lighting = ss->getMode(GL_LIGHTING);
-        if (lighting & osg::StateAttribute::INHERIT)
-        {
-            // unchanged
-        }
-        else if (ss->getModeList().count(GL_LIGHTING))
+        if (!(lighting & osg::StateAttribute::INHERIT))
         {
             state.lighting = (lighting & osg::StateAttribute::ON) != 0;
         }
-        if (ss->getModeList().count(GL_BLEND))
+        const osg::StateAttribute::GLModeValue blend = ss->getMode(GL_BLEND);
+        if (!(blend & osg::StateAttribute::INHERIT))
         {
-            state.blending = (ss->getMode(GL_BLEND) & osg::StateAttribute::ON) != 0;
+            state.blending = (blend & osg::StateAttribute::ON) != 0;
         }
         if (const auto* texture = dynamic_cast<const osg::Texture*>(
                 ss->getTextureAttribute(0, osg::StateAttribute::TEXTURE)))
@@ -661,8 +659,9 @@ std::string fixedFunctionTextureText(const FixedFunctionState& state, const osg:
     const bool diffuseFollows = followsVertexColour(state);
     const bool ambientFollows =
         mode == osg::Material::AMBIENT || mode == osg::Material::AMBIENT_AND_DIFFUSE;
-    const osg::Vec4 diffuse = diffuseFollows ? rgba : m->getDiffuse(front);
-    const osg::Vec4 ambient = ambientFollows ? rgba : m->getAmbient(front);
+    // Without a material both follow the colour (osgviewer's default material).
+    const osg::Vec4 diffuse = diffuseFollows || !m ? rgba : m->getDiffuse(front);
+    const osg::Vec4 ambient = ambientFollows || !m ? rgba : m->getAmbient(front);
     const osg::Vec3d emission = m ? rgbOf(m->getEmission(front)) : osg::Vec3d();
     const osg::Vec3d pigment = srgbToLinear(rgbOf(diffuse));
     const double alpha = diffuse.a();

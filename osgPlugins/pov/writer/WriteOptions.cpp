@@ -46,7 +46,7 @@ WriteOptions parseWriteOptions(const osgDB::Options* options)
         const std::size_t eq = token.find('=');
         const std::string key = token.substr(0, eq);
         const std::string value = eq == std::string::npos ? std::string() : token.substr(eq + 1);
-        if (key == "camera")
+        if (key == "camera" || key == "Camera") // the and POV-Ray's INI spelling
         {
             o.camera = numbersOf(value);
             if (!o.camera || (o.camera->size() != 9 && o.camera->size() != 10))

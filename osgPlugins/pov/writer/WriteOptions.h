@@ -16,8 +16,8 @@ namespace osgPov::writer
 /// The writer's plugin options (`-O "…"`), each listed by `osgconv --formats`.
 struct WriteOptions
 {
-    /// `camera=ex,ey,ez,cx,cy,cz,ux,uy,uz[,fovy]`: a look-at camera in the graph's own
-    /// coordinates, fovy the vertical field of view in degrees (30, as osgviewer's).
+    /// `camera=` (or `Camera=`) `ex,ey,ez,cx,cy,cz,ux,uy,uz[,fovy]`: a look-at camera in the
+    /// graph's own coordinates, fovy the vertical field of view in degrees (30, as osgviewer's).
     std::optional<std::vector<double>> camera;
     int imageWidth = 320; ///< `image_width=N`: with image_height, the aspect of a stock camera
     int imageHeight = 240;
