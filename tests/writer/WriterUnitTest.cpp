@@ -154,6 +154,21 @@ TEST(WriterMesh, IndicesPastTheArrayAndDegenerateTrianglesAreLeftOut)
     EXPECT_EQ(t.degenerate, 1u);
 }
 
+TEST(WriterMesh, TrianglesWithANanCornerAreLeftOutAndCounted)
+{
+    osg::ref_ptr<osg::Geometry> g = ring(new osg::DrawArrays(GL_TRIANGLES, 0, 6));
+    (*static_cast<osg::Vec3Array*>(g->getVertexArray()))[4].x() = std::nanf("");
+    const GeometryTriangles t = triangulate(*g);
+    EXPECT_EQ(t.triangles.size(), 1u);
+    EXPECT_EQ(t.nonFinite, 1u);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(g.get());
+    const SceneText text = exportScene(*geode, WriteOptions{}, {});
+    EXPECT_EQ(text.main.find("nan"), std::string::npos);
+    ASSERT_FALSE(text.warnings.empty());
+    EXPECT_NE(text.warnings.front().find("NaN"), std::string::npos);
+}
+
 TEST(WriterMesh, NormalsAndUvsOnlyWhereThereAreOnePerVertex)
 {
     osg::ref_ptr<osg::Geometry> g = ring(new osg::DrawArrays(GL_TRIANGLES, 0, 3));

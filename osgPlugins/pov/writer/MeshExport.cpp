@@ -253,11 +253,22 @@ GeometryTriangles triangulate(const osg::Geometry& geometry)
         set->accept(functor);
     }
     result.triangles.reserve(all.size());
+    const std::vector<osg::Vec3d> positions = vertexPositions(geometry);
+    const auto finite = [&](unsigned v)
+    {
+        const osg::Vec3d& p = positions[v];
+        return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+    };
     for (const auto& t : all)
     {
-        if (t[0] >= count || t[1] >= count || t[2] >= count)
+        if (t[0] >= count || t[1] >= count || t[2] >= count || t[0] >= positions.size() ||
+            t[1] >= positions.size() || t[2] >= positions.size())
         {
             ++result.outOfRange;
+        }
+        else if (!finite(t[0]) || !finite(t[1]) || !finite(t[2]))
+        {
+            ++result.nonFinite;
         }
         else if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
         {

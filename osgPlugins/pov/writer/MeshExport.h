@@ -22,6 +22,8 @@ struct GeometryTriangles
     unsigned outOfRange = 0;
     /// Triangles left out because two of their corners are the same vertex.
     unsigned degenerate = 0;
+    /// Triangles left out because a corner is not a finite point (NaN or infinite).
+    unsigned nonFinite = 0;
 };
 
 /// Triangles, triangle strips and fans, quads, quad strips and polygons of DrawArrays,

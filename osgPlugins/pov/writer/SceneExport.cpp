@@ -779,6 +779,10 @@ private:
             {
                 _context.warnings.add(mode + " (no surface in POV-Ray; skipped)");
             }
+            if (triangles.nonFinite > 0)
+            {
+                _context.warnings.add("triangles with a NaN or infinite corner (skipped)");
+            }
             if (triangles.outOfRange > 0)
             {
                 _context.warnings.add(
@@ -824,6 +828,11 @@ private:
                 objects += "\n  no_image";
             }
             const osg::Matrixd toPov = s.toWorld * _toPov;
+            if (!toPov.valid())
+            {
+                _context.warnings.add("objects under a NaN or infinite transform (skipped)");
+                continue;
+            }
             if (!toPov.isIdentity())
             {
                 objects += "\n  " + matrix(toPov);
