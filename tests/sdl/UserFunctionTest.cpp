@@ -165,3 +165,17 @@ TEST(UserFunction, BadInternalIndicesAndEmptyBodiesSayWhy)
     EXPECT_NE(run("#declare F = function { }\nsphere { 0, F(1, 2, 3) }")->error().find("empty"),
               std::string::npos);
 }
+
+TEST(UserFunction, EachFunctionWrittenInAMacroArgumentIsItsOwn)
+{
+    // incdemo/math.pov plots several functions through one macro: each call's function is
+    // a new item that may take the address of the one before it (POV-Ray: 20, 200, 3).
+    const std::string plot = "#macro At2(Func) #declare R = R + Func(2); #end\n"
+                             "#declare R = 0;\n";
+    EXPECT_DOUBLE_EQ(radiusOf(plot + "At2(function (x) { x * 10 })", "R"), 20.0);
+    EXPECT_DOUBLE_EQ(radiusOf(plot + "At2(function (x) { x * 10 })\n"
+                                     "At2(function (x) { x * 100 })\n"
+                                     "#declare A = function (x) { x + 1 };\nAt2(A)",
+                              "R"),
+                     223.0);
+}

@@ -171,6 +171,7 @@ FloatCache::evaluate(const std::shared_ptr<const std::vector<Token>>& tokens, st
     {
         Entry entry;
         entry.root = compile(*tokens, index, end, isMacro, entry.after);
+        entry.tokens = tokens;
         it = _entries.emplace(key, std::move(entry)).first;
     }
     const Entry& entry = it->second;

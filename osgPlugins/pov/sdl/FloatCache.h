@@ -43,6 +43,9 @@ private:
     {
         std::shared_ptr<const FloatNode> root; ///< null: this place does not qualify
         std::size_t after = 0;
+        /// The tokens the key points into, kept so that no other vector takes their address
+        /// (a file #read and closed would, and the next one read would find its entries).
+        std::shared_ptr<const std::vector<Token>> tokens;
     };
     std::map<std::pair<const std::vector<Token>*, std::size_t>, Entry> _entries;
 };

@@ -138,14 +138,18 @@ private:
     /// The code of a declared function item (compiled once, with the functions it calls);
     /// nullptr when it cannot be compiled (with `why` set: a kind not supported yet, an error
     /// in its body, a function that calls itself).
-    std::shared_ptr<const scene::FunctionCode> compiledFunction(const scene::GenericItem& item,
+    std::shared_ptr<const scene::FunctionCode> compiledFunction(const ItemRef& item,
                                                                 std::string& why);
     /// The same, not cached: for a function written in place (an isosurface's).
     std::shared_ptr<const scene::FunctionCode> compileFunction(const scene::GenericItem& item,
                                                                std::string& why);
     /// After the name of a declared function: '(' ARGUMENTS ')', evaluated.
-    Value parseUserFunctionCall(const Token& name, const scene::GenericItem& item);
-    std::map<const scene::GenericItem*, std::shared_ptr<const scene::FunctionCode>> _functions;
+    Value parseUserFunctionCall(const Token& name, const ItemRef& item);
+    /// Keyed by the item, which each entry keeps alive: a function written in a macro's
+    /// argument lives only for that call, and a later one at the same address is another.
+    std::map<const scene::GenericItem*,
+             std::pair<ItemRef, std::shared_ptr<const scene::FunctionCode>>>
+        _functions;
     /// The functions being compiled now: one met again calls itself.
     std::vector<const scene::GenericItem*> _compiling;
 

@@ -55,17 +55,17 @@ std::optional<double> Parser::cachedFloat()
     return result->first;
 }
 
-std::shared_ptr<const scene::FunctionCode> Parser::compiledFunction(const scene::GenericItem& item,
+std::shared_ptr<const scene::FunctionCode> Parser::compiledFunction(const ItemRef& item,
                                                                     std::string& why)
 {
-    if (const auto it = _functions.find(&item); it != _functions.end())
+    if (const auto it = _functions.find(item.get()); it != _functions.end())
     {
-        return it->second;
+        return it->second.second;
     }
-    auto code = compileFunction(item, why);
+    auto code = compileFunction(*item, why);
     if (code)
     {
-        _functions[&item] = code;
+        _functions[item.get()] = {item, code};
     }
     return code;
 }
@@ -129,7 +129,7 @@ std::shared_ptr<const scene::FunctionCode> Parser::compileFunction(const scene::
             return nullptr;
         }
         std::string calleeWhy;
-        auto code = compiledFunction(**callee, calleeWhy);
+        auto code = compiledFunction(*callee, calleeWhy);
         if (!code)
         {
             throw UserFunctionError(where, "'" + other + "': " + calleeWhy);
@@ -151,7 +151,7 @@ std::shared_ptr<const scene::FunctionCode> Parser::compileFunction(const scene::
     }
 }
 
-Value Parser::parseUserFunctionCall(const Token& name, const scene::GenericItem& item)
+Value Parser::parseUserFunctionCall(const Token& name, const ItemRef& item)
 {
     std::string why;
     const std::shared_ptr<const scene::FunctionCode> f = compiledFunction(item, why);

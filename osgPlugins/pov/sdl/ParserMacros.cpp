@@ -41,7 +41,7 @@ Value Parser::parseIdentifierValue(const Token& name)
     if (const ItemRef* item = std::get_if<ItemRef>(&value);
         item && *item && (*item)->keyword == "function" && _tokens.peek().is(TokenKind::LParen))
     {
-        return parseUserFunctionCall(name, **item);
+        return parseUserFunctionCall(name, *item);
     }
     const ArrayRef* array = std::get_if<ArrayRef>(&value);
     if (!array || !*array || !_tokens.peek().is(TokenKind::LBracket))
