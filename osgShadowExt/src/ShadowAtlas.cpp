@@ -162,6 +162,11 @@ void ShadowAtlas::createCasterStates()
         program("osgShadowExt caster", osgPovMaterial::shaders::pov_shadow_caster_frag);
     _transmitProgram =
         program("osgShadowExt transmitter", osgPovMaterial::shaders::pov_shadow_transmit_frag);
+    // A patterned transparent caster filters by its pattern's colour where the light crosses.
+    _transmitProgram->addShader(
+        new osg::Shader(osg::Shader::FRAGMENT, osgPovMaterial::shaders::pov_pattern_frag));
+    _transmitProgram->addShader(new osg::Shader(
+        osg::Shader::FRAGMENT, osgPovMaterial::shaders::pov_shadow_transmit_stubs_frag));
     for (int ortho = 0; ortho < 2; ++ortho)
     {
         for (const bool transmit : {false, true})

@@ -150,8 +150,11 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
     LightMaps maps;
     std::vector<ShadowTile>& tiles = maps.tiles;
     const double k = borderScale(tileEdge);
-    if (light.kind == ShadowLight::Kind::None || !box.valid() ||
-        castersOutsideSpot(light, samples, box))
+    // An infinite caster (a plane) lies beyond every finite box: it reaches receivers outside
+    // any map fitted to the finite casters, and depths past the farthest of them.
+    const bool unbounded = light.unboundedCasterInView;
+    if (light.kind == ShadowLight::Kind::None || (!box.valid() && !unbounded) ||
+        (!unbounded && castersOutsideSpot(light, samples, box)))
     {
         return maps; // no map: nothing can shadow what the light reaches
     }
@@ -165,11 +168,21 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
     for (const osg::Vec4d& sample : samples)
     {
         const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+        if (!box.valid())
+        {
+            continue;
+        }
         for (unsigned c = 0; c < 8; ++c)
         {
             farthest = std::max(farthest, (osg::Vec3d(box.corner(c)) - p).length());
         }
         nearest = std::min(nearest, (osg::Vec3d(box.center()) - p).length() - box.radius());
+    }
+    if (unbounded)
+    {
+        // A plane's points reach as far as POV-Ray's rays (10^7); the maps keep their
+        // distances in floats, and the depth buffer only picks the nearest caster.
+        farthest = std::max(farthest, 1e7);
     }
     const double nearPlane = std::max({double(tolerance), farthest * 1e-7,
                                        0.5 * std::min(nearest, light.unboundedCasterDistance)});
@@ -179,7 +192,15 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
 
     if (light.kind != ShadowLight::Kind::Parallel)
     {
-        const std::optional<PerspectiveFrame> frame = perspectiveFor(light, samples, box);
+        // A map fitted to the finite casters would leave a plane's shadow out: only a
+        // spotlight's own cone bounds it then.
+        std::optional<PerspectiveFrame> frame = perspectiveFor(light, samples, box);
+        if (unbounded && frame &&
+            !(light.kind == ShadowLight::Kind::Spot && light.spotHalfAngle <= maxSpotHalfAngle &&
+              std::abs(frame->halfAngle - std::max(light.spotHalfAngle, 0.5)) < 1e-9))
+        {
+            frame.reset();
+        }
         if (!frame)
         {
             for (const osg::Vec4d& sample : samples)

@@ -44,6 +44,7 @@ const ShadowScene shadowScenes[] = {
     {"transparent", 39.0},   // 40.49 dB: shadows filtered by each transparent surface crossed
     {"far_light", 40.4},     // 41.97 dB: a light 1400 units from its casters (20.46 without
                              // shadows, which its map's depth range from 10^-3 units gave)
+    {"planes", 36.4},        // 37.93 dB: infinite planes cast, a see-through one by its pattern
 };
 
 class ShadowImage : public testing::TestWithParam<ShadowScene>
@@ -160,7 +161,13 @@ INSTANTIATE_TEST_SUITE_P(
         ShadowMistake{"huge", "#declare S = 1e6;", "#declare S = 1;", nullptr,
                       "rayLengthUnlimited"},
         // the far light's shadows lost (20.46 dB)
-        ShadowMistake{"far_light", nullptr, nullptr, "--shadows off", "farLightShadowsLost"}),
+        ShadowMistake{"far_light", nullptr, nullptr, "--shadows off", "farLightShadowsLost"},
+        // a see-through plane filtering by one colour for all its cells (its stand-in)
+        ShadowMistake{"planes", "rgbf <0.6, 0.8, 1, 0.5>", "rgbt <0.6, 0.8, 1, 1>", nullptr,
+                      "planePatternIgnored"},
+        // the plane casting nothing, as infinite objects did
+        ShadowMistake{"planes", "plane { y, 6 hollow", "plane { y, 6 hollow no_shadow", nullptr,
+                      "planeCastsNothing"}),
     [](const testing::TestParamInfo<ShadowMistake>& info) { return std::string(info.param.what); });
 
 } // namespace

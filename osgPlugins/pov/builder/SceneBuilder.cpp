@@ -1779,11 +1779,19 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
         }
         if (!boundsFinite(b))
         {
+            const auto* plane = std::get_if<scene::Plane>(&object.shape);
+            const glm::dvec4 p = plane ? worldPlane(object, *plane) : glm::dvec4(0.0);
+            const double eyeSide = glm::dot(glm::dvec3(p), _rays.location) - p.w;
             for (std::size_t i = 0; i < lights.size(); ++i)
             {
                 lights[i].unboundedCasterDistance =
                     std::min(lights[i].unboundedCasterDistance,
                              unboundedCasterDistance(object, scene.lights[i].position));
+                // A plane between the light and the eye (a cloud layer, a ceiling) shadows
+                // what is seen.
+                const double lightSide = glm::dot(glm::dvec3(p), scene.lights[i].position) - p.w;
+                lights[i].unboundedCasterInView =
+                    lights[i].unboundedCasterInView || (plane && lightSide * eyeSide < 0.0);
             }
             continue;
         }

@@ -128,6 +128,22 @@ std::string patternHead(const PatternParams& p)
     return text;
 }
 
+/// `turbulence` with its fractal sum, and the noise generator where noise is read.
+std::string turbulenceText(const PatternParams& p)
+{
+    std::string text;
+    if (p.turbulence != osg::Vec3())
+    {
+        text += " turbulence " + vec3(toD(p.turbulence)) + " octaves " + std::to_string(p.octaves) +
+                " lambda " + number(p.lambda) + " omega " + number(p.omega);
+    }
+    if (PatternParams::readsNoise(p.kind) || p.turbulence != osg::Vec3())
+    {
+        text += " noise_generator " + std::to_string(p.noiseGenerator);
+    }
+    return text;
+}
+
 /// The modifiers of the pattern's value, written after its colours or map.
 std::string valueModifiers(const PatternParams& p)
 {
@@ -178,16 +194,7 @@ std::string valueModifiers(const PatternParams& p)
             text += " phase " + number(p.phase);
         }
     }
-    if (p.turbulence != osg::Vec3())
-    {
-        text += " turbulence " + vec3(toD(p.turbulence)) + " octaves " + std::to_string(p.octaves) +
-                " lambda " + number(p.lambda) + " omega " + number(p.omega);
-    }
-    if (PatternParams::readsNoise(p.kind) || p.turbulence != osg::Vec3())
-    {
-        text += " noise_generator " + std::to_string(p.noiseGenerator);
-    }
-    return text;
+    return text + turbulenceText(p);
 }
 
 /// The pattern's transform: POV-Ray moves the pattern by it, so it is toPattern's inverse.
@@ -334,7 +341,8 @@ std::string entryPigment(const PatternParams& entry, const PatternParams& outer,
         const std::string map = imageMapText(entry, context);
         if (!map.empty())
         {
-            return map + patternTransform(entry.toPattern);
+            return map + turbulenceText(entry) + warpsText(entry) +
+                   patternTransform(entry.toPattern);
         }
     }
     if (entry.kind == Kind::None || !sayable(entry, context))
@@ -495,7 +503,8 @@ std::string pigmentText(const osg::Vec3& rgb, float filter, float transmit,
         const std::string map = imageMapText(pattern, context);
         if (!map.empty())
         {
-            return "pigment { " + map + patternTransform(pattern.toPattern) + " }";
+            return "pigment { " + map + turbulenceText(pattern) + warpsText(pattern) +
+                   patternTransform(pattern.toPattern) + " }";
         }
     }
     if (pattern.kind == Kind::None || !sayable(pattern, context))
