@@ -222,7 +222,9 @@ std::string infinitePlaneText(const osg::Geometry& geometry)
         return {};
     }
     const osg::Vec3d unit = n / n.length();
-    return "plane { " + vec3(unit) + ", " + number(unit * centre) + " }";
+    // Hollow: a camera inside the half-space sees fog and media through it, as osgPov draws
+    // them (the meshes written for every other shape have no inside at all).
+    return "plane { " + vec3(unit) + ", " + number(unit * centre) + " hollow }";
 }
 
 GeometryTriangles triangulate(const osg::Geometry& geometry)
