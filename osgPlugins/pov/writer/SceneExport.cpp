@@ -695,20 +695,38 @@ private:
         }
         const osgPovMaterial::PatternParams& map = outer.front()->selectMap;
         const osg::Matrixf geometryToMap = outer.front()->selectMatrix;
-        const std::string innerMap = inner.empty() ? std::string() : mapOf(inner, geometryToMap);
-        const std::vector<std::pair<float, std::string>> entries =
-            mapEntries(outer, inner.empty() ? nullptr : &inner.front()->selectGate, innerMap);
+        // One inner map per outer entry that holds one: its runs share that entry's gate.
+        std::vector<
+            std::pair<const osgPovMaterial::PatternParams*, std::vector<const MaterialParams*>>>
+            innerMaps;
+        for (const MaterialParams* run : inner)
+        {
+            const auto same = [&](const auto& m) { return *m.first == run->selectGate; };
+            auto it = std::find_if(innerMaps.begin(), innerMaps.end(), same);
+            if (it == innerMaps.end())
+            {
+                innerMaps.push_back({&run->selectGate, {}});
+                it = std::prev(innerMaps.end());
+            }
+            it->second.push_back(run);
+        }
+        std::vector<std::pair<const osgPovMaterial::PatternParams*, std::string>> gated;
+        for (const auto& [gate, runsOfMap] : innerMaps)
+        {
+            gated.emplace_back(gate, mapOf(runsOfMap, geometryToMap));
+        }
+        const std::vector<std::pair<float, std::string>> entries = mapEntries(outer, gated);
         osgPovMaterial::PatternParams pattern = map;
         pattern.colors.clear();
         return textureMapText(pattern, geometryToMap, entries);
     }
 
     /// Each entry of the map the runs were drawn from: its value, and the texture of the run
-    /// whose weights are 1 there (`gatedText` where `gate`, the entry of an outer map that
-    /// holds a map, is; a clear texture where no run is).
-    std::vector<std::pair<float, std::string>>
-    mapEntries(const std::vector<const MaterialParams*>& runs,
-               const osgPovMaterial::PatternParams* gate, const std::string& gatedText)
+    /// whose weights are 1 there (or the text of the inner map whose gate, the weights of the
+    /// outer entry that holds it, is 1 there; a clear texture where none is).
+    std::vector<std::pair<float, std::string>> mapEntries(
+        const std::vector<const MaterialParams*>& runs,
+        const std::vector<std::pair<const osgPovMaterial::PatternParams*, std::string>>& gated)
     {
         const osgPovMaterial::PatternParams& map = runs.front()->selectMap;
         const osg::Matrixf toGeometry = osg::Matrixf::inverse(runs.front()->selectMatrix);
@@ -723,9 +741,12 @@ private:
                     texture = textureText(unselected(*run, toGeometry), _context);
                 }
             }
-            if (gate && i < gate->colors.size() && gate->colors[i].r() == 1.0f)
+            for (const auto& [gate, text] : gated)
             {
-                texture = gatedText;
+                if (i < gate->colors.size() && gate->colors[i].r() == 1.0f)
+                {
+                    texture = text;
+                }
             }
             entries.emplace_back(i < map.values.size() ? map.values[i] : 0.0f, texture);
         }
@@ -738,7 +759,7 @@ private:
     {
         const osgPovMaterial::PatternParams& map = runs.front()->selectMap;
         const osg::Matrixf geometryToMap = runs.front()->selectMatrix;
-        const std::vector<std::pair<float, std::string>> entries = mapEntries(runs, nullptr, {});
+        const std::vector<std::pair<float, std::string>> entries = mapEntries(runs, {});
         osgPovMaterial::PatternParams pattern = map;
         pattern.colors.clear();
         // Read in the outer map's space: outer → geometry → this map.
