@@ -716,9 +716,7 @@ private:
             gated.emplace_back(gate, mapOf(runsOfMap, geometryToMap));
         }
         const std::vector<std::pair<float, std::string>> entries = mapEntries(outer, gated);
-        osgPovMaterial::PatternParams pattern = map;
-        pattern.colors.clear();
-        return textureMapText(pattern, geometryToMap, entries);
+        return textureMapText(map, geometryToMap, entries);
     }
 
     /// Each entry of the map the runs were drawn from: its value, and the texture of the run
@@ -760,11 +758,8 @@ private:
         const osgPovMaterial::PatternParams& map = runs.front()->selectMap;
         const osg::Matrixf geometryToMap = runs.front()->selectMatrix;
         const std::vector<std::pair<float, std::string>> entries = mapEntries(runs, {});
-        osgPovMaterial::PatternParams pattern = map;
-        pattern.colors.clear();
         // Read in the outer map's space: outer → geometry → this map.
-        return textureMapText(pattern, osg::Matrixf::inverse(geometryToOuter) * geometryToMap,
-                              entries);
+        return textureMapText(map, osg::Matrixf::inverse(geometryToOuter) * geometryToMap, entries);
     }
 
     std::string imageFileFor(const std::string& file, SceneText& out)

@@ -521,6 +521,22 @@ std::string textureText(const MaterialParams& m, ExportContext& context)
            normalText(m.normal, context) + finishText(m) + " }";
 }
 
+namespace
+{
+
+/// ` texture_map { [value BODY] … }`.
+std::string textureMapBlock(const std::vector<std::pair<float, std::string>>& entries)
+{
+    std::string text = " texture_map {";
+    for (const auto& [value, texture] : entries)
+    {
+        text += "\n    [" + number(value) + " " + bodyOf(texture) + "]";
+    }
+    return text + " }";
+}
+
+} // namespace
+
 std::string textureMapText(const PatternParams& map, const osg::Matrixf& geometryToMap,
                            const std::vector<std::pair<float, std::string>>& entries)
 {
@@ -534,24 +550,14 @@ std::string textureMapText(const PatternParams& map, const osg::Matrixf& geometr
     }
     else
     {
-        text += " texture_map {";
-        for (const auto& [value, texture] : entries)
-        {
-            text += "\n    [" + number(value) + " " + bodyOf(texture) + "]";
-        }
-        text += " }";
+        text += textureMapBlock(entries);
     }
     return text + valueModifiers(map) + warpsText(map) + patternTransform(geometryToMap) + " }";
 }
 
 std::string averageTextureText(const std::vector<std::pair<float, std::string>>& entries)
 {
-    std::string text = "texture { average texture_map {";
-    for (const auto& [weight, texture] : entries)
-    {
-        text += "\n    [" + number(weight) + " " + bodyOf(texture) + "]";
-    }
-    return text + " } }";
+    return "texture { average" + textureMapBlock(entries) + " }";
 }
 
 MaterialParams inSpaceOf(const MaterialParams& m, const osg::Matrixf& toGeometry)
