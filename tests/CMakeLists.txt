@@ -22,7 +22,7 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp sdl/SweepParseTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/ReflectionParseTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
@@ -43,6 +43,7 @@ endif()
 osgpov_test(osgPov_builder_tests
     SOURCES builder/CameraMatricesTest.cpp builder/CsgMeshTest.cpp builder/SceneBuilderTest.cpp
             builder/TessellateTest.cpp builder/TextMeshTest.cpp builder/ImplicitSurfaceTest.cpp builder/SplineMeshTest.cpp
+            builder/SweepMeshTest.cpp
     LIBS osgPov_builder osgPov_sdl)
 
 osgpov_test(osgPov_material_tests

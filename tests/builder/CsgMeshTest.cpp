@@ -99,13 +99,33 @@ TEST(CsgMesh, InverseChildIsSubtractedAndTransformsApply)
     }
 }
 
-TEST(CsgMesh, ChildrenWithoutInsideAreReported)
+TEST(CsgMesh, ChildrenWithoutAClosedMeshAreClassifiedByTheirInside)
 {
+    // A disc has no closed mesh, but POV-Ray gives it the inside of its plane (below it): the
+    // lower half of the sphere, capped by the disc's part inside the sphere.
     const Evaluated e("intersection { sphere { 0, 1 } disc { 0, y, 2 } }");
-    ASSERT_EQ(e.result.problems.size(), 1u);
-    EXPECT_NE(e.result.problems[0].first.find("disc"), std::string::npos);
-    EXPECT_EQ(e.result.problems[0].second.line, 1u);
-    EXPECT_NE(e.partOf("sphere"), nullptr); // the rest is still drawn
+    EXPECT_TRUE(e.result.problems.empty());
+    const builder::CsgPart* sphere = e.partOf("sphere");
+    const builder::CsgPart* disc = e.partOf("disc");
+    ASSERT_TRUE(sphere && disc);
+    for (const builder::CsgPart* part : {sphere, disc})
+    {
+        for (const auto& t : part->mesh.triangles)
+        {
+            for (const std::uint32_t v : t)
+            {
+                EXPECT_LE(part->mesh.positions[v].y, 1e-9);
+                EXPECT_LE(glm::length(part->mesh.positions[v]), 1.0 + 1e-9);
+            }
+        }
+    }
+    // A triangle has no inside at all: what lies inside it is nothing, so nothing is kept of
+    // the sphere, and the triangle's part inside the sphere is.
+    const Evaluated t(
+        "intersection { sphere { 0, 1 } triangle { <-3, 0, -3>, <3, 0, -3>, <0, 0, 3> } }");
+    EXPECT_TRUE(t.result.problems.empty());
+    EXPECT_EQ(t.partOf("sphere"), nullptr);
+    ASSERT_NE(t.partOf("triangle"), nullptr);
 }
 
 TEST(CsgMesh, DisjointIntersectionIsEmpty)

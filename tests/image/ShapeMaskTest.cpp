@@ -119,7 +119,10 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},
                         {"isosurface.pov", 0.000326},
                         {"height_field.pov", 0.000026},
                         {"bicubic_patch.pov", 0.000052},
-                        {"julia.pov", 0.001159}};
+                        {"julia.pov", 0.001159},
+                        {"sphere_sweep.pov", 0.000078},
+                        {"parametric.pov", 0.000742},
+                        {"csg_touching.pov", 0.000052}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -213,6 +216,15 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"bicubic_patch.pov", "<3, 0, 3>", "<3, 0.8, 3>", "patchCornerOff"},
         // 0.46 %, 2.36 % of the pixels
         Mistake{"julia.pov", "-0.83, -0.025", "-0.78, -0.025", "juliaParameterOff"},
-        Mistake{"julia.pov", "quaternion cube", "quaternion sqr", "juliaCubeAsSqr"}));
+        Mistake{"julia.pov", "quaternion cube", "quaternion sqr", "juliaCubeAsSqr"},
+        Mistake{"sphere_sweep.pov", "b_spline 5", "cubic_spline 5", "sweepBSplineAsCubic"},
+        Mistake{"sphere_sweep.pov", "<-0.9, -0.2, 0.3>, 0.3", "<-0.9, -0.2, 0.3>, 0.27",
+                "sweepRadiusOff"},
+        Mistake{"parametric.pov", "contained_by { sphere { <0.2, 0, 0>, 0.95 } }", "",
+                "parametricContainerIgnored"},
+        Mistake{"parametric.pov", "<0, 0>, <2 * pi, 2 * pi>", "<0, 0>, <1.9 * pi, 2 * pi>",
+                "parametricRangeOff"},
+        Mistake{"csg_touching.pov", "<-1, 0.5, -1>, <0, 2, 0>", "<-1, 0.6, -1>, <0, 2, 0>",
+                "classifiedCutMoved"}));
 
 } // namespace

@@ -114,7 +114,7 @@ TEST(GenericStatement, GenericShapeKeepsEntriesAndModifiersInOrder)
 TEST(GenericStatement, GenericShapesNestInTypedCsg)
 {
     const Parsed p("difference { box { -1, 1 } intersection { sphere { 0, 1.2 } "
-                   "sphere_sweep { linear_spline 2, <1, 0, 0>, 0.1, <1, 1, 0>, 0.1 } } "
+                   "ovus { 1, 0.5 translate <1, 0, 0> } } "
                    "rotate y*45 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
     ASSERT_EQ(p.scene->objects.size(), 1u);
@@ -124,17 +124,18 @@ TEST(GenericStatement, GenericShapesNestInTypedCsg)
     const auto& i = std::get<scene::Csg>(d.children->at(1).shape);
     EXPECT_EQ(i.kind, scene::CsgKind::Intersection);
     ASSERT_EQ(i.children->size(), 2u);
-    const auto& sweep = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
-    EXPECT_EQ(sweep.item->keyword, "sphere_sweep");
-    EXPECT_EQ(vectorAt(sweep.item->entries.at(1), 1)[0], 1.0);
+    const auto& ovus = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
+    EXPECT_EQ(ovus.item->keyword, "ovus");
+    EXPECT_EQ(vectorAt(ovus.item->entries.at(1), 0)[0], 1.0);
 }
 
 TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
 {
-    const Parsed p("sphere_sweep { cubic_spline 4, <0, 0, 0>, 0.1, <1, 0, 0>, 0.1, <1, 1, 0>, "
-                   "0.1, <0, 1, 0>, 0.1 tolerance 0.01 }\n");
+    // A sphere sweep in a light_group (read as a block: nothing typed reads groups yet).
+    const Parsed p("light_group { sphere_sweep { cubic_spline 4, <0, 0, 0>, 0.1, <1, 0, 0>, 0.1, "
+                   "<1, 1, 0>, 0.1, <0, 1, 0>, 0.1 tolerance 0.01 } }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    const scene::GenericItem& sweep = p.item(0);
+    const scene::GenericItem& sweep = blockOf(p.item(0).entries.at(0));
     ASSERT_EQ(sweep.entries.size(), 3u);
     EXPECT_EQ(sweep.entries[0].keyword, "cubic_spline");
     EXPECT_TRUE(sweep.entries[0].values.empty());
@@ -273,7 +274,7 @@ TEST(GenericStatement, DeclaredTypedObjectWithUntypedModifiers)
 
 TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
 {
-    const Parsed p("#declare C = sphere_sweep { linear_spline 2, <1, 0, 0>, 0.1, <1, 1, 0>, 0.1 }\n"
+    const Parsed p("#declare C = ovus { 1, 0.5 }\n"
                    "#declare N = normal { bumps 0.4 }\n"
                    "#declare P = pigment { rgb <0, 1, 0> }\n"
                    "object { C translate x normal { N } pigment { P } }\n"
@@ -283,8 +284,8 @@ TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
     const scene::Object& moved = p.scene->objects[0];
     EXPECT_EQ(moved.loc.line, 4u);
     const auto& sweep = std::get<scene::UnrenderedShape>(moved.shape);
-    EXPECT_EQ(sweep.item->keyword, "sphere_sweep");
-    EXPECT_EQ(sweep.item->entries.size(), 2u); // the declared item itself is unchanged
+    EXPECT_EQ(sweep.item->keyword, "ovus");
+    EXPECT_EQ(sweep.item->entries.size(), 1u); // the declared item itself is unchanged
     EXPECT_DOUBLE_EQ(moved.transform.point(glm::dvec3(0.0)).x, 1.0);
     EXPECT_EQ(moved.texture.pigment.color.rgb.g, 1.0);
     // A declared normal has no typed form yet: the texture's normal keeps the block untyped.

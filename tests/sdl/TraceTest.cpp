@@ -204,18 +204,22 @@ TEST(Trace, ArgumentsPovRayRejectsAreErrors)
 
 TEST(Trace, ShapesWithoutATypedFormAreReported)
 {
-    const std::string iso =
-        "#declare I = sphere_sweep { linear_spline 2, <0,0,0>, 0.5, <1,0,0>, 0.5 }\n";
+    const std::string iso = "#declare I = ovus { 1, 0.5 }\n";
     expectError(iso + "#declare P = trace(I, <0,5,0>, -y);", "2:20",
-                "trace: 'sphere_sweep' has no ray intersection yet");
+                "trace: 'ovus' has no ray intersection yet");
     expectError(iso + "#declare U = union { sphere { 0, 1 } object { I } }\n"
                       "#declare A = inside(U, 0);",
-                "3:21", "inside: 'sphere_sweep' has no inside test yet");
+                "3:21", "inside: 'ovus' has no inside test yet");
     expectError(iso + "#declare A = max_extent(I);", "2:25",
-                "max_extent: 'sphere_sweep' has no bounding box yet");
+                "max_extent: 'ovus' has no bounding box yet");
     expectError(iso + "#declare C = sphere { 0, 1 clipped_by { object { I } } }\n"
                       "#declare A = inside(C, 0);",
-                "3:21", "inside: 'sphere_sweep' has no inside test yet");
+                "3:21", "inside: 'ovus' has no inside test yet");
+    // A sphere sweep has its inside and its box, not its rays yet.
+    const std::string sweep =
+        "#declare W = sphere_sweep { linear_spline 2, <0,0,0>, 0.5, <1,0,0>, 0.5 }\n";
+    expectError(sweep + "#declare P = trace(W, <0,5,0>, -y);", "2:20",
+                "trace: 'sphere_sweep' has no ray intersection yet");
 }
 
 TEST(Trace, PolynomialsAndClippedObjectsAsPovRay)

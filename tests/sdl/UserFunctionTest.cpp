@@ -45,6 +45,17 @@ TEST(UserFunction, DefaultParametersAndDeclaredFloats)
     EXPECT_DOUBLE_EQ(radiusOf(decl, "Sq(1.5)"), 2.25);
 }
 
+TEST(UserFunction, UAndVNameTheFirstTwoDefaultParameters)
+{
+    // povray prints 321.000 for F(1, 2, 3): a parametric's functions are written so.
+    EXPECT_DOUBLE_EQ(radiusOf("#declare F = function { u + 10 * v + 100 * z }", "F(1, 2, 3)"),
+                     321.0);
+    // Declared parameters have no such aliases.
+    auto r = run("#declare F = function(a, b) { u + a }\nsphere { 0, F(1, 2) }");
+    EXPECT_FALSE(r->scene);
+    EXPECT_NE(r->error().find("'u'"), std::string::npos) << r->error();
+}
+
 TEST(UserFunction, DeclaredFloatsAreCapturedWhenTheFunctionIsDeclared)
 {
     EXPECT_DOUBLE_EQ(

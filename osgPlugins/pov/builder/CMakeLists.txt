@@ -3,14 +3,17 @@
 add_library(osgPov_builder STATIC
     CameraMatrices.cpp
     ClipMesh.cpp
+    CsgClassify.cpp
     CsgMesh.cpp
     FunctionShader.cpp
     HeightFieldMesh.cpp
     ImplicitSurface.cpp
     JuliaFractalMesh.cpp
+    ParametricMesh.cpp
     PolynomialMesh.cpp
     ProjectionRays.cpp
     SceneBuilder.cpp
+    SphereSweepMesh.cpp
     SplineMesh.cpp
     ShapeGeometry.cpp
     Tessellate.cpp

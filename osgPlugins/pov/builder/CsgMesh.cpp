@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "CsgMesh.h"
 
+#include "CsgClassify.h"
+
 #include "PolynomialMesh.h"
 
 #include "scene/Intersect.h"
@@ -123,9 +125,9 @@ public:
         }
         if (object.clippedBy)
         {
-            problem(std::string("clipped_by on a ") + scene::shapeKeyword(object.shape) +
-                        " inside CSG (drawn unclipped)",
-                    object.loc);
+            meshProblem(std::string("clipped_by on a ") + scene::shapeKeyword(object.shape) +
+                            " inside CSG (drawn unclipped)",
+                        object.loc);
         }
         if (const auto* polynomial = std::get_if<scene::Polynomial>(&object.shape))
         {
@@ -135,9 +137,9 @@ public:
         TriangleMesh mesh = tessellate(object.shape, _tessellation);
         if (!mesh.solid)
         {
-            problem(std::string(scene::shapeKeyword(object.shape)) +
-                        " inside CSG (it has no inside)",
-                    object.loc);
+            meshProblem(std::string(scene::shapeKeyword(object.shape)) +
+                            " inside CSG (it has no inside)",
+                        object.loc);
             return {};
         }
         return leafSolid(object, std::move(mesh), matrix, texture, textureToRoot);
@@ -247,6 +249,16 @@ public:
     {
         _result.problems.emplace_back(what, loc);
     }
+
+    /// A problem of the meshes, not of the shapes: classifying the surfaces has none of it.
+    void meshProblem(const std::string& what, const scene::SourceLoc& loc)
+    {
+        _meshProblems.push_back(_result.problems.size());
+        problem(what, loc);
+    }
+
+    /// The problems meshProblem() reported, by index into the result's, in order.
+    const std::vector<std::size_t>& meshProblems() const { return _meshProblems; }
 
 private:
     /// A CSG inside this one, evaluated once in its own coordinates and then copied under each
@@ -475,9 +487,9 @@ private:
             const Face f = solid.add_face(vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]);
             if (f == Mesh::null_face())
             {
-                problem(std::string(scene::shapeKeyword(object.shape)) +
-                            " inside CSG (its mesh does not close)",
-                        object.loc);
+                meshProblem(std::string(scene::shapeKeyword(object.shape)) +
+                                " inside CSG (its mesh does not close)",
+                            object.loc);
                 return {};
             }
             origin[f] = {leafIndex, static_cast<std::uint32_t>(i)};
@@ -489,9 +501,9 @@ private:
         const bool pastDeadline = std::chrono::steady_clock::now() > _deadline;
         if (!pastDeadline && !isValidSolid(solid))
         {
-            problem(std::string(scene::shapeKeyword(object.shape)) +
-                        " inside CSG (degenerate or self-intersecting)",
-                    object.loc);
+            meshProblem(std::string(scene::shapeKeyword(object.shape)) +
+                            " inside CSG (degenerate or self-intersecting)",
+                        object.loc);
             return {};
         }
         Solids out;
@@ -573,9 +585,9 @@ public:
             }
             if (result.size() * positive[i].size() > maxPiecePairs)
             {
-                problem(std::string(scene::shapeKeyword(object.shape)) +
-                            " of two unions with too many pieces (drawn approximately)",
-                        object.loc);
+                meshProblem(std::string(scene::shapeKeyword(object.shape)) +
+                                " of two unions with too many pieces (drawn approximately)",
+                            object.loc);
                 continue;
             }
             Solids next;
@@ -676,9 +688,9 @@ private:
             a = std::move(out);
             return true;
         }
-        problem(std::string(scene::shapeKeyword(object.shape)) +
-                    " of shapes that self-intersect or only touch (drawn approximately)",
-                object.loc);
+        meshProblem(std::string(scene::shapeKeyword(object.shape)) +
+                        " of shapes that self-intersect or only touch (drawn approximately)",
+                    object.loc);
         return false;
     }
 
@@ -688,6 +700,7 @@ private:
     std::vector<Leaf> _leaves;
     std::deque<CachedCsg> _cache;     // a deque: pointers to its elements stay valid
     std::vector<std::size_t> _partOf; // leaf → its part in the result
+    std::vector<std::size_t> _meshProblems;
 };
 
 } // namespace
@@ -704,6 +717,21 @@ CsgResult evaluateCsg(const scene::Object& object, const scene::Texture& texture
     for (Mesh& solid : solids)
     {
         evaluator.collect(solid);
+    }
+    // Where the meshes failed (a child that self-intersects or does not close, surfaces that
+    // only touch, a clipped child), the surfaces classified by the shapes' own inside tests
+    // give the exact image instead.
+    const std::vector<std::size_t>& failed = evaluator.meshProblems();
+    if (!failed.empty())
+    {
+        if (std::optional<std::vector<CsgPart>> parts = classifyCsg(object, texture, tessellation))
+        {
+            result.parts = std::move(*parts);
+            for (auto i = failed.rbegin(); i != failed.rend(); ++i)
+            {
+                result.problems.erase(result.problems.begin() + static_cast<std::ptrdiff_t>(*i));
+            }
+        }
     }
     return result;
 }

@@ -935,6 +935,12 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         warnNotRendered("isosurface: " + iso->unsupported, object.loc);
         return nullptr;
     }
+    if (const auto* par = std::get_if<scene::Parametric>(&object.shape);
+        par && !par->unsupported.empty())
+    {
+        warnNotRendered("parametric: " + par->unsupported, object.loc);
+        return nullptr;
+    }
     if (const auto* field = std::get_if<scene::HeightField>(&object.shape); field && !field->grid)
     {
         warnNotRendered("height_field: " + field->unsupported, object.loc);
@@ -1159,11 +1165,13 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Superellipsoid>(object.shape) ||
                         std::holds_alternative<scene::Lathe>(object.shape) ||
                         std::holds_alternative<scene::Prism>(object.shape) ||
-                        std::holds_alternative<scene::Sor>(object.shape);
+                        std::holds_alternative<scene::Sor>(object.shape) ||
+                        std::holds_alternative<scene::SphereSweep>(object.shape);
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
                           std::holds_alternative<scene::Blob>(object.shape) ||
                           std::holds_alternative<scene::Isosurface>(object.shape) ||
                           std::holds_alternative<scene::JuliaFractal>(object.shape) ||
+                          std::holds_alternative<scene::Parametric>(object.shape) ||
                           std::holds_alternative<scene::Csg>(object.shape);
     if (!_options.screenSizedTessellation || !(curved || implicit))
     {

@@ -5,6 +5,8 @@
 #include "HeightFieldMesh.h"
 #include "ImplicitSurface.h"
 #include "JuliaFractalMesh.h"
+#include "ParametricMesh.h"
+#include "SphereSweepMesh.h"
 #include "SplineMesh.h"
 #include "scene/PolynomialShape.h"
 
@@ -556,6 +558,8 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Prism& p) { return tessellatePrism(p, tessellation); },
             [&](const scene::Sor& s) { return tessellateSor(s, tessellation); },
             [&](const scene::Polygon& p) { return tessellatePolygon(p); },
+            [&](const scene::Parametric& p) { return tessellateParametric(p, tessellation); },
+            [&](const scene::SphereSweep& s) { return tessellateSphereSweep(s, tessellation); },
             [&](const scene::Text& t)
             {
                 // The parser found the font; one it cannot read draws nothing.

@@ -32,6 +32,7 @@ add_library(osgPov_scene STATIC
     PolynomialShape.cpp
     RasterImage.cpp
     Spline2.cpp
+    SphereSweep.cpp
     SplineInside.cpp
     SourceManager.cpp
     TextLayout.cpp

@@ -13,6 +13,7 @@
 #include "Overloaded.h"
 #include "Polynomial.h"
 #include "PolynomialShape.h"
+#include "SphereSweep.h"
 #include "Spline2.h"
 #include "TextLayout.h"
 
@@ -410,24 +411,6 @@ bool isPatch(const Object& object)
 
 bool insideFlipped(const Object& object, const glm::dvec3& point, bool flip);
 
-/// What a CSG keeps of its children's surfaces once the inversions above it are pushed down
-/// to its children, as POV-Ray does: an inverted union becomes an intersection of inverted
-/// children, an inverted intersection a merge of them, and a difference is an intersection
-/// with the subtracted children inverted. For solids these are the usual De Morgan rules; they
-/// differ for triangles, which `inverse` leaves as they are.
-struct CsgRule
-{
-    enum class Keep
-    {
-        All,           ///< union
-        OutsideOthers, ///< merge: surfaces not inside any other child
-        InsideOthers   ///< intersection: surfaces inside all other children
-    };
-    Keep keep = Keep::All;
-    bool flipFirst = false; ///< child 0 is inverted
-    bool flipRest = false;  ///< the other children are inverted
-};
-
 CsgRule csgRule(CsgKind kind, bool inverted)
 {
     using Keep = CsgRule::Keep;
@@ -734,6 +717,8 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                               }
                           },
                           [&](const Lathe& l) { latheHits(l, r, out); },
+                          [&](const Parametric&) {},
+                          [&](const SphereSweep&) {},
                           [&](const Prism&) {},
                           [&](const Sor&) {},
                           [&](const Polygon& p) { polygonHits(p, r, out); },
@@ -832,6 +817,9 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             },
             [&](const HeightField& h) { return insideHeightField(h, p); },
             [&](const JuliaFractal& j) { return insideJulia(j, p); },
+            // A parametric is a surface: POV-Ray gives it no inside.
+            [&](const Parametric&) { return false; },
+            [&](const SphereSweep& s) { return insideSphereSweep(s, p); },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }
@@ -901,10 +889,12 @@ const Object* unsupportedPart(const Object& object, Query query)
         findPart(object,
                  [&](const Object& o)
                  {
-                     // Text has its bounds, not its inside or rays yet; prism and sor their
-                     // inside too, lathe its rays as well.
+                     // Text has its bounds, not its inside or rays yet; prism, sor,
+                     // parametric and sphere_sweep their inside too, lathe its rays as well.
                      const bool spline = std::holds_alternative<Prism>(o.shape) ||
-                                         std::holds_alternative<Sor>(o.shape);
+                                         std::holds_alternative<Sor>(o.shape) ||
+                                         std::holds_alternative<Parametric>(o.shape) ||
+                                         std::holds_alternative<SphereSweep>(o.shape);
                      const bool untyped =
                          std::holds_alternative<UnrenderedShape>(o.shape) ||
                          (std::holds_alternative<Text>(o.shape) && query != Query::Bounds) ||
@@ -952,6 +942,16 @@ std::optional<Hit> intersect(const Object& object, const Ray& ray)
         return std::nullopt;
     }
     return Hit{nearest->t, r.at(nearest->t), nearest->normal};
+}
+
+CsgRule csgRuleFor(CsgKind kind, bool inverted)
+{
+    return csgRule(kind, inverted);
+}
+
+bool insideInverted(const Object& object, const glm::dvec3& point, bool flip)
+{
+    return insideFlipped(object, point, flip);
 }
 
 bool insideClip(const Object& object, const glm::dvec3& p)

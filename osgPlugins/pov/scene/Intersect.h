@@ -71,6 +71,30 @@ bool isDegenerate(const Triangle& triangle);
 /// when the ray misses (or its direction is zero).
 std::optional<Hit> intersect(const Object& object, const Ray& ray);
 
+/// What a CSG keeps of its children's surfaces once the inversions above it are pushed down
+/// to its children, as POV-Ray does: an inverted union becomes an intersection of inverted
+/// children, an inverted intersection a merge of them, and a difference is an intersection
+/// with the subtracted children inverted. For solids these are the usual De Morgan rules; they
+/// differ for triangles, which `inverse` leaves as they are.
+struct CsgRule
+{
+    enum class Keep
+    {
+        All,           ///< union
+        OutsideOthers, ///< merge: surfaces not inside any other child
+        InsideOthers   ///< intersection: surfaces inside all other children
+    };
+    Keep keep = Keep::All;
+    bool flipFirst = false; ///< child 0 is inverted
+    bool flipRest = false;  ///< the other children are inverted
+};
+
+/// The rule for a CSG of `kind`, inverted `inverted` times over (once or not).
+CsgRule csgRuleFor(CsgKind kind, bool inverted);
+
+/// inside(), with `object` inverted once more when `flip` (by a CSG above it).
+bool insideInverted(const Object& object, const glm::dvec3& point, bool flip);
+
 /// POV-Ray's inside test: sphere, box, cylinder, cone (open ones too: POV-Ray counts them
 /// solid) and torus are solids; a plane's or disc's inside is the side its normal points away
 /// from; a triangle has none, inverted or not; CSG combines its children; `inverse` negates.

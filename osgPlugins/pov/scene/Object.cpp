@@ -6,6 +6,22 @@
 namespace osgPov::scene
 {
 
+bool Container::contains(const glm::dvec3& p) const
+{
+    if (sphere)
+    {
+        const glm::dvec3 d = p - center;
+        return d.x * d.x + d.y * d.y + d.z * d.z <= radius * radius;
+    }
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+}
+
+glm::dvec3 Parametric::at(double u, double v) const
+{
+    const double uv[3] = {u, v, 0.0};
+    return {functions[0]->evaluate(uv), functions[1]->evaluate(uv), functions[2]->evaluate(uv)};
+}
+
 const char* shapeKeyword(const Shape& shape)
 {
     return std::visit(
@@ -43,6 +59,8 @@ const char* shapeKeyword(const Shape& shape)
                    [](const Isosurface&) { return "isosurface"; },
                    [](const HeightField&) { return "height_field"; },
                    [](const JuliaFractal&) { return "julia_fractal"; },
+                   [](const Parametric&) { return "parametric"; },
+                   [](const SphereSweep&) { return "sphere_sweep"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

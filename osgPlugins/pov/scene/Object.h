@@ -209,6 +209,58 @@ struct Isosurface
     std::string unsupported;
 };
 
+/// The space a function-defined shape is kept in (`contained_by { box {...} | sphere {...} }`):
+/// a box lo..hi or, when `sphere`, the ball of `center` and `radius`.
+struct Container
+{
+    bool sphere = false;
+    glm::dvec3 lo{-1.0};
+    glm::dvec3 hi{1.0};
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+
+    /// Inside or on its surface.
+    bool contains(const glm::dvec3& p) const;
+};
+
+/// `parametric { function { X }, function { Y }, function { Z } <u1, v1>, <u2, v2>
+/// [contained_by {...}] [max_gradient G] [accuracy A] [precompute D x, y, z] }`: the surface
+/// of the points (X, Y, Z)(u, v) for u in u1..u2 and v in v1..v2, as much of it as lies in
+/// its container (a box from −1 to 1 unless given; povray clips to it).
+struct Parametric
+{
+    std::array<std::shared_ptr<const FunctionCode>, 3> functions;
+    glm::dvec2 uvMin{0.0};
+    glm::dvec2 uvMax{1.0};
+    Container container;
+    /// POV-Ray's subdivision search (the mesh does not need them).
+    double maxGradient = 1.0;
+    double accuracy = 0.001;
+    /// Why a function is null: what of it cannot be compiled yet (the builder warns).
+    std::string unsupported;
+
+    /// The point at (u, v); all three functions must be there.
+    glm::dvec3 at(double u, double v) const;
+};
+
+/// The splines a sphere sweep follows.
+enum class SweepSpline
+{
+    Linear,     ///< straight from each sphere to the next
+    BSpline,    ///< a uniform cubic B-spline: near the spheres, through none of them
+    CubicSpline ///< Catmull-Rom: through every sphere but the first and the last
+};
+
+/// `sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, ... [tolerance T] }`: the
+/// union of all the spheres whose centre and radius follow the spline of the N given ones
+/// (scene/SphereSweep.h has its segments).
+struct SphereSweep
+{
+    SweepSpline spline = SweepSpline::Linear;
+    std::vector<glm::dvec4> spheres; ///< each centre in x, y, z, its radius in w
+    double tolerance = 1e-6;         ///< POV-Ray's depth tolerance for its rays
+};
+
 /// `height_field { png "file" | function W, H { F } [smooth] [water_level L] }`: a grid of
 /// heights over the unit square of x and z, y the height (sample / 65536), each cell two
 /// triangles as POV-Ray cuts it; below the water level nothing is drawn.
@@ -289,9 +341,10 @@ struct UnrenderedShape
 };
 
 /// The closed set of shapes: std::visit makes every layer handle each one.
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg,
-                           Mesh, Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon,
-                           Isosurface, HeightField, JuliaFractal, UnrenderedShape>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg, Mesh,
+                 Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon, Isosurface,
+                 HeightField, JuliaFractal, Parametric, SphereSweep, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

@@ -10,6 +10,7 @@
 
 #include "Overloaded.h"
 #include "PolynomialShape.h"
+#include "SphereSweep.h"
 #include "TextLayout.h"
 
 #include <glm/exponential.hpp>
@@ -569,6 +570,19 @@ StoredBox shapeBox(const Object& object)
                        // POV-Ray's box: its bounding sphere's, stored, then transformed.
                        const double r = juliaBoundRadius(j);
                        return transformed(store(glm::dvec3(-r), glm::dvec3(r)), m);
+                   },
+                   [&](const Parametric& par)
+                   {
+                       const Container& c = par.container;
+                       return c.sphere ? transformed(c.center - c.radius, c.center + c.radius, m)
+                                       : transformed(c.lo, c.hi, m);
+                   },
+                   [&](const SphereSweep& sweep)
+                   {
+                       glm::dvec3 lo;
+                       glm::dvec3 hi;
+                       return sphereSweepBounds(sweep, lo, hi) ? transformed(lo, hi, m)
+                                                               : infinite();
                    },
                    [&](const UnrenderedShape&) { return infinite(); }},
         object.shape);

@@ -264,6 +264,9 @@ private:
     scene::Prism parsePrism(const Token& keyword);
     scene::Sor parseSor();
     scene::Isosurface parseIsosurface();
+    scene::Container parseContainer();
+    scene::Parametric parseParametric();
+    scene::SphereSweep parseSphereSweep();
     scene::HeightField parseHeightField();
     scene::JuliaFractal parseJuliaFractal();
     scene::Mesh parseBicubicPatch();

@@ -22,8 +22,7 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 4> untypedShapeWords = {"light_group", "ovus", "parametric",
-                                                               "sphere_sweep"};
+constexpr std::array<std::string_view, 2> untypedShapeWords = {"light_group", "ovus"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -57,6 +56,8 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Polynomial:
     case Keyword::Superellipsoid:
     case Keyword::Isosurface:
+    case Keyword::Parametric:
+    case Keyword::SphereSweep:
     case Keyword::HeightField:
     case Keyword::JuliaFractal:
     case Keyword::BicubicPatch:

@@ -5,6 +5,7 @@
 #include "scene/BezierPatch.h"
 #include "scene/Math.h"
 #include "scene/PolynomialShape.h"
+#include "scene/SphereSweep.h"
 
 #include <glm/geometric.hpp>
 
@@ -71,6 +72,12 @@ scene::Object Parser::parseShapeParameters()
         break;
     case Keyword::Isosurface:
         object.shape = parseIsosurface();
+        break;
+    case Keyword::Parametric:
+        object.shape = parseParametric();
+        break;
+    case Keyword::SphereSweep:
+        object.shape = parseSphereSweep();
         break;
     case Keyword::HeightField:
         object.shape = parseHeightField();
@@ -481,6 +488,168 @@ scene::Sor Parser::parseSor()
 ///   [threshold F] [accuracy F] [max_gradient F] [evaluate F, F, F] [open]
 ///   [max_trace N | all_intersections]
 /// A function that cannot be compiled yet leaves the isosurface unrendered, with the reason.
+/// (after contained_by) { box { V, V } | sphere { V, F } }
+scene::Container Parser::parseContainer()
+{
+    scene::Container container;
+    expect(TokenKind::LBrace, "'{' after contained_by");
+    const Token shape = next();
+    expect(TokenKind::LBrace, "'{' after the container's shape");
+    if (shape.is(Keyword::Box))
+    {
+        const scene::Box box = parseBox();
+        container.lo = glm::min(box.corner1, box.corner2);
+        container.hi = glm::max(box.corner1, box.corner2);
+    }
+    else if (shape.is(Keyword::Sphere))
+    {
+        const scene::Sphere sphere = parseSphere();
+        container.sphere = true;
+        container.center = sphere.center;
+        container.radius = std::abs(sphere.radius);
+    }
+    else
+    {
+        fail(shape.loc, "contained_by takes a box or a sphere, not " + describeToken(shape));
+    }
+    expect(TokenKind::RBrace, "'}' to close the container's shape");
+    expect(TokenKind::RBrace, "'}' to close contained_by");
+    return container;
+}
+
+/// parametric { function {...}, function {...}, function {...} V2, V2
+///   [contained_by {...}] [max_gradient F] [accuracy F] [precompute N x, y, z]
+scene::Parametric Parser::parseParametric()
+{
+    scene::Parametric parametric;
+    for (int i = 0; i < 3; ++i)
+    {
+        const Token word = next();
+        if (!word.is(Keyword::Function))
+        {
+            fail(word.loc, "'function' expected for the parametric's " +
+                               std::string(i == 0   ? "x"
+                                           : i == 1 ? "y"
+                                                    : "z") +
+                               ", found " + describeToken(word));
+        }
+        scene::GenericItem item;
+        item.keyword = "function";
+        item.loc = word.loc;
+        parseFunctionBody(item);
+        std::string why;
+        std::shared_ptr<const scene::FunctionCode> code = compileFunction(item, why);
+        if (code && code->parameterCount() > 3)
+        {
+            why = "its function takes " + std::to_string(code->parameterCount()) +
+                  " parameters, not u, v";
+            code = nullptr;
+        }
+        if (!code && parametric.unsupported.empty())
+        {
+            parametric.unsupported = why;
+        }
+        parametric.functions[static_cast<std::size_t>(i)] = std::move(code);
+        if (i < 2)
+        {
+            accept(TokenKind::Comma);
+        }
+    }
+    accept(TokenKind::Comma);
+    const scene::SourceLoc loc = peek().loc;
+    const Vector uv1 = toVector(parseAdditive(), 2, loc, "parametric's first u, v corner");
+    accept(TokenKind::Comma);
+    const scene::SourceLoc loc2 = peek().loc;
+    const Vector uv2 = toVector(parseAdditive(), 2, loc2, "parametric's second u, v corner");
+    parametric.uvMin = {uv1[0], uv1[1]};
+    parametric.uvMax = {uv2[0], uv2[1]};
+    for (;;)
+    {
+        const Token& t = peek();
+        if (accept(Keyword::ContainedBy))
+        {
+            parametric.container = parseContainer();
+        }
+        else if (accept(Keyword::MaxGradient))
+        {
+            parametric.maxGradient = parseFloat();
+        }
+        else if (accept(Keyword::Accuracy))
+        {
+            parametric.accuracy = parseFloat();
+            if (!(parametric.accuracy > 0.0))
+            {
+                fail(t.loc, "parametric accuracy must be positive");
+            }
+        }
+        else if (accept(Keyword::Precompute))
+        {
+            // POV-Ray's cache of the functions' ranges: `precompute DEPTH x, y, z` (any of
+            // the three), which changes nothing in the mesh.
+            parseFloat();
+            while (peek().text == "x" || peek().text == "y" || peek().text == "z")
+            {
+                next();
+                accept(TokenKind::Comma);
+            }
+        }
+        else
+        {
+            break;
+        }
+    }
+    return parametric;
+}
+
+/// sphere_sweep { (linear_spline | b_spline | cubic_spline) N, V, F, V, F ... [tolerance F]
+scene::SphereSweep Parser::parseSphereSweep()
+{
+    scene::SphereSweep sweep;
+    const Token kind = next();
+    if (kind.is(Keyword::LinearSpline))
+    {
+        sweep.spline = scene::SweepSpline::Linear;
+    }
+    else if (kind.is(Keyword::BSpline))
+    {
+        sweep.spline = scene::SweepSpline::BSpline;
+    }
+    else if (kind.is(Keyword::CubicSpline))
+    {
+        sweep.spline = scene::SweepSpline::CubicSpline;
+    }
+    else
+    {
+        fail(kind.loc, "sphere_sweep needs linear_spline, b_spline or cubic_spline, found " +
+                           describeToken(kind));
+    }
+    const scene::SourceLoc countLoc = peek().loc;
+    const double count = parseCount();
+    const int needed = scene::sphereSweepMinimumSpheres(sweep.spline);
+    if (!(count >= needed && count <= 1e6))
+    {
+        fail(countLoc, "sphere_sweep with " + std::string(kind.text) + " needs at least " +
+                           std::to_string(needed) + " spheres");
+    }
+    const auto n = static_cast<std::size_t>(count);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        accept(TokenKind::Comma);
+        const glm::dvec3 centre = parseVector3();
+        accept(TokenKind::Comma);
+        // No comparison: the next centre may follow without a comma (`0.25 <2, 1, 0>`), as
+        // POV-Ray reads it.
+        const scene::SourceLoc radiusLoc = peek().loc;
+        const double radius = toFloat(parseAdditive(), radiusLoc, "sphere radius");
+        sweep.spheres.emplace_back(centre, radius);
+    }
+    if (accept(Keyword::Tolerance))
+    {
+        sweep.tolerance = parseFloat();
+    }
+    return sweep;
+}
+
 scene::Isosurface Parser::parseIsosurface()
 {
     scene::Isosurface iso;
@@ -510,30 +679,12 @@ scene::Isosurface Parser::parseIsosurface()
         const Token& t = peek();
         if (accept(Keyword::ContainedBy))
         {
-            expect(TokenKind::LBrace, "'{' after contained_by");
-            const Token shape = next();
-            expect(TokenKind::LBrace, "'{' after the container's shape");
-            if (shape.is(Keyword::Box))
-            {
-                const scene::Box box = parseBox();
-                iso.sphere = false;
-                iso.lo = glm::min(box.corner1, box.corner2);
-                iso.hi = glm::max(box.corner1, box.corner2);
-            }
-            else if (shape.is(Keyword::Sphere))
-            {
-                const scene::Sphere sphere = parseSphere();
-                iso.sphere = true;
-                iso.center = sphere.center;
-                iso.radius = std::abs(sphere.radius);
-            }
-            else
-            {
-                fail(shape.loc,
-                     "contained_by takes a box or a sphere, not " + describeToken(shape));
-            }
-            expect(TokenKind::RBrace, "'}' to close the container's shape");
-            expect(TokenKind::RBrace, "'}' to close contained_by");
+            const scene::Container container = parseContainer();
+            iso.sphere = container.sphere;
+            iso.lo = container.lo;
+            iso.hi = container.hi;
+            iso.center = container.center;
+            iso.radius = container.radius;
         }
         else if (accept(Keyword::Threshold))
         {

@@ -18,12 +18,17 @@ namespace
 
 /// In a function body a name is a parameter, a constant, a built-in or another user function.
 std::unique_ptr<FloatNode> readFunctionName(FloatExpressionParser& p,
-                                            const std::vector<std::string>& parameters)
+                                            const std::vector<std::string>& parameters,
+                                            bool defaultParameters)
 {
     const Token& t = p.at();
     for (std::size_t i = 0; i < parameters.size(); ++i)
     {
-        if (t.text == parameters[i])
+        // With the default parameters u and v name x and y, as in POV-Ray (a parametric's
+        // functions of u and v are written so; checked with #debug).
+        const bool alias =
+            defaultParameters && ((i == 0 && t.text == "u") || (i == 1 && t.text == "v"));
+        if (t.text == parameters[i] || alias)
         {
             auto n = p.make(FloatNode::Kind::Parameter);
             n->parameter = i;
@@ -319,13 +324,14 @@ void compileNode(const FloatNode& n, const UserFunction::Resolve& resolve,
 UserFunction::UserFunction(const std::vector<Token>& tokens, std::vector<std::string> parameters)
     : _parameters(std::move(parameters))
 {
-    if (_parameters.empty())
+    const bool defaultParameters = _parameters.empty();
+    if (defaultParameters)
     {
         _parameters = {"x", "y", "z"};
     }
     FloatExpressionParser parser(tokens, 0, tokens.size(), 256,
-                                 [this](FloatExpressionParser& p)
-                                 { return readFunctionName(p, _parameters); });
+                                 [this, defaultParameters](FloatExpressionParser& p)
+                                 { return readFunctionName(p, _parameters, defaultParameters); });
     _root = parser.parse();
     if (parser.at().is(TokenKind::Question))
     {

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+#include "SphereSweep.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace osgPov::scene
+{
+
+namespace
+{
+
+/// Row k gives the weights of the four spheres in the coefficient of u^k.
+using Basis = std::array<std::array<double, 4>, 4>;
+
+// Catmull-Rom: passes through the middle two spheres with tangents (P2 − P0) / 2, (P3 − P1) / 2.
+constexpr Basis catmullRom = {
+    {{0.0, 1.0, 0.0, 0.0}, {-0.5, 0.0, 0.5, 0.0}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 1.5, -1.5, 0.5}}};
+
+// The uniform cubic B-spline.
+constexpr Basis bSpline = {{{1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0, 0.0},
+                            {-0.5, 0.0, 0.5, 0.0},
+                            {0.5, -1.0, 0.5, 0.0},
+                            {-1.0 / 6.0, 0.5, -0.5, 1.0 / 6.0}}};
+
+/// Samples per segment for the inside test and the bounds: a cubic's radius and centre vary
+/// smoothly, and the closest sample is then refined.
+constexpr int samplesPerSegment = 64;
+
+/// |p − c(u)|² − r(u)²: negative inside the sphere at u.
+double excess(const SweepSegment& s, double u, const glm::dvec3& p)
+{
+    const glm::dvec4 c = s.at(u);
+    const glm::dvec3 d = p - glm::dvec3(c);
+    return glm::dot(d, d) - c.w * c.w;
+}
+
+} // namespace
+
+glm::dvec4 SweepSegment::at(double u) const
+{
+    return coefficients[0] + u * (coefficients[1] + u * (coefficients[2] + u * coefficients[3]));
+}
+
+glm::dvec4 SweepSegment::derivative(double u) const
+{
+    return coefficients[1] + u * (2.0 * coefficients[2] + u * 3.0 * coefficients[3]);
+}
+
+int sphereSweepMinimumSpheres(SweepSpline spline)
+{
+    return spline == SweepSpline::Linear ? 2 : 4;
+}
+
+std::vector<SweepSegment> sphereSweepSegments(const SphereSweep& sweep)
+{
+    std::vector<SweepSegment> segments;
+    const std::vector<glm::dvec4>& p = sweep.spheres;
+    if (static_cast<int>(p.size()) < sphereSweepMinimumSpheres(sweep.spline))
+    {
+        return segments;
+    }
+    if (sweep.spline == SweepSpline::Linear)
+    {
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+        {
+            SweepSegment s;
+            s.coefficients[0] = p[i];
+            s.coefficients[1] = p[i + 1] - p[i];
+            segments.push_back(s);
+        }
+        return segments;
+    }
+    const Basis& basis = sweep.spline == SweepSpline::BSpline ? bSpline : catmullRom;
+    for (std::size_t i = 0; i + 3 < p.size(); ++i)
+    {
+        SweepSegment s;
+        for (int k = 0; k < 4; ++k)
+        {
+            for (int m = 0; m < 4; ++m)
+            {
+                s.coefficients[k] += basis[k][m] * p[i + m];
+            }
+        }
+        segments.push_back(s);
+    }
+    return segments;
+}
+
+std::vector<glm::dvec4> sphereSweepJoints(const std::vector<SweepSegment>& segments)
+{
+    std::vector<glm::dvec4> joints;
+    for (const SweepSegment& s : segments)
+    {
+        joints.push_back(s.at(0.0));
+    }
+    if (!segments.empty())
+    {
+        joints.push_back(segments.back().at(1.0));
+    }
+    return joints;
+}
+
+bool insideSphereSweep(const SphereSweep& sweep, const glm::dvec3& p)
+{
+    for (const SweepSegment& s : sphereSweepSegments(sweep))
+    {
+        // The sampled minimum of the excess, then a golden-section search around it (the
+        // excess is smooth in u; between two samples it has one minimum at this density).
+        int best = 0;
+        double bestValue = HUGE_VAL;
+        for (int i = 0; i <= samplesPerSegment; ++i)
+        {
+            const double value = excess(s, double(i) / samplesPerSegment, p);
+            if (value < 0.0)
+            {
+                return true;
+            }
+            if (value < bestValue)
+            {
+                bestValue = value;
+                best = i;
+            }
+        }
+        double a = std::max(0.0, double(best - 1) / samplesPerSegment);
+        double b = std::min(1.0, double(best + 1) / samplesPerSegment);
+        constexpr double ratio = 0.6180339887498949;
+        for (int step = 0; step < 40; ++step)
+        {
+            const double c = b - ratio * (b - a);
+            const double d = a + ratio * (b - a);
+            if (excess(s, c, p) < excess(s, d, p))
+            {
+                b = d;
+            }
+            else
+            {
+                a = c;
+            }
+        }
+        if (excess(s, 0.5 * (a + b), p) < 0.0)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+bool sphereSweepBounds(const SphereSweep& sweep, glm::dvec3& lo, glm::dvec3& hi)
+{
+    const std::vector<SweepSegment> segments = sphereSweepSegments(sweep);
+    lo = glm::dvec3(HUGE_VAL);
+    hi = glm::dvec3(-HUGE_VAL);
+    for (const SweepSegment& s : segments)
+    {
+        const int samples =
+            s.coefficients[2] == glm::dvec4(0.0) && s.coefficients[3] == glm::dvec4(0.0)
+                ? 1
+                : 4 * samplesPerSegment;
+        for (int i = 0; i <= samples; ++i)
+        {
+            const glm::dvec4 c = s.at(double(i) / samples);
+            lo = glm::min(lo, glm::dvec3(c) - std::abs(c.w));
+            hi = glm::max(hi, glm::dvec3(c) + std::abs(c.w));
+        }
+    }
+    return !segments.empty();
+}
+
+} // namespace osgPov::scene
