@@ -250,18 +250,18 @@ TEST(IsosurfaceParse, ContainerThresholdOpenAndTheCompiledFunction)
     // R is read when the function is written, as POV-Ray reads it.
     EXPECT_DOUBLE_EQ(iso.function->at({0.0, 3.0, 4.0}), 5.0 - 0.75);
     EXPECT_DOUBLE_EQ(iso.threshold, 0.1);
-    EXPECT_TRUE(iso.sphere);
-    EXPECT_EQ(iso.center, glm::dvec3(0.0, 1.0, 0.0));
-    EXPECT_DOUBLE_EQ(iso.radius, 2.0);
+    EXPECT_TRUE(iso.container.sphere);
+    EXPECT_EQ(iso.container.center, glm::dvec3(0.0, 1.0, 0.0));
+    EXPECT_DOUBLE_EQ(iso.container.radius, 2.0);
     EXPECT_DOUBLE_EQ(iso.maxGradient, 2.5);
     EXPECT_DOUBLE_EQ(iso.accuracy, 0.01);
     EXPECT_EQ(iso.maxTrace, 3);
     EXPECT_TRUE(iso.open);
     const auto& plain = std::get<scene::Isosurface>(t.object(1).shape);
     // POV-Ray's defaults: the box from -1 to 1, closed, threshold 0.
-    EXPECT_FALSE(plain.sphere);
-    EXPECT_EQ(plain.lo, glm::dvec3(-1.0));
-    EXPECT_EQ(plain.hi, glm::dvec3(1.0));
+    EXPECT_FALSE(plain.container.sphere);
+    EXPECT_EQ(plain.container.lo, glm::dvec3(-1.0));
+    EXPECT_EQ(plain.container.hi, glm::dvec3(1.0));
     EXPECT_FALSE(plain.open);
     EXPECT_TRUE(plain.allIntersections);
     EXPECT_DOUBLE_EQ(plain.threshold, 0.0);

@@ -6,7 +6,6 @@
 #include "scene/Intersect.h"
 
 #include <glm/geometric.hpp>
-#include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
@@ -68,14 +67,16 @@ public:
         }
         const std::vector<scene::Object>& children = *csg->children;
         const scene::CsgRule rule = scene::csgRuleFor(csg->kind, inverted);
-        const auto flipOf = [&](std::size_t i) { return i == 0 ? rule.flipFirst : rule.flipRest; };
+        const auto flipOf = [rule](std::size_t i)
+        { return i == 0 ? rule.flipFirst : rule.flipRest; };
         for (std::size_t i = 0; i < children.size(); ++i)
         {
             Keep childKeep = keep;
             if (rule.keep != scene::CsgRule::Keep::All)
             {
                 const bool insideOthers = rule.keep == scene::CsgRule::Keep::InsideOthers;
-                childKeep = [keep, rootToOwn, &children, i, insideOthers, rule](const glm::dvec3& p)
+                childKeep =
+                    [keep, rootToOwn, &children, i, insideOthers, flipOf](const glm::dvec3& p)
                 {
                     if (!keep(p))
                     {
@@ -84,9 +85,8 @@ public:
                     const glm::dvec3 own(rootToOwn * glm::dvec4(p, 1.0));
                     for (std::size_t j = 0; j < children.size(); ++j)
                     {
-                        if (j != i && scene::insideInverted(children[j], own,
-                                                            j == 0 ? rule.flipFirst
-                                                                   : rule.flipRest) != insideOthers)
+                        if (j != i &&
+                            scene::insideInverted(children[j], own, flipOf(j)) != insideOthers)
                         {
                             return false;
                         }
@@ -116,7 +116,7 @@ public:
             {
                 return std::nullopt;
             }
-            toRoot(meshes[i], _leaves[i].toRoot);
+            transformMesh(meshes[i], _leaves[i].toRoot);
             for (const auto& t : meshes[i].triangles)
             {
                 for (const std::uint32_t v : t)
@@ -140,7 +140,7 @@ public:
             if (const auto* plane = std::get_if<scene::Plane>(&leaf.object->shape))
             {
                 meshes[i] = planePatch(*plane, boxInOwn(lo, hi, leaf.toRoot));
-                toRoot(meshes[i], leaf.toRoot);
+                transformMesh(meshes[i], leaf.toRoot);
             }
             TriangleMesh& mesh = meshes[i];
             if (leaf.inverted)
@@ -165,28 +165,6 @@ public:
     }
 
 private:
-    static void toRoot(TriangleMesh& mesh, const glm::dmat4& m)
-    {
-        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(m)));
-        for (glm::dvec3& p : mesh.positions)
-        {
-            p = glm::dvec3(m * glm::dvec4(p, 1.0));
-        }
-        for (glm::dvec3& n : mesh.normals)
-        {
-            const glm::dvec3 t = normalMatrix * n;
-            const double length = glm::length(t);
-            n = length > 0.0 ? t / length : t;
-        }
-        if (glm::determinant(glm::dmat3(m)) < 0.0)
-        {
-            for (auto& t : mesh.triangles)
-            {
-                std::swap(t[1], t[2]); // a mirroring matrix turns the winding
-            }
-        }
-    }
-
     /// The root box lo..hi in a leaf's own coordinates (the box of its corners there).
     static GridBox boxInOwn(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& toRoot)
     {

@@ -443,26 +443,6 @@ private:
         return box;
     }
 
-    static void transformMesh(TriangleMesh& mesh, const glm::dmat4& matrix)
-    {
-        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(matrix)));
-        for (glm::dvec3& p : mesh.positions)
-        {
-            p = glm::dvec3(matrix * glm::dvec4(p, 1.0));
-        }
-        for (glm::dvec3& n : mesh.normals)
-        {
-            n = glm::normalize(normalMatrix * n);
-        }
-        if (glm::determinant(glm::dmat3(matrix)) < 0.0)
-        {
-            for (auto& t : mesh.triangles)
-            {
-                std::swap(t[1], t[2]); // a mirror turns the winding inside out
-            }
-        }
-    }
-
     Solids leafSolid(const scene::Object& object, TriangleMesh mesh, const glm::dmat4& matrix,
                      const scene::Texture& texture, const glm::dmat4& textureToRoot)
     {

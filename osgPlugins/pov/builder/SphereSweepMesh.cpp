@@ -139,13 +139,15 @@ TriangleMesh tessellateSphereSweep(const scene::SphereSweep& sweep,
                 holding = false;
             }
             e1 = e1 - glm::dot(e1, ring.axis) * ring.axis;
-            if (!(glm::length(e1) > 1e-6))
+            if (glm::length(e1) > 1e-6)
             {
-                const glm::dvec3 helper = std::abs(ring.axis.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0)
-                                                                      : glm::dvec3(0.0, 1.0, 0.0);
-                e1 = glm::cross(helper, ring.axis);
+                e1 = glm::normalize(e1);
             }
-            e1 = glm::normalize(e1);
+            else
+            {
+                glm::dvec3 unused;
+                frameAround(ring.axis, e1, unused);
+            }
             const glm::dvec3 e2 = glm::cross(ring.axis, e1);
             std::vector<std::uint32_t> current;
             for (int k = 0; k < around; ++k)

@@ -16,6 +16,8 @@
 #include "scene/Overloaded.h"
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -57,15 +59,6 @@ private:
 int segmentsOf(const Tessellation& t)
 {
     return std::max(8, t.sphereSegments);
-}
-
-/// Two unit vectors that make a right-handed frame (u, v, axis) with `axis`.
-void frameAround(const glm::dvec3& axis, glm::dvec3& u, glm::dvec3& v)
-{
-    const glm::dvec3 helper =
-        std::abs(axis.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
-    u = glm::normalize(glm::cross(helper, axis));
-    v = glm::cross(axis, u);
 }
 
 TriangleMesh sphereMesh(const scene::Sphere& sphere, const Tessellation& t)
@@ -193,21 +186,22 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
         return {};
     }
     const scene::FunctionCode& code = *iso.function;
+    const scene::Container& c = iso.container;
     const double h = iso.accuracy; // POV-Ray's normals are differences of this step
     const int cells = std::max(1, t.implicitCells);
-    const glm::dvec3 centre = iso.sphere ? iso.center : 0.5 * (iso.lo + iso.hi);
-    const glm::dvec3 half = iso.sphere ? glm::dvec3(iso.radius) : 0.5 * (iso.hi - iso.lo);
+    const glm::dvec3 centre = c.sphere ? c.center : 0.5 * (c.lo + c.hi);
+    const glm::dvec3 half = c.sphere ? glm::dvec3(c.radius) : 0.5 * (c.hi - c.lo);
     // The container's field, and its gradient (the outward normal of the nearest face).
     const auto container = [&](const glm::dvec3& p, glm::dvec3* normal)
     {
         const glm::dvec3 q = p - centre;
-        if (iso.sphere)
+        if (c.sphere)
         {
             if (normal)
             {
                 *normal = q;
             }
-            return glm::length(q) - iso.radius;
+            return glm::length(q) - c.radius;
         }
         int axis = 0;
         double d = -HUGE_VAL;
@@ -241,9 +235,9 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
                                  }
                                  return code.gradient(p, h);
                              }};
-    if (iso.open && !iso.sphere)
+    if (iso.open && !c.sphere)
     {
-        return meshImplicit(f, {iso.lo, iso.hi}, cells, false);
+        return meshImplicit(f, {c.lo, c.hi}, cells, false);
     }
     const double margin = 2.0 * std::max({half.x, half.y, half.z}) / cells;
     TriangleMesh mesh =
@@ -533,6 +527,34 @@ TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2)
     }
     mesh.solid = true;
     return mesh;
+}
+
+void frameAround(const glm::dvec3& axis, glm::dvec3& u, glm::dvec3& v)
+{
+    const glm::dvec3 helper =
+        std::abs(axis.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    u = glm::normalize(glm::cross(helper, axis));
+    v = glm::cross(axis, u);
+}
+
+void transformMesh(TriangleMesh& mesh, const glm::dmat4& matrix)
+{
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(matrix)));
+    for (glm::dvec3& p : mesh.positions)
+    {
+        p = glm::dvec3(matrix * glm::dvec4(p, 1.0));
+    }
+    for (glm::dvec3& n : mesh.normals)
+    {
+        n = glm::normalize(normalMatrix * n);
+    }
+    if (glm::determinant(glm::dmat3(matrix)) < 0.0)
+    {
+        for (auto& t : mesh.triangles)
+        {
+            std::swap(t[1], t[2]); // a mirror turns the winding inside out
+        }
+    }
 }
 
 TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellation)

@@ -6,6 +6,7 @@
 
 #include "scene/Object.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstdint>
@@ -58,6 +59,13 @@ struct MeshPart
 /// set, when given). Degenerate faces are left out.
 std::vector<MeshPart> tessellateMeshParts(const scene::MeshData& mesh,
                                           bool* perCornerTextures = nullptr);
+
+/// Moves `mesh` by `matrix`: positions, normals (by the inverse transpose, unit length again)
+/// and, for a mirroring matrix, the winding.
+void transformMesh(TriangleMesh& mesh, const glm::dmat4& matrix);
+
+/// Two unit vectors that make a right-handed frame (u, v, axis) with the unit `axis`.
+void frameAround(const glm::dvec3& axis, glm::dvec3& u, glm::dvec3& v);
 
 /// A box with the given corners (any order), as `box {}` tessellates.
 TriangleMesh tessellateBox(const glm::dvec3& corner1, const glm::dvec3& corner2);

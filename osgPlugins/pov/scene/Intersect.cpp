@@ -593,22 +593,23 @@ void blobHits(const Blob& blob, const LocalRay& r, std::vector<RayHit>& out)
 bool containerSpan(const Isosurface& iso, const LocalRay& r, double& t0, double& t1, glm::dvec3& n0,
                    glm::dvec3& n1)
 {
-    if (iso.sphere)
+    const Container& c = iso.container;
+    if (c.sphere)
     {
-        const glm::dvec3 oc = r.o - iso.center;
+        const glm::dvec3 oc = r.o - c.center;
         double t[2];
         if (solveQuadratic(glm::dot(r.d, r.d), 2.0 * glm::dot(r.d, oc),
-                           glm::dot(oc, oc) - iso.radius * iso.radius, t) < 2)
+                           glm::dot(oc, oc) - c.radius * c.radius, t) < 2)
         {
             return false;
         }
         t0 = std::min(t[0], t[1]);
         t1 = std::max(t[0], t[1]);
-        n0 = r.at(t0) - iso.center;
-        n1 = r.at(t1) - iso.center;
+        n0 = r.at(t0) - c.center;
+        n1 = r.at(t1) - c.center;
         return true;
     }
-    return rayBoxSpan(r.o, r.d, iso.lo, iso.hi, t0, t1, &n0, &n1) && t0 < t1;
+    return rayBoxSpan(r.o, r.d, c.lo, c.hi, t0, t1, &n0, &n1) && t0 < t1;
 }
 
 /// An isosurface: the sign changes of F − threshold inside its container, and, unless `open`,
@@ -807,13 +808,9 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             [&](const Lathe& l) { return insideLathe(l, p); },
             [&](const Prism& pr) { return insidePrism(pr, p); },
             [&](const Sor& s) { return insideSor(s, p); }, [&](const Polygon&) { return false; },
-            [&](const Isosurface& iso)
-            {
-                const bool inContainer =
-                    iso.sphere ? glm::dot(p - iso.center, p - iso.center) <= iso.radius * iso.radius
-                               : p.x >= iso.lo.x && p.x <= iso.hi.x && p.y >= iso.lo.y &&
-                                     p.y <= iso.hi.y && p.z >= iso.lo.z && p.z <= iso.hi.z;
-                return inContainer && iso.function && iso.function->at(p) <= iso.threshold;
+            [&](const Isosurface& iso) {
+                return iso.container.contains(p) && iso.function &&
+                       iso.function->at(p) <= iso.threshold;
             },
             [&](const HeightField& h) { return insideHeightField(h, p); },
             [&](const JuliaFractal& j) { return insideJulia(j, p); },

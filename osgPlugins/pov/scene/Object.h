@@ -185,30 +185,6 @@ struct Polygon
     std::vector<glm::dvec3> points;
 };
 
-/// `isosurface { function { F } [contained_by { box | sphere }] [threshold T] [open] ... }`:
-/// the surface where F(x, y, z) = T within its container, inside where F < T. Closed by the
-/// container's surface where F < T meets it, unless `open`.
-struct Isosurface
-{
-    std::shared_ptr<const FunctionCode> function;
-    double threshold = 0.0;
-    /// The container: a box (lo..hi) or, when `sphere`, the sphere of `center` and `radius`.
-    bool sphere = false;
-    glm::dvec3 lo{-1.0};
-    glm::dvec3 hi{1.0};
-    glm::dvec3 center{0.0};
-    double radius = 1.0;
-    bool open = false;
-    /// POV-Ray's ray search: what it expects of the function's slope, the distance it finds
-    /// roots to, and how many surfaces a ray meets at most (`all_intersections`: every one).
-    double maxGradient = 1.1;
-    double accuracy = 0.001;
-    int maxTrace = 1;
-    bool allIntersections = false;
-    /// Why `function` is null: what of it cannot be compiled yet (the builder warns).
-    std::string unsupported;
-};
-
 /// The space a function-defined shape is kept in (`contained_by { box {...} | sphere {...} }`):
 /// a box lo..hi or, when `sphere`, the ball of `center` and `radius`.
 struct Container
@@ -221,6 +197,25 @@ struct Container
 
     /// Inside or on its surface.
     bool contains(const glm::dvec3& p) const;
+};
+
+/// `isosurface { function { F } [contained_by { box | sphere }] [threshold T] [open] ... }`:
+/// the surface where F(x, y, z) = T within its container, inside where F < T. Closed by the
+/// container's surface where F < T meets it, unless `open`.
+struct Isosurface
+{
+    std::shared_ptr<const FunctionCode> function;
+    double threshold = 0.0;
+    Container container;
+    bool open = false;
+    /// POV-Ray's ray search: what it expects of the function's slope, the distance it finds
+    /// roots to, and how many surfaces a ray meets at most (`all_intersections`: every one).
+    double maxGradient = 1.1;
+    double accuracy = 0.001;
+    int maxTrace = 1;
+    bool allIntersections = false;
+    /// Why `function` is null: what of it cannot be compiled yet (the builder warns).
+    std::string unsupported;
 };
 
 /// `parametric { function { X }, function { Y }, function { Z } <u1, v1>, <u2, v2>

@@ -452,6 +452,13 @@ StoredBox polynomialBox(const Polynomial& p, const glm::dmat4& m)
     return transformed(centre - half, centre + half, m);
 }
 
+/// A container's box under `m`.
+StoredBox containerBox(const Container& c, const glm::dmat4& m)
+{
+    return c.sphere ? transformed(c.center - c.radius, c.center + c.radius, m)
+                    : transformed(c.lo, c.hi, m);
+}
+
 /// The box of `object` in its parent's space: its shape's, or its bounded_by's, cut to its
 /// clipped_by's.
 StoredBox boxInParent(const Object& object)
@@ -481,110 +488,99 @@ StoredBox shapeBox(const Object& object)
 {
     const glm::dmat4& m = object.transform.matrix;
     return std::visit(
-        Overloaded{[&](const Sphere& s) { return sphereBox(s, m); },
-                   [&](const Box& b) { return boxBox(b, m); },
-                   [&](const Plane&) { return infinite(); },
-                   [&](const Cylinder& c) { return cylinderBox(c.cap, c.base, c.radius, m); },
-                   [&](const Cone& c) { return coneBox(c, m); },
-                   [&](const Torus& t) { return torusBox(t, m); },
-                   [&](const Disc& d) { return discBox(d, m); },
-                   [&](const Triangle& t) { return triangleBox(t, m); },
-                   [&](const Text& t) { return textBox(t, m); },
-                   [&](const Csg& c) { return csgBox(c, object.transform); },
-                   [&](const Mesh& mesh) { return meshBox(mesh, m); },
-                   [&](const Polynomial& p) { return polynomialBox(p, m); },
-                   [&](const Superellipsoid&)
-                   { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
-                   [&](const Prism& p) { return prismBox(p, m); },
-                   [&](const Polygon& p)
-                   {
-                       // The points' box; POV-Ray gives a flat one a thickness of 2e-3.
-                       glm::dvec3 lo(HUGE_VAL);
-                       glm::dvec3 hi(-HUGE_VAL);
-                       for (const glm::dvec3& q : p.points)
-                       {
-                           lo = glm::min(lo, q);
-                           hi = glm::max(hi, q);
-                       }
-                       for (int a = 0; a < 3 && lo.x <= hi.x; ++a)
-                       {
-                           if (hi[a] == lo[a])
-                           {
-                               lo[a] -= 1e-3;
-                               hi[a] += 1e-3;
-                           }
-                       }
-                       return lo.x <= hi.x ? transformed(lo, hi, m) : infinite();
-                   },
-                   [&](const Sor& sor)
-                   {
-                       const std::vector<SorSegment> segments = sorSegments(sor.points);
-                       if (segments.empty())
-                       {
-                           return infinite();
-                       }
-                       const double r = sorMaxRadius(segments);
-                       return transformed(glm::dvec3(-r, segments.front().y1, -r),
-                                          glm::dvec3(r, segments.back().y2, r), m);
-                   },
-                   [&](const Lathe& l)
-                   {
-                       // POV-Ray: the cylinder of the largest radius over the heights.
-                       glm::dvec2 lo;
-                       glm::dvec2 hi;
-                       splineExtent(l.spline, latheSegments(l.spline, l.points), lo, hi);
-                       return lo.x <= hi.x ? transformed(glm::dvec3(-hi.x, lo.y, -hi.x),
-                                                         glm::dvec3(hi.x, hi.y, hi.x), m)
-                                           : infinite();
-                   },
-                   [&](const Blob& b)
-                   {
-                       glm::dvec3 lo;
-                       glm::dvec3 hi;
-                       return blobBounds(b, lo, hi, true) ? transformed(lo, hi, m) : infinite();
-                   },
-                   [&](const HeightField& h)
-                   {
-                       if (!h.grid)
-                       {
-                           return infinite();
-                       }
-                       // POV-Ray's box: the grid, from its lowest point (or the water) to its
-                       // highest, 0.001 sample units beyond.
-                       double lo = 0.0;
-                       double hi = 0.0;
-                       heightFieldRange(h, lo, hi);
-                       const double margin = 0.001 / 65536.0;
-                       return transformed(glm::dvec3(0.0, lo - margin, 0.0),
-                                          glm::dvec3(1.0, hi + margin, 1.0), m);
-                   },
-                   [&](const Isosurface& iso)
-                   {
-                       // POV-Ray's box of an isosurface is its container's.
-                       return iso.sphere
-                                  ? transformed(iso.center - iso.radius, iso.center + iso.radius, m)
-                                  : transformed(iso.lo, iso.hi, m);
-                   },
-                   [&](const JuliaFractal& j)
-                   {
-                       // POV-Ray's box: its bounding sphere's, stored, then transformed.
-                       const double r = juliaBoundRadius(j);
-                       return transformed(store(glm::dvec3(-r), glm::dvec3(r)), m);
-                   },
-                   [&](const Parametric& par)
-                   {
-                       const Container& c = par.container;
-                       return c.sphere ? transformed(c.center - c.radius, c.center + c.radius, m)
-                                       : transformed(c.lo, c.hi, m);
-                   },
-                   [&](const SphereSweep& sweep)
-                   {
-                       glm::dvec3 lo;
-                       glm::dvec3 hi;
-                       return sphereSweepBounds(sweep, lo, hi) ? transformed(lo, hi, m)
-                                                               : infinite();
-                   },
-                   [&](const UnrenderedShape&) { return infinite(); }},
+        Overloaded{
+            [&](const Sphere& s) { return sphereBox(s, m); },
+            [&](const Box& b) { return boxBox(b, m); }, [&](const Plane&) { return infinite(); },
+            [&](const Cylinder& c) { return cylinderBox(c.cap, c.base, c.radius, m); },
+            [&](const Cone& c) { return coneBox(c, m); },
+            [&](const Torus& t) { return torusBox(t, m); },
+            [&](const Disc& d) { return discBox(d, m); },
+            [&](const Triangle& t) { return triangleBox(t, m); },
+            [&](const Text& t) { return textBox(t, m); },
+            [&](const Csg& c) { return csgBox(c, object.transform); },
+            [&](const Mesh& mesh) { return meshBox(mesh, m); },
+            [&](const Polynomial& p) { return polynomialBox(p, m); },
+            [&](const Superellipsoid&)
+            { return transformed(glm::dvec3(-1.0001), glm::dvec3(1.0001), m); },
+            [&](const Prism& p) { return prismBox(p, m); },
+            [&](const Polygon& p)
+            {
+                // The points' box; POV-Ray gives a flat one a thickness of 2e-3.
+                glm::dvec3 lo(HUGE_VAL);
+                glm::dvec3 hi(-HUGE_VAL);
+                for (const glm::dvec3& q : p.points)
+                {
+                    lo = glm::min(lo, q);
+                    hi = glm::max(hi, q);
+                }
+                for (int a = 0; a < 3 && lo.x <= hi.x; ++a)
+                {
+                    if (hi[a] == lo[a])
+                    {
+                        lo[a] -= 1e-3;
+                        hi[a] += 1e-3;
+                    }
+                }
+                return lo.x <= hi.x ? transformed(lo, hi, m) : infinite();
+            },
+            [&](const Sor& sor)
+            {
+                const std::vector<SorSegment> segments = sorSegments(sor.points);
+                if (segments.empty())
+                {
+                    return infinite();
+                }
+                const double r = sorMaxRadius(segments);
+                return transformed(glm::dvec3(-r, segments.front().y1, -r),
+                                   glm::dvec3(r, segments.back().y2, r), m);
+            },
+            [&](const Lathe& l)
+            {
+                // POV-Ray: the cylinder of the largest radius over the heights.
+                glm::dvec2 lo;
+                glm::dvec2 hi;
+                splineExtent(l.spline, latheSegments(l.spline, l.points), lo, hi);
+                return lo.x <= hi.x ? transformed(glm::dvec3(-hi.x, lo.y, -hi.x),
+                                                  glm::dvec3(hi.x, hi.y, hi.x), m)
+                                    : infinite();
+            },
+            [&](const Blob& b)
+            {
+                glm::dvec3 lo;
+                glm::dvec3 hi;
+                return blobBounds(b, lo, hi, true) ? transformed(lo, hi, m) : infinite();
+            },
+            [&](const HeightField& h)
+            {
+                if (!h.grid)
+                {
+                    return infinite();
+                }
+                // POV-Ray's box: the grid, from its lowest point (or the water) to its
+                // highest, 0.001 sample units beyond.
+                double lo = 0.0;
+                double hi = 0.0;
+                heightFieldRange(h, lo, hi);
+                const double margin = 0.001 / 65536.0;
+                return transformed(glm::dvec3(0.0, lo - margin, 0.0),
+                                   glm::dvec3(1.0, hi + margin, 1.0), m);
+            },
+            // POV-Ray's box of an isosurface or a parametric is its container's.
+            [&](const Isosurface& iso) { return containerBox(iso.container, m); },
+            [&](const JuliaFractal& j)
+            {
+                // POV-Ray's box: its bounding sphere's, stored, then transformed.
+                const double r = juliaBoundRadius(j);
+                return transformed(store(glm::dvec3(-r), glm::dvec3(r)), m);
+            },
+            [&](const Parametric& par) { return containerBox(par.container, m); },
+            [&](const SphereSweep& sweep)
+            {
+                glm::dvec3 lo;
+                glm::dvec3 hi;
+                return sphereSweepBounds(sweep, lo, hi) ? transformed(lo, hi, m) : infinite();
+            },
+            [&](const UnrenderedShape&) { return infinite(); }},
         object.shape);
 }
 

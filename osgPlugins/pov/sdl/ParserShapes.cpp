@@ -679,12 +679,7 @@ scene::Isosurface Parser::parseIsosurface()
         const Token& t = peek();
         if (accept(Keyword::ContainedBy))
         {
-            const scene::Container container = parseContainer();
-            iso.sphere = container.sphere;
-            iso.lo = container.lo;
-            iso.hi = container.hi;
-            iso.center = container.center;
-            iso.radius = container.radius;
+            iso.container = parseContainer();
         }
         else if (accept(Keyword::Threshold))
         {
