@@ -16,7 +16,7 @@ function(osgpov_test name)
 endfunction()
 
 osgpov_test(osgPov_scene_tests
-    SOURCES scene/CameraTest.cpp scene/InternalFunctionsTest.cpp scene/IntersectTest.cpp scene/NoiseTest.cpp scene/NumberTextTest.cpp
+    SOURCES scene/CameraTest.cpp scene/InternalFunctionsTest.cpp scene/IntersectTest.cpp scene/NoiseTest.cpp scene/NumberTextTest.cpp scene/OvusTest.cpp
             scene/OutputEncodingTest.cpp scene/PatternTest.cpp scene/PolynomialTest.cpp scene/PolynomialShapeTest.cpp
             scene/TransformTest.cpp
     LIBS osgPov_scene)

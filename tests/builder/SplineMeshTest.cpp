@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Lathe meshes from each spline type: on the revolved curve, closed when the profile closes.
+// Lathe meshes from each spline type: on the revolved curve, closed when the profile closes;
+// the same for prisms, sor and ovus.
 #include "MeshChecks.h"
 #include "builder/SplineMesh.h"
+#include "scene/Ovus.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -143,4 +145,48 @@ TEST(SorMesh, RadiiFollowTheFittedCubicAndDiscsCloseIt)
     }
     sor.open = true;
     EXPECT_FALSE(buildertest::closesUp(tessellateSor(sor, Tessellation{})));
+}
+
+TEST(OvusMesh, VerticesLieOnTheOutlineWithItsNormalsAndClose)
+{
+    for (const scene::Ovus& ovus : {scene::Ovus{1.0, 0.65}, scene::Ovus{0.45, 0.85}})
+    {
+        const TriangleMesh mesh = tessellateOvus(ovus, Tessellation{});
+        ASSERT_FALSE(mesh.triangles.empty());
+        EXPECT_TRUE(mesh.solid);
+        EXPECT_TRUE(buildertest::closesUp(mesh));
+        const scene::OvusProfile profile = scene::ovusProfile(ovus);
+        double lo = HUGE_VAL;
+        double hi = -HUGE_VAL;
+        for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+        {
+            const glm::dvec3& p = mesh.positions[v];
+            const glm::dvec2 q(std::sqrt(p.x * p.x + p.z * p.z), p.y);
+            // The arc the point belongs to, by its height, and that arc's outward normal.
+            glm::dvec2 centre = profile.connectingCentre;
+            double radius = profile.connectingRadius;
+            if (q.y <= profile.bottomJoint.y)
+            {
+                centre = glm::dvec2(0.0);
+                radius = ovus.bottomRadius;
+            }
+            else if (q.y >= profile.topJoint.y)
+            {
+                centre = glm::dvec2(0.0, ovus.bottomRadius);
+                radius = ovus.topRadius;
+            }
+            EXPECT_NEAR(glm::length(q - centre), radius, 1e-9) << p.x << " " << p.y << " " << p.z;
+            const glm::dvec2 n = glm::normalize(q - centre);
+            const double h = std::sqrt(p.x * p.x + p.z * p.z);
+            if (h > 1e-6)
+            {
+                const glm::dvec3 expected(n.x * p.x / h, n.y, n.x * p.z / h);
+                EXPECT_NEAR(glm::dot(mesh.normals[v], expected), 1.0, 1e-9);
+            }
+            lo = std::min(lo, p.y);
+            hi = std::max(hi, p.y);
+        }
+        EXPECT_DOUBLE_EQ(lo, -ovus.bottomRadius);
+        EXPECT_NEAR(hi, ovus.bottomRadius + ovus.topRadius, 1e-12);
+    }
 }

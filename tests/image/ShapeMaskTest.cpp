@@ -122,7 +122,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},
                         {"julia.pov", 0.001159},
                         {"sphere_sweep.pov", 0.000078},
                         {"parametric.pov", 0.000742},
-                        {"csg_touching.pov", 0.000052}};
+                        {"csg_touching.pov", 0.000052},
+                        {"ovus.pov", 0.000247}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -225,6 +226,9 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"parametric.pov", "<0, 0>, <2 * pi, 2 * pi>", "<0, 0>, <1.9 * pi, 2 * pi>",
                 "parametricRangeOff"},
         Mistake{"csg_touching.pov", "<-1, 0.5, -1>, <0, 2, 0>", "<-1, 0.6, -1>, <0, 2, 0>",
-                "classifiedCutMoved"}));
+                "classifiedCutMoved"},
+        Mistake{"ovus.pov", "ovus { 0.35, 0.55", "ovus { 0.55, 0.35", "ovusRadiiSwapped"},
+        Mistake{"ovus.pov", "ovus { 1.0, 0.65 scale",
+                "union { sphere { 0, 1 } sphere { <0, 1, 0>, 0.65 } scale", "ovusLemonLeftOut"}));
 
 } // namespace

@@ -114,7 +114,7 @@ TEST(GenericStatement, GenericShapeKeepsEntriesAndModifiersInOrder)
 TEST(GenericStatement, GenericShapesNestInTypedCsg)
 {
     const Parsed p("difference { box { -1, 1 } intersection { sphere { 0, 1.2 } "
-                   "ovus { 1, 0.5 translate <1, 0, 0> } } "
+                   "light_group { sphere { 0, 1 } translate <1, 0, 0> } } "
                    "rotate y*45 }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
     ASSERT_EQ(p.scene->objects.size(), 1u);
@@ -124,9 +124,9 @@ TEST(GenericStatement, GenericShapesNestInTypedCsg)
     const auto& i = std::get<scene::Csg>(d.children->at(1).shape);
     EXPECT_EQ(i.kind, scene::CsgKind::Intersection);
     ASSERT_EQ(i.children->size(), 2u);
-    const auto& ovus = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
-    EXPECT_EQ(ovus.item->keyword, "ovus");
-    EXPECT_EQ(vectorAt(ovus.item->entries.at(1), 0)[0], 1.0);
+    const auto& group = std::get<scene::UnrenderedShape>(i.children->at(1).shape);
+    EXPECT_EQ(group.item->keyword, "light_group");
+    EXPECT_EQ(vectorAt(group.item->entries.at(1), 0)[0], 1.0);
 }
 
 TEST(GenericStatement, SplineFlagsLeaveThePointsToTheBlock)
@@ -274,7 +274,7 @@ TEST(GenericStatement, DeclaredTypedObjectWithUntypedModifiers)
 
 TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
 {
-    const Parsed p("#declare C = ovus { 1, 0.5 }\n"
+    const Parsed p("#declare C = light_group { sphere { 0, 1 } }\n"
                    "#declare N = normal { bumps 0.4 }\n"
                    "#declare P = pigment { rgb <0, 1, 0> }\n"
                    "object { C translate x normal { N } pigment { P } }\n"
@@ -284,7 +284,7 @@ TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
     const scene::Object& moved = p.scene->objects[0];
     EXPECT_EQ(moved.loc.line, 4u);
     const auto& sweep = std::get<scene::UnrenderedShape>(moved.shape);
-    EXPECT_EQ(sweep.item->keyword, "ovus");
+    EXPECT_EQ(sweep.item->keyword, "light_group");
     EXPECT_EQ(sweep.item->entries.size(), 1u); // the declared item itself is unchanged
     EXPECT_DOUBLE_EQ(moved.transform.point(glm::dvec3(0.0)).x, 1.0);
     EXPECT_EQ(moved.texture.pigment.color.rgb.g, 1.0);
@@ -316,7 +316,7 @@ TEST(GenericStatement, TypedObjectsInsideCsgAreCopiedWithTheirModifiers)
 TEST(GenericStatement, TextureLayersAndDeclaredTexturesInGenericObjects)
 {
     const Parsed p("#declare T = texture { pigment { rgb 1 } finish { phong 1 } }\n"
-                   "ovus { 1, 0.25\n"
+                   "light_group { sphere { 0, 1 }\n"
                    "  texture { T }\n"
                    "  texture { pigment { checker color rgb 1 color rgbt <0, 0, 0, 1> "
                    "scale 0.1 } }\n"

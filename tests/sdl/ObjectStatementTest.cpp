@@ -59,6 +59,25 @@ TEST(ObjectStatement, ShapesReadTheirParameters)
     EXPECT_TRUE(p.sink.diagnostics().empty());
 }
 
+TEST(ObjectStatement, OvusReadsItsRadiiOrBecomesASphere)
+{
+    // povray: a top radius of twice the bottom one or more is "substituted" by the top sphere,
+    // with a warning; a negative radius is a parse error.
+    const Parsed p("ovus { 1, 0.65 }\n"
+                   "ovus { 0.5, 1.0 }\n");
+    ASSERT_TRUE(p.scene) << p.firstError();
+    ASSERT_EQ(p.scene->objects.size(), 2u);
+    const auto& ovus = std::get<scene::Ovus>(p.object(0).shape);
+    EXPECT_EQ(ovus.bottomRadius, 1.0);
+    EXPECT_EQ(ovus.topRadius, 0.65);
+    const auto& sphere = std::get<scene::Sphere>(p.object(1).shape);
+    expectNear(sphere.center, {0, 0.5, 0});
+    EXPECT_EQ(sphere.radius, 1.0);
+    EXPECT_NE(p.diagnostics().find("scene.pov:2:1: warning: ovus top radius"), std::string::npos)
+        << p.diagnostics();
+    Parsed("ovus { 1, -0.5 }\n").expectFirstError("1:1", "ovus radii must not be negative");
+}
+
 TEST(ObjectStatement, PlaneDistanceIsAlongTheUnitNormal)
 {
     // povray renders plane { <0, 2, 0>, 1 } exactly as plane { y, 1 }.

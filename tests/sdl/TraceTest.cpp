@@ -99,6 +99,25 @@ TEST(Trace, WorksOnEveryTypedShapeAsPovRay)
          {0.321083921, 0.890960286, 0.321083921}});
 }
 
+TEST(Trace, OvusAsPovRay)
+{
+    // povray: a hit on the lemon and one on the top sphere, the inside of both, and the box
+    // (single precision digits included).
+    expectVectors("#declare O = ovus { 1, 0.65 rotate <0, 0, 20> translate <0.1, 0, 0> }\n"
+                  "#declare N = <0, 0, 0>;\n"
+                  "#declare P = trace(O, <3, 0.9, -2>, <-1, 0, 0.6>, N); Show(P) Show(N)\n"
+                  "#declare P = trace(O, <0.1, 5, 0.05>, -y, N); Show(P) Show(N)\n"
+                  "Show(<inside(O, <0.3, 1.2, 0>), inside(O, <0.9, 1.2, 0>), 0>)\n"
+                  "Show(min_extent(O)) Show(max_extent(O))\n",
+                  {{0.558157802, 0.9, -0.534894681},
+                   {0.623246457, 0.546242369, -0.559627670},
+                   {0.1, 1.491675491, 0.05},
+                   {0.480937987, 0.873661969, 0.073575930},
+                   {1, 0, 0},
+                   {-1.407734036, -1.283062339, -1.003946066},
+                   {1.385420680, 1.893862844, 1.003946066}});
+}
+
 TEST(Trace, NormalVariableIsAssignedWhereItLives)
 {
     // povray: the macro's local gets the normal and does not leak, a global set from inside
@@ -204,17 +223,17 @@ TEST(Trace, ArgumentsPovRayRejectsAreErrors)
 
 TEST(Trace, ShapesWithoutATypedFormAreReported)
 {
-    const std::string iso = "#declare I = ovus { 1, 0.5 }\n";
+    const std::string iso = "#declare I = light_group { sphere { 0, 1 } }\n";
     expectError(iso + "#declare P = trace(I, <0,5,0>, -y);", "2:20",
-                "trace: 'ovus' has no ray intersection yet");
+                "trace: 'light_group' has no ray intersection yet");
     expectError(iso + "#declare U = union { sphere { 0, 1 } object { I } }\n"
                       "#declare A = inside(U, 0);",
-                "3:21", "inside: 'ovus' has no inside test yet");
+                "3:21", "inside: 'light_group' has no inside test yet");
     expectError(iso + "#declare A = max_extent(I);", "2:25",
-                "max_extent: 'ovus' has no bounding box yet");
+                "max_extent: 'light_group' has no bounding box yet");
     expectError(iso + "#declare C = sphere { 0, 1 clipped_by { object { I } } }\n"
                       "#declare A = inside(C, 0);",
-                "3:21", "inside: 'ovus' has no inside test yet");
+                "3:21", "inside: 'light_group' has no inside test yet");
     // A sphere sweep has its inside and its box, not its rays yet.
     const std::string sweep =
         "#declare W = sphere_sweep { linear_spline 2, <0,0,0>, 0.5, <1,0,0>, 0.5 }\n";

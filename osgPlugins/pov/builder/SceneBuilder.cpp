@@ -1166,7 +1166,8 @@ Tessellation SceneBuilder::tessellationFor(const scene::Object& object) const
                         std::holds_alternative<scene::Lathe>(object.shape) ||
                         std::holds_alternative<scene::Prism>(object.shape) ||
                         std::holds_alternative<scene::Sor>(object.shape) ||
-                        std::holds_alternative<scene::SphereSweep>(object.shape);
+                        std::holds_alternative<scene::SphereSweep>(object.shape) ||
+                        std::holds_alternative<scene::Ovus>(object.shape);
     const bool implicit = std::holds_alternative<scene::Polynomial>(object.shape) ||
                           std::holds_alternative<scene::Blob>(object.shape) ||
                           std::holds_alternative<scene::Isosurface>(object.shape) ||

@@ -2,6 +2,7 @@
 #include "SplineMesh.h"
 
 #include "TextMesh.h"
+#include "scene/Ovus.h"
 #include "scene/PolynomialShape.h"
 
 #include <glm/geometric.hpp>
@@ -249,6 +250,61 @@ TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tess
         }
     }
     mesh.solid = !prism.open;
+    return mesh;
+}
+
+TriangleMesh tessellateOvus(const scene::Ovus& ovus, const Tessellation& tessellation)
+{
+    TriangleMesh mesh;
+    const scene::OvusProfile profile = scene::ovusProfile(ovus);
+    const int segments = std::max(16, tessellation.sphereSegments);
+    // Each arc's angular step shrinks with the root of its radius, so that every arc's chords
+    // stray as far from it as the larger sphere's (ρ·Δ²/8).
+    const double reference = std::max(ovus.bottomRadius, ovus.topRadius);
+    const auto arc = [&](const glm::dvec2& centre, double radius, double from, double to)
+    {
+        std::vector<ProfilePoint> run;
+        if (!(radius > 0.0))
+        {
+            return run;
+        }
+        const double step = 2.0 * M_PI / segments * std::sqrt(reference / radius);
+        const int steps = std::max(1, int(std::ceil(std::abs(to - from) / step)));
+        for (int j = 0; j <= steps; ++j)
+        {
+            const double a = from + (to - from) * j / steps;
+            const glm::dvec2 n(std::cos(a), std::sin(a));
+            run.push_back({centre + radius * n, n});
+        }
+        return run;
+    };
+    const auto angle = [](const glm::dvec2& from, const glm::dvec2& to)
+    { return std::atan2(to.y - from.y, to.x - from.x); };
+    const glm::dvec2 bottomCentre(0.0, 0.0);
+    const glm::dvec2 topCentre(0.0, ovus.bottomRadius);
+    std::vector<std::vector<ProfilePoint>> runs;
+    runs.push_back(arc(bottomCentre, ovus.bottomRadius, -0.5 * M_PI,
+                       angle(bottomCentre, profile.bottomJoint)));
+    runs.push_back(arc(profile.connectingCentre, profile.connectingRadius,
+                       angle(profile.connectingCentre, profile.bottomJoint),
+                       angle(profile.connectingCentre, profile.topJoint)));
+    runs.push_back(arc(topCentre, ovus.topRadius, angle(topCentre, profile.topJoint), 0.5 * M_PI));
+    runs.erase(std::remove_if(runs.begin(), runs.end(),
+                              [](const std::vector<ProfilePoint>& run) { return run.size() < 2; }),
+               runs.end());
+    if (runs.empty())
+    {
+        return mesh;
+    }
+    // The poles on the axis and the joints shared, to the bit, so that the mesh closes.
+    runs.front().front().p = glm::dvec2(0.0, -ovus.bottomRadius);
+    runs.back().back().p.x = 0.0;
+    for (std::size_t k = 1; k < runs.size(); ++k)
+    {
+        runs[k].front().p = runs[k - 1].back().p;
+    }
+    revolve(runs, segments, mesh);
+    mesh.solid = true;
     return mesh;
 }
 

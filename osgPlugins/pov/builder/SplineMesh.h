@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Shapes made from 2D splines (scene/Spline2.h) as triangle meshes: lathe (the spline turned
-// about y) and prism (closed splines swept along y).
+// Shapes made from 2D profiles as triangle meshes: lathe and sor (splines turned about y, see
+// scene/Spline2.h), prism (closed splines swept along y), ovus (three arcs turned about y).
 
 #include "Tessellate.h"
 
@@ -25,6 +25,10 @@ TriangleMesh tessellatePrism(const scene::Prism& prism, const Tessellation& tess
 /// A surface of revolution: its cubic segments sampled in height, turned about y, closed by
 /// its base and cap discs unless `open`.
 TriangleMesh tessellateSor(const scene::Sor& sor, const Tessellation& tessellation);
+
+/// An ovus: its three arcs (scene/Ovus.h) turned about y, `tessellation.sphereSegments` steps
+/// around and as many along a half circle of the larger sphere.
+TriangleMesh tessellateOvus(const scene::Ovus& ovus, const Tessellation& tessellation);
 
 /// A polygon: its loops triangulated in its plane (even-odd), one flat normal.
 TriangleMesh tessellatePolygon(const scene::Polygon& polygon);

@@ -582,6 +582,7 @@ TriangleMesh tessellate(const scene::Shape& shape, const Tessellation& tessellat
             [&](const scene::Polygon& p) { return tessellatePolygon(p); },
             [&](const scene::Parametric& p) { return tessellateParametric(p, tessellation); },
             [&](const scene::SphereSweep& s) { return tessellateSphereSweep(s, tessellation); },
+            [&](const scene::Ovus& o) { return tessellateOvus(o, tessellation); },
             [&](const scene::Text& t)
             {
                 // The parser found the font; one it cannot read draws nothing.

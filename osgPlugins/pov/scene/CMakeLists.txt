@@ -23,6 +23,7 @@ add_library(osgPov_scene STATIC
     Math.cpp
     Object.cpp
     ObjectBounds.cpp
+    Ovus.cpp
     NumberText.cpp
     OutputEncoding.cpp
     NoisePattern.cpp

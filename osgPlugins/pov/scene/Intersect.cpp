@@ -11,6 +11,7 @@
 #include "JuliaFractal.h"
 
 #include "Overloaded.h"
+#include "Ovus.h"
 #include "Polynomial.h"
 #include "PolynomialShape.h"
 #include "SphereSweep.h"
@@ -236,34 +237,13 @@ void latheHits(const Lathe& lathe, const LocalRay& r, std::vector<RayHit>& out)
 
 void torusHits(const Torus& torus, const LocalRay& r, std::vector<RayHit>& out)
 {
-    // Solved along the unit direction from the point of the line nearest the centre, which
-    // keeps the quartic's coefficients small wherever the ray starts.
-    const double scale = glm::length(r.d);
-    const glm::dvec3 d = r.d / scale;
-    const double tc = -glm::dot(r.o, d);
-    const glm::dvec3 p = r.o + tc * d;
-    const double outer = torus.major + std::abs(torus.minor);
-    const double reach2 = outer * outer - glm::dot(p, p);
-    if (reach2 < 0.0)
+    for (double t : torusCrossings(torus.major, torus.minor, r.o, r.d))
     {
-        return;
-    }
-    const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-12;
-    // (|x|² + R² - r²)² = 4 R² (x.x² + x.z²) at x = p + u d, with p·d = 0 and |d| = 1.
-    const double R2 = torus.major * torus.major;
-    const double k = glm::dot(p, p) + R2 - torus.minor * torus.minor;
-    const double dxz = d.x * d.x + d.z * d.z;
-    const double pdxz = p.x * d.x + p.z * d.z;
-    const double pxz = p.x * p.x + p.z * p.z;
-    const std::vector<double> c{k * k - 4.0 * R2 * pxz, -8.0 * R2 * pdxz, 2.0 * k - 4.0 * R2 * dxz,
-                                0.0, 1.0};
-    for (double u : realRootsIn(c, -reach, reach))
-    {
-        const glm::dvec3 x = p + u * d;
+        const glm::dvec3 x = r.at(t);
         const glm::dvec3 radial(x.x, 0.0, x.z);
         const double rl = glm::length(radial);
         const glm::dvec3 centre = rl > 0.0 ? radial * (torus.major / rl) : glm::dvec3(0.0);
-        addHit(out, (tc + u) / scale, glm::normalize(x - centre));
+        addHit(out, t, glm::normalize(x - centre));
     }
 }
 
@@ -720,6 +700,13 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           [&](const Lathe& l) { latheHits(l, r, out); },
                           [&](const Parametric&) {},
                           [&](const SphereSweep&) {},
+                          [&](const Ovus& v)
+                          {
+                              for (const OvusHit& hit : ovusHits(v, r.o, r.d))
+                              {
+                                  addHit(out, hit.t, hit.normal);
+                              }
+                          },
                           [&](const Prism&) {},
                           [&](const Sor&) {},
                           [&](const Polygon& p) { polygonHits(p, r, out); },
@@ -817,6 +804,7 @@ bool insidePrimitive(const Shape& shape, const glm::dvec3& p)
             // A parametric is a surface: POV-Ray gives it no inside.
             [&](const Parametric&) { return false; },
             [&](const SphereSweep& s) { return insideSphereSweep(s, p); },
+            [&](const Ovus& v) { return insideOvus(v, p); },
             [&](const UnrenderedShape&) { return false; }},
         shape);
 }

@@ -61,6 +61,7 @@ const char* shapeKeyword(const Shape& shape)
                    [](const JuliaFractal&) { return "julia_fractal"; },
                    [](const Parametric&) { return "parametric"; },
                    [](const SphereSweep&) { return "sphere_sweep"; },
+                   [](const Ovus&) { return "ovus"; },
                    [](const UnrenderedShape& u)
                    { return u.item ? u.item->keyword.c_str() : "object"; }},
         shape);

@@ -74,6 +74,16 @@ struct Torus
     double minor = 0.25;
 };
 
+/// `ovus { bottom_radius, top_radius }`: an egg about y. The bottom sphere is centred at the
+/// origin, the top one at <0, bottom_radius, 0>; a surface turned from a circle of twice the
+/// larger radius joins them, touching both (scene/Ovus.h has its profile). The parser gives a
+/// sphere for a top radius of twice the bottom one or more, as POV-Ray does.
+struct Ovus
+{
+    double bottomRadius = 1.0;
+    double topRadius = 0.5;
+};
+
 /// `disc { <center>, <normal>, radius [, hole_radius] }`: an infinitely thin annulus.
 struct Disc
 {
@@ -339,7 +349,7 @@ struct UnrenderedShape
 using Shape =
     std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Disc, Triangle, Text, Csg, Mesh,
                  Polynomial, Superellipsoid, Blob, Lathe, Prism, Sor, Polygon, Isosurface,
-                 HeightField, JuliaFractal, Parametric, SphereSweep, UnrenderedShape>;
+                 HeightField, JuliaFractal, Parametric, SphereSweep, Ovus, UnrenderedShape>;
 
 /// The objects of a `clipped_by {}` or `bounded_by {}`: shared, as CSG children are.
 using ObjectList = std::shared_ptr<const std::vector<Object>>;

@@ -10,6 +10,7 @@
 
 #include "Overloaded.h"
 #include "PolynomialShape.h"
+#include "Ovus.h"
 #include "SphereSweep.h"
 #include "TextLayout.h"
 
@@ -243,6 +244,18 @@ StoredBox torusBox(const Torus& t, const glm::dmat4& m)
     const double outer = t.major + std::abs(t.minor);
     const glm::dvec3 half(outer, std::abs(t.minor), outer);
     return transformed(store(-half, half), m);
+}
+
+/// POV-Ray's box: as wide as the widest of the lemon and the two spheres, from the bottom
+/// sphere's bottom to the top sphere's top.
+StoredBox ovusBox(const Ovus& v, const glm::dmat4& m)
+{
+    const OvusProfile profile = ovusProfile(v);
+    const double widest = std::max(
+        {profile.connectingRadius + profile.connectingCentre.x, v.bottomRadius, v.topRadius});
+    return transformed(store(glm::dvec3(-widest, -v.bottomRadius, -widest),
+                             glm::dvec3(widest, v.bottomRadius + v.topRadius, widest)),
+                       m);
 }
 
 /// Triangles move their points, so their box stays tight. POV-Ray leaves a degenerate one
@@ -580,6 +593,7 @@ StoredBox shapeBox(const Object& object)
                 glm::dvec3 hi;
                 return sphereSweepBounds(sweep, lo, hi) ? transformed(lo, hi, m) : infinite();
             },
+            [&](const Ovus& v) { return ovusBox(v, m); },
             [&](const UnrenderedShape&) { return infinite(); }},
         object.shape);
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "Polynomial.h"
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <utility>
 
@@ -122,6 +124,38 @@ std::vector<double> realRootsIn(const std::vector<double>& c, double lo, double 
         roots.push_back(hi);
     }
     return roots;
+}
+
+std::vector<double> torusCrossings(double major, double minor, const glm::dvec3& o,
+                                   const glm::dvec3& d)
+{
+    // Solved along the unit direction from the point of the line nearest the centre, which
+    // keeps the quartic's coefficients small wherever the line starts.
+    const double scale = glm::length(d);
+    const glm::dvec3 u = d / scale;
+    const double tc = -glm::dot(o, u);
+    const glm::dvec3 p = o + tc * u;
+    const double outer = std::abs(major) + std::abs(minor);
+    const double reach2 = outer * outer - glm::dot(p, p);
+    if (reach2 < 0.0)
+    {
+        return {};
+    }
+    const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-12;
+    // At x = p + s u, with p·u = 0 and |u| = 1.
+    const double R2 = major * major;
+    const double k = glm::dot(p, p) + R2 - minor * minor;
+    const double uxz = u.x * u.x + u.z * u.z;
+    const double puxz = p.x * u.x + p.z * u.z;
+    const double pxz = p.x * p.x + p.z * p.z;
+    const std::vector<double> c{k * k - 4.0 * R2 * pxz, -8.0 * R2 * puxz, 2.0 * k - 4.0 * R2 * uxz,
+                                0.0, 1.0};
+    std::vector<double> t = realRootsIn(c, -reach, reach);
+    for (double& s : t)
+    {
+        s = (tc + s) / scale;
+    }
+    return t;
 }
 
 } // namespace osgPov::scene

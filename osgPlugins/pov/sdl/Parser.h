@@ -257,6 +257,7 @@ private:
     scene::Cylinder parseCylinder(const Token& keyword);
     scene::Cone parseCone(const Token& keyword);
     scene::Torus parseTorus();
+    scene::Shape parseOvus(const Token& keyword);
     scene::Disc parseDisc();
     scene::Polynomial parsePolynomial(const Token& keyword);
     Value parseBlob();

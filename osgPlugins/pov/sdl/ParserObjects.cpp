@@ -22,7 +22,7 @@ const std::initializer_list<std::string_view> untypedModifiers = {
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
-constexpr std::array<std::string_view, 2> untypedShapeWords = {"light_group", "ovus"};
+constexpr std::array<std::string_view, 1> untypedShapeWords = {"light_group"};
 
 /// CSG nested deeper than this fails with a clear error rather than overflow the stack.
 constexpr int maxObjectDepth = 128;
@@ -45,6 +45,7 @@ bool Parser::startsObject(const Token& token) const
     case Keyword::Cylinder:
     case Keyword::Cone:
     case Keyword::Torus:
+    case Keyword::Ovus:
     case Keyword::Disc:
     case Keyword::Triangle:
     case Keyword::SmoothTriangle:

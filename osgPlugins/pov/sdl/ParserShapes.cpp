@@ -48,6 +48,9 @@ scene::Object Parser::parseShapeParameters()
     case Keyword::Disc:
         object.shape = parseDisc();
         break;
+    case Keyword::Ovus:
+        object.shape = parseOvus(keyword);
+        break;
     case Keyword::Text:
         object.shape = parseText(keyword);
         break;
@@ -190,6 +193,27 @@ scene::Torus Parser::parseTorus()
     accept(TokenKind::Comma);
     torus.minor = parseFloat();
     return torus;
+}
+
+/// ovus { F, F
+scene::Shape Parser::parseOvus(const Token& keyword)
+{
+    scene::Ovus ovus;
+    ovus.bottomRadius = parseFloat();
+    accept(TokenKind::Comma);
+    ovus.topRadius = parseFloat();
+    if (!(ovus.bottomRadius >= 0.0 && ovus.topRadius >= 0.0))
+    {
+        fail(keyword.loc, "ovus radii must not be negative");
+    }
+    if (ovus.topRadius >= 2.0 * ovus.bottomRadius)
+    {
+        // POV-Ray's substitution: the top sphere alone is the whole shape.
+        warn(keyword.loc, "ovus top radius is not below twice its bottom radius: drawn as the "
+                          "sphere it then is");
+        return scene::Sphere{glm::dvec3(0.0, ovus.bottomRadius, 0.0), ovus.topRadius};
+    }
+    return ovus;
 }
 
 /// disc { V, V, F [, F]
