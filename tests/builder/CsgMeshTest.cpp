@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // CSG booleans (geometry #4): which child each surface comes from, where it lies, and which way
 // its normals face.
+#include "builder/CsgExtent.h"
 #include "builder/CsgMesh.h"
 #include "sdl/Parse.h"
 
@@ -43,6 +44,20 @@ struct Evaluated
         return nullptr;
     }
 };
+
+/// The corners of a mesh's triangles (a cut mesh keeps the positions it no longer uses).
+std::vector<glm::dvec3> drawn(const builder::TriangleMesh& mesh)
+{
+    std::vector<glm::dvec3> points;
+    for (const auto& t : mesh.triangles)
+    {
+        for (const std::uint32_t v : t)
+        {
+            points.push_back(mesh.positions[v]);
+        }
+    }
+    return points;
+}
 
 } // namespace
 
@@ -126,6 +141,90 @@ TEST(CsgMesh, ChildrenWithoutAClosedMeshAreClassifiedByTheirInside)
     EXPECT_TRUE(t.result.problems.empty());
     EXPECT_EQ(t.partOf("sphere"), nullptr);
     ASSERT_NE(t.partOf("triangle"), nullptr);
+}
+
+TEST(CsgMesh, InfiniteLeavesAreCutToTheRegionTheyClose)
+{
+    // A pyramid of planes alone (POV-Ray bounds it by infinity): six slanted sides and the
+    // inverted ground plane, every surface kept within the solid they close.
+    const Evaluated pyramid("intersection {\n"
+                            "#for (I, 0, 5) plane { x, 0 rotate z * 30 translate x * 0.5 "
+                            "rotate y * 60 * I } #end\n"
+                            "plane { y, 0 inverse } }");
+    EXPECT_TRUE(pyramid.result.problems.empty());
+    ASSERT_EQ(pyramid.result.parts.size(), 7u);
+    double top = -HUGE_VAL;
+    for (const builder::CsgPart& part : pyramid.result.parts)
+    {
+        for (const glm::dvec3& p : drawn(part.mesh))
+        {
+            EXPECT_GE(p.y, -1e-9);
+            EXPECT_LE(std::hypot(p.x, p.z), 0.5 / std::cos(M_PI / 6.0) + 1e-9);
+            top = std::max(top, p.y);
+        }
+    }
+    // The apex: 0.5 from the axis, the sides rise at tan(60°).
+    EXPECT_NEAR(top, 0.5 * std::tan(M_PI / 3.0), 1e-6);
+    // A half pipe of two infinite quadric cylinders and three planes: the quadrics are meshed
+    // only between the planes, and nothing is said to reach infinity.
+    const Evaluated pipe("intersection {\n"
+                         "quadric { <0, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 }\n"
+                         "quadric { <0, 1, 1>, <0, 0, 0>, <0, 0, 0>, -0.81 inverse }\n"
+                         "plane { y, 0 inverse } plane { x, -3 inverse } plane { x, 3 } }");
+    EXPECT_TRUE(pipe.result.problems.empty()) << pipe.result.problems.front().first;
+    const builder::CsgPart* quadric = pipe.partOf("quadric");
+    ASSERT_NE(quadric, nullptr);
+    for (const glm::dvec3& p : drawn(quadric->mesh))
+    {
+        EXPECT_LE(std::abs(p.x), 3.0 + 1e-6);
+        EXPECT_GE(p.y, -1e-6);
+    }
+}
+
+TEST(CsgExtent, TheBoxOfTheRegionPlanesBoxesAndBoundsClose)
+{
+    const auto extentOf = [](const std::string& text)
+    {
+        scene::SourceManager sources;
+        scene::CollectingSink sink;
+        const std::optional<scene::Scene> scene =
+            sdl::parseSceneText("extent.pov", text, {}, sources, sink);
+        EXPECT_TRUE(scene.has_value());
+        return builder::csgExtent(scene->objects.at(0), glm::dmat4(1.0), 1024.0);
+    };
+    const auto expectBox =
+        [](const std::optional<builder::GridBox>& box, const glm::dvec3& lo, const glm::dvec3& hi)
+    {
+        ASSERT_TRUE(box.has_value());
+        for (int a = 0; a < 3; ++a)
+        {
+            EXPECT_NEAR(box->lo[a], lo[a], 1e-6) << a;
+            EXPECT_NEAR(box->hi[a], hi[a], 1e-6) << a;
+        }
+    };
+    // Six planes, the cube they close turned 45° about y, then moved.
+    expectBox(extentOf("intersection { plane { x, 1 } plane { -x, 1 } plane { y, 1 } "
+                       "plane { -y, 1 } plane { z, 1 } plane { -z, 1 } rotate 45 * y "
+                       "translate <5, 0, 0> }"),
+              {5 - std::sqrt(2.0), -1, -std::sqrt(2.0)}, {5 + std::sqrt(2.0), 1, std::sqrt(2.0)});
+    // A plane cuts a sphere's box; an inverted plane keeps the other side.
+    expectBox(extentOf("intersection { sphere { 0, 2 } plane { y, 0.5 } }"), {-2, -2, -2},
+              {2, 0.5, 2});
+    expectBox(extentOf("intersection { sphere { 0, 2 } plane { y, 0.5 inverse } }"), {-2, 0.5, -2},
+              {2, 2, 2});
+    // A difference reaches as far as its first child, a union as its farthest one.
+    expectBox(extentOf("difference { box { -1, 1 } sphere { 0, 5 } }"), {-1, -1, -1}, {1, 1, 1});
+    expectBox(extentOf("union { box { -1, 1 } sphere { <4, 0, 0>, 1 } }"), {-1, -1, -1}, {5, 1, 1});
+    // An infinite cylinder along x is closed by two planes across it.
+    expectBox(extentOf("intersection { quadric { <0, 1, 1>, <0, 0, 0>, <0, 0, 0>, -4 } "
+                       "plane { x, 3 } plane { -x, 3 } }"),
+              {-3, -2, -2}, {3, 2, 2});
+    // bounded_by holds all of it; a single plane, or one with an inverted sphere, reaches
+    // infinity.
+    expectBox(extentOf("intersection { plane { y, 0 } plane { x, 0 } "
+                       "bounded_by { box { -2, 2 } } }"),
+              {-2, -2, -2}, {0, 0, 2});
+    EXPECT_FALSE(extentOf("intersection { plane { y, 0 } sphere { 0, 1 inverse } }"));
 }
 
 TEST(CsgMesh, DisjointIntersectionIsEmpty)

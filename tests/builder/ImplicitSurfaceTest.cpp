@@ -129,3 +129,37 @@ TEST(ClipMesh, KeepsOnlyWhatThePredicateHoldsAndCutsAlongIt)
     }
     EXPECT_NEAR(area, 3.14159265 * 0.25, 0.01); // the disc the sphere cuts from the face
 }
+
+TEST(ClipMesh, OnlyThePiecesNearACutAreSplit)
+{
+    // A long thin triangle (a cylinder's side) cut near one end: halved along its length, it
+    // stays a few pieces, and a triangle kept everywhere it is looked at stays whole.
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 0}, {4, 0, 0}, {0, 0.05, 0}, {0, 1, 1}, {1, 1, 1}, {0, 2, 1}};
+    mesh.normals.assign(mesh.positions.size(), glm::dvec3(0, 0, 1));
+    mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
+    clipMesh(
+        mesh, [](const glm::dvec3& p) { return p.x < 3.3; }, 0.05);
+    double area = 0.0;
+    std::size_t pieces = 0;
+    bool wholeKept = false;
+    for (const auto& t : mesh.triangles)
+    {
+        wholeKept = wholeKept || t == std::array<std::uint32_t, 3>{3, 4, 5};
+        if (mesh.positions[t[0]].z != 0.0)
+        {
+            continue;
+        }
+        ++pieces;
+        for (std::uint32_t v : t)
+        {
+            EXPECT_LE(mesh.positions[v].x, 3.3 + 1e-6);
+        }
+        area += 0.5 * glm::length(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                             mesh.positions[t[2]] - mesh.positions[t[0]]));
+    }
+    EXPECT_TRUE(wholeKept);
+    // The part of the triangle left of x = 3.3: all but the tip's (0.7/4)² share.
+    EXPECT_NEAR(area, 0.1 * (1.0 - 0.7 * 0.7 / 16.0), 1e-6);
+    EXPECT_LE(pieces, 40u);
+}

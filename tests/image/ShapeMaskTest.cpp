@@ -123,7 +123,9 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},
                         {"sphere_sweep.pov", 0.000078},
                         {"parametric.pov", 0.000742},
                         {"csg_touching.pov", 0.000052},
-                        {"ovus.pov", 0.000247}};
+                        {"ovus.pov", 0.000247},
+                        {"csg_infinite.pov", 0.0},
+                        {"clipped_csg.pov", 0.000104}};
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeMask, testing::ValuesIn(shapes));
 
@@ -229,6 +231,16 @@ INSTANTIATE_TEST_SUITE_P(
                 "classifiedCutMoved"},
         Mistake{"ovus.pov", "ovus { 0.35, 0.55", "ovus { 0.55, 0.35", "ovusRadiiSwapped"},
         Mistake{"ovus.pov", "ovus { 1.0, 0.65 scale",
-                "union { sphere { 0, 1 } sphere { <0, 1, 0>, 0.65 } scale", "ovusLemonLeftOut"}));
+                "union { sphere { 0, 1 } sphere { <0, 1, 0>, 0.65 } scale", "ovusLemonLeftOut"},
+        Mistake{"csg_infinite.pov", "rotate z * 30 translate", "rotate z * 27 translate",
+                "planePyramidSlopeOff"},
+        Mistake{"csg_infinite.pov", "scale <1, 0.45, 0.45> inverse", "scale <1, 0.5, 0.5> inverse",
+                "quadricPipeInnerRadiusOff"},
+        Mistake{"csg_infinite.pov", "-0.0625 }", "-0.08 }", "quadricHoleRadiusOff"},
+        Mistake{"clipped_csg.pov", "<0.3, 1, 0>, 0.15", "<0.3, 1, 0>, 0.2", "unionClipPlaneOff"},
+        Mistake{"clipped_csg.pov", "clipped_by { sphere { 0, 0.75 } }", "",
+                "differenceClipIgnored"},
+        Mistake{"clipped_csg.pov", "clipped_by { sphere { <0.6, 0.6, 0>, 0.4 inverse } }", "",
+                "meshClipIgnored"}));
 
 } // namespace

@@ -24,6 +24,7 @@ const std::vector<BoundedScene> transparencyScenes = {
     {"refraction", 32.5},      // 34.07 dB
     {"conserve_energy", 30.5}, // 32.06 dB: reflecting see-through surfaces, coloured, variable
     {"materials", 31.1},       // 32.66 dB: material { } with textures, interiors, layers
+    {"merge", 33.1},           // 34.64 dB: see-through merges without their inner surfaces
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -50,6 +51,9 @@ TEST_P(TransparencyBoundCatches, WrongComposition)
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, TransparencyBoundCatches,
     testing::Values(
+        // the spheres' merge drawn as a union, its inner surfaces showing (32.06 dB; the box's
+        // 32.85 dB, too near the bound to test)
+        SceneMistake{"merge", "merge {\n    sphere", "union {\n    sphere", "sphereMergeAsUnion"},
         // the glass material's interior ignored: drawn straight through (25.69 dB)
         SceneMistake{"materials", "interior { ior 1.5 }", "", "materialInteriorIgnored"},
         // a material from an array left out: the default texture (18.42 dB)

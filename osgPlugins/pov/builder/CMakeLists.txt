@@ -4,6 +4,7 @@ add_library(osgPov_builder STATIC
     CameraMatrices.cpp
     ClipMesh.cpp
     CsgClassify.cpp
+    CsgExtent.cpp
     CsgMesh.cpp
     FunctionShader.cpp
     HeightFieldMesh.cpp

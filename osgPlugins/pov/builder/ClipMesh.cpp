@@ -14,8 +14,8 @@ namespace osgPov::builder
 namespace
 {
 
-/// A triangle is split at most this many times over (4^6 pieces of one triangle).
-constexpr int maxSplits = 6;
+/// A triangle is halved at most this many times over (2^12 pieces of one triangle).
+constexpr int maxSplits = 12;
 
 struct Vertex
 {
@@ -59,7 +59,10 @@ public:
                 _mesh.triangles.push_back(t); // whole: its vertices stay shared
                 continue;
             }
-            process({vertex(t[0]), vertex(t[1]), vertex(t[2])}, {a, b, c}, 0);
+            if (process({vertex(t[0]), vertex(t[1]), vertex(t[2])}, {a, b, c}, 0))
+            {
+                _mesh.triangles.push_back(t); // kept wherever it was looked at: whole
+            }
         }
         _mesh.solid = false;
         for (glm::dvec3& n : _mesh.normals)
@@ -86,30 +89,54 @@ private:
                          glm::length(v[0].position - v[2].position)});
     }
 
-    void process(const std::array<Vertex, 3>& v, const std::array<bool, 3>& k, int depth)
+    /// Emits the kept part of triangle v (k: whether each corner is kept), split down to
+    /// `_maxEdge`. Returns true, emitting nothing, when every point looked at is kept: the
+    /// caller then emits the triangle whole, so that only the pieces near a cut are split.
+    bool process(const std::array<Vertex, 3>& v, const std::array<bool, 3>& k, int depth)
     {
         if (depth < maxSplits && longestEdge(v) > _maxEdge)
         {
-            const Vertex m01 = between(v[0], v[1], 0.5);
-            const Vertex m12 = between(v[1], v[2], 0.5);
-            const Vertex m20 = between(v[2], v[0], 0.5);
-            const bool k01 = _keep(m01.position);
-            const bool k12 = _keep(m12.position);
-            const bool k20 = _keep(m20.position);
-            process({v[0], m01, m20}, {k[0], k01, k20}, depth + 1);
-            process({m01, v[1], m12}, {k01, k[1], k12}, depth + 1);
-            process({m20, m12, v[2]}, {k20, k12, k[2]}, depth + 1);
-            process({m01, m12, m20}, {k01, k12, k20}, depth + 1);
-            return;
+            // Halved across its longest edge: a long thin triangle (a cylinder's side) is cut
+            // along its length only.
+            int e = 0;
+            for (int i = 1; i < 3; ++i)
+            {
+                if (glm::length(v[(i + 1) % 3].position - v[i].position) >
+                    glm::length(v[(e + 1) % 3].position - v[e].position))
+                {
+                    e = i;
+                }
+            }
+            const int a = e;
+            const int b = (e + 1) % 3;
+            const int c = (e + 2) % 3;
+            const Vertex m = between(v[a], v[b], 0.5);
+            const bool km = _keep(m.position);
+            const std::array<std::array<Vertex, 3>, 2> pieces = {
+                {{v[a], m, v[c]}, {m, v[b], v[c]}}};
+            const std::array<std::array<bool, 3>, 2> kept = {{{k[a], km, k[c]}, {km, k[b], k[c]}}};
+            const bool first = process(pieces[0], kept[0], depth + 1);
+            const bool second = process(pieces[1], kept[1], depth + 1);
+            if (first && second)
+            {
+                return true;
+            }
+            for (int i = 0; i < 2; ++i)
+            {
+                if (i == 0 ? first : second)
+                {
+                    emit({pieces[i][0], pieces[i][1], pieces[i][2]});
+                }
+            }
+            return false;
         }
         if (k[0] && k[1] && k[2])
         {
-            emit({v[0], v[1], v[2]});
-            return;
+            return true;
         }
         if (!k[0] && !k[1] && !k[2])
         {
-            return;
+            return false;
         }
         // Sutherland–Hodgman against the predicate: the kept corners, and where each edge
         // leaves or enters what is kept.
@@ -127,6 +154,7 @@ private:
             }
         }
         emit(polygon);
+        return false;
     }
 
     /// Where `keep` stops holding between `in` (kept) and `out`.

@@ -2,6 +2,8 @@
 #include "CsgClassify.h"
 
 #include "ClipMesh.h"
+#include "CsgExtent.h"
+#include "PolynomialMesh.h"
 
 #include "scene/Intersect.h"
 
@@ -33,7 +35,10 @@ struct Leaf
 class Classifier
 {
 public:
-    explicit Classifier(const Tessellation& tessellation) : _tessellation(tessellation) {}
+    Classifier(const Tessellation& tessellation, std::optional<GridBox> extent)
+        : _tessellation(tessellation), _extent(extent)
+    {
+    }
 
     /// Collects the leaves under `object`, whose parent's coordinates map to the root's by
     /// `parentToRoot`, each with the test its surface must pass.
@@ -100,14 +105,15 @@ public:
 
     std::optional<std::vector<CsgPart>> parts()
     {
-        // The finite leaves' meshes first: their box is where the planes' patches must reach.
+        // The finite leaves' meshes first: where the CSG has no finite extent of its own,
+        // their box is where the planes' patches and the polynomials' surfaces must reach.
         std::vector<TriangleMesh> meshes(_leaves.size());
         glm::dvec3 lo(HUGE_VAL);
         glm::dvec3 hi(-HUGE_VAL);
         for (std::size_t i = 0; i < _leaves.size(); ++i)
         {
             const scene::Object& object = *_leaves[i].object;
-            if (std::holds_alternative<scene::Plane>(object.shape))
+            if (reachesInfinity(object))
             {
                 continue;
             }
@@ -126,9 +132,14 @@ public:
                 }
             }
         }
+        if (_extent)
+        {
+            lo = _extent->lo;
+            hi = _extent->hi;
+        }
         if (!(lo.x <= hi.x))
         {
-            return std::nullopt; // only planes: nothing finite to cut
+            return std::nullopt; // nothing finite to cut
         }
         const glm::dvec3 margin = 0.01 * (hi - lo) + 1e-9;
         lo -= margin;
@@ -140,6 +151,16 @@ public:
             if (const auto* plane = std::get_if<scene::Plane>(&leaf.object->shape))
             {
                 meshes[i] = planePatch(*plane, boxInOwn(lo, hi, leaf.toRoot));
+                transformMesh(meshes[i], leaf.toRoot);
+            }
+            else if (const auto* polynomial = std::get_if<scene::Polynomial>(&leaf.object->shape))
+            {
+                // Its surface alone (the classification cuts it), within its own bounds.
+                SearchRegion region = regionOf(*leaf.object);
+                limitRegion(region, boxInOwn(lo, hi, leaf.toRoot));
+                meshes[i] =
+                    tessellatePolynomial(*polynomial, region, _tessellation.implicitCells, false)
+                        .mesh;
                 transformMesh(meshes[i], leaf.toRoot);
             }
             TriangleMesh& mesh = meshes[i];
@@ -165,6 +186,13 @@ public:
     }
 
 private:
+    /// Planes and polynomials: meshed only within the box the CSG gives them.
+    static bool reachesInfinity(const scene::Object& object)
+    {
+        return std::holds_alternative<scene::Plane>(object.shape) ||
+               std::holds_alternative<scene::Polynomial>(object.shape);
+    }
+
     /// The root box lo..hi in a leaf's own coordinates (the box of its corners there).
     static GridBox boxInOwn(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& toRoot)
     {
@@ -182,6 +210,7 @@ private:
     }
 
     const Tessellation& _tessellation;
+    std::optional<GridBox> _extent;
     std::vector<Leaf> _leaves;
 };
 
@@ -191,7 +220,10 @@ std::optional<std::vector<CsgPart>> classifyCsg(const scene::Object& object,
                                                 const scene::Texture& texture,
                                                 const Tessellation& tessellation)
 {
-    Classifier classifier(tessellation);
+    // The extent the CSG's own planes, boxes and bounds close, if they do (an intersection
+    // of planes has nothing else to cut them to).
+    Classifier classifier(tessellation,
+                          csgExtent(object, object.transform.inverse, polynomialSearchLimit));
     // The root's own transform is the scene graph's: its coordinates are the root's.
     classifier.collect(object, object.transform.inverse, false, texture, glm::dmat4(1.0),
                        [](const glm::dvec3&) { return true; });

@@ -15,8 +15,9 @@ namespace osgPov::builder
 {
 
 /// The CSG `object` (in its own coordinates, as evaluateCsg gives it) as the kept parts of its
-/// leaves' surfaces. nullopt when a leaf has no surface mesh here (a polynomial, a shape with
-/// no typed form): the caller keeps what it has.
+/// leaves' surfaces; planes and polynomials within the box the CSG closes (builder/CsgExtent.h)
+/// or else within its finite leaves' box. nullopt when a leaf has no surface mesh here (a
+/// shape with no typed form) or nothing finite bounds it: the caller keeps what it has.
 std::optional<std::vector<CsgPart>> classifyCsg(const scene::Object& object,
                                                 const scene::Texture& texture,
                                                 const Tessellation& tessellation);

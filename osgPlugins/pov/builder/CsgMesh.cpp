@@ -388,23 +388,17 @@ private:
                                    corner & 4 ? hi.z : lo.z);
                 local.add(glm::dvec3(toObject * glm::dvec4(p, 1.0)));
             }
-            for (int a = 0; a < 3; ++a)
-            {
-                region.box.lo[a] =
-                    region.bounded[a] ? std::max(region.box.lo[a], local.lo[a]) : local.lo[a];
-                region.box.hi[a] =
-                    region.bounded[a] ? std::min(region.box.hi[a], local.hi[a]) : local.hi[a];
-                region.bounded[a] = true;
-            }
+            limitRegion(region, GridBox{local.lo, local.hi});
         }
         PolynomialMesh result =
             tessellatePolynomial(polynomial, region, _tessellation.implicitCells, true);
         if (result.cutAtLimit)
         {
-            problem(polynomial.keyword + " reaching infinity (cut " +
-                        std::to_string(static_cast<int>(polynomialSearchLimit)) +
-                        " units from its origin)",
-                    object.loc);
+            // The surface classification may find the finite part the CSG keeps.
+            meshProblem(polynomial.keyword + " reaching infinity (cut " +
+                            std::to_string(static_cast<int>(polynomialSearchLimit)) +
+                            " units from its origin)",
+                        object.loc);
         }
         return std::move(result.mesh);
     }

@@ -24,6 +24,16 @@ bool isFinite(const scene::Bounds& b, int axis)
 
 } // namespace
 
+void limitRegion(SearchRegion& region, const GridBox& box)
+{
+    for (int a = 0; a < 3; ++a)
+    {
+        region.box.lo[a] = region.bounded[a] ? std::max(region.box.lo[a], box.lo[a]) : box.lo[a];
+        region.box.hi[a] = region.bounded[a] ? std::min(region.box.hi[a], box.hi[a]) : box.hi[a];
+        region.bounded[a] = true;
+    }
+}
+
 SearchRegion regionOf(const scene::Object& object)
 {
     SearchRegion region;

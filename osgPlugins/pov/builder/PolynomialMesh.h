@@ -20,6 +20,9 @@ struct SearchRegion
     bool bounded[3] = {false, false, false};
 };
 
+/// Bounds every axis of `region` by `box` as well.
+void limitRegion(SearchRegion& region, const GridBox& box);
+
 /// The region its clipped_by and bounded_by objects give an object (POV-Ray's boxes of them,
 /// in the object's coordinates); axes they leave infinite stay open.
 SearchRegion regionOf(const scene::Object& object);

@@ -2,6 +2,7 @@
 #include "SceneBuilder.h"
 
 #include "ClipMesh.h"
+#include "CsgClassify.h"
 #include "Convert.h"
 #include "CsgMesh.h"
 #include "FunctionShader.h"
@@ -45,6 +46,31 @@ bool pigmentSeeThrough(const scene::Pigment& pigment)
                        [&](const scene::ColorMapEntry& e) { return clear(e.color); }) ||
            std::any_of(pigment.pattern->list.begin(), pigment.pattern->list.end(), clear);
 }
+
+/// Whether some leaf under `object` is seen through (its own texture or the one it inherits);
+/// counts the leaves in `leaves`.
+bool leafSeenThrough(const scene::Object& object, const scene::Texture& inherited, int& leaves)
+{
+    const scene::Texture& texture = object.textured ? object.texture : inherited;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        bool any = false;
+        if (csg->children)
+        {
+            for (const scene::Object& child : *csg->children)
+            {
+                any = leafSeenThrough(child, texture, leaves) || any;
+            }
+        }
+        return any;
+    }
+    ++leaves;
+    return pigmentSeeThrough(texture.pigment);
+}
+
+/// A see-through merge with more leaves than this is drawn as a union (its inner surfaces
+/// shown): every leaf's surface is tested against all the others.
+constexpr int maxClassifiedMergeLeaves = 64;
 
 /// Whether the texture, a layer of it or an entry of its checker or map reflects.
 bool textureReflects(const scene::Texture& texture)
@@ -604,23 +630,40 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
     {
         // `object { Declared }` instances of one CSG share its children: build them once per
-        // texture they inherit, in the CSG's own coordinates, and share the node.
+        // texture they inherit, in the CSG's own coordinates, and share the node (unless one
+        // is clipped: its clipped_by objects are its own).
         bool cached = false;
         for (const SharedCsg& shared : _csgs)
         {
-            if (shared.children == csg->children.get() && shared.texture == texture)
+            if (!object.clippedBy && shared.children == csg->children.get() &&
+                shared.texture == texture)
             {
                 node = shared.node;
                 cached = true;
                 break;
             }
         }
+        // A merge has no inner surfaces, which show where it is seen through.
+        int leaves = 0;
+        const bool seenThroughMerge = csg->kind == scene::CsgKind::Merge &&
+                                      leafSeenThrough(object, texture, leaves) &&
+                                      leaves <= maxClassifiedMergeLeaves;
         if (!cached)
         {
-            node = csg->kind == scene::CsgKind::Union || csg->kind == scene::CsgKind::Merge
-                       ? createGroup(object, *csg, texture)
-                       : createSolidCsg(object, texture);
-            _csgs.push_back({csg->children.get(), texture, node});
+            if (object.clippedBy || seenThroughMerge)
+            {
+                node = createClassifiedCsg(object, *csg, texture);
+            }
+            else
+            {
+                node = csg->kind == scene::CsgKind::Union || csg->kind == scene::CsgKind::Merge
+                           ? createGroup(object, *csg, texture)
+                           : createSolidCsg(object, texture);
+            }
+            if (!object.clippedBy)
+            {
+                _csgs.push_back({csg->children.get(), texture, node});
+            }
         }
     }
     else if (const auto* unrendered = std::get_if<scene::UnrenderedShape>(&object.shape))
@@ -708,9 +751,37 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSolidCsg(const scene::Object& object
     {
         warnNotRendered(feature, loc);
     }
+    return createCsgParts(object, csg.parts);
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createClassifiedCsg(const scene::Object& object,
+                                                          const scene::Csg& csg,
+                                                          const scene::Texture& texture)
+{
+    // The leaves' surfaces kept where the CSG's rules and the clipping objects keep them.
+    Tessellation tessellation = _options.tessellation;
+    tessellation.implicitCells = tessellationFor(object).implicitCells;
+    if (std::optional<std::vector<CsgPart>> parts = classifyCsg(object, texture, tessellation))
+    {
+        return createCsgParts(object, *parts);
+    }
+    warnNotRendered(object.clippedBy
+                        ? "clipped_by on a " + std::string(scene::shapeKeyword(object.shape)) +
+                              " with a shape that has no mesh here (drawn unclipped)"
+                        : std::string("merge of a shape that has no mesh here (its inner "
+                                      "surfaces drawn)"),
+                    object.loc);
+    return csg.kind == scene::CsgKind::Union || csg.kind == scene::CsgKind::Merge
+               ? createGroup(object, csg, texture)
+               : createSolidCsg(object, texture);
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::createCsgParts(const scene::Object& object,
+                                                     const std::vector<CsgPart>& parts)
+{
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->setName(scene::shapeKeyword(object.shape));
-    for (const CsgPart& part : csg.parts)
+    for (const CsgPart& part : parts)
     {
         if (part.mesh.triangles.empty())
         {
@@ -1072,7 +1143,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
 {
     for (const SharedCsg& shared : _meshes)
     {
-        if (shared.children == mesh.data.get() && shared.texture == texture)
+        if (!object.clippedBy && shared.children == mesh.data.get() && shared.texture == texture)
         {
             return shared.node;
         }
@@ -1088,13 +1159,15 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
     }
     for (const MeshPart& part : parts)
     {
-        if (part.mesh.triangles.empty())
+        TriangleMesh faces = part.mesh;
+        applyClip(object, faces);
+        if (faces.triangles.empty())
         {
             continue;
         }
         const scene::Texture& faceTexture =
             part.texture < 0 ? texture : mesh.data->textures[std::size_t(part.texture)];
-        osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(part.mesh);
+        osg::ref_ptr<osg::Geometry> geometry = createMeshGeometry(faces);
         _triangles += countTriangles(*geometry);
         addSurface(*geode, *geometry, object, faceTexture);
     }
@@ -1103,7 +1176,10 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMesh(const scene::Object& object,
     {
         node = geode;
     }
-    _meshes.push_back({mesh.data.get(), texture, node});
+    if (!object.clippedBy)
+    {
+        _meshes.push_back({mesh.data.get(), texture, node});
+    }
     return node;
 }
 

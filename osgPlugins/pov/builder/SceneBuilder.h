@@ -2,6 +2,7 @@
 #pragma once
 
 #include "CameraMatrices.h"
+#include "CsgMesh.h"
 #include "ShapeGeometry.h"
 #include "scene/Diagnostics.h"
 #include "scene/Scene.h"
@@ -88,13 +89,20 @@ protected:
     /// the texture of the CSG it is part of, for children without one.
     virtual osg::ref_ptr<osg::Node> createObject(const scene::Object& object,
                                                  const scene::Texture* inherited);
-    /// Union and merge: a group of the children (merge drops the inner surfaces, which only
-    /// show through transparency, #5).
+    /// Union and an opaque merge: a group of the children (a merge's inner surfaces do not
+    /// show where nothing is seen through).
     virtual osg::ref_ptr<osg::Node> createGroup(const scene::Object& object, const scene::Csg& csg,
                                                 const scene::Texture& texture);
     /// Intersection and difference: exact mesh booleans (CsgMesh), a drawable per child.
     virtual osg::ref_ptr<osg::Node> createSolidCsg(const scene::Object& object,
                                                    const scene::Texture& texture);
+    /// Any CSG with clipped_by, and a merge seen through: its leaves' surfaces classified
+    /// (CsgClassify), cut to the clipping objects, a merge's inner surfaces left out.
+    osg::ref_ptr<osg::Node> createClassifiedCsg(const scene::Object& object, const scene::Csg& csg,
+                                                const scene::Texture& texture);
+    /// The kept parts of a CSG's leaves, a drawable each, under one Geode.
+    osg::ref_ptr<osg::Node> createCsgParts(const scene::Object& object,
+                                           const std::vector<CsgPart>& parts);
     virtual osg::ref_ptr<osg::Node> createLeaf(const scene::Object& object,
                                                const scene::Texture& texture);
     /// quadric, cubic, quartic, poly, polynomial: the surface meshed where it is (PolynomialMesh).
