@@ -41,3 +41,7 @@ add_dependencies(povbench povview)
 # A scene built in C++ with the node kit alone (no .pov file), rendered headless.
 add_executable(nodekit_example nodekit/main.cpp)
 target_link_libraries(nodekit_example PRIVATE osgPovMaterial osgPov_headless)
+
+# Spheres as meshes against ray-cast impostors: coverage and shading error, frame time (#4).
+add_executable(impostorbench impostorbench/main.cpp)
+target_link_libraries(impostorbench PRIVATE osgPov_headless)
