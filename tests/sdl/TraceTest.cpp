@@ -118,6 +118,35 @@ TEST(Trace, OvusAsPovRay)
                    {1.385420680, 1.893862844, 1.003946066}});
 }
 
+TEST(Trace, SphereSweepAsPovRay)
+{
+    // povray: on the cone between two spheres of a linear sweep, on a sphere at a corner, on
+    // the far sphere, and twice on a rotated Catmull-Rom sweep (found here by sphere tracing
+    // the union of the spheres).
+    expectVectors(
+        "#declare W = sphere_sweep { linear_spline 3, <0,0,0>, 0.5, <2,0,0>, 0.25, <2,2,1>, "
+        "0.4 }\n"
+        "#declare C = sphere_sweep { cubic_spline 5, <-1,0,0>, 0.2, <0,0,0>, 0.3, <1,1,0>, 0.5, "
+        "<2,0,0>, 0.2, <3,1,0>, 0.2 rotate 20*y }\n"
+        "#declare N = <0,0,0>;\n"
+        "#declare P = trace(W, <1, 5, 0.1>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(W, <2.2, 1, -5>, z, N); Show(P) Show(N)\n"
+        "#declare P = trace(W, <5, 1.9, 0.9>, -x, N); Show(P) Show(N)\n"
+        "#declare P = trace(C, <0.5, 5, 0.1>, <0.1, -1, 0>, N); Show(P) Show(N)\n"
+        "#declare P = trace(C, <1.2, 0.6, -5>, z, N); Show(P) Show(N)\n",
+        {{1.0, 0.364495738, 0.1},
+         {0.125, 0.956801312, 0.2625},
+         {2.2, 1.0, 0.224381853},
+         {0.628608231, 0.286511671, -0.723023343},
+         {2.389322584, 1.9, 0.9},
+         {0.991229239, -0.009079284, -0.131841432},
+         {0.873474419, 1.265255809, 0.1},
+         {0.026654476, 0.563997499, 0.825346206},
+         {1.2, 0.6, -0.862025543},
+         {-0.235706658, -0.188230513, -0.953421022}},
+        5e-8); // points within 2e-9, normals (the nearest sphere's u, by golden section) 3e-8
+}
+
 TEST(Trace, NormalVariableIsAssignedWhereItLives)
 {
     // povray: the macro's local gets the normal and does not leak, a global set from inside
@@ -234,11 +263,10 @@ TEST(Trace, ShapesWithoutATypedFormAreReported)
     expectError(iso + "#declare C = sphere { 0, 1 clipped_by { object { I } } }\n"
                       "#declare A = inside(C, 0);",
                 "3:21", "inside: 'light_group' has no inside test yet");
-    // A sphere sweep has its inside and its box, not its rays yet.
-    const std::string sweep =
-        "#declare W = sphere_sweep { linear_spline 2, <0,0,0>, 0.5, <1,0,0>, 0.5 }\n";
-    expectError(sweep + "#declare P = trace(W, <0,5,0>, -y);", "2:20",
-                "trace: 'sphere_sweep' has no ray intersection yet");
+    // A prism has its inside and its box, not its rays yet.
+    const std::string prism = "#declare W = prism { 0, 1, 4, <0,0>, <1,0>, <0,1>, <0,0> }\n";
+    expectError(prism + "#declare P = trace(W, <0,5,0>, -y);", "2:20",
+                "trace: 'prism' has no ray intersection yet");
 }
 
 TEST(Trace, PolynomialsAndClippedObjectsAsPovRay)

@@ -699,7 +699,13 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                           },
                           [&](const Lathe& l) { latheHits(l, r, out); },
                           [&](const Parametric&) {},
-                          [&](const SphereSweep&) {},
+                          [&](const SphereSweep& s)
+                          {
+                              for (const SweepHit& hit : sphereSweepHits(s, r.o, r.d))
+                              {
+                                  addHit(out, hit.t, hit.normal);
+                              }
+                          },
                           [&](const Ovus& v)
                           {
                               for (const OvusHit& hit : ovusHits(v, r.o, r.d))
@@ -874,12 +880,11 @@ const Object* unsupportedPart(const Object& object, Query query)
         findPart(object,
                  [&](const Object& o)
                  {
-                     // Text has its bounds, not its inside or rays yet; prism, sor,
-                     // parametric and sphere_sweep their inside too, lathe its rays as well.
+                     // Text has its bounds, not its inside or rays yet; prism, sor and
+                     // parametric their inside too, lathe and sphere_sweep their rays as well.
                      const bool spline = std::holds_alternative<Prism>(o.shape) ||
                                          std::holds_alternative<Sor>(o.shape) ||
-                                         std::holds_alternative<Parametric>(o.shape) ||
-                                         std::holds_alternative<SphereSweep>(o.shape);
+                                         std::holds_alternative<Parametric>(o.shape);
                      const bool untyped =
                          std::holds_alternative<UnrenderedShape>(o.shape) ||
                          (std::holds_alternative<Text>(o.shape) && query != Query::Bounds) ||

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "SphereSweep.h"
 
+#include "Math.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -35,6 +37,69 @@ double excess(const SweepSegment& s, double u, const glm::dvec3& p)
     const glm::dvec4 c = s.at(u);
     const glm::dvec3 d = p - glm::dvec3(c);
     return glm::dot(d, d) - c.w * c.w;
+}
+
+/// |p − c(u)| − |r(u)|: how far p lies outside the sphere at u (negative inside it).
+double gap(const SweepSegment& s, double u, const glm::dvec3& p)
+{
+    const glm::dvec4 c = s.at(u);
+    return glm::length(p - glm::dvec3(c)) - std::abs(c.w);
+}
+
+/// The u in [0, 1] where f is least: the best sample, refined by a golden-section search
+/// around it (f is smooth in u; between two samples it has one minimum at this density).
+template <class F> double leastAt(const F& f)
+{
+    int best = 0;
+    double bestValue = HUGE_VAL;
+    for (int i = 0; i <= samplesPerSegment; ++i)
+    {
+        const double value = f(double(i) / samplesPerSegment);
+        if (value < bestValue)
+        {
+            bestValue = value;
+            best = i;
+        }
+    }
+    double a = std::max(0.0, double(best - 1) / samplesPerSegment);
+    double b = std::min(1.0, double(best + 1) / samplesPerSegment);
+    constexpr double ratio = 0.6180339887498949;
+    for (int step = 0; step < 40; ++step)
+    {
+        const double c = b - ratio * (b - a);
+        const double d = a + ratio * (b - a);
+        if (f(c) < f(d))
+        {
+            b = d;
+        }
+        else
+        {
+            a = c;
+        }
+    }
+    const double u = 0.5 * (a + b);
+    return f(u) <= bestValue ? u : double(best) / samplesPerSegment;
+}
+
+/// The least gap over all segments, and the sphere it is to.
+double nearestGap(const std::vector<SweepSegment>& segments, const glm::dvec3& p,
+                  glm::dvec4* sphere)
+{
+    double least = HUGE_VAL;
+    for (const SweepSegment& s : segments)
+    {
+        const double u = leastAt([&](double v) { return gap(s, v, p); });
+        const double value = gap(s, u, p);
+        if (value < least)
+        {
+            least = value;
+            if (sphere)
+            {
+                *sphere = s.at(u);
+            }
+        }
+    }
+    return least;
 }
 
 } // namespace
@@ -107,45 +172,66 @@ bool insideSphereSweep(const SphereSweep& sweep, const glm::dvec3& p)
 {
     for (const SweepSegment& s : sphereSweepSegments(sweep))
     {
-        // The sampled minimum of the excess, then a golden-section search around it (the
-        // excess is smooth in u; between two samples it has one minimum at this density).
-        int best = 0;
-        double bestValue = HUGE_VAL;
-        for (int i = 0; i <= samplesPerSegment; ++i)
-        {
-            const double value = excess(s, double(i) / samplesPerSegment, p);
-            if (value < 0.0)
-            {
-                return true;
-            }
-            if (value < bestValue)
-            {
-                bestValue = value;
-                best = i;
-            }
-        }
-        double a = std::max(0.0, double(best - 1) / samplesPerSegment);
-        double b = std::min(1.0, double(best + 1) / samplesPerSegment);
-        constexpr double ratio = 0.6180339887498949;
-        for (int step = 0; step < 40; ++step)
-        {
-            const double c = b - ratio * (b - a);
-            const double d = a + ratio * (b - a);
-            if (excess(s, c, p) < excess(s, d, p))
-            {
-                b = d;
-            }
-            else
-            {
-                a = c;
-            }
-        }
-        if (excess(s, 0.5 * (a + b), p) < 0.0)
+        if (excess(s, leastAt([&](double u) { return excess(s, u, p); }), p) < 0.0)
         {
             return true;
         }
     }
     return false;
+}
+
+std::vector<SweepHit> sphereSweepHits(const SphereSweep& sweep, const glm::dvec3& o,
+                                      const glm::dvec3& d)
+{
+    std::vector<SweepHit> hits;
+    const std::vector<SweepSegment> segments = sphereSweepSegments(sweep);
+    glm::dvec3 lo;
+    glm::dvec3 hi;
+    double t0 = 0.0;
+    double t1 = 0.0;
+    if (!sphereSweepBounds(sweep, lo, hi))
+    {
+        return hits;
+    }
+    const glm::dvec3 margin = 1e-6 * (hi - lo) + 1e-12;
+    if (!rayBoxSpan(o, d, lo - margin, hi + margin, t0, t1))
+    {
+        return hits;
+    }
+    // Sphere tracing: outside, the least gap is the distance to the union of the spheres;
+    // inside, the depth in the deepest sphere is no more than the distance out. Each step is
+    // that far (at least a millionth of the box), a sign change is a crossing, found by
+    // bisection.
+    const double length = glm::length(d);
+    const double minimumStep = 1e-6 * glm::length(hi - lo) / length;
+    const auto gapAt = [&](double t) { return nearestGap(segments, o + t * d, nullptr); };
+    double t = t0;
+    double g = gapAt(t);
+    for (int step = 0; step < 100000 && t < t1; ++step)
+    {
+        const double next = std::min(t1, t + std::max(std::abs(g) / length, minimumStep));
+        const double h = gapAt(next);
+        if ((g < 0.0) != (h < 0.0))
+        {
+            double a = t;
+            double b = next;
+            for (int i = 0; i < 60; ++i)
+            {
+                const double m = 0.5 * (a + b);
+                ((gapAt(m) < 0.0) == (g < 0.0) ? a : b) = m;
+            }
+            const double hit = 0.5 * (a + b);
+            glm::dvec4 sphere;
+            const glm::dvec3 p = o + hit * d;
+            nearestGap(segments, p, &sphere);
+            const glm::dvec3 out = p - glm::dvec3(sphere);
+            const double r = glm::length(out);
+            hits.push_back({hit, r > 0.0 ? out / r : -glm::normalize(d)});
+        }
+        t = next;
+        g = h;
+    }
+    return hits;
 }
 
 bool sphereSweepBounds(const SphereSweep& sweep, glm::dvec3& lo, glm::dvec3& hi)

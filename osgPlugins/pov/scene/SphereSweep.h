@@ -39,6 +39,17 @@ std::vector<glm::dvec4> sphereSweepJoints(const std::vector<SweepSegment>& segme
 /// Whether p lies inside some sphere of the sweep.
 bool insideSphereSweep(const SphereSweep& sweep, const glm::dvec3& p);
 
+struct SweepHit
+{
+    double t = 0.0;
+    glm::dvec3 normal{0.0}; ///< away from the centre of the sphere the point lies on
+};
+
+/// The crossings of the line o + t·d (own space) with the union's surface, ascending, where the
+/// line meets its box; each to about 1e-15 of the box (bisection), found by sphere tracing.
+std::vector<SweepHit> sphereSweepHits(const SphereSweep& sweep, const glm::dvec3& o,
+                                      const glm::dvec3& d);
+
 /// The extent of all the sweep's spheres (sampled densely along each segment); false when
 /// it has no segment.
 bool sphereSweepBounds(const SphereSweep& sweep, glm::dvec3& lo, glm::dvec3& hi);
