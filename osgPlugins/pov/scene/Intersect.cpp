@@ -507,14 +507,7 @@ void signChangeHits(const Function& f, double t0, double t1, const LocalRay& r,
         const double fb = along(tb);
         if ((fa < 0.0) != (fb < 0.0))
         {
-            double lo = ta;
-            double hi = tb;
-            for (int k = 0; k < 60; ++k)
-            {
-                const double mid = 0.5 * (lo + hi);
-                ((along(mid) < 0.0) == (fa < 0.0) ? lo : hi) = mid;
-            }
-            const double t = 0.5 * (lo + hi);
+            const double t = bisectSignChange(along, ta, tb, fa < 0.0);
             const glm::dvec3 p = r.at(t);
             glm::dvec3 n(0.0);
             for (int a = 0; a < 3; ++a)

@@ -45,6 +45,18 @@ inline int x86Int(double v)
     return v > -2147483649.0 && v < 2147483648.0 ? static_cast<int>(v) : -2147483647 - 1;
 }
 
+/// Where f changes sign between a and b (f(a) < 0 is `negativeAtA`, f(b) the other way), by 60
+/// bisections: to the last bits of the interval.
+template <class F> double bisectSignChange(const F& f, double a, double b, bool negativeAtA)
+{
+    for (int k = 0; k < 60; ++k)
+    {
+        const double mid = 0.5 * (a + b);
+        ((f(mid) < 0.0) == negativeAtA ? a : b) = mid;
+    }
+    return 0.5 * (a + b);
+}
+
 /// Where the line o + t·d lies inside the box lo..hi (slabs): from t0 to t1, false when it
 /// misses (t0 > t1, or parallel to a face and outside it). `n0`/`n1`, when given, get the
 /// outward normals of the faces entered and left.

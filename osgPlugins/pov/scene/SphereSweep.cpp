@@ -213,14 +213,7 @@ std::vector<SweepHit> sphereSweepHits(const SphereSweep& sweep, const glm::dvec3
         const double h = gapAt(next);
         if ((g < 0.0) != (h < 0.0))
         {
-            double a = t;
-            double b = next;
-            for (int i = 0; i < 60; ++i)
-            {
-                const double m = 0.5 * (a + b);
-                ((gapAt(m) < 0.0) == (g < 0.0) ? a : b) = m;
-            }
-            const double hit = 0.5 * (a + b);
+            const double hit = bisectSignChange(gapAt, t, next, g < 0.0);
             glm::dvec4 sphere;
             const glm::dvec3 p = o + hit * d;
             nearestGap(segments, p, &sphere);
