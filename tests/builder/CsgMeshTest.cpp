@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // CSG booleans (geometry #4): which child each surface comes from, where it lies, and which way
 // its normals face.
+#include "builder/CsgClassify.h"
 #include "builder/CsgExtent.h"
 #include "builder/CsgMesh.h"
 #include "sdl/Parse.h"
@@ -179,6 +180,48 @@ TEST(CsgMesh, InfiniteLeavesAreCutToTheRegionTheyClose)
         EXPECT_LE(std::abs(p.x), 3.0 + 1e-6);
         EXPECT_GE(p.y, -1e-6);
     }
+}
+
+TEST(CsgClassify, AClippedUnionsPlaneReachesAsFarAsItsClip)
+{
+    // advanced/quilt1.pov: a floor plane, a sphere and a clip box 5000 wide. The plane is kept
+    // to the clip's edges, not to the sphere's box.
+    scene::SourceManager sources;
+    scene::CollectingSink sink;
+    const std::optional<scene::Scene> scene =
+        sdl::parseSceneText("clip.pov",
+                            "union { plane { y, 0 } sphere { <0, 1, 0>, 1 } "
+                            "clipped_by { box { <-2500, -1, -10000>, <2500, 5, 1> } } }",
+                            {}, sources, sink);
+    ASSERT_TRUE(scene.has_value());
+    const scene::Object& u = scene->objects.at(0);
+    const auto parts = builder::classifyCsg(u, u.texture, builder::Tessellation{32});
+    ASSERT_TRUE(parts.has_value());
+    double lo = HUGE_VAL;
+    double hi = -HUGE_VAL;
+    for (const builder::CsgPart& part : *parts)
+    {
+        if (scene::shapeKeyword(part.object->shape) != std::string("plane"))
+        {
+            continue;
+        }
+        for (const glm::dvec3& p : drawn(part.mesh))
+        {
+            lo = std::min(lo, p.z);
+            hi = std::max(hi, p.x);
+        }
+    }
+    EXPECT_NEAR(lo, -10000.0, 1e-3); // the cut found by bisection on edges
+    EXPECT_NEAR(hi, 2500.0, 1e-3);
+    // Clipped by a plane alone, nothing finite bounds it: no parts (the caller draws it
+    // unclipped and says so) rather than a floor cut to the sphere's box.
+    const std::optional<scene::Scene> open = sdl::parseSceneText(
+        "clip.pov",
+        "union { plane { y, 0 } sphere { <0, 1, 0>, 1 } clipped_by { plane { x, 0 } } }", {},
+        sources, sink);
+    ASSERT_TRUE(open.has_value());
+    const scene::Object& v = open->objects.at(0);
+    EXPECT_FALSE(builder::classifyCsg(v, v.texture, builder::Tessellation{32}).has_value());
 }
 
 TEST(CsgExtent, TheBoxOfTheRegionPlanesBoxesAndBoundsClose)

@@ -19,6 +19,10 @@ namespace osgPov::builder
 namespace
 {
 
+/// Farther than this from the origin a CSG's region is taken to reach infinity: POV-Ray sees
+/// nothing past 10^7 along a camera ray.
+constexpr double extentLimit = 1e7;
+
 /// Where a surface point (in the root CSG's coordinates) survives the CSGs above its leaf.
 using Keep = std::function<bool(const glm::dvec3&)>;
 
@@ -35,8 +39,8 @@ struct Leaf
 class Classifier
 {
 public:
-    Classifier(const Tessellation& tessellation, std::optional<GridBox> extent)
-        : _tessellation(tessellation), _extent(extent)
+    Classifier(const Tessellation& tessellation, std::optional<GridBox> extent, bool finiteCut)
+        : _tessellation(tessellation), _extent(extent), _finiteCut(finiteCut)
     {
     }
 
@@ -115,6 +119,10 @@ public:
             const scene::Object& object = *_leaves[i].object;
             if (reachesInfinity(object))
             {
+                if (!_extent && !_finiteCut)
+                {
+                    return std::nullopt; // a plane of a union reaches past its finite parts
+                }
                 continue;
             }
             meshes[i] = tessellate(object.shape, _tessellation);
@@ -211,6 +219,9 @@ private:
 
     const Tessellation& _tessellation;
     std::optional<GridBox> _extent;
+    /// Without an extent, planes and polynomials may be cut to the finite leaves' box: an
+    /// intersection or a difference keeps nothing of them past its finite parts.
+    bool _finiteCut = false;
     std::vector<Leaf> _leaves;
 };
 
@@ -222,8 +233,10 @@ std::optional<std::vector<CsgPart>> classifyCsg(const scene::Object& object,
 {
     // The extent the CSG's own planes, boxes and bounds close, if they do (an intersection
     // of planes has nothing else to cut them to).
-    Classifier classifier(tessellation,
-                          csgExtent(object, object.transform.inverse, polynomialSearchLimit));
+    const scene::CsgKind kind = std::get<scene::Csg>(object.shape).kind;
+    Classifier classifier(tessellation, csgExtent(object, object.transform.inverse, extentLimit),
+                          kind == scene::CsgKind::Intersection ||
+                              kind == scene::CsgKind::Difference);
     // The root's own transform is the scene graph's: its coordinates are the root's.
     classifier.collect(object, object.transform.inverse, false, texture, glm::dmat4(1.0),
                        [](const glm::dvec3&) { return true; });

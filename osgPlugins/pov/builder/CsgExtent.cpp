@@ -72,7 +72,6 @@ bool finite(const scene::Bounds& b)
 std::optional<GridBox> boxOf(Region region, double limit)
 {
     addBox(region, glm::dvec3(-limit), glm::dvec3(limit));
-    const double slack = 1e-9 * limit;
     GridBox box{glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)};
     const std::size_t n = region.size();
     for (std::size_t i = 0; i < n; ++i)
@@ -92,7 +91,12 @@ std::optional<GridBox> boxOf(Region region, double limit)
                     glm::inverse(rows) * glm::dvec3(region[i].d, region[j].d, region[k].d);
                 const bool kept = std::all_of(region.begin(), region.end(),
                                               [&](const HalfSpace& h)
-                                              { return glm::dot(h.n, p) <= h.d + slack; });
+                                              {
+                                                  // Rounding, relative to the sizes at hand.
+                                                  const double slack =
+                                                      1e-9 * (std::abs(h.d) + glm::length(p));
+                                                  return glm::dot(h.n, p) <= h.d + slack;
+                                              });
                 if (kept)
                 {
                     box.lo = glm::min(box.lo, p);
