@@ -147,6 +147,80 @@ TEST(Trace, SphereSweepAsPovRay)
         5e-8); // points within 2e-9, normals (the nearest sphere's u, by golden section) 3e-8
 }
 
+TEST(Trace, SorAsPovRay)
+{
+    // povray: two hits on a turned, moved sor's surface, one on an open one, the base and the
+    // cap disc of a closed one, and a ray down the open one's axis that meets nothing.
+    expectVectors(
+        "#declare S = sor { 6, <0, -0.5>, <0.6, 0>, <0.3, 0.5>, <0.5, 1.0>, <0.2, 1.5>, "
+        "<0.4, 2> rotate 20*z translate <0.5, 0, 0> }\n"
+        "#declare O = sor { 5, <0, 0>, <0.5, 0.2>, <0.8, 0.7>, <0.4, 1.2>, <0.4, 1.5> open }\n"
+        "#declare C = sor { 5, <0, 0>, <0.5, 0.2>, <0.8, 0.7>, <0.4, 1.2>, <0.4, 1.5> }\n"
+        "#declare N = <0,0,0>;\n"
+        "#declare P = trace(S, <-3, 0.6, 0.1>, x, N); Show(P) Show(N)\n"
+        "#declare P = trace(S, <0.4, 5, 0.05>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(O, <3, 0.9, -2>, <-1, 0, 0.7>, N); Show(P) Show(N)\n"
+        "#declare P = trace(C, <0.1, -3, 0.1>, y, N); Show(P) Show(N)\n"
+        "#declare P = trace(C, <0.1, 5, 0.2>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(O, <0.1, 5, 0.2>, -y, N); Show(P) Show(N)\n",
+        {{-0.176971055, 0.6, 0.1},
+         {-0.630811763, -0.750480352, 0.197118649},
+         {0.4, 1.315466785, 0.05},
+         {0.502984693, 0.857572062, 0.107594416},
+         {0.609815800, 0.9, -0.326871060},
+         {0.657524041, 0.665917229, -0.352443443},
+         {0.1, 0.2, 0.1},
+         {0, -1, 0},
+         {0.1, 1.2, 0.2},
+         {0, 1, 0},
+         {0, 0, 0},
+         {0, 0, 0}});
+}
+
+TEST(Trace, PrismAsPovRay)
+{
+    // povray: a linear prism's wall and face, a cubic one's wall and its lower face (whose
+    // normal POV-Ray gives as +y, as the upper one's), a conic prism's wall and face, a Bézier
+    // one's walls (whose normals POV-Ray turns inwards).
+    expectVectors(
+        "#declare L = prism { linear_sweep linear_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, "
+        "<0,0> rotate 10*y }\n"
+        "#declare Q = prism { cubic_spline -0.5, 0.8, 8, <0,0>, <1,0>, <1.5,1>, <0.5,1.5>, "
+        "<-0.5,0.8>, <0,0>, <1,0>, <1.5,1> }\n"
+        "#declare K = prism { conic_sweep linear_spline 0.5, 1, 5, <-1,-1>, <1,-1>, <1,1>, "
+        "<-1,1>, <-1,-1> }\n"
+        "#declare B = prism { bezier_spline 0, 1, 8, <0,0>, <1,-0.5>, <1.5,0.5>, <1,1>, <1,1>, "
+        "<0.5,1.5>, <-0.5,0.5>, <0,0> }\n"
+        "#declare N = <0,0,0>;\n"
+        "#declare P = trace(L, <-3, 0.5, 0.4>, x, N); Show(P) Show(N)\n"
+        "#declare P = trace(L, <0.5, 5, 0.5>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(Q, <3, 0.2, 0.6>, -x, N); Show(P) Show(N)\n"
+        "#declare P = trace(Q, <0.6, -3, 0.7>, <0.1, 1, 0>, N); Show(P) Show(N)\n"
+        "#declare P = trace(K, <3, 0.8, 0.2>, -x, N); Show(P) Show(N)\n"
+        "#declare P = trace(K, <0.2, 5, 0.1>, -y, N); Show(P) Show(N)\n"
+        "#declare P = trace(B, <0.5, 0.3, -3>, z, N); Show(P) Show(N)\n"
+        "#declare P = trace(B, <3, 0.3, 0.5>, -x, N); Show(P) Show(N)\n"
+        "#declare P = trace(B, <-3, 0.3, 0.6>, x, N); Show(P) Show(N)\n",
+        {{0.070530792, 0.5, 0.4},
+         {-0.984807753, 0, 0.173648178},
+         {0.5, 1, 0.5},
+         {0, 1, 0},
+         {1.437080822, 0.2, 0.6},
+         {0.922571686, 0, -0.385825717},
+         {0.85, -0.5, 0.7},
+         {0, 1, 0},
+         {0.8, 0.8, 0.2},
+         {0.707106781, -0.707106781, 0},
+         {0.2, 1, 0.1},
+         {0, 1, 0},
+         {0.5, 0.3, -0.136142233},
+         {0.017436748, 0, 0.999847968},
+         {1.195536193, 0.3, 0.5},
+         {-0.999089364, 0, 0.042666655},
+         {-0.070662521, 0.3, 0.6},
+         {0.906213941, 0, -0.422819458}});
+}
+
 TEST(Trace, NormalVariableIsAssignedWhereItLives)
 {
     // povray: the macro's local gets the normal and does not leak, a global set from inside
@@ -263,10 +337,12 @@ TEST(Trace, ShapesWithoutATypedFormAreReported)
     expectError(iso + "#declare C = sphere { 0, 1 clipped_by { object { I } } }\n"
                       "#declare A = inside(C, 0);",
                 "3:21", "inside: 'light_group' has no inside test yet");
-    // A prism has its inside and its box, not its rays yet.
-    const std::string prism = "#declare W = prism { 0, 1, 4, <0,0>, <1,0>, <0,1>, <0,0> }\n";
-    expectError(prism + "#declare P = trace(W, <0,5,0>, -y);", "2:20",
-                "trace: 'prism' has no ray intersection yet");
+    // A parametric has neither rays nor an inside yet.
+    const std::string surface =
+        "#declare W = parametric { function { u } function { v } function { 0 } <0, 0>, "
+        "<1, 1> }\n";
+    expectError(surface + "#declare P = trace(W, <0,5,0>, -y);", "2:20",
+                "trace: 'parametric' has no ray intersection yet");
 }
 
 TEST(Trace, PolynomialsAndClippedObjectsAsPovRay)
@@ -574,9 +650,6 @@ TEST(Trace, LatheExtentsAsPovRay)
                    {2.5, 2, 1.5},
                    {-2, 0, -2},
                    {2, 2, 2}});
-    expectError("#declare L = prism { 0, 1, 4, <0, 0>, <1, 0>, <0, 1>, <0, 0> }\n"
-                "#declare P = trace(L, <0, 5, 0>, -y);",
-                "2:20", "trace: 'prism' has no ray intersection yet");
 }
 
 TEST(Trace, PrismExtentsAsPovRay)

@@ -156,6 +156,137 @@ void coneHits(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap, 
     }
 }
 
+/// A prism: its walls where the ray's line meets the surface over each curve segment (a
+/// vertical wall, or a cone from the origin for `conic_sweep`: either way a line in the
+/// curve's plane, so a cubic in the segment's parameter), its two faces where the section's
+/// curves hold the point (even-odd), unless `open`.
+void prismHits(const Prism& prism, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const double low = std::min(prism.height1, prism.height2);
+    const double high = std::max(prism.height1, prism.height2);
+    const glm::dvec3& o = r.o;
+    const glm::dvec3& d = r.d;
+    // The curve points (u, v) = (x, z) whose wall the line crosses: A u + B v + C = 0.
+    const double A = prism.conic ? o.y * d.z - o.z * d.y : d.z;
+    const double B = prism.conic ? o.x * d.y - o.y * d.x : -d.x;
+    const double C = o.z * d.x - o.x * d.z;
+    bool closed = false;
+    for (const std::vector<SplineSegment>& curve : prismCurves(prism.spline, prism.points, closed))
+    {
+        for (const SplineSegment& s : curve)
+        {
+            const std::vector<double> c{A * s.d.x + B * s.d.y + C, A * s.c.x + B * s.c.y,
+                                        A * s.b.x + B * s.b.y, A * s.a.x + B * s.a.y};
+            for (const double u : realRootsIn(c, 0.0, 1.0))
+            {
+                const glm::dvec2 q = s.at(u);
+                const glm::dvec2 tangent = s.tangent(u);
+                double t = 0.0;
+                glm::dvec3 normal(tangent.y, 0.0, -tangent.x);
+                if (prism.conic)
+                {
+                    // o + t d = y (q.x, 1, q.y), y = o.y + t d.y.
+                    const double dx = d.x - d.y * q.x;
+                    const double dz = d.z - d.y * q.y;
+                    t = std::abs(dx) >= std::abs(dz) ? (o.y * q.x - o.x) / dx
+                                                     : (o.y * q.y - o.z) / dz;
+                    normal.y = tangent.x * q.y - tangent.y * q.x;
+                }
+                else
+                {
+                    const double dd = d.x * d.x + d.z * d.z;
+                    if (dd == 0.0)
+                    {
+                        continue;
+                    }
+                    t = ((q.x - o.x) * d.x + (q.y - o.z) * d.z) / dd;
+                }
+                const double y = o.y + t * d.y;
+                if (y >= low && y <= high && glm::length(normal) > 0.0)
+                {
+                    // POV-Ray's Bézier walls face the other way (povray's trace() normals).
+                    const double side = prism.spline == SplineType::Bezier ? -1.0 : 1.0;
+                    addHit(out, t, side * glm::normalize(normal));
+                }
+            }
+        }
+    }
+    if (prism.open || d.y == 0.0)
+    {
+        return;
+    }
+    for (const double h : {low, high})
+    {
+        const double t = (h - o.y) / d.y;
+        const glm::dvec3 x = r.at(t);
+        glm::dvec2 q(x.x, x.z);
+        if (prism.conic)
+        {
+            if (h == 0.0)
+            {
+                continue;
+            }
+            q /= h;
+        }
+        if (insidePrismSection(prism, q))
+        {
+            addHit(out, t, glm::dvec3(0.0, 1.0, 0.0)); // POV-Ray's, on both faces
+        }
+    }
+}
+
+/// A surface of revolution: on each segment x² + z² = r²(y), cubic in y, is cubic in t along
+/// the ray; the base and cap discs close it unless `open`.
+void sorHits(const Sor& sor, const LocalRay& r, std::vector<RayHit>& out)
+{
+    const std::vector<SorSegment> segments = sorSegments(sor.points);
+    if (segments.empty())
+    {
+        return;
+    }
+    const double reach = sorMaxRadius(segments);
+    const double p = r.o.y;
+    const double q = r.d.y;
+    for (const SorSegment& s : segments)
+    {
+        double t0 = 0.0;
+        double t1 = 0.0;
+        const double lo = std::min(s.y1, s.y2);
+        const double hi = std::max(s.y1, s.y2);
+        if (!rayBoxSpan(r.o, r.d, glm::dvec3(-reach, lo, -reach), glm::dvec3(reach, hi, reach), t0,
+                        t1))
+        {
+            continue;
+        }
+        // x(t)² + z(t)² − r²(p + q t), by powers of t.
+        const std::vector<double> c{r.o.x * r.o.x + r.o.z * r.o.z - s.radiusSquared(p),
+                                    2.0 * (r.o.x * r.d.x + r.o.z * r.d.z) - q * s.slopeOfSquare(p),
+                                    r.d.x * r.d.x + r.d.z * r.d.z - q * q * (3.0 * s.a * p + s.b),
+                                    -s.a * q * q * q};
+        for (const double t : realRootsIn(c, t0, t1))
+        {
+            const glm::dvec3 x = r.at(t);
+            addHit(out, t, glm::normalize(glm::dvec3(2.0 * x.x, -s.slopeOfSquare(x.y), 2.0 * x.z)));
+        }
+    }
+    if (sor.open || q == 0.0)
+    {
+        return;
+    }
+    // The base disc at the first segment's bottom, the cap at the last one's top.
+    const auto disc = [&](double y, double radiusSquared, double facing)
+    {
+        const double t = (y - p) / q;
+        const glm::dvec3 x = r.at(t);
+        if (x.x * x.x + x.z * x.z <= radiusSquared)
+        {
+            addHit(out, t, glm::dvec3(0.0, facing, 0.0));
+        }
+    };
+    disc(segments.front().y1, segments.front().radiusSquared(segments.front().y1), -1.0);
+    disc(segments.back().y2, segments.back().radiusSquared(segments.back().y2), 1.0);
+}
+
 /// A lathe: each spline segment's surface of revolution. A linear segment is a cone frustum
 /// (or a flat ring), hit exactly; a curved one is found on 256 frusta along it, then Newton's
 /// method on the curve itself (radius² and height along the ray against r(t)² and y(t)) takes
@@ -706,8 +837,8 @@ void collectHits(const Object& object, const LocalRay& outer, const Transform& p
                                   addHit(out, hit.t, hit.normal);
                               }
                           },
-                          [&](const Prism&) {},
-                          [&](const Sor&) {},
+                          [&](const Prism& p) { prismHits(p, r, out); },
+                          [&](const Sor& s) { sorHits(s, r, out); },
                           [&](const Polygon& p) { polygonHits(p, r, out); },
                           [&](const Mesh& m)
                           {
@@ -873,11 +1004,9 @@ const Object* unsupportedPart(const Object& object, Query query)
         findPart(object,
                  [&](const Object& o)
                  {
-                     // Text has its bounds, not its inside or rays yet; prism, sor and
-                     // parametric their inside too, lathe and sphere_sweep their rays as well.
-                     const bool spline = std::holds_alternative<Prism>(o.shape) ||
-                                         std::holds_alternative<Sor>(o.shape) ||
-                                         std::holds_alternative<Parametric>(o.shape);
+                     // Text has its bounds, not its inside or rays yet; a parametric has
+                     // no inside and no rays yet, the spline shapes have both.
+                     const bool spline = std::holds_alternative<Parametric>(o.shape);
                      const bool untyped =
                          std::holds_alternative<UnrenderedShape>(o.shape) ||
                          (std::holds_alternative<Text>(o.shape) && query != Query::Bounds) ||

@@ -55,6 +55,11 @@ bool insidePrism(const Prism& prism, const glm::dvec3& p)
         }
         q /= p.y;
     }
+    return insidePrismSection(prism, q);
+}
+
+bool insidePrismSection(const Prism& prism, const glm::dvec2& q)
+{
     bool closed = false;
     int count = 0;
     for (const std::vector<SplineSegment>& curve : prismCurves(prism.spline, prism.points, closed))

@@ -15,6 +15,9 @@ namespace osgPov::scene
 /// points within its heights whose squared radius is below its curve's.
 bool insideLathe(const Lathe& lathe, const glm::dvec3& p);
 bool insidePrism(const Prism& prism, const glm::dvec3& p);
+/// Inside the prism's curves (even-odd) at q = (x, z) of its section (a conic prism's at
+/// height 1).
+bool insidePrismSection(const Prism& prism, const glm::dvec2& q);
 bool insideSor(const Sor& sor, const glm::dvec3& p);
 
 } // namespace osgPov::scene
