@@ -33,18 +33,19 @@ const std::vector<BoundedScene> patternScenes = {
     {"sky_solid", 67.9},  // 69.39 dB: a transmitting sky over the background
     {"sky_legacy", 68.0}, // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
     {"sky_layers", 44.2}, // 45.72 dB: three sky pigments, filter and transmit over lower ones
-    {"sky_layers_legacy", 47.7}, // 49.22 dB: the same under #version 3.6's compositing
-    {"long_map", 38.4},          // 39.94 dB: colour maps of 200 and 90 entries
-    {"pigment_map", 36.5},       // 38.04 dB: pigment maps, nested, average, a checker of pigments
-    {"texture_checker", 41.9},   // 43.45 dB: a checker of whole textures
-    {"texture_map", 43.5},       // 45.08 dB: texture maps, nested, average, hexagon of textures
-    {"function", 46.9},          // 48.47 dB: function patterns, pigment and pattern functions
-    {"warps", 41.7},             // 43.21 dB: repeat and turbulence warps among transforms
-    {"warps_mapping", 41.4},     // 42.93 dB: black hole, spherical, toroidal, cylindrical, cubic
-    {"image_map", 31.0},         // 32.51 dB: every image mapping, once, alpha, interpolation
-    {"spirals", 47.6},           // 49.10 dB: spiral1 and spiral2, a spiral normal, turbulence
-    {"noise", 35.4},             // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
-    {"turbulence", 35.1},        // 36.63 dB
+    {"sky_layers_legacy", 47.7},  // 49.22 dB: the same under #version 3.6's compositing
+    {"long_map", 38.4},           // 39.94 dB: colour maps of 200 and 90 entries
+    {"pigment_map", 36.5},        // 38.04 dB: pigment maps, nested, average, a checker of pigments
+    {"texture_checker", 41.9},    // 43.45 dB: a checker of whole textures
+    {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
+    {"function", 46.9},           // 48.47 dB: function patterns, pigment and pattern functions
+    {"function_transform", 69.8}, // 71.31 dB: a transform function's component
+    {"warps", 41.7},              // 43.21 dB: repeat and turbulence warps among transforms
+    {"warps_mapping", 41.4},      // 42.93 dB: black hole, spherical, toroidal, cylindrical, cubic
+    {"image_map", 31.0},          // 32.51 dB: every image mapping, once, alpha, interpolation
+    {"spirals", 47.6},            // 49.10 dB: spiral1 and spiral2, a spiral normal, turbulence
+    {"noise", 35.4},              // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
+    {"turbulence", 35.1},         // 36.63 dB
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -182,6 +183,11 @@ INSTANTIATE_TEST_SUITE_P(
                      "calleeTransformIgnored"},
         // pow ignored (26.45 dB)
         SceneMistake{"function", ", 2.2) }", ", 1) }", "powIgnored"},
+        // the transform function's y taken for its x (10.42 dB), its translation lost (9.48)
+        SceneMistake{"function_transform", "F(x, y, z).x", "F(x, y, z).y",
+                     "transformComponentWrong"},
+        SceneMistake{"function_transform", "translate <0.3, 0, 0> }", "}",
+                     "transformTranslationLost"},
         // select's branches swapped (16.19 dB)
         SceneMistake{"function", "select(z - 1, 0.2, 0.7)", "select(z - 1, 0.7, 0.2)",
                      "selectSwapped"},

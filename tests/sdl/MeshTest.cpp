@@ -302,3 +302,23 @@ TEST(Mesh2, SampleSceneLayout)
     EXPECT_EQ(m.triangles[1].uvs, (std::array<std::uint32_t, 3>{0, 2, 1}));
     EXPECT_DOUBLE_EQ(t.object(0).texture.pigment.color.rgb.g, 0.8);
 }
+
+TEST(Mesh, DeclaredMeshIsCopiedAndMovedFurther)
+{
+    // povray: mesh { M translate x } of a mesh declared with translate z bounds <1, 0, 1> to
+    // <2, 1, 1>; "No matching } in 'mesh', triangle found" when triangles follow the name.
+    TestScene t("#declare M = mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } translate z }\n"
+                "#declare N = mesh { M translate x }\n"
+                "#declare Lo = min_extent(N);\n#declare Hi = max_extent(N);\n"
+                "sphere { Lo, 1 } sphere { Hi, 1 } object { N }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(std::get<scene::Sphere>(t.object(0).shape).center, glm::dvec3(1, 0, 1));
+    EXPECT_EQ(std::get<scene::Sphere>(t.object(1).shape).center, glm::dvec3(2, 1, 1));
+    EXPECT_EQ(meshOf(t, 2).triangles.size(), 1u);
+    TestScene more("#declare M = mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } }\n"
+                   "mesh { M triangle { <5,5,5>, <6,5,5>, <5,6,5> } }");
+    EXPECT_FALSE(more.scene);
+    TestScene notMesh("#declare S = sphere { 0, 1 }\nmesh { S }");
+    EXPECT_EQ(notMesh.firstError(),
+              "test.pov:2:8: error: a mesh identifier expected after 'mesh {', found a sphere");
+}

@@ -56,6 +56,29 @@ TEST(UserFunction, UAndVNameTheFirstTwoDefaultParameters)
     EXPECT_NE(r->error().find("'u'"), std::string::npos) << r->error();
 }
 
+TEST(UserFunction, TransformFunctionsGiveThePointMoved)
+{
+    // povray: transforms.inc's vtransform and vinv_transform (function { transform { T } })
+    // print 1.567425379, 3.578118965, 10.281744243 and 1, 2, 3; a component taken inside
+    // another function 24.141607450.
+    const std::string decl =
+        "#include \"transforms.inc\"\n"
+        "#declare T = transform { rotate <10, 20, 30> scale <1, 2, 3> translate <0.5, -1, 2> }\n"
+        "#declare F = function { transform { T } }\n"
+        "#declare G = function(x, y, z) { F(x, y, z).y + F(x, y, z).z * 2 }\n"
+        "#declare P = vtransform(<1, 2, 3>, T);\n"
+        "#declare Q = vinv_transform(P, T);";
+    EXPECT_NEAR(radiusOf(decl, "P.x"), 1.567425379, 1e-9);
+    EXPECT_NEAR(radiusOf(decl, "P.y"), 3.578118965, 1e-9);
+    EXPECT_NEAR(radiusOf(decl, "P.z"), 10.281744243, 1e-9);
+    EXPECT_NEAR(radiusOf(decl, "Q.x + 10 * Q.y + 100 * Q.z"), 321.0, 1e-9);
+    EXPECT_NEAR(radiusOf(decl, "G(1, 2, 3)"), 24.141607450, 1e-9);
+    // A vector has no fourth component.
+    auto r = run(decl + "\n#declare H = function { F(x, y, z).filter }\nsphere { 0, H(1, 2, 3) }");
+    EXPECT_FALSE(r->scene);
+    EXPECT_NE(r->error().find("gives a vector"), std::string::npos) << r->error();
+}
+
 TEST(UserFunction, DeclaredFloatsAreCapturedWhenTheFunctionIsDeclared)
 {
     EXPECT_DOUBLE_EQ(

@@ -16,8 +16,8 @@ json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)"
 cp "$scenes/lit.pov" "$out/scenes/lit.pov"
 printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\nsphere { 0, 1 pigment { rgbt 1 } interior { media { emission 0.5 } } hollow }\n' \
     >"$out/scenes/media.pov"
-printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\n#declare B = prism { 0, 1, 4, <0, 0>, <1, 0>, <0, 1>, <0, 0> }\n#declare P = trace(B, <0,0,-5>, z);\nsphere { P, 0.3 pigment { rgb 1 } }\n' \
-    >"$out/scenes/trace_prism.pov"
+printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\n#declare B = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n#declare P = trace(B, <0,0,-5>, z);\nsphere { P, 0.3 pigment { rgb 1 } }\n' \
+    >"$out/scenes/trace_parametric.pov"
 printf '#version 3.7;\n#error "stop here"\n' >"$out/scenes/povray_error.pov"
 printf '#version 3.7;\n#while (1)\n#end\n' >"$out/scenes/endless.pov"
 # Small spheres seen whole: a coarse tessellation tolerance must cost error and triangles.
@@ -27,7 +27,7 @@ cat >"$out/test.manifest" <<'MANIFEST'
 # every status once, and a knob
 scenes/lit.pov
 scenes/media.pov
-scenes/trace_prism.pov
+scenes/trace_parametric.pov
 scenes/povray_error.pov
 scenes/endless.pov
 scenes/spheres.pov --knob tessellation-tolerance=0.01,3
@@ -46,7 +46,7 @@ want="rendered rendered_with_warnings diagnosed povray_failed timed_out rendered
 [[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'interior media': 1}" ]] ||
     fail "media not listed as not rendered"
 json "$report" "r['runs'][2]['message']" |
-    grep -q "^$out/scenes/trace_prism.pov:5:20: error: trace: 'prism'" ||
+    grep -q "^$out/scenes/trace_parametric.pov:5:20: error: trace: 'parametric'" ||
     fail "diagnosed run lacks its file:line:column message: $(json "$report" "r['runs'][2]")"
 json "$report" "r['runs'][3]['message']" |
     grep -q "^File '$out/scenes/povray_error.pov' line 2: Parse Error: .*stop here" ||
@@ -62,7 +62,7 @@ fine_coarse=$(json "$report" "(r['runs'][5]['psnr_db'] > r['runs'][6]['psnr_db']
 for f in report.md index.html error_vs_time.png flip_vs_time.png knob-tessellation-tolerance.png; do
     [[ -s "$out/report/$f" ]] || fail "no $f"
 done
-grep -q '^| scenes/trace_prism.pov | diagnosed |' "$out/report/report.md" || fail "report.md lacks the diagnosed run"
+grep -q '^| scenes/trace_parametric.pov | diagnosed |' "$out/report/report.md" || fail "report.md lacks the diagnosed run"
 grep -q '^## Largest errors, and why' "$out/report/report.md" || fail "report.md lacks the largest errors"
 # Every image the gallery shows exists.
 missing=0

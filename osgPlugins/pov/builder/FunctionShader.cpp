@@ -4,6 +4,7 @@
 #include "scene/InternalFunctions.h"
 #include "scene/Texture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -218,6 +219,15 @@ private:
     std::string call(const scene::FunctionCode& f, std::vector<std::string> args, int channel)
     {
         args.resize(static_cast<std::size_t>(f.parameterCount()), "0.0");
+        if (const scene::Transform* transform = f.transform())
+        {
+            // A transform function's component: a row of its matrix against (x, y, z, 1).
+            const int row = std::clamp(channel, 0, 2);
+            const glm::dmat4& m = transform->matrix;
+            return "(" + literal(m[0][row]) + " * " + args[0] + " + " + literal(m[1][row]) + " * " +
+                   args[1] + " + " + literal(m[2][row]) + " * " + args[2] + " + " +
+                   literal(m[3][row]) + ")";
+        }
         if (const scene::Pigment* pigment = f.pigment())
         {
             return pigmentCall(f, *pigment, args, channel);

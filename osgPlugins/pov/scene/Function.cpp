@@ -82,6 +82,15 @@ FunctionCode::FunctionCode(const Pigment& pigment, bool colour, NoiseGenerator g
 {
 }
 
+FunctionCode::FunctionCode(const Transform& transform) : _parameterCount(3), _transform(transform)
+{
+}
+
+glm::dvec3 FunctionCode::vector(const double* args) const
+{
+    return _transform->point(glm::dvec3(args[0], args[1], args[2]));
+}
+
 Color FunctionCode::color(const double* args) const
 {
     const glm::dvec3 p(args[0], args[1], args[2]);
@@ -147,6 +156,10 @@ bool FunctionCode::finish(int parameterCount, std::string& why)
 
 double FunctionCode::evaluate(const double* args) const
 {
+    if (_transform)
+    {
+        return vector(args).x;
+    }
     if (_pigment)
     {
         if (_colour)
@@ -188,6 +201,11 @@ double FunctionCode::evaluate(const double* args) const
                     c.rgb.r,  c.rgb.g,    c.rgb.b,
                     c.filter, c.transmit, 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b};
                 *a = channels[std::clamp(static_cast<int>(i.number), 0, 5)];
+                break;
+            }
+            if (i.op == Op::Call && _callees[i.index]->isVector())
+            {
+                *a = _callees[i.index]->vector(a)[std::clamp(static_cast<int>(i.number), 0, 2)];
                 break;
             }
             *a = i.op == Op::Math   ? applyMath(static_cast<MathFunction>(i.index), a, i.count)

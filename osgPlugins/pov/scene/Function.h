@@ -99,6 +99,8 @@ public:
     /// `function { pattern { P } }`: the value P gives its colour map (a list pattern: the
     /// entry's index), or, `colour`, `function { pigment { P } }`: P's colour (a vector).
     FunctionCode(const Pigment& pigment, bool colour, NoiseGenerator generator);
+    /// `function { transform { T } }`: the point (x, y, z) moved by T, a vector.
+    explicit FunctionCode(const Transform& transform);
 
     /// Appends an instruction; the code must leave exactly one value (checked by finish()).
     void push(const Instruction& instruction) { _code.push_back(instruction); }
@@ -111,6 +113,12 @@ public:
     int parameterCount() const { return _parameterCount; }
     /// Whether it is a pigment's function, whose value is a colour.
     bool isColor() const { return _pigment && _colour; }
+    /// Whether it is a transform's function, whose value is a point.
+    bool isVector() const { return _transform.has_value(); }
+    /// A transform function's point for x, y, z = args[0 .. 3).
+    glm::dvec3 vector(const double* args) const;
+    /// A transform function's transform (null for others).
+    const Transform* transform() const { return _transform ? &*_transform : nullptr; }
     /// The value at `args` (parameterCount() of them); a colour function's red.
     double evaluate(const double* args) const;
     /// A colour function's value at x, y, z = args[0 .. 3).
@@ -138,6 +146,8 @@ private:
     /// A pattern or pigment function's pigment (no code then).
     std::optional<Pigment> _pigment;
     bool _colour = false;
+    /// A transform function's transform (no code then).
+    std::optional<Transform> _transform;
     NoiseGenerator _generator = NoiseGenerator::RangeCorrected;
 };
 

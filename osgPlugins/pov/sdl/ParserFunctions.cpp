@@ -6,6 +6,8 @@
 #include "BuiltinFunctions.h"
 #include "Lexer.h"
 
+#include <glm/matrix.hpp>
+
 #include <algorithm>
 
 namespace osgPov::sdl
@@ -76,6 +78,16 @@ std::shared_ptr<const scene::FunctionCode> Parser::compileFunction(const scene::
     if (!item.entries.empty())
     {
         const scene::GenericEntry& entry = item.entries.front();
+        if (entry.keyword == "transform" && entry.values.size() == 16)
+        {
+            glm::dmat4 m(1.0);
+            for (int k = 0; k < 16; ++k)
+            {
+                m[k / 4][k % 4] = std::get<double>(entry.values[std::size_t(k)]);
+            }
+            return std::make_shared<const scene::FunctionCode>(
+                scene::Transform{m, glm::inverse(m)});
+        }
         const auto* pigment =
             entry.values.empty()
                 ? nullptr
@@ -174,6 +186,14 @@ Value Parser::parseUserFunctionCall(const Token& name, const ItemRef& item)
         fail(name.loc, "function '" + std::string(name.text) + "' takes " +
                            std::to_string(f->parameterCount()) + " arguments, not " +
                            std::to_string(args.size()));
+    }
+    if (f->isVector())
+    {
+        const glm::dvec3 p = f->vector(args.data());
+        Vector v;
+        v.c = {p.x, p.y, p.z, 0.0, 0.0};
+        v.size = 3;
+        return v;
     }
     if (f->isColor())
     {

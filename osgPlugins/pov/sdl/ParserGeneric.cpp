@@ -341,6 +341,24 @@ void Parser::parseFunctionBody(scene::GenericItem& item)
         }
     }
     const Token open = expect(TokenKind::LBrace, "'{' after function");
+    if (peek().is(Keyword::Transform))
+    {
+        // `function { transform { T } }`: a function of x, y, z whose value is the point moved
+        // by T, kept as its matrix's 16 numbers (column by column) for compileFunction().
+        const Token word = next();
+        const scene::Transform transform = parseTransformBlock();
+        scene::GenericEntry entry{"transform", {}, word.loc};
+        for (int c = 0; c < 4; ++c)
+        {
+            for (int r = 0; r < 4; ++r)
+            {
+                entry.values.emplace_back(transform.matrix[c][r]);
+            }
+        }
+        item.entries.push_back(std::move(entry));
+        expect(TokenKind::RBrace, "'}' to close the function");
+        return;
+    }
     if (peek().is(Keyword::Pattern) || peek().is(Keyword::Pigment))
     {
         // `function { pattern { P } }` / `function { pigment { P } }`: typed here, with the

@@ -173,6 +173,24 @@ scene::Object Parser::parseMesh()
     object.loc = keyword.loc;
     object.texture = _defaultTexture;
     const Token open = expect(TokenKind::LBrace, "'{' after mesh");
+    if (peek().is(TokenKind::Identifier) && !isMacroCall())
+    {
+        // mesh { M modifiers }: a copy of the declared mesh M, moved and textured further, as
+        // POV-Ray reads it (no triangles may follow).
+        const Token name = next();
+        const Value base = parseIdentifierValue(name);
+        const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&base);
+        if (!boxed || !std::holds_alternative<scene::Mesh>(boxed->get().shape))
+        {
+            fail(name.loc, "a mesh identifier expected after 'mesh {', found a " +
+                               std::string(boxed ? scene::shapeKeyword(boxed->get().shape)
+                                                 : valueKindName(base)));
+        }
+        scene::Object copy = boxed->get();
+        copy.loc = keyword.loc;
+        parseObjectModifiers(copy);
+        return copy;
+    }
     auto data = std::make_shared<scene::MeshData>();
     std::size_t degenerate = 0;
     for (;;)

@@ -305,13 +305,21 @@ void compileNode(const FloatNode& n, const UserFunction::Resolve& resolve,
                                                argumentCount(callee->parameterCount()) + ", not " +
                                                std::to_string(count));
         }
-        if (callee->isColor() != (n.op == '.'))
+        const bool compound = callee->isColor() || callee->isVector();
+        if (compound != (n.op == '.'))
         {
-            throw UserFunctionError(n.loc, callee->isColor()
-                                               ? "'" + n.name +
-                                                     "' gives a colour: take a channel of it "
-                                                     "(.red, .gray ...)"
-                                               : "'" + n.name + "' gives a float, not a colour");
+            throw UserFunctionError(
+                n.loc, callee->isColor() ? "'" + n.name +
+                                               "' gives a colour: take a channel of it "
+                                               "(.red, .gray ...)"
+                       : callee->isVector() ? "'" + n.name +
+                                                  "' gives a vector: take a component of it "
+                                                  "(.x, .y, .z)"
+                                            : "'" + n.name + "' gives a float, not a colour");
+        }
+        if (callee->isVector() && n.number > 2)
+        {
+            throw UserFunctionError(n.loc, "'" + n.name + "' gives a vector: .x, .y or .z");
         }
         emit(code, Op::Call, count, code.addCallee(std::move(callee)), n.number);
         break;
