@@ -204,17 +204,7 @@ private:
     /// The root box lo..hi in a leaf's own coordinates (the box of its corners there).
     static GridBox boxInOwn(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& toRoot)
     {
-        const glm::dmat4 toOwn = glm::inverse(toRoot);
-        GridBox box{glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)};
-        for (int c = 0; c < 8; ++c)
-        {
-            const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
-                                    (c & 4) ? hi.z : lo.z);
-            const glm::dvec3 p(toOwn * glm::dvec4(corner, 1.0));
-            box.lo = glm::min(box.lo, p);
-            box.hi = glm::max(box.hi, p);
-        }
-        return box;
+        return movedBox(lo, hi, glm::inverse(toRoot));
     }
 
     const Tessellation& _tessellation;

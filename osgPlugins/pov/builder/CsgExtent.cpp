@@ -42,29 +42,8 @@ void addBox(Region& region, const glm::dvec3& lo, const glm::dvec3& hi)
 /// The box of `lo..hi` moved by `m`, as a region.
 void addMovedBox(Region& region, const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& m)
 {
-    glm::dvec3 mlo(HUGE_VAL);
-    glm::dvec3 mhi(-HUGE_VAL);
-    for (int c = 0; c < 8; ++c)
-    {
-        const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
-                                (c & 4) ? hi.z : lo.z);
-        const glm::dvec3 p(m * glm::dvec4(corner, 1.0));
-        mlo = glm::min(mlo, p);
-        mhi = glm::max(mhi, p);
-    }
-    addBox(region, mlo, mhi);
-}
-
-bool finite(const scene::Bounds& b)
-{
-    for (int a = 0; a < 3; ++a)
-    {
-        if (!(b.min[a] > -scene::infiniteBound && b.max[a] < scene::infiniteBound))
-        {
-            return false;
-        }
-    }
-    return true;
+    const GridBox moved = movedBox(lo, hi, m);
+    addBox(region, moved.lo, moved.hi);
 }
 
 /// The box of a region within ±limit, by its vertices (every three planes that meet in a
@@ -139,7 +118,7 @@ public:
             for (const scene::Object& bound : *list)
             {
                 const scene::Bounds b = scene::worldBounds(bound); // in the object's space
-                if (!bound.inverse && finite(b))
+                if (!bound.inverse && scene::isFinite(b))
                 {
                     addMovedBox(region, b.min, b.max, toRoot);
                 }
@@ -171,7 +150,7 @@ public:
             return region;
         }
         const scene::Bounds b = scene::worldBounds(object); // in its parent's space
-        if (finite(b))
+        if (scene::isFinite(b))
         {
             addMovedBox(region, b.min, b.max, parentToRoot);
         }

@@ -228,19 +228,13 @@ public:
                 break;
             }
             const scene::Bounds b = scene::worldBounds(children[i]);
-            if (glm::any(glm::greaterThanEqual(glm::abs(b.min),
-                                               glm::dvec3(0.5 * scene::infiniteBound))) ||
-                glm::any(
-                    glm::greaterThanEqual(glm::abs(b.max), glm::dvec3(0.5 * scene::infiniteBound))))
+            if (!scene::isFinite(b))
             {
                 continue;
             }
-            for (int corner = 0; corner < 8; ++corner)
-            {
-                const glm::dvec3 p(corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
-                                   corner & 4 ? b.max.z : b.min.z);
-                box.add(glm::dvec3(matrix * glm::dvec4(p, 1.0)));
-            }
+            const GridBox moved = movedBox(b.min, b.max, matrix);
+            box.add(moved.lo);
+            box.add(moved.hi);
         }
         return box;
     }
@@ -381,14 +375,7 @@ private:
             const glm::dvec3 margin = 0.05 * (bounds.hi - bounds.lo) + glm::dvec3(1e-6);
             const glm::dvec3 lo = bounds.lo - margin;
             const glm::dvec3 hi = bounds.hi + margin;
-            Box3 local;
-            for (int corner = 0; corner < 8; ++corner)
-            {
-                const glm::dvec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y,
-                                   corner & 4 ? hi.z : lo.z);
-                local.add(glm::dvec3(toObject * glm::dvec4(p, 1.0)));
-            }
-            limitRegion(region, GridBox{local.lo, local.hi});
+            limitRegion(region, movedBox(lo, hi, toObject));
         }
         PolynomialMesh result =
             tessellatePolynomial(polynomial, region, _tessellation.implicitCells, true);

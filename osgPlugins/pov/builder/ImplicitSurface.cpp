@@ -425,4 +425,18 @@ bool surfaceExtent(const ImplicitFunction& f, const GridBox& box, int cells, Gri
     return true;
 }
 
+GridBox movedBox(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& m)
+{
+    GridBox box{glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)};
+    for (int c = 0; c < 8; ++c)
+    {
+        const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
+                                (c & 4) ? hi.z : lo.z);
+        const glm::dvec3 p(m * glm::dvec4(corner, 1.0));
+        box.lo = glm::min(box.lo, p);
+        box.hi = glm::max(box.hi, p);
+    }
+    return box;
+}
+
 } // namespace osgPov::builder

@@ -10,6 +10,7 @@
 
 #include "Tessellate.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <functional>
@@ -30,6 +31,9 @@ struct GridBox
     glm::dvec3 lo{-1.0};
     glm::dvec3 hi{1.0};
 };
+
+/// The axis-aligned box around the eight corners of lo..hi mapped by `m`.
+GridBox movedBox(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& m);
 
 /// The surface f = 0 inside `box`, with `cells` grid cells along the box's longest side (the
 /// cells about cubes, but at least four across every side). `closed`: everything outside the box

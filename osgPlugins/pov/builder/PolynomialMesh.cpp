@@ -16,12 +16,6 @@ namespace
 /// The coarse grid that finds where the surface is before it is meshed finely.
 constexpr int searchCells = 48;
 
-bool isFinite(const scene::Bounds& b, int axis)
-{
-    const double limit = 0.5 * scene::infiniteBound;
-    return std::abs(b.min[axis]) < limit && std::abs(b.max[axis]) < limit;
-}
-
 } // namespace
 
 void limitRegion(SearchRegion& region, const GridBox& box)
@@ -41,7 +35,7 @@ SearchRegion regionOf(const scene::Object& object)
     {
         for (int a = 0; a < 3; ++a)
         {
-            if (!isFinite(b, a))
+            if (!scene::isFiniteAxis(b, a))
             {
                 continue;
             }

@@ -643,13 +643,13 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
                 break;
             }
         }
-        // A merge has no inner surfaces, which show where it is seen through.
-        int leaves = 0;
-        const bool seenThroughMerge = csg->kind == scene::CsgKind::Merge &&
-                                      leafSeenThrough(object, texture, leaves) &&
-                                      leaves <= maxClassifiedMergeLeaves;
         if (!cached)
         {
+            // A merge has no inner surfaces, which show where it is seen through.
+            int leaves = 0;
+            const bool seenThroughMerge = csg->kind == scene::CsgKind::Merge &&
+                                          leafSeenThrough(object, texture, leaves) &&
+                                          leaves <= maxClassifiedMergeLeaves;
             if (object.clippedBy || seenThroughMerge)
             {
                 node = createClassifiedCsg(object, *csg, texture);

@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <optional>
 
 namespace osgPov::scene
@@ -42,6 +43,19 @@ struct Bounds
 
 /// POV-Ray's bounds of an infinite object: ±1e10 on every axis.
 constexpr double infiniteBound = 1e10;
+
+/// Whether an axis of a box is bounded: within half of infiniteBound (what a transformed
+/// infinite box keeps is beyond it).
+inline bool isFiniteAxis(const Bounds& b, int axis)
+{
+    const double limit = 0.5 * infiniteBound;
+    return std::abs(b.min[axis]) < limit && std::abs(b.max[axis]) < limit;
+}
+
+inline bool isFinite(const Bounds& b)
+{
+    return isFiniteAxis(b, 0) && isFiniteAxis(b, 1) && isFiniteAxis(b, 2);
+}
 
 /// The first part of `object` (itself or a CSG descendant) the queries below cannot answer
 /// for: an UnrenderedShape (a light_source aside: POV-Ray's queries pass through those), or

@@ -81,6 +81,27 @@ template <class F> double leastAt(const F& f)
     return f(u) <= bestValue ? u : double(best) / samplesPerSegment;
 }
 
+/// The extent of the spheres along the segments (sampled densely); false when there are none.
+bool segmentsBounds(const std::vector<SweepSegment>& segments, glm::dvec3& lo, glm::dvec3& hi)
+{
+    lo = glm::dvec3(HUGE_VAL);
+    hi = glm::dvec3(-HUGE_VAL);
+    for (const SweepSegment& s : segments)
+    {
+        const int samples =
+            s.coefficients[2] == glm::dvec4(0.0) && s.coefficients[3] == glm::dvec4(0.0)
+                ? 1
+                : 4 * samplesPerSegment;
+        for (int i = 0; i <= samples; ++i)
+        {
+            const glm::dvec4 c = s.at(double(i) / samples);
+            lo = glm::min(lo, glm::dvec3(c) - std::abs(c.w));
+            hi = glm::max(hi, glm::dvec3(c) + std::abs(c.w));
+        }
+    }
+    return !segments.empty();
+}
+
 /// The least gap over all segments, and the sphere it is to.
 double nearestGap(const std::vector<SweepSegment>& segments, const glm::dvec3& p,
                   glm::dvec4* sphere)
@@ -189,7 +210,7 @@ std::vector<SweepHit> sphereSweepHits(const SphereSweep& sweep, const glm::dvec3
     glm::dvec3 hi;
     double t0 = 0.0;
     double t1 = 0.0;
-    if (!sphereSweepBounds(sweep, lo, hi))
+    if (!segmentsBounds(segments, lo, hi))
     {
         return hits;
     }
@@ -229,23 +250,7 @@ std::vector<SweepHit> sphereSweepHits(const SphereSweep& sweep, const glm::dvec3
 
 bool sphereSweepBounds(const SphereSweep& sweep, glm::dvec3& lo, glm::dvec3& hi)
 {
-    const std::vector<SweepSegment> segments = sphereSweepSegments(sweep);
-    lo = glm::dvec3(HUGE_VAL);
-    hi = glm::dvec3(-HUGE_VAL);
-    for (const SweepSegment& s : segments)
-    {
-        const int samples =
-            s.coefficients[2] == glm::dvec4(0.0) && s.coefficients[3] == glm::dvec4(0.0)
-                ? 1
-                : 4 * samplesPerSegment;
-        for (int i = 0; i <= samples; ++i)
-        {
-            const glm::dvec4 c = s.at(double(i) / samples);
-            lo = glm::min(lo, glm::dvec3(c) - std::abs(c.w));
-            hi = glm::max(hi, glm::dvec3(c) + std::abs(c.w));
-        }
-    }
-    return !segments.empty();
+    return segmentsBounds(sphereSweepSegments(sweep), lo, hi);
 }
 
 } // namespace osgPov::scene
