@@ -15,6 +15,7 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_common.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_impostor.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_normal.frag
     ${normal_pattern}
@@ -31,5 +32,6 @@ set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_transmit.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_transmit_stubs.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_impostor.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
     PARENT_SCOPE)

@@ -93,19 +93,26 @@ vec3 povNormalTilt(vec3 p)
 #endif
 }
 
-// The perturbed world-space shading normal at this pixel: the surface's normal turned to face
-// the ray where `back`, then tilted, as POV-Ray orders the two.
-vec3 povPerturbedNormal(bool back)
+// The perturbed world-space shading normal at a point (in the normal pattern's space,
+// homogeneous) whose geometry's normal is `localNormal`: turned to face the ray where `back`,
+// then tilted, as POV-Ray orders the two.
+vec3 povPerturbedNormalAt(bool back, vec3 localNormal, vec4 patternPosition)
 {
-    vec3 n = normalize(povNormalToPattern * povLocalNormal);
+    vec3 n = normalize(povNormalToPattern * localNormal);
     if (back)
         n = -n;
-    vec3 p = povNPatternWarp(povNPatternPosition.xyz / povNPatternPosition.w);
+    vec3 p = povNPatternWarp(patternPosition.xyz / patternPosition.w);
     n += povNormalTilt(p);
     // Pattern space → the geometry's (transpose of the point map) → world, as the vertex stage
     // takes normals to world space.
     vec3 local = transpose(mat3(povNPatternMatrix)) * n;
     return normalize((vec4(gl_NormalMatrix * local, 0.0) * osg_ViewMatrix).xyz);
+}
+
+// The same at this pixel of the surface.
+vec3 povPerturbedNormal(bool back)
+{
+    return povPerturbedNormalAt(back, povLocalNormal, povNPatternPosition);
 }
 #else
 void povNormalNone() {}

@@ -4,7 +4,7 @@
 // a closed object filters twice). rgb blends by multiplication, alpha keeps the nearest distance
 // (a MIN blend); the receiver applies rgb only beyond that distance.
 
-#pragma import_defines(POV_PATTERN, POV_PIGMENT_MAP, POV_PATTERN_FUNCTION)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_PATTERN, POV_PIGMENT_MAP, POV_PATTERN_FUNCTION)
 
 // A patterned pigment filters by its own colour at the crossing (pov_pattern.frag, which this
 // program links); pigment maps and function patterns have their code only in the surface
@@ -12,6 +12,12 @@
 #if defined(POV_PATTERN) && !defined(POV_PIGMENT_MAP) && !defined(POV_PATTERN_FUNCTION)
 #define POV_TRANSMIT_PATTERN
 void povPatternPigment(out vec3 rgb, out vec2 ft);
+void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
+uniform mat4 povPatternMatrix;
+#endif
+#ifdef POV_IMPOSTOR_SPHERE
+bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 point,
+                    out vec3 normal, out vec4 eyePoint);
 #endif
 
 uniform float povCasterOrthographic;
@@ -22,12 +28,27 @@ varying vec4 povCasterEye;
 
 void main()
 {
+#ifdef POV_IMPOSTOR_SPHERE
+    // A sphere's box: the sphere's near and far sides both filter (a light camera looks
+    // along −z).
+    vec3 point, normal;
+    vec4 hit;
+    if (!povImpostorHit(povCasterOrthographic > 0.5, -1.0, true, point, normal, hit))
+        discard;
+    vec3 eye = hit.xyz;
+#else
     vec3 eye = povCasterEye.xyz / povCasterEye.w;
+#endif
     float d = povCasterOrthographic > 0.5 ? -eye.z : length(eye);
 #ifdef POV_TRANSMIT_PATTERN
     vec3 rgb;
     vec2 ft;
+#ifdef POV_IMPOSTOR_SPHERE
+    vec4 patternPoint = povPatternMatrix * vec4(point, 1.0);
+    povPatternPigmentAt(patternPoint.xyz / patternPoint.w, rgb, ft);
+#else
     povPatternPigment(rgb, ft);
+#endif
     vec3 transmittance = max(rgb * ft.x + ft.y, 0.0);
 #else
     vec3 transmittance = max(povPigment * povFilterTransmit.x + povFilterTransmit.y, 0.0);

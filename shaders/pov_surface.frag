@@ -2,12 +2,13 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
 #endif
 
+uniform mat4 osg_ViewMatrix;
 uniform mat4 osg_ViewMatrixInverse;
 
 // Scene
@@ -58,8 +59,19 @@ uniform vec4 povLightCone[POV_LIGHT_COUNT];
 vec3 povShadowTransmittance(int light, vec3 P, vec3 N, vec3 lightColor);
 #endif
 
+#ifdef POV_IMPOSTOR_SPHERE
+// A sphere's box (pov_impostor.glsl): what the vertex stage interpolates for other surfaces is
+// the sphere's, found per fragment at the top of main.
+bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 point,
+                    out vec3 normal, out vec4 eyePoint);
+vec4 povWorldPosition;
+vec3 povWorldNormal;
+vec3 povImpostorPoint;  // in the geometry's coordinates
+vec3 povImpostorNormal; // the geometry's normal there
+#else
 varying vec4 povWorldPosition;
 varying vec3 povWorldNormal;
+#endif
 
 const float POV_EPSILON = 1e-10;
 
@@ -238,6 +250,10 @@ float povOpacity(vec3 pigment, vec2 ft);
 vec3 povAmbientColor(vec3 pigment, float opacity);
 #ifdef POV_NORMAL
 vec3 povPerturbedNormal(bool back);
+#ifdef POV_IMPOSTOR_SPHERE
+vec3 povPerturbedNormalAt(bool back, vec3 localNormal, vec4 patternPosition);
+uniform mat4 povNPatternMatrix;
+#endif
 #endif
 #ifdef POV_MIRROR
 // The mirror (unit normal, d): n·p = d, reflecting towards n·p > d (PlanarMirror).
@@ -321,10 +337,13 @@ uniform sampler2D povMirrorMap;
 uniform vec3 povReflectionMin;
 uniform vec3 povReflectionMax;
 uniform vec4 povReflectionParams; // falloff, 1 / exponent, metallic, fresnel's ior (0: none)
+#ifdef POV_IMPOSTOR_SPHERE
+vec4 povScreenPosition;
+#else
 varying vec4 povScreenPosition;
+#endif
 
 #if defined(POV_NORMAL) && !defined(POV_REFLECTION_CUBE)
-uniform mat4 osg_ViewMatrix;
 
 // A bumped planar mirror: where the ray reflected by the tilted normal N meets the mirrored
 // scene. The mirror image holds, with each colour, the reflected ray's length from the eye's
@@ -430,6 +449,10 @@ vec3 povFogged(vec3 color)
 #endif
 #ifdef POV_PATTERN
 void povPatternPigment(out vec3 rgb, out vec2 ft);
+#ifdef POV_IMPOSTOR_SPHERE
+void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
+uniform mat4 povPatternMatrix;
+#endif
 #elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT)
 // Without lights a solid pigment is the same all over a surface: the vertex stage computed it.
 #define POV_FLAT_COLOR
@@ -437,7 +460,12 @@ varying vec3 povFlatColor;
 #endif
 
 #ifdef POV_SELECT
+#ifdef POV_IMPOSTOR_SPHERE
+uniform mat4 povSelectMatrix;
+vec4 povSelectPosition;
+#else
 varying vec4 povSelectPosition;
+#endif
 #ifdef POV_SELECT_MAP
 // An entry of a texture_map: the map's pattern (its POVS_ copy) gives, in red, this entry's
 // weight and, in green, the weight of the entries drawn before it (MaterialParams::selectMap).
@@ -473,8 +501,41 @@ vec3 povBehind();
 uniform float povFacing;
 #endif
 
+#ifdef POV_IMPOSTOR_SPHERE
+// This fragment's point of the sphere, and where it is in the depth buffer: what the other
+// surfaces' vertex stage interpolates.
+void povImpostorSurface()
+{
+    bool orthographic = gl_ProjectionMatrix[3][3] == 1.0;
+    float forward = gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0;
+#ifdef POV_TRANSPARENT
+    const bool bothSides = true; // its far side shows through its near one (TransparencyDraw)
+#else
+    const bool bothSides = false;
+#endif
+    vec4 eyePoint;
+    if (!povImpostorHit(orthographic, forward, bothSides, povImpostorPoint, povImpostorNormal,
+                        eyePoint))
+        discard;
+    povWorldPosition = osg_ViewMatrixInverse * eyePoint;
+    povWorldNormal = (vec4(gl_NormalMatrix * povImpostorNormal, 0.0) * osg_ViewMatrix).xyz;
+    vec4 clip = gl_ProjectionMatrix * eyePoint;
+    gl_FragDepth =
+        0.5 * (gl_DepthRange.diff * clip.z / clip.w + gl_DepthRange.near + gl_DepthRange.far);
+#if defined(POV_REFLECTION) && !defined(POV_MIRROR)
+    povScreenPosition = clip;
+#endif
+#ifdef POV_SELECT
+    povSelectPosition = povSelectMatrix * vec4(povImpostorPoint, 1.0);
+#endif
+}
+#endif
+
 void main()
 {
+#ifdef POV_IMPOSTOR_SPHERE
+    povImpostorSurface();
+#endif
 #ifdef POV_CUBE_INSIDE
     // A refracting object's own surface seen from inside (CubeMirror::setInside): where rays
     // leave it, and its outward normal there.
@@ -543,7 +604,10 @@ void main()
     gl_FragColor = vec4(povFlatColor, 1.0);
 #else
     vec2 ft = povFilterTransmit;
-#ifdef POV_PATTERN
+#if defined(POV_PATTERN) && defined(POV_IMPOSTOR_SPHERE)
+    vec4 patternPoint = povPatternMatrix * vec4(povImpostorPoint, 1.0);
+    povPatternPigmentAt(patternPoint.xyz / patternPoint.w, povSurfacePigment, ft);
+#elif defined(POV_PATTERN)
     povPatternPigment(povSurfacePigment, ft);
 #else
     povSurfacePigment = povPigment;
@@ -558,7 +622,12 @@ void main()
     bool back = dot(N, D) > 0.0;
 #ifdef POV_NORMAL
     // POV-Ray turns the surface's normal to the ray first, then tilts it (pov-model.md §1).
+#ifdef POV_IMPOSTOR_SPHERE
+    N = povPerturbedNormalAt(back, povImpostorNormal,
+                             povNPatternMatrix * vec4(povImpostorPoint, 1.0));
+#else
     N = povPerturbedNormal(back);
+#endif
 #else
     if (back)
         N = -N;

@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -15,6 +15,14 @@ uniform mat4 osg_ViewMatrixInverse;
 // Infinite planes: the w of each vertex (0 = a direction, a point at infinity) comes apart from
 // the Vec3 positions, since OSG's intersectors and functors cannot read Vec4 vertex arrays.
 attribute float povVertexW;
+#endif
+
+#ifdef POV_IMPOSTOR_SPHERE
+// A box drawn for a sphere (pov_impostor.glsl): its centre and radius in every vertex.
+attribute vec4 povSphere;
+varying vec4 povImpostorEye;
+varying vec4 povImpostorSphere;
+bool povImpostorFarFace(vec3 vertex, vec3 faceNormal, vec4 sphere);
 #endif
 
 // Homogeneous: infinite planes have vertices at infinity (w = 0); the fragment stage divides.
@@ -68,6 +76,15 @@ void main()
     // "v * M" is transpose(M) · v. Exact even when the view matrix is not orthonormal.
     povWorldNormal = (vec4(gl_NormalMatrix * gl_Normal, 0.0) * osg_ViewMatrix).xyz;
     gl_Position = gl_ProjectionMatrix * eyePosition;
+#ifdef POV_IMPOSTOR_SPHERE
+    povImpostorEye = eyePosition;
+    povImpostorSphere = povSphere;
+#ifndef POV_TRANSPARENT
+    // An opaque sphere needs only the near faces of its box (pov_impostor.glsl).
+    if (povImpostorFarFace(vertex.xyz, gl_Normal, povSphere))
+        gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: no fragments
+#endif
+#endif
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
     povScreenPosition = gl_Position;
 #endif

@@ -25,7 +25,8 @@ bool isOsgPovOption(const std::string& name)
                                                 "--shadow-area-samples",
                                                 "--shadow-area-method",
                                                 "--tessellation-tolerance",
-                                                "--projection-texels"};
+                                                "--projection-texels",
+                                                "--sphere-impostors"};
     return names.count(name) != 0;
 }
 

@@ -16,7 +16,7 @@ const char* usage()
            "                  [-L DIR]... [--frames N] [--backend osmesa|egl]\n"
            "                  [--shadows on|off|dynamic] [--shadow-map-size N]\n"
            "                  [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
-           "                  [--projection-texels N]\n";
+           "                  [--projection-texels N] [--sphere-impostors on|off]\n";
 }
 
 bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std::string& error)
@@ -46,7 +46,8 @@ bool parseArgs(int argc, char** argv, osgPov::compare::ComparisonRequest& r, std
             r.libraryPaths.push_back(argv[++i]);
         }
         else if ((a == "--shadows" || a == "--shadow-map-size" || a == "--shadow-area-samples" ||
-                  a == "--shadow-area-method" || a == "--projection-texels") &&
+                  a == "--shadow-area-method" || a == "--projection-texels" ||
+                  a == "--sphere-impostors") &&
                  hasValue)
         {
             r.povviewArgs.insert(r.povviewArgs.end(), {a, argv[++i]});

@@ -56,6 +56,7 @@ const char* povviewUsage()
            "               [--shadows on|off|dynamic] [--shadow-map-size N]\n"
            "               [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
            "               [--tessellation-tolerance PX] [--projection-texels N]\n"
+           "               [--sphere-impostors on|off]\n"
            "               [--raw] [--float-check]\n"
            "               [--uber]\n"
            "       POV-Ray spelling: +Iscene.pov +Oout.png +W320 +H240 +Ldir Declare=NAME=VALUE\n";
@@ -164,6 +165,17 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
                 return false;
             }
             options.projectionTexels = number;
+        }
+        else if (a == "--sphere-impostors")
+        {
+            if (!value(v))
+                return false;
+            if (v != "on" && v != "off")
+            {
+                error = "--sphere-impostors expects on or off";
+                return false;
+            }
+            options.sphereImpostors = v == "on";
         }
         else if (a == "--raw")
         {

@@ -35,8 +35,9 @@ struct PovviewOptions
     bool shadowAreaFiltered = false; ///< --shadow-area-method grid|filtered
     double tessellationTolerance = 0.01; ///< --tessellation-tolerance PX (BuildOptions)
     double projectionTexels = 2.0;       ///< --projection-texels N (BuildOptions)
-    /// --raw: the same triangles with one trivial program and no shadows, the raster cost that
-    /// the shading is measured against (povbench --table3).
+    bool sphereImpostors = true;         ///< --sphere-impostors on|off (BuildOptions)
+    /// --raw: the same triangles (spheres' rays cast) with one trivial program and no shadows,
+    /// the raster cost that the shading is measured against (povbench --table3).
     bool raw = false;
     /// --float-check: the working colour, neither clamped nor encoded, into a 32-bit float
     /// target; --stats reports its non-finite values and range (numerical-stability tests).

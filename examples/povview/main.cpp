@@ -161,6 +161,7 @@ int run(const povview::PovviewOptions& options)
     buildOptions.shadows = options.shadows && !options.raw;
     buildOptions.tessellationTolerancePixels = options.tessellationTolerance;
     buildOptions.projectionTexelsPerPixel = options.projectionTexels;
+    buildOptions.sphereImpostors = options.sphereImpostors;
     buildOptions.shadowsEveryFrame = options.shadowsEveryFrame;
     buildOptions.shadowMapSize = options.shadowMapSize;
     buildOptions.maxAreaSamples = options.shadowAreaSamples;

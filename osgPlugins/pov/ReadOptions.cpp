@@ -124,6 +124,13 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
                 out.build.shadows = value == "on";
             }
         }
+        else if (key == optionKeys::sphereImpostors)
+        {
+            if (oneOf("on", "off"))
+            {
+                out.build.sphereImpostors = value == "on";
+            }
+        }
         else if (key == optionKeys::shadowMapSize)
         {
             if (inRange(64, 16384))

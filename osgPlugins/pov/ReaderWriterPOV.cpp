@@ -69,6 +69,8 @@ public:
         supportsOption("image_height=<n>", "Value of image_height (default 240)");
         supportsOption("sphere_segments=<n>",
                        "Sphere tessellation around the equator (default 96)");
+        supportsOption("sphere_impostors=<on|off>",
+                       "Spheres as ray-cast boxes, exact per pixel (default on), or meshes");
         supportsOption("tessellation_tolerance=<px>",
                        "How far a curved silhouette may lie off the true curve, in pixels "
                        "(default 0.01)");

@@ -41,12 +41,15 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     // What both stages share, compiled once for each.
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_common_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
+    program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_impostor_glsl));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_impostor_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_pattern_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_transparency_frag));
     program->addShader(fogNoiseShader());
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
+    program->addBindAttribLocation("povSphere", MaterialLibrary::sphereAttribute);
     return program;
 }
 
@@ -543,6 +546,21 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
         ss->setDefine("POV_RAW_OUTPUT");
     }
     return ss;
+}
+
+osg::ref_ptr<osg::Shader> MaterialLibrary::createImpostorShader(osg::Shader::Type stage)
+{
+    return new osg::Shader(stage, shaders::pov_impostor_glsl);
+}
+
+osg::StateSet* MaterialLibrary::impostorStateSet()
+{
+    if (!_impostor)
+    {
+        _impostor = new osg::StateSet;
+        _impostor->setDefine("POV_IMPOSTOR_SPHERE");
+    }
+    return _impostor.get();
 }
 
 osg::StateSet* MaterialLibrary::vertexWStateSet(bool rayLengthCut)

@@ -154,8 +154,12 @@ void ShadowAtlas::createCasterStates()
         p->addShader(
             new osg::Shader(osg::Shader::VERTEX, osgPovMaterial::shaders::pov_shadow_caster_vert));
         p->addShader(new osg::Shader(osg::Shader::FRAGMENT, fragment));
-        // The same attribute slot as osgPovMaterial's surface program (infinite planes).
+        p->addShader(
+            new osg::Shader(osg::Shader::FRAGMENT, osgPovMaterial::shaders::pov_impostor_glsl));
+        // The same attribute slots as osgPovMaterial's surface program (infinite planes,
+        // spheres' boxes).
         p->addBindAttribLocation("povVertexW", 6);
+        p->addBindAttribLocation("povSphere", 7);
         return p;
     };
     _casterProgram =

@@ -5,11 +5,14 @@
 #include <osgPovMaterial/ProgramStats>
 
 #include <osg/Geode>
+#include <osg/NodeVisitor>
 #include <osg/MatrixTransform>
 #include <osg/Program>
 #include <osgShadow/ShadowedScene>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 using namespace osgPov;
 
@@ -22,7 +25,7 @@ struct Built
     builder::BuildResult result;
 };
 
-std::unique_ptr<Built> buildText(const std::string& text)
+std::unique_ptr<Built> buildText(const std::string& text, const builder::BuildOptions& options = {})
 {
     auto built = std::make_unique<Built>();
     scene::SourceManager sources;
@@ -33,7 +36,7 @@ std::unique_ptr<Built> buildText(const std::string& text)
     {
         return built;
     }
-    builder::SceneBuilder builder(builder::BuildOptions{}, built->diagnostics);
+    builder::SceneBuilder builder(options, built->diagnostics);
     built->result = builder.build(*s);
     return built;
 }
@@ -119,8 +122,9 @@ TEST(SceneBuilder, EqualMaterialsShareOneStateSet)
     EXPECT_EQ(defineValue(s2, "POV_PHONG"), "");
     EXPECT_EQ(defineValue(s3, "POV_PHONG"), "<unset>");
     EXPECT_EQ(defineValue(s3, "POV_DIFFUSE"), "");
-    // Two keys (diffuse+phong, diffuse) → two program variants, whatever the colours.
-    EXPECT_EQ(osgPovMaterial::countProgramVariants(*b->result.root), 2u);
+    // Two keys (diffuse+phong, diffuse), and the spheres' boxes cast rays → three program
+    // variants, whatever the colours.
+    EXPECT_EQ(osgPovMaterial::countProgramVariants(*b->result.root), 3u);
 }
 
 TEST(SceneBuilder, WithoutLightsOnlyAmbientCodeIsCompiled)
@@ -291,9 +295,11 @@ TEST(SceneBuilder, Mesh2PerCornerTexturesWarnOnce)
 TEST(SceneBuilder, SmallOnScreenMeansFewerSegments)
 {
     const std::string camera = "camera { location 0 look_at z }\n";
-    auto near = buildText(camera + "sphere { <0, 0, 3>, 1 }");
-    auto far = buildText(camera + "sphere { <0, 0, 300>, 0.5 }");
-    auto behind = buildText(camera + "sphere { <0, 0, -300>, 0.5 }");
+    builder::BuildOptions meshes;
+    meshes.sphereImpostors = false;
+    auto near = buildText(camera + "sphere { <0, 0, 3>, 1 }", meshes);
+    auto far = buildText(camera + "sphere { <0, 0, 300>, 0.5 }", meshes);
+    auto behind = buildText(camera + "sphere { <0, 0, -300>, 0.5 }", meshes);
     // 96 segments for the sphere that fills the view; a few pixels' worth for the far one.
     EXPECT_GT(near->result.triangles, 8000u);
     EXPECT_LT(far->result.triangles, near->result.triangles / 4);
@@ -611,4 +617,106 @@ TEST(SceneBuilder, PlanesMirrorWhereAnEntryOfTheirTextureReflects)
     }
     auto none = buildText(scene + "plane { y, 0 texture { checker " + dull + " " + dull + " } }\n");
     EXPECT_EQ(childNamed(*none->result.root, "osgPovMaterial mirror pass"), nullptr);
+}
+
+namespace
+{
+
+/// Every geometry under `node`.
+std::vector<const osg::Geometry*> geometriesUnder(osg::Node& node)
+{
+    struct Collect : osg::NodeVisitor
+    {
+        Collect() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+        void apply(osg::Geode& geode) override
+        {
+            for (unsigned i = 0; i < geode.getNumDrawables(); ++i)
+            {
+                if (const osg::Geometry* g = geode.getDrawable(i)->asGeometry())
+                {
+                    found.push_back(g);
+                }
+            }
+        }
+        std::vector<const osg::Geometry*> found;
+    } collect;
+    node.accept(collect);
+    return collect.found;
+}
+
+} // namespace
+
+// A sphere is a box whose fragments cast rays at it: 12 triangles around it, its centre and
+// radius in every vertex, under the define that switches the ray casting on.
+TEST(SceneBuilder, SpheresAreRayCastBoxes)
+{
+    auto b = buildText("sphere { <1, 2, 3>, -0.5 pigment { rgb 1 } }");
+    ASSERT_EQ(b->result.objects->getNumChildren(), 1u);
+    osg::Node* node = b->result.objects->getChild(0);
+    const osg::Geometry* box = geometryOf(node);
+    ASSERT_NE(box, nullptr);
+    EXPECT_TRUE(builder::isSphereImpostor(*box));
+    EXPECT_EQ(builder::countTriangles(*box), 12u);
+    EXPECT_EQ(b->result.triangles, 12u);
+    EXPECT_EQ(defineValue(node->getStateSet(), "POV_IMPOSTOR_SPHERE"), "");
+    const auto* spheres =
+        dynamic_cast<const osg::Vec4Array*>(box->getVertexAttribArray(builder::sphereAttribute));
+    ASSERT_NE(spheres, nullptr);
+    ASSERT_EQ(spheres->size(), box->getVertexArray()->getNumElements());
+    for (const osg::Vec4& s : *spheres)
+    {
+        EXPECT_EQ(s, osg::Vec4(1, 2, 3, 0.5f)); // a negative radius is its size, as in POV-Ray
+    }
+    // The box holds the sphere, and only just.
+    const osg::BoundingBox bound = box->getBoundingBox();
+    for (int a = 0; a < 3; ++a)
+    {
+        EXPECT_GE(bound._max[a] - (a + 1), 0.5f) << a;
+        EXPECT_LE(bound._max[a] - (a + 1), 0.501f) << a;
+        EXPECT_LE(bound._min[a] - (a + 1), -0.5f) << a;
+    }
+    // Each face's own normal points out of it (the vertex stage drops the far faces by it).
+    const auto* vertices = dynamic_cast<const osg::Vec3Array*>(box->getVertexArray());
+    const auto* normals = dynamic_cast<const osg::Vec3Array*>(box->getNormalArray());
+    ASSERT_TRUE(vertices && normals && normals->size() == vertices->size());
+    for (std::size_t i = 0; i < vertices->size(); ++i)
+    {
+        const osg::Vec3 out = (*vertices)[i] - osg::Vec3(1, 2, 3);
+        EXPECT_NEAR(out * (*normals)[i], 0.5005f, 1e-4f) << i;
+    }
+    builder::BuildOptions meshes;
+    meshes.sphereImpostors = false;
+    auto tessellated = buildText("sphere { <1, 2, 3>, 0.5 pigment { rgb 1 } }", meshes);
+    const osg::Geometry* mesh = geometryOf(tessellated->result.objects->getChild(0));
+    ASSERT_NE(mesh, nullptr);
+    EXPECT_FALSE(builder::isSphereImpostor(*mesh));
+    EXPECT_GT(builder::countTriangles(*mesh), 12u);
+}
+
+// Where the same surface is drawn again at its own depth (texture layers, texture maps), cut
+// (clipped_by, intersection, difference), or is no surface (radius 0), a sphere stays a mesh;
+// union members, transformed spheres and object copies are boxes.
+TEST(SceneBuilder, SpheresThatAreCutOrDrawnAgainStayMeshes)
+{
+    const std::string dull = "texture { pigment { rgb 0.2 } }";
+    for (const std::string& text : std::vector<std::string>{
+             "sphere { 0, 1 " + dull + " texture { pigment { rgbt <1, 0, 0, 0.5> } } }",
+             "sphere { 0, 1 texture { checker " + dull + " " + dull + " } }",
+             "sphere { 0, 1 clipped_by { plane { y, 0 } } }",
+             "intersection { sphere { 0, 1 } sphere { x, 1 } }",
+             "difference { sphere { 0, 1 } sphere { x, 1 } }", "sphere { 0, 0 }"})
+    {
+        auto b = buildText(text);
+        for (const osg::Geometry* g : geometriesUnder(*b->result.root))
+        {
+            EXPECT_FALSE(builder::isSphereImpostor(*g)) << text;
+        }
+    }
+    auto boxes = buildText("#declare S = sphere { 0, 1 }\n"
+                           "union { sphere { 0, 1 } sphere { x, 1 scale <2, 1, 1> } }\n"
+                           "object { S rotate x*30 } merge { sphere { 0, 1 } sphere { x, 1 } }");
+    const std::vector<const osg::Geometry*> all = geometriesUnder(*boxes->result.root);
+    EXPECT_EQ(std::count_if(all.begin(), all.end(),
+                            [](const osg::Geometry* g) { return builder::isSphereImpostor(*g); }),
+              5);
 }

@@ -101,3 +101,15 @@ TEST(PovviewOptions, ShadowOptions)
     EXPECT_FALSE(parse({"s.pov", "--shadow-map-size", "32"}, small, error));
     EXPECT_EQ(error, "--shadow-map-size expects 64 to 16384");
 }
+
+TEST(PovviewOptions, SphereImpostors)
+{
+    PovviewOptions o;
+    std::string error;
+    EXPECT_TRUE(o.sphereImpostors);
+    ASSERT_TRUE(parse({"s.pov", "--sphere-impostors", "off"}, o, error)) << error;
+    EXPECT_FALSE(o.sphereImpostors);
+    PovviewOptions bad;
+    EXPECT_FALSE(parse({"s.pov", "--sphere-impostors", "maybe"}, bad, error));
+    EXPECT_EQ(error, "--sphere-impostors expects on or off");
+}

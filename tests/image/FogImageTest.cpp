@@ -18,9 +18,9 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/fog/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> fogScenes = {
-    {"constant", 49.7},   // 51.29 dB
-    {"ground", 59.9},     // 61.46 dB
-    {"turbulence", 65.5}, // 67.06 dB: a constant and a ground fog, each with turbulence
+    {"constant", 63.1},   // 64.64 dB
+    {"ground", 66.5},     // 68.09 dB
+    {"turbulence", 70.5}, // 72.02 dB: a constant and a ground fog, each with turbulence
 };
 
 class FogImage : public testing::TestWithParam<BoundedScene>

@@ -26,12 +26,12 @@ ComparisonReport compareSceneMutated(const std::string& scene, const std::string
 }
 
 // Measured with `build/bin/povcompare tests/image/scenes/X.pov -W 160 -H 120`:
-//   ambient.pov 54.32 dB, lit.pov 49.20 dB, camera.pov 49.73 dB; >8/255 at most 0.14 %.
-// The errors left are silhouette pixels of tessellated spheres, and in lit and camera (whose
-// light sits at the eye) shadow-map texels along the terminator: without shadows they measure
-// 49.54 and 55.88 dB. Margin: 2 dB.
-constexpr double ambientBound = 52.0;
-constexpr double litBound = 47.2;
+//   ambient.pov 100 dB (the same image: its spheres are ray-cast), lit.pov 55.08 dB,
+//   camera.pov 50.02 dB; >8/255 at most 0.14 %. The errors left in lit and camera (whose light
+// sits at the eye) are shadow-map texels along the terminator, and the box's silhouette.
+// Margin: 2 dB.
+constexpr double ambientBound = 98.0;
+constexpr double litBound = 53.0;
 constexpr double cameraBound = 47.7;
 // csg_lit.pov 41.85 dB, >8/255 0.10 %: the silhouettes of tessellated curves and CSG cuts.
 constexpr double csgLitBound = 39.5;
@@ -41,10 +41,13 @@ constexpr double polynomialLitBound = 52.5;
 constexpr double superellipsoidLitBound = 51.3;
 // isosurface_lit.pov 48.51 dB, >8/255 0.11 %: creases where containers cap the surface.
 constexpr double isosurfaceLitBound = 47.0;
-// crackle_lit.pov 57.86 dB, >8/255 0.04 %: crackle in four pigments and a normal.
-constexpr double crackleLitBound = 56.3;
+// crackle_lit.pov 69.12 dB, >8/255 0.04 %: crackle in four pigments and a normal.
+constexpr double crackleLitBound = 67.6;
 // height_field_lit.pov 55.34 dB, >8/255 0.01 %.
 constexpr double heightFieldLitBound = 53.8;
+// impostor_lit.pov 41.45 dB, >8/255 0.38 %: ray-cast spheres; what is left lies on the
+// shadows' edges (shadow-map texels) and the horizon.
+constexpr double impostorLitBound = 39.9;
 constexpr double maxShareOver8 = 0.005;
 
 } // namespace
@@ -87,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Bounded{"superellipsoid_lit.pov", superellipsoidLitBound, "LitSuperellipsoids"},
                     Bounded{"height_field_lit.pov", heightFieldLitBound, "LitHeightFields"},
                     Bounded{"isosurface_lit.pov", isosurfaceLitBound, "LitIsosurfaces"},
-                    Bounded{"crackle_lit.pov", crackleLitBound, "LitCrackle"}),
+                    Bounded{"crackle_lit.pov", crackleLitBound, "LitCrackle"},
+                    Bounded{"impostor_lit.pov", impostorLitBound, "RayCastSpheres"}),
     [](const testing::TestParamInfo<Bounded>& info) { return std::string(info.param.what); });
 
 struct Mistake
@@ -162,5 +166,11 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"crackle_lit.pov", "form <1, 0, 0>", "form <0, 1, 0>", crackleLitBound,
                 "crackleNearestDistanceOff"},
         Mistake{"crackle_lit.pov", "metric 1 offset", "metric 2 offset", crackleLitBound,
-                "crackleMetricIgnored"}),
+                "crackleMetricIgnored"},
+        // a ray-cast ellipsoid's last rotation left out (27.33 dB), a sphere's radius 5 % short
+        // (34.22 dB)
+        Mistake{"impostor_lit.pov", "rotate <0, 35, 20>", "rotate <0, 35, 0>", impostorLitBound,
+                "ellipsoidTurnIgnored"},
+        Mistake{"impostor_lit.pov", "<-0.6, 0.9, -0.2>, 0.6", "<-0.6, 0.9, -0.2>, 0.57",
+                impostorLitBound, "impostorRadiusShort"}),
     [](const testing::TestParamInfo<Mistake>& info) { return std::string(info.param.what); });

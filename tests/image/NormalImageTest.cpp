@@ -20,8 +20,8 @@ namespace
 // Measured with `build/bin/povcompare tests/image/normals/X.pov -W 160 -H 120`: what is left
 // lies on silhouettes and where a highlight's edge falls between float and double.
 const std::vector<BoundedScene> normalScenes = {
-    {"bumps", 38.3},     // 39.82 dB
-    {"slopes", 37.5},    // 39.04 dB
+    {"bumps", 38.7},     // 40.26 dB
+    {"slopes", 38.4},    // 39.94 dB
     {"back_side", 37.5}, // 39.02 dB: bumped surfaces seen from their back
 };
 

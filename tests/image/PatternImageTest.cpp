@@ -23,29 +23,29 @@ namespace
 // left lies on pattern edges (a pixel centre a float's width from a cell boundary), silhouettes
 // and shadow edges.
 const std::vector<BoundedScene> patternScenes = {
-    {"checker", 40.0},    // 41.49 dB
-    {"gradient", 44.5},   // 46.08 dB
-    {"shapes", 44.5},     // 46.01 dB
+    {"checker", 47.7},    // 49.23 dB
+    {"gradient", 44.9},   // 46.44 dB
+    {"shapes", 45.9},     // 47.44 dB
     {"waves", 69.0},      // 70.54 dB: flat boxes seen from above, no silhouettes
-    {"bricks", 42.9},     // 44.39 dB
+    {"bricks", 45.5},     // 47.09 dB
     {"csg", 40.0},        // 41.59 dB: cut faces wear the texture; a declared CSG placed twice
-    {"sky", 48.8},        // 50.34 dB: a gradient sky_sphere, turned, with emission
-    {"sky_solid", 67.9},  // 69.39 dB: a transmitting sky over the background
+    {"sky", 49.3},        // 50.86 dB: a gradient sky_sphere, turned, with emission
+    {"sky_solid", 70.5},  // 72.04 dB: a transmitting sky over the background
     {"sky_legacy", 68.0}, // 69.52 dB: a #version 3.6 sky with filter, transmit and emission
-    {"sky_layers", 44.2}, // 45.72 dB: three sky pigments, filter and transmit over lower ones
-    {"sky_layers_legacy", 47.7},  // 49.22 dB: the same under #version 3.6's compositing
-    {"long_map", 38.4},           // 39.94 dB: colour maps of 200 and 90 entries
-    {"pigment_map", 36.5},        // 38.04 dB: pigment maps, nested, average, a checker of pigments
+    {"sky_layers", 56.1}, // 57.66 dB: three sky pigments, filter and transmit over lower ones
+    {"sky_layers_legacy", 56.0},  // 57.56 dB: the same under #version 3.6's compositing
+    {"long_map", 71.0},           // 72.53 dB: colour maps of 200 and 90 entries
+    {"pigment_map", 37.7},        // 39.20 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},    // 43.45 dB: a checker of whole textures
     {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
-    {"function", 46.9},           // 48.47 dB: function patterns, pigment and pattern functions
+    {"function", 51.3},           // 52.82 dB: function patterns, pigment and pattern functions
     {"function_transform", 69.8}, // 71.31 dB: a transform function's component
-    {"warps", 41.7},              // 43.21 dB: repeat and turbulence warps among transforms
-    {"warps_mapping", 41.4},      // 42.93 dB: black hole, spherical, toroidal, cylindrical, cubic
-    {"image_map", 31.0},          // 32.51 dB: every image mapping, once, alpha, interpolation
-    {"spirals", 47.6},            // 49.10 dB: spiral1 and spiral2, a spiral normal, turbulence
-    {"noise", 35.4},              // 36.95 dB: POV-Ray's noise, float on the GPU, double in povray
-    {"turbulence", 35.1},         // 36.63 dB
+    {"warps", 50.1},              // 51.67 dB: repeat and turbulence warps among transforms
+    {"warps_mapping", 42.5},      // 44.05 dB: black hole, spherical, toroidal, cylindrical, cubic
+    {"image_map", 31.5},          // 33.09 dB: every image mapping, once, alpha, interpolation
+    {"spirals", 48.1},            // 49.67 dB: spiral1 and spiral2, a spiral normal, turbulence
+    {"noise", 45.4},              // 46.98 dB: POV-Ray's noise, float on the GPU, double in povray
+    {"turbulence", 42.8},         // 44.34 dB
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>

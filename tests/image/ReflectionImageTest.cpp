@@ -17,7 +17,7 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
-    {"floor", 46.7},   // 48.26 dB
+    {"floor", 49.8},   // 51.37 dB
     {"curved", 31.9},  // 33.44 dB (33.11 before the shadow atlas kept its layout)
     {"fresnel", 34.8}, // 36.32 dB (34.62 before)
     {"bumped", 23.4},  // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)

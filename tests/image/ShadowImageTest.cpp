@@ -29,22 +29,22 @@ void PrintTo(const ShadowScene& s, std::ostream* os)
 // Measured with `build/bin/povcompare tests/image/shadows/X.pov -W 160 -H 120`. The error left is
 // shadow-edge texels (maps of 4 texels per pixel, 2×2 filtered) and sphere silhouettes.
 const ShadowScene shadowScenes[] = {
-    {"point", 42.5},         // 44.05 dB; without shadows 21.61 dB
-    {"inside", 42.2},        // 43.76 dB: the light amid its casters, a cube of maps; 18.28 without
-    {"spot", 43.9},          // 45.40 dB
-    {"parallel", 44.4},      // 45.94 dB
-    {"cylinder", 55.5},      // 57.06 dB
-    {"two_lights", 47.3},    // 48.79 dB
-    {"area", 47.2},          // 48.71 dB: 5×5 grid, one exact map per sample; 23.15 dB without
-    {"area_large", 44.8},    // 46.35 dB: the 9×9 grid by an 8×8 (81 exact maps: 48.31 dB)
+    {"point", 43.9},         // 45.40 dB; without shadows 21.61 dB
+    {"inside", 42.8},        // 44.36 dB: the light amid its casters, a cube of maps; 18.28 without
+    {"spot", 45.2},          // 46.77 dB
+    {"parallel", 46.0},      // 47.55 dB
+    {"cylinder", 68.6},      // 70.18 dB
+    {"two_lights", 49.1},    // 50.65 dB
+    {"area", 51.8},          // 53.39 dB: 5×5 grid, one exact map per sample; 23.15 dB without
+    {"area_large", 46.9},    // 48.49 dB: the 9×9 grid by an 8×8 (81 exact maps: 48.31 dB)
     {"area_adaptive", 46.5}, // 48.04 dB: adaptive 0 skips the sample only a tiny sphere blocks
-    {"huge", 38.0},          // 39.52 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
-    {"small", 42.5},         // 44.05 dB
+    {"huge", 38.6},          // 40.10 dB: coordinates to 10^7, POV-Ray's 10^7 ray length
+    {"small", 43.9},         // 45.40 dB
     {"tiny", 32.5},          // 34.09 dB: no shadow at all, in POV-Ray as here
     {"transparent", 39.0},   // 40.49 dB: shadows filtered by each transparent surface crossed
-    {"far_light", 40.4},     // 41.97 dB: a light 1400 units from its casters (20.46 without
+    {"far_light", 41.0},     // 42.51 dB: a light 1400 units from its casters (20.46 without
                              // shadows, which its map's depth range from 10^-3 units gave)
-    {"planes", 36.4},        // 37.93 dB: infinite planes cast, a see-through one by its pattern
+    {"planes", 36.8},        // 38.35 dB: infinite planes cast, a see-through one by its pattern
 };
 
 class ShadowImage : public testing::TestWithParam<ShadowScene>

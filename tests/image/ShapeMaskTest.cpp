@@ -28,7 +28,8 @@ struct MaskResult
 };
 
 MaskResult compareMasks(const std::string& scene, const std::string& name,
-                        const std::string& osgScene = {})
+                        const std::string& osgScene = {},
+                        const std::vector<std::string>& povviewArgs = {})
 {
     ComparisonRequest r;
     r.scene = shapeDir + scene;
@@ -39,6 +40,7 @@ MaskResult compareMasks(const std::string& scene, const std::string& name,
     r.outDir = std::string(OSGPOV_BINARY_DIR) + "/tests/image/shapes/" + name;
     r.libraryPaths = {shapeDir};
     r.povviewExecutable = OSGPOV_POVVIEW;
+    r.povviewArgs = povviewArgs;
     const ComparisonReport report = runComparison(r);
     MaskResult out;
     if (!report.ok)
@@ -58,11 +60,23 @@ struct Shape
     /// Measured share of differing pixels (the bound is measured × 1.5 + 0.02 %: silhouette
     /// pixels flip with the tessellation's chords, a few per hundred thousand).
     double measured;
+    /// Spheres tessellated instead of ray-cast (--sphere-impostors off).
+    bool sphereMeshes = false;
 };
 
 void PrintTo(const Shape& s, std::ostream* os)
 {
-    *os << s.scene;
+    *os << s.scene << (s.sphereMeshes ? " (sphere meshes)" : "");
+}
+
+MaskResult compareShape(const Shape& s)
+{
+    const std::string stem = std::filesystem::path(s.scene).stem().string();
+    if (s.sphereMeshes)
+    {
+        return compareMasks(s.scene, stem + "-meshes", {}, {"--sphere-impostors", "off"});
+    }
+    return compareMasks(s.scene, stem);
 }
 
 double boundOf(const Shape& s)
@@ -77,14 +91,15 @@ class ShapeMask : public testing::TestWithParam<Shape>
 TEST_P(ShapeMask, CoverageMatchesPovRay)
 {
     const Shape& s = GetParam();
-    const MaskResult r = compareMasks(s.scene, std::filesystem::path(s.scene).stem().string());
+    const MaskResult r = compareShape(s);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_LE(r.share, boundOf(s)) << s.scene;
 }
 
 // Measured with `build/bin/osgPov_image_tests --gtest_filter='Shapes/ShapeMask.*'` (the
 // figures it prints), 96 segments per circle.
-const Shape shapes[] = {{"sphere.pov", 0.000299},
+const Shape shapes[] = {{"sphere.pov", 0.0},
+                        {"sphere.pov", 0.000299, true},
                         {"box.pov", 0.0},
                         {"cylinder.pov", 0.000039},
                         {"cylinder_open.pov", 0.000208},
@@ -95,8 +110,8 @@ const Shape shapes[] = {{"sphere.pov", 0.000299},
                         {"triangle.pov", 0.000013},
                         {"smooth_triangle.pov", 0.0},
                         {"plane.pov", 0.0},
-                        {"union.pov", 0.000065},
-                        {"merge.pov", 0.000247},
+                        {"union.pov", 0.000013},
+                        {"merge.pov", 0.0},
                         {"intersection.pov", 0.000234},
                         {"difference.pov", 0.000482},
                         {"halfspace.pov", 0.000156},
@@ -177,6 +192,9 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"torus.pov", "1.2, 0.35", "1.2, 0.37", "torusMinorRadius"},
         Mistake{"box.pov", "rotate <20, 35, 0>", "rotate 35*y rotate 20*x", "rotationOrder"},
         Mistake{"cone.pov", "1.2, <0, 1.1, 0>, 0", "1.14, <0, 1.1, 0>, 0", "coneRadius"},
+        // A radius 0.4 % short, a third of a pixel: past the ray-cast sphere's bound and the
+        // tessellated one's.
+        Mistake{"sphere.pov", "<0.2, 0.1, 0>, 1.2", "<0.2, 0.1, 0>, 1.195", "sphereRadiusOff"},
         Mistake{"difference.pov", "sphere { 0, 1.25 }", "sphere { 0, 1.2 }", "cutRadius"},
         Mistake{"halfspace.pov", "<1, 1, -0.5>, 0.3", "<1, 1, -0.5>, 0.2", "planeDistance"},
         Mistake{"disc.pov", "1.5, 0.6", "1.5", "holeIgnored"},

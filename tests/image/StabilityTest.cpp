@@ -63,8 +63,8 @@ INSTANTIATE_TEST_SUITE_P(ImageTest, FloatTarget,
 
 // Measured with `build/bin/povcompare tests/image/stability/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> stableScenes = {
-    {"finish", 46.7},   // 48.20 dB
-    {"patterns", 41.1}, // 42.65 dB
+    {"finish", 64.2},   // 65.77 dB
+    {"patterns", 45.1}, // 46.68 dB
 };
 
 class StableScene : public testing::TestWithParam<BoundedScene>

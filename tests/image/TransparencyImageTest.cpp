@@ -18,11 +18,11 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/transparency/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> transparencyScenes = {
-    {"see_through", 40.2},     // 41.71 dB
+    {"see_through", 41.6},     // 43.12 dB
     {"layers", 38.6},          // 40.11 dB
-    {"layered_plane", 48.7},   // 50.19 dB
+    {"layered_plane", 49.1},   // 50.62 dB
     {"refraction", 32.5},      // 34.07 dB
-    {"conserve_energy", 30.5}, // 32.06 dB: reflecting see-through surfaces, coloured, variable
+    {"conserve_energy", 31.2}, // 32.72 dB: reflecting see-through surfaces, coloured, variable
     {"materials", 31.1},       // 32.66 dB: material { } with textures, interiors, layers
     {"merge", 33.1},           // 34.64 dB: see-through merges without their inner surfaces
 };

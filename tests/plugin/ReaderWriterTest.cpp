@@ -85,7 +85,8 @@ TEST(ReaderWriterPOV, ErrorsCarryFileLineAndColumn)
 TEST(ReaderWriterPOV, OptionsReachTheScene)
 {
     const std::string path = writeTemp("declared.pov", "sphere { 0, R }\n");
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options("declare=R=2 sphere_segments=8");
+    osg::ref_ptr<osgDB::Options> options =
+        new osgDB::Options("declare=R=2 sphere_segments=8 sphere_impostors=off");
     osgDB::ReaderWriter::ReadResult r = povPlugin()->readNode(path, options.get());
     ASSERT_TRUE(r.validNode()) << r.message();
     auto* root = dynamic_cast<osg::Group*>(r.getNode());
@@ -96,6 +97,14 @@ TEST(ReaderWriterPOV, OptionsReachTheScene)
     EXPECT_NEAR(sphere->getBoundingBox().xMax(), 2.0, 1e-5); // R was declared 2
     // 8 segments × 4 rings, no degenerate triangles at the poles: 8 × 2 × 3 = 48.
     EXPECT_EQ(sphere->getPrimitiveSet(0)->getNumIndices(), 48u * 3u);
+    // By default the sphere is ray-cast: a box of 12 triangles just around it.
+    osg::ref_ptr<osgDB::Options> declared = new osgDB::Options("declare=R=2");
+    r = povPlugin()->readNode(path, declared.get());
+    ASSERT_TRUE(r.validNode()) << r.message();
+    const osg::Geometry* box =
+        r.getNode()->asGroup()->getChild(0)->asGeode()->getDrawable(0)->asGeometry();
+    EXPECT_NEAR(box->getBoundingBox().xMax(), 2.0, 0.01);
+    EXPECT_EQ(box->getPrimitiveSet(0)->getNumIndices(), 12u * 3u);
 }
 
 TEST(ReaderWriterPOV, MissingFileAndOtherExtensions)

@@ -20,7 +20,8 @@ printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2
     >"$out/scenes/trace_parametric.pov"
 printf '#version 3.7;\n#error "stop here"\n' >"$out/scenes/povray_error.pov"
 printf '#version 3.7;\n#while (1)\n#end\n' >"$out/scenes/endless.pov"
-# Small spheres seen whole: a coarse tessellation tolerance must cost error and triangles.
+# Small spheres seen whole, tessellated: a coarse tessellation tolerance must cost error and
+# triangles.
 printf '#version 3.7;\ncamera { location <0,0,-6> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\n#for (i, -2, 2)\nsphere { <i*1.1, 0, 0>, 0.5 pigment { rgb 1 } }\n#end\n' \
     >"$out/scenes/spheres.pov"
 cat >"$out/test.manifest" <<'MANIFEST'
@@ -30,7 +31,7 @@ scenes/media.pov
 scenes/trace_parametric.pov
 scenes/povray_error.pov
 scenes/endless.pov
-scenes/spheres.pov --knob tessellation-tolerance=0.01,3
+scenes/spheres.pov --sphere-impostors off --knob tessellation-tolerance=0.01,3
 MANIFEST
 
 "$povbench" "$out/test.manifest" --out "$out/report" -W 80 -H 60 --frames 2 --timeout 4 \

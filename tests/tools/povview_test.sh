@@ -62,7 +62,9 @@ python3 - "$out/stats.json" "$out/uber.json" <<'PY' || fail "uber-shader GLSL no
 import json, sys
 v, u = (json.load(open(p)) for p in sys.argv[1:])
 assert len(v["glsl_bytes"]) == v["programs"] and u["uber"] and not v["uber"]
-assert min(u["glsl_bytes"]) > max(v["glsl_bytes"]) or sum(u["glsl_bytes"]) > sum(v["glsl_bytes"])
+# Fewer programs (variants that differ only in their terms become one), each larger.
+mean = lambda b: sum(b) / len(b)
+assert max(u["glsl_bytes"]) > max(v["glsl_bytes"]) and mean(u["glsl_bytes"]) > mean(v["glsl_bytes"])
 PY
 
 # --float-check: the working colour into a float target, its range in the stats.

@@ -7,6 +7,8 @@
 #include "writer/SdlText.h"
 #include "writer/WriteOptions.h"
 
+#include <osgPovMaterial/MaterialLibrary>
+
 #include <osg/Camera>
 #include <osg/Geode>
 #include <osg/LOD>
@@ -192,6 +194,23 @@ TEST(WriterMesh, NormalsAndUvsOnlyWhereThereAreOnePerVertex)
     EXPECT_NE(text.find("<0, 0, 1>"), std::string::npos) << text;
     EXPECT_NE(text.find("uv_vectors { 3,"), std::string::npos) << text;
     EXPECT_NE(text.find("<0.25, 0.5>"), std::string::npos) << text;
+}
+
+// The node kit's ray-cast sphere is written as the sphere it draws, not as its box.
+TEST(WriterMesh, ARayCastSphereIsWrittenAsASphere)
+{
+    osg::ref_ptr<osg::Geometry> g = ring(new osg::DrawArrays(GL_TRIANGLES, 0, 6));
+    EXPECT_EQ(impostorSphereText(*g), "");
+    osg::ref_ptr<osg::Vec4Array> spheres = new osg::Vec4Array(8);
+    for (osg::Vec4& s : *spheres)
+    {
+        s.set(1.0f, -2.0f, 0.25f, 0.5f);
+    }
+    g->setVertexAttribArray(osgPovMaterial::MaterialLibrary::sphereAttribute, spheres.get(),
+                            osg::Array::BIND_PER_VERTEX);
+    EXPECT_EQ(impostorSphereText(*g), "sphere { <1, -2, 0.25>, 0.5 }");
+    (*spheres)[3].w() = 0.75f; // two spheres in one geometry: no sphere of the node kit's
+    EXPECT_EQ(impostorSphereText(*g), "");
 }
 
 TEST(WriterText, NumbersReadBackToTheSameValue)

@@ -1046,7 +1046,11 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         {
             warnNotRendered("clipped_by on a plane by infinite objects (drawn whole)", object.loc);
         }
-        geometry = createShape(object.shape, tessellationFor(object));
+        geometry = impostorFor(object, texture);
+        if (!geometry)
+        {
+            geometry = createShape(object.shape, tessellationFor(object));
+        }
     }
     if (!geometry)
     {
@@ -1063,6 +1067,20 @@ osg::ref_ptr<osg::Node> SceneBuilder::createLeaf(const scene::Object& object,
         return nullptr;
     }
     return createSurfaceNode(object, geometry, texture);
+}
+
+osg::ref_ptr<osg::Geometry> SceneBuilder::impostorFor(const scene::Object& object,
+                                                      const scene::Texture& texture) const
+{
+    const auto* sphere = std::get_if<scene::Sphere>(&object.shape);
+    // Layers and texture maps draw the same surface again at its own depth, which a second
+    // program's ray might miss by a rounding: those stay meshes.
+    if (!sphere || !_options.sphereImpostors || object.clippedBy || texture.list ||
+        !texture.layers.empty())
+    {
+        return nullptr;
+    }
+    return createSphereImpostorGeometry(*sphere);
 }
 
 void SceneBuilder::applyClip(const scene::Object& object, TriangleMesh& mesh)
@@ -1129,6 +1147,10 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSurfaceNode(const scene::Object& obj
     if (hasVertexW(*geometry))
     {
         geode->setStateSet(_materials->vertexWStateSet(needsRayLengthCut(object)));
+    }
+    else if (isSphereImpostor(*geometry))
+    {
+        geode->setStateSet(_materials->impostorStateSet());
     }
     if (!geometry->getCullingActive())
     {

@@ -46,6 +46,11 @@ struct BuildOptions
     /// Larger ones: one map, filtered (true), or a coarser grid of maps (false).
     bool filteredLargeAreas = false;
     Tessellation tessellation;
+    /// Spheres drawn as ray-cast impostors (a box whose fragments find the true sphere): exact
+    /// silhouettes, depth and normals, as fast as a mesh (impostorbench). false tessellates
+    /// them as every other curved shape. Spheres in intersections, differences and clipped
+    /// objects, and those wearing texture layers or texture maps are tessellated either way.
+    bool sphereImpostors = true;
     /// With screen-sized tessellation: how far, in pixels at the render size, a tessellated
     /// silhouette may lie inside the true curve (the quality knob; fewer triangles when larger).
     double tessellationTolerancePixels = 0.01;
@@ -113,6 +118,10 @@ protected:
     osg::ref_ptr<osg::Node> createSurfaceNode(const scene::Object& object,
                                               osg::ref_ptr<osg::Geometry> geometry,
                                               const scene::Texture& texture);
+    /// A sphere's ray-cast box (createSphereImpostorGeometry) where BuildOptions allow one for
+    /// this object and texture; null where it is to be tessellated.
+    osg::ref_ptr<osg::Geometry> impostorFor(const scene::Object& object,
+                                            const scene::Texture& texture) const;
     /// Cuts a leaf's mesh (in its own coordinates) to its clipped_by objects.
     static void applyClip(const scene::Object& object, TriangleMesh& mesh);
     /// mesh and mesh2: one drawable per texture its faces wear.

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <utility>
 
 namespace osgPov::builder
 {
@@ -108,6 +109,54 @@ osg::ref_ptr<osg::Geometry> createPlaneGeometry(const scene::Plane& plane)
 bool hasVertexW(const osg::Geometry& geometry)
 {
     return geometry.getVertexAttribArray(vertexWAttribute) != nullptr;
+}
+
+osg::ref_ptr<osg::Geometry> createSphereImpostorGeometry(const scene::Sphere& sphere)
+{
+    const double r = std::abs(sphere.radius);
+    const glm::dvec3& c = sphere.center;
+    if (!(r > 0.0) || !std::isfinite(r) || !std::isfinite(c.x) || !std::isfinite(c.y) ||
+        !std::isfinite(c.z))
+    {
+        return nullptr;
+    }
+    // A little larger than the sphere, so that float rounding of the corners never cuts a
+    // pixel off its silhouette (the shader finds the faces from the box's own points).
+    const double extent = r * (1.0 + 1e-3);
+    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec4Array> spheres = new osg::Vec4Array;
+    osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
+    // Each face its own four corners and its outward normal: the vertex stage drops the faces
+    // that turn away from the eye where the near ones hide them (pov_surface.vert).
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        for (const double side : {-1.0, 1.0})
+        {
+            glm::dvec3 normal(0.0);
+            normal[axis] = side;
+            glm::dvec3 u(0.0);
+            glm::dvec3 v(0.0);
+            u[(axis + 1) % 3] = 1.0;
+            v[(axis + 2) % 3] = side; // u × v = normal: counter-clockwise seen from outside
+            const auto first = static_cast<unsigned>(vertices->size());
+            for (const auto& [a, b] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
+            {
+                vertices->push_back(toOsg(c + extent * (normal + a * u + b * v)));
+                normals->push_back(toOsg(normal));
+                spheres->push_back(osg::Vec4(toOsg(c), static_cast<float>(r)));
+            }
+            addIndices(*triangles, {first, first + 1, first + 2, first, first + 2, first + 3});
+        }
+    }
+    osg::ref_ptr<osg::Geometry> g = makeGeometry(vertices.get(), normals.get(), triangles.get());
+    g->setVertexAttribArray(sphereAttribute, spheres.get(), osg::Array::BIND_PER_VERTEX);
+    return g;
+}
+
+bool isSphereImpostor(const osg::Geometry& geometry)
+{
+    return geometry.getVertexAttribArray(sphereAttribute) != nullptr;
 }
 
 unsigned countTriangles(const osg::Geometry& geometry)

@@ -27,6 +27,19 @@ inline constexpr unsigned vertexWAttribute = osgPovMaterial::MaterialLibrary::ve
 /// True when the geometry carries per-vertex w (needs POV_VERTEX_W).
 bool hasVertexW(const osg::Geometry& geometry);
 
+/// A sphere drawn as the box around it, whose fragments cast rays at the true sphere: exact
+/// silhouette, depth and normals from 12 triangles (shaders/pov_impostor.glsl). Its centre and
+/// radius travel in every vertex, attribute `sphereAttribute`; draw it under a StateSet with
+/// the define POV_IMPOSTOR_SPHERE (MaterialLibrary::impostorStateSet). Null for a radius of 0
+/// or a point that is not finite (the tessellated path warns of those).
+osg::ref_ptr<osg::Geometry> createSphereImpostorGeometry(const scene::Sphere& sphere);
+
+/// The attribute index of a sphere's centre and radius: where osgPovMaterial binds povSphere.
+inline constexpr unsigned sphereAttribute = osgPovMaterial::MaterialLibrary::sphereAttribute;
+
+/// True when the geometry is a sphere's box (needs POV_IMPOSTOR_SPHERE).
+bool isSphereImpostor(const osg::Geometry& geometry);
+
 /// The number of triangles a geometry draws.
 unsigned countTriangles(const osg::Geometry& geometry);
 

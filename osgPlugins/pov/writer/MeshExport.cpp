@@ -227,6 +227,29 @@ std::string infinitePlaneText(const osg::Geometry& geometry)
     return "plane { " + vec3(unit) + ", " + number(unit * centre) + " hollow }";
 }
 
+std::string impostorSphereText(const osg::Geometry& geometry)
+{
+    const auto* spheres = dynamic_cast<const osg::Vec4Array*>(
+        geometry.getVertexAttribArray(osgPovMaterial::MaterialLibrary::sphereAttribute));
+    if (!spheres || spheres->empty())
+    {
+        return {};
+    }
+    const osg::Vec4& s = spheres->front();
+    for (const osg::Vec4& other : *spheres)
+    {
+        if (other != s)
+        {
+            return {}; // more than one sphere: not the node kit's
+        }
+    }
+    if (!(s.w() > 0.0f) || !s.valid())
+    {
+        return {};
+    }
+    return "sphere { " + vec3(osg::Vec3d(s.x(), s.y(), s.z())) + ", " + number(s.w()) + " }";
+}
+
 GeometryTriangles triangulate(const osg::Geometry& geometry)
 {
     GeometryTriangles result;

@@ -50,6 +50,11 @@ std::string mesh2Text(const osg::Geometry& geometry, const GeometryTriangles& tr
 /// one normal): `plane { normal, distance }` text, or "" for any other geometry.
 std::string infinitePlaneText(const osg::Geometry& geometry);
 
+/// The node kit's ray-cast sphere (a box whose vertices all carry one centre and radius in
+/// MaterialLibrary::sphereAttribute): `sphere { centre, radius }` text, or "" for any other
+/// geometry.
+std::string impostorSphereText(const osg::Geometry& geometry);
+
 /// How far from its centre a plane drawn to infinity reaches in the mesh written for it.
 constexpr double farReach = 1e6;
 

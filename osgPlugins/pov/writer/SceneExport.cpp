@@ -823,6 +823,10 @@ private:
                 std::string mesh = infinitePlaneText(geometry);
                 if (mesh.empty())
                 {
+                    mesh = impostorSphereText(geometry);
+                }
+                if (mesh.empty())
+                {
                     mesh = mesh2Text(geometry, triangles,
                                      colours.textures.empty() ? nullptr : &colours);
                 }
