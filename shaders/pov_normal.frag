@@ -4,7 +4,7 @@
 // there, and brought back: bumps, dents, wrinkles, ripples and waves by their own vector
 // formulas, every other pattern by the slope of its value at four points `accuracy` apart.
 // The pattern code is pov_normal_pattern.frag, the POVN_ copy of pov_pattern.frag.
-#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES)
+#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED)
 
 #ifdef POV_NORMAL
 uniform mat4 osg_ViewMatrix;
@@ -25,6 +25,10 @@ float povNMapInput(float raw);
 #if defined(POVN_PATTERN_BUMPS) || defined(POVN_PATTERN_DENTS) || defined(POVN_PATTERN_WRINKLES)
 float povNNoise(vec3 p);
 vec3 povNDNoise(vec3 p);
+#endif
+
+#ifdef POVN_PATTERN_QUILTED
+vec3 povNQuiltedOffset(vec3 p); // the POVN_ copy of pov_pattern.frag's
 #endif
 
 #if defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
@@ -56,6 +60,9 @@ vec3 povNormalTilt(vec3 p)
         scale *= 2.0;
     }
     return amount * sum;
+#elif defined(POVN_PATTERN_QUILTED)
+    // POV-Ray's own normal for quilted: the shaped offset itself, not a slope.
+    return amount * povNQuiltedOffset(p);
 #elif defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
     vec3 tilt = vec3(0.0);
     for (int k = 0; k < POV_WAVE_SOURCES; ++k)

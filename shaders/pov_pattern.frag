@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_NOISE, POV_TURBULENCE, POV_WARPS)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -53,6 +53,21 @@ float povTriangleWave(float v)
     float t = v - floor(v);
     return t >= 0.5 ? 2.0 * (1.0 - t) : 2.0 * t;
 }
+
+#ifdef POV_PATTERN_QUILTED
+// quilted: the offset from the centre of p's unit cell, scaled by the cubic through 0,
+// control0, control1 and 1 (in .x, .y) of its length, with POV-Ray's 1 / sqrt(3/4). A pigment
+// takes the mean of its absolute coordinates, a normal (pov_normal.frag) the vector.
+vec3 povQuiltedOffset(vec3 p)
+{
+    vec3 v = p - floor(p) - vec3(0.5);
+    float t = length(v);
+    float u = 1.0 - t;
+    float c0 = povPatternShape.x;
+    float c1 = povPatternShape.y;
+    return v * ((t * t * t + 3.0 * t * u * u * c0 + 3.0 * t * t * u * c1) * 1.154700538);
+}
+#endif
 
 // C's fmod: the remainder has the sign of x.
 // The angle of (x, z) from +x towards +z as a share of a turn, in [0, 1): the longitude of the
@@ -694,6 +709,9 @@ float povPatternValue(vec3 p)
 #else
     return povTriangleWave(value) + povTriangleWave(r);
 #endif
+#elif defined(POV_PATTERN_QUILTED)
+    vec3 q = abs(povQuiltedOffset(p));
+    return (q.x + q.y + q.z) / 3.0;
 #elif defined(POV_PATTERN_FUNCTION)
     return povFunctionPattern(p);
 #else

@@ -168,7 +168,8 @@ std::vector<std::string> MaterialKey::defines() const
                                            "POV_PATTERN_FUNCTION",
                                            "POV_PATTERN_IMAGE",
                                            "POV_PATTERN_SPIRAL1",
-                                           "POV_PATTERN_SPIRAL2"};
+                                           "POV_PATTERN_SPIRAL2",
+                                           "POV_PATTERN_QUILTED"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
@@ -203,7 +204,7 @@ std::vector<std::string> MaterialKey::defines() const
         "CHECKER", "HEXAGON", "BRICK",   "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
         "BOXED",   "PLANAR",  "BOZO",    "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
         "MARBLE",  "WOOD",    "AGATE",   "WRINKLES", "RIPPLES", "WAVES", "CRACKLE",   "AVERAGE",
-        "",        "",        "SPIRAL1", "SPIRAL2"}; // function and image maps: no normal
+        "",        "",        "SPIRAL1", "SPIRAL2",  "QUILTED"}; // function, image maps: no normal
     const unsigned n = normal();
     if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]) && *normals[n - 1])
     {

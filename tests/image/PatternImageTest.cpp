@@ -46,6 +46,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"spirals", 48.1},            // 49.67 dB: spiral1 and spiral2, a spiral normal, turbulence
     {"noise", 45.4},              // 46.98 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 42.8},         // 44.34 dB
+    {"quilted", 43.5},            // 45.00 dB: quilted pigments and normals, controls written
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -225,6 +226,17 @@ INSTANTIATE_TEST_SUITE_P(
         // the spiral normal drawn flat (40.21 dB)
         SceneMistake{"spirals", "normal { spiral1 6 bump_size 0.5 scale 0.5 }", "",
                      "spiralNormalFlat"},
+        // quilted's control0 defaulting to 0, not povray's 1 (37.00 dB); both controls ignored
+        // (41.62 dB); control1 ignored (38.08 dB); the normal drawn as another special normal,
+        // bumps (29.23 dB)
+        SceneMistake{"quilted", "normal { quilted 1.2 scale 0.3 }",
+                     "normal { quilted 1.2 control0 0 scale 0.3 }", "quiltedDefaultControl0"},
+        SceneMistake{"quilted", " control0 0.3 control1 0.7 scale 0.4", " scale 0.4",
+                     "quiltedNormalControlsIgnored"},
+        SceneMistake{"quilted", "control0 -0.5 control1 1.5 scale 0.35", "control0 -0.5 scale 0.35",
+                     "quiltedControl1Ignored"},
+        SceneMistake{"quilted", "normal { quilted 1.2 scale 0.3 }",
+                     "normal { bumps 1.2 scale 0.3 }", "quiltedNormalAsBumps"},
         // the black hole's falloff ignored (26.37 dB)
         SceneMistake{"warps_mapping", "falloff 1.5 strength", "strength",
                      "blackHoleFalloffIgnored"},

@@ -431,6 +431,36 @@ TEST(PatternParse, SpiralsAsPovRay)
     }
 }
 
+TEST(PatternParse, QuiltedAsPovRay)
+{
+    // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }`: quilted with
+    // its defaults (control0 and control1 both 1, not 0 and 1), with both controls written,
+    // scaled, and with one control, a wave and a turn.
+    const TestScene t("#version 3.7;\n"
+                      "#declare M = color_map { [0 rgb 0] [1 rgb 1] }\n"
+                      "sphere { 0, 1 pigment { quilted color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { quilted control0 0 control1 1 color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { quilted control0 -0.5 control1 1.5 scale 0.35 "
+                      "color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { quilted control1 0.2 sine_wave rotate x*30 "
+                      "color_map { M } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {{0.3, 0.7, 0.2},   {-1.2, 0.4, -0.5}, {0.9, -1.7, 2.2},
+                                 {-0.4, -0.6, 1.3}, {2.5, 0.1, -3.1},  {0, 0, 0.45}};
+    const double expected[6][4] = {
+        {0.214742, 0.099639, 0.271089, 0.918607}, {0.104740, 0.036451, 0.042491, 0.960237},
+        {0.312365, 0.193179, 0.081188, 0.942467}, {0.087687, 0.023187, 0.129749, 0.831103},
+        {0.282694, 0.184124, 0.217623, 0.646569}, {0.394173, 0.321329, 0.453030, 0.975554}};
+    for (std::size_t o = 0; o < 4; ++o)
+    {
+        for (std::size_t i = 0; i < 6; ++i)
+        {
+            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[i][o], 1.5e-6)
+                << "object " << o << ", point " << i;
+        }
+    }
+}
+
 TEST(PatternParse, ImageMapsAsPovRay)
 {
     // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }` for two small

@@ -1337,7 +1337,9 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     p.vector = toOsg(shape.kind == scene::PatternKind::Brick     ? shape.brickSize
                      : shape.kind == scene::PatternKind::Crackle ? shape.crackleForm
                      : spiral                                    ? glm::dvec3(shape.arms, 0, 0)
-                                                                 : shape.gradient);
+                     : shape.kind == scene::PatternKind::Quilted
+                         ? glm::dvec3(shape.control0, shape.control1, 0)
+                         : shape.gradient);
     p.crackleMetric = static_cast<float>(shape.crackleMetric);
     p.crackleOffset = static_cast<float>(shape.crackleOffset);
     p.crackleSolid = shape.crackleSolid;

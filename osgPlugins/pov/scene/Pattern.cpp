@@ -309,6 +309,20 @@ double spiralValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator g
                                                 : triangleWave(value) + triangleWave(radius);
 }
 
+/// quilted's offset from the centre of the point's unit cell, scaled by the cubic through 0,
+/// control0, control1 and 1 of its length (POV-Ray's, with its 1 / sqrt(3/4)): the value as a
+/// pigment (the mean of its absolute coordinates), the tilt as a normal (the vector itself).
+glm::dvec3 quiltedOffset(const Pattern& pattern, const glm::dvec3& p)
+{
+    const glm::dvec3 v = p - glm::floor(p) - glm::dvec3(0.5);
+    const double t = glm::length(v);
+    const double u = 1.0 - t;
+    const double cubic =
+        (t * t * t + 3.0 * t * u * u * pattern.control0 + 3.0 * t * t * u * pattern.control1) *
+        1.154700538;
+    return v * cubic;
+}
+
 /// The raw value at a point already through the classic turbulence warp.
 double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
                           NoiseGenerator sceneGenerator)
@@ -344,6 +358,11 @@ double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
     case PatternKind::Spiral1:
     case PatternKind::Spiral2:
         return spiralValue(pattern, p, pattern.generator(sceneGenerator));
+    case PatternKind::Quilted:
+    {
+        const glm::dvec3 q = glm::abs(quiltedOffset(pattern, p));
+        return (q.x + q.y + q.z) / 3.0;
+    }
     case PatternKind::Function:
     {
         // POV-Ray keeps the fraction of values above 1 (povray 3.7: 1 → 1, 1.25 → 0.25, 2 → 0);

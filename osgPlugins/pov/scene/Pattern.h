@@ -49,6 +49,7 @@ enum class PatternKind
     ImageMap,    ///< `image_map { ... }`: a picture's colours (no colour map)
     Spiral1,     ///< z + distance from the z axis + arms · the angle around it (in turns)
     Spiral2,     ///< the same through a triangle wave, plus a triangle wave of the distance
+    Quilted,     ///< each unit cell's centre offset shaped by a cubic (control0, control1)
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -98,6 +99,10 @@ struct Pattern
     std::shared_ptr<const ImageMap> imageMap;
     /// `spiral1 N`, `spiral2 N`: the number of arms (POV-Ray truncates it to an integer).
     int arms = 0;
+    /// `quilted`'s `control0` and `control1`: the inner points of its cubic (POV-Ray's
+    /// defaults, checked with povray: both 1).
+    double control0 = 1.0;
+    double control1 = 1.0;
 
     bool operator==(const Pattern& o) const
     {
@@ -108,7 +113,8 @@ struct Pattern
                noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
                crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
                crackleSolid == o.crackleSolid && function == o.function &&
-               functionProblem == o.functionProblem && imageMap == o.imageMap && arms == o.arms;
+               functionProblem == o.functionProblem && imageMap == o.imageMap && arms == o.arms &&
+               control0 == o.control0 && control1 == o.control1;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;

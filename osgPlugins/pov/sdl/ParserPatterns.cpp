@@ -46,6 +46,7 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Average, scene::PatternKind::Average},
     {Keyword::Spiral1, scene::PatternKind::Spiral1},
     {Keyword::Spiral2, scene::PatternKind::Spiral2},
+    {Keyword::Quilted, scene::PatternKind::Quilted},
 };
 
 bool isColorMapItem(const scene::GenericItem& item)
@@ -723,6 +724,13 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
     {
         next();
         pattern.mortar = parseFloat();
+    }
+    else if ((t.is(Keyword::Control0) || t.is(Keyword::Control1)) &&
+             pattern.kind == scene::PatternKind::Quilted)
+    {
+        const bool first = t.is(Keyword::Control0);
+        next();
+        (first ? pattern.control0 : pattern.control1) = parseFloat();
     }
     else
     {

@@ -94,6 +94,8 @@ const char* patternKeyword(Kind kind)
         return "spiral1";
     case Kind::Spiral2:
         return "spiral2";
+    case Kind::Quilted:
+        return "quilted";
     case Kind::None:
     case Kind::Function:
     case Kind::Image:
@@ -159,6 +161,9 @@ std::string valueModifiers(const PatternParams& p)
         break;
     case Kind::Agate:
         text += " agate_turb " + number(p.agateTurb);
+        break;
+    case Kind::Quilted:
+        text += " control0 " + number(p.vector.x()) + " control1 " + number(p.vector.y());
         break;
     default:
         break;
