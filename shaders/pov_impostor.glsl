@@ -36,6 +36,14 @@ bool povImpostorFarFace(vec3 vertex, vec3 faceNormal, vec4 sphere)
     return max(away.x, max(away.y, away.z)) > 0.0 && dot(faceNormal, corner - eye) > 0.0;
 }
 
+// Vertex stage: the clip position of an opaque sphere's box vertex, or one beyond the far
+// plane (no fragments) for a far face it does without (povImpostorFarFace).
+vec4 povImpostorClipPosition(vec4 clipPosition, vec3 vertex, vec3 faceNormal, vec4 sphere)
+{
+    return povImpostorFarFace(vertex, faceNormal, sphere) ? vec4(0.0, 0.0, 2.0, 1.0)
+                                                          : clipPosition;
+}
+
 // Fragment stage: whether the eye-space point lies between the near and far planes (a depth the camera keeps).
 bool povImpostorKept(vec3 eyePoint)
 {
@@ -108,6 +116,21 @@ bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 p
     normal = relative / radius;
     point = centre + relative;
     eyePoint = vec4(here, 1.0);
+    return true;
+}
+
+// Fragment stage, a camera's own pass: povImpostorHit with the ray the projection gives
+// (orthographic or not, POV-Ray's handedness or OSG's), and the hit's window depth, which the
+// fragment writes (the box's own depth is not the sphere's).
+bool povImpostorCameraHit(bool bothSides, out vec3 point, out vec3 normal, out vec4 eyePoint,
+                          out float depth)
+{
+    bool orthographic = gl_ProjectionMatrix[3][3] == 1.0;
+    float forward = gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0;
+    if (!povImpostorHit(orthographic, forward, bothSides, point, normal, eyePoint))
+        return false;
+    vec4 clip = gl_ProjectionMatrix * eyePoint;
+    depth = 0.5 * (gl_DepthRange.diff * clip.z / clip.w + gl_DepthRange.near + gl_DepthRange.far);
     return true;
 }
 #else

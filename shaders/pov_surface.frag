@@ -62,8 +62,8 @@ vec3 povShadowTransmittance(int light, vec3 P, vec3 N, vec3 lightColor);
 #ifdef POV_IMPOSTOR_SPHERE
 // A sphere's box (pov_impostor.glsl): what the vertex stage interpolates for other surfaces is
 // the sphere's, found per fragment at the top of main.
-bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 point,
-                    out vec3 normal, out vec4 eyePoint);
+bool povImpostorCameraHit(bool bothSides, out vec3 point, out vec3 normal, out vec4 eyePoint,
+                          out float depth);
 vec4 povWorldPosition;
 vec3 povWorldNormal;
 vec3 povImpostorPoint;  // in the geometry's coordinates
@@ -506,24 +506,20 @@ uniform float povFacing;
 // surfaces' vertex stage interpolates.
 void povImpostorSurface()
 {
-    bool orthographic = gl_ProjectionMatrix[3][3] == 1.0;
-    float forward = gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0;
 #ifdef POV_TRANSPARENT
     const bool bothSides = true; // its far side shows through its near one (TransparencyDraw)
 #else
     const bool bothSides = false;
 #endif
     vec4 eyePoint;
-    if (!povImpostorHit(orthographic, forward, bothSides, povImpostorPoint, povImpostorNormal,
-                        eyePoint))
+    float depth;
+    if (!povImpostorCameraHit(bothSides, povImpostorPoint, povImpostorNormal, eyePoint, depth))
         discard;
+    gl_FragDepth = depth;
     povWorldPosition = osg_ViewMatrixInverse * eyePoint;
     povWorldNormal = (vec4(gl_NormalMatrix * povImpostorNormal, 0.0) * osg_ViewMatrix).xyz;
-    vec4 clip = gl_ProjectionMatrix * eyePoint;
-    gl_FragDepth =
-        0.5 * (gl_DepthRange.diff * clip.z / clip.w + gl_DepthRange.near + gl_DepthRange.far);
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
-    povScreenPosition = clip;
+    povScreenPosition = gl_ProjectionMatrix * eyePoint;
 #endif
 #ifdef POV_SELECT
     povSelectPosition = povSelectMatrix * vec4(povImpostorPoint, 1.0);

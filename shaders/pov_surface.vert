@@ -22,7 +22,7 @@ attribute float povVertexW;
 attribute vec4 povSphere;
 varying vec4 povImpostorEye;
 varying vec4 povImpostorSphere;
-bool povImpostorFarFace(vec3 vertex, vec3 faceNormal, vec4 sphere);
+vec4 povImpostorClipPosition(vec4 clipPosition, vec3 vertex, vec3 faceNormal, vec4 sphere);
 #endif
 
 // Homogeneous: infinite planes have vertices at infinity (w = 0); the fragment stage divides.
@@ -81,8 +81,7 @@ void main()
     povImpostorSphere = povSphere;
 #ifndef POV_TRANSPARENT
     // An opaque sphere needs only the near faces of its box (pov_impostor.glsl).
-    if (povImpostorFarFace(vertex.xyz, gl_Normal, povSphere))
-        gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: no fragments
+    gl_Position = povImpostorClipPosition(gl_Position, vertex.xyz, gl_Normal, povSphere);
 #endif
 #endif
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)

@@ -22,7 +22,7 @@ attribute float povVertexW;
 attribute vec4 povSphere;
 varying vec4 povImpostorEye;
 varying vec4 povImpostorSphere;
-bool povImpostorFarFace(vec3 vertex, vec3 faceNormal, vec4 sphere);
+vec4 povImpostorClipPosition(vec4 clipPosition, vec3 vertex, vec3 faceNormal, vec4 sphere);
 #endif
 void main()
 {
@@ -34,8 +34,7 @@ void main()
 #ifdef POV_IMPOSTOR_SPHERE
     povImpostorEye = gl_ModelViewMatrix * gl_Vertex;
     povImpostorSphere = povSphere;
-    if (povImpostorFarFace(gl_Vertex.xyz, gl_Normal, povSphere))
-        gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+    gl_Position = povImpostorClipPosition(gl_Position, gl_Vertex.xyz, gl_Normal, povSphere);
 #endif
 }
 )";
@@ -44,21 +43,18 @@ void main()
 const char* rawFragmentShader = R"(#version 120
 #pragma import_defines(POV_IMPOSTOR_SPHERE)
 #ifdef POV_IMPOSTOR_SPHERE
-bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 point,
-                    out vec3 normal, out vec4 eyePoint);
+bool povImpostorCameraHit(bool bothSides, out vec3 point, out vec3 normal, out vec4 eyePoint,
+                          out float depth);
 #endif
 void main()
 {
 #ifdef POV_IMPOSTOR_SPHERE
     vec3 point, normal;
     vec4 eyePoint;
-    if (!povImpostorHit(gl_ProjectionMatrix[3][3] == 1.0,
-                        gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0, false, point, normal,
-                        eyePoint))
+    float depth;
+    if (!povImpostorCameraHit(false, point, normal, eyePoint, depth))
         discard;
-    vec4 clip = gl_ProjectionMatrix * eyePoint;
-    gl_FragDepth =
-        0.5 * (gl_DepthRange.diff * clip.z / clip.w + gl_DepthRange.near + gl_DepthRange.far);
+    gl_FragDepth = depth;
 #endif
     gl_FragColor = vec4(1.0);
 }

@@ -41,8 +41,8 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     // What both stages share, compiled once for each.
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_common_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
-    program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_impostor_glsl));
-    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_impostor_glsl));
+    program->addShader(MaterialLibrary::createImpostorShader(osg::Shader::VERTEX));
+    program->addShader(MaterialLibrary::createImpostorShader(osg::Shader::FRAGMENT));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_pattern_frag));

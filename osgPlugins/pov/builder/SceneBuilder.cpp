@@ -1320,6 +1320,30 @@ osg::ref_ptr<osg::Geometry> SceneBuilder::createShape(const scene::Shape& shape,
     return createMeshGeometry(mesh);
 }
 
+namespace
+{
+
+/// What PatternParams::vector holds for a pattern (see there).
+glm::dvec3 shapeVector(const scene::Pattern& shape)
+{
+    switch (shape.kind)
+    {
+    case scene::PatternKind::Brick:
+        return shape.brickSize;
+    case scene::PatternKind::Crackle:
+        return shape.crackleForm;
+    case scene::PatternKind::Spiral1:
+    case scene::PatternKind::Spiral2:
+        return glm::dvec3(shape.arms, 0, 0);
+    case scene::PatternKind::Quilted:
+        return glm::dvec3(shape.control0, shape.control1, 0);
+    default:
+        return shape.gradient;
+    }
+}
+
+} // namespace
+
 osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPattern& pattern,
                                                           const glm::dmat4& textureToGeometry,
                                                           const scene::SourceLoc& loc,
@@ -1332,14 +1356,7 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     // geometry → wearer's space → pattern space
     p.toPattern = toOsg(pattern.transform.inverse * glm::inverse(textureToGeometry));
     const scene::Pattern& shape = pattern.pattern;
-    const bool spiral =
-        shape.kind == scene::PatternKind::Spiral1 || shape.kind == scene::PatternKind::Spiral2;
-    p.vector = toOsg(shape.kind == scene::PatternKind::Brick     ? shape.brickSize
-                     : shape.kind == scene::PatternKind::Crackle ? shape.crackleForm
-                     : spiral                                    ? glm::dvec3(shape.arms, 0, 0)
-                     : shape.kind == scene::PatternKind::Quilted
-                         ? glm::dvec3(shape.control0, shape.control1, 0)
-                         : shape.gradient);
+    p.vector = toOsg(shapeVector(shape));
     p.crackleMetric = static_cast<float>(shape.crackleMetric);
     p.crackleOffset = static_cast<float>(shape.crackleOffset);
     p.crackleSolid = shape.crackleSolid;
