@@ -4,7 +4,7 @@
 // there, and brought back: bumps, dents, wrinkles, ripples and waves by their own vector
 // formulas, every other pattern by the slope of its value at four points `accuracy` apart.
 // The pattern code is pov_normal_pattern.frag, the POVN_ copy of pov_pattern.frag.
-#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED)
+#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_SLOPE_MAP)
 
 #ifdef POV_NORMAL
 uniform mat4 osg_ViewMatrix;
@@ -29,6 +29,35 @@ vec3 povNDNoise(vec3 p);
 
 #ifdef POVN_PATTERN_QUILTED
 vec3 povNQuiltedOffset(vec3 p); // the POVN_ copy of pov_pattern.frag's
+#endif
+
+#ifdef POVN_SLOPE_MAP
+// The slope map rides in the copy's colour map (MaterialLibrary): each entry's value, and its
+// height and slope as red and green.
+void povNMapBlend(float v, out int i0, out int i1, out float w);
+void povNMapEntry(int i, out vec3 rgb, out vec2 ft);
+
+// A sampled value through the slope map, as POV-Ray's: below the first entry or at and above
+// the last, that entry's height; between two, the Hermite cubic through their heights with
+// their slopes, in the share t of the way from one to the next.
+float povSlopeMapped(float v)
+{
+    int i0;
+    int i1;
+    float w;
+    povNMapBlend(v, i0, i1, w);
+    vec3 a;
+    vec3 b;
+    vec2 unused;
+    povNMapEntry(i0, a, unused);
+    povNMapEntry(i1, b, unused);
+    if (i0 == i1)
+        return b.x;
+    float t = 1.0 - w;
+    float t2 = t * t;
+    return t2 * t * (a.y + b.y + 2.0 * (a.x - b.x)) - t2 * (2.0 * a.y + b.y + 3.0 * (a.x - b.x)) +
+           t * a.y + a.x;
+}
 #endif
 
 #if defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
@@ -95,7 +124,13 @@ vec3 povNormalTilt(vec3 p)
     float k = -5.0 * amount * (0.02 / accuracy);
     vec3 tilt = vec3(0.0);
     for (int i = 0; i < 4; ++i)
-        tilt += k * povNMapInput(povNPatternValue(p + accuracy * corners[i])) * corners[i];
+    {
+        float v = povNMapInput(povNPatternValue(p + accuracy * corners[i]));
+#ifdef POVN_SLOPE_MAP
+        v = povSlopeMapped(v);
+#endif
+        tilt += k * v * corners[i];
+    }
     return tilt;
 #endif
 }

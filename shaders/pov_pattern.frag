@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_NOISE, POV_TURBULENCE, POV_WARPS)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_PATTERN_MANDEL, POV_PATTERN_JULIA, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -66,6 +66,97 @@ vec3 povQuiltedOffset(vec3 p)
     float c0 = povPatternShape.x;
     float c1 = povPatternShape.y;
     return v * ((t * t * t + 3.0 * t * u * u * c0 + 3.0 * t * t * u * c1) * 1.154700538);
+}
+#endif
+
+#if defined(POV_PATTERN_MANDEL) || defined(POV_PATTERN_JULIA)
+// mandel, julia and magnet (scene/FractalPattern.cpp): iterations, exponent (2 to 33), magnet
+// type (0: z^n + c), unused; julia's c in povPatternShape.xy.
+uniform vec4 povPatternFractal;
+// interior type, interior factor, exterior type, exterior factor
+uniform vec4 povPatternFractalValue;
+
+vec2 povComplexMul(vec2 a, vec2 b)
+{
+    return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x);
+}
+
+vec2 povComplexDiv(vec2 a, vec2 b)
+{
+    return vec2(a.x * b.x + a.y * b.y, a.y * b.x - a.x * b.y) / dot(b, b);
+}
+
+// One step of the orbit: z^n + c, or POV-Ray's magnet map of type 1 or 2.
+vec2 povFractalStep(vec2 z, vec2 c, int exponent, int magnet)
+{
+    vec2 one = vec2(1.0, 0.0);
+    if (magnet == 0)
+    {
+        vec2 w = z;
+        for (int k = 1; k < exponent; ++k)
+            w = povComplexMul(w, z);
+        return w + c;
+    }
+    vec2 z2 = povComplexMul(z, z);
+    vec2 q;
+    if (magnet == 1)
+    {
+        q = povComplexDiv(z2 + c - one, 2.0 * z + c - 2.0 * one);
+    }
+    else
+    {
+        vec2 c1c2 = povComplexMul(c - one, c - 2.0 * one);
+        q = povComplexDiv(povComplexMul(z2, z) + 3.0 * povComplexMul(c - one, z) + c1c2,
+                          3.0 * z2 + 3.0 * povComplexMul(c - 2.0 * one, z) + c1c2 + one);
+    }
+    return povComplexMul(q, q);
+}
+
+// What the last z (and the iteration, the least |z|²) reads: the exterior or interior type.
+float povFractalColour(float type, float factor, vec2 z, float iteration, float least)
+{
+    if (type < 0.5)
+        return factor;
+    if (type < 1.5) // exterior: the share of the iterations; interior: the least |z|
+        return iteration >= 0.0 ? iteration / povPatternFractal.x : sqrt(least) * factor;
+    if (type < 2.5)
+        return z.x * factor;
+    if (type < 3.5)
+        return z.y * factor;
+    if (type < 4.5)
+        return z.x * z.x * factor;
+    if (type < 5.5)
+        return z.y * z.y * factor;
+    // exterior: |z|·factor; interior: POV-Ray's a² + b²·factor
+    return iteration >= 0.0 ? length(z) * factor : z.x * z.x + z.y * z.y * factor;
+}
+
+float povFractal(vec2 p)
+{
+    int iterations = int(povPatternFractal.x);
+    int exponent = int(povPatternFractal.y);
+    int magnet = int(povPatternFractal.z);
+#ifdef POV_PATTERN_JULIA
+    vec2 z = p;
+    vec2 c = povPatternShape.xy;
+    float least = dot(z, z);
+#else
+    // mandel starts at z = c (magnet at z = 0)
+    vec2 z = magnet == 0 ? p : vec2(0.0);
+    vec2 c = p;
+    float least = magnet == 0 ? dot(z, z) : 10000.0;
+#endif
+    for (int i = 0; i < iterations; ++i)
+    {
+        z = povFractalStep(z, c, exponent, magnet);
+        float norm = dot(z, z);
+        least = min(least, norm);
+        vec2 d = z - vec2(1.0, 0.0);
+        if (magnet == 0 ? norm > 4.0 : norm > 10000.0 || dot(d, d) < 1.0e-4)
+            return povFractalColour(povPatternFractalValue.z, povPatternFractalValue.w, z,
+                                    float(i), least);
+    }
+    return povFractalColour(povPatternFractalValue.x, povPatternFractalValue.y, z, -1.0, least);
 }
 #endif
 
@@ -712,6 +803,8 @@ float povPatternValue(vec3 p)
 #elif defined(POV_PATTERN_QUILTED)
     vec3 q = abs(povQuiltedOffset(p));
     return (q.x + q.y + q.z) / 3.0;
+#elif defined(POV_PATTERN_MANDEL) || defined(POV_PATTERN_JULIA)
+    return povFractal(p.xy);
 #elif defined(POV_PATTERN_FUNCTION)
     return povFunctionPattern(p);
 #else

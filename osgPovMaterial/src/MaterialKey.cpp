@@ -77,6 +77,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
         {
             bits |= NormalTurbulence;
         }
+        if (!p.normal.slopeMap.empty() && p.normal.takesSlope())
+        {
+            bits |= SlopeMap;
+        }
     }
     if (p.mirror)
     {
@@ -169,7 +173,9 @@ std::vector<std::string> MaterialKey::defines() const
                                            "POV_PATTERN_IMAGE",
                                            "POV_PATTERN_SPIRAL1",
                                            "POV_PATTERN_SPIRAL2",
-                                           "POV_PATTERN_QUILTED"};
+                                           "POV_PATTERN_QUILTED",
+                                           "POV_PATTERN_MANDEL",
+                                           "POV_PATTERN_JULIA"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
@@ -201,10 +207,11 @@ std::vector<std::string> MaterialKey::defines() const
     }
     // The normal's pattern, in the POVN_ copy of the pattern code (bumps is its own here).
     static const char* const normals[] = {
-        "CHECKER", "HEXAGON", "BRICK",   "GRADIENT", "RADIAL",  "ONION", "SPHERICAL", "CYLINDRICAL",
-        "BOXED",   "PLANAR",  "BOZO",    "BOZO",     "BUMPS",   "DENTS", "GRANITE",   "LEOPARD",
-        "MARBLE",  "WOOD",    "AGATE",   "WRINKLES", "RIPPLES", "WAVES", "CRACKLE",   "AVERAGE",
-        "",        "",        "SPIRAL1", "SPIRAL2",  "QUILTED"}; // function, image maps: no normal
+        "CHECKER",     "HEXAGON", "BRICK",   "GRADIENT", "RADIAL", "ONION",    "SPHERICAL",
+        "CYLINDRICAL", "BOXED",   "PLANAR",  "BOZO",     "BOZO",   "BUMPS",    "DENTS",
+        "GRANITE",     "LEOPARD", "MARBLE",  "WOOD",     "AGATE",  "WRINKLES", "RIPPLES",
+        "WAVES",       "CRACKLE", "AVERAGE", "",         "",       "SPIRAL1",  "SPIRAL2",
+        "QUILTED",     "MANDEL",  "JULIA"}; // function, image maps: no normal
     const unsigned n = normal();
     if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]) && *normals[n - 1])
     {
@@ -218,6 +225,10 @@ std::vector<std::string> MaterialKey::defines() const
         if (has(NormalTurbulence))
         {
             out.emplace_back("POVN_TURBULENCE");
+        }
+        if (has(SlopeMap))
+        {
+            out.emplace_back("POVN_SLOPE_MAP");
         }
     }
     return out;

@@ -169,6 +169,17 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
             (prefix + "PatternCrackle").c_str(),
             osg::Vec4(p.crackleMetric, p.crackleOffset, p.crackleSolid ? 1.0f : 0.0f, 0.0f)));
     }
+    if (p.kind == PatternParams::Kind::Mandel || p.kind == PatternParams::Kind::Julia)
+    {
+        ss.addUniform(new osg::Uniform((prefix + "PatternFractal").c_str(),
+                                       osg::Vec4(static_cast<float>(p.fractalIterations),
+                                                 static_cast<float>(p.fractalExponent),
+                                                 static_cast<float>(p.fractalMagnet), 0.0f)));
+        ss.addUniform(
+            new osg::Uniform((prefix + "PatternFractalValue").c_str(),
+                             osg::Vec4(static_cast<float>(p.interiorType), p.interiorFactor,
+                                       static_cast<float>(p.exteriorType), p.exteriorFactor)));
+    }
     if (!p.warps.empty())
     {
         addWarpUniforms(ss, p, prefix);
@@ -262,7 +273,26 @@ void addFogUniforms(osg::StateSet& ss, const std::vector<FogParams>& fogs)
 /// matrix for normals, the amount and accuracy, and the wave sources of ripples and waves.
 void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
 {
-    addPatternUniforms(ss, n.pattern, "povN");
+    if (n.slopeMap.empty() || !n.takesSlope())
+    {
+        addPatternUniforms(ss, n.pattern, "povN");
+    }
+    else
+    {
+        // The slope map rides in the copy's colour map arrays: value, and height and slope as
+        // the colour's red and green (pov_normal.frag's povSlopeMapped).
+        PatternParams withMap = n.pattern;
+        const std::size_t count =
+            std::min<std::size_t>(n.slopeMap.size(), PatternParams::shortMapEntries);
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            const osg::Vec3& e = n.slopeMap[i];
+            withMap.values.push_back(e.x());
+            withMap.colors.emplace_back(e.y(), e.z(), 0.0f, 0.0f);
+            withMap.transmits.push_back(0.0f);
+        }
+        addPatternUniforms(ss, withMap, "povN");
+    }
     const osg::Matrixf& m = n.pattern.toPattern;
     // GLSL reads OSG's row-vector matrices transposed: povNPatternMatrix is mᵀ, so the inverse
     // transpose GLSL needs is m⁻¹, stored so that GLSL reads it untransposed.

@@ -25,10 +25,11 @@ auto tie(const PatternParams& p)
 {
     return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
-                    p.crackleMetric, p.crackleOffset, p.crackleSolid, p.colors, p.transmits,
-                    p.values, p.pigmentMap, p.function, p.functionPatterns, p.warps, p.image,
-                    p.imageMapping, p.imageOnce, p.imageInterpolate, p.imageFilter, p.imageTransmit,
-                    p.imageSeeThrough);
+                    p.crackleMetric, p.crackleOffset, p.crackleSolid, p.fractalIterations,
+                    p.fractalExponent, p.fractalMagnet, p.interiorType, p.interiorFactor,
+                    p.exteriorType, p.exteriorFactor, p.colors, p.transmits, p.values, p.pigmentMap,
+                    p.function, p.functionPatterns, p.warps, p.image, p.imageMapping, p.imageOnce,
+                    p.imageInterpolate, p.imageFilter, p.imageTransmit, p.imageSeeThrough);
 }
 } // namespace
 
@@ -75,7 +76,8 @@ bool PatternParams::operator<(const PatternParams& o) const
 
 bool NormalParams::operator<(const NormalParams& o) const
 {
-    return std::tie(pattern, amount, accuracy) < std::tie(o.pattern, o.amount, o.accuracy);
+    return std::tie(pattern, amount, accuracy, slopeMap) <
+           std::tie(o.pattern, o.amount, o.accuracy, o.slopeMap);
 }
 
 bool MaterialParams::operator<(const MaterialParams& o) const

@@ -23,6 +23,7 @@ const std::vector<BoundedScene> normalScenes = {
     {"bumps", 38.7},     // 40.26 dB
     {"slopes", 38.4},    // 39.94 dB
     {"back_side", 37.5}, // 39.02 dB: bumped surfaces seen from their back
+    {"slope_map", 59.1}, // 60.69 dB: slope maps on onion, gradient, bozo; bumps ignores its own
 };
 
 class NormalImage : public testing::TestWithParam<BoundedScene>
@@ -48,6 +49,17 @@ TEST_P(NormalBoundCatches, WrongNormal)
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, NormalBoundCatches,
     testing::Values(
+        // the slope map left out (33.00 dB); its slopes taken as 0, the Hermite cubic's tangents
+        // ignored (36.14 dB); a float entry read as a height with slope 0 (57.72 dB); a new
+        // word in a normal from #default dropping the default's scale (30.93 dB)
+        SceneMistake{"slope_map", "slope_map { [0 <0, 1>] [0.5 <1, 1>] [0.5 <1, -1>] [1 <0, -1>] }",
+                     "", "slopeMapIgnored"},
+        SceneMistake{"slope_map", "[0 <0.5, 1>] [0.25 <1, 0>] [0.5 <0.5, -1>]",
+                     "[0 <0.5, 0>] [0.25 <1, 0>] [0.5 <0.5, 0>]", "slopesIgnored"},
+        SceneMistake{"slope_map", "[0, 0.2] [0.6 <1, 3>]", "[0, <0.2, 0>] [0.6 <1, 3>]",
+                     "floatEntryHeightOnly"},
+        SceneMistake{"slope_map", "normal { triangle_wave }",
+                     "normal { onion 0.8 triangle_wave scale 2.5 }", "defaultNormalScaleDropped"},
         // no normal at all (31.39 dB)
         // a back-facing wall tilted before its normal is turned to the ray, which reverses the
         // tilt: what osgPov drew before (29.17 dB)

@@ -47,6 +47,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"noise", 45.4},              // 46.98 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 42.8},         // 44.34 dB
     {"quilted", 43.5},            // 45.00 dB: quilted pigments and normals, controls written
+    {"fractals", 40.3},           // 41.88 dB: mandel, julia, magnet; a mandel normal
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -237,6 +238,12 @@ INSTANTIATE_TEST_SUITE_P(
                      "quiltedControl1Ignored"},
         SceneMistake{"quilted", "normal { quilted 1.2 scale 0.3 }",
                      "normal { bumps 1.2 scale 0.3 }", "quiltedNormalAsBumps"},
+        // julia's exponent ignored (22.30 dB), mandel's interior type ignored (26.72 dB), magnet
+        // 2 drawn as magnet 1 (24.64 dB), the mandel normal drawn as a flat bumps (32.70 dB)
+        SceneMistake{"fractals", "30 exponent 3 exterior", "30 exterior", "juliaExponentIgnored"},
+        SceneMistake{"fractals", "interior 1, 2 color_map", "color_map", "mandelInteriorIgnored"},
+        SceneMistake{"fractals", "magnet 2 julia <1.7", "magnet 1 julia <1.7", "magnet2AsMagnet1"},
+        SceneMistake{"fractals", "normal { mandel 30 0.8", "normal { bumps 0", "mandelNormalFlat"},
         // the black hole's falloff ignored (26.37 dB)
         SceneMistake{"warps_mapping", "falloff 1.5 strength", "strength",
                      "blackHoleFalloffIgnored"},

@@ -77,7 +77,7 @@ TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
                       "sphere { 0, 1 normal { N } }\n"
                       "sphere { 0, 1 normal { checker normal { bumps }, normal { dents } } }\n"
                       "sphere { 0, 1 normal { cells 0.5 } }\n"
-                      "sphere { 0, 1 normal { granite slope_map { [0 <0, 1>] [1 <1, 0>] } } }\n");
+                      "sphere { 0, 1 normal { granite no_bump_scale } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     for (std::size_t i = 0; i < 3; ++i)
     {
@@ -88,7 +88,25 @@ TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
     // A typed pattern keeps what it cannot type beside it.
     EXPECT_TRUE(t.object(3).texture.normal.pattern);
     ASSERT_TRUE(t.object(3).texture.normal.unrendered);
-    EXPECT_EQ(t.object(3).texture.normal.unrendered->entries.at(0).keyword, "slope_map");
+    EXPECT_EQ(t.object(3).texture.normal.unrendered->entries.at(0).keyword, "no_bump_scale");
+}
+
+TEST(NormalParse, SlopeMapsAsPovRayReadsThem)
+{
+    // Entries with and without commas, a float for both height and slope, and a slope map on
+    // a normal whose pattern comes from #default.
+    const TestScene t("sphere { 0, 1 normal { granite slope_map { [0 <0, 1>] [0.5, <1, -2>] "
+                      "[1 0.25] } } }\n"
+                      "#default { normal { onion 0.8 } }\n"
+                      "sphere { 0, 1 normal { slope_map { [0.2 <0.5, 0>] } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const std::vector<scene::SlopeMapEntry> first = {{0, 0, 1}, {0.5, 1, -2}, {1, 0.25, 0.25}};
+    EXPECT_EQ(normalOf(t, 0).slopeMap, first);
+    EXPECT_FALSE(t.object(0).texture.normal.unrendered);
+    EXPECT_EQ(normalOf(t, 1).pattern.pattern.kind, scene::PatternKind::Onion);
+    EXPECT_EQ(normalOf(t, 1).amount, 0.8);
+    const std::vector<scene::SlopeMapEntry> second = {{0.2, 0.5, 0}};
+    EXPECT_EQ(normalOf(t, 1).slopeMap, second);
 }
 
 TEST(NormalParse, MistakesAreErrorsWithTheirPlace)
@@ -96,4 +114,8 @@ TEST(NormalParse, MistakesAreErrorsWithTheirPlace)
     TestScene("sphere { 0, 1 normal { bumps accuracy 0 } }")
         .expectFirstError("1:39", "accuracy must be positive");
     TestScene("sphere { 0, 1 normal { bumps 0.5 ").expectFirstError("1:22", "'}' expected");
+    TestScene("sphere { 0, 1 normal { bumps slope_map { } } }")
+        .expectFirstError("1:40", "empty slope map");
+    TestScene("sphere { 0, 1 normal { bumps slope_map { [0 <1, 2>] 0.5 } } }")
+        .expectFirstError("1:53", "'[' to start a slope map entry");
 }

@@ -130,6 +130,22 @@ TEST(PatternParse, TheDefaultTextureIsGivenWhenTheObjectEntersTheScene)
     EXPECT_EQ(colorAtWorld(t, {1.1, 0.5, 0.5}).rgb, glm::dvec3(1));
 }
 
+// A declared object without a texture that gets a pigment, normal or finish in the statement
+// that places it starts from the default texture current then, in world space, not from the
+// one it was made with (which its own scale has moved): povray 3.7 checked.
+TEST(PatternParse, ADeclaredObjectsTextureStartsFromTheDefaultCurrentWhenPlaced)
+{
+    const TestScene t("#declare A = box { -100, 100 scale 3 }\n"
+                      "#default { pigment { checker rgb 0, rgb 1 } finish { phong 0.7 } }\n"
+                      "object { A finish { diffuse 0.3 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_TRUE(t.object(0).texture.pigment.pattern);
+    EXPECT_EQ(colorAtWorld(t, {0.9, 0.5, 0.5}).rgb, glm::dvec3(0));
+    EXPECT_EQ(colorAtWorld(t, {1.1, 0.5, 0.5}).rgb, glm::dvec3(1));
+    EXPECT_EQ(t.object(0).texture.finish.phong, 0.7);
+    EXPECT_EQ(t.object(0).texture.finish.diffuse, 0.3);
+}
+
 TEST(PatternParse, TextureTransformsMoveItsPigment)
 {
     const TestScene t("box { -100, 100 texture { pigment { checker rgb 0, rgb 1 } scale 4 } }");
@@ -291,12 +307,12 @@ TEST(PatternParse, PigmentMapMistakesAreDiagnosed)
               std::string::npos);
     // An entry of no typed form keeps the whole pigment untyped, as before it was typed.
     const TestScene untyped(
-        "sphere { 0, 1 pigment { average pigment_map { [mandel 25 color_map { [0 rgb 0] "
+        "sphere { 0, 1 pigment { average pigment_map { [tiling 3 color_map { [0 rgb 0] "
         "[1 rgb 1] }] } } }\n");
     ASSERT_TRUE(untyped.scene) << untyped.diagnostics();
     EXPECT_EQ(untyped.object(0).texture.pigment.pattern, nullptr);
     ASSERT_NE(untyped.object(0).texture.pigment.unrendered, nullptr);
-    EXPECT_EQ(untyped.object(0).texture.pigment.unrendered->entries.at(0).keyword, "mandel");
+    EXPECT_EQ(untyped.object(0).texture.pigment.unrendered->entries.at(0).keyword, "tiling");
 }
 
 TEST(PatternParse, FunctionPatternsAsPovRay)
@@ -459,6 +475,71 @@ TEST(PatternParse, QuiltedAsPovRay)
                 << "object " << o << ", point " << i;
         }
     }
+}
+
+TEST(PatternParse, FractalsAsPovRay)
+{
+    // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }`: mandel with
+    // exponents 2, 3 and 5, julia with 2 and 4, magnet 1 and 2 of both kinds, every interior
+    // and exterior type with factors (interior 6 is POV-Ray's a² + b²·factor), a julia point
+    // read without its comma, and a transformed magnet.
+    const TestScene t(
+        "#version 3.7;\n"
+        "#declare M = color_map { [0 rgb 0] [1 rgb 1] }\n"
+        "sphere { 0, 1 pigment { mandel 30 interior 1, 0.7 color_map { M } } }\n"
+        "sphere { 0, 1 pigment { mandel 25 exponent 3 exterior 6, 0.2 interior 2, 0.5 "
+        "color_map { M } } }\n"
+        "sphere { 0, 1 pigment { mandel 20 exponent 5 exterior 4, 0.3 interior 6, 0.5 "
+        "color_map { M } } }\n"
+        "sphere { 0, 1 pigment { julia <0.3, 0.44>, 40 exterior 2, 0.6 interior 5, 3 "
+        "color_map { M } } }\n"
+        "sphere { 0, 1 pigment { julia <-0.6, 0.2>, 30 exponent 4 exterior 3, 0.4 interior 1, 2 "
+        "color_map { M } } }\n"
+        "sphere { 0, 1 pigment { magnet 1 mandel 40 interior 4, 1 exterior 0, 0.35 "
+        "color_map { M } } }\n"
+        "sphere { 0, 1 pigment { magnet 2 julia <1.7, 0.6>, 30 interior 1, 1 color_map { M } } }\n"
+        "sphere { 0, 1 pigment { magnet 1 julia <1.3, 0.2> 30 exterior 6, 0.01 scale 0.5 "
+        "rotate z*20 color_map { M } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {{0.3, 0.2, 0.1}, {-0.7, 0.35, 1}, {0.36, 0.1, -2},
+                                 {-1.2, 0.13, 0}, {0.9, 0.6, 0.4}, {-0.1, -0.8, 0.3}};
+    const double expected[8][6] = {{0.236974, 0.088414, 0.016245, 0.070872, 0.000000, 0.060769},
+                                   {0.136608, 0.606405, 0.191521, 0.589776, 0.279843, 0.111952},
+                                   {0.106793, 0.272710, 0.136051, 0.463895, 0.476902, 0.972831},
+                                   {0.028876, 0.128287, 0.254122, 0.951604, 0.131260, 0.700502},
+                                   {0.721110, 0.884761, 0.747262, 0.194538, 0.935672, 0.457411},
+                                   {0.074379, 0.350000, 0.063995, 0.350000, 0.022335, 0.000021},
+                                   {0.066667, 0.633333, 0.066667, 0.400000, 0.033333, 0.200000},
+                                   {0.010004, 1.000000, 0.010014, 1.000000, 0.009997, 1.000000}};
+    for (std::size_t o = 0; o < 8; ++o)
+    {
+        for (std::size_t i = 0; i < 6; ++i)
+        {
+            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[o][i], 1.5e-6)
+                << "object " << o << ", point " << i;
+        }
+    }
+}
+
+TEST(PatternParse, FractalMistakesReported)
+{
+    TestScene("sphere { 0, 1 pigment { magnet 3 mandel 20 } }\n")
+        .expectFirstError("1:32", "magnet type must be 1 or 2");
+    TestScene("sphere { 0, 1 pigment { magnet 1 bozo } }\n")
+        .expectFirstError("1:34", "'mandel' or 'julia' expected");
+    TestScene("sphere { 0, 1 pigment { mandel 20 exterior 7, 1 } }\n")
+        .expectFirstError("1:44", "exterior type must be 0 to 6");
+    TestScene("sphere { 0, 1 pigment { julia <0, 1>, 20 interior -1, 1 } }\n")
+        .expectFirstError("1:51", "interior type must be 0 to 6");
+    TestScene("sphere { 0, 1 pigment { magnet 2 mandel 20 exponent 3 } }\n")
+        .expectFirstError("1:44", "exponent is only for mandel and julia");
+    // An exponent beyond 2 to 33: povray warns and takes 2.
+    const TestScene t("sphere { 0, 1 pigment { mandel 20 exponent 40 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(patternOf(t).pattern.fractal.exponent, 2);
+    EXPECT_NE(t.diagnostics().find("1:44: warning: fractal exponent 40 is outside 2 to 33"),
+              std::string::npos)
+        << t.diagnostics();
 }
 
 TEST(PatternParse, ImageMapsAsPovRay)

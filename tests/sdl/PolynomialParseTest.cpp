@@ -314,7 +314,7 @@ TEST(HeightFieldParse, ImagesFunctionsAndTheirModifiers)
 TEST(HeightFieldParse, UnreadImagesAreUnrenderedAndMissingOnesAreErrors)
 {
     const TestScene t("height_field { tga \"plasma2.png\" }\n"
-                      "height_field { function 8, 8 { pattern { mandel 30 } } }\n");
+                      "height_field { function 8, 8 { pattern { tiling 3 } } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     const auto& tga = std::get<scene::HeightField>(t.object(0).shape);
     EXPECT_FALSE(tga.grid);

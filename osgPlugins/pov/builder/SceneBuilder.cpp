@@ -1337,6 +1337,8 @@ glm::dvec3 shapeVector(const scene::Pattern& shape)
         return glm::dvec3(shape.arms, 0, 0);
     case scene::PatternKind::Quilted:
         return glm::dvec3(shape.control0, shape.control1, 0);
+    case scene::PatternKind::Julia:
+        return glm::dvec3(shape.fractal.juliaPoint, 0);
     default:
         return shape.gradient;
     }
@@ -1360,6 +1362,13 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     p.crackleMetric = static_cast<float>(shape.crackleMetric);
     p.crackleOffset = static_cast<float>(shape.crackleOffset);
     p.crackleSolid = shape.crackleSolid;
+    p.fractalIterations = shape.fractal.iterations;
+    p.fractalExponent = shape.fractal.exponent;
+    p.fractalMagnet = shape.fractal.magnet;
+    p.interiorType = shape.fractal.interiorType;
+    p.interiorFactor = static_cast<float>(shape.fractal.interiorFactor);
+    p.exteriorType = shape.fractal.exteriorType;
+    p.exteriorFactor = static_cast<float>(shape.fractal.exteriorFactor);
     p.mortar = static_cast<float>(shape.mortar);
     p.wave = static_cast<osgPovMaterial::PatternParams::Wave>(static_cast<int>(shape.wave));
     p.waveExponent = static_cast<float>(shape.waveExponent);
@@ -1804,6 +1813,12 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
             createPattern(t.normal.pattern->pattern, textureToGeometry, object.loc, false);
         m.normal.amount = static_cast<float>(t.normal.pattern->amount);
         m.normal.accuracy = static_cast<float>(t.normal.pattern->accuracy);
+        for (const scene::SlopeMapEntry& e : t.normal.pattern->slopeMap)
+        {
+            m.normal.slopeMap.emplace_back(static_cast<float>(e.value),
+                                           static_cast<float>(e.height),
+                                           static_cast<float>(e.slope));
+        }
     }
     m.pigment = toOsg(t.pigment.color.rgb);
     m.filter = static_cast<float>(t.pigment.color.filter);

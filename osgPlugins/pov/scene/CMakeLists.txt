@@ -10,6 +10,7 @@ add_library(osgPov_scene STATIC
     Camera.cpp
     CameraRay.cpp
     CracklePattern.cpp
+    FractalPattern.cpp
     Diagnostics.cpp
     Function.cpp
     GenericItem.cpp

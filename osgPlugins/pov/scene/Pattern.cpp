@@ -363,6 +363,9 @@ double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
         const glm::dvec3 q = glm::abs(quiltedOffset(pattern, p));
         return (q.x + q.y + q.z) / 3.0;
     }
+    case PatternKind::Mandel:
+    case PatternKind::Julia:
+        return fractalPatternValue(pattern.fractal, pattern.kind == PatternKind::Julia, p.x, p.y);
     case PatternKind::Function:
     {
         // POV-Ray keeps the fraction of values above 1 (povray 3.7: 1 → 1, 1.25 → 0.25, 2 → 0);

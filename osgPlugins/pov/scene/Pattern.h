@@ -5,6 +5,7 @@
 #include "Math.h"
 #include "Noise.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstddef>
@@ -50,6 +51,8 @@ enum class PatternKind
     Spiral1,     ///< z + distance from the z axis + arms · the angle around it (in turns)
     Spiral2,     ///< the same through a triangle wave, plus a triangle wave of the distance
     Quilted,     ///< each unit cell's centre offset shaped by a cubic (control0, control1)
+    Mandel,      ///< the Mandelbrot set in x, y (or a magnet one): escape time or orbit value
+    Julia,       ///< a Julia set in x, y (or a magnet one) for `fractal.juliaPoint`
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -64,6 +67,30 @@ enum class Wave
     Scallop,
     Cubic,
     Poly,
+};
+
+/// mandel, julia and magnet: the iteration z → z^exponent + c (magnet: POV-Ray's magnet
+/// formulas of type 1 or 2) in the pattern's x, y plane, and what the value reads where the
+/// orbit escapes (exterior) or stays (interior). POV-Ray's defaults: exponent 2, interior type
+/// 0 and exterior type 1, both factors 1 (checked with povray).
+struct FractalParams
+{
+    int iterations = 1;
+    int exponent = 2;           ///< 2 to 33 (mandel and julia only)
+    int magnet = 0;             ///< 0: z^exponent + c; 1 or 2: magnet type
+    glm::dvec2 juliaPoint{0.0}; ///< julia's c
+    int interiorType = 0;       ///< 0 to 6
+    double interiorFactor = 1.0;
+    int exteriorType = 1; ///< 0 to 6
+    double exteriorFactor = 1.0;
+
+    bool operator==(const FractalParams& o) const
+    {
+        return iterations == o.iterations && exponent == o.exponent && magnet == o.magnet &&
+               juliaPoint == o.juliaPoint && interiorType == o.interiorType &&
+               interiorFactor == o.interiorFactor && exteriorType == o.exteriorType &&
+               exteriorFactor == o.exteriorFactor;
+    }
 };
 
 /// One pattern with its modifiers (the pattern's own transform lives in PigmentPattern).
@@ -103,6 +130,8 @@ struct Pattern
     /// defaults, checked with povray: both 1).
     double control0 = 1.0;
     double control1 = 1.0;
+    /// mandel and julia (magnet included).
+    FractalParams fractal;
 
     bool operator==(const Pattern& o) const
     {
@@ -114,7 +143,7 @@ struct Pattern
                crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
                crackleSolid == o.crackleSolid && function == o.function &&
                functionProblem == o.functionProblem && imageMap == o.imageMap && arms == o.arms &&
-               control0 == o.control0 && control1 == o.control1;
+               control0 == o.control0 && control1 == o.control1 && fractal == o.fractal;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;
@@ -145,6 +174,10 @@ double noisePatternValue(const Pattern& pattern, const glm::dvec3& p, NoiseGener
 
 /// crackle's raw value at the (already warped) point `p`, in [0, 1] (scene/CracklePattern.cpp).
 double cracklePatternValue(const Pattern& pattern, const glm::dvec3& p, NoiseGenerator generator);
+
+/// mandel's or julia's raw value at x, y of the (already warped) point (scene/FractalPattern.cpp):
+/// not bounded to [0, 1] (the interior and exterior types scale by their factors).
+double fractalPatternValue(const FractalParams& fractal, bool julia, double x, double y);
 
 /// Frequency, phase and the wave applied to a map pattern's raw value: what the colour map
 /// reads.

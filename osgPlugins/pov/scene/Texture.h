@@ -86,16 +86,35 @@ struct Finish
 /// `normal { PATTERN [AMOUNT] ... }`: a pattern that tilts the shading normal (docs/
 /// noise-patterns.md §4). Bumps, dents, wrinkles, ripples and waves tilt it by their own vector
 /// formulas; any other pattern by the slope of its value, sampled `accuracy` apart.
+/// One `[VALUE <HEIGHT, SLOPE>]` of a slope_map: the surface's height where the pattern has
+/// that value, and its slope there. POV-Ray joins two entries by the Hermite cubic through their
+/// heights and slopes (the slope per unit of the way between them, not per unit of value).
+struct SlopeMapEntry
+{
+    double value = 0.0;
+    double height = 0.0;
+    double slope = 0.0;
+
+    bool operator==(const SlopeMapEntry& o) const
+    {
+        return value == o.value && height == o.height && slope == o.slope;
+    }
+};
+
 struct NormalPattern
 {
     /// The pattern, its modifiers and where it lies (its colours are unused).
     PigmentPattern pattern;
     double amount = 0.5;
     double accuracy = 0.02;
+    /// `slope_map { [VALUE <HEIGHT, SLOPE>] ... }`: what the sampled values become before
+    /// their slope is taken (empty: the values themselves).
+    std::vector<SlopeMapEntry> slopeMap;
 
     bool operator==(const NormalPattern& o) const
     {
-        return pattern == o.pattern && amount == o.amount && accuracy == o.accuracy;
+        return pattern == o.pattern && amount == o.amount && accuracy == o.accuracy &&
+               slopeMap == o.slopeMap;
     }
 };
 

@@ -355,8 +355,17 @@ private:
     std::map<std::string, std::shared_ptr<const scene::RasterImage>> _images;
     /// noise_generator N (the keyword is next): 1, 2 or 3.
     int parseNoiseGenerator();
+    /// slope_map { [VALUE <HEIGHT, SLOPE>] ... } (the keyword is next), at most
+    /// maxSlopeMapEntries entries (the node kit's short map arrays).
+    std::vector<scene::SlopeMapEntry> parseSlopeMap();
+    static constexpr std::size_t maxSlopeMapEntries = 64;
     /// crackle's own modifiers: form V, metric M, offset F, solid.
     bool parseCrackleModifier(scene::Pattern& pattern);
+    /// After `mandel`: ITERATIONS; after `julia`: <C>, ITERATIONS; after `magnet`: TYPE mandel
+    /// ITERATIONS or TYPE julia <C>, ITERATIONS (the pattern's kind and fractal set here).
+    void parseFractalStart(const Token& word, scene::Pattern& pattern);
+    /// The fractal patterns' own modifiers: exponent N, interior TYPE, F, exterior TYPE, F.
+    bool parseFractalModifier(scene::Pattern& pattern);
     /// pigment_map { [VALUE PIGMENT_BODY]... } (the keyword is next); `average` pattern's
     /// values are weights, 1 where left out.
     std::vector<scene::PigmentMapEntry> parsePigmentMap(bool average);

@@ -423,9 +423,12 @@ void Parser::parseDefaultDirective()
         {
             _defaultTexture.finish = parseFinish(_defaultTexture.finish);
         }
+        else if (t.is(Keyword::Normal))
+        {
+            _defaultTexture.normal = parseNormal(_defaultTexture.normal);
+        }
         else
         {
-            // TODO(sdl): normal {} and the other defaults arrive with textures (#5).
             parseItemForDeclare();
             warn(t.loc, "#default of " + describeToken(t) + " is not applied yet");
         }

@@ -5,7 +5,37 @@
 namespace osgPov::sdl
 {
 
-/// normal { PATTERN [[,] AMOUNT] { bump_size F | accuracy F | PATTERN_MODIFIER | TRANSFORM } }
+namespace
+{
+
+/// A pattern word in a normal that already has one (from #default or a declared texture)
+/// changes only the pattern, as POV-Ray's copy-then-parse does: the transforms, warps,
+/// frequency, phase, wave (unless the new kind has its own), amount, accuracy and slope map
+/// stay.
+scene::NormalPattern withNewPattern(const scene::NormalPattern& old, scene::PigmentPattern started)
+{
+    scene::NormalPattern n = old;
+    const scene::Pattern& o = old.pattern.pattern;
+    scene::Pattern& p = started.pattern;
+    p.frequency = o.frequency;
+    p.phase = o.phase;
+    p.turbulence = o.turbulence;
+    p.turbulenceParams = o.turbulenceParams;
+    if (p.wave == scene::Wave::Ramp)
+    {
+        p.wave = o.wave;
+        p.waveExponent = o.waveExponent;
+    }
+    started.transform = old.pattern.transform;
+    started.warps = old.pattern.warps;
+    n.pattern = std::move(started);
+    return n;
+}
+
+} // namespace
+
+/// normal { PATTERN [[,] AMOUNT] { bump_size F | accuracy F | slope_map {...} |
+/// PATTERN_MODIFIER | TRANSFORM } }
 /// PATTERN is any typed pigment pattern but the list ones (checker, hexagon, brick take
 /// normals, not colours, as entries) or ripples | waves. Anything else (a declared normal,
 /// normal_map, slope_map, bump_map, ...) keeps the block untyped from there on.
@@ -53,9 +83,18 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         {
             const bool ripples = t.is(Keyword::Ripples);
             next();
-            pattern = scene::NormalPattern{};
-            pattern->pattern.pattern.kind =
+            scene::PigmentPattern started;
+            started.pattern.kind =
                 ripples ? scene::PatternKind::Ripples : scene::PatternKind::Waves;
+            if (pattern)
+            {
+                pattern = withNewPattern(*pattern, std::move(started));
+            }
+            else
+            {
+                pattern = scene::NormalPattern{};
+                pattern->pattern = std::move(started);
+            }
             normal.unrendered = nullptr;
             amount();
             continue;
@@ -65,10 +104,22 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         std::optional<scene::PigmentPattern> started;
         if (!listPattern && parsePatternStart(started))
         {
-            pattern = scene::NormalPattern{};
-            pattern->pattern = std::move(*started);
+            if (pattern)
+            {
+                pattern = withNewPattern(*pattern, std::move(*started));
+            }
+            else
+            {
+                pattern = scene::NormalPattern{};
+                pattern->pattern = std::move(*started);
+            }
             normal.unrendered = nullptr; // a new pattern replaces what the base had
             amount();
+            continue;
+        }
+        if (pattern && !listPattern && t.is(Keyword::SlopeMap))
+        {
+            pattern->slopeMap = parseSlopeMap();
             continue;
         }
         if (pattern && accept(Keyword::BumpSize))
@@ -107,6 +158,44 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         pattern.reset();
         return finish();
     }
+}
+
+/// slope_map { [VALUE[,] <HEIGHT, SLOPE>] ... } (the keyword is next); a float for the vector
+/// is both, as POV-Ray promotes it.
+std::vector<scene::SlopeMapEntry> Parser::parseSlopeMap()
+{
+    next();
+    const Token open = expect(TokenKind::LBrace, "'{' after slope_map");
+    std::vector<scene::SlopeMapEntry> map;
+    while (!accept(TokenKind::RBrace))
+    {
+        if (peek().is(TokenKind::End))
+        {
+            fail(open.loc, "'}' expected to close 'slope_map {'");
+        }
+        expect(TokenKind::LBracket, "'[' to start a slope map entry");
+        scene::SlopeMapEntry entry;
+        // No comparisons at the top here: in `[0 <1, 0>]` the '<' starts the vector.
+        const scene::SourceLoc valueLoc = peek().loc;
+        entry.value = toFloat(parseAdditive(), valueLoc, "slope map value");
+        accept(TokenKind::Comma);
+        const scene::SourceLoc loc = peek().loc;
+        const Vector v = toVector(parseAdditive(), 2, loc, "slope map entry");
+        entry.height = v[0];
+        entry.slope = v[1];
+        expect(TokenKind::RBracket, "']' to close a slope map entry");
+        map.push_back(entry);
+    }
+    if (map.empty())
+    {
+        fail(open.loc, "empty slope map");
+    }
+    if (map.size() > maxSlopeMapEntries)
+    {
+        fail(open.loc,
+             "a slope map holds at most " + std::to_string(maxSlopeMapEntries) + " entries here");
+    }
+    return map;
 }
 
 } // namespace osgPov::sdl

@@ -331,6 +331,15 @@ void Parser::addUntypedModifiers(scene::Object& object, scene::GenericItem untyp
 bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& untyped)
 {
     const Token& t = peek();
+    if (!object.textured &&
+        (t.is(Keyword::Pigment) || t.is(Keyword::Finish) || t.is(Keyword::Normal)))
+    {
+        // An object without a texture of its own (a declared one among them) starts from the
+        // default texture current now, in world space, as POV-Ray copies it: not from the one
+        // it was made with, which its own transforms have moved (povray 3.7 checked).
+        object.texture = _defaultTexture;
+        scene::transformTexture(object.texture, object.transform.inverted());
+    }
     // A texture put on an object is not moved by the object's transforms written before it:
     // its pattern is kept relative to the object's own space (Texture.h).
     if (t.is(Keyword::Pigment))

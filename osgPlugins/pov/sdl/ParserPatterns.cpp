@@ -146,6 +146,14 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
         pattern = std::move(p);
         return true;
     }
+    if (t.is(Keyword::Mandel) || t.is(Keyword::Julia) || t.is(Keyword::Magnet))
+    {
+        const Token word = next();
+        scene::PigmentPattern p;
+        parseFractalStart(word, p.pattern);
+        pattern = std::move(p);
+        return true;
+    }
     const PatternWord* word = nullptr;
     for (const PatternWord& w : patternWords)
     {
@@ -650,6 +658,11 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         return false;
     }
     scene::Pattern& pattern = p.pattern;
+    if ((pattern.kind == scene::PatternKind::Mandel || pattern.kind == scene::PatternKind::Julia) &&
+        parseFractalModifier(pattern))
+    {
+        return true;
+    }
     if (pattern.kind == scene::PatternKind::Crackle && parseCrackleModifier(pattern))
     {
         return true;
@@ -737,6 +750,81 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         return false;
     }
     return true;
+}
+
+void Parser::parseFractalStart(const Token& word, scene::Pattern& pattern)
+{
+    scene::FractalParams& fractal = pattern.fractal;
+    bool julia = word.is(Keyword::Julia);
+    if (word.is(Keyword::Magnet))
+    {
+        const scene::SourceLoc loc = peek().loc;
+        const double type = parseFloat();
+        fractal.magnet = static_cast<int>(type);
+        if (fractal.magnet != 1 && fractal.magnet != 2)
+        {
+            fail(loc, "magnet type must be 1 or 2");
+        }
+        julia = peek().is(Keyword::Julia);
+        if (!julia && !peek().is(Keyword::Mandel))
+        {
+            fail(peek().loc, "'mandel' or 'julia' expected after the magnet type");
+        }
+        next();
+    }
+    pattern.kind = julia ? scene::PatternKind::Julia : scene::PatternKind::Mandel;
+    if (julia)
+    {
+        const scene::SourceLoc loc = peek().loc;
+        const Vector c = toVector(parseExpression(), 2, loc, "julia point");
+        fractal.juliaPoint = {c[0], c[1]};
+        accept(TokenKind::Comma);
+    }
+    // POV-Ray 3.7 truncates the count; a count below 1 leaves every point interior.
+    fractal.iterations = static_cast<int>(std::clamp(parseFloat(), 0.0, 2147483647.0));
+}
+
+bool Parser::parseFractalModifier(scene::Pattern& pattern)
+{
+    scene::FractalParams& fractal = pattern.fractal;
+    const Token& t = peek();
+    if (t.is(Keyword::Exponent))
+    {
+        next();
+        const scene::SourceLoc loc = peek().loc;
+        if (fractal.magnet != 0)
+        {
+            fail(t.loc, "exponent is only for mandel and julia, not magnet");
+        }
+        const int exponent = static_cast<int>(parseFloat());
+        fractal.exponent = exponent;
+        if (exponent < 2 || exponent > 33)
+        {
+            // What povray does: warn and take 2.
+            warn(loc,
+                 "fractal exponent " + std::to_string(exponent) + " is outside 2 to 33; 2 is used");
+            fractal.exponent = 2;
+        }
+        return true;
+    }
+    if (t.is(Keyword::Interior) || t.is(Keyword::Exterior))
+    {
+        const bool interior = t.is(Keyword::Interior);
+        next();
+        const scene::SourceLoc loc = peek().loc;
+        const int type = static_cast<int>(parseFloat());
+        if (type < 0 || type > 6)
+        {
+            fail(loc, std::string("fractal ") + (interior ? "interior" : "exterior") +
+                          " type must be 0 to 6");
+        }
+        accept(TokenKind::Comma);
+        const double factor = parseFloat();
+        (interior ? fractal.interiorType : fractal.exteriorType) = type;
+        (interior ? fractal.interiorFactor : fractal.exteriorFactor) = factor;
+        return true;
+    }
+    return false;
 }
 
 bool Parser::parseCrackleModifier(scene::Pattern& pattern)

@@ -96,6 +96,10 @@ const char* patternKeyword(Kind kind)
         return "spiral2";
     case Kind::Quilted:
         return "quilted";
+    case Kind::Mandel:
+        return "mandel";
+    case Kind::Julia:
+        return "julia";
     case Kind::None:
     case Kind::Function:
     case Kind::Image:
@@ -115,8 +119,19 @@ std::string entryColour(const PatternParams& p, std::size_t i)
 std::string patternHead(const PatternParams& p)
 {
     std::string text = patternKeyword(p.kind);
+    if (p.fractalMagnet != 0 && (p.kind == Kind::Mandel || p.kind == Kind::Julia))
+    {
+        text = "magnet " + std::to_string(p.fractalMagnet) + " " + text;
+    }
     switch (p.kind)
     {
+    case Kind::Mandel:
+        text += " " + std::to_string(p.fractalIterations);
+        break;
+    case Kind::Julia:
+        text += " <" + number(p.vector.x()) + ", " + number(p.vector.y()) + ">, " +
+                std::to_string(p.fractalIterations);
+        break;
     case Kind::Gradient:
         text += " " + vec3(toD(p.vector));
         break;
@@ -164,6 +179,15 @@ std::string valueModifiers(const PatternParams& p)
         break;
     case Kind::Quilted:
         text += " control0 " + number(p.vector.x()) + " control1 " + number(p.vector.y());
+        break;
+    case Kind::Mandel:
+    case Kind::Julia:
+        if (p.fractalMagnet == 0)
+        {
+            text += " exponent " + std::to_string(p.fractalExponent);
+        }
+        text += " interior " + std::to_string(p.interiorType) + ", " + number(p.interiorFactor) +
+                " exterior " + std::to_string(p.exteriorType) + ", " + number(p.exteriorFactor);
         break;
     default:
         break;
@@ -407,7 +431,17 @@ std::string normalText(const NormalParams& n, ExportContext& context)
         context.warnings.add("normals of list, average, image or function patterns");
         return {};
     }
-    return " normal { " + patternHead(p) + " " + number(n.amount) + valueModifiers(p) +
+    std::string slopeMap;
+    if (!n.slopeMap.empty())
+    {
+        slopeMap = " slope_map {";
+        for (const osg::Vec3& e : n.slopeMap)
+        {
+            slopeMap += " [" + number(e.x()) + " <" + number(e.y()) + ", " + number(e.z()) + ">]";
+        }
+        slopeMap += " }";
+    }
+    return " normal { " + patternHead(p) + " " + number(n.amount) + valueModifiers(p) + slopeMap +
            warpsText(p) + " accuracy " + number(n.accuracy) + patternTransform(p.toPattern) + " }";
 }
 
