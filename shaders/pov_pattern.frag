@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_PATTERN_MANDEL, POV_PATTERN_JULIA, POV_NOISE, POV_TURBULENCE, POV_WARPS)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_PATTERN_MANDEL, POV_PATTERN_JULIA, POV_PATTERN_SLOPE, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -127,8 +127,10 @@ float povFractalColour(float type, float factor, vec2 z, float iteration, float 
         return z.x * z.x * factor;
     if (type < 5.5)
         return z.y * z.y * factor;
-    // exterior: |z|·factor; interior: POV-Ray's a² + b²·factor
-    return iteration >= 0.0 ? length(z) * factor : z.x * z.x + z.y * z.y * factor;
+    if (type < 6.5) // exterior: |z|·factor; interior: POV-Ray's a² + b²·factor
+        return iteration >= 0.0 ? length(z) * factor : z.x * z.x + z.y * z.y * factor;
+    // exterior 7 and 8: bands of the factor's (8: 1 + the factor's) whole iterations
+    return mod(iteration, floor(type < 7.5 ? factor : 1.0 + factor)) / factor;
 }
 
 float povFractal(vec2 p)
@@ -160,7 +162,6 @@ float povFractal(vec2 p)
 }
 #endif
 
-// C's fmod: the remainder has the sign of x.
 // The angle of (x, z) from +x towards +z as a share of a turn, in [0, 1): the longitude of the
 // image maps and the mapping warps.
 float povTurnAroundY(float x, float z)
@@ -169,11 +170,45 @@ float povTurnAroundY(float x, float z)
     return (z < 0.0 ? 2.0 * POV_PI - theta : theta) / (2.0 * POV_PI);
 }
 
+// C's fmod: the remainder has the sign of x.
 float povFmod(float x, float y)
 {
     float q = x / y;
     return x - y * (q < 0.0 ? ceil(q) : floor(q));
 }
+
+#ifdef POV_PATTERN_SLOPE
+// slope (scene/SlopePattern.cpp): the slope's low value, range and weight, point_at (0 or 1);
+// the unit altitude vector and its weight; the altitude's low value and range. The slope's
+// unit vector, or point_at's world point, in povPatternShape.xyz.
+uniform vec4 povPatternSlope;
+uniform vec4 povPatternAltitude;
+uniform vec2 povPatternAltitudeRange;
+// The surface at this pixel, set by pov_surface.frag's main: its world normal, turned to face
+// the ray, and its world point. Every renamed copy of this code reads the same two.
+vec3 osgPovSlopeNormal;
+vec3 osgPovSlopePoint;
+
+float povSlope(vec3 p)
+{
+    vec3 towards = povPatternSlope.w > 0.5 ? normalize(povPatternShape.xyz - osgPovSlopePoint)
+                                           : povPatternShape.xyz;
+    float value = (asin(clamp(dot(osgPovSlopeNormal, towards), -1.0, 1.0)) * 2.0 / POV_PI + 1.0) *
+                  0.5;
+    if (povPatternSlope.y != 0.0)
+        value = (value - povPatternSlope.x) / povPatternSlope.y;
+    if (povPatternAltitude.w == 0.0 && value == 1.0)
+        return 0.99999994; // a slope alone keeps its top just below 1
+    if (povPatternAltitude.w != 0.0)
+    {
+        float altitude = dot(p, povPatternAltitude.xyz);
+        if (povPatternAltitudeRange.y != 0.0)
+            altitude = (altitude - povPatternAltitudeRange.x) / povPatternAltitudeRange.y;
+        value = povPatternSlope.z * value + povPatternAltitude.w * altitude;
+    }
+    return value < 0.0 ? 1.0 + povFmod(value, 1.0) : povFmod(value, 1.0);
+}
+#endif
 
 #ifdef POV_PATTERN_HEXAGON
 // The xz plane in blocks half a hexagon side wide and sqrt(3)/2 high, 6 × 6 blocks repeating,
@@ -805,6 +840,8 @@ float povPatternValue(vec3 p)
     return (q.x + q.y + q.z) / 3.0;
 #elif defined(POV_PATTERN_MANDEL) || defined(POV_PATTERN_JULIA)
     return povFractal(p.xy);
+#elif defined(POV_PATTERN_SLOPE)
+    return povSlope(p);
 #elif defined(POV_PATTERN_FUNCTION)
     return povFunctionPattern(p);
 #else

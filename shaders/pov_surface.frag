@@ -527,11 +527,20 @@ void povImpostorSurface()
 }
 #endif
 
+// What the slope pattern reads (pov_pattern.frag): the surface's world normal facing the ray,
+// and its world point.
+vec3 osgPovSlopeNormal;
+vec3 osgPovSlopePoint;
+
 void main()
 {
 #ifdef POV_IMPOSTOR_SPHERE
     povImpostorSurface();
 #endif
+    osgPovSlopePoint = povWorldPosition.xyz / povWorldPosition.w;
+    osgPovSlopeNormal = normalize(povWorldNormal);
+    if (dot(osgPovSlopeNormal, povRayDirection()) > 0.0)
+        osgPovSlopeNormal = -osgPovSlopeNormal;
 #ifdef POV_CUBE_INSIDE
     // A refracting object's own surface seen from inside (CubeMirror::setInside): where rays
     // leave it, and its outward normal there.

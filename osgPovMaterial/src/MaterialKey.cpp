@@ -19,7 +19,7 @@ bool kindReadsNoise(unsigned kind)
 
 MaterialKey MaterialKey::fromParams(const MaterialParams& p)
 {
-    std::uint32_t bits = 0;
+    std::uint64_t bits = 0;
     const bool diffuse = p.diffuse > 0.0f || p.backDiffuse > 0.0f;
     if (diffuse)
     {
@@ -57,7 +57,7 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     const Kind kind = p.pattern.kind == Kind::Spotted || p.pattern.kind == Kind::Bumps
                           ? Kind::Bozo // the same code
                           : p.pattern.kind;
-    bits |= static_cast<std::uint32_t>(kind) << patternShift;
+    bits |= static_cast<std::uint64_t>(kind) << patternShift;
     if (p.pattern.displacedByTurbulence())
     {
         bits |= Turbulence;
@@ -72,7 +72,7 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     }
     if (p.normal.pattern.kind != Kind::None && p.normal.amount != 0.0f)
     {
-        bits |= static_cast<std::uint32_t>(p.normal.pattern.kind) << normalShift;
+        bits |= static_cast<std::uint64_t>(p.normal.pattern.kind) << normalShift;
         if (p.normal.pattern.displacedByTurbulence())
         {
             bits |= NormalTurbulence;
@@ -139,7 +139,7 @@ std::vector<std::string> MaterialKey::defines() const
     std::vector<std::string> out;
     for (std::uint32_t i = 0; i < sizeof(names) / sizeof(names[0]); ++i)
     {
-        if (_bits & (1u << i))
+        if (_bits & (1ull << i))
         {
             out.emplace_back(names[i]);
         }
@@ -175,7 +175,8 @@ std::vector<std::string> MaterialKey::defines() const
                                            "POV_PATTERN_SPIRAL2",
                                            "POV_PATTERN_QUILTED",
                                            "POV_PATTERN_MANDEL",
-                                           "POV_PATTERN_JULIA"};
+                                           "POV_PATTERN_JULIA",
+                                           "POV_PATTERN_SLOPE"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
@@ -211,7 +212,7 @@ std::vector<std::string> MaterialKey::defines() const
         "CYLINDRICAL", "BOXED",   "PLANAR",  "BOZO",     "BOZO",   "BUMPS",    "DENTS",
         "GRANITE",     "LEOPARD", "MARBLE",  "WOOD",     "AGATE",  "WRINKLES", "RIPPLES",
         "WAVES",       "CRACKLE", "AVERAGE", "",         "",       "SPIRAL1",  "SPIRAL2",
-        "QUILTED",     "MANDEL",  "JULIA"}; // function, image maps: no normal
+        "QUILTED",     "MANDEL",  "JULIA",   "SLOPE"}; // function, image maps: no normal
     const unsigned n = normal();
     if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]) && *normals[n - 1])
     {

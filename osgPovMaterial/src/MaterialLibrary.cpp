@@ -169,6 +169,16 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
             (prefix + "PatternCrackle").c_str(),
             osg::Vec4(p.crackleMetric, p.crackleOffset, p.crackleSolid ? 1.0f : 0.0f, 0.0f)));
     }
+    if (p.kind == PatternParams::Kind::Slope)
+    {
+        ss.addUniform(new osg::Uniform(
+            (prefix + "PatternSlope").c_str(),
+            osg::Vec4(p.slopeLow, p.slopeRange, p.slopeWeight, p.slopePointAt ? 1.0f : 0.0f)));
+        ss.addUniform(new osg::Uniform((prefix + "PatternAltitude").c_str(),
+                                       osg::Vec4(p.altitude, p.altitudeWeight)));
+        ss.addUniform(new osg::Uniform((prefix + "PatternAltitudeRange").c_str(),
+                                       osg::Vec2(p.altitudeLow, p.altitudeRange)));
+    }
     if (p.kind == PatternParams::Kind::Mandel || p.kind == PatternParams::Kind::Julia)
     {
         ss.addUniform(new osg::Uniform((prefix + "PatternFractal").c_str(),

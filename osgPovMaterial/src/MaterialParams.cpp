@@ -27,9 +27,11 @@ auto tie(const PatternParams& p)
                     p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
                     p.crackleMetric, p.crackleOffset, p.crackleSolid, p.fractalIterations,
                     p.fractalExponent, p.fractalMagnet, p.interiorType, p.interiorFactor,
-                    p.exteriorType, p.exteriorFactor, p.colors, p.transmits, p.values, p.pigmentMap,
-                    p.function, p.functionPatterns, p.warps, p.image, p.imageMapping, p.imageOnce,
-                    p.imageInterpolate, p.imageFilter, p.imageTransmit, p.imageSeeThrough);
+                    p.exteriorType, p.exteriorFactor, p.slopeLow, p.slopeRange, p.slopeWeight,
+                    p.slopePointAt, p.altitude, p.altitudeLow, p.altitudeRange, p.altitudeWeight,
+                    p.colors, p.transmits, p.values, p.pigmentMap, p.function, p.functionPatterns,
+                    p.warps, p.image, p.imageMapping, p.imageOnce, p.imageInterpolate,
+                    p.imageFilter, p.imageTransmit, p.imageSeeThrough);
 }
 } // namespace
 

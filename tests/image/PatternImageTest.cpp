@@ -48,6 +48,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"turbulence", 42.8},         // 44.34 dB
     {"quilted", 43.5},            // 45.00 dB: quilted pigments and normals, controls written
     {"fractals", 40.3},           // 41.88 dB: mandel, julia, magnet; a mandel normal
+    {"slope", 45.5},              // 47.04 dB: slope, ranges, altitude, point_at, a texture map
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -238,6 +239,19 @@ INSTANTIATE_TEST_SUITE_P(
                      "quiltedControl1Ignored"},
         SceneMistake{"quilted", "normal { quilted 1.2 scale 0.3 }",
                      "normal { bumps 1.2 scale 0.3 }", "quiltedNormalAsBumps"},
+        // slope's range ignored (30.91 dB), its altitude ignored (29.32 dB), point_at read as a
+        // plain vector (43.76 dB), the slope vector turned with its pigment (36.37 dB), the
+        // weights taken as equal whatever the vectors' lengths (32.18 dB)
+        SceneMistake{"slope", "slope { x, 0.25, 0.75 }", "slope { x }", "slopeRangeIgnored"},
+        SceneMistake{"slope", "slope { -y*3, 0, 0.5 altitude y, -0.8, 0.9 }",
+                     "slope { -y*3, 0, 0.5 }", "altitudeIgnored"},
+        SceneMistake{"slope", "slope { point_at <6, 6, -4> }", "slope { <6, 6, -4> }",
+                     "pointAtAsVector"},
+        SceneMistake{"slope", "slope y color_map { Map } rotate z*40",
+                     "slope <-0.6428, 0.766, 0> color_map { Map } rotate z*40",
+                     "slopeTurnedWithPigment"},
+        SceneMistake{"slope", "slope { -y*3, 0, 0.5 altitude y", "slope { -y, 0, 0.5 altitude y",
+                     "slopeWeightsEqual"},
         // julia's exponent ignored (22.30 dB), mandel's interior type ignored (26.72 dB), magnet
         // 2 drawn as magnet 1 (24.64 dB), the mandel normal drawn as a flat bumps (32.70 dB)
         SceneMistake{"fractals", "30 exponent 3 exterior", "30 exterior", "juliaExponentIgnored"},

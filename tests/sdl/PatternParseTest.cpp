@@ -6,7 +6,10 @@
 #include "TestScene.h"
 #include "scene/ImageMap.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace osgPov;
 using sdltest::TestScene;
@@ -519,6 +522,77 @@ TEST(PatternParse, FractalsAsPovRay)
                 << "object " << o << ", point " << i;
         }
     }
+    // Exterior types 7 and 8: bands of the iteration count, modulo the factor's whole part (8:
+    // of 1 + the factor), over the factor; 1 where the orbit stays (interior 0's factor).
+    const TestScene bands("#declare M = color_map { [0 rgb 0] [1 rgb 1] }\n"
+                          "sphere { 0, 1 pigment { mandel 1000 exterior 7, 5 color_map { M } } }\n"
+                          "sphere { 0, 1 pigment { julia <0.3, 0.44>, 500 exterior 8, 3.5 "
+                          "color_map { M } } }\n");
+    ASSERT_TRUE(bands.scene) << bands.diagnostics();
+    const glm::dvec3 near[] = {{-0.75, 0.1, 0}, {0.26, 0.01, 0}, {-1.26, 0.38, 0},
+                               {0.3, 0.5, 0},   {-0.1, 0.66, 0}, {0.2, -0.56, 0}};
+    const double banded[2][6] = {{0.2, 1.0, 0.8, 1.0, 1.0, 0.0},
+                                 {0.571429, 0.857143, 0.285714, 1.0, 1.0, 1.0}};
+    for (std::size_t o = 0; o < 2; ++o)
+    {
+        for (std::size_t i = 0; i < 6; ++i)
+        {
+            EXPECT_NEAR(patternOf(bands, o).at(near[i]).rgb.r, banded[o][i], 1.5e-6)
+                << "banded object " << o << ", point " << i;
+        }
+    }
+}
+
+TEST(PatternParse, SlopeAsPovRayStoresIt)
+{
+    // The simple form; ranges kept as the low value and high − low; the weights from the
+    // vectors' written lengths, the vectors made unit; point_at's point as written.
+    const TestScene t("sphere { 0, 1 pigment { slope y } }\n"
+                      "sphere { 0, 1 pigment { slope { -y*3, 0, 0.5 altitude y, 0.005, 0.4 } } }\n"
+                      "sphere { 0, 1 pigment { slope { point_at <1, 2, 3>, 0.25, 0.75 } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::SlopeParams& simple = patternOf(t, 0).pattern.slope;
+    EXPECT_EQ(patternOf(t, 0).pattern.kind, scene::PatternKind::Slope);
+    EXPECT_EQ(simple.vector, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(simple.slopeWeight, 1.0);
+    EXPECT_EQ(simple.altitudeWeight, 0.0);
+    const scene::SlopeParams& both = patternOf(t, 1).pattern.slope;
+    EXPECT_EQ(both.vector, glm::dvec3(0, -1, 0));
+    EXPECT_EQ(both.low, 0.0);
+    EXPECT_EQ(both.range, 0.5);
+    EXPECT_EQ(both.altitude, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(both.altitudeLow, 0.005);
+    EXPECT_DOUBLE_EQ(both.altitudeRange, 0.395);
+    EXPECT_EQ(both.slopeWeight, 0.75);
+    EXPECT_EQ(both.altitudeWeight, 0.25);
+    const scene::SlopeParams& at = patternOf(t, 2).pattern.slope;
+    EXPECT_TRUE(at.pointAt);
+    EXPECT_EQ(at.vector, glm::dvec3(1, 2, 3));
+    EXPECT_EQ(at.low, 0.25);
+    EXPECT_EQ(at.range, 0.5);
+    // A point alone has no surface: 0, as povray's pattern functions give.
+    EXPECT_EQ(patternOf(t, 0).at({0, 1, 0}).rgb, glm::dvec3(0));
+    // The value at a surface point: asin of the slope mapped to [0, 1], ranges, weights.
+    EXPECT_NEAR(scene::slopePatternValue(simple, {}, {}, {0, 1, 0}), 1.0 - 1e-10, 1e-12);
+    EXPECT_NEAR(scene::slopePatternValue(simple, {}, {}, glm::normalize(glm::dvec3(1, 1, 0))), 0.75,
+                1e-12);
+    EXPECT_NEAR(scene::slopePatternValue(both, {0, 0.2, 0}, {}, {1, 0, 0}),
+                std::fmod(0.75 * 1.0 + 0.25 * (0.2 - 0.005) / 0.395, 1.0), 1e-12);
+    EXPECT_NEAR(scene::slopePatternValue(at, {}, {1, 0, 3}, {0, 1, 0}),
+                std::fmod((1.0 - 0.25) / 0.5, 1.0), 1e-12);
+}
+
+TEST(PatternParse, SlopeMistakesReported)
+{
+    TestScene("sphere { 0, 1 pigment { slope { point_at <1, 2, 3> altitude y } } }\n")
+        .expectFirstError("1:52", "altitude cannot be used with point_at");
+    TestScene("sphere { 0, 1 pigment { slope { <0, 0, 0> altitude 0 } } }\n")
+        .expectFirstError("1:31", "slope and altitude vectors are both zero");
+    const TestScene t("sphere { 0, 1 pigment { slope { y, 0.3, 0.3 } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(patternOf(t).pattern.slope.range, 0.0);
+    EXPECT_NE(t.diagnostics().find("1:36: warning: zero slope range, ignored"), std::string::npos)
+        << t.diagnostics();
 }
 
 TEST(PatternParse, FractalMistakesReported)
@@ -527,8 +601,12 @@ TEST(PatternParse, FractalMistakesReported)
         .expectFirstError("1:32", "magnet type must be 1 or 2");
     TestScene("sphere { 0, 1 pigment { magnet 1 bozo } }\n")
         .expectFirstError("1:34", "'mandel' or 'julia' expected");
-    TestScene("sphere { 0, 1 pigment { mandel 20 exterior 7, 1 } }\n")
-        .expectFirstError("1:44", "exterior type must be 0 to 6");
+    TestScene("sphere { 0, 1 pigment { mandel 20 exterior 9, 1 } }\n")
+        .expectFirstError("1:44", "exterior type must be 0 to 8");
+    TestScene("sphere { 0, 1 pigment { mandel 20 exterior 7, 0.5 } }\n")
+        .expectFirstError("1:47", "exterior type 7 needs a factor of at least 1");
+    TestScene("sphere { 0, 1 pigment { mandel 20 exterior 8, 0 } }\n")
+        .expectFirstError("1:47", "exterior type 8 needs a positive factor");
     TestScene("sphere { 0, 1 pigment { julia <0, 1>, 20 interior -1, 1 } }\n")
         .expectFirstError("1:51", "interior type must be 0 to 6");
     TestScene("sphere { 0, 1 pigment { magnet 2 mandel 20 exponent 3 } }\n")

@@ -97,6 +97,7 @@ const RoundTrip roundTrips[] = {
     {"patterns/pigment_map.pov", 41.2},
     {"patterns/spirals.pov", 48.0},
     {"patterns/fractals.pov", 43.7},
+    {"patterns/slope.pov", 45.6},
     {"patterns/sky.pov", 48.5},
     {"patterns/texture_checker.pov", 43.1},
     {"normals/bumps.pov", 43.2},

@@ -1339,6 +1339,8 @@ glm::dvec3 shapeVector(const scene::Pattern& shape)
         return glm::dvec3(shape.control0, shape.control1, 0);
     case scene::PatternKind::Julia:
         return glm::dvec3(shape.fractal.juliaPoint, 0);
+    case scene::PatternKind::Slope:
+        return shape.slope.vector;
     default:
         return shape.gradient;
     }
@@ -1369,6 +1371,14 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     p.interiorFactor = static_cast<float>(shape.fractal.interiorFactor);
     p.exteriorType = shape.fractal.exteriorType;
     p.exteriorFactor = static_cast<float>(shape.fractal.exteriorFactor);
+    p.slopeLow = static_cast<float>(shape.slope.low);
+    p.slopeRange = static_cast<float>(shape.slope.range);
+    p.slopeWeight = static_cast<float>(shape.slope.slopeWeight);
+    p.slopePointAt = shape.slope.pointAt;
+    p.altitude = toOsg(shape.slope.altitude);
+    p.altitudeLow = static_cast<float>(shape.slope.altitudeLow);
+    p.altitudeRange = static_cast<float>(shape.slope.altitudeRange);
+    p.altitudeWeight = static_cast<float>(shape.slope.altitudeWeight);
     p.mortar = static_cast<float>(shape.mortar);
     p.wave = static_cast<osgPovMaterial::PatternParams::Wave>(static_cast<int>(shape.wave));
     p.waveExponent = static_cast<float>(shape.waveExponent);

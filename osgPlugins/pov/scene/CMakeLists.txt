@@ -36,6 +36,7 @@ add_library(osgPov_scene STATIC
     Spline2.cpp
     SphereSweep.cpp
     SplineInside.cpp
+    SlopePattern.cpp
     SourceManager.cpp
     TextLayout.cpp
     Utf8.cpp)

@@ -78,6 +78,12 @@ double exteriorValue(const FractalParams& f, int iteration, const Complex& z)
         return static_cast<double>(iteration) / static_cast<double>(f.iterations);
     case 6:
         return std::abs(z) * f.exteriorFactor;
+    case 7: // bands of `factor` iterations, in 0 to (n − 1) / n
+        return static_cast<double>(iteration % static_cast<int>(f.exteriorFactor)) /
+               f.exteriorFactor;
+    case 8: // bands of 1 + `factor` iterations, in 0 to 1
+        return static_cast<double>(iteration % static_cast<int>(1.0 + f.exteriorFactor)) /
+               f.exteriorFactor;
     default:
         return partOfZ(f.exteriorType, f.exteriorFactor, z);
     }

@@ -366,6 +366,8 @@ double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
     case PatternKind::Mandel:
     case PatternKind::Julia:
         return fractalPatternValue(pattern.fractal, pattern.kind == PatternKind::Julia, p.x, p.y);
+    case PatternKind::Slope:
+        return 0.0; // no surface at a point alone: povray's pattern functions give 0 too
     case PatternKind::Function:
     {
         // POV-Ray keeps the fraction of values above 1 (povray 3.7: 1 → 1, 1.25 → 0.25, 2 → 0);

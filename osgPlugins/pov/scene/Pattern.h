@@ -53,6 +53,7 @@ enum class PatternKind
     Quilted,     ///< each unit cell's centre offset shaped by a cubic (control0, control1)
     Mandel,      ///< the Mandelbrot set in x, y (or a magnet one): escape time or orbit value
     Julia,       ///< a Julia set in x, y (or a magnet one) for `fractal.juliaPoint`
+    Slope,       ///< the surface's slope against a direction, and its altitude (`slope`)
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -81,7 +82,7 @@ struct FractalParams
     glm::dvec2 juliaPoint{0.0}; ///< julia's c
     int interiorType = 0;       ///< 0 to 6
     double interiorFactor = 1.0;
-    int exteriorType = 1; ///< 0 to 6
+    int exteriorType = 1; ///< 0 to 8
     double exteriorFactor = 1.0;
 
     bool operator==(const FractalParams& o) const
@@ -92,6 +93,36 @@ struct FractalParams
                exteriorFactor == o.exteriorFactor;
     }
 };
+
+/// `slope V` and `slope { [point_at] V [, LOW [, HIGH]] [altitude A [, LOW [, HIGH]]] }` as
+/// POV-Ray 3.7 stores them: the unit slope vector (or the point), each part's low value and
+/// range (0: none), and the two parts' weights from the vectors' written lengths.
+struct SlopeParams
+{
+    glm::dvec3 vector{0.0, 1.0, 0.0}; ///< unit; with pointAt, the point
+    double low = 0.0;
+    double range = 0.0;
+    glm::dvec3 altitude{0.0}; ///< unit, or zero for none
+    double altitudeLow = 0.0;
+    double altitudeRange = 0.0;
+    double slopeWeight = 1.0;
+    double altitudeWeight = 0.0;
+    bool pointAt = false;
+
+    bool operator==(const SlopeParams& o) const
+    {
+        return vector == o.vector && low == o.low && range == o.range && altitude == o.altitude &&
+               altitudeLow == o.altitudeLow && altitudeRange == o.altitudeRange &&
+               slopeWeight == o.slopeWeight && altitudeWeight == o.altitudeWeight &&
+               pointAt == o.pointAt;
+    }
+};
+
+/// The slope pattern's raw value at a surface point (pattern space, for the altitude; world
+/// space `worldPoint`, for point_at) whose world normal, facing the ray, is `normal`: POV-Ray
+/// 3.7's asin of the slope, shaped by the ranges and weights, wrapped into [0, 1).
+double slopePatternValue(const SlopeParams& slope, const glm::dvec3& point,
+                         const glm::dvec3& worldPoint, const glm::dvec3& normal);
 
 /// One pattern with its modifiers (the pattern's own transform lives in PigmentPattern).
 struct Pattern
@@ -132,6 +163,8 @@ struct Pattern
     double control1 = 1.0;
     /// mandel and julia (magnet included).
     FractalParams fractal;
+    /// slope: it reads the surface, so a point alone gives 0 (as povray's pattern functions).
+    SlopeParams slope;
 
     bool operator==(const Pattern& o) const
     {
@@ -143,7 +176,8 @@ struct Pattern
                crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
                crackleSolid == o.crackleSolid && function == o.function &&
                functionProblem == o.functionProblem && imageMap == o.imageMap && arms == o.arms &&
-               control0 == o.control0 && control1 == o.control1 && fractal == o.fractal;
+               control0 == o.control0 && control1 == o.control1 && fractal == o.fractal &&
+               slope == o.slope;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;

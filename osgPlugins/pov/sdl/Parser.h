@@ -361,6 +361,8 @@ private:
     static constexpr std::size_t maxSlopeMapEntries = 64;
     /// crackle's own modifiers: form V, metric M, offset F, solid.
     bool parseCrackleModifier(scene::Pattern& pattern);
+    /// After `slope`: V, or { [point_at] V [, LOW [, HIGH]] [altitude A [, LOW [, HIGH]]] }.
+    scene::SlopeParams parseSlope();
     /// After `mandel`: ITERATIONS; after `julia`: <C>, ITERATIONS; after `magnet`: TYPE mandel
     /// ITERATIONS or TYPE julia <C>, ITERATIONS (the pattern's kind and fractal set here).
     void parseFractalStart(const Token& word, scene::Pattern& pattern);

@@ -4,6 +4,8 @@
 
 #include "scene/ImageMap.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <iterator>
 #include <optional>
@@ -143,6 +145,15 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
         {
             p.pattern.functionProblem = "it cannot be compiled";
         }
+        pattern = std::move(p);
+        return true;
+    }
+    if (t.is(Keyword::Slope))
+    {
+        next();
+        scene::PigmentPattern p;
+        p.pattern.kind = scene::PatternKind::Slope;
+        p.pattern.slope = parseSlope();
         pattern = std::move(p);
         return true;
     }
@@ -752,6 +763,73 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
     return true;
 }
 
+scene::SlopeParams Parser::parseSlope()
+{
+    scene::SlopeParams slope;
+    const scene::SourceLoc loc = peek().loc;
+    glm::dvec3 vector;
+    glm::dvec3 altitude(0.0);
+    // `, LOW [, HIGH]`: kept as POV-Ray keeps them, the low value and HIGH − LOW; equal
+    // bounds are no range (povray warns).
+    auto parseRange = [&](double& low, double& range, const char* what)
+    {
+        accept(TokenKind::Comma);
+        const scene::SourceLoc at = peek().loc;
+        low = startsExpression(peek()) ? parseFloat() : 0.0;
+        accept(TokenKind::Comma);
+        double high = startsExpression(peek()) ? parseFloat() : 0.0;
+        if (high != 0.0 && high == low)
+        {
+            warn(at, std::string("zero ") + what + " range, ignored");
+            low = 0.0;
+            high = 0.0;
+        }
+        else
+        {
+            high -= low;
+        }
+        range = high;
+    };
+    if (accept(TokenKind::LBrace))
+    {
+        slope.pointAt = accept(Keyword::PointAt);
+        vector = parseVector3();
+        parseRange(slope.low, slope.range, "slope");
+        if (peek().is(Keyword::Altitude))
+        {
+            const Token word = next();
+            if (slope.pointAt)
+            {
+                fail(word.loc, "altitude cannot be used with point_at in slope");
+            }
+            altitude = parseVector3();
+            parseRange(slope.altitudeLow, slope.altitudeRange, "altitude");
+        }
+        expect(TokenKind::RBrace, "'}' to close 'slope {'");
+    }
+    else
+    {
+        vector = parseVector3();
+    }
+    if (slope.pointAt)
+    {
+        slope.vector = vector;
+        return slope;
+    }
+    // The two parts weigh as long as they were written.
+    const double slopeLength = glm::length(vector);
+    const double altitudeLength = glm::length(altitude);
+    if (slopeLength + altitudeLength == 0.0)
+    {
+        fail(loc, "slope and altitude vectors are both zero");
+    }
+    slope.vector = slopeLength != 0.0 ? vector / slopeLength : vector;
+    slope.altitude = altitudeLength != 0.0 ? altitude / altitudeLength : altitude;
+    slope.slopeWeight = slopeLength / (slopeLength + altitudeLength);
+    slope.altitudeWeight = 1.0 - slope.slopeWeight;
+    return slope;
+}
+
 void Parser::parseFractalStart(const Token& word, scene::Pattern& pattern)
 {
     scene::FractalParams& fractal = pattern.fractal;
@@ -813,13 +891,24 @@ bool Parser::parseFractalModifier(scene::Pattern& pattern)
         next();
         const scene::SourceLoc loc = peek().loc;
         const int type = static_cast<int>(parseFloat());
-        if (type < 0 || type > 6)
+        const int last = interior ? 6 : 8;
+        if (type < 0 || type > last)
         {
             fail(loc, std::string("fractal ") + (interior ? "interior" : "exterior") +
-                          " type must be 0 to 6");
+                          " type must be 0 to " + std::to_string(last));
         }
         accept(TokenKind::Comma);
+        const scene::SourceLoc factorLoc = peek().loc;
         const double factor = parseFloat();
+        // Types 7 and 8 take the iteration count modulo the factor's whole part (8: of 1 +
+        // the factor) and divide by the factor: povray crashes where that whole part is 0.
+        if ((!interior && type == 7 && !(factor >= 1.0)) ||
+            (!interior && type == 8 && !(factor > 0.0)))
+        {
+            fail(factorLoc,
+                 "fractal exterior type " + std::to_string(type) +
+                     (type == 7 ? " needs a factor of at least 1" : " needs a positive factor"));
+        }
         (interior ? fractal.interiorType : fractal.exteriorType) = type;
         (interior ? fractal.interiorFactor : fractal.exteriorFactor) = factor;
         return true;

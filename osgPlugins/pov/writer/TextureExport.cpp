@@ -100,6 +100,8 @@ const char* patternKeyword(Kind kind)
         return "mandel";
     case Kind::Julia:
         return "julia";
+    case Kind::Slope:
+        return "slope";
     case Kind::None:
     case Kind::Function:
     case Kind::Image:
@@ -131,6 +133,23 @@ std::string patternHead(const PatternParams& p)
     case Kind::Julia:
         text += " <" + number(p.vector.x()) + ", " + number(p.vector.y()) + ">, " +
                 std::to_string(p.fractalIterations);
+        break;
+    case Kind::Slope:
+        // The vectors' lengths carry the weights; each range as its low and high values.
+        if (p.slopePointAt)
+        {
+            text += " { point_at " + vec3(toD(p.vector)) + ", " + number(p.slopeLow) + ", " +
+                    number(p.slopeLow + p.slopeRange) + " }";
+            break;
+        }
+        text += " { " + vec3(toD(p.vector * p.slopeWeight)) + ", " + number(p.slopeLow) + ", " +
+                number(p.slopeLow + p.slopeRange);
+        if (p.altitudeWeight != 0.0f)
+        {
+            text += " altitude " + vec3(toD(p.altitude * p.altitudeWeight)) + ", " +
+                    number(p.altitudeLow) + ", " + number(p.altitudeLow + p.altitudeRange);
+        }
+        text += " }";
         break;
     case Kind::Gradient:
         text += " " + vec3(toD(p.vector));
