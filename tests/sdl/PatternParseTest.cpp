@@ -31,6 +31,22 @@ const scene::PigmentPattern& patternOf(const TestScene& t, std::size_t object = 
 }
 
 /// The pigment's colour at a world point, as POV-Ray would evaluate it.
+/// Expects the red of each of the first `objects` objects' pattern at each point to be
+/// expected(object, point), within `tolerance` (what povray printed, to its decimals).
+template <std::size_t N, class Expected>
+void expectRedAt(const TestScene& t, std::size_t objects, const glm::dvec3 (&points)[N],
+                 Expected expected, double tolerance)
+{
+    for (std::size_t o = 0; o < objects; ++o)
+    {
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected(o, i), tolerance)
+                << "object " << o << ", point " << i;
+        }
+    }
+}
+
 scene::Color colorAtWorld(const TestScene& t, const glm::dvec3& world)
 {
     const scene::Object& o = t.object(0);
@@ -401,14 +417,8 @@ TEST(PatternParse, WarpsAndMapEntriesAsPovRay)
         {0.345299989, 0.362100005, 0.362399995}, {0.353049994, 0.354950011, 0.336100012},
         {0.319181055, 0.299759239, 0.373555630}, {0.339150012, 0.366050005, 0.272199988},
         {0.341527045, 0.397089362, 0.221413493}, {0.309150010, 0.336050004, 0.342200011}};
-    for (std::size_t o = 0; o < 6; ++o)
-    {
-        for (std::size_t i = 0; i < 3; ++i)
-        {
-            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[o][i], 1e-6)
-                << "object " << o << ", point " << i;
-        }
-    }
+    expectRedAt(
+        t, 6, points, [&](std::size_t o, std::size_t i) { return expected[o][i]; }, 1e-6);
     EXPECT_EQ(patternOf(t, 2).warps.size(), 2u);
     EXPECT_NE(TestScene("sphere { 0, 1 pigment { gradient x warp { repeat <1, 1, 0> } } }\n")
                   .diagnostics()
@@ -440,14 +450,8 @@ TEST(PatternParse, SpiralsAsPovRay)
                                    {0.519361, 0.902768, 0.203731, 0.622982, 0.523761},
                                    {0.342175, 0.743270, 0.653660, 0.760330, 0.459602},
                                    {0.900000, 0.200000, 0.045764, 0.099980, 0.995815}};
-    for (std::size_t o = 0; o < 5; ++o)
-    {
-        for (std::size_t i = 0; i < 6; ++i)
-        {
-            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[i][o], 1.5e-6)
-                << "object " << o << ", point " << i;
-        }
-    }
+    expectRedAt(
+        t, 5, points, [&](std::size_t o, std::size_t i) { return expected[i][o]; }, 1.5e-6);
 }
 
 TEST(PatternParse, QuiltedAsPovRay)
@@ -470,14 +474,8 @@ TEST(PatternParse, QuiltedAsPovRay)
         {0.214742, 0.099639, 0.271089, 0.918607}, {0.104740, 0.036451, 0.042491, 0.960237},
         {0.312365, 0.193179, 0.081188, 0.942467}, {0.087687, 0.023187, 0.129749, 0.831103},
         {0.282694, 0.184124, 0.217623, 0.646569}, {0.394173, 0.321329, 0.453030, 0.975554}};
-    for (std::size_t o = 0; o < 4; ++o)
-    {
-        for (std::size_t i = 0; i < 6; ++i)
-        {
-            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[i][o], 1.5e-6)
-                << "object " << o << ", point " << i;
-        }
-    }
+    expectRedAt(
+        t, 4, points, [&](std::size_t o, std::size_t i) { return expected[i][o]; }, 1.5e-6);
 }
 
 TEST(PatternParse, FractalsAsPovRay)
@@ -514,14 +512,8 @@ TEST(PatternParse, FractalsAsPovRay)
                                    {0.074379, 0.350000, 0.063995, 0.350000, 0.022335, 0.000021},
                                    {0.066667, 0.633333, 0.066667, 0.400000, 0.033333, 0.200000},
                                    {0.010004, 1.000000, 0.010014, 1.000000, 0.009997, 1.000000}};
-    for (std::size_t o = 0; o < 8; ++o)
-    {
-        for (std::size_t i = 0; i < 6; ++i)
-        {
-            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[o][i], 1.5e-6)
-                << "object " << o << ", point " << i;
-        }
-    }
+    expectRedAt(
+        t, 8, points, [&](std::size_t o, std::size_t i) { return expected[o][i]; }, 1.5e-6);
     // Exterior types 7 and 8: bands of the iteration count, modulo the factor's whole part (8:
     // of 1 + the factor), over the factor; 1 where the orbit stays (interior 0's factor).
     const TestScene bands("#declare M = color_map { [0 rgb 0] [1 rgb 1] }\n"
@@ -533,14 +525,8 @@ TEST(PatternParse, FractalsAsPovRay)
                                {0.3, 0.5, 0},   {-0.1, 0.66, 0}, {0.2, -0.56, 0}};
     const double banded[2][6] = {{0.2, 1.0, 0.8, 1.0, 1.0, 0.0},
                                  {0.571429, 0.857143, 0.285714, 1.0, 1.0, 1.0}};
-    for (std::size_t o = 0; o < 2; ++o)
-    {
-        for (std::size_t i = 0; i < 6; ++i)
-        {
-            EXPECT_NEAR(patternOf(bands, o).at(near[i]).rgb.r, banded[o][i], 1.5e-6)
-                << "banded object " << o << ", point " << i;
-        }
-    }
+    expectRedAt(
+        bands, 2, near, [&](std::size_t o, std::size_t i) { return banded[o][i]; }, 1.5e-6);
 }
 
 TEST(PatternParse, SlopeAsPovRayStoresIt)
@@ -729,14 +715,8 @@ TEST(PatternParse, MappingWarpsAndBlackHolesAsPovRay)
                                    {0.381077766, 0.398461908, 0.347184628, 0.389004558},
                                    {0.340515643, 0.412781864, 0.211400002, 0.395632684},
                                    {0.345248699, 0.399100006, 0.211400002, 0.383700013}};
-    for (std::size_t o = 0; o < 7; ++o)
-    {
-        for (std::size_t i = 0; i < 4; ++i)
-        {
-            EXPECT_NEAR(patternOf(t, o).at(points[i]).rgb.r, expected[o][i], 1e-6)
-                << "object " << o << ", point " << i;
-        }
-    }
+    expectRedAt(
+        t, 7, points, [&](std::size_t o, std::size_t i) { return expected[o][i]; }, 1e-6);
     // A black hole's repeat has no typed form: the warp stays untyped (and is warned).
     const TestScene repeated("sphere { 0, 1 pigment { gradient x warp { black_hole 0, 0.4 "
                              "repeat <1, 1, 0> } } }\n");
