@@ -49,6 +49,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"quilted", 43.5},            // 45.00 dB: quilted pigments and normals, controls written
     {"fractals", 40.3},           // 41.88 dB: mandel, julia, magnet; a mandel normal
     {"slope", 45.5},              // 47.04 dB: slope, ranges, altitude, point_at, a texture map
+    {"texture_map_nested", 44.9}, // 46.43 dB: a map in a run of equal entries; terrain maps
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -239,6 +240,14 @@ INSTANTIATE_TEST_SUITE_P(
                      "quiltedControl1Ignored"},
         SceneMistake{"quilted", "normal { quilted 1.2 scale 0.3 }",
                      "normal { bumps 1.2 scale 0.3 }", "quiltedNormalAsBumps"},
+        // a declared map in a run of equal entries taken as two, the second blending in the
+        // inner map's first entry, as drawn before (20.35 dB); the terrain's maps swapped
+        // (18.33 dB)
+        SceneMistake{"texture_map_nested", "[0 T] [1 T]",
+                     "[0 T] [1 pigment { rgb <0.1, 0.1, 0.4> } finish { Lit }]",
+                     "nestedRunBlendedAsFirstEntry"},
+        SceneMistake{"texture_map_nested", "[0 Low] [0.6 Low] [0.6 High] [1 High]",
+                     "[0 High] [0.6 High] [0.6 Low] [1 Low]", "terrainMapsSwapped"},
         // slope's range ignored (30.91 dB), its altitude ignored (29.32 dB), point_at read as a
         // plain vector (43.76 dB), the slope vector turned with its pigment (36.37 dB), the
         // weights taken as equal whatever the vectors' lengths (32.18 dB)

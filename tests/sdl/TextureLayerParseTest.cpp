@@ -114,6 +114,25 @@ TEST(TextureLayerParse, TextureMapsKeepPatternValuesAndEntries)
     EXPECT_TRUE(texture.patterned());
 }
 
+// A declared texture map put in two entries of another is copied by each entry's move into
+// the outer pattern's space, and is still one texture: a run of equal entries (the builder
+// draws such a run as one, where a second entry would blend the inner map with itself).
+TEST(TextureLayerParse, ADeclaredMapInTwoEntriesIsOneTexture)
+{
+    const TestScene t("#declare T = texture { gradient y texture_map { [0 pigment { rgb 0 }] "
+                      "[1 pigment { rgb 1 }] } }\n"
+                      "box { 0, 1 texture { gradient y scale 10 texture_map { [0 T] [1 T] } } }\n"
+                      "box { 0, 1 texture { gradient y texture_map { [0 T] [1 T scale 2] } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::TextureList& same = *t.object(0).texture.list;
+    ASSERT_EQ(same.entries.size(), 2u);
+    EXPECT_NE(same.entries[0]->list, same.entries[1]->list) << "two copies";
+    EXPECT_EQ(*same.entries[0], *same.entries[1]);
+    const scene::TextureList& moved = *t.object(1).texture.list;
+    ASSERT_EQ(moved.entries.size(), 2u);
+    EXPECT_FALSE(*moved.entries[0] == *moved.entries[1]);
+}
+
 // average's weights may be left out (1 each); hexagon and brick take one texture per cell,
 // the missing ones the default texture.
 TEST(TextureLayerParse, AveragesAndCellsOfTextures)

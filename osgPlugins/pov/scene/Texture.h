@@ -149,6 +149,10 @@ struct TextureList
     /// `average`, the entries' weights. Null for checker.
     std::shared_ptr<const PigmentPattern> pattern;
     std::vector<double> values;
+
+    /// Equal contents: a declared texture map put in two entries of another is copied by each
+    /// entry's transform, and still one texture.
+    bool operator==(const TextureList& o) const;
 };
 
 /// A texture: one plain layer (pigment, normal and finish) and the layers written after it,
@@ -168,7 +172,8 @@ struct Texture
     bool operator==(const Texture& o) const
     {
         if (!(pigment == o.pigment && normal == o.normal && finish == o.finish &&
-              unrendered == o.unrendered && layers.size() == o.layers.size() && list == o.list))
+              unrendered == o.unrendered && layers.size() == o.layers.size() &&
+              (list == o.list || (list && o.list && *list == *o.list))))
         {
             return false;
         }
@@ -203,6 +208,24 @@ struct Material
 
 /// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
 /// does not move). The shared pattern is copied, not changed.
+inline bool TextureList::operator==(const TextureList& o) const
+{
+    if (transform.matrix != o.transform.matrix || values != o.values ||
+        entries.size() != o.entries.size() ||
+        !(pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern)))
+    {
+        return false;
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i)
+    {
+        if (entries[i] != o.entries[i] && !(*entries[i] == *o.entries[i]))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
 inline void transformPigment(Pigment& pigment, const Transform& transform);
 
 /// Moves a pattern by `transform`, after its own transforms. A pigment map's entries move with
