@@ -4,7 +4,7 @@
 // there, and brought back: bumps, dents, wrinkles, ripples and waves by their own vector
 // formulas, every other pattern by the slope of its value at four points `accuracy` apart.
 // The pattern code is pov_normal_pattern.frag, the POVN_ copy of pov_pattern.frag.
-#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_SLOPE_MAP)
+#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_SLOPE_MAP, POV_WAVE_SOURCES)
 
 #ifdef POV_NORMAL
 uniform mat4 osg_ViewMatrix;
@@ -61,8 +61,11 @@ float povSlopeMapped(float v)
 #endif
 
 #if defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
+#ifndef POV_WAVE_SOURCES
 #define POV_WAVE_SOURCES 10
-// POV-Ray's wave sources: centre and (w) frequency (scene::waveSources).
+#endif
+// POV-Ray's wave sources, `number_of_waves` of them (MaterialLibrary sets the count): centre
+// and (w) frequency (scene::waveSources).
 uniform vec4 povWaveSources[POV_WAVE_SOURCES];
 
 float povWaveCycloidal(float v)

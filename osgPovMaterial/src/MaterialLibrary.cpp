@@ -315,7 +315,9 @@ void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
     using Kind = PatternParams::Kind;
     if (n.pattern.kind == Kind::Ripples || n.pattern.kind == Kind::Waves)
     {
-        const std::vector<osgPov::scene::WaveSource> sources = osgPov::scene::waveSources();
+        const std::vector<osgPov::scene::WaveSource> sources =
+            osgPov::scene::waveSources(std::max(n.waveCount, 1));
+        ss.setDefine("POV_WAVE_SOURCES", std::to_string(sources.size()));
         osg::ref_ptr<osg::Uniform> u = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povWaveSources",
                                                         static_cast<unsigned>(sources.size()));
         for (unsigned i = 0; i < sources.size(); ++i)

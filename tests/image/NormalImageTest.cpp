@@ -20,10 +20,11 @@ namespace
 // Measured with `build/bin/povcompare tests/image/normals/X.pov -W 160 -H 120`: what is left
 // lies on silhouettes and where a highlight's edge falls between float and double.
 const std::vector<BoundedScene> normalScenes = {
-    {"bumps", 38.7},     // 40.26 dB
-    {"slopes", 38.4},    // 39.94 dB
-    {"back_side", 37.5}, // 39.02 dB: bumped surfaces seen from their back
-    {"slope_map", 59.1}, // 60.69 dB: slope maps on onion, gradient, bozo; bumps ignores its own
+    {"bumps", 38.7},       // 40.26 dB
+    {"slopes", 38.4},      // 39.94 dB
+    {"back_side", 37.5},   // 39.02 dB: bumped surfaces seen from their back
+    {"slope_map", 59.1},   // 60.69 dB: slope maps on onion, gradient, bozo; bumps ignores its own
+    {"waves_count", 50.7}, // 52.26 dB: ripples and waves over number_of_waves 3
 };
 
 class NormalImage : public testing::TestWithParam<BoundedScene>
@@ -49,6 +50,8 @@ TEST_P(NormalBoundCatches, WrongNormal)
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, NormalBoundCatches,
     testing::Values(
+        // number_of_waves ignored: POV-Ray's ten sources summed (25.58 dB)
+        SceneMistake{"waves_count", " number_of_waves 3", "", "waveCountIgnored"},
         // the slope map left out (33.00 dB); its slopes taken as 0, the Hermite cubic's tangents
         // ignored (36.14 dB); a float entry read as a height with slope 0 (57.72 dB); a new
         // word in a normal from #default dropping the default's scale (30.93 dB)

@@ -109,6 +109,18 @@ TEST(NormalParse, SlopeMapsAsPovRayReadsThem)
     EXPECT_EQ(normalOf(t, 1).slopeMap, second);
 }
 
+TEST(NormalParse, NumberOfWavesIsAGlobalSetting)
+{
+    const TestScene none("sphere { 0, 1 normal { ripples } }\n");
+    ASSERT_TRUE(none.scene) << none.diagnostics();
+    EXPECT_EQ(none.scene->globals.numberOfWaves, 10);
+    const TestScene three("global_settings { number_of_waves 3.7 }\n");
+    ASSERT_TRUE(three.scene) << three.diagnostics();
+    EXPECT_EQ(three.scene->globals.numberOfWaves, 3);
+    TestScene("global_settings { number_of_waves 0 }")
+        .expectFirstError("1:35", "number_of_waves must be 1 to 256");
+}
+
 TEST(NormalParse, MistakesAreErrorsWithTheirPlace)
 {
     TestScene("sphere { 0, 1 normal { bumps accuracy 0 } }")

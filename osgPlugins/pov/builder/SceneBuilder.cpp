@@ -277,6 +277,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     BuildResult result;
     _rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
     _noiseGenerator = static_cast<scene::NoiseGenerator>(scene.globals.noiseGenerator);
+    _waveCount = scene.globals.numberOfWaves;
     _csgDeadline = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                        std::chrono::duration<double>(_options.csgSeconds));
@@ -1823,6 +1824,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
             createPattern(t.normal.pattern->pattern, textureToGeometry, object.loc, false);
         m.normal.amount = static_cast<float>(t.normal.pattern->amount);
         m.normal.accuracy = static_cast<float>(t.normal.pattern->accuracy);
+        m.normal.waveCount = _waveCount;
         for (const scene::SlopeMapEntry& e : t.normal.pattern->slopeMap)
         {
             m.normal.slopeMap.emplace_back(static_cast<float>(e.value),

@@ -241,6 +241,7 @@ private:
     scene::CameraRays _rays;
     /// global_settings' noise_generator, for patterns that name none.
     scene::NoiseGenerator _noiseGenerator = scene::NoiseGenerator::RangeCorrected;
+    int _waveCount = 10; ///< global_settings' number_of_waves
     bool _anyTransparent = false;
     /// Each mirror pass draws the whole scene again: a bound on the cost.
     static constexpr std::size_t maxMirrors = 2;

@@ -21,6 +21,8 @@ struct GlobalSettings
     glm::dvec3 ambientLight{1.0};
     int maxTraceLevel = 5;
     int noiseGenerator = 2; ///< `noise_generator N`: 1, 2 or 3 (scene::NoiseGenerator)
+    /// `number_of_waves N`: how many of POV-Ray's wave sources ripples and waves sum.
+    int numberOfWaves = 10;
 };
 
 /// The language version the scene asked for, as POV-Ray tracks it (pov-model.md §3.3).

@@ -359,6 +359,8 @@ private:
     /// maxSlopeMapEntries entries (the node kit's short map arrays).
     std::vector<scene::SlopeMapEntry> parseSlopeMap();
     static constexpr std::size_t maxSlopeMapEntries = 64;
+    /// The most wave sources `number_of_waves` may ask for (the normal program's array).
+    static constexpr int maxWaveSources = 256;
     /// crackle's own modifiers: form V, metric M, offset F, solid.
     bool parseCrackleModifier(scene::Pattern& pattern);
     /// After `slope`: V, or { [point_at] V [, LOW [, HIGH]] [altitude A [, LOW [, HIGH]]] }.

@@ -19,19 +19,10 @@ const std::initializer_list<std::string_view> untypedCameraWords = {
 
 const std::initializer_list<std::string_view> untypedLightWords = {
     "media_attenuation", "media_interaction", "photons", "projected_through"};
-const std::initializer_list<std::string_view> untypedGlobalWords = {"adc_bailout",
-                                                                    "charset",
-                                                                    "hf_gray_16",
-                                                                    "irid_wavelength",
-                                                                    "max_intersections",
-                                                                    "mm_per_unit",
-                                                                    "number_of_waves",
-                                                                    "photons",
-                                                                    "radiosity",
-                                                                    "subsurface",
-                                                                    "ascii",
-                                                                    "sys",
-                                                                    "utf8"};
+const std::initializer_list<std::string_view> untypedGlobalWords = {
+    "adc_bailout",       "charset",     "hf_gray_16", "irid_wavelength",
+    "max_intersections", "mm_per_unit", "photons",    "radiosity",
+    "subsurface",        "ascii",       "sys",        "utf8"};
 
 /// The projection a camera keyword names (`cylinder` takes its number after it).
 std::optional<scene::Camera::Type> cameraType(const Token& t)
@@ -481,6 +472,17 @@ void Parser::parseGlobalSettings()
         else if (t.is(Keyword::NoiseGenerator))
         {
             _globals.noiseGenerator = parseNoiseGenerator();
+        }
+        else if (t.is(Keyword::NumberOfWaves))
+        {
+            next();
+            const scene::SourceLoc loc = peek().loc;
+            const double n = parseFloat();
+            if (!(n >= 1.0) || n > static_cast<double>(maxWaveSources))
+            {
+                fail(loc, "number_of_waves must be 1 to " + std::to_string(maxWaveSources));
+            }
+            _globals.numberOfWaves = static_cast<int>(n);
         }
         else if (t.is(Keyword::MaxTraceLevel))
         {

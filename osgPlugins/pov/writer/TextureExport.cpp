@@ -450,6 +450,11 @@ std::string normalText(const NormalParams& n, ExportContext& context)
         context.warnings.add("normals of list, average, image or function patterns");
         return {};
     }
+    if ((p.kind == Kind::Ripples || p.kind == Kind::Waves) && n.waveCount != 10)
+    {
+        // A global setting: one number for the whole scene, which a normal cannot carry.
+        context.warnings.add("number_of_waves other than 10 (POV-Ray's 10 are written)");
+    }
     std::string slopeMap;
     if (!n.slopeMap.empty())
     {
