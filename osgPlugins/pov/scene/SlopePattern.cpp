@@ -19,7 +19,8 @@ namespace
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// POV-Ray's wrap of the pattern into [0, 1): fractions, negatives lifted by one.
+/// The slope pattern's own wrap into [0, 1): fractions, negatives lifted by one (unlike
+/// brick's wrap in Pattern.cpp, an exact −1 gives 1 here, as povray's fmod does).
 double wrapUnit(double v)
 {
     return v < 0.0 ? 1.0 + std::fmod(v, 1.0) : std::fmod(v, 1.0);

@@ -13,6 +13,24 @@
 namespace osgPov::scene
 {
 
+/// Whether two shared, immutable values are the same: one object, or two equal ones (a copy
+/// that a transform made compares equal to what it was copied from when nothing moved).
+template <class T>
+bool sameValue(const std::shared_ptr<const T>& a, const std::shared_ptr<const T>& b)
+{
+    return a == b || (a && b && *a == *b);
+}
+
+/// The same for two lists of them, element by element.
+template <class T>
+bool sameValues(const std::vector<std::shared_ptr<const T>>& a,
+                const std::vector<std::shared_ptr<const T>>& b)
+{
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const std::shared_ptr<const T>& x, const std::shared_ptr<const T>& y)
+                      { return sameValue(x, y); });
+}
+
 /// `pigment { ... }`: a solid colour, or a pattern with its colours. The default pigment is
 /// black (pov-model.md §2.1).
 struct Pigment
@@ -28,9 +46,7 @@ struct Pigment
 
     bool operator==(const Pigment& o) const
     {
-        const bool samePattern =
-            pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern);
-        return color == o.color && samePattern && unrendered == o.unrendered;
+        return color == o.color && sameValue(pattern, o.pattern) && unrendered == o.unrendered;
     }
 };
 
@@ -122,15 +138,13 @@ struct NormalPattern
 struct Normal
 {
     std::shared_ptr<const NormalPattern> pattern; ///< null: the surface's own normal
-    /// What the typed form does not hold (normal maps, slope maps, bump maps, ...); with an
+    /// What the typed form does not hold (normal maps, bump maps, ...); with an
     /// untyped pattern, the whole block.
     GenericItemRef unrendered;
 
     bool operator==(const Normal& o) const
     {
-        const bool samePattern =
-            pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern);
-        return samePattern && unrendered == o.unrendered;
+        return sameValue(pattern, o.pattern) && unrendered == o.unrendered;
     }
 };
 
@@ -171,20 +185,9 @@ struct Texture
 
     bool operator==(const Texture& o) const
     {
-        if (!(pigment == o.pigment && normal == o.normal && finish == o.finish &&
-              unrendered == o.unrendered && layers.size() == o.layers.size() &&
-              (list == o.list || (list && o.list && *list == *o.list))))
-        {
-            return false;
-        }
-        for (std::size_t i = 0; i < layers.size(); ++i)
-        {
-            if (layers[i] != o.layers[i] && !(*layers[i] == *o.layers[i]))
-            {
-                return false;
-            }
-        }
-        return true;
+        return pigment == o.pigment && normal == o.normal && finish == o.finish &&
+               unrendered == o.unrendered && sameValue(list, o.list) &&
+               sameValues(layers, o.layers);
     }
     /// Whether a pattern lies on it or on a layer above (and so moves with transforms).
     bool patterned() const
@@ -210,20 +213,8 @@ struct Material
 /// does not move). The shared pattern is copied, not changed.
 inline bool TextureList::operator==(const TextureList& o) const
 {
-    if (transform.matrix != o.transform.matrix || values != o.values ||
-        entries.size() != o.entries.size() ||
-        !(pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern)))
-    {
-        return false;
-    }
-    for (std::size_t i = 0; i < entries.size(); ++i)
-    {
-        if (entries[i] != o.entries[i] && !(*entries[i] == *o.entries[i]))
-        {
-            return false;
-        }
-    }
-    return true;
+    return transform.matrix == o.transform.matrix && values == o.values &&
+           sameValue(pattern, o.pattern) && sameValues(entries, o.entries);
 }
 
 inline void transformPigment(Pigment& pigment, const Transform& transform);

@@ -8,14 +8,21 @@ namespace osgPov::sdl
 namespace
 {
 
-/// A pattern word in a normal that already has one (from #default or a declared texture)
-/// changes only the pattern, as POV-Ray's copy-then-parse does: the transforms, warps,
-/// frequency, phase, wave (unless the new kind has its own), amount, accuracy and slope map
-/// stay.
-scene::NormalPattern withNewPattern(const scene::NormalPattern& old, scene::PigmentPattern started)
+/// The normal a pattern word starts. In a normal that already has one (from #default or a
+/// declared texture) it changes only the pattern, as POV-Ray's copy-then-parse does: the
+/// transforms, warps, frequency, phase, wave (unless the new kind has its own), amount,
+/// accuracy and slope map stay.
+scene::NormalPattern withNewPattern(const std::optional<scene::NormalPattern>& old,
+                                    scene::PigmentPattern started)
 {
-    scene::NormalPattern n = old;
-    const scene::Pattern& o = old.pattern.pattern;
+    if (!old)
+    {
+        scene::NormalPattern n;
+        n.pattern = std::move(started);
+        return n;
+    }
+    scene::NormalPattern n = *old;
+    const scene::Pattern& o = old->pattern.pattern;
     scene::Pattern& p = started.pattern;
     p.frequency = o.frequency;
     p.phase = o.phase;
@@ -26,8 +33,8 @@ scene::NormalPattern withNewPattern(const scene::NormalPattern& old, scene::Pigm
         p.wave = o.wave;
         p.waveExponent = o.waveExponent;
     }
-    started.transform = old.pattern.transform;
-    started.warps = old.pattern.warps;
+    started.transform = old->pattern.transform;
+    started.warps = old->pattern.warps;
     n.pattern = std::move(started);
     return n;
 }
@@ -63,6 +70,13 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
             pattern->amount = parseFloat();
         }
     };
+    // A pattern word: the pattern it starts (replacing what the base had untyped), its amount.
+    auto start = [&](scene::PigmentPattern started)
+    {
+        pattern = withNewPattern(pattern, std::move(started));
+        normal.unrendered = nullptr;
+        amount();
+    };
     for (;;)
     {
         const Token& t = peek();
@@ -86,17 +100,7 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
             scene::PigmentPattern started;
             started.pattern.kind =
                 ripples ? scene::PatternKind::Ripples : scene::PatternKind::Waves;
-            if (pattern)
-            {
-                pattern = withNewPattern(*pattern, std::move(started));
-            }
-            else
-            {
-                pattern = scene::NormalPattern{};
-                pattern->pattern = std::move(started);
-            }
-            normal.unrendered = nullptr;
-            amount();
+            start(std::move(started));
             continue;
         }
         const bool listPattern =
@@ -104,17 +108,7 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         std::optional<scene::PigmentPattern> started;
         if (!listPattern && parsePatternStart(started))
         {
-            if (pattern)
-            {
-                pattern = withNewPattern(*pattern, std::move(*started));
-            }
-            else
-            {
-                pattern = scene::NormalPattern{};
-                pattern->pattern = std::move(*started);
-            }
-            normal.unrendered = nullptr; // a new pattern replaces what the base had
-            amount();
+            start(std::move(*started));
             continue;
         }
         if (pattern && !listPattern && t.is(Keyword::SlopeMap))
