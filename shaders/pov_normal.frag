@@ -4,7 +4,7 @@
 // there, and brought back: bumps, dents, wrinkles, ripples and waves by their own vector
 // formulas, every other pattern by the slope of its value at four points `accuracy` apart.
 // The pattern code is pov_normal_pattern.frag, the POVN_ copy of pov_pattern.frag.
-#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_SLOPE_MAP, POV_WAVE_SOURCES)
+#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_SLOPE_MAP)
 
 #ifdef POV_NORMAL
 uniform mat4 osg_ViewMatrix;
@@ -14,8 +14,6 @@ uniform mat4 povNPatternMatrix;
 uniform mat3 povNormalToPattern;
 // (amount, accuracy)
 uniform vec2 povNormalAmount;
-// frequency, phase, wave, poly exponent (the copy's)
-uniform vec4 povNPatternWave;
 varying vec4 povNPatternPosition;
 varying vec3 povLocalNormal;
 
@@ -61,17 +59,7 @@ float povSlopeMapped(float v)
 #endif
 
 #if defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
-#ifndef POV_WAVE_SOURCES
-#define POV_WAVE_SOURCES 10
-#endif
-// POV-Ray's wave sources, `number_of_waves` of them (MaterialLibrary sets the count): centre
-// and (w) frequency (scene::waveSources).
-uniform vec4 povWaveSources[POV_WAVE_SOURCES];
-
-float povWaveCycloidal(float v)
-{
-    return sin(fract(v) * 6.28318530717959);
-}
+vec3 povNWavesTilt(vec3 p); // the POVN_ copy of pov_pattern.frag's
 #endif
 
 // The tilt of a unit pattern-space normal at pattern point p (already warped).
@@ -96,22 +84,7 @@ vec3 povNormalTilt(vec3 p)
     // POV-Ray's own normal for quilted: the shaped offset itself, not a slope.
     return amount * povNQuiltedOffset(p);
 #elif defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
-    vec3 tilt = vec3(0.0);
-    for (int k = 0; k < POV_WAVE_SOURCES; ++k)
-    {
-        vec3 v = p - povWaveSources[k].xyz;
-        float l = length(v);
-        if (l == 0.0)
-            l = 1.0;
-#ifdef POVN_PATTERN_RIPPLES
-        float w = povWaveCycloidal(l * povNPatternWave.x + povNPatternWave.y);
-#else
-        float f = povWaveSources[k].w;
-        float w = povWaveCycloidal(l * povNPatternWave.x * f + povNPatternWave.y) / f;
-#endif
-        tilt += (amount * w / (l * float(POV_WAVE_SOURCES))) * v;
-    }
-    return tilt;
+    return amount * povNWavesTilt(p);
 #else
     // Any other pattern: its value at the corners of a tetrahedron around p; the constant part
     // cancels, what is left is the slope, scaled to be independent of the accuracy.

@@ -9,7 +9,7 @@
 // The build makes a second copy of this file for normal patterns, pov_normal_pattern.frag,
 // with every "pov" name turned into "povN" and every "POV_" define into "POVN_"
 // (shaders/CMakeLists.txt): a material's pigment and normal can be two different patterns.
-#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_PATTERN_MANDEL, POV_PATTERN_JULIA, POV_PATTERN_SLOPE, POV_NOISE, POV_TURBULENCE, POV_WARPS)
+#pragma import_defines(POV_NO_VARYING, POV_LONG_MAP, POV_PIGMENT_MAP, POV_PATTERN, POV_PATTERN_CHECKER, POV_PATTERN_HEXAGON, POV_PATTERN_BRICK, POV_PATTERN_GRADIENT, POV_PATTERN_RADIAL, POV_PATTERN_ONION, POV_PATTERN_SPHERICAL, POV_PATTERN_CYLINDRICAL, POV_PATTERN_BOXED, POV_PATTERN_PLANAR, POV_PATTERN_BOZO, POV_PATTERN_DENTS, POV_PATTERN_GRANITE, POV_PATTERN_LEOPARD, POV_PATTERN_MARBLE, POV_PATTERN_WOOD, POV_PATTERN_AGATE, POV_PATTERN_WRINKLES, POV_PATTERN_RIPPLES, POV_PATTERN_WAVES, POV_WAVE_SOURCES, POV_PATTERN_CRACKLE, POV_PATTERN_AVERAGE, POV_PATTERN_FUNCTION, POV_PATTERN_IMAGE, POV_PATTERN_SPIRAL1, POV_PATTERN_SPIRAL2, POV_PATTERN_QUILTED, POV_PATTERN_MANDEL, POV_PATTERN_JULIA, POV_PATTERN_SLOPE, POV_NOISE, POV_TURBULENCE, POV_WARPS)
 
 #ifdef POV_PATTERN
 
@@ -66,6 +66,63 @@ vec3 povQuiltedOffset(vec3 p)
     float c0 = povPatternShape.x;
     float c1 = povPatternShape.y;
     return v * ((t * t * t + 3.0 * t * u * u * c0 + 3.0 * t * t * u * c1) * 1.154700538);
+}
+#endif
+
+#if defined(POV_PATTERN_RIPPLES) || defined(POV_PATTERN_WAVES)
+#ifndef POV_WAVE_SOURCES
+#define POV_WAVE_SOURCES 10
+#endif
+// POV-Ray's wave sources, `number_of_waves` of them (MaterialLibrary sets the count): centre
+// and (w) frequency (scene::waveSources).
+uniform vec4 povWaveSources[POV_WAVE_SOURCES];
+
+// sin(2πv) of v's fraction, which a float keeps for rings far from their source.
+float povWaveCycloidal(float v)
+{
+    return sin(fract(v) * 2.0 * POV_PI);
+}
+
+// Source k's wave at p, with p's offset from it and the offset's length d (1 at the source
+// itself): ripples' sin(2π(d·frequency + phase)); waves' at d times the source's own
+// frequency too, divided by that frequency (scene::wavesValue).
+float povWaveOf(int k, vec3 p, out vec3 offset, out float d)
+{
+    offset = p - povWaveSources[k].xyz;
+    d = length(offset);
+    if (d == 0.0)
+        d = 1.0;
+#ifdef POV_PATTERN_RIPPLES
+    return povWaveCycloidal(d * povPatternWave.x + povPatternWave.y);
+#else
+    float f = povWaveSources[k].w;
+    return povWaveCycloidal(d * povPatternWave.x * f + povPatternWave.y) / f;
+#endif
+}
+
+// The mean of the sources' waves at p: the pigment's value before its mapping.
+float povWavesMean(vec3 p)
+{
+    float sum = 0.0;
+    vec3 offset;
+    float d;
+    for (int k = 0; k < POV_WAVE_SOURCES; ++k)
+        sum += povWaveOf(k, p, offset, d);
+    return sum / float(POV_WAVE_SOURCES);
+}
+
+// The mean of the sources' waves along their unit offsets: a normal's tilt (pov_normal.frag).
+vec3 povWavesTilt(vec3 p)
+{
+    vec3 tilt = vec3(0.0);
+    vec3 offset;
+    float d;
+    for (int k = 0; k < POV_WAVE_SOURCES; ++k)
+    {
+        float w = povWaveOf(k, p, offset, d);
+        tilt += (w / d) * offset;
+    }
+    return tilt / float(POV_WAVE_SOURCES);
 }
 #endif
 
@@ -838,6 +895,10 @@ float povPatternValue(vec3 p)
 #elif defined(POV_PATTERN_QUILTED)
     vec3 q = abs(povQuiltedOffset(p));
     return (q.x + q.y + q.z) / 3.0;
+#elif defined(POV_PATTERN_RIPPLES)
+    return 0.5 * (1.0 + povWavesMean(p));
+#elif defined(POV_PATTERN_WAVES)
+    return 0.2 * (2.5 + povWavesMean(p));
 #elif defined(POV_PATTERN_MANDEL) || defined(POV_PATTERN_JULIA)
     return povFractal(p.xy);
 #elif defined(POV_PATTERN_SLOPE)

@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT, POV_UV_MAPPING)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -87,7 +87,10 @@ void main()
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
     povScreenPosition = gl_Position;
 #endif
-#ifdef POV_PATTERN
+#if defined(POV_PATTERN) && defined(POV_UV_MAPPING)
+    // uv_mapping: the pattern reads the surface's uv coordinates (texture unit 0) as <u, v, 0>.
+    povPatternPosition = povPatternMatrix * vec4(gl_MultiTexCoord0.xy, 0.0, 1.0);
+#elif defined(POV_PATTERN)
     povPatternPosition = povPatternMatrix * vertex;
 #endif
 #ifdef POV_SELECT

@@ -70,6 +70,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= PigmentMap;
     }
+    if (p.pattern.uvMapping && kind != Kind::None)
+    {
+        bits |= UvMapping;
+    }
     if (p.normal.pattern.kind != Kind::None && p.normal.amount != 0.0f)
     {
         bits |= static_cast<std::uint64_t>(p.normal.pattern.kind) << normalShift;
@@ -125,10 +129,11 @@ bool MaterialKey::needsNoise() const
 
 MaterialKey MaterialKey::forLightCount(int lightCount) const
 {
-    return lightCount > 0 ? *this
-                          : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap |
-                                                 Reflection | ReflectionCube | Transparent |
-                                                 Refraction | Select | ConserveEnergy | SelectMap));
+    return lightCount > 0
+               ? *this
+               : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap | UvMapping |
+                                      Reflection | ReflectionCube | Transparent | Refraction |
+                                      Select | ConserveEnergy | SelectMap));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -144,39 +149,19 @@ std::vector<std::string> MaterialKey::defines() const
             out.emplace_back(names[i]);
         }
     }
-    // In PatternParams::Kind's order, after None; ripples and waves draw no pigment ("").
-    static const char* const patterns[] = {"POV_PATTERN_CHECKER",
-                                           "POV_PATTERN_HEXAGON",
-                                           "POV_PATTERN_BRICK",
-                                           "POV_PATTERN_GRADIENT",
-                                           "POV_PATTERN_RADIAL",
-                                           "POV_PATTERN_ONION",
-                                           "POV_PATTERN_SPHERICAL",
-                                           "POV_PATTERN_CYLINDRICAL",
-                                           "POV_PATTERN_BOXED",
-                                           "POV_PATTERN_PLANAR",
-                                           "POV_PATTERN_BOZO",
-                                           "POV_PATTERN_BOZO",
-                                           "POV_PATTERN_BOZO",
-                                           "POV_PATTERN_DENTS",
-                                           "POV_PATTERN_GRANITE",
-                                           "POV_PATTERN_LEOPARD",
-                                           "POV_PATTERN_MARBLE",
-                                           "POV_PATTERN_WOOD",
-                                           "POV_PATTERN_AGATE",
-                                           "POV_PATTERN_WRINKLES",
-                                           "",
-                                           "",
-                                           "POV_PATTERN_CRACKLE",
-                                           "POV_PATTERN_AVERAGE",
-                                           "POV_PATTERN_FUNCTION",
-                                           "POV_PATTERN_IMAGE",
-                                           "POV_PATTERN_SPIRAL1",
-                                           "POV_PATTERN_SPIRAL2",
-                                           "POV_PATTERN_QUILTED",
-                                           "POV_PATTERN_MANDEL",
-                                           "POV_PATTERN_JULIA",
-                                           "POV_PATTERN_SLOPE"};
+    // In PatternParams::Kind's order, after None.
+    static const char* const patterns[] = {
+        "POV_PATTERN_CHECKER",   "POV_PATTERN_HEXAGON",     "POV_PATTERN_BRICK",
+        "POV_PATTERN_GRADIENT",  "POV_PATTERN_RADIAL",      "POV_PATTERN_ONION",
+        "POV_PATTERN_SPHERICAL", "POV_PATTERN_CYLINDRICAL", "POV_PATTERN_BOXED",
+        "POV_PATTERN_PLANAR",    "POV_PATTERN_BOZO",        "POV_PATTERN_BOZO",
+        "POV_PATTERN_BOZO",      "POV_PATTERN_DENTS",       "POV_PATTERN_GRANITE",
+        "POV_PATTERN_LEOPARD",   "POV_PATTERN_MARBLE",      "POV_PATTERN_WOOD",
+        "POV_PATTERN_AGATE",     "POV_PATTERN_WRINKLES",    "POV_PATTERN_RIPPLES",
+        "POV_PATTERN_WAVES",     "POV_PATTERN_CRACKLE",     "POV_PATTERN_AVERAGE",
+        "POV_PATTERN_FUNCTION",  "POV_PATTERN_IMAGE",       "POV_PATTERN_SPIRAL1",
+        "POV_PATTERN_SPIRAL2",   "POV_PATTERN_QUILTED",     "POV_PATTERN_MANDEL",
+        "POV_PATTERN_JULIA",     "POV_PATTERN_SLOPE"};
     const unsigned kind = pattern();
     if (kind > 0 && kind <= sizeof(patterns) / sizeof(patterns[0]) && *patterns[kind - 1])
     {
@@ -198,6 +183,7 @@ std::vector<std::string> MaterialKey::defines() const
                                                            {Crand, "POV_CRAND"},
                                                            {LongMap, "POV_LONG_MAP"},
                                                            {PigmentMap, "POV_PIGMENT_MAP"},
+                                                           {UvMapping, "POV_UV_MAPPING"},
                                                            {ConserveEnergy, "POV_CONSERVE_ENERGY"}};
     for (const auto& [bit, name] : switches)
     {

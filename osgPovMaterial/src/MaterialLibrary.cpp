@@ -155,6 +155,26 @@ void bindImage(osg::StateSet& ss, const PatternParams& p, const std::string& pre
 }
 
 /// The uniforms of pov_pattern.frag (prefix "pov") or of its normal copy ("povN").
+/// ripples' and waves' sources (pov_pattern.frag's povWaveSources, in the copy of `prefix`):
+/// centre and (w) frequency of each of POV-Ray's first `count`.
+void addWaveSources(osg::StateSet& ss, int count, const std::string& prefix)
+{
+    const std::vector<osgPov::scene::WaveSource> sources =
+        osgPov::scene::waveSources(std::max(count, 1));
+    ss.setDefine(defineWithPrefix("POV_WAVE_SOURCES", prefix), std::to_string(sources.size()));
+    osg::ref_ptr<osg::Uniform> u =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, (prefix + "WaveSources").c_str(),
+                         static_cast<unsigned>(sources.size()));
+    for (unsigned i = 0; i < sources.size(); ++i)
+    {
+        const osgPov::scene::WaveSource& w = sources[i];
+        u->setElement(i,
+                      osg::Vec4(static_cast<float>(w.center.x), static_cast<float>(w.center.y),
+                                static_cast<float>(w.center.z), static_cast<float>(w.frequency)));
+    }
+    ss.addUniform(u.get());
+}
+
 void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
 {
     ss.addUniform(new osg::Uniform((prefix + "PatternMatrix").c_str(), p.toPattern));
@@ -178,6 +198,10 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
                                        osg::Vec4(p.altitude, p.altitudeWeight)));
         ss.addUniform(new osg::Uniform((prefix + "PatternAltitudeRange").c_str(),
                                        osg::Vec2(p.altitudeLow, p.altitudeRange)));
+    }
+    if (p.kind == PatternParams::Kind::Ripples || p.kind == PatternParams::Kind::Waves)
+    {
+        addWaveSources(ss, p.waveCount, prefix);
     }
     if (p.kind == PatternParams::Kind::Mandel || p.kind == PatternParams::Kind::Julia)
     {
@@ -280,7 +304,7 @@ void addFogUniforms(osg::StateSet& ss, const std::vector<FogParams>& fogs)
 }
 
 /// pov_normal.frag's uniforms: the pattern's (in its "povN" copy), the inverse transpose of its
-/// matrix for normals, the amount and accuracy, and the wave sources of ripples and waves.
+/// matrix for normals, and the amount and accuracy.
 void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
 {
     if (n.slopeMap.empty() || !n.takesSlope())
@@ -312,23 +336,6 @@ void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
                                                 inverse(0, 1), inverse(1, 1), inverse(2, 1),
                                                 inverse(0, 2), inverse(1, 2), inverse(2, 2))));
     ss.addUniform(new osg::Uniform("povNormalAmount", osg::Vec2(n.amount, n.accuracy)));
-    using Kind = PatternParams::Kind;
-    if (n.pattern.kind == Kind::Ripples || n.pattern.kind == Kind::Waves)
-    {
-        const std::vector<osgPov::scene::WaveSource> sources =
-            osgPov::scene::waveSources(std::max(n.waveCount, 1));
-        ss.setDefine("POV_WAVE_SOURCES", std::to_string(sources.size()));
-        osg::ref_ptr<osg::Uniform> u = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povWaveSources",
-                                                        static_cast<unsigned>(sources.size()));
-        for (unsigned i = 0; i < sources.size(); ++i)
-        {
-            const osgPov::scene::WaveSource& w = sources[i];
-            u->setElement(
-                i, osg::Vec4(static_cast<float>(w.center.x), static_cast<float>(w.center.y),
-                             static_cast<float>(w.center.z), static_cast<float>(w.frequency)));
-        }
-        ss.addUniform(u.get());
-    }
 }
 
 bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))

@@ -23,15 +23,15 @@ auto tie(const MaterialParams& p)
 
 auto tie(const PatternParams& p)
 {
-    return std::tie(p.kind, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
-                    p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator,
-                    p.crackleMetric, p.crackleOffset, p.crackleSolid, p.fractalIterations,
-                    p.fractalExponent, p.fractalMagnet, p.interiorType, p.interiorFactor,
-                    p.exteriorType, p.exteriorFactor, p.slopeLow, p.slopeRange, p.slopeWeight,
-                    p.slopePointAt, p.altitude, p.altitudeLow, p.altitudeRange, p.altitudeWeight,
-                    p.colors, p.transmits, p.values, p.pigmentMap, p.function, p.functionPatterns,
-                    p.warps, p.image, p.imageMapping, p.imageOnce, p.imageInterpolate,
-                    p.imageFilter, p.imageTransmit, p.imageSeeThrough);
+    return std::tie(p.kind, p.uvMapping, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency,
+                    p.phase, p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb,
+                    p.noiseGenerator, p.crackleMetric, p.crackleOffset, p.crackleSolid,
+                    p.fractalIterations, p.fractalExponent, p.fractalMagnet, p.interiorType,
+                    p.interiorFactor, p.exteriorType, p.exteriorFactor, p.slopeLow, p.slopeRange,
+                    p.slopeWeight, p.slopePointAt, p.altitude, p.altitudeLow, p.altitudeRange,
+                    p.altitudeWeight, p.waveCount, p.colors, p.transmits, p.values, p.pigmentMap,
+                    p.function, p.functionPatterns, p.warps, p.image, p.imageMapping, p.imageOnce,
+                    p.imageInterpolate, p.imageFilter, p.imageTransmit, p.imageSeeThrough);
 }
 } // namespace
 
@@ -78,8 +78,8 @@ bool PatternParams::operator<(const PatternParams& o) const
 
 bool NormalParams::operator<(const NormalParams& o) const
 {
-    return std::tie(pattern, amount, accuracy, slopeMap, waveCount) <
-           std::tie(o.pattern, o.amount, o.accuracy, o.slopeMap, o.waveCount);
+    return std::tie(pattern, amount, accuracy, slopeMap) <
+           std::tie(o.pattern, o.amount, o.accuracy, o.slopeMap);
 }
 
 bool MaterialParams::operator<(const MaterialParams& o) const

@@ -323,6 +323,46 @@ TEST(SceneBuilder, UntypedPatternsWarnByTheirWord)
                                                   "not rendered yet: pigment warp"}));
 }
 
+TEST(SceneBuilder, UvMappedPigmentsReadTheMeshesUvCoordinates)
+{
+    auto b = buildText(
+        "light_source { <0, 9, -9> rgb 1 }\n"
+        "mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> uv_vectors <0.25,0>, <1,0.5>, <0,1> }\n"
+        "  triangle { <1,0,0>, <1,1,0>, <0,1,0> } pigment { uv_mapping gradient x } }\n"
+        "cylinder { 0, y, 1 pigment { uv_mapping gradient x } }\n"
+        "sphere { 0, 1 pigment { uv_mapping gradient x } }\n");
+    // Every vertex of the mesh has its uv, <0, 0> for the face written without; the shader
+    // reads them.
+    const osg::Geometry* mesh = geometryOf(b->result.objects->getChild(0));
+    ASSERT_NE(mesh, nullptr);
+    const auto* uvs = dynamic_cast<const osg::Vec2Array*>(mesh->getTexCoordArray(0));
+    ASSERT_NE(uvs, nullptr);
+    ASSERT_EQ(uvs->size(), mesh->getVertexArray()->getNumElements());
+    const auto* vertices = dynamic_cast<const osg::Vec3Array*>(mesh->getVertexArray());
+    std::size_t atOrigin = 0;
+    for (std::size_t i = 0; i < uvs->size(); ++i)
+    {
+        if ((*vertices)[i] == osg::Vec3(1, 0, 0) && (*uvs)[i] == osg::Vec2(1.0f, 0.5f))
+        {
+            continue;
+        }
+        atOrigin += (*uvs)[i] == osg::Vec2(0.0f, 0.0f);
+    }
+    EXPECT_EQ(atOrigin, 3u);
+    EXPECT_EQ(defineValue(mesh->getStateSet(), "POV_UV_MAPPING"), "");
+    // A cylinder has no uv coordinates in povray either: its points are read, silently. A
+    // sphere has them there, not here: said.
+    const osg::Geometry* cylinder = geometryOf(b->result.objects->getChild(1));
+    EXPECT_EQ(defineValue(cylinder->getStateSet(), "POV_UV_MAPPING"), "<unset>");
+    std::vector<std::string> warnings;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        warnings.push_back(d.message);
+    }
+    EXPECT_EQ(warnings, (std::vector<std::string>{"not rendered yet: pigment uv_mapping on a "
+                                                  "sphere (its points are read)"}));
+}
+
 TEST(SceneBuilder, NormalsAndNoisePatternsBindOnlyWhatTheyRead)
 {
     auto b = buildText("light_source { <0, 9, -9> rgb 1 }\n"
@@ -343,8 +383,11 @@ TEST(SceneBuilder, NormalsAndNoisePatternsBindOnlyWhatTheyRead)
     EXPECT_EQ(defineValue(rippled, "POVN_NOISE"), "<unset>");
     EXPECT_EQ(defineValue(rippled, "POV_NOISE"), "<unset>");
     EXPECT_EQ(rippled->getTextureAttribute(4, osg::StateAttribute::TEXTURE), nullptr);
-    ASSERT_NE(rippled->getUniform("povWaveSources"), nullptr);
-    EXPECT_EQ(rippled->getUniform("povWaveSources")->getNumElements(), 10u);
+    // The sources are the normal pattern copy's (povN), as many as number_of_waves says.
+    EXPECT_EQ(rippled->getUniform("povWaveSources"), nullptr);
+    ASSERT_NE(rippled->getUniform("povNWaveSources"), nullptr);
+    EXPECT_EQ(rippled->getUniform("povNWaveSources")->getNumElements(), 10u);
+    EXPECT_EQ(defineValue(rippled, "POVN_WAVE_SOURCES"), "10");
     // A zero amount tilts nothing: no normal code.
     const osg::StateSet* flat = geometryOf(b->result.objects->getChild(2))->getStateSet();
     EXPECT_EQ(defineValue(flat, "POV_NORMAL"), "<unset>");

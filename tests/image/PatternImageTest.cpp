@@ -50,6 +50,8 @@ const std::vector<BoundedScene> patternScenes = {
     {"fractals", 40.3},           // 41.88 dB: mandel, julia, magnet; a mandel normal
     {"slope", 45.5},              // 47.04 dB: slope, ranges, altitude, point_at, a texture map
     {"texture_map_nested", 44.9}, // 46.43 dB: a map in a run of equal entries; terrain maps
+    {"ripples", 52.0},            // 53.57 dB: ripples and waves pigments, number_of_waves 5
+    {"uv_mapping", 44.7},         // 46.22 dB: meshes, mesh2, a bicubic_patch; a cylinder has no uv
 };
 
 class PatternImage : public testing::TestWithParam<BoundedScene>
@@ -264,6 +266,20 @@ INSTANTIATE_TEST_SUITE_P(
         // julia's exponent ignored (22.30 dB), mandel's interior type ignored (26.72 dB), magnet
         // 2 drawn as magnet 1 (24.64 dB), the mandel normal drawn as a flat bumps (32.70 dB)
         SceneMistake{"fractals", "30 exponent 3 exterior", "30 exterior", "juliaExponentIgnored"},
+        // number_of_waves ignored (19.30 dB), the phase ignored (19.81 dB), waves drawn as ripples
+        // (23.30 dB)
+        SceneMistake{"ripples", " number_of_waves 5", "", "waveCountIgnored"},
+        // uv_mapping ignored on the mesh2 (18.23 dB), its uv_indices ignored (17.49 dB), a
+        // triangle without uv_vectors read as if it had some (30.17 dB)
+        SceneMistake{"uv_mapping", "texture { uv_mapping pigment { image_map",
+                     "texture { pigment { image_map", "uvMappingIgnored"},
+        SceneMistake{"uv_mapping", "uv_indices { 2, <1, 2, 3>, <1, 3, 0> }", "",
+                     "uvIndicesIgnored"},
+        SceneMistake{"uv_mapping", "<1, 0.01, 0.2>, <0, 0.01, 1.2> }",
+                     "<1, 0.01, 0.2>, <0, 0.01, 1.2> uv_vectors <0, 0>, <1, 0>, <0, 1> }",
+                     "missingUvNotAtOrigin"},
+        SceneMistake{"ripples", " phase 0.3", "", "wavePhaseIgnored"},
+        SceneMistake{"ripples", "waves triangle_wave", "ripples triangle_wave", "wavesAsRipples"},
         SceneMistake{"fractals", "interior 1, 2 color_map", "color_map", "mandelInteriorIgnored"},
         SceneMistake{"fractals", "magnet 2 julia <1.7", "magnet 1 julia <1.7", "magnet2AsMagnet1"},
         SceneMistake{"fractals", "normal { mandel 30 0.8", "normal { bumps 0", "mandelNormalFlat"},

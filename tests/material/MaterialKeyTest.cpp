@@ -148,10 +148,11 @@ TEST(MaterialKey, CrackleReadsTheNoiseTablesAsPigmentAndAsNormal)
     {
         EXPECT_NE(std::find(defines.begin(), defines.end(), define), defines.end()) << define;
     }
-    // Ripples and waves, which sit before crackle, have no pigment code.
+    // Waves, which sits just before crackle, has its own code, and reads no noise.
     MaterialParams waves;
     waves.pattern.kind = Kind::Waves;
-    EXPECT_TRUE(MaterialKey::fromParams(waves).forLightCount(0).defines().empty());
+    EXPECT_EQ(MaterialKey::fromParams(waves).forLightCount(0).defines(),
+              (std::vector<std::string>{"POV_PATTERN", "POV_PATTERN_WAVES"}));
     // Each crackle parameter is part of the material.
     MaterialParams solid = p;
     solid.pattern.crackleSolid = true;

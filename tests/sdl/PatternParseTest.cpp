@@ -7,6 +7,7 @@
 #include "scene/ImageMap.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtx/transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -527,6 +528,70 @@ TEST(PatternParse, FractalsAsPovRay)
                                  {0.571429, 0.857143, 0.285714, 1.0, 1.0, 1.0}};
     expectRedAt(
         bands, 2, near, [&](std::size_t o, std::size_t i) { return banded[o][i]; }, 1.5e-6);
+}
+
+TEST(PatternParse, RipplesAndWavesAsPovRay)
+{
+    // What povray 3.7.0.10 printed (6 decimals) through `function { pigment {} }`: the
+    // frequency and phase act in the pattern and again on its value; frequency 0 leaves every
+    // wave at its phase (0.5). Parse-time functions read ten sources whatever number_of_waves
+    // says (checked: the same values after `global_settings { number_of_waves 3 }`).
+    const TestScene t("#declare M = color_map { [0 rgb 0] [1 rgb 1] }\n"
+                      "global_settings { number_of_waves 3 }\n"
+                      "sphere { 0, 1 pigment { ripples color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { ripples frequency 3 phase 0.2 color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { waves color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { waves frequency 3 phase 0.2 color_map { M } } }\n"
+                      "sphere { 0, 1 pigment { ripples frequency 0 color_map { M } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const glm::dvec3 points[] = {
+        {0.3, 0.1, 0.7}, {1.3, -2.1, 0.4}, {5, 3, -2}, {0.01, 0.02, 0.03}, {-7.5, 2.2, 9.1}};
+    const double expected[5][5] = {{0.256223, 0.461300, 0.564710, 0.544583, 0.492220},
+                                   {0.185234, 0.703770, 0.367100, 0.028609, 0.836268},
+                                   {0.700892, 0.551894, 0.416166, 0.651561, 0.480747},
+                                   {0.900914, 0.303542, 0.525015, 0.526008, 0.575520},
+                                   {0.5, 0.5, 0.5, 0.5, 0.5}};
+    expectRedAt(
+        t, 5, points, [&](std::size_t o, std::size_t i) { return expected[o][i]; }, 1.5e-6);
+}
+
+TEST(PatternParse, UvMappingReadsTheSurfacesCoordinates)
+{
+    const TestScene t(
+        "#macro Tri() triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> uv_vectors <0, 0>, <1, 0>, "
+        "<0, 1> } #end\n"
+        "mesh { Tri() translate x*3 texture { uv_mapping pigment { gradient x } "
+        "normal { bumps } scale 2 } }\n"
+        "mesh { Tri() translate x*3 pigment { uv_mapping gradient x } }\n"
+        "mesh { Tri() translate x*3 pigment { gradient x } }\n"
+        "mesh { Tri() uv_mapping rotate y*20 pigment { bozo } normal { dents } }\n"
+        "mesh { Tri() normal { uv_mapping wrinkles } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    // The texture's uv_mapping reaches its pigment and normal; its own scale stays, the
+    // object's translation written before it is not undone (uv space does not move).
+    EXPECT_TRUE(patternOf(t, 0).uvMapping);
+    EXPECT_EQ(patternOf(t, 0).transform.matrix, glm::dmat4(glm::scale(glm::dvec3(2.0))));
+    ASSERT_TRUE(t.object(0).texture.normal.pattern);
+    EXPECT_TRUE(t.object(0).texture.normal.pattern->pattern.uvMapping);
+    EXPECT_TRUE(patternOf(t, 1).uvMapping);
+    EXPECT_EQ(patternOf(t, 1).transform.matrix, glm::dmat4(1.0));
+    // Without it the pattern stays where the object was before its translation.
+    EXPECT_FALSE(patternOf(t, 2).uvMapping);
+    EXPECT_EQ(patternOf(t, 2).transform.matrix, glm::translate(glm::dvec3(-3, 0, 0)));
+    // The object's uv_mapping reaches the pigment and normal written after it.
+    EXPECT_TRUE(patternOf(t, 3).uvMapping);
+    EXPECT_EQ(patternOf(t, 3).transform.matrix, glm::dmat4(1.0));
+    EXPECT_TRUE(t.object(3).texture.normal.pattern->pattern.uvMapping);
+    EXPECT_TRUE(t.object(4).texture.normal.pattern->pattern.uvMapping);
+    // povray accepts uv_mapping only first, and on an object only before its texture.
+    TestScene("sphere { 0, 1 pigment { gradient x uv_mapping } }")
+        .expectFirstError("1:36", "uv_mapping must come first in 'pigment {'");
+    TestScene("sphere { 0, 1 texture { pigment { rgb 1 } uv_mapping } }")
+        .expectFirstError("1:43", "uv_mapping must come first in 'texture {'");
+    TestScene("sphere { 0, 1 normal { bumps uv_mapping } }")
+        .expectFirstError("1:30", "uv_mapping must come first in 'normal {'");
+    TestScene("sphere { 0, 1 pigment { rgb 1 } uv_mapping }")
+        .expectFirstError("1:33", "uv_mapping must come before the object's texture");
 }
 
 TEST(PatternParse, SlopeAsPovRayStoresIt)

@@ -21,11 +21,13 @@ struct Vertex
 {
     glm::dvec3 position;
     glm::dvec3 normal;
+    glm::dvec2 uv; ///< when the mesh has uv coordinates
 };
 
 Vertex between(const Vertex& a, const Vertex& b, double t)
 {
-    return {a.position + t * (b.position - a.position), a.normal + t * (b.normal - a.normal)};
+    return {a.position + t * (b.position - a.position), a.normal + t * (b.normal - a.normal),
+            a.uv + t * (b.uv - a.uv)};
 }
 
 class Clipper
@@ -76,7 +78,11 @@ public:
     }
 
 private:
-    Vertex vertex(std::uint32_t i) const { return {_mesh.positions[i], _mesh.normals[i]}; }
+    Vertex vertex(std::uint32_t i) const
+    {
+        return {_mesh.positions[i], _mesh.normals[i],
+                _mesh.uvs.empty() ? glm::dvec2(0.0) : _mesh.uvs[i]};
+    }
 
     double longestEdge(const std::array<std::uint32_t, 3>& t) const
     {
@@ -189,6 +195,10 @@ private:
         {
             _mesh.positions.push_back(p.position);
             _mesh.normals.push_back(p.normal);
+            if (!_mesh.uvs.empty())
+            {
+                _mesh.uvs.push_back(p.uv);
+            }
         }
         for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i)
         {

@@ -622,7 +622,8 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     if (!object.textured && inherited && inherited->patterned())
     {
         rebased = *inherited;
-        scene::transformTexture(rebased, object.transform.inverted());
+        scene::transformTexture(rebased, object.transform.inverted(),
+                                scene::TextureMove::OntoSurface);
     }
     const scene::Texture& texture = object.textured || !inherited ? object.texture
                                     : inherited->patterned()      ? rebased
@@ -972,7 +973,8 @@ void SceneBuilder::addTextureMap(osg::Geode& geode, osg::Geometry& geometry,
                     weights.colorMap.push_back({map.values[i], c});
                 }
             }
-            entry.map = createPattern(weights, textureToGeometry, object.loc);
+            entry.map = createPattern(readableOn(object, weights, "texture_map"), textureToGeometry,
+                                      object.loc);
             entry.toPattern = entry.map.toPattern;
             entry.map.toPattern = osg::Matrixf();
 
@@ -1358,8 +1360,11 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     osgPovMaterial::PatternParams p;
     // In the same order as scene::PatternKind, after None.
     p.kind = static_cast<Kind>(static_cast<int>(pattern.pattern.kind) + 1);
-    // geometry → wearer's space → pattern space
-    p.toPattern = toOsg(pattern.transform.inverse * glm::inverse(textureToGeometry));
+    // geometry → wearer's space → pattern space; uv space → pattern space
+    p.uvMapping = pattern.uvMapping;
+    p.toPattern =
+        toOsg(pattern.uvMapping ? pattern.transform.inverse
+                                : pattern.transform.inverse * glm::inverse(textureToGeometry));
     const scene::Pattern& shape = pattern.pattern;
     p.vector = toOsg(shapeVector(shape));
     p.crackleMetric = static_cast<float>(shape.crackleMetric);
@@ -1380,6 +1385,7 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     p.altitudeLow = static_cast<float>(shape.slope.altitudeLow);
     p.altitudeRange = static_cast<float>(shape.slope.altitudeRange);
     p.altitudeWeight = static_cast<float>(shape.slope.altitudeWeight);
+    p.waveCount = _waveCount;
     p.mortar = static_cast<float>(shape.mortar);
     p.wave = static_cast<osgPovMaterial::PatternParams::Wave>(static_cast<int>(shape.wave));
     p.waveExponent = static_cast<float>(shape.waveExponent);
@@ -1805,6 +1811,39 @@ osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,
     return _materials->createSky(p);
 }
 
+scene::PigmentPattern SceneBuilder::readableOn(const scene::Object& object,
+                                               const scene::PigmentPattern& pattern,
+                                               const char* what)
+{
+    if (!pattern.uvMapping)
+    {
+        return pattern;
+    }
+    const bool normal = std::string_view(what) == "normal";
+    if (std::holds_alternative<scene::Mesh>(object.shape) && !normal)
+    {
+        return pattern; // the mesh's geometry carries its uv coordinates (a bicubic_patch's too)
+    }
+    // povray reads the points of the shapes that have no uv coordinates (a cylinder, a plane,
+    // ...): only those that have them are drawn otherwise here.
+    const bool povHasUv = normal || std::holds_alternative<scene::Mesh>(object.shape) ||
+                          std::holds_alternative<scene::Sphere>(object.shape) ||
+                          std::holds_alternative<scene::Box>(object.shape) ||
+                          std::holds_alternative<scene::Torus>(object.shape) ||
+                          std::holds_alternative<scene::Lathe>(object.shape) ||
+                          std::holds_alternative<scene::Sor>(object.shape) ||
+                          std::holds_alternative<scene::Ovus>(object.shape);
+    if (povHasUv)
+    {
+        warnNotRendered(std::string(what) + " uv_mapping on a " +
+                            scene::shapeKeyword(object.shape) + " (its points are read)",
+                        object.loc);
+    }
+    scene::PigmentPattern points = pattern;
+    points.uvMapping = false;
+    return points;
+}
+
 osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object& object,
                                                             const scene::Texture& t,
                                                             const glm::dmat4& textureToGeometry)
@@ -1816,15 +1855,15 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     osgPovMaterial::MaterialParams m;
     if (t.pigment.pattern)
     {
-        m.pattern = createPattern(*t.pigment.pattern, textureToGeometry, object.loc);
+        m.pattern = createPattern(readableOn(object, *t.pigment.pattern, "pigment"),
+                                  textureToGeometry, object.loc);
     }
     if (t.normal.pattern)
     {
-        m.normal.pattern =
-            createPattern(t.normal.pattern->pattern, textureToGeometry, object.loc, false);
+        m.normal.pattern = createPattern(readableOn(object, t.normal.pattern->pattern, "normal"),
+                                         textureToGeometry, object.loc, false);
         m.normal.amount = static_cast<float>(t.normal.pattern->amount);
         m.normal.accuracy = static_cast<float>(t.normal.pattern->accuracy);
-        m.normal.waveCount = _waveCount;
         for (const scene::SlopeMapEntry& e : t.normal.pattern->slopeMap)
         {
             m.normal.slopeMap.emplace_back(static_cast<float>(e.value),

@@ -67,7 +67,19 @@ osg::ref_ptr<osg::Geometry> createMeshGeometry(const TriangleMesh& mesh)
     {
         addIndices(*triangles, {t[0], t[1], t[2]});
     }
-    return makeGeometry(vertices.get(), normals.get(), triangles.get());
+    osg::ref_ptr<osg::Geometry> g = makeGeometry(vertices.get(), normals.get(), triangles.get());
+    if (!mesh.uvs.empty() && mesh.uvs.size() == mesh.positions.size())
+    {
+        // uv_mapping's coordinates (pov_surface.vert reads unit 0 under POV_UV_MAPPING).
+        osg::ref_ptr<osg::Vec2Array> uvs = new osg::Vec2Array;
+        uvs->reserve(mesh.uvs.size());
+        for (const glm::dvec2& uv : mesh.uvs)
+        {
+            uvs->push_back(osg::Vec2(static_cast<float>(uv.x), static_cast<float>(uv.y)));
+        }
+        g->setTexCoordArray(0, uvs.get(), osg::Array::BIND_PER_VERTEX);
+    }
+    return g;
 }
 
 osg::ref_ptr<osg::Geometry> createPlaneGeometry(const scene::Plane& plane)

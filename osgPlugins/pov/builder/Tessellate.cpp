@@ -21,7 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <map>
 
 namespace osgPov::builder
 {
@@ -41,6 +41,11 @@ public:
         _mesh.positions.push_back(p);
         _mesh.normals.push_back(n);
         return static_cast<std::uint32_t>(_mesh.positions.size() - 1);
+    }
+    std::uint32_t vertex(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec2& uv)
+    {
+        _mesh.uvs.push_back(uv);
+        return vertex(p, n);
     }
     void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c)
     {
@@ -409,12 +414,14 @@ TriangleMesh triangleMesh(const scene::Triangle& triangle)
 }
 
 /// Appends the faces of `mesh` whose first corner wears `texture` (all when `anyTexture`).
-/// Smooth corners that share a vertex and a normal share one output vertex; a flat face gets
-/// three of its own, so each carries the face normal.
+/// Smooth corners that share a vertex, a normal and a uv share one output vertex; a flat face
+/// gets three of its own, so each carries the face normal. Where the mesh has uv coordinates,
+/// every output vertex gets one: a face written without uv_vectors is at <0, 0>, as in povray.
 void addMeshFaces(const scene::MeshData& mesh, bool anyTexture, int texture, TriangleMesh& out)
 {
     MeshWriter w(out);
-    std::unordered_map<std::uint64_t, std::uint32_t> shared;
+    const bool withUv = !mesh.uvs.empty();
+    std::map<std::array<std::uint32_t, 3>, std::uint32_t> shared;
     for (const scene::MeshTriangle& face : mesh.triangles)
     {
         if (!anyTexture && face.textures[0] != texture)
@@ -434,18 +441,23 @@ void addMeshFaces(const scene::MeshData& mesh, bool anyTexture, int texture, Tri
         for (std::size_t k = 0; k < 3; ++k)
         {
             const glm::dvec3& p = mesh.vertices[face.vertices[k]];
+            const glm::dvec2 uv = face.hasUv ? mesh.uvs[face.uvs[k]] : glm::dvec2(0.0);
+            const auto add = [&](const glm::dvec3& n)
+            { return withUv ? w.vertex(p, n, uv) : w.vertex(p, n); };
             if (!face.smooth)
             {
-                index[k] = w.vertex(p, flat);
+                index[k] = add(flat);
                 continue;
             }
             const glm::dvec3& n = mesh.normals[face.normals[k]];
-            const std::uint64_t key = (std::uint64_t(face.vertices[k]) << 32) | face.normals[k];
+            // uv index ~0: the face has none (<0, 0>).
+            const std::array<std::uint32_t, 3> key = {face.vertices[k], face.normals[k],
+                                                      face.hasUv ? face.uvs[k] : ~0u};
             const auto [it, inserted] = shared.try_emplace(key, 0u);
             if (inserted)
             {
                 // A zero normal, which POV-Ray cannot shade either, takes the face's.
-                it->second = w.vertex(p, glm::dot(n, n) > 0.0 ? n : flat);
+                it->second = add(glm::dot(n, n) > 0.0 ? n : flat);
             }
             index[k] = it->second;
         }

@@ -7,6 +7,7 @@
 #include "scene/Object.h"
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstdint>
@@ -36,6 +37,9 @@ struct TriangleMesh
 {
     std::vector<glm::dvec3> positions;
     std::vector<glm::dvec3> normals; // unit length, one per position
+    /// POV-Ray's uv coordinates (what uv_mapping reads), one per position; empty where the
+    /// shape gives none.
+    std::vector<glm::dvec2> uvs;
     std::vector<std::array<std::uint32_t, 3>> triangles;
     /// The mesh bounds a volume (a sphere, a closed cylinder ...), not only a surface (a disc, a
     /// triangle, an open cylinder).

@@ -364,6 +364,8 @@ struct Object
     /// A pigment, finish or texture was written on this object: inside CSG, a child without one
     /// takes its parent's texture, as in POV-Ray.
     bool textured = false;
+    /// `uv_mapping` (before any texture): the textures put on it read its uv coordinates.
+    bool uvMapping = false;
     bool noShadow = false;
     bool noImage = false;
     bool noReflection = false;

@@ -323,6 +323,32 @@ glm::dvec3 quiltedOffset(const Pattern& pattern, const glm::dvec3& p)
     return v * cubic;
 }
 
+/// ripples and waves: the mean over POV-Ray's wave sources of sin(2π·(d·f + phase)), d the
+/// distance to the source (1 at the source itself) and f the frequency; waves multiplies f by
+/// the source's own frequency and divides the sine by it. ripples maps the mean onto
+/// (1 + mean) / 2, waves onto (2.5 + mean) / 5. The frequency and phase act here and again in
+/// mapInput, as in povray (checked: `ripples frequency 3 phase 0.2` at five points). povray's
+/// parse-time functions read ten sources whatever `number_of_waves` says, and so does this.
+double wavesValue(const Pattern& pattern, const glm::dvec3& p)
+{
+    static const std::vector<WaveSource> sources = waveSources(10);
+    const bool waves = pattern.kind == PatternKind::Waves;
+    double sum = 0.0;
+    for (const WaveSource& s : sources)
+    {
+        double d = glm::length(p - s.center);
+        if (d == 0.0)
+        {
+            d = 1.0;
+        }
+        const double f = waves ? pattern.frequency * s.frequency : pattern.frequency;
+        const double wave = std::sin(2.0 * kPi * (d * f + pattern.phase));
+        sum += waves ? wave / s.frequency : wave;
+    }
+    const double mean = sum / static_cast<double>(sources.size());
+    return waves ? 0.2 * (2.5 + mean) : 0.5 * (1.0 + mean);
+}
+
 /// The raw value at a point already through the classic turbulence warp.
 double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
                           NoiseGenerator sceneGenerator)
@@ -363,6 +389,9 @@ double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
         const glm::dvec3 q = glm::abs(quiltedOffset(pattern, p));
         return (q.x + q.y + q.z) / 3.0;
     }
+    case PatternKind::Ripples:
+    case PatternKind::Waves:
+        return wavesValue(pattern, p);
     case PatternKind::Mandel:
     case PatternKind::Julia:
         return fractalPatternValue(pattern.fractal, pattern.kind == PatternKind::Julia, p.x, p.y);

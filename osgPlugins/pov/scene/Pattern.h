@@ -42,8 +42,8 @@ enum class PatternKind
     Wood,        ///< distance from the z axis, rings disturbed by turbulence (triangle wave)
     Agate,       ///< a sine of z and turbulence, to the power 0.77
     Wrinkles,    ///< ten octaves of noise
-    Ripples,     ///< normals only here: rings around POV-Ray's ten wave sources
-    Waves,       ///< normals only here: the same with each source's own frequency
+    Ripples,     ///< sines of the distances to POV-Ray's wave sources, averaged
+    Waves,       ///< the same, each source's wave at its own frequency and amplitude
     Crackle,     ///< cellular: a blend of the distances to the 3 nearest cell points
     Average,     ///< its pigment map's entries, each weighted by its value
     Function,    ///< `function { ... }`: the user function's value (above 1: its fraction)
@@ -346,6 +346,10 @@ struct PigmentPattern
     Transform transform;
     /// The warps in the order written, each with the transforms written before it.
     std::vector<Warp> warps;
+    /// `uv_mapping`: the pattern reads the surface's <u, v, 0>, not its point. `transform` then
+    /// maps pattern space to uv space: the pattern's and texture's own transforms, which the
+    /// object's never move (the uv coordinates stay on the surface).
+    bool uvMapping = false;
     /// A point of the object's own space taken through the transforms and warps into the
     /// space the pattern reads (before its classic turbulence).
     glm::dvec3 toPatternSpace(const glm::dvec3& objectPoint) const;
@@ -363,7 +367,8 @@ struct PigmentPattern
     bool operator==(const PigmentPattern& o) const
     {
         return pattern == o.pattern && colorMap == o.colorMap && pigmentMap == o.pigmentMap &&
-               list == o.list && transform.matrix == o.transform.matrix && warps == o.warps;
+               list == o.list && transform.matrix == o.transform.matrix && warps == o.warps &&
+               uvMapping == o.uvMapping;
     }
 };
 

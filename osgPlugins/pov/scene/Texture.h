@@ -209,15 +209,18 @@ struct Material
     GenericItemRef rest;
 };
 
-/// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
-/// does not move). The shared pattern is copied, not changed.
 inline bool TextureList::operator==(const TextureList& o) const
 {
     return transform.matrix == o.transform.matrix && values == o.values &&
            sameValue(pattern, o.pattern) && sameValues(entries, o.entries);
 }
 
-inline void transformPigment(Pigment& pigment, const Transform& transform);
+/// How a move reaches a texture's patterns.
+enum class TextureMove
+{
+    All,         ///< a transform in the texture: every pattern, uv-mapped ones among them
+    OntoSurface, ///< into the object's own space: uv-mapped patterns stay (uv is on the surface)
+};
 
 /// Moves a pattern by `transform`, after its own transforms. A pigment map's entries move with
 /// it: they lie in its pattern space (PigmentPattern::at).
@@ -226,9 +229,17 @@ inline void transformPattern(PigmentPattern& pattern, const Transform& transform
     pattern.transform.append(transform);
 }
 
-inline void transformPigment(Pigment& pigment, const Transform& transform)
+inline bool movesPattern(const PigmentPattern& pattern, TextureMove move)
 {
-    if (pigment.pattern && !transform.isIdentity())
+    return move == TextureMove::All || !pattern.uvMapping;
+}
+
+/// Moves a pigment's pattern by `transform`, applied after its own transforms (a solid colour
+/// does not move). The shared pattern is copied, not changed.
+inline void transformPigment(Pigment& pigment, const Transform& transform,
+                             TextureMove move = TextureMove::All)
+{
+    if (pigment.pattern && !transform.isIdentity() && movesPattern(*pigment.pattern, move))
     {
         auto moved = std::make_shared<PigmentPattern>(*pigment.pattern);
         transformPattern(*moved, transform);
@@ -237,9 +248,10 @@ inline void transformPigment(Pigment& pigment, const Transform& transform)
 }
 
 /// The same for a normal's pattern.
-inline void transformNormal(Normal& normal, const Transform& transform)
+inline void transformNormal(Normal& normal, const Transform& transform,
+                            TextureMove move = TextureMove::All)
 {
-    if (normal.pattern && !transform.isIdentity())
+    if (normal.pattern && !transform.isIdentity() && movesPattern(normal.pattern->pattern, move))
     {
         auto moved = std::make_shared<NormalPattern>(*normal.pattern);
         moved->pattern.transform.append(transform);
@@ -248,24 +260,28 @@ inline void transformNormal(Normal& normal, const Transform& transform)
 }
 
 /// Moves every pattern of a texture (pigment and normal), its layers' too.
-inline void transformTexture(Texture& texture, const Transform& transform)
+inline void transformTexture(Texture& texture, const Transform& transform,
+                             TextureMove move = TextureMove::All)
 {
-    transformPigment(texture.pigment, transform);
-    transformNormal(texture.normal, transform);
+    transformPigment(texture.pigment, transform, move);
+    transformNormal(texture.normal, transform, move);
     if (texture.list && !transform.isIdentity())
     {
         auto moved = std::make_shared<TextureList>(*texture.list);
-        moved->transform.append(transform);
-        if (moved->pattern)
+        if (!moved->pattern || movesPattern(*moved->pattern, move))
         {
-            auto pattern = std::make_shared<PigmentPattern>(*moved->pattern);
-            transformPattern(*pattern, transform);
-            moved->pattern = pattern;
+            moved->transform.append(transform);
+            if (moved->pattern)
+            {
+                auto pattern = std::make_shared<PigmentPattern>(*moved->pattern);
+                transformPattern(*pattern, transform);
+                moved->pattern = pattern;
+            }
         }
         for (TextureRef& entry : moved->entries)
         {
             auto entryMoved = std::make_shared<Texture>(*entry);
-            transformTexture(*entryMoved, transform);
+            transformTexture(*entryMoved, transform, move);
             entry = entryMoved;
         }
         texture.list = moved;
@@ -275,9 +291,63 @@ inline void transformTexture(Texture& texture, const Transform& transform)
         if (layer->patterned() && !transform.isIdentity())
         {
             auto moved = std::make_shared<Texture>(*layer);
-            transformTexture(*moved, transform);
+            transformTexture(*moved, transform, move);
             layer = moved;
         }
+    }
+}
+
+/// `uv_mapping`: a pigment's pattern reads the surface's uv coordinates (the shared pattern is
+/// copied, not changed; a solid colour has none to read).
+inline void uvMapPigment(Pigment& pigment)
+{
+    if (pigment.pattern && !pigment.pattern->uvMapping)
+    {
+        auto mapped = std::make_shared<PigmentPattern>(*pigment.pattern);
+        mapped->uvMapping = true;
+        pigment.pattern = mapped;
+    }
+}
+
+/// The same for a normal's pattern.
+inline void uvMapNormal(Normal& normal)
+{
+    if (normal.pattern && !normal.pattern->pattern.uvMapping)
+    {
+        auto mapped = std::make_shared<NormalPattern>(*normal.pattern);
+        mapped->pattern.uvMapping = true;
+        normal.pattern = mapped;
+    }
+}
+
+/// `uv_mapping` at the head of a texture (or on the object that wears it): every pattern in it
+/// reads the surface's uv coordinates, its layers' and its map entries' too.
+inline void uvMapTexture(Texture& texture)
+{
+    uvMapPigment(texture.pigment);
+    uvMapNormal(texture.normal);
+    if (texture.list)
+    {
+        auto list = std::make_shared<TextureList>(*texture.list);
+        if (list->pattern)
+        {
+            auto pattern = std::make_shared<PigmentPattern>(*list->pattern);
+            pattern->uvMapping = true;
+            list->pattern = pattern;
+        }
+        for (TextureRef& entry : list->entries)
+        {
+            auto mapped = std::make_shared<Texture>(*entry);
+            uvMapTexture(*mapped);
+            entry = mapped;
+        }
+        texture.list = list;
+    }
+    for (TextureRef& layer : texture.layers)
+    {
+        auto mapped = std::make_shared<Texture>(*layer);
+        uvMapTexture(*mapped);
+        layer = mapped;
     }
 }
 

@@ -44,12 +44,14 @@ scene::NormalPattern withNewPattern(const std::optional<scene::NormalPattern>& o
 /// normal { PATTERN [[,] AMOUNT] { bump_size F | accuracy F | slope_map {...} |
 /// PATTERN_MODIFIER | TRANSFORM } }
 /// PATTERN is any typed pigment pattern but the list ones (checker, hexagon, brick take
-/// normals, not colours, as entries) or ripples | waves. Anything else (a declared normal,
+/// normals, not colours, as entries). Anything else (a declared normal,
 /// normal_map, slope_map, bump_map, ...) keeps the block untyped from there on.
 scene::Normal Parser::parseNormal(const scene::Normal& base)
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after normal");
+    // `uv_mapping` comes first, as povray requires.
+    const bool uv = accept(Keyword::UvMapping);
     scene::Normal normal = base;
     std::optional<scene::NormalPattern> pattern;
     if (base.pattern)
@@ -58,6 +60,10 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
     }
     auto finish = [&]
     {
+        if (pattern && uv)
+        {
+            pattern->pattern.uvMapping = true;
+        }
         normal.pattern = pattern ? std::make_shared<const scene::NormalPattern>(*pattern) : nullptr;
         return normal;
     };
@@ -88,19 +94,13 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         {
             fail(open.loc, "'}' expected to close 'normal {'");
         }
+        if (t.is(Keyword::UvMapping))
+        {
+            fail(t.loc, "uv_mapping must come first in 'normal {'");
+        }
         scene::Transform unused; // a transform before any pattern moves nothing
         if (parseTransform(pattern ? pattern->pattern.transform : unused))
         {
-            continue;
-        }
-        if (t.is(Keyword::Ripples) || t.is(Keyword::Waves))
-        {
-            const bool ripples = t.is(Keyword::Ripples);
-            next();
-            scene::PigmentPattern started;
-            started.pattern.kind =
-                ripples ? scene::PatternKind::Ripples : scene::PatternKind::Waves;
-            start(std::move(started));
             continue;
         }
         const bool listPattern =

@@ -18,7 +18,7 @@ namespace
 /// Modifiers every object accepts that have no typed form yet.
 const std::initializer_list<std::string_view> untypedModifiers = {
     "cutaway_textures", "hierarchy", "interior",  "interior_texture", "no_radiosity",
-    "normal",           "photons",   "radiosity", "split_union",      "uv_mapping"};
+    "normal",           "photons",   "radiosity", "split_union"};
 
 /// Statement words that make an object without a typed form yet; the other generic
 /// statements (fog, media, rainbow, sky_sphere) are atmosphere, not objects.
@@ -187,7 +187,8 @@ void Parser::emitObject(const Value& value)
         // the object's transforms (povray 3.7 checked).
         scene::Object object = boxed->get();
         object.texture = _defaultTexture;
-        scene::transformTexture(object.texture, object.transform.inverted());
+        scene::transformTexture(object.texture, object.transform.inverted(),
+                                scene::TextureMove::OntoSurface);
         _sink.addObject(object);
         return;
     }
@@ -325,7 +326,7 @@ void Parser::addUntypedModifiers(scene::Object& object, scene::GenericItem untyp
 /// OBJECT_MODIFIER := pigment {...} | finish {...} | texture {...} | TRANSFORM | open | sturm |
 ///                    no_shadow | no_image [BOOL] | no_reflection [BOOL] | inverse |
 ///                    hollow [BOOL] | double_illuminate [BOOL] | clipped_by {...} |
-///                    bounded_by {...} | UNTYPED_MODIFIER
+///                    bounded_by {...} | uv_mapping | UNTYPED_MODIFIER
 /// UNTYPED_MODIFIER := interior {...} | material {...} | photons {...} | ...   (kept in `untyped`)
 /// Returns false, consuming nothing, when the next token begins none of these.
 bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& untyped)
@@ -338,7 +339,8 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         // default texture current now, in world space, as POV-Ray copies it: not from the one
         // it was made with, which its own transforms have moved (povray 3.7 checked).
         object.texture = _defaultTexture;
-        scene::transformTexture(object.texture, object.transform.inverted());
+        scene::transformTexture(object.texture, object.transform.inverted(),
+                                scene::TextureMove::OntoSurface);
     }
     // A texture put on an object is not moved by the object's transforms written before it:
     // its pattern is kept relative to the object's own space (Texture.h).
@@ -346,9 +348,14 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     {
         const std::shared_ptr<const scene::PigmentPattern> before = object.texture.pigment.pattern;
         object.texture.pigment = parsePigment(object.texture.pigment);
+        if (object.uvMapping)
+        {
+            scene::uvMapPigment(object.texture.pigment);
+        }
         if (!before && object.texture.pigment.pattern)
         {
-            scene::transformPigment(object.texture.pigment, object.transform.inverted());
+            scene::transformPigment(object.texture.pigment, object.transform.inverted(),
+                                    scene::TextureMove::OntoSurface);
         }
         object.textured = true;
     }
@@ -361,9 +368,14 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     {
         const std::shared_ptr<const scene::NormalPattern> before = object.texture.normal.pattern;
         object.texture.normal = parseNormal(object.texture.normal);
+        if (object.uvMapping)
+        {
+            scene::uvMapNormal(object.texture.normal);
+        }
         if (!before && object.texture.normal.pattern)
         {
-            scene::transformNormal(object.texture.normal, object.transform.inverted());
+            scene::transformNormal(object.texture.normal, object.transform.inverted(),
+                                   scene::TextureMove::OntoSurface);
         }
         object.textured = true;
     }
@@ -383,6 +395,15 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
         {
             untyped.entries.push_back({"material", {material.rest}, loc});
         }
+    }
+    else if (t.is(Keyword::UvMapping))
+    {
+        if (object.textured)
+        {
+            fail(t.loc, "uv_mapping must come before the object's texture");
+        }
+        next();
+        object.uvMapping = true;
     }
     else if (accept(Keyword::NoShadow))
     {

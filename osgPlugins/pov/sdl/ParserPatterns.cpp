@@ -49,6 +49,8 @@ constexpr PatternWord patternWords[] = {
     {Keyword::Spiral1, scene::PatternKind::Spiral1},
     {Keyword::Spiral2, scene::PatternKind::Spiral2},
     {Keyword::Quilted, scene::PatternKind::Quilted},
+    {Keyword::Ripples, scene::PatternKind::Ripples},
+    {Keyword::Waves, scene::PatternKind::Waves},
 };
 
 bool isColorMapItem(const scene::GenericItem& item)

@@ -67,7 +67,14 @@ scene::Pigment Parser::parsePigment(const scene::Pigment& base)
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after pigment");
-    return parsePigmentBody(base, TokenKind::RBrace, open);
+    // `uv_mapping` comes first, as povray requires.
+    const bool uv = accept(Keyword::UvMapping);
+    scene::Pigment pigment = parsePigmentBody(base, TokenKind::RBrace, open);
+    if (uv)
+    {
+        scene::uvMapPigment(pigment);
+    }
+    return pigment;
 }
 
 scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind closer,
@@ -109,6 +116,10 @@ scene::Pigment Parser::parsePigmentBody(const scene::Pigment& base, TokenKind cl
             fail(open.loc, closer == TokenKind::RBrace
                                ? "'}' expected to close 'pigment {'"
                                : "']' expected to close the pigment map entry");
+        }
+        if (t.is(Keyword::UvMapping))
+        {
+            fail(t.loc, "uv_mapping must come first in 'pigment {'");
         }
         if (t.is(TokenKind::Identifier))
         {
@@ -502,9 +513,13 @@ scene::Material Parser::parseMaterial()
 
 void Parser::putTexture(scene::Object& object, scene::Texture texture)
 {
+    if (object.uvMapping)
+    {
+        scene::uvMapTexture(texture);
+    }
     // A texture put on an object is not moved by the object's transforms written before it:
     // its pattern is kept relative to the object's own space (Texture.h).
-    scene::transformTexture(texture, object.transform.inverted());
+    scene::transformTexture(texture, object.transform.inverted(), scene::TextureMove::OntoSurface);
     if (object.textured)
     {
         addTextureLayer(object.texture, texture);
@@ -620,7 +635,14 @@ scene::Texture Parser::parseTexture()
 {
     next();
     const Token open = expect(TokenKind::LBrace, "'{' after texture");
-    return parseTextureBody(TokenKind::RBrace, open);
+    // `uv_mapping` comes first, as povray requires, and reaches every pattern in the texture.
+    const bool uv = accept(Keyword::UvMapping);
+    scene::Texture texture = parseTextureBody(TokenKind::RBrace, open);
+    if (uv)
+    {
+        scene::uvMapTexture(texture);
+    }
+    return texture;
 }
 
 scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
@@ -638,6 +660,10 @@ scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
         {
             fail(open.loc, close == TokenKind::RBrace ? "'}' expected to close 'texture {'"
                                                       : "']' expected to close '['");
+        }
+        if (t.is(Keyword::UvMapping))
+        {
+            fail(t.loc, "uv_mapping must come first in 'texture {'");
         }
         if (t.is(TokenKind::Identifier))
         {

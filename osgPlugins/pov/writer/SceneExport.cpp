@@ -453,6 +453,13 @@ public:
         {
             out.main += objects;
         }
+        if (_context.waveCount != 0 && _context.waveCount != 10)
+        {
+            // povray counts the sources when it renders, so a second block after the objects
+            // still holds for them.
+            out.main +=
+                "global_settings { number_of_waves " + std::to_string(_context.waveCount) + " }\n";
+        }
         if (_graph.projectionScreen)
         {
             _context.warnings.add(

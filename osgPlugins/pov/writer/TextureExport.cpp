@@ -321,6 +321,19 @@ bool sayable(const PatternParams& p, ExportContext& context)
                                  : "function patterns (their solid stand-in is written)");
         return false;
     }
+    if (p.kind == Kind::Ripples || p.kind == Kind::Waves)
+    {
+        // A global setting: one number for the whole scene, which a pattern cannot carry.
+        if (context.waveCount == 0)
+        {
+            context.waveCount = p.waveCount;
+        }
+        else if (context.waveCount != p.waveCount)
+        {
+            context.warnings.add("ripples or waves over different numbers of wave sources (the "
+                                 "first number is written)");
+        }
+    }
     return true;
 }
 
@@ -450,11 +463,6 @@ std::string normalText(const NormalParams& n, ExportContext& context)
         context.warnings.add("normals of list, average, image or function patterns");
         return {};
     }
-    if ((p.kind == Kind::Ripples || p.kind == Kind::Waves) && n.waveCount != 10)
-    {
-        // A global setting: one number for the whole scene, which a normal cannot carry.
-        context.warnings.add("number_of_waves other than 10 (POV-Ray's 10 are written)");
-    }
     std::string slopeMap;
     if (!n.slopeMap.empty())
     {
@@ -561,12 +569,14 @@ std::string bodyOf(const std::string& texture)
 std::string pigmentText(const osg::Vec3& rgb, float filter, float transmit,
                         const PatternParams& pattern, ExportContext& context)
 {
+    // uv_mapping must come first, as povray requires.
+    const std::string head = pattern.uvMapping ? "pigment { uv_mapping " : "pigment { ";
     if (pattern.kind == Kind::Image)
     {
         const std::string map = imageMapText(pattern, context);
         if (!map.empty())
         {
-            return "pigment { " + map + turbulenceText(pattern) + warpsText(pattern) +
+            return head + map + turbulenceText(pattern) + warpsText(pattern) +
                    patternTransform(pattern.toPattern) + " }";
         }
     }
@@ -574,8 +584,7 @@ std::string pigmentText(const osg::Vec3& rgb, float filter, float transmit,
     {
         return "pigment { " + colour(toD(rgb), filter, transmit) + " }";
     }
-    return "pigment { " + patternBody(pattern, context) + patternTransform(pattern.toPattern) +
-           " }";
+    return head + patternBody(pattern, context) + patternTransform(pattern.toPattern) + " }";
 }
 
 std::string textureText(const MaterialParams& m, ExportContext& context)
@@ -626,7 +635,8 @@ std::string averageTextureText(const std::vector<std::pair<float, std::string>>&
 MaterialParams inSpaceOf(const MaterialParams& m, const osg::Matrixf& toGeometry)
 {
     MaterialParams moved = m;
-    if (moved.pattern.kind != Kind::None)
+    // A uv-mapped pattern lies in uv space, which no placement moves.
+    if (moved.pattern.kind != Kind::None && !moved.pattern.uvMapping)
     {
         moved.pattern.toPattern = toGeometry * m.pattern.toPattern;
     }

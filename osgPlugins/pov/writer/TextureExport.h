@@ -45,6 +45,9 @@ struct ExportContext
     /// The gamma that turns those working values back into linear ones (the scene's working
     /// gamma), so that POV-Ray reads the picture as the reader decoded it.
     std::string imageGamma = "1"; ///< a number, or "srgb"
+    /// The `number_of_waves` of the ripples and waves written (0: none written yet), which the
+    /// scene's global_settings then say.
+    int waveCount = 0;
 };
 
 /// `pigment { … }` of a pattern (or of the solid colour when it has none).
