@@ -1826,8 +1826,7 @@ scene::PigmentPattern SceneBuilder::readableOn(const scene::Object& object,
     }
     // povray reads the points of the shapes that have no uv coordinates (a cylinder, a plane,
     // ...): only those that have them are drawn otherwise here.
-    const bool povHasUv = normal || std::holds_alternative<scene::Mesh>(object.shape) ||
-                          std::holds_alternative<scene::Sphere>(object.shape) ||
+    const bool povHasUv = normal || std::holds_alternative<scene::Sphere>(object.shape) ||
                           std::holds_alternative<scene::Box>(object.shape) ||
                           std::holds_alternative<scene::Torus>(object.shape) ||
                           std::holds_alternative<scene::Lathe>(object.shape) ||

@@ -164,13 +164,13 @@ protected:
     createCubeMirrors(const scene::Scene& scene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
-    /// A pigment pattern in the node kit's terms.
-    /// `withColours` false: a normal's pattern, whose value alone is read.
     /// `pattern` as `object`'s surface here can read it: a uv-mapped one where the geometry has
     /// no uv coordinates (every shape but a mesh, and any normal) reads the points, with a
     /// warning where povray would read uv coordinates. `what`: "pigment", "normal", ...
     scene::PigmentPattern readableOn(const scene::Object& object,
                                      const scene::PigmentPattern& pattern, const char* what);
+    /// A pigment pattern in the node kit's terms.
+    /// `withColours` false: a normal's pattern, whose value alone is read.
     osgPovMaterial::PatternParams createPattern(const scene::PigmentPattern& pattern,
                                                 const glm::dmat4& textureToGeometry,
                                                 const scene::SourceLoc& loc,

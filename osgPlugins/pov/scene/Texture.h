@@ -99,9 +99,6 @@ struct Finish
     }
 };
 
-/// `normal { PATTERN [AMOUNT] ... }`: a pattern that tilts the shading normal (docs/
-/// noise-patterns.md §4). Bumps, dents, wrinkles, ripples and waves tilt it by their own vector
-/// formulas; any other pattern by the slope of its value, sampled `accuracy` apart.
 /// One `[VALUE <HEIGHT, SLOPE>]` of a slope_map: the surface's height where the pattern has
 /// that value, and its slope there. POV-Ray joins two entries by the Hermite cubic through their
 /// heights and slopes (the slope per unit of the way between them, not per unit of value).
@@ -117,6 +114,9 @@ struct SlopeMapEntry
     }
 };
 
+/// `normal { PATTERN [AMOUNT] ... }`: a pattern that tilts the shading normal (docs/
+/// noise-patterns.md §4). Bumps, dents, wrinkles, ripples and waves tilt it by their own vector
+/// formulas; any other pattern by the slope of its value, sampled `accuracy` apart.
 struct NormalPattern
 {
     /// The pattern, its modifiers and where it lies (its colours are unused).

@@ -44,8 +44,8 @@ scene::NormalPattern withNewPattern(const std::optional<scene::NormalPattern>& o
 /// normal { PATTERN [[,] AMOUNT] { bump_size F | accuracy F | slope_map {...} |
 /// PATTERN_MODIFIER | TRANSFORM } }
 /// PATTERN is any typed pigment pattern but the list ones (checker, hexagon, brick take
-/// normals, not colours, as entries). Anything else (a declared normal,
-/// normal_map, slope_map, bump_map, ...) keeps the block untyped from there on.
+/// normals, not colours, as entries). Anything else (a declared normal, normal_map,
+/// bump_map, ...) keeps the block untyped from there on.
 scene::Normal Parser::parseNormal(const scene::Normal& base)
 {
     next();
@@ -60,11 +60,11 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
     }
     auto finish = [&]
     {
-        if (pattern && uv)
-        {
-            pattern->pattern.uvMapping = true;
-        }
         normal.pattern = pattern ? std::make_shared<const scene::NormalPattern>(*pattern) : nullptr;
+        if (uv)
+        {
+            scene::uvMapNormal(normal);
+        }
         return normal;
     };
     // The optional amount after the pattern word: `bumps 0.4`, `granite, 0.3`.
