@@ -239,6 +239,22 @@ TEST(SceneBuilder, NearPlaneStaysInFrontOfTheNearestObjectDespiteAFarOne)
     EXPECT_LT(b->result.camera.nearDistance, 119.0);
 }
 
+TEST(SceneBuilder, NearPlaneStaysInsideASmallObjectAroundTheEye)
+{
+    // advanced/bwstripe.pov wraps the camera in a see-through sphere of radius 0.001 that
+    // amplifies the contrast of everything behind it: the near plane must not cut it away.
+    auto b = buildText("camera { location <0, 6, -10> look_at <0, 4, 0> }\n"
+                       "sphere { <0, 6, -10>, 0.001 hollow pigment { rgb 0.5 transmit 100 } }\n"
+                       "box { <-8, 0, -12>, <8, 12, 8> }\n");
+    EXPECT_GT(b->result.camera.nearDistance, 0.0);
+    EXPECT_LT(b->result.camera.nearDistance, 0.001);
+    // A sky sphere around the eye leaves the near plane to the objects in front of it.
+    auto sky = buildText("camera { location <0, 0, -10> look_at 0 }\n"
+                         "sphere { 0, 1e5 hollow }\n"
+                         "sphere { 0, 1 }\n");
+    EXPECT_GT(sky->result.camera.nearDistance, 1.0);
+}
+
 TEST(SceneBuilder, NearPlaneStaysInFrontOfAPlaneFarFromItsCentre)
 {
     // The floor passes 1 unit under the eye, 100 units from the point its box is drawn at

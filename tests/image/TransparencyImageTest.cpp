@@ -25,6 +25,7 @@ const std::vector<BoundedScene> transparencyScenes = {
     {"conserve_energy", 31.2}, // 32.72 dB: reflecting see-through surfaces, coloured, variable
     {"materials", 31.1},       // 32.66 dB: material { } with textures, interiors, layers
     {"merge", 33.1},           // 34.64 dB: see-through merges without their inner surfaces
+    {"around_eye", 36.7},      // 38.29 dB: transmit 3 in a sphere of radius 0.001 around the eye
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -54,6 +55,9 @@ INSTANTIATE_TEST_SUITE_P(
         // the spheres' merge drawn as a union, its inner surfaces showing (32.06 dB; the box's
         // 32.85 dB, too near the bound to test)
         SceneMistake{"merge", "merge {\n    sphere", "union {\n    sphere", "sphereMergeAsUnion"},
+        // transmit above 1 clamped to 1: the same as the sphere cut away by the near plane
+        // (9.81 dB)
+        SceneMistake{"around_eye", "transmit 3 }", "transmit 1 }", "transmitAboveOneClamped"},
         // the glass material's interior ignored: drawn straight through (25.69 dB)
         SceneMistake{"materials", "interior { ior 1.5 }", "", "materialInteriorIgnored"},
         // a material from an array left out: the default texture (18.42 dB)

@@ -239,11 +239,19 @@ double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
             continue; // planes and other infinite objects: the scene's sphere holds them
         }
         const glm::dvec3 outside = glm::max(glm::max(b.min - eye, eye - b.max), glm::dvec3(0.0));
-        // An object around the eye (objects/csg/hfclip.pov's sky sphere of radius 10^5) says
-        // nothing of how near the others are.
         if (outside != glm::dvec3(0.0))
         {
             nearest = std::min(nearest, glm::length(outside));
+            continue;
+        }
+        // An object around the eye reaches its bounds, so some of it lies as near as their
+        // nearest face (advanced/bwstripe.pov wraps the camera in a sphere of radius 0.001;
+        // objects/csg/hfclip.pov's sky sphere of radius 10^5 leaves the others to decide).
+        const glm::dvec3 inside = glm::min(eye - b.min, b.max - eye);
+        const double face = std::min({inside.x, inside.y, inside.z});
+        if (face > 0.0)
+        {
+            nearest = std::min(nearest, face);
         }
     }
     return nearest;
