@@ -15,6 +15,7 @@ add_library(osgPovMaterial SHARED
     src/PlanarMirror.cpp
     src/ProgramStats.cpp
     src/ProjectionCube.cpp
+    src/RadiosityGather.cpp
     src/ScreenTriangle.cpp
     src/ShaderPrefix.cpp
     src/TransparencyDraw.cpp

@@ -25,6 +25,7 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky_layer.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_projection.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_projection.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_radiosity_gather.frag
     PARENT_SCOPE)
 set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag

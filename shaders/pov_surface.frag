@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN, POV_RADIOSITY)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -255,6 +255,11 @@ vec3 povPerturbedNormalAt(bool back, vec3 localNormal, vec4 patternPosition);
 uniform mat4 povNPatternMatrix;
 #endif
 #endif
+#ifdef POV_RADIOSITY
+// The light gathered at the scene's radiosity point along each normal, brightness included
+// (RadiosityGather): the mean of a cosine-weighted hemisphere of radiosity rays.
+uniform samplerCube povRadiosity;
+#endif
 #ifdef POV_MIRROR
 // The mirror (unit normal, d): n·p = d, reflecting towards n·p > d (PlanarMirror).
 uniform vec4 povMirrorPlane;
@@ -453,7 +458,7 @@ void povPatternPigment(out vec3 rgb, out vec2 ft);
 void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
 uniform mat4 povPatternMatrix;
 #endif
-#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT)
+#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT) && !defined(POV_RADIOSITY)
 // Without lights a solid pigment is the same all over a surface: the vertex stage computed it.
 #define POV_FLAT_COLOR
 varying vec3 povFlatColor;
@@ -619,7 +624,7 @@ void main()
 #endif
     float att = povOpacity(povSurfacePigment, ft);
     vec3 color = povAmbientColor(povSurfacePigment, att);
-#if POV_LIGHT_COUNT > 0 || ((defined(POV_REFLECTION) || defined(POV_REFRACTION)) && !defined(POV_MIRROR))
+#if POV_LIGHT_COUNT > 0 || ((defined(POV_REFLECTION) || defined(POV_REFRACTION)) && !defined(POV_MIRROR)) || defined(POV_RADIOSITY)
     vec3 D = povRayDirection();
     vec3 P = povWorldPosition.xyz / povWorldPosition.w;
     vec3 N = normalize(povWorldNormal);
@@ -637,6 +642,10 @@ void main()
     if (back)
         N = -N;
 #endif
+#endif
+#ifdef POV_RADIOSITY
+    // In place of ambient (3.7 scenes) or beside it: P ⊙ gathered · att · raw diffuse (§1.3).
+    color += povSurfacePigment * textureCube(povRadiosity, N).rgb * (povDiffuse * att);
 #endif
 #if POV_LIGHT_COUNT > 0
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)

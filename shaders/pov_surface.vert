@@ -2,7 +2,7 @@
 // osgPovMaterial surface vertex stage: hands the fragment stage POV-Ray world-space data.
 // World space is recovered from OSG's view matrix uniforms, so any viewer and manipulator works.
 
-#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT, POV_UV_MAPPING)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_VERTEX_W, POV_LIGHT_COUNT, POV_PATTERN, POV_NORMAL, POV_FOG_COUNT, POV_REFLECTION, POV_MIRROR, POV_TRANSPARENT, POV_SELECT, POV_UV_MAPPING, POV_RADIOSITY)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -51,9 +51,10 @@ varying vec3 povLocalNormal;
 // The pigment's pattern space, from the geometry's own coordinates (pov_pattern.frag).
 uniform mat4 povPatternMatrix;
 varying vec4 povPatternPosition;
-#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT)
-// Without lights (fog, or anything showing through) a solid pigment gives a surface one colour (ambient and emission): computed
-// and encoded here, once per vertex, instead of once per pixel (pov_common.glsl).
+#elif POV_LIGHT_COUNT == 0 && !defined(POV_FOG_COUNT) && !defined(POV_TRANSPARENT) && !defined(POV_RADIOSITY)
+// Without lights (fog, anything showing through, or gathered light) a solid pigment gives a
+// surface one colour (ambient and emission): computed and encoded here, once per vertex,
+// instead of once per pixel (pov_common.glsl).
 #define POV_FLAT_COLOR
 uniform vec3 povPigment;
 uniform vec2 povFilterTransmit;

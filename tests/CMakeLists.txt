@@ -84,7 +84,7 @@ add_dependencies(osgPov_writer_tests osgdb_pov)
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
     SOURCES image/CameraImageTest.cpp image/CrandImageTest.cpp image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp
-            image/PatternImageTest.cpp image/ReflectionImageTest.cpp
+            image/PatternImageTest.cpp image/RadiosityImageTest.cpp image/ReflectionImageTest.cpp
             image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp
             image/StabilityTest.cpp

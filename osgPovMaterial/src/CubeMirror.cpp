@@ -9,29 +9,6 @@
 namespace osgPovMaterial
 {
 
-namespace
-{
-
-/// Culls its node's children in the first frame only: the cube of a static scene is rendered
-/// once and kept.
-class FirstFrameOnly : public osg::NodeCallback
-{
-public:
-    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
-    {
-        if (!_done)
-        {
-            _done = true;
-            traverse(node, nv);
-        }
-    }
-
-private:
-    bool _done = false;
-};
-
-} // namespace
-
 CubeMirror::CubeMirror(const osg::Vec3d& centre, double nearDistance, double farDistance, int size)
     : _centre(centre)
 {

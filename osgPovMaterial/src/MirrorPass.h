@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// What the passes of reflected rays share (PlanarMirror, CubeMirror): their cameras' name and
-// the cull callback that keeps nodes out of them.
+// What the passes of reflected rays share (PlanarMirror, CubeMirror, RadiosityGather): their
+// cameras' name, the cull callback that keeps nodes out of them, and the one that renders once.
 
 #include <osg/Camera>
 #include <osg/NodeCallback>
@@ -26,6 +26,24 @@ inline void setReflectionTarget(osg::Texture& texture)
     texture.setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
     texture.setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);
 }
+
+/// Culls its node's children in the first frame only: the passes of a static scene render once
+/// and their textures are kept.
+class FirstFrameOnly : public osg::NodeCallback
+{
+public:
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        if (!_done)
+        {
+            _done = true;
+            traverse(node, nv);
+        }
+    }
+
+private:
+    bool _done = false;
+};
 
 /// Every reflection pass's camera has this name: `no_reflection` objects skip them all.
 constexpr const char* mirrorPassName = "osgPovMaterial mirror pass";

@@ -378,6 +378,30 @@ TEST(GenericStatement, TypedStatementsKeepTheirUntypedParts)
     EXPECT_EQ(p.scene->lights[0].area.size1, 5);
 }
 
+// What the gathered light depends on is typed; POV-Ray's defaults otherwise (3.7's docs).
+TEST(GenericStatement, RadiositySettingsAreTyped)
+{
+    const Parsed none("global_settings { assumed_gamma 1 }\n");
+    ASSERT_TRUE(none.scene) << none.diagnostics();
+    EXPECT_FALSE(none.scene->globals.radiosity.has_value());
+    const Parsed defaults("global_settings { radiosity { count 35 } }\n");
+    ASSERT_TRUE(defaults.scene) << defaults.diagnostics();
+    ASSERT_TRUE(defaults.scene->globals.radiosity.has_value());
+    EXPECT_EQ(defaults.scene->globals.radiosity->brightness, 1.0);
+    EXPECT_EQ(defaults.scene->globals.radiosity->recursionLimit, 2);
+    EXPECT_EQ(defaults.scene->globals.radiosity->grayThreshold, 0.0);
+    const Parsed set("global_settings { radiosity { brightness 0.5*3 recursion_limit 3 "
+                     "gray_threshold 0.25 adc_bailout 0.01/2 } }\n");
+    ASSERT_TRUE(set.scene) << set.diagnostics();
+    ASSERT_TRUE(set.scene->globals.radiosity.has_value());
+    EXPECT_EQ(set.scene->globals.radiosity->brightness, 1.5);
+    EXPECT_EQ(set.scene->globals.radiosity->recursionLimit, 3);
+    EXPECT_EQ(set.scene->globals.radiosity->grayThreshold, 0.25);
+    EXPECT_EQ(set.scene->globals.radiosity->loc.line, 1u);
+    expectError(Parsed("global_settings {\n radiosity { recursion_limit 0 } }\n"), "2:14",
+                "recursion_limit must be 1 to 20");
+}
+
 // bsp/Tango.pov, textures/patterns/fractals3.pov, radiosity/cornell.pov
 TEST(GenericStatement, SampleSceneQuirks)
 {

@@ -24,6 +24,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <variant>
@@ -257,6 +258,89 @@ double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
     return nearest;
 }
 
+/// Where a scene's radiosity is gathered (osgPovMaterial::RadiosityGather): a quarter of the
+/// way from what the camera sees towards the eye. What it sees is the median, axis by axis, of
+/// where a grid of 16 × 12 rays through the view (as a perspective camera casts them) first
+/// meets an object; the median leaves out a sky sphere's far hits while fewer than half the
+/// rays reach it. The point then moves on towards the eye while it lies inside a solid object
+/// that does not hold the eye. Also the distance to the nearest object's box from there
+/// (infinity when none).
+glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& rays,
+                           double& nearest)
+{
+    const glm::dvec3 eye = rays.location;
+    std::vector<const scene::Object*> traced;
+    for (const scene::Object& object : scene.objects)
+    {
+        if (!scene::unsupportedPart(object, scene::Query::Trace))
+        {
+            traced.push_back(&object);
+        }
+    }
+    std::array<std::vector<double>, 3> hits;
+    constexpr int columns = 16;
+    constexpr int rows = 12;
+    for (int row = 0; row < rows; ++row)
+    {
+        for (int column = 0; column < columns; ++column)
+        {
+            scene::Ray ray;
+            ray.origin = eye;
+            ray.direction = rays.direction + ((column + 0.5) / columns - 0.5) * rays.right +
+                            (0.5 - (row + 0.5) / rows) * rays.up;
+            double first = std::numeric_limits<double>::infinity();
+            for (const scene::Object* object : traced)
+            {
+                if (const std::optional<scene::Hit> hit = scene::intersect(*object, ray))
+                {
+                    first = std::min(first, hit->distance);
+                }
+            }
+            if (first < std::numeric_limits<double>::infinity())
+            {
+                const glm::dvec3 p = eye + first * glm::normalize(ray.direction);
+                for (int axis = 0; axis < 3; ++axis)
+                {
+                    hits[static_cast<std::size_t>(axis)].push_back(p[axis]);
+                }
+            }
+        }
+    }
+    glm::dvec3 seen = eye + rays.direction;
+    if (!hits[0].empty())
+    {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            std::vector<double>& h = hits[static_cast<std::size_t>(axis)];
+            std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2),
+                             h.end());
+            seen[axis] = h[h.size() / 2];
+        }
+    }
+    const auto insideSolid = [&](const glm::dvec3& p)
+    {
+        for (const scene::Object& object : scene.objects)
+        {
+            if (scene::unsupportedPart(object, scene::Query::Inside) || scene::patchPart(object))
+            {
+                continue; // no inside to ask
+            }
+            if (scene::inside(object, p) && !scene::inside(object, eye))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+    glm::dvec3 centre = glm::mix(seen, eye, 0.25);
+    for (int k = 1; k < 16 && insideSolid(centre); ++k)
+    {
+        centre = glm::mix(seen, eye, 0.25 + 0.75 * k / 16.0);
+    }
+    nearest = nearestObject(scene, centre);
+    return centre;
+}
+
 /// Whether some object other than a plane has a point farther than POV-Ray's maximum ray
 /// length (10^7) from the camera; planes test it in their own program variant.
 bool reachesMaxRayLength(const scene::Scene& scene, const glm::dvec3& eye)
@@ -347,6 +431,8 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     result.objects = objects.get();
     _anyTransparent = false;
     _maxTraceLevel = scene.globals.maxTraceLevel;
+    // POV-Ray 3.7 drops ambient where radiosity gathers light; older scenes keep both (§1.3).
+    _radiosityReplacesAmbient = scene.globals.radiosity && scene.version.value >= 370;
     _objectInteriors.clear();
     for (const scene::Object& object : scene.objects)
     {
@@ -404,6 +490,11 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             pass.addChild(node.get());
         }
     };
+    if (scene.globals.radiosity)
+    {
+        // Before the mirrors: what they show is lit by it too.
+        addRadiosity(scene, result, showReflectedScene);
+    }
     for (const osg::ref_ptr<osgPovMaterial::PlanarMirror>& mirror : mirrors)
     {
         showReflectedScene(*mirror->camera());
@@ -447,6 +538,10 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         }
         for (const scene::GenericEntry& entry : item->entries)
         {
+            if (item->keyword == "global_settings" && entry.keyword == "radiosity")
+            {
+                continue; // gathered at one point (addRadiosity)
+            }
             warnNotRendered(item->keyword + " " + entry.keyword, entry.loc);
         }
     }
@@ -475,6 +570,34 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         result.root->setUserValue("povCameraVerticalAngle", _rays.verticalAngle);
     }
     return result;
+}
+
+void SceneBuilder::addRadiosity(const scene::Scene& scene, BuildResult& result,
+                                const std::function<void(osg::Camera&)>& showScene)
+{
+    const scene::RadiositySettings& r = *scene.globals.radiosity;
+    double nearest = 0.0;
+    const glm::dvec3 centre = radiosityCentre(scene, _rays, nearest);
+    // Near enough for the nearest object, far enough for POV-Ray's longest ray.
+    const osg::BoundingSphere& bound = result.root->getBound();
+    double nearDistance = bound.valid() ? 1e-3 * bound.radius() : 1e-3;
+    if (nearest > 0.0 && nearest < std::numeric_limits<double>::infinity())
+    {
+        nearDistance = std::min(nearDistance, 0.5 * nearest);
+    }
+    osgPovMaterial::RadiosityGather::Settings settings;
+    settings.brightness = static_cast<float>(r.brightness);
+    settings.bounces = r.recursionLimit;
+    settings.grayThreshold = static_cast<float>(r.grayThreshold);
+    osg::ref_ptr<osgPovMaterial::RadiosityGather> gather = new osgPovMaterial::RadiosityGather(
+        toOsgd(centre), std::max(nearDistance, 1e-6), 2e7, settings);
+    gather->setDynamic(_options.shadowsEveryFrame); // as the shadow maps and cube mirrors
+    for (const osg::ref_ptr<osg::Camera>& face : gather->sceneCameras())
+    {
+        showScene(*face);
+    }
+    result.root->addChild(gather->passes());
+    gather->applyTo(*result.root->getOrCreateStateSet());
 }
 
 CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::Node& root)
@@ -1881,7 +2004,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.pigment = toOsg(t.pigment.color.rgb);
     m.filter = static_cast<float>(t.pigment.color.filter);
     m.transmit = static_cast<float>(t.pigment.color.transmit);
-    m.ambient = toOsg(t.finish.ambient);
+    m.ambient = _radiosityReplacesAmbient ? osg::Vec3() : toOsg(t.finish.ambient);
     m.emission = toOsg(t.finish.emission);
     m.diffuse = static_cast<float>(t.finish.diffuse);
     m.backDiffuse = static_cast<float>(t.finish.backDiffuse);

@@ -8,6 +8,7 @@
 #include "scene/Scene.h"
 
 #include <osgPovMaterial/CubeMirror>
+#include <osgPovMaterial/RadiosityGather>
 
 #include "scene/ImageMap.h"
 #include "scene/Interior.h"
@@ -20,6 +21,7 @@
 #include <osg/ref_ptr>
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -162,6 +164,10 @@ protected:
     /// children's materials.
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
     createCubeMirrors(const scene::Scene& scene);
+    /// The scene's radiosity (global_settings { radiosity {...} }): a RadiosityGather at
+    /// radiosityCentre() whose passes `showScene` fills, bound on the root for every surface.
+    void addRadiosity(const scene::Scene& scene, BuildResult& result,
+                      const std::function<void(osg::Camera&)>& showScene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// `pattern` as `object`'s surface here can read it: a uv-mapped one where the geometry has
@@ -255,6 +261,8 @@ private:
     /// Each cube mirror renders the scene six times (once for a static scene).
     static constexpr std::size_t maxCubeMirrors = 32;
     int _maxTraceLevel = 5;
+    /// A 3.7 scene with radiosity: materials get no ambient (the gather replaces it).
+    bool _radiosityReplacesAmbient = false;
     /// During build(): the cube mirror of each reflecting object and of its CSG children.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _cubeMirrors;
     /// During build(): a refracting object's own cube, for it and its CSG children;

@@ -13,6 +13,16 @@
 namespace osgPov::scene
 {
 
+/// `global_settings { radiosity { ... } }`: what the gathered light depends on here; the
+/// rest of POV-Ray's settings tune its sampling (pov-model.md §1.3).
+struct RadiositySettings
+{
+    double brightness = 1.0;    ///< scales what is gathered
+    int recursionLimit = 2;     ///< bounces: 1 to 20
+    double grayThreshold = 0.0; ///< 0 keeps the gathered colour, 1 makes it grey
+    SourceLoc loc;
+};
+
 /// `global_settings { ... }` (pov-model.md §2.2).
 struct GlobalSettings
 {
@@ -23,6 +33,8 @@ struct GlobalSettings
     int noiseGenerator = 2; ///< `noise_generator N`: 1, 2 or 3 (scene::NoiseGenerator)
     /// `number_of_waves N`: how many of POV-Ray's wave sources ripples and waves sum.
     int numberOfWaves = 10;
+    /// Set when the scene turns radiosity on.
+    std::optional<RadiositySettings> radiosity;
 };
 
 /// The language version the scene asked for, as POV-Ray tracks it (pov-model.md §3.3).

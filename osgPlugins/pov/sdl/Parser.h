@@ -50,6 +50,8 @@ private:
     void parseCamera();
     /// camera { ... } after the word: typed parts returned, the rest added to `untyped`.
     scene::Camera parseCameraBlock(scene::GenericItem& untyped);
+    scene::RadiositySettings radiositySettings(const scene::GenericEntry& entry,
+                                               const scene::SourceLoc& loc);
     void parseLightSource();
     void parseAreaLight(scene::LightSource& light);
     void parseGlobalSettings();

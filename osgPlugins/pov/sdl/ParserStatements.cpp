@@ -429,6 +429,50 @@ void Parser::parseAreaLight(scene::LightSource& light)
 }
 
 /// global_settings { assumed_gamma (F | srgb) | ambient_light COLOUR | max_trace_level F }
+/// What the gathered light depends on in `radiosity { ... }` (read as written, generically).
+scene::RadiositySettings Parser::radiositySettings(const scene::GenericEntry& entry,
+                                                   const scene::SourceLoc& loc)
+{
+    scene::RadiositySettings settings;
+    settings.loc = loc;
+    const scene::GenericItem* block = entry.block();
+    if (!block)
+    {
+        return settings;
+    }
+    const auto number = [&](std::string_view keyword) -> std::optional<double>
+    {
+        const scene::GenericEntry* e = block->find(keyword);
+        if (!e)
+        {
+            return std::nullopt;
+        }
+        const double* value = e->values.empty() ? nullptr : std::get_if<double>(&e->values[0]);
+        if (!value)
+        {
+            fail(e->loc, std::string(keyword) + " needs a number");
+        }
+        return *value;
+    };
+    if (const std::optional<double> v = number("brightness"))
+    {
+        settings.brightness = *v;
+    }
+    if (const std::optional<double> v = number("recursion_limit"))
+    {
+        if (!(*v >= 1.0 && *v <= 20.0))
+        {
+            fail(block->find("recursion_limit")->loc, "recursion_limit must be 1 to 20");
+        }
+        settings.recursionLimit = static_cast<int>(*v);
+    }
+    if (const std::optional<double> v = number("gray_threshold"))
+    {
+        settings.grayThreshold = std::clamp(*v, 0.0, 1.0);
+    }
+    return settings;
+}
+
 void Parser::parseGlobalSettings()
 {
     scene::GenericItem untyped;
@@ -491,6 +535,13 @@ void Parser::parseGlobalSettings()
             _globals.maxTraceLevel = !(level >= 1) ? 1
                                      : level > 256 ? 256
                                                    : static_cast<int>(level);
+        }
+        else if (t.is(Keyword::Radiosity))
+        {
+            // Kept whole as written too: most of its settings tune POV-Ray's sampling.
+            const scene::SourceLoc loc = t.loc;
+            parseUntypedEntry(t, untyped, untypedGlobalWords);
+            _globals.radiosity = radiositySettings(untyped.entries.back(), loc);
         }
         else if (!parseUntypedEntry(t, untyped, untypedGlobalWords))
         {
