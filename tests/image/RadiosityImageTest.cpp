@@ -17,9 +17,8 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/radiosity/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> radiosityScenes = {
-    {"sky", 27.0},  // 28.47 dB
-    {"room", 23.4}, // 24.94 dB (one bounce instead of two: 27.2, gray_threshold 0: 25.2; a
-                    // point's gather lights corners as much as the room's middle)
+    {"sky", 26.2},  // 27.77 dB
+    {"room", 24.0}, // 25.49 dB (a point's gather lights corners as much as the room's middle)
 };
 
 class RadiosityImage : public testing::TestWithParam<BoundedScene>
@@ -47,12 +46,14 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         // nothing gathered (3.81 dB)
         SceneMistake{"sky", "brightness 1", "brightness 0", "gatheredIgnored"},
-        // brightness taken twice (13.47 dB)
+        // brightness taken twice (12.92 dB)
         SceneMistake{"sky", "brightness 1", "brightness 2", "brightnessTwice"},
-        // the gathered colour greyed whatever gray_threshold says (19.81 dB)
+        // the gathered colour greyed whatever gray_threshold says (20.05 dB)
         SceneMistake{"sky", "brightness 1", "brightness 1 gray_threshold 1", "alwaysGrey"},
         // nothing gathered in the room: its ambient dropped and nothing in its place (11.26 dB)
-        SceneMistake{"room", "brightness 1", "brightness 0", "roomGatheredIgnored"}),
+        SceneMistake{"room", "brightness 1", "brightness 0", "roomGatheredIgnored"},
+        // recursion_limit ignored: bounces until the light settles (17.96 dB)
+        SceneMistake{"room", "recursion_limit 2 gray", "recursion_limit 5 gray", "extraBounces"}),
     mistakeName);
 
 } // namespace

@@ -411,7 +411,7 @@ TEST(GenericStatement, SampleSceneQuirks)
                    "#declare Patch = light_source { <0, 10, 0> rgb 1 area_light x, z, 2, 2 }\n"
                    "light_source { Patch translate <1, 0, 0> }\n");
     ASSERT_TRUE(p.scene) << p.diagnostics();
-    ASSERT_EQ(p.scene->lights.size(), 1u);
+    ASSERT_EQ(p.scene->lights.size(), 2u);
     EXPECT_DOUBLE_EQ(p.scene->lights[0].position.x, 100.0);
     // Axes without a comma between them; the typed light holds the whole grid.
     const scene::AreaLight& area = p.scene->lights[0].area;
@@ -420,9 +420,10 @@ TEST(GenericStatement, SampleSceneQuirks)
     EXPECT_EQ(area.adaptive, 2);
     EXPECT_TRUE(area.jitter && area.circular && area.orient);
     EXPECT_EQ(std::get<scene::Box>(p.scene->objects.at(0).shape).corner2.z, 0.1);
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
-    EXPECT_FALSE(p.item(0).supplementsTyped);
-    EXPECT_EQ(p.item(0).entries.back().keyword, "translate");
+    // The declared light, copied and moved on: typed (LightSource.DeclaredLightIsCopied...).
+    EXPECT_DOUBLE_EQ(p.scene->lights[1].position.x, 1.0);
+    EXPECT_EQ(p.scene->lights[1].area.size1, 2);
+    EXPECT_TRUE(p.scene->unrendered.empty());
 }
 
 TEST(GenericStatement, DirectivesRunInsideGenericBlocks)

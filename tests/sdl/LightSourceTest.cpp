@@ -126,3 +126,32 @@ TEST(LightSource, LooksLikeIsMovedToTheLightAndCastsNoShadow)
     EXPECT_NEAR(d.object(0).transform.point(glm::dvec3(1, 0, 0)).x, -98.0, 1e-12);
     EXPECT_TRUE(d.object(0).noShadow);
 }
+
+// radiosity/cornell.pov: `light_source { SubPatch translate ... }` of a declared area spotlight.
+TEST(LightSource, DeclaredLightIsCopiedAndMovedOn)
+{
+    const TestScene t("#declare L = light_source { <1, 5, 0> rgb <1, 0.5, 0.25> spotlight "
+                      "radius 10 point_at <1, 0, 0> area_light x, z, 2, 2 "
+                      "looks_like { sphere { 0, 0.5 } } }\n"
+                      "light_source { L translate <2, 0, 0> }\n"
+                      "light_source { L falloff 20 }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_EQ(t.scene->lights.size(), 2u); // the declaration itself lights nothing
+    const scene::LightSource& moved = t.scene->lights[0];
+    EXPECT_EQ(moved.type, scene::LightSource::Type::Spot);
+    EXPECT_NEAR(moved.position.x, 3.0, 1e-12);
+    EXPECT_NEAR(moved.position.y, 5.0, 1e-12);
+    EXPECT_NEAR(moved.pointAt.x, 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(moved.radius, 10.0);
+    EXPECT_TRUE(moved.isArea);
+    EXPECT_EQ(moved.area.size1, 2);
+    EXPECT_NEAR(moved.color.y, 0.5, 1e-12);
+    const scene::LightSource& changed = t.scene->lights[1];
+    EXPECT_NEAR(changed.position.x, 1.0, 1e-12);
+    EXPECT_DOUBLE_EQ(changed.falloff, 20.0); // a cone keyword on the copy: it is a spotlight
+    // Each use places its own looks_like object, moved with its light.
+    ASSERT_EQ(t.scene->objects.size(), 2u);
+    EXPECT_NEAR(t.object(0).transform.point(glm::dvec3(0.0)).x, 3.0, 1e-12);
+    EXPECT_NEAR(t.object(1).transform.point(glm::dvec3(0.0)).x, 1.0, 1e-12);
+    EXPECT_TRUE(t.object(0).noShadow);
+}

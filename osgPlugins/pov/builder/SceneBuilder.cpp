@@ -258,13 +258,15 @@ double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
     return nearest;
 }
 
-/// Where a scene's radiosity is gathered (osgPovMaterial::RadiosityGather): a quarter of the
-/// way from what the camera sees towards the eye. What it sees is the median, axis by axis, of
-/// where a grid of 16 × 12 rays through the view (as a perspective camera casts them) first
-/// meets an object; the median leaves out a sky sphere's far hits while fewer than half the
-/// rays reach it. The point then moves on towards the eye while it lies inside a solid object
-/// that does not hold the eye. Also the distance to the nearest object's box from there
-/// (infinity when none).
+/// Where a scene's radiosity is gathered (osgPovMaterial::RadiosityGather): off the surfaces
+/// the camera sees, as near as one point can be to all of them. A grid of 16 × 12 rays through
+/// the view (as a perspective camera casts them) finds where each first meets an object; each
+/// such point is lifted off its surface, along the normal turned to the ray, by a quarter of
+/// the middle of the three sizes of what was hit (10th to 90th percentile, axis by axis); the
+/// point is the median, axis by axis, of the lifted points (a sky sphere's far hits are left
+/// out while fewer than half the rays reach it). It then moves towards the eye while it lies
+/// inside a solid object that does not hold the eye. Also the distance to the nearest object's
+/// box from there (infinity when none).
 glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& rays,
                            double& nearest)
 {
@@ -277,7 +279,7 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
             traced.push_back(&object);
         }
     }
-    std::array<std::vector<double>, 3> hits;
+    std::vector<scene::Hit> hits;
     constexpr int columns = 16;
     constexpr int rows = 12;
     for (int row = 0; row < rows; ++row)
@@ -288,33 +290,54 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
             ray.origin = eye;
             ray.direction = rays.direction + ((column + 0.5) / columns - 0.5) * rays.right +
                             (0.5 - (row + 0.5) / rows) * rays.up;
-            double first = std::numeric_limits<double>::infinity();
+            std::optional<scene::Hit> first;
             for (const scene::Object* object : traced)
             {
-                if (const std::optional<scene::Hit> hit = scene::intersect(*object, ray))
+                std::optional<scene::Hit> hit = scene::intersect(*object, ray);
+                if (hit && (!first || hit->distance < first->distance))
                 {
-                    first = std::min(first, hit->distance);
+                    first = hit;
                 }
             }
-            if (first < std::numeric_limits<double>::infinity())
+            if (first)
             {
-                const glm::dvec3 p = eye + first * glm::normalize(ray.direction);
-                for (int axis = 0; axis < 3; ++axis)
+                if (glm::dot(first->normal, ray.direction) > 0.0)
                 {
-                    hits[static_cast<std::size_t>(axis)].push_back(p[axis]);
+                    first->normal = -first->normal;
                 }
+                hits.push_back(*first);
             }
         }
     }
-    glm::dvec3 seen = eye + rays.direction;
-    if (!hits[0].empty())
+    // The value at `share` of the way through `values` (reordered).
+    const auto quantile = [](std::vector<double>& values, double share)
     {
+        const auto at = values.begin() + static_cast<std::ptrdiff_t>(share * (values.size() - 1));
+        std::nth_element(values.begin(), at, values.end());
+        return *at;
+    };
+    glm::dvec3 centre = eye + rays.direction;
+    if (!hits.empty())
+    {
+        std::vector<double> values(hits.size());
+        glm::dvec3 size{0.0};
         for (int axis = 0; axis < 3; ++axis)
         {
-            std::vector<double>& h = hits[static_cast<std::size_t>(axis)];
-            std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2),
-                             h.end());
-            seen[axis] = h[h.size() / 2];
+            for (std::size_t i = 0; i < hits.size(); ++i)
+            {
+                values[i] = hits[i].point[axis];
+            }
+            size[axis] = quantile(values, 0.9) - quantile(values, 0.1);
+        }
+        const double lift =
+            0.25 * std::max(std::min(size.x, size.y), std::min(std::max(size.x, size.y), size.z));
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            for (std::size_t i = 0; i < hits.size(); ++i)
+            {
+                values[i] = hits[i].point[axis] + lift * hits[i].normal[axis];
+            }
+            centre[axis] = quantile(values, 0.5);
         }
     }
     const auto insideSolid = [&](const glm::dvec3& p)
@@ -332,10 +355,10 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
         }
         return false;
     };
-    glm::dvec3 centre = glm::mix(seen, eye, 0.25);
+    const glm::dvec3 start = centre;
     for (int k = 1; k < 16 && insideSolid(centre); ++k)
     {
-        centre = glm::mix(seen, eye, 0.25 + 0.75 * k / 16.0);
+        centre = glm::mix(start, eye, k / 16.0);
     }
     nearest = nearestObject(scene, centre);
     return centre;

@@ -15,6 +15,7 @@ namespace osgPov::scene
 
 struct Finish;
 struct GenericItem;
+struct LightSource;
 struct Object;
 struct Pigment;
 struct Texture;
@@ -69,6 +70,9 @@ struct GenericItem
     /// `global_settings { radiosity {...} }`): the typed part is the object, or Scene's lights,
     /// camera or globals. Otherwise the whole statement is here.
     bool supplementsTyped = false;
+    /// A declared `light_source`: the light itself, typed; `entries` hold its untyped parts
+    /// and a `looks_like` entry with the object already placed.
+    std::shared_ptr<const LightSource> light;
     SourceLoc loc;
 
     /// The first entry with `keyword`; nullptr when there is none.

@@ -53,6 +53,7 @@ private:
     scene::RadiositySettings radiositySettings(const scene::GenericEntry& entry,
                                                const scene::SourceLoc& loc);
     void parseLightSource();
+    ItemRef parseLightSourceStatement(bool declaring);
     void parseAreaLight(scene::LightSource& light);
     void parseGlobalSettings();
     void parseBackground();

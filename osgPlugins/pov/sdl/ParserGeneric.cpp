@@ -518,6 +518,10 @@ Value Parser::parseItemForDeclare()
         std::optional<scene::SkySphere> sky = parseSkySphereBlock(untyped);
         return sky ? Value(std::move(*sky)) : Value(untyped);
     }
+    if (t.is(Keyword::LightSource))
+    {
+        return parseLightSourceStatement(true);
+    }
     if (startsGenericStatement(t))
     {
         return parseObject();

@@ -225,7 +225,8 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
     return camera;
 }
 
-/// light_source { V [,] COLOUR { shadowless | parallel | point_at V | fade_distance F |
+/// light_source { (V [,] COLOUR | LIGHT_IDENTIFIER) { shadowless | parallel | point_at V |
+/// fade_distance F |
 ///                fade_power F | spotlight | cylinder | radius F | falloff F | tightness F |
 ///                area_light V, V, F, F | adaptive F | jitter | circular | orient |
 ///                area_illumination [BOOL] | looks_like { OBJECT } | TRANSFORM } }
@@ -234,32 +235,68 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
 /// light (pov-model.md §4.8).
 void Parser::parseLightSource()
 {
+    parseLightSourceStatement(false);
+}
+
+/// The light statement, sent to the scene, or (`declaring`) kept for #declare: then the light
+/// and its looks_like object, placed, are what `light_source { L ... }` copies and moves on.
+ItemRef Parser::parseLightSourceStatement(bool declaring)
+{
     scene::LightSource light;
     light.loc = next().loc;
     scene::GenericItem untyped;
     untyped.keyword = "light_source";
     untyped.loc = light.loc;
     const Token open = expect(TokenKind::LBrace, "'{' after light_source");
-    if (peek().is(TokenKind::Identifier))
+    // A declared light's looks_like object, placed where that light is.
+    std::optional<scene::Object> declaredLooksLike;
+    const Value* v =
+        peek().is(TokenKind::Identifier) ? _symbols.find(std::string(peek().text)) : nullptr;
+    const ItemRef* declared = v ? std::get_if<ItemRef>(v) : nullptr;
+    if (declared && (*declared)->keyword == "light_source" && !(*declared)->light)
     {
         // light_source { L modifiers } of a light declared generically: a copy, extended.
-        const Value* v = _symbols.find(std::string(peek().text));
-        const ItemRef* declared = v ? std::get_if<ItemRef>(v) : nullptr;
-        if (declared && (*declared)->keyword == "light_source")
+        auto item = std::make_shared<scene::GenericItem>(**declared);
+        item->loc = light.loc;
+        next();
+        parseGenericEntries(*item, TokenKind::RBrace, open);
+        if (declaring)
         {
-            auto item = std::make_shared<scene::GenericItem>(**declared);
-            item->loc = light.loc;
-            next();
-            parseGenericEntries(*item, TokenKind::RBrace, open);
-            _sink.addGenericItem(item);
-            return;
+            return item;
+        }
+        _sink.addGenericItem(item);
+        return nullptr;
+    }
+    if (declared && (*declared)->keyword == "light_source")
+    {
+        // light_source { L modifiers } of a declared light: a copy, moved on.
+        next();
+        light = *(*declared)->light;
+        light.loc = untyped.loc;
+        for (const scene::GenericEntry& entry : (*declared)->entries)
+        {
+            const auto* object =
+                entry.keyword == "looks_like" && !entry.values.empty()
+                    ? std::get_if<std::shared_ptr<const scene::Object>>(&entry.values[0])
+                    : nullptr;
+            if (object)
+            {
+                declaredLooksLike = **object;
+            }
+            else
+            {
+                untyped.entries.push_back(entry);
+            }
         }
     }
-    light.position = parseVector3();
-    accept(TokenKind::Comma);
-    if (startsColor(peek()))
+    else
     {
-        light.color = parseColor().rgb; // filter and transmit of a light colour are dropped
+        light.position = parseVector3();
+        accept(TokenKind::Comma);
+        if (startsColor(peek()))
+        {
+            light.color = parseColor().rgb; // filter and transmit of a light colour are dropped
+        }
     }
     scene::Transform transform;
     std::optional<scene::Object> looksLike;
@@ -397,15 +434,38 @@ void Parser::parseLightSource()
         looksLike->transform.append(scene::translation(beforeLooksLike.point(light.position)));
         looksLike->transform.append(after);
         looksLike->noShadow = true;
-        _sink.addObject(*looksLike);
+    }
+    else if (declaredLooksLike)
+    {
+        looksLike = std::move(declaredLooksLike);
+        looksLike->transform.append(transform);
     }
     // Transforms move the light's points and turn its area axes (pov-model.md §4).
     light.position = transform.point(light.position);
     light.pointAt = transform.point(light.pointAt);
     light.area.axis1 = transform.direction(light.area.axis1);
     light.area.axis2 = transform.direction(light.area.axis2);
+    if (declaring)
+    {
+        auto item = std::make_shared<scene::GenericItem>(std::move(untyped));
+        if (looksLike)
+        {
+            scene::GenericEntry entry;
+            entry.keyword = "looks_like";
+            entry.loc = looksLike->loc;
+            entry.values.emplace_back(std::make_shared<const scene::Object>(*looksLike));
+            item->entries.push_back(std::move(entry));
+        }
+        item->light = std::make_shared<const scene::LightSource>(light);
+        return item;
+    }
+    if (looksLike)
+    {
+        _sink.addObject(*looksLike);
+    }
     _sink.addLight(light);
     emitUntyped(std::move(untyped));
+    return nullptr;
 }
 
 /// area_light V [,] V [,] F [,] F: the axes and the sample counts (at least 1 each).
