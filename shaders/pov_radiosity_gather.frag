@@ -20,7 +20,8 @@ void main()
 {
     vec2 st = 2.0 * povScreen - 1.0;
     vec3 N = normalize(povGatherAxis + st.x * povGatherS + st.y * povGatherT);
-    // GL's face frames (OpenGL 4.6 Table 8.19), as in RadiosityGather.cpp.
+    // GL's face frames (OpenGL 4.6 Table 8.19): axis, axis × up and up of CubeFaces.h's table.
+    // Any frame of a face would do here: every texel centre is read once.
     vec3 axes[6];
     vec3 sAxes[6];
     vec3 tAxes[6];

@@ -49,20 +49,6 @@ osg::ref_ptr<osg::TextureCubeMap> createBlackCube()
     return cube;
 }
 
-/// GL's cube face texel frames (OpenGL 4.6 Table 8.19): the texel at (s, t) of face k lies along
-/// axis + (2s − 1)·sAxis + (2t − 1)·tAxis. The same table is in pov_radiosity_gather.frag.
-struct FaceFrame
-{
-    osg::Vec3 axis;
-    osg::Vec3 sAxis;
-    osg::Vec3 tAxis;
-};
-const FaceFrame faceFrames[6] = {
-    {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
-    {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},   {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}},
-    {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},
-};
-
 /// A pass that writes face `k` of `target`: each texel the gathered light along its direction
 /// from the scene cube bound on unit 0.
 osg::ref_ptr<osg::Camera> createGatherCamera(osg::TextureCubeMap& target, unsigned k,
@@ -89,9 +75,12 @@ osg::ref_ptr<osg::Camera> createGatherCamera(osg::TextureCubeMap& target, unsign
                              osg::StateAttribute::ON);
     ss->setTextureAttribute(0, &source, osg::StateAttribute::ON);
     ss->addUniform(new osg::Uniform("povGatherSource", 0));
-    ss->addUniform(new osg::Uniform("povGatherAxis", faceFrames[k].axis));
-    ss->addUniform(new osg::Uniform("povGatherS", faceFrames[k].sAxis));
-    ss->addUniform(new osg::Uniform("povGatherT", faceFrames[k].tAxis));
+    // The texel at (s, t) of a face lies along axis + (2s − 1)·(axis × up) + (2t − 1)·up
+    // (OpenGL 4.6 Table 8.19, the frame cubeFaces renders the faces with).
+    const CubeFace& f = cubeFaces[k];
+    ss->addUniform(new osg::Uniform("povGatherAxis", osg::Vec3(f.axis)));
+    ss->addUniform(new osg::Uniform("povGatherS", osg::Vec3(f.axis ^ f.up)));
+    ss->addUniform(new osg::Uniform("povGatherT", osg::Vec3(f.up)));
     // The mean over a cosine-weighted hemisphere is the irradiance over π.
     ss->addUniform(
         new osg::Uniform("povGatherScale", static_cast<float>(settings.brightness / M_PI)));

@@ -340,20 +340,20 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
             centre[axis] = quantile(values, 0.5);
         }
     }
+    // The solids that could hold the point: those with an inside to ask, not around the eye.
+    std::vector<const scene::Object*> solids;
+    for (const scene::Object& object : scene.objects)
+    {
+        if (!scene::unsupportedPart(object, scene::Query::Inside) && !scene::patchPart(object) &&
+            !scene::inside(object, eye))
+        {
+            solids.push_back(&object);
+        }
+    }
     const auto insideSolid = [&](const glm::dvec3& p)
     {
-        for (const scene::Object& object : scene.objects)
-        {
-            if (scene::unsupportedPart(object, scene::Query::Inside) || scene::patchPart(object))
-            {
-                continue; // no inside to ask
-            }
-            if (scene::inside(object, p) && !scene::inside(object, eye))
-            {
-                return true;
-            }
-        }
-        return false;
+        return std::any_of(solids.begin(), solids.end(),
+                           [&](const scene::Object* object) { return scene::inside(*object, p); });
     };
     const glm::dvec3 start = centre;
     for (int k = 1; k < 16 && insideSolid(centre); ++k)

@@ -226,8 +226,8 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
 }
 
 /// light_source { (V [,] COLOUR | LIGHT_IDENTIFIER) { shadowless | parallel | point_at V |
-/// fade_distance F |
-///                fade_power F | spotlight | cylinder | radius F | falloff F | tightness F |
+///                fade_distance F | fade_power F | spotlight | cylinder | radius F |
+///                falloff F | tightness F |
 ///                area_light V, V, F, F | adaptive F | jitter | circular | orient |
 ///                area_illumination [BOOL] | looks_like { OBJECT } | TRANSFORM } }
 /// POV-Ray's keyword order rules hold: radius, falloff, tightness and point_at need the light's
@@ -488,7 +488,6 @@ void Parser::parseAreaLight(scene::LightSource& light)
     light.area.size2 = static_cast<int>(n2);
 }
 
-/// global_settings { assumed_gamma (F | srgb) | ambient_light COLOUR | max_trace_level F }
 /// What the gathered light depends on in `radiosity { ... }` (read as written, generically).
 scene::RadiositySettings Parser::radiositySettings(const scene::GenericEntry& entry,
                                                    const scene::SourceLoc& loc)
@@ -533,6 +532,7 @@ scene::RadiositySettings Parser::radiositySettings(const scene::GenericEntry& en
     return settings;
 }
 
+/// global_settings { assumed_gamma (F | srgb) | ambient_light COLOUR | max_trace_level F }
 void Parser::parseGlobalSettings()
 {
     scene::GenericItem untyped;
