@@ -15,6 +15,7 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_surface.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_common.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_light.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_impostor.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_normal.frag
@@ -26,6 +27,8 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_projection.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_projection.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_radiosity_gather.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_media.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_media.frag
     PARENT_SCOPE)
 set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag

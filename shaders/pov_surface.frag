@@ -40,16 +40,9 @@ float povRandom(int light)
 #endif
 
 #if POV_LIGHT_COUNT > 0
-uniform vec3 povLightPosition[POV_LIGHT_COUNT];
-uniform vec3 povLightColor[POV_LIGHT_COUNT];
-uniform vec3 povLightDirection[POV_LIGHT_COUNT]; // unit (point_at − location)
-// x: 1 for parallel, y: 0 for shadowless (no highlights), z: fade_distance, w: fade_power
-uniform vec4 povLightParams[POV_LIGHT_COUNT];
-#if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
-// x: 0 none, 1 spotlight, 2 cylinder; y, z: radius and falloff (cosines for a spotlight);
-// w: tightness
-uniform vec4 povLightCone[POV_LIGHT_COUNT];
-#endif
+// pov_light.glsl: light i's colour at P through its cone and fade, L towards it.
+vec3 povLightArriving(int i, vec3 P, out vec3 L, out float dist);
+uniform vec4 povLightParams[POV_LIGHT_COUNT]; // y: 0 for shadowless (no highlights)
 #endif
 
 #ifdef POV_SHADOWS
@@ -91,52 +84,6 @@ vec3 povRayDirection()
 }
 
 #if POV_LIGHT_COUNT > 0
-#if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
-// smooth(lo, hi, x) of pov-model.md §4.3; lo ≥ hi gives a hard step at hi.
-float povSmooth(float lo, float hi, float x)
-{
-    if (x < lo)
-        return 0.0;
-    if (x >= hi)
-        return 1.0;
-    float s = (x - lo) / (hi - lo);
-    return s * s * (3.0 - 2.0 * s);
-}
-
-// The cone of a spotlight (§4.3) or a cylinder light (§4.4): 0 outside, up to 1 inside.
-float povConeAttenuation(int i, vec3 P, vec3 L)
-{
-    vec4 cone = povLightCone[i];
-    vec3 axis = povLightDirection[i];
-    if (cone.x > 1.5)
-    {
-        vec3 V = P - povLightPosition[i];
-        float s = dot(V, axis);
-        if (s <= 0.0)
-            return 0.0;
-        float rho = length(V - s * axis);
-        if (rho >= cone.z)
-            return 0.0;
-        float u = 1.0 - rho / cone.z;
-        float a = pow(u, cone.w);
-        if (cone.y > 0.0 && rho > cone.y)
-            a *= povSmooth(0.0, 1.0 - cone.y / cone.z, u);
-        return a;
-    }
-    if (cone.x > 0.5)
-    {
-        float c = dot(-L, axis);
-        if (c <= 0.0)
-            return 0.0;
-        float a = pow(c, cone.w);
-        if (cone.y > 0.0 && c < cone.y)
-            a *= povSmooth(cone.z, cone.y, c);
-        return a;
-    }
-    return 1.0;
-}
-#endif
-
 // metallic: highlights take the pigment colour, fading to white at grazing angles (§1.8a).
 vec3 povHighlightColor(vec3 lightColor, float cosAngle)
 {
@@ -155,34 +102,10 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
 {
     vec3 L;
     float dist;
-#ifdef POV_LIGHT_PARALLEL
-    if (povLightParams[i].x > 0.5)
-    {
-        L = -povLightDirection[i];
-        dist = dot(L, povLightPosition[i] - P);
-    }
-    else
-#endif
-    {
-        vec3 toLight = povLightPosition[i] - P;
-        dist = length(toLight);
-        if (dist < POV_EPSILON)
-            return vec3(0.0);
-        L = toLight / dist;
-    }
-    vec3 lightColor = povLightColor[i];
-#if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
-    float cone = povConeAttenuation(i, P, L);
-    if (cone <= 0.0)
+    vec3 lightColor = povLightArriving(i, P, L, dist);
+    if (max(lightColor.r, max(lightColor.g, lightColor.b)) <= 0.0 &&
+        min(lightColor.r, min(lightColor.g, lightColor.b)) >= 0.0)
         return vec3(0.0);
-    lightColor *= cone;
-#endif
-#ifdef POV_LIGHT_FADE
-    float fadeDistance = povLightParams[i].z;
-    float fadePower = povLightParams[i].w;
-    if (fadePower > 0.0 && abs(fadeDistance) > POV_EPSILON)
-        lightColor *= 2.0 / (1.0 + pow(abs(dist / fadeDistance), fadePower));
-#endif
 
     float NdotL = dot(N, L);
     bool backside = false;

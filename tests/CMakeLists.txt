@@ -22,7 +22,7 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp sdl/SweepParseTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/MediaParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp sdl/SweepParseTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/ReflectionParseTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp
@@ -84,7 +84,8 @@ add_dependencies(osgPov_writer_tests osgdb_pov)
 # Image tests: each scene rendered by POV-Ray and by osgPov at 160×120, PSNR against a bound.
 osgpov_test(osgPov_image_tests
     SOURCES image/CameraImageTest.cpp image/CrandImageTest.cpp image/FogImageTest.cpp image/ImageTest.cpp image/NormalImageTest.cpp
-            image/PatternImageTest.cpp image/RadiosityImageTest.cpp image/ReflectionImageTest.cpp
+            image/MediaImageTest.cpp image/PatternImageTest.cpp image/RadiosityImageTest.cpp
+            image/ReflectionImageTest.cpp
             image/ShadowImageTest.cpp
             image/ShapeMaskTest.cpp
             image/StabilityTest.cpp

@@ -99,6 +99,15 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
             }
             out.build.csgSeconds = number;
         }
+        else if (key == optionKeys::mediaSteps)
+        {
+            if (!scene::parseNumber(value, number) || !(number >= 1.0 && number <= 4096.0))
+            {
+                warn(diagnostics, "osgdb_pov: ignoring " + word + " (1 to 4096 expected)");
+                continue;
+            }
+            out.build.mediaSteps = static_cast<int>(number);
+        }
         else if (key == optionKeys::tessellationTolerance)
         {
             if (!scene::parseNumber(value, number) || !(number >= 1e-4 && number <= 100.0))

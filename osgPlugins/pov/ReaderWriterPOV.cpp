@@ -80,6 +80,8 @@ public:
                        "(default 2)");
         supportsOption("csg_seconds=<s>",
                        "Time limit of the CSG booleans of one scene (default 30)");
+        supportsOption("media_steps=<n>",
+                       "Steps of each pixel's march through a media container (default 64)");
         supportsOption("shadows=<on|off>", "Shadow maps for every light that casts shadows "
                                            "(default on)");
         supportsOption("shadow_map_size=<n>",

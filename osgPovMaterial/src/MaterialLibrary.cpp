@@ -25,13 +25,6 @@ namespace osgPovMaterial
 namespace
 {
 
-/// The noise of fog turbulence: the pattern code's copy under "povF", compiled to nothing
-/// unless a fog has turbulence (POVF_PATTERN, POVF_NOISE; createSceneStateSet).
-osg::ref_ptr<osg::Shader> fogNoiseShader()
-{
-    return new osg::Shader(osg::Shader::FRAGMENT, withPrefix(shaders::pov_pattern_frag, "povF"));
-}
-
 osg::ref_ptr<osg::Program> createSurfaceProgram()
 {
     osg::ref_ptr<osg::Program> program = new osg::Program;
@@ -41,6 +34,7 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     // What both stages share, compiled once for each.
     program->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_common_glsl));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_common_glsl));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_light_glsl));
     program->addShader(MaterialLibrary::createImpostorShader(osg::Shader::VERTEX));
     program->addShader(MaterialLibrary::createImpostorShader(osg::Shader::FRAGMENT));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));

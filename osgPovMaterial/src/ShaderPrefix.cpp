@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ShaderPrefix.h"
 
+#include "ShaderSources.h"
+
 #include <cctype>
 
 namespace osgPovMaterial
@@ -41,6 +43,11 @@ std::string withPrefix(const std::string& source, const std::string& prefix)
 std::string defineWithPrefix(const std::string& define, const std::string& prefix)
 {
     return replaceAll(define, "POV_", upper(prefix) + "_");
+}
+
+osg::ref_ptr<osg::Shader> fogNoiseShader()
+{
+    return new osg::Shader(osg::Shader::FRAGMENT, withPrefix(shaders::pov_pattern_frag, "povF"));
 }
 
 } // namespace osgPovMaterial

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <osg/Shader>
+#include <osg/ref_ptr>
+
 #include <string>
 
 namespace osgPovMaterial
@@ -15,5 +18,10 @@ std::string withPrefix(const std::string& source, const std::string& prefix);
 
 /// A define's name under `prefix` ("POV_PATTERN" → "POVS1_PATTERN").
 std::string defineWithPrefix(const std::string& define, const std::string& prefix);
+
+/// The noise of fog turbulence: the pattern code's copy under "povF", compiled to nothing
+/// unless a fog has turbulence (POVF_PATTERN, POVF_NOISE; createSceneStateSet). Every program
+/// that links pov_common.glsl links this too.
+osg::ref_ptr<osg::Shader> fogNoiseShader();
 
 } // namespace osgPovMaterial

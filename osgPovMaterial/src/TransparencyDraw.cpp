@@ -80,8 +80,16 @@ void BehindCopy::copy(osg::State& state, int x, int y, int width, int height) co
         pc.width = std::max(pc.width, needWidth);
         pc.height = std::max(pc.height, needHeight);
         // Half floats keep the mirror pass's and the float target's unclipped values.
-        glTexImage2D(GL_TEXTURE_RECTANGLE, 0, GL_RGBA16F_ARB, pc.width, pc.height, 0, GL_RGBA,
-                     GL_FLOAT, nullptr);
+        if (_depth)
+        {
+            glTexImage2D(GL_TEXTURE_RECTANGLE, 0, GL_DEPTH_COMPONENT24, pc.width, pc.height, 0,
+                         GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+        }
+        else
+        {
+            glTexImage2D(GL_TEXTURE_RECTANGLE, 0, GL_RGBA16F_ARB, pc.width, pc.height, 0, GL_RGBA,
+                         GL_FLOAT, nullptr);
+        }
         glTexParameteri(GL_TEXTURE_RECTANGLE, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_RECTANGLE, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_RECTANGLE, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -9,11 +9,12 @@ namespace osgPovMaterial
 {
 
 /// The framebuffer's copy that see-through surfaces read what lies behind them from: one
-/// rectangle texture per graphics context, grown to the largest viewport drawn into.
+/// rectangle texture per graphics context, grown to the largest viewport drawn into. With
+/// `depth` the depth buffer's copy instead (media cut their rays where the surfaces lie).
 class BehindCopy : public osg::Referenced
 {
 public:
-    explicit BehindCopy(unsigned unit) : _unit(unit) {}
+    explicit BehindCopy(unsigned unit, bool depth = false) : _unit(unit), _depth(depth) {}
     /// Copies the framebuffer's pixels in the window rectangle into the texture at the same
     /// place, and leaves the texture bound on its unit.
     void copy(osg::State& state, int x, int y, int width, int height) const;
@@ -26,6 +27,7 @@ private:
         int height = 0;
     };
     unsigned _unit;
+    bool _depth;
     mutable osg::buffered_object<PerContext> _contexts;
 };
 

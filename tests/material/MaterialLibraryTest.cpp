@@ -32,10 +32,10 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
 {
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
-    // surface, common and sphere impostors in each stage, patterns, normals, the normals' copy of
-    // the patterns, what lies behind see-through surfaces and the fog turbulence's copy of the
-    // patterns
-    ASSERT_EQ(program->getNumShaders(), 11u);
+    // surface, common and sphere impostors in each stage, the lights, patterns, normals, the
+    // normals' copy of the patterns, what lies behind see-through surfaces and the fog
+    // turbulence's copy of the patterns
+    ASSERT_EQ(program->getNumShaders(), 12u);
     const std::regex tested(
         R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POV[NF]?_[A-Z0-9_]+))");
     const std::regex localDefine(R"(#\s*define\s+(POV[NF]?_[A-Z0-9_]+))");

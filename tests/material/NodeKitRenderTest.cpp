@@ -2,7 +2,8 @@
 // The node kit used from C++ alone: a MaterialLibrary scene rendered headless gives, at a
 // pixel whose geometry is known, the colour of POV-Ray's formulas (pov-model.md §1): a
 // sphere seen nearly head-on with the light at the eye, whose pixel is traced here on the CPU:
-// P·(ambient + diffuse·N·L) + phong·(R·L)^phong_size, encoded as sRGB.
+// P·(ambient + diffuse·N·L) + phong·(R·L)^phong_size, encoded as sRGB. Media volumes likewise:
+// the background through an absorbing box, e^(−σ·length), and an emitting sphere under a scale.
 #include "OffscreenRenderer.h"
 
 #include <osgPovMaterial/MaterialLibrary>
@@ -29,6 +30,22 @@ int level(const osg::Image& image, int x, int y, int c)
     return image.data(x, image.t() - 1 - y)[c];
 }
 
+/// The scene from (0, −5, 0) towards the origin, 30° wide, at 64×64.
+osg::ref_ptr<osg::Image> renderRoot(osg::Node* root)
+{
+    osgPov::headless::RenderRequest request;
+    request.scene = root;
+    request.view =
+        osg::Matrixd::lookAt(osg::Vec3d(0.0, -5.0, 0.0), osg::Vec3d(), osg::Vec3d(0.0, 0.0, 1.0));
+    request.projection = osg::Matrixd::perspective(30.0, 1.0, 0.5, 50.0);
+    request.width = 64;
+    request.height = 64;
+    request.frames = 1;
+    const osgPov::headless::RenderOutput out = osgPov::headless::renderOffscreen(request);
+    EXPECT_TRUE(out.image) << out.error;
+    return out.image;
+}
+
 osg::ref_ptr<osg::Image> render(const osgPovMaterial::MaterialParams& material)
 {
     osg::ref_ptr<osgPovMaterial::MaterialLibrary> lib = new osgPovMaterial::MaterialLibrary;
@@ -47,18 +64,7 @@ osg::ref_ptr<osg::Image> render(const osgPovMaterial::MaterialParams& material)
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->addDrawable(sphere.get());
     root->addChild(geode.get());
-
-    osgPov::headless::RenderRequest request;
-    request.scene = root;
-    request.view =
-        osg::Matrixd::lookAt(osg::Vec3d(0.0, -5.0, 0.0), osg::Vec3d(), osg::Vec3d(0.0, 0.0, 1.0));
-    request.projection = osg::Matrixd::perspective(30.0, 1.0, 0.5, 50.0);
-    request.width = 64;
-    request.height = 64;
-    request.frames = 1;
-    const osgPov::headless::RenderOutput out = osgPov::headless::renderOffscreen(request);
-    EXPECT_TRUE(out.image) << out.error;
-    return out.image;
+    return renderRoot(root);
 }
 
 } // namespace
@@ -111,5 +117,67 @@ TEST(NodeKitRender, TransparentSurfaceShowsTheClearColourThrough)
         const double bg = std::pow((background[c] + 0.055) / 1.055, 2.4);
         const double linear = 0.1 + 0.5 * (0.1 + 0.5 * bg);
         EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 2.0) << "channel " << c;
+    }
+}
+
+namespace
+{
+
+/// The background's working value behind pixel levels set as the clear colour (0.2, 0.4, 0.6).
+double clearColourLinear(int c)
+{
+    const double background[3] = {0.2, 0.4, 0.6};
+    return std::pow((background[c] + 0.055) / 1.055, 2.4);
+}
+
+osg::ref_ptr<osg::Image> renderMedia(const osgPovMaterial::MediaVolumeParams& volume)
+{
+    osg::ref_ptr<osgPovMaterial::MaterialLibrary> lib = new osgPovMaterial::MaterialLibrary;
+    osgPovMaterial::SceneShading shading;
+    osg::ref_ptr<osg::ClearNode> root = new osg::ClearNode;
+    root->setClearColor(osg::Vec4(0.2f, 0.4f, 0.6f, 1.0f));
+    root->setStateSet(lib->createSceneStateSet(shading).get());
+    root->addChild(lib->createMedia(volume).get());
+    return renderRoot(root);
+}
+
+} // namespace
+
+TEST(NodeKitRender, AbsorbingMediaDimWhatLiesBehind)
+{
+    // A box 2 deep along the view: the background through e^(−σ·2), channel by channel.
+    osgPovMaterial::MediaVolumeParams volume;
+    volume.shape = osgPovMaterial::MediaVolumeParams::Shape::Box;
+    osgPovMaterial::MediaParams media;
+    media.absorption.set(0.25f, 0.5f, 1.0f);
+    volume.media.push_back(media);
+    const osg::ref_ptr<osg::Image> image = renderMedia(volume);
+    ASSERT_TRUE(image);
+    for (int c = 0; c < 3; ++c)
+    {
+        const double linear = clearColourLinear(c) * std::exp(-2.0 * media.absorption[c]);
+        EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 1.0) << "channel " << c;
+        // Outside the box the background is untouched.
+        EXPECT_NEAR(level(*image, 0, 0, c), 255.0 * srgb(clearColourLinear(c)), 1.0);
+    }
+}
+
+TEST(NodeKitRender, EmittingMediaFollowTheirContainersTransform)
+{
+    // A unit sphere scaled by 2: the central ray crosses 4 units of density 0.5.
+    osgPovMaterial::MediaVolumeParams volume;
+    volume.toWorld = osg::Matrixd::scale(2.0, 2.0, 2.0);
+    osgPovMaterial::MediaParams media;
+    media.emission.set(0.05f, 0.1f, 0.025f);
+    osgPovMaterial::MediaParams::Density half;
+    half.solid.set(0.5f, 0.5f, 0.5f);
+    media.densities.push_back(half);
+    volume.media.push_back(media);
+    const osg::ref_ptr<osg::Image> image = renderMedia(volume);
+    ASSERT_TRUE(image);
+    for (int c = 0; c < 3; ++c)
+    {
+        const double linear = clearColourLinear(c) + 0.5 * media.emission[c] * 4.0;
+        EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 1.5) << "channel " << c;
     }
 }

@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
 
 cp "$scenes/lit.pov" "$out/scenes/lit.pov"
-printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\nsphere { 0, 1 pigment { rgbt 1 } interior { media { emission 0.5 } } hollow }\n' \
+printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\ncylinder { -y, y, 1 pigment { rgbt 1 } interior { media { emission 0.5 } } hollow }\n' \
     >"$out/scenes/media.pov"
 printf '#version 3.7;\ncamera { location <0,1,-4> look_at 0 }\nlight_source { <2,4,-3> color rgb 1 }\n#declare B = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n#declare P = trace(B, <0,0,-5>, z);\nsphere { P, 0.3 pigment { rgb 1 } }\n' \
     >"$out/scenes/trace_parametric.pov"
@@ -44,7 +44,7 @@ report="$out/report/report.json"
 statuses=$(json "$report" "' '.join(x['status'].replace(' ', '_') for x in r['runs'])")
 want="rendered rendered_with_warnings diagnosed povray_failed timed_out rendered rendered"
 [[ $statuses == "$want" ]] || fail "statuses '$statuses', expected '$want'"
-[[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'interior media': 1}" ]] ||
+[[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'interior media in a cylinder (drawn in spheres and boxes)': 1}" ]] ||
     fail "media not listed as not rendered"
 json "$report" "r['runs'][2]['message']" |
     grep -q "^$out/scenes/trace_parametric.pov:5:20: error: trace: 'parametric'" ||

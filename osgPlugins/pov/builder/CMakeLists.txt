@@ -10,6 +10,7 @@ add_library(osgPov_builder STATIC
     HeightFieldMesh.cpp
     ImplicitSurface.cpp
     JuliaFractalMesh.cpp
+    MediaVolumes.cpp
     ParametricMesh.cpp
     PolynomialMesh.cpp
     ProjectionRays.cpp

@@ -464,6 +464,31 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             registerTree(object, *interior, _objectInteriors); // CSG children share it
         }
     }
+    // Media inside the top-level spheres and boxes, drawn after the opaque surfaces. Like fog,
+    // POV-Ray's media act only on rays that start outside every solid that is not hollow.
+    _mediaDrawn.clear();
+    std::vector<osg::ref_ptr<osg::Node>> mediaNodes;
+    const bool mediaSeen = !cameraInsideSolid(scene);
+    for (const scene::Object& object : scene.objects)
+    {
+        const auto interior = _objectInteriors.find(&object);
+        if (interior == _objectInteriors.end() || interior->second.media.empty())
+        {
+            continue;
+        }
+        if (!mediaSeen)
+        {
+            _mediaDrawn.insert(&object); // as POV-Ray draws it: not at all
+            continue;
+        }
+        if (osg::ref_ptr<osg::Node> node =
+                createMediaVolume(object, interior->second, scene.lights, objects != result.root))
+        {
+            node->setNodeMask(~(castsShadowMask | transmitsShadowMask));
+            mediaNodes.push_back(node);
+            _mediaDrawn.insert(&object);
+        }
+    }
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>> cubes = createCubeMirrors(scene);
     std::vector<osg::ref_ptr<osg::Node>> objectNodes;
@@ -488,6 +513,36 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             topNodes[&object] = node;
             objects->addChild(node.get());
         }
+    }
+    // Atmospheric media: the `media {}` statements, summed as one.
+    std::vector<scene::Media> atmosphere;
+    std::set<const scene::GenericItem*> atmosphereItems;
+    for (const scene::GenericItemRef& item : scene.unrendered)
+    {
+        if (item->keyword == "media" && !item->supplementsTyped)
+        {
+            scene::addMedia(*item, atmosphere);
+            atmosphereItems.insert(item.get());
+        }
+    }
+    if (!atmosphere.empty() && mediaSeen)
+    {
+        const scene::SourceLoc loc = (*atmosphereItems.begin())->loc;
+        if (osg::ref_ptr<osg::Node> node =
+                createAtmosphere(atmosphere, scene.lights, objects != result.root, loc))
+        {
+            node->setNodeMask(~(castsShadowMask | transmitsShadowMask));
+            mediaNodes.push_back(node);
+        }
+        else
+        {
+            atmosphereItems.clear(); // nothing drawn: warned below
+        }
+    }
+    for (const osg::ref_ptr<osg::Node>& node : mediaNodes)
+    {
+        objectNodes.push_back(node);
+        objects->addChild(node.get());
     }
     // What the main camera draws: the sky and every object, shadows included.
     std::vector<osg::ref_ptr<osg::Node>> viewed;
@@ -556,7 +611,10 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     {
         if (!item->supplementsTyped)
         {
-            warnNotRendered(item->keyword, item->loc);
+            if (atmosphereItems.count(item.get()) == 0)
+            {
+                warnNotRendered(item->keyword, item->loc);
+            }
             continue;
         }
         for (const scene::GenericEntry& entry : item->entries)
@@ -685,9 +743,15 @@ void SceneBuilder::warnInterior(const scene::Object& object)
     {
         return;
     }
-    if (interior->media)
+    const bool mediaAct = std::any_of(interior->media.begin(), interior->media.end(),
+                                      [](const scene::Media& m) { return m.acts(); });
+    if (mediaAct && !object.noImage && _mediaDrawn.count(&object) == 0)
     {
-        warnNotRendered("interior media", object.loc);
+        warnNotRendered(drawsMedia(object) ? std::string("interior media of an object inside CSG")
+                                           : "interior media in a " +
+                                                 std::string(scene::shapeKeyword(object.shape)) +
+                                                 " (drawn in spheres and boxes)",
+                        object.loc);
     }
     if (interior->dispersion)
     {
@@ -1912,18 +1976,24 @@ std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Sce
                         scene.fogs.front().loc);
         fogs.resize(osgPovMaterial::SceneShading::maxFogs);
     }
-    // POV-Ray fogs only rays that start outside every solid that is not hollow: a camera inside
-    // such an object (a sky sphere without `hollow`) sees no fog at all.
-    for (const scene::Object& object : scene.objects)
+    if (!fogs.empty() && cameraInsideSolid(scene))
     {
-        if (!fogs.empty() && !object.hollow &&
-            !scene::unsupportedPart(object, scene::Query::Inside) && !scene::patchPart(object) &&
-            scene::inside(object, _rays.location))
-        {
-            fogs.clear();
-        }
+        fogs.clear();
     }
     return fogs;
+}
+
+bool SceneBuilder::cameraInsideSolid(const scene::Scene& scene) const
+{
+    for (const scene::Object& object : scene.objects)
+    {
+        if (!object.hollow && !scene::unsupportedPart(object, scene::Query::Inside) &&
+            !scene::patchPart(object) && scene::inside(object, _rays.location))
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,

@@ -67,6 +67,9 @@ struct BuildOptions
     /// Cameras that form no plane image (fisheye, panoramic, ...): the cube texels across the
     /// angle between neighbouring pixels' rays (ProjectionRays), the quality knob.
     double projectionTexelsPerPixel = 2.0;
+    /// Media: steps of each pixel's march through a container (the quality knob; the
+    /// integral's error falls as 1 / steps).
+    int mediaSteps = 64;
 };
 
 /// What a build produces: the graph, which carries its own programs, uniforms, lights and
@@ -168,6 +171,9 @@ protected:
     /// radiosityCentre() whose passes `showScene` fills, bound on the root for every surface.
     void addRadiosity(const scene::Scene& scene, BuildResult& result,
                       const std::function<void(osg::Camera&)>& showScene);
+    /// Whether the camera lies inside a solid that is not hollow: POV-Ray then draws neither
+    /// fog nor media.
+    bool cameraInsideSolid(const scene::Scene& scene) const;
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// `pattern` as `object`'s surface here can read it: a uv-mapped one where the geometry has
@@ -228,6 +234,24 @@ protected:
     /// What an object's interior has that is not drawn (media, dispersion, refraction without
     /// a cube mirror, fade without refraction).
     void warnInterior(const scene::Object& object);
+    /// Whether the object's media can be drawn (MediaVolumes.cpp): its shape is a sphere or a
+    /// box, seen by the camera.
+    static bool drawsMedia(const scene::Object& object);
+    /// A top-level object's media as a media volume (`shadowed`: under the ShadowAtlas, whose
+    /// shadows the scattered light gets); null where there are none to draw.
+    osg::ref_ptr<osg::Node> createMediaVolume(const scene::Object& object,
+                                              const scene::Interior& interior,
+                                              const std::vector<scene::LightSource>& lights,
+                                              bool shadowed);
+    /// POV-Ray's atmospheric media (`media {...}` statements): every ray, up to 10^7 units.
+    osg::ref_ptr<osg::Node> createAtmosphere(const std::vector<scene::Media>& media,
+                                             const std::vector<scene::LightSource>& lights,
+                                             bool shadowed, const scene::SourceLoc& loc);
+    /// The media in `volume`'s container: null where none acts.
+    osg::ref_ptr<osg::Node> createMediaNode(osgPovMaterial::MediaVolumeParams& volume,
+                                            const std::vector<scene::Media>& media,
+                                            const std::vector<scene::LightSource>& lights,
+                                            bool shadowed, const scene::SourceLoc& loc);
     /// A pigment's or normal's (`block`) untyped part: its untyped pattern's word once, or a
     /// typed pattern's untyped modifiers (warp, slope_map ...) one by one.
     void warnUntypedPattern(const char* block, bool typed, const scene::GenericItemRef& unrendered);
@@ -268,6 +292,8 @@ private:
     /// During build(): a refracting object's own cube, for it and its CSG children;
     /// `_insideCubeOwners` keeps which top-level object each cube shows.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
+    /// The top-level objects whose media are drawn (createMediaVolume).
+    std::set<const scene::Object*> _mediaDrawn;
     /// During build(): every object's interior (CSG children wear their parent's).
     std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>

@@ -22,6 +22,7 @@ add_library(osgPov_scene STATIC
     Intersect.cpp
     JuliaFractal.cpp
     Math.cpp
+    Media.cpp
     Object.cpp
     ObjectBounds.cpp
     Ovus.cpp

@@ -3,8 +3,11 @@
 
 #include "SourceManager.h"
 
+#include <glm/vec3.hpp>
+
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -53,6 +56,11 @@ struct GenericEntry
 
     /// The nested block of a block entry; nullptr for the other shapes.
     const GenericItem* block() const;
+    /// The first number among the values; none when there is none.
+    std::optional<double> firstNumber() const;
+    /// The first colour's or vector's first three components (a number: grey) among the
+    /// values; none when there is none.
+    std::optional<glm::dvec3> firstColour() const;
 };
 
 /// A statement or block the scene model has no typed form for yet (union, mesh2, fog, a

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "Interior.h"
 
+#include "Media.h"
 #include "Object.h"
 
 #include <glm/glm.hpp>
@@ -13,35 +14,6 @@ namespace osgPov::scene
 
 namespace
 {
-
-/// The first number among an entry's values.
-std::optional<double> number(const GenericEntry& entry)
-{
-    for (const GenericValue& v : entry.values)
-    {
-        if (const double* d = std::get_if<double>(&v))
-        {
-            return *d;
-        }
-    }
-    return std::nullopt;
-}
-
-std::optional<glm::dvec3> colour(const GenericEntry& entry)
-{
-    for (const GenericValue& v : entry.values)
-    {
-        if (const auto* c = std::get_if<GenericVector>(&v))
-        {
-            return glm::dvec3((*c)[0], (*c)[1], (*c)[2]);
-        }
-        if (const double* d = std::get_if<double>(&v))
-        {
-            return glm::dvec3(*d);
-        }
-    }
-    return std::nullopt;
-}
 
 /// Applies an interior block's entries in order: a declared interior first sets everything it
 /// holds, later keywords override (as POV-Ray copies the declared interior, then parses on).
@@ -62,31 +34,31 @@ void apply(const GenericItem& block, Interior& interior)
         }
         else if (entry.keyword == "ior")
         {
-            interior.ior = number(entry).value_or(interior.ior);
+            interior.ior = entry.firstNumber().value_or(interior.ior);
         }
         else if (entry.keyword == "fade_distance")
         {
-            interior.fadeDistance = number(entry).value_or(interior.fadeDistance);
+            interior.fadeDistance = entry.firstNumber().value_or(interior.fadeDistance);
         }
         else if (entry.keyword == "fade_power")
         {
-            interior.fadePower = number(entry).value_or(interior.fadePower);
+            interior.fadePower = entry.firstNumber().value_or(interior.fadePower);
         }
         else if (entry.keyword == "fade_color" || entry.keyword == "fade_colour")
         {
-            interior.fadeColor = colour(entry).value_or(interior.fadeColor);
+            interior.fadeColor = entry.firstColour().value_or(interior.fadeColor);
         }
-        else if (entry.keyword == "media")
+        else if (const GenericItem* media = entry.block(); media && entry.keyword == "media")
         {
-            interior.media = true;
+            addMedia(*media, interior.media);
         }
         else if (entry.keyword == "caustics")
         {
-            interior.caustics = number(entry).value_or(0.0) != 0.0;
+            interior.caustics = entry.firstNumber().value_or(0.0) != 0.0;
         }
         else if (entry.keyword == "dispersion")
         {
-            interior.dispersion = number(entry).value_or(1.0) != 1.0;
+            interior.dispersion = entry.firstNumber().value_or(1.0) != 1.0;
         }
     }
 }

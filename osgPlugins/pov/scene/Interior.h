@@ -2,10 +2,12 @@
 #pragma once
 
 #include "GenericItem.h"
+#include "Media.h"
 
 #include <glm/vec3.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace osgPov::scene
 {
@@ -21,8 +23,9 @@ struct Interior
     double fadeDistance = 0.0; ///< 0: no fade
     double fadePower = 0.0;
     glm::dvec3 fadeColor{0.0};
-    /// What it has that is not drawn (media, dispersion, caustics).
-    bool media = false;
+    /// Its media, in the order written (POV-Ray sums what each gives along a ray).
+    std::vector<Media> media;
+    /// What it has that is not drawn (dispersion, caustics).
     bool dispersion = false;
     bool caustics = false;
 

@@ -42,6 +42,8 @@ struct LightSource
     glm::dvec3 pointAt{0.0, 0.0, 1.0};
     bool parallel = false;
     bool shadowless = false;
+    /// `media_interaction`: whether media scatter this light towards the eye.
+    bool mediaInteraction = true;
     double fadeDistance = 0.0;
     double fadePower = 0.0;
     /// Spotlight: the hotspot and falloff half-angles in degrees (defaults 30 and 45).

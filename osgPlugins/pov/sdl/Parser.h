@@ -214,6 +214,12 @@ private:
     std::string genericWord(const Token& token);
     /// WORD '{' ENTRIES '}' or function(...) { TEXT }, the WORD already read.
     scene::GenericItemRef parseGenericBlock(const Token& word);
+    /// `density { [DENSITY_ID] PIGMENT_BODY }` after its word: a media's density, typed as a
+    /// pigment (its colour is the density), kept as a "density" item whose one entry holds it.
+    scene::GenericItemRef parseDensityBlock(const Token& word);
+    /// A density's body up to `closer` (consumed): a declared density first, then what a
+    /// pigment holds, with `density_map` for `pigment_map`.
+    scene::Pigment parseDensityBody(TokenKind closer, const Token& open);
     void parseGenericEntries(scene::GenericItem& item, TokenKind close, const Token& open);
     void parseGenericEntry(scene::GenericItem& item);
     void parseMatrixValues(scene::GenericEntry& entry);
@@ -375,7 +381,9 @@ private:
     bool parseFractalModifier(scene::Pattern& pattern);
     /// pigment_map { [VALUE PIGMENT_BODY]... } (the keyword is next); `average` pattern's
     /// values are weights, 1 where left out.
-    std::vector<scene::PigmentMapEntry> parsePigmentMap(bool average);
+    /// `pigment_map {...}`, or a density's `density_map {...}` (`density`: its entries are
+    /// densities).
+    std::vector<scene::PigmentMapEntry> parsePigmentMap(bool average, bool density = false);
     /// The entries of a color_map block, parsed generically (inline or declared).
     std::vector<scene::ColorMapEntry> colorMapFrom(const scene::GenericItem& map);
     bool parseColorKeyword(Vector& color);
@@ -432,6 +440,8 @@ private:
     scene::GlobalSettings _globals;
     scene::Texture _defaultTexture;
     int _expressionDepth = 0;
+    /// Inside a media density: `density_map` maps densities.
+    int _densityDepth = 0;
     /// Token-frame depth and brace depth where each directive being read began (see
     /// directivesAllowed()).
     std::vector<std::pair<std::size_t, int>> _directiveFrames;

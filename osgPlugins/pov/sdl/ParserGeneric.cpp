@@ -136,6 +136,10 @@ scene::GenericItemRef Parser::parseGenericBlock(const Token& word)
     auto item = std::make_shared<scene::GenericItem>();
     item->keyword = std::string(word.text);
     item->loc = word.loc;
+    if (item->keyword == "density")
+    {
+        return parseDensityBlock(word);
+    }
     if (item->keyword == "function")
     {
         parseFunctionBody(*item);
@@ -144,6 +148,45 @@ scene::GenericItemRef Parser::parseGenericBlock(const Token& word)
     const Token open = expect(TokenKind::LBrace, ("'{' after " + item->keyword).c_str());
     parseGenericEntries(*item, TokenKind::RBrace, open);
     return item;
+}
+
+scene::GenericItemRef Parser::parseDensityBlock(const Token& word)
+{
+    auto item = std::make_shared<scene::GenericItem>();
+    item->keyword = "density";
+    item->loc = word.loc;
+    const Token open = expect(TokenKind::LBrace, "'{' after density");
+    item->entries.push_back(
+        {"pigment",
+         {std::make_shared<const scene::Pigment>(parseDensityBody(TokenKind::RBrace, open))},
+         word.loc});
+    return item;
+}
+
+scene::Pigment Parser::parseDensityBody(TokenKind closer, const Token& open)
+{
+    // Without a colour or pattern a density is 1 everywhere.
+    scene::Pigment base;
+    base.color.rgb = glm::dvec3(1.0);
+    if (peek().is(TokenKind::Identifier))
+    {
+        const Value* v = _symbols.find(std::string(peek().text));
+        const scene::GenericItem* declared =
+            v && std::holds_alternative<ItemRef>(*v) ? std::get<ItemRef>(*v).get() : nullptr;
+        if (declared && declared->keyword == "density" && !declared->entries.empty() &&
+            !declared->entries.front().values.empty())
+        {
+            if (const auto* pigment = std::get_if<std::shared_ptr<const scene::Pigment>>(
+                    &declared->entries.front().values.front());
+                pigment && *pigment)
+            {
+                base = **pigment;
+                next();
+            }
+        }
+    }
+    const DepthCounter inDensity(_densityDepth);
+    return parsePigmentBody(base, closer, open);
 }
 
 /// ENTRIES up to `close` ('}' of a block or ']' of a map entry), which is consumed.

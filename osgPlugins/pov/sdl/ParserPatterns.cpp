@@ -659,6 +659,12 @@ bool Parser::parsePatternModifier(scene::PigmentPattern& p)
         p.colorMap.clear();
         return true;
     }
+    if (t.is(Keyword::DensityMap) && _densityDepth > 0 && scene::listSize(p.pattern.kind) == 0)
+    {
+        p.pigmentMap = parsePigmentMap(p.pattern.kind == scene::PatternKind::Average, true);
+        p.colorMap.clear();
+        return true;
+    }
     if (t.is(TokenKind::Identifier) && !isMacroCall())
     {
         const Value* v = _symbols.find(std::string(t.text));
@@ -956,10 +962,10 @@ int Parser::parseNoiseGenerator()
     return static_cast<int>(n);
 }
 
-std::vector<scene::PigmentMapEntry> Parser::parsePigmentMap(bool average)
+std::vector<scene::PigmentMapEntry> Parser::parsePigmentMap(bool average, bool density)
 {
-    next();
-    const Token open = expect(TokenKind::LBrace, "'{' after pigment_map");
+    const Token word = next();
+    const Token open = expect(TokenKind::LBrace, ("'{' after " + std::string(word.text)).c_str());
     std::vector<scene::PigmentMapEntry> map;
     while (!accept(TokenKind::RBrace))
     {
@@ -972,7 +978,8 @@ std::vector<scene::PigmentMapEntry> Parser::parsePigmentMap(bool average)
         entry.value = parseMapEntryValue<scene::Pigment>(average);
         // Each entry starts from the default pigment, as a pigment block does.
         entry.pigment = std::make_shared<const scene::Pigment>(
-            parsePigmentBody(_defaultTexture.pigment, TokenKind::RBracket, bracket));
+            density ? parseDensityBody(TokenKind::RBracket, bracket)
+                    : parsePigmentBody(_defaultTexture.pigment, TokenKind::RBracket, bracket));
         map.push_back(std::move(entry));
     }
     if (map.empty())

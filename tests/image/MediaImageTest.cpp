@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+// Media image tests: POV-Ray's participating media (interior { media {...} } in spheres and
+// boxes, and atmospheric `media {}`) drawn by osgPovMaterial's media volumes, rendered by POV-Ray
+// and by osgPov at 160×120: emission through patterned densities, absorption cut by an opaque
+// object inside the container, a spotlight scattered (Henyey-Greenstein) with the shadow of an
+// object in the beam, haze in a room, and a camera inside a solid that is not hollow (no media
+// at all, as POV-Ray). The bound is the PSNR measured on the project's machine less 1.5 dB;
+// MediaBoundCatches renders each scene as a wrong implementation would, and the PSNR must fall
+// below the bound.
+
+#include "BoundedScenes.h"
+
+#include <gtest/gtest.h>
+
+using namespace osgPov::imagetest;
+
+namespace
+{
+
+// Measured with `build/bin/povcompare tests/image/media/X.pov -W 160 -H 120`.
+const std::vector<BoundedScene> mediaScenes = {
+    {"emission", 44.4},     // 45.92 dB
+    {"absorption", 43.2},   // 44.70 dB
+    {"scattering", 41.8},   // 43.38 dB
+    {"atmosphere", 35.1},   // 36.65 dB
+    {"inside_solid", 68.4}, // 69.93 dB
+};
+
+class MediaImage : public testing::TestWithParam<BoundedScene>
+{
+};
+
+TEST_P(MediaImage, MatchesPovRay)
+{
+    expectWithinBound("media", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(ImageTest, MediaImage, testing::ValuesIn(mediaScenes), sceneName);
+
+class MediaBoundCatches : public testing::TestWithParam<SceneMistake>
+{
+};
+
+TEST_P(MediaBoundCatches, WrongMedia)
+{
+    expectCaught("media", mediaScenes, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ImageTest, MediaBoundCatches,
+    testing::Values(
+        // emission taken twice (31.6 dB)
+        SceneMistake{"emission", "emission 0.9", "emission 1.8", "emissionTwice"},
+        // the media's own transform left out of its densities (23.9 dB)
+        SceneMistake{"emission", "    scale 1.6\n", "\n", "mediaTransformIgnored"},
+        // `emission color ...` read as no emission (20.7 dB)
+        SceneMistake{"emission", "emission color rgb <0.1, 0.3, 0.6>", "emission 0",
+                     "emissionColourLost"},
+        // absorption the same in every channel (22.4 dB)
+        SceneMistake{"absorption", "absorption rgb <0.15, 0.4, 0.7>", "absorption rgb 0.4167",
+                     "absorptionGrey"},
+        // the path through the media half as long (23.0 dB)
+        SceneMistake{"absorption", "absorption rgb <0.15, 0.4, 0.7>",
+                     "absorption rgb <0.075, 0.2, 0.35>", "pathHalved"},
+        // isotropic scattering whatever the type (37.9 dB)
+        SceneMistake{"scattering", "scattering { 5, rgb 0.06 eccentricity 0.4 }",
+                     "scattering { 1, rgb 0.06 }", "phaseIgnored"},
+        // every light scatters, media_interaction ignored (20.7 dB)
+        SceneMistake{"scattering", "rgb 0.3 media_interaction off", "rgb 0.3 media_interaction on",
+                     "interactionIgnored"},
+        // no shadow in the beam (18.9 dB)
+        SceneMistake{"scattering", "sphere { <0.5, 3, 0.5>, 0.7",
+                     "sphere { <0.5, 3, 0.5>, 0.7 no_shadow", "beamUnshadowed"},
+        // scattered light not taken out of the ray (19.1 dB)
+        SceneMistake{"scattering", "eccentricity 0.4 }", "eccentricity 0.4 extinction 0 }",
+                     "extinctionIgnored"},
+        // the atmosphere's absorption left out (28.3 dB)
+        SceneMistake{"atmosphere", "absorption rgb 0.02", "", "atmosphereAbsorptionIgnored"},
+        // no shadow in the haze (20.9 dB)
+        SceneMistake{"atmosphere", "cylinder { <0.4, 0, 0.4>, <0.4, 3, 0.4>, 0.35",
+                     "cylinder { <0.4, 0, 0.4>, <0.4, 3, 0.4>, 0.35 no_shadow", "hazeUnshadowed"},
+        // media drawn although the camera is inside a solid that is not hollow (18.1 dB)
+        SceneMistake{"inside_solid", "plane { z, 3 pigment", "plane { z, 3 hollow pigment",
+                     "insideSolidIgnored"}),
+    mistakeName);
+
+} // namespace
