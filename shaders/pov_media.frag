@@ -8,7 +8,7 @@
 // of the ray per unit of length. The march integrates each step's attenuation exactly, as
 // POV-Ray's sampling does within an interval: L += T·e·(1 − e^(−σΔ))/σ, T ·= e^(−σΔ). What
 // lies behind (the framebuffer's copy) comes through dimmed by T: c = behind·T + L.
-#pragma import_defines(POV_TRANSPARENT, POV_LIGHT_COUNT, POV_SHADOWS, POV_MEDIA_COUNT, POV_MEDIA_BOX, POV_MEDIA_EVERYWHERE, POV_MEDIA_SCATTERING, POV_MIRROR)
+#pragma import_defines(POV_TRANSPARENT, POV_LIGHT_COUNT, POV_SHADOWS, POV_MEDIA_COUNT, POV_MEDIA_SOLIDS, POV_MEDIA_COMBINE, POV_MEDIA_EVERYWHERE, POV_MEDIA_SCATTERING, POV_MIRROR)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -17,12 +17,26 @@
 #define POV_MEDIA_COUNT 1
 #endif
 
+#ifndef POV_MEDIA_SOLIDS
+#define POV_MEDIA_SOLIDS 1
+#endif
+#ifndef POV_MEDIA_COMBINE
+#define POV_MEDIA_COMBINE 0
+#endif
+// The most spans of a ray inside the container: a difference of four solids splits one span
+// into at most four.
+#define POV_MEDIA_SPANS 4
+
 uniform mat4 osg_ViewMatrixInverse;
-// World → the container's own coordinates; its sphere (centre, radius) or box.
+// World → the container's own coordinates, where the densities are read.
 uniform mat4 povMediaToObject;
-uniform vec4 povMediaSphere;
-uniform vec3 povMediaBoxMin;
-uniform vec3 povMediaBoxMax;
+// The solids the container combines (POV_MEDIA_COMBINE 0: merge, 1: intersection, 2: the first
+// less the others): world → the solid's coordinates, its sphere (centre, radius) or box (w of
+// the minimum corner 1).
+uniform mat4 povMediaSolidToLocal[POV_MEDIA_SOLIDS];
+uniform vec4 povMediaSolidSphere[POV_MEDIA_SOLIDS];
+uniform vec4 povMediaSolidMin[POV_MEDIA_SOLIDS];
+uniform vec3 povMediaSolidMax[POV_MEDIA_SOLIDS];
 uniform float povMediaSteps;
 uniform vec3 povMediaEmission[POV_MEDIA_COUNT];
 uniform vec3 povMediaExtinction[POV_MEDIA_COUNT]; // absorption + extinction·scattering
@@ -73,49 +87,123 @@ vec3 povMediaUnproject(float z)
     return (osg_ViewMatrixInverse * vec4(eye.xyz / eye.w, 1.0)).xyz;
 }
 
-// Where the ray o + t·d of the container's coordinates enters and leaves it (t0 > t1: misses).
-vec2 povMediaSpan(vec3 o, vec3 d)
+// Where the world ray o + t·d enters and leaves solid i (t0 ≥ t1: it misses).
+vec2 povMediaSolidSpan(int i, vec3 origin, vec3 D)
 {
-#if defined(POV_MEDIA_EVERYWHERE)
-    return vec2(0.0, 1e7); // POV-Ray's longest ray
-#elif defined(POV_MEDIA_BOX)
-    vec3 inv = 1.0 / d;
-    vec3 a = (povMediaBoxMin - o) * inv;
-    vec3 b = (povMediaBoxMax - o) * inv;
-    vec3 lo = min(a, b);
-    vec3 hi = max(a, b);
-    return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
-#else
-    vec3 oc = o - povMediaSphere.xyz;
+    vec3 o = (povMediaSolidToLocal[i] * vec4(origin, 1.0)).xyz;
+    vec3 d = mat3(povMediaSolidToLocal[i]) * D;
+    if (povMediaSolidMin[i].w > 0.5)
+    {
+        vec3 inv = 1.0 / d;
+        vec3 a = (povMediaSolidMin[i].xyz - o) * inv;
+        vec3 b = (povMediaSolidMax[i] - o) * inv;
+        vec3 lo = min(a, b);
+        vec3 hi = max(a, b);
+        return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+    }
+    vec3 oc = o - povMediaSolidSphere[i].xyz;
     float a = dot(d, d);
     float b = dot(oc, d);
-    float c = dot(oc, oc) - povMediaSphere.w * povMediaSphere.w;
+    float c = dot(oc, oc) - povMediaSolidSphere[i].w * povMediaSolidSphere[i].w;
     float disc = b * b - a * c;
     if (disc < 0.0)
         return vec2(1.0, -1.0);
     float root = sqrt(disc);
     return vec2((-b - root) / a, (-b + root) / a);
+}
+
+// The ray's spans inside the container, in order along it; returns how many.
+int povMediaSpans(vec3 origin, vec3 D, out vec2 spans[POV_MEDIA_SPANS])
+{
+    for (int k = 0; k < POV_MEDIA_SPANS; ++k)
+        spans[k] = vec2(0.0);
+#ifdef POV_MEDIA_EVERYWHERE
+    spans[0] = vec2(0.0, 1e7); // POV-Ray's longest ray
+    return 1;
+#else
+    int n = 0;
+#if POV_MEDIA_COMBINE == 1
+    vec2 r = povMediaSolidSpan(0, origin, D);
+    for (int i = 1; i < POV_MEDIA_SOLIDS; ++i)
+    {
+        vec2 s = povMediaSolidSpan(i, origin, D);
+        r = vec2(max(r.x, s.x), min(r.y, s.y));
+    }
+    spans[0] = r;
+    n = r.x < r.y ? 1 : 0;
+#elif POV_MEDIA_COMBINE == 2
+    spans[0] = povMediaSolidSpan(0, origin, D);
+    n = spans[0].x < spans[0].y ? 1 : 0;
+    for (int i = 1; i < POV_MEDIA_SOLIDS; ++i)
+    {
+        vec2 b = povMediaSolidSpan(i, origin, D);
+        if (!(b.x < b.y))
+            continue;
+        vec2 kept[POV_MEDIA_SPANS];
+        for (int k = 0; k < POV_MEDIA_SPANS; ++k)
+            kept[k] = vec2(0.0);
+        int m = 0;
+        for (int k = 0; k < POV_MEDIA_SPANS; ++k)
+        {
+            if (k >= n)
+                continue;
+            vec2 a = spans[k];
+            if (b.y <= a.x || b.x >= a.y)
+            {
+                kept[m++] = a;
+                continue;
+            }
+            if (a.x < b.x && m < POV_MEDIA_SPANS)
+                kept[m++] = vec2(a.x, b.x);
+            if (b.y < a.y && m < POV_MEDIA_SPANS)
+                kept[m++] = vec2(b.y, a.y);
+        }
+        spans = kept;
+        n = m;
+    }
+#else
+    // Merge: every solid's span, sorted by where it starts, overlapping ones joined.
+    for (int i = 0; i < POV_MEDIA_SOLIDS; ++i)
+    {
+        vec2 s = povMediaSolidSpan(i, origin, D);
+        if (!(s.x < s.y))
+            continue;
+        if (n >= POV_MEDIA_SPANS)
+            continue;
+        int at = n;
+        for (int k = POV_MEDIA_SPANS - 1; k > 0; --k)
+        {
+            if (k <= n && spans[k - 1].x > s.x)
+            {
+                spans[k] = spans[k - 1]; // later starts move up one
+                at = k - 1;
+            }
+        }
+        spans[at] = s;
+        ++n;
+    }
+    int m = 0;
+    for (int k = 0; k < POV_MEDIA_SPANS; ++k)
+    {
+        if (k >= n)
+            continue;
+        if (m > 0 && spans[k].x <= spans[m - 1].y)
+            spans[m - 1].y = max(spans[m - 1].y, spans[k].y);
+        else
+            spans[m++] = spans[k];
+    }
+    n = m;
+#endif
+    return n;
 #endif
 }
 
-void main()
+// Marches the span [t0, t1] of the ray in `steps` steps: what it gives is added to `light`
+// through what the span before let through, and `through` is dimmed by it.
+void povMediaMarch(vec3 origin, vec3 D, float t0, float t1, int steps, inout vec3 through,
+                   inout vec3 light)
 {
-    vec3 origin = povMediaUnproject(-1.0);
-    // Through the middle of the depth range: the far plane may lie at infinity.
-    vec3 D = normalize(povMediaUnproject(0.0) - origin);
-    vec2 span = povMediaSpan((povMediaToObject * vec4(origin, 1.0)).xyz,
-                             mat3(povMediaToObject) * D);
-    float depth = texture2DRect(povMediaDepthMap, gl_FragCoord.xy).r;
-    float surface = depth < 1.0 ? length(povMediaUnproject(2.0 * depth - 1.0) - origin) : 1e30;
-    float t0 = max(span.x, 0.0);
-    float t1 = min(span.y, surface);
-    if (!(t1 > t0))
-        discard;
-
-    int steps = int(povMediaSteps);
-    float dt = (t1 - t0) / povMediaSteps;
-    vec3 through = vec3(1.0); // T
-    vec3 light = vec3(0.0);   // L
+    float dt = (t1 - t0) / float(steps);
     for (int s = 0; s < steps; ++s)
     {
         float t = t0 + (float(s) + 0.5) * dt;
@@ -160,6 +248,39 @@ void main()
                                step(vec3(1e-4), x));
         light += through * emitted * within;
         through *= exp(-x);
+    }
+}
+
+void main()
+{
+    vec3 origin = povMediaUnproject(-1.0);
+    // Through the middle of the depth range: the far plane may lie at infinity.
+    vec3 D = normalize(povMediaUnproject(0.0) - origin);
+    vec2 spans[POV_MEDIA_SPANS];
+    int n = povMediaSpans(origin, D, spans);
+    float depth = texture2DRect(povMediaDepthMap, gl_FragCoord.xy).r;
+    float surface = depth < 1.0 ? length(povMediaUnproject(2.0 * depth - 1.0) - origin) : 1e30;
+    // The spans cut to what lies between the eye and the surfaces drawn before.
+    float total = 0.0;
+    for (int k = 0; k < POV_MEDIA_SPANS; ++k)
+    {
+        spans[k] = vec2(max(spans[k].x, 0.0), min(spans[k].y, surface));
+        if (k < n && spans[k].y > spans[k].x)
+            total += spans[k].y - spans[k].x;
+    }
+    if (!(total > 0.0))
+        discard;
+
+    vec3 through = vec3(1.0); // T
+    vec3 light = vec3(0.0);   // L
+    for (int k = 0; k < POV_MEDIA_SPANS; ++k)
+    {
+        float span = spans[k].y - spans[k].x;
+        if (k >= n || !(span > 0.0))
+            continue;
+        // The steps shared by length, at least one per span.
+        int steps = int(max(1.0, floor(povMediaSteps * span / total + 0.5)));
+        povMediaMarch(origin, D, spans[k].x, spans[k].y, steps, through, light);
     }
     vec4 behind = texture2DRect(povBehindMap, gl_FragCoord.xy);
 #ifdef POV_TRANSPARENT

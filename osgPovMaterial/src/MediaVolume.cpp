@@ -67,18 +67,62 @@ struct ContainerBound : osg::Drawable::ComputeBoundingBoxCallback
 
 osg::BoundingBox worldBound(const MediaVolumeParams& volume)
 {
-    const osg::Vec3 r(volume.radius, volume.radius, volume.radius);
-    const bool sphere = volume.shape == MediaVolumeParams::Shape::Sphere;
-    const osg::Vec3 lo = sphere ? volume.centre - r : volume.boxMin;
-    const osg::Vec3 hi = sphere ? volume.centre + r : volume.boxMax;
     osg::BoundingBox box;
-    for (int i = 0; i < 8; ++i)
+    for (const MediaSolid& solid : volume.solids)
     {
-        const osg::Vec3d corner(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
-                                i & 4 ? hi.z() : lo.z());
-        box.expandBy(corner * volume.toWorld);
+        const osg::Vec3 r(solid.radius, solid.radius, solid.radius);
+        const bool sphere = solid.shape == MediaSolid::Shape::Sphere;
+        const osg::Vec3 lo = sphere ? solid.centre - r : solid.boxMin;
+        const osg::Vec3 hi = sphere ? solid.centre + r : solid.boxMax;
+        for (int i = 0; i < 8; ++i)
+        {
+            const osg::Vec3d corner(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                                    i & 4 ? hi.z() : lo.z());
+            box.expandBy(corner * solid.toWorld);
+        }
+        if (volume.combine == MediaVolumeParams::Combine::Difference)
+        {
+            break; // inside the first solid
+        }
     }
     return box;
+}
+
+/// The solids' uniforms (world → each solid's coordinates, its sphere or box) and defines.
+void addSolids(osg::StateSet& ss, const MediaVolumeParams& volume)
+{
+    using Combine = MediaVolumeParams::Combine;
+    if (volume.combine == Combine::Everywhere || volume.solids.empty())
+    {
+        ss.setDefine("POV_MEDIA_EVERYWHERE");
+        return;
+    }
+    const std::size_t n = std::min<std::size_t>(volume.solids.size(), MediaVolumeParams::maxSolids);
+    ss.setDefine("POV_MEDIA_SOLIDS", std::to_string(n));
+    ss.setDefine("POV_MEDIA_COMBINE", std::to_string(static_cast<int>(volume.combine)));
+    const int count = static_cast<int>(n);
+    osg::ref_ptr<osg::Uniform> toLocal =
+        new osg::Uniform(osg::Uniform::FLOAT_MAT4, "povMediaSolidToLocal", count);
+    osg::ref_ptr<osg::Uniform> sphere =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povMediaSolidSphere", count);
+    osg::ref_ptr<osg::Uniform> lo =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC4, "povMediaSolidMin", count);
+    osg::ref_ptr<osg::Uniform> hi =
+        new osg::Uniform(osg::Uniform::FLOAT_VEC3, "povMediaSolidMax", count);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const MediaSolid& solid = volume.solids[i];
+        toLocal->setElement(i, osg::Matrixf(osg::Matrixd::inverse(solid.toWorld)));
+        sphere->setElement(i, osg::Vec4(solid.centre, solid.radius));
+        // w: 1 for a box, 0 for a sphere
+        lo->setElement(
+            i, osg::Vec4(solid.boxMin, solid.shape == MediaSolid::Shape::Box ? 1.0f : 0.0f));
+        hi->setElement(i, solid.boxMax);
+    }
+    ss.addUniform(toLocal.get());
+    ss.addUniform(sphere.get());
+    ss.addUniform(lo.get());
+    ss.addUniform(hi.get());
 }
 
 } // namespace
@@ -169,19 +213,9 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createMedia(const MediaVolumeParams& v
 
     const std::size_t count = std::max<std::size_t>(volume.media.size(), 1);
     ss->setDefine("POV_MEDIA_COUNT", std::to_string(count));
-    if (volume.shape == MediaVolumeParams::Shape::Box)
-    {
-        ss->setDefine("POV_MEDIA_BOX");
-    }
-    else if (volume.shape == MediaVolumeParams::Shape::Everywhere)
-    {
-        ss->setDefine("POV_MEDIA_EVERYWHERE");
-    }
+    addSolids(*ss, volume);
     ss->addUniform(
         new osg::Uniform("povMediaToObject", osg::Matrixf(osg::Matrixd::inverse(volume.toWorld))));
-    ss->addUniform(new osg::Uniform("povMediaSphere", osg::Vec4(volume.centre, volume.radius)));
-    ss->addUniform(new osg::Uniform("povMediaBoxMin", volume.boxMin));
-    ss->addUniform(new osg::Uniform("povMediaBoxMax", volume.boxMax));
     ss->addUniform(
         new osg::Uniform("povMediaSteps", static_cast<float>(std::max(volume.steps, 1))));
     ss->addUniform(new osg::Uniform("povMediaDepthMap", static_cast<int>(insideUnit)));
@@ -230,7 +264,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createMedia(const MediaVolumeParams& v
     // cut the rays, the container's own among them), back to front by the container's bound;
     // over whatever is drawn, leaving the depths as they are.
     // The atmosphere's before any container's: it lies behind them as well as in front.
-    const bool atmosphere = volume.shape == MediaVolumeParams::Shape::Everywhere;
+    const bool atmosphere = volume.combine == MediaVolumeParams::Combine::Everywhere;
     ss->setRenderBinDetails(atmosphere ? mediaBin - 1 : mediaBin,
                             atmosphere ? "RenderBin" : backToFrontBinName());
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false),

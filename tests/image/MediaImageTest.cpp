@@ -3,8 +3,9 @@
 // boxes, and atmospheric `media {}`) drawn by osgPovMaterial's media volumes, rendered by POV-Ray
 // and by osgPov at 160×120: emission through patterned densities, absorption cut by an opaque
 // object inside the container, a spotlight scattered (Henyey-Greenstein) with the shadow of an
-// object in the beam, haze in a room, and a camera inside a solid that is not hollow (no media
-// at all, as POV-Ray). The bound is the PSNR measured on the project's machine less 1.5 dB;
+// object in the beam, haze in a room, a camera inside a solid that is not hollow (no media at
+// all, as POV-Ray), and containers made of several solids (difference, intersection, merge,
+// union). The bound is the PSNR measured on the project's machine less 1.5 dB;
 // MediaBoundCatches renders each scene as a wrong implementation would, and the PSNR must fall
 // below the bound.
 
@@ -24,6 +25,7 @@ const std::vector<BoundedScene> mediaScenes = {
     {"scattering", 41.8},   // 43.38 dB
     {"atmosphere", 35.1},   // 36.65 dB
     {"inside_solid", 68.4}, // 69.93 dB
+    {"csg", 33.0},          // 34.58 dB
 };
 
 class MediaImage : public testing::TestWithParam<BoundedScene>
@@ -79,6 +81,12 @@ INSTANTIATE_TEST_SUITE_P(
         // no shadow in the haze (20.9 dB)
         SceneMistake{"atmosphere", "cylinder { <0.4, 0, 0.4>, <0.4, 3, 0.4>, 0.35",
                      "cylinder { <0.4, 0, 0.4>, <0.4, 3, 0.4>, 0.35 no_shadow", "hazeUnshadowed"},
+        // a shell's hole filled (30.6 dB)
+        SceneMistake{"csg", "difference {", "merge {", "shellMerged"},
+        // a merge's overlap taken twice, as a union's (32.7 dB)
+        SceneMistake{"csg", "merge {\n  box", "union {\n  box", "mergeAsUnion"},
+        // a lens drawn as the two whole spheres (20.2 dB)
+        SceneMistake{"csg", "intersection {", "merge {", "lensMerged"},
         // media drawn although the camera is inside a solid that is not hollow (18.1 dB)
         SceneMistake{"inside_solid", "plane { z, 3 pigment", "plane { z, 3 hollow pigment",
                      "insideSolidIgnored"}),

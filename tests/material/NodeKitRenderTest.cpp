@@ -147,7 +147,7 @@ TEST(NodeKitRender, AbsorbingMediaDimWhatLiesBehind)
 {
     // A box 2 deep along the view: the background through e^(−σ·2), channel by channel.
     osgPovMaterial::MediaVolumeParams volume;
-    volume.shape = osgPovMaterial::MediaVolumeParams::Shape::Box;
+    volume.solids.front().shape = osgPovMaterial::MediaSolid::Shape::Box;
     osgPovMaterial::MediaParams media;
     media.absorption.set(0.25f, 0.5f, 1.0f);
     volume.media.push_back(media);
@@ -167,6 +167,7 @@ TEST(NodeKitRender, EmittingMediaFollowTheirContainersTransform)
     // A unit sphere scaled by 2: the central ray crosses 4 units of density 0.5.
     osgPovMaterial::MediaVolumeParams volume;
     volume.toWorld = osg::Matrixd::scale(2.0, 2.0, 2.0);
+    volume.solids.front().toWorld = volume.toWorld;
     osgPovMaterial::MediaParams media;
     media.emission.set(0.05f, 0.1f, 0.025f);
     osgPovMaterial::MediaParams::Density half;
@@ -179,5 +180,26 @@ TEST(NodeKitRender, EmittingMediaFollowTheirContainersTransform)
     {
         const double linear = clearColourLinear(c) + 0.5 * media.emission[c] * 4.0;
         EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 1.5) << "channel " << c;
+    }
+}
+
+TEST(NodeKitRender, MediaInADifferenceSkipWhatIsTakenAway)
+{
+    // A box 2 deep less a sphere of radius 0.5 at its centre: the central ray crosses 1 unit.
+    osgPovMaterial::MediaVolumeParams volume;
+    volume.combine = osgPovMaterial::MediaVolumeParams::Combine::Difference;
+    volume.solids.front().shape = osgPovMaterial::MediaSolid::Shape::Box;
+    osgPovMaterial::MediaSolid hole;
+    hole.radius = 0.5f;
+    volume.solids.push_back(hole);
+    osgPovMaterial::MediaParams media;
+    media.absorption.set(1.0f, 0.5f, 2.0f);
+    volume.media.push_back(media);
+    const osg::ref_ptr<osg::Image> image = renderMedia(volume);
+    ASSERT_TRUE(image);
+    for (int c = 0; c < 3; ++c)
+    {
+        const double linear = clearColourLinear(c) * std::exp(-1.0 * media.absorption[c]);
+        EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 1.0) << "channel " << c;
     }
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SceneBuilder's media: an object's `interior { media {...} }` as an osgPovMaterial media
-// volume, for the containers it can cast rays through (a sphere or a box, under any transform).
+// volume, for the containers it can cast rays through: spheres and boxes under any transform,
+// each child of a union on its own, and merges, intersections and differences of a few of them.
 #include "SceneBuilder.h"
 
 #include "Convert.h"
@@ -17,47 +18,124 @@ namespace osgPov::builder
 namespace
 {
 
-/// The container's shape in the node kit's terms; false for shapes media are not drawn in.
-bool containerShape(const scene::Shape& shape, osgPovMaterial::MediaVolumeParams& volume)
+/// A sphere or a box as a media solid placed by `toWorld`; false for other shapes.
+bool solidOf(const scene::Shape& shape, const glm::dmat4& toWorld,
+             osgPovMaterial::MediaSolid& solid)
 {
-    using Shape = osgPovMaterial::MediaVolumeParams::Shape;
+    using Shape = osgPovMaterial::MediaSolid::Shape;
+    solid.toWorld = toOsg(toWorld);
     if (const auto* sphere = std::get_if<scene::Sphere>(&shape))
     {
-        volume.shape = Shape::Sphere;
-        volume.centre = toOsg(sphere->center);
-        volume.radius = static_cast<float>(sphere->radius);
+        solid.shape = Shape::Sphere;
+        solid.centre = toOsg(sphere->center);
+        solid.radius = static_cast<float>(sphere->radius);
         return true;
     }
     if (const auto* box = std::get_if<scene::Box>(&shape))
     {
-        volume.shape = Shape::Box;
-        volume.boxMin = toOsg(glm::min(box->corner1, box->corner2));
-        volume.boxMax = toOsg(glm::max(box->corner1, box->corner2));
+        solid.shape = Shape::Box;
+        solid.boxMin = toOsg(glm::min(box->corner1, box->corner2));
+        solid.boxMax = toOsg(glm::max(box->corner1, box->corner2));
         return true;
     }
     return false;
 }
 
-} // namespace
-
-bool SceneBuilder::drawsMedia(const scene::Object& object)
+/// What holds the media of `object`, placed by `toWorld`: the object itself when it is a
+/// sphere or a box, or a merge, intersection or difference of up to MediaVolumeParams::
+/// maxSolids of them (none `inverse`); false otherwise.
+bool containerOf(const scene::Object& object, const glm::dmat4& toWorld,
+                 osgPovMaterial::MediaVolumeParams& volume)
 {
-    osgPovMaterial::MediaVolumeParams unused;
-    return !object.noImage && containerShape(object.shape, unused);
+    using Combine = osgPovMaterial::MediaVolumeParams::Combine;
+    volume.toWorld = toOsg(toWorld);
+    volume.solids.assign(1, osgPovMaterial::MediaSolid{});
+    volume.combine = Combine::Merge;
+    if (object.inverse)
+    {
+        return false;
+    }
+    if (solidOf(object.shape, toWorld, volume.solids.front()))
+    {
+        return true;
+    }
+    const auto* csg = std::get_if<scene::Csg>(&object.shape);
+    if (!csg || !csg->children || csg->children->empty() ||
+        csg->children->size() > osgPovMaterial::MediaVolumeParams::maxSolids)
+    {
+        return false;
+    }
+    switch (csg->kind)
+    {
+    case scene::CsgKind::Merge:
+    case scene::CsgKind::Union:
+        volume.combine = Combine::Merge;
+        break;
+    case scene::CsgKind::Intersection:
+        volume.combine = Combine::Intersection;
+        break;
+    case scene::CsgKind::Difference:
+        volume.combine = Combine::Difference;
+        break;
+    }
+    volume.solids.clear();
+    for (const scene::Object& child : *csg->children)
+    {
+        osgPovMaterial::MediaSolid solid;
+        if (child.inverse || !solidOf(child.shape, toWorld * child.transform.matrix, solid))
+        {
+            return false;
+        }
+        volume.solids.push_back(solid);
+    }
+    return true;
 }
 
-osg::ref_ptr<osg::Node>
-SceneBuilder::createMediaVolume(const scene::Object& object, const scene::Interior& interior,
-                                const std::vector<scene::LightSource>& lights, bool shadowed)
+bool acts(const scene::Interior& interior)
 {
-    osgPovMaterial::MediaVolumeParams volume;
-    if (!drawsMedia(object) || !containerShape(object.shape, volume))
+    return std::any_of(interior.media.begin(), interior.media.end(),
+                       [](const scene::Media& m) { return m.acts(); });
+}
+
+} // namespace
+
+void SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
+                                const std::optional<scene::Interior>& inherited,
+                                const std::vector<scene::LightSource>& lights, bool shadowed,
+                                std::vector<osg::ref_ptr<osg::Node>>& out)
+{
+    if (object.noImage)
     {
-        return nullptr;
+        return;
     }
-    volume.toWorld = toOsg(object.transform.matrix);
+    const std::optional<scene::Interior> own = scene::interiorOf(object);
+    const std::optional<scene::Interior>& interior = own ? own : inherited;
+    const glm::dmat4 toWorld = parentToWorld * object.transform.matrix;
+    const auto* csg = std::get_if<scene::Csg>(&object.shape);
+    if (csg && csg->kind == scene::CsgKind::Union && csg->children)
+    {
+        // A union's children hold media each on its own (their own interior, or the union's).
+        bool all = true;
+        for (const scene::Object& child : *csg->children)
+        {
+            collectMedia(child, toWorld, interior, lights, shadowed, out);
+            const std::optional<scene::Interior> childOwn = scene::interiorOf(child);
+            const std::optional<scene::Interior>& worn = childOwn ? childOwn : interior;
+            all = all && (!worn || !acts(*worn) || _mediaDrawn.count(&child) != 0);
+        }
+        if (all)
+        {
+            _mediaDrawn.insert(&object);
+        }
+        return;
+    }
+    osgPovMaterial::MediaVolumeParams volume;
+    if (!interior || !acts(*interior) || !containerOf(object, toWorld, volume))
+    {
+        return;
+    }
     const bool dims =
-        std::any_of(interior.media.begin(), interior.media.end(),
+        std::any_of(interior->media.begin(), interior->media.end(),
                     [](const scene::Media& m)
                     { return m.absorption != glm::dvec3(0.0) || m.scattering != glm::dvec3(0.0); });
     if (dims && shadowed && !object.noShadow)
@@ -66,7 +144,12 @@ SceneBuilder::createMediaVolume(const scene::Object& object, const scene::Interi
         warnNotRendered("light dimmed by the media it crosses (shadow rays through media)",
                         object.loc);
     }
-    return createMediaNode(volume, interior.media, lights, shadowed, object.loc);
+    if (osg::ref_ptr<osg::Node> node =
+            createMediaNode(volume, interior->media, lights, shadowed, object.loc))
+    {
+        out.push_back(node);
+        _mediaDrawn.insert(&object);
+    }
 }
 
 osg::ref_ptr<osg::Node>
@@ -75,7 +158,8 @@ SceneBuilder::createAtmosphere(const std::vector<scene::Media>& media,
                                const scene::SourceLoc& loc)
 {
     osgPovMaterial::MediaVolumeParams volume;
-    volume.shape = osgPovMaterial::MediaVolumeParams::Shape::Everywhere;
+    volume.combine = osgPovMaterial::MediaVolumeParams::Combine::Everywhere;
+    volume.solids.clear();
     return createMediaNode(volume, media, lights, shadowed, loc);
 }
 

@@ -469,24 +469,18 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     _mediaDrawn.clear();
     std::vector<osg::ref_ptr<osg::Node>> mediaNodes;
     const bool mediaSeen = !cameraInsideSolid(scene);
-    for (const scene::Object& object : scene.objects)
+    _mediaShown = mediaSeen;
+    if (mediaSeen)
     {
-        const auto interior = _objectInteriors.find(&object);
-        if (interior == _objectInteriors.end() || interior->second.media.empty())
+        for (const scene::Object& object : scene.objects)
         {
-            continue;
-        }
-        if (!mediaSeen)
-        {
-            _mediaDrawn.insert(&object); // as POV-Ray draws it: not at all
-            continue;
-        }
-        if (osg::ref_ptr<osg::Node> node =
-                createMediaVolume(object, interior->second, scene.lights, objects != result.root))
-        {
-            node->setNodeMask(~(castsShadowMask | transmitsShadowMask));
-            mediaNodes.push_back(node);
-            _mediaDrawn.insert(&object);
+            const std::size_t before = mediaNodes.size();
+            collectMedia(object, glm::dmat4(1.0), std::nullopt, scene.lights,
+                         objects != result.root, mediaNodes);
+            for (std::size_t i = before; i < mediaNodes.size(); ++i)
+            {
+                mediaNodes[i]->setNodeMask(~(castsShadowMask | transmitsShadowMask));
+            }
         }
     }
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);
@@ -745,12 +739,10 @@ void SceneBuilder::warnInterior(const scene::Object& object)
     }
     const bool mediaAct = std::any_of(interior->media.begin(), interior->media.end(),
                                       [](const scene::Media& m) { return m.acts(); });
-    if (mediaAct && !object.noImage && _mediaDrawn.count(&object) == 0)
+    if (mediaAct && !object.noImage && _mediaShown && _mediaDrawn.count(&object) == 0)
     {
-        warnNotRendered(drawsMedia(object) ? std::string("interior media of an object inside CSG")
-                                           : "interior media in a " +
-                                                 std::string(scene::shapeKeyword(object.shape)) +
-                                                 " (drawn in spheres and boxes)",
+        warnNotRendered("interior media in a " + std::string(scene::shapeKeyword(object.shape)) +
+                            " here (drawn in spheres, boxes, and CSG of up to 4 of them)",
                         object.loc);
     }
     if (interior->dispersion)
@@ -1983,17 +1975,36 @@ std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Sce
     return fogs;
 }
 
+namespace
+{
+
+/// Whether `point` (in the coordinates `object` is placed in) lies inside a part of `object`
+/// that is not hollow. A union's or merge's own flag does not count: its children's do (a
+/// union of a submarine and a hollow sphere of media around the camera holds it in no solid,
+/// as povray renders advanced/abyss), and `hollow` on the union makes every child hollow.
+bool insideSolid(const scene::Object& object, const glm::dvec3& point, bool hollowAbove)
+{
+    const bool hollow = hollowAbove || object.hollow;
+    const auto* csg = std::get_if<scene::Csg>(&object.shape);
+    if (csg && csg->children && !object.inverse &&
+        (csg->kind == scene::CsgKind::Union || csg->kind == scene::CsgKind::Merge))
+    {
+        const glm::dvec3 local = object.transform.inverted().point(point);
+        return std::any_of(csg->children->begin(), csg->children->end(),
+                           [&](const scene::Object& child)
+                           { return insideSolid(child, local, hollow); });
+    }
+    return !hollow && !scene::unsupportedPart(object, scene::Query::Inside) &&
+           !scene::patchPart(object) && scene::inside(object, point);
+}
+
+} // namespace
+
 bool SceneBuilder::cameraInsideSolid(const scene::Scene& scene) const
 {
-    for (const scene::Object& object : scene.objects)
-    {
-        if (!object.hollow && !scene::unsupportedPart(object, scene::Query::Inside) &&
-            !scene::patchPart(object) && scene::inside(object, _rays.location))
-        {
-            return true;
-        }
-    }
-    return false;
+    return std::any_of(scene.objects.begin(), scene.objects.end(),
+                       [&](const scene::Object& object)
+                       { return insideSolid(object, _rays.location, false); });
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createSky(const scene::SkySphere& sky,

@@ -234,15 +234,14 @@ protected:
     /// What an object's interior has that is not drawn (media, dispersion, refraction without
     /// a cube mirror, fade without refraction).
     void warnInterior(const scene::Object& object);
-    /// Whether the object's media can be drawn (MediaVolumes.cpp): its shape is a sphere or a
-    /// box, seen by the camera.
-    static bool drawsMedia(const scene::Object& object);
-    /// A top-level object's media as a media volume (`shadowed`: under the ShadowAtlas, whose
-    /// shadows the scattered light gets); null where there are none to draw.
-    osg::ref_ptr<osg::Node> createMediaVolume(const scene::Object& object,
-                                              const scene::Interior& interior,
-                                              const std::vector<scene::LightSource>& lights,
-                                              bool shadowed);
+    /// The media volumes of `object` and, in a union, of its children (MediaVolumes.cpp):
+    /// each drawn object goes into _mediaDrawn. `inherited`: a union's interior, which its
+    /// children without their own wear; `shadowed`: under the ShadowAtlas, whose shadows the
+    /// scattered light gets.
+    void collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
+                      const std::optional<scene::Interior>& inherited,
+                      const std::vector<scene::LightSource>& lights, bool shadowed,
+                      std::vector<osg::ref_ptr<osg::Node>>& out);
     /// POV-Ray's atmospheric media (`media {...}` statements): every ray, up to 10^7 units.
     osg::ref_ptr<osg::Node> createAtmosphere(const std::vector<scene::Media>& media,
                                              const std::vector<scene::LightSource>& lights,
@@ -292,8 +291,10 @@ private:
     /// During build(): a refracting object's own cube, for it and its CSG children;
     /// `_insideCubeOwners` keeps which top-level object each cube shows.
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
-    /// The top-level objects whose media are drawn (createMediaVolume).
+    /// The objects whose media are drawn (collectMedia).
     std::set<const scene::Object*> _mediaDrawn;
+    /// Whether the camera's rays see media at all (no solid that is not hollow holds it).
+    bool _mediaShown = true;
     /// During build(): every object's interior (CSG children wear their parent's).
     std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>
