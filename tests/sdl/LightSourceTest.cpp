@@ -155,3 +155,43 @@ TEST(LightSource, DeclaredLightIsCopiedAndMovedOn)
     EXPECT_NEAR(t.object(1).transform.point(glm::dvec3(0.0)).x, 1.0, 1e-12);
     EXPECT_TRUE(t.object(0).noShadow);
 }
+
+TEST(LightSource, LightsInsideCsgAndObjectsOfLightsMoveWithThem)
+{
+    const TestScene t("#declare S = light_source { <0, 5, 0> rgb 1 spotlight point_at 0\n"
+                      "  looks_like { sphere { 0, 0.1 } } }\n"
+                      "#declare U = union { light_source { <1, 2, 3> rgb 0.5 }\n"
+                      "  object { S rotate z*90 } sphere { 0, 1 } translate x }\n"
+                      "object { U translate y }\n"
+                      "object { S translate z }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_EQ(t.scene->lights.size(), 3u);
+    const auto near = [](const glm::dvec3& a, const glm::dvec3& b)
+    { return glm::length(a - b) < 1e-9; };
+    // In the union: its translate, then the object's.
+    EXPECT_TRUE(near(t.scene->lights[0].position, glm::dvec3(2.0, 3.0, 3.0)));
+    EXPECT_DOUBLE_EQ(t.scene->lights[0].color.x, 0.5);
+    // object { S rotate } in the union: rotated, then moved with it; point_at too.
+    EXPECT_EQ(t.scene->lights[1].type, scene::LightSource::Type::Spot);
+    EXPECT_TRUE(near(t.scene->lights[1].position, glm::dvec3(-4.0, 1.0, 0.0)));
+    EXPECT_TRUE(near(t.scene->lights[1].pointAt, glm::dvec3(1.0, 1.0, 0.0)));
+    // object { S } on its own lights the scene.
+    EXPECT_TRUE(near(t.scene->lights[2].position, glm::dvec3(0.0, 5.0, 1.0)));
+    // Each placed its looks_like object where it is; the union keeps its sphere only.
+    ASSERT_EQ(t.scene->objects.size(), 3u);
+    int looksLike = 0;
+    for (const scene::Object& o : t.scene->objects)
+    {
+        if (const auto* csg = std::get_if<scene::Csg>(&o.shape))
+        {
+            EXPECT_EQ(csg->children->size(), 1u);
+        }
+        else
+        {
+            ++looksLike;
+            EXPECT_TRUE(o.noShadow);
+        }
+    }
+    EXPECT_EQ(looksLike, 2);
+    EXPECT_TRUE(t.scene->unrendered.empty());
+}

@@ -124,14 +124,14 @@ TEST(ObjectStatement, TransformBlocksAndDeclaredTransforms)
     expectNear(p.object(2).transform.point({1, 0, 0}), {1, 2, 0});
 }
 
-TEST(ObjectStatement, LightsInsideCsgAreKeptUnrendered)
+TEST(ObjectStatement, LightsInsideCsgLightTheScene)
 {
-    const Parsed p("union { sphere { 0, 1 } light_source { <0, 2, 0> rgb 1 } }\n");
+    const Parsed p("union { sphere { 0, 1 } light_source { <0, 2, 0> rgb 1 } translate x }\n");
     ASSERT_TRUE(p.scene) << p.firstError();
     const auto& csg = std::get<scene::Csg>(p.object(0).shape);
-    ASSERT_EQ(csg.children->size(), 2u);
-    EXPECT_EQ(std::get<scene::UnrenderedShape>(csg.children->at(1).shape).item->keyword,
-              "light_source");
+    EXPECT_EQ(csg.children->size(), 1u); // the sphere; the light went to the scene's lights
+    ASSERT_EQ(p.scene->lights.size(), 1u);
+    expectNear(p.scene->lights[0].position, {1, 2, 0});
 }
 
 TEST(ObjectStatement, BadShapesAreErrorsWithTheirPlace)
@@ -156,9 +156,9 @@ TEST(ObjectStatement, ObjectOfADeclaredLightIsThatLight)
                    "object { L translate x }\n");
     ASSERT_TRUE(p.scene) << p.firstError();
     EXPECT_TRUE(p.scene->objects.empty());
-    ASSERT_EQ(p.scene->unrendered.size(), 1u);
-    EXPECT_EQ(p.scene->unrendered[0]->keyword, "light_source");
-    EXPECT_EQ(p.scene->unrendered[0]->entries.back().keyword, "translate");
+    EXPECT_TRUE(p.scene->unrendered.empty());
+    ASSERT_EQ(p.scene->lights.size(), 1u);
+    expectNear(p.scene->lights[0].position, {1, 5, 0});
 }
 
 TEST(ObjectStatement, TextFindsItsFontAndReadsItsParameters)

@@ -44,7 +44,7 @@ report="$out/report/report.json"
 statuses=$(json "$report" "' '.join(x['status'].replace(' ', '_') for x in r['runs'])")
 want="rendered rendered_with_warnings diagnosed povray_failed timed_out rendered rendered"
 [[ $statuses == "$want" ]] || fail "statuses '$statuses', expected '$want'"
-[[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'interior media in a cylinder (drawn in spheres and boxes)': 1}" ]] ||
+[[ $(json "$report" "r['runs'][1]['not_rendered']") == "{'interior media in a cylinder here (drawn in spheres, boxes, and CSG of up to 4 of them)': 1}" ]] ||
     fail "media not listed as not rendered"
 json "$report" "r['runs'][2]['message']" |
     grep -q "^$out/scenes/trace_parametric.pov:5:20: error: trace: 'parametric'" ||

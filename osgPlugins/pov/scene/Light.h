@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "Math.h"
 #include "SourceManager.h"
 
 #include <glm/vec3.hpp>
@@ -56,5 +57,14 @@ struct LightSource
     bool isArea = false;
     SourceLoc loc;
 };
+
+/// Moves the light's points by `transform` and turns its area axes (pov-model.md §4).
+inline void transformLight(LightSource& light, const Transform& transform)
+{
+    light.position = transform.point(light.position);
+    light.pointAt = transform.point(light.pointAt);
+    light.area.axis1 = transform.direction(light.area.axis1);
+    light.area.axis2 = transform.direction(light.area.axis2);
+}
 
 } // namespace osgPov::scene

@@ -242,6 +242,12 @@ private:
     void addUntypedModifiers(scene::Object& object, scene::GenericItem untyped);
     /// Hands a parsed object statement to the sink.
     void emitObject(const Value& object);
+    /// The lights inside a CSG tree (POV-Ray moves them with it): sent to the scene, moved by
+    /// the transforms above them (`toWorld`: the CSG's parent's); the tree returned holds their
+    /// looks_like objects in their place.
+    scene::Object liftLights(const scene::Object& object, const scene::Transform& toWorld);
+    /// A declared light's item (light and looks_like) sent to the scene.
+    void addDeclaredLight(const scene::GenericItem& item, const scene::Transform& toWorld);
     /// An entry of a typed statement that has no typed form yet, when `token` begins one of
     /// `words`: parsed into `untyped`; false otherwise.
     bool parseUntypedEntry(const Token& token, scene::GenericItem& untyped,

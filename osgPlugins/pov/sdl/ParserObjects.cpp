@@ -15,6 +15,15 @@ namespace osgPov::sdl
 namespace
 {
 
+/// The looks_like object a declared light's entry holds (placed); null for other entries.
+const scene::Object* looksLikeOf(const scene::GenericEntry& entry)
+{
+    const auto* object = entry.keyword == "looks_like" && !entry.values.empty()
+                             ? std::get_if<std::shared_ptr<const scene::Object>>(&entry.values[0])
+                             : nullptr;
+    return object ? object->get() : nullptr;
+}
+
 /// Modifiers every object accepts that have no typed form yet.
 const std::initializer_list<std::string_view> untypedModifiers = {
     "cutaway_textures", "hierarchy", "interior",  "interior_texture", "no_radiosity",
@@ -160,7 +169,36 @@ Value Parser::parseObjectReference()
         // object { L modifiers } of a declared light: a copy, extended (as light_source { L }).
         auto item = std::make_shared<scene::GenericItem>(**light);
         item->loc = keyword.loc;
-        parseGenericEntries(*item, TokenKind::RBrace, open);
+        if (!item->light)
+        {
+            parseGenericEntries(*item, TokenKind::RBrace, open);
+            return ItemRef(item);
+        }
+        // A typed light: its transforms move it and its looks_like object; the rest is kept.
+        scene::Transform moved;
+        while (!accept(TokenKind::RBrace))
+        {
+            if (peek().is(TokenKind::End))
+            {
+                fail(open.loc, "'}' expected to close 'object {'");
+            }
+            if (!parseTransform(moved))
+            {
+                parseGenericEntry(*item);
+            }
+        }
+        scene::LightSource copy = *item->light;
+        scene::transformLight(copy, moved);
+        item->light = std::make_shared<const scene::LightSource>(copy);
+        for (scene::GenericEntry& entry : item->entries)
+        {
+            if (const scene::Object* object = looksLikeOf(entry))
+            {
+                scene::Object looks = *object;
+                looks.transform.append(moved);
+                entry.values[0] = std::make_shared<const scene::Object>(looks);
+            }
+        }
         return ItemRef(item);
     }
     if (!boxed)
@@ -173,8 +211,81 @@ Value Parser::parseObjectReference()
     return copy;
 }
 
+namespace
+{
+
+bool holdsLights(const scene::Object& object)
+{
+    if (const auto* light = std::get_if<scene::UnrenderedShape>(&object.shape))
+    {
+        return light->item && light->item->light;
+    }
+    const auto* csg = std::get_if<scene::Csg>(&object.shape);
+    return csg && csg->children &&
+           std::any_of(csg->children->begin(), csg->children->end(), holdsLights);
+}
+
+} // namespace
+
+void Parser::addDeclaredLight(const scene::GenericItem& item, const scene::Transform& toWorld)
+{
+    scene::LightSource light = *item.light;
+    scene::transformLight(light, toWorld);
+    light.loc = item.loc;
+    _sink.addLight(light);
+    for (const scene::GenericEntry& entry : item.entries)
+    {
+        if (const scene::Object* object = looksLikeOf(entry))
+        {
+            scene::Object looks = *object;
+            looks.transform.append(toWorld);
+            _sink.addObject(looks);
+        }
+    }
+}
+
+scene::Object Parser::liftLights(const scene::Object& object, const scene::Transform& toWorld)
+{
+    const auto* csg = std::get_if<scene::Csg>(&object.shape);
+    if (!csg || !holdsLights(object))
+    {
+        return object;
+    }
+    scene::Transform here = object.transform;
+    here.append(toWorld);
+    auto children = std::make_shared<std::vector<scene::Object>>();
+    for (const scene::Object& child : *csg->children)
+    {
+        const auto* light = std::get_if<scene::UnrenderedShape>(&child.shape);
+        if (light && light->item && light->item->light)
+        {
+            // Its looks_like object is sent with it (placed in the world), not kept in the CSG.
+            addDeclaredLight(*light->item, here);
+            continue;
+        }
+        children->push_back(liftLights(child, here));
+    }
+    scene::Object lifted = object;
+    scene::Csg moved = *csg;
+    moved.children = children;
+    lifted.shape = moved;
+    return lifted;
+}
+
 void Parser::emitObject(const Value& value)
 {
+    if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&value);
+        boxed && holdsLights(boxed->get()))
+    {
+        emitObject(Value(liftLights(boxed->get(), scene::Transform{})));
+        return;
+    }
+    if (const ItemRef* item = std::get_if<ItemRef>(&value);
+        item && *item && (*item)->keyword == "light_source" && (*item)->light)
+    {
+        addDeclaredLight(**item, scene::Transform{}); // object { L } outside CSG
+        return;
+    }
     if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&value))
     {
         if (boxed->get().textured)
@@ -231,7 +342,9 @@ Value Parser::parseCsg()
         if (startsObject(t) || startsGenericStatement(t))
         {
             const scene::SourceLoc childLoc = t.loc;
-            Value child = parseObject();
+            // A light moves with the CSG: typed here, sent to the scene when the CSG is.
+            Value child =
+                t.is(Keyword::LightSource) ? Value(parseLightSourceStatement(true)) : parseObject();
             if (const Boxed<scene::Object>* boxed = std::get_if<Boxed<scene::Object>>(&child))
             {
                 children.push_back(boxed->get());
@@ -243,7 +356,7 @@ Value Parser::parseCsg()
                 fail(childLoc, "'" + item->keyword + "' is not an object and cannot be part of " +
                                    std::string(keyword.text));
             }
-            // A light that moves with the CSG: kept, not lit yet.
+            // A light that moves with the CSG (emitObject's liftLights).
             scene::Object light;
             light.loc = childLoc;
             light.shape = scene::UnrenderedShape{item};

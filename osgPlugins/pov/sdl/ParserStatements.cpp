@@ -444,11 +444,7 @@ ItemRef Parser::parseLightSourceStatement(bool declaring)
         looksLike = std::move(declaredLooksLike);
         looksLike->transform.append(transform);
     }
-    // Transforms move the light's points and turn its area axes (pov-model.md §4).
-    light.position = transform.point(light.position);
-    light.pointAt = transform.point(light.pointAt);
-    light.area.axis1 = transform.direction(light.area.axis1);
-    light.area.axis2 = transform.direction(light.area.axis2);
+    scene::transformLight(light, transform);
     if (declaring)
     {
         auto item = std::make_shared<scene::GenericItem>(std::move(untyped));
