@@ -24,7 +24,7 @@ namespace
 {
 
 /// Before the media are drawn: the framebuffer's colours (what lies behind, dimmed by them) and
-/// depths (where the surfaces cut their rays), over the whole viewport.
+/// depths (where the surfaces cut their rays), under the container's screen bound.
 class MediaDraw : public osg::Drawable::DrawCallback
 {
 public:
@@ -45,10 +45,14 @@ public:
             drawable->drawImplementation(renderInfo); // compiled, not drawn into a view
             return;
         }
-        const int x = int(vp->x()), y = int(vp->y());
-        const int width = int(vp->width()), height = int(vp->height());
-        _depth->copy(state, x, y, width, height);
-        _colour->copy(state, x, y, width, height);
+        // Only the pixels the container's bound covers: no ray outside them meets it.
+        const WindowRect rect = screenRect(state, *drawable);
+        if (rect.width <= 0 || rect.height <= 0)
+        {
+            return; // off screen
+        }
+        _depth->copy(state, rect.x, rect.y, rect.width, rect.height);
+        _colour->copy(state, rect.x, rect.y, rect.width, rect.height);
         drawable->drawImplementation(renderInfo);
     }
 
@@ -274,7 +278,9 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createMedia(const MediaVolumeParams& v
     osg::ref_ptr<osg::Geometry> triangle = createScreenTriangle();
     if (!atmosphere)
     {
+        // Culled, sorted and its pixels copied by the container's bound.
         triangle->setComputeBoundingBoxCallback(new ContainerBound(worldBound(volume)));
+        triangle->setCullingActive(true);
     }
     // No display list: one would record the copies once instead of making them every frame.
     triangle->setUseDisplayList(false);
@@ -286,7 +292,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createMedia(const MediaVolumeParams& v
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->setName("media");
     geode->addDrawable(triangle.get());
-    geode->setCullingActive(false);
+    geode->setCullingActive(!atmosphere);
     return geode;
 }
 

@@ -14,16 +14,6 @@
 namespace osgPovMaterial
 {
 
-namespace
-{
-
-struct WindowRect
-{
-    int x, y, width, height;
-};
-
-/// The window pixels the drawable's bound covers in the current viewport (the whole viewport
-/// where the bound reaches behind the eye).
 WindowRect screenRect(const osg::State& state, const osg::Drawable& drawable)
 {
     const osg::Viewport* vp = state.getCurrentViewport();
@@ -60,8 +50,6 @@ WindowRect screenRect(const osg::State& state, const osg::Drawable& drawable)
     const int cx1 = std::min(right, all.x + all.width), cy1 = std::min(top, all.y + all.height);
     return {cx0, cy0, std::max(0, cx1 - cx0), std::max(0, cy1 - cy0)};
 }
-
-} // namespace
 
 void BehindCopy::copy(osg::State& state, int x, int y, int width, int height) const
 {

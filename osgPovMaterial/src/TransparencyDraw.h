@@ -8,6 +8,16 @@
 namespace osgPovMaterial
 {
 
+/// A rectangle of window pixels.
+struct WindowRect
+{
+    int x, y, width, height;
+};
+
+/// The window pixels the drawable's bound covers in the current viewport, a pixel of margin
+/// each side (the whole viewport where the bound reaches behind the eye or has no size).
+WindowRect screenRect(const osg::State& state, const osg::Drawable& drawable);
+
 /// The framebuffer's copy that see-through surfaces read what lies behind them from: one
 /// rectangle texture per graphics context, grown to the largest viewport drawn into. With
 /// `depth` the depth buffer's copy instead (media cut their rays where the surfaces lie).
