@@ -1,9 +1,9 @@
 #version 120
 // osgPovMaterial lights: what of light i arrives at a point before shadows (pov-model.md §4):
-// its colour through a spotlight's or cylinder light's cone and its fade_distance and
-// fade_power. Linked into the surface program and the media program (pov_media.frag), so both
+// its colour through a spotlight's or cylinder light's cone, its fade_distance and fade_power,
+// and the constant media it crosses (media_attenuation). Linked into the surface program and the media program (pov_media.frag), so both
 // see a light alike.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE)
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_LIGHT_EXTINCTION)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -15,6 +15,10 @@ uniform vec3 povLightColor[POV_LIGHT_COUNT];
 uniform vec3 povLightDirection[POV_LIGHT_COUNT]; // unit (point_at − location)
 // x: 1 for parallel, y: 0 for shadowless (no highlights), z: fade_distance, w: fade_power
 uniform vec4 povLightParams[POV_LIGHT_COUNT];
+#ifdef POV_LIGHT_EXTINCTION
+// What constant media take out of light i per unit of length (media_attenuation).
+uniform vec3 povLightExtinction[POV_LIGHT_COUNT];
+#endif
 #if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
 // x: 0 none, 1 spotlight, 2 cylinder; y, z: radius and falloff (cosines for a spotlight);
 // w: tightness
@@ -96,6 +100,9 @@ vec3 povLightArriving(int i, vec3 P, out vec3 L, out float dist)
     float fadePower = povLightParams[i].w;
     if (fadePower > 0.0 && abs(fadeDistance) > 1e-10)
         lightColor *= 2.0 / (1.0 + pow(abs(dist / fadeDistance), fadePower));
+#endif
+#ifdef POV_LIGHT_EXTINCTION
+    lightColor *= exp(-povLightExtinction[i] * max(dist, 0.0));
 #endif
     return lightColor;
 }

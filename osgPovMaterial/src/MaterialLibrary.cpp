@@ -88,6 +88,18 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
     ss.addUniform(direction);
     ss.addUniform(params);
     ss.addUniform(cone);
+    if (std::any_of(lights.begin(), lights.end(),
+                    [](const LightParams& l) { return l.extinction != osg::Vec3(); }))
+    {
+        ss.setDefine("POV_LIGHT_EXTINCTION");
+        osg::ref_ptr<osg::Uniform> extinction =
+            new osg::Uniform(osg::Uniform::FLOAT_VEC3, "povLightExtinction", n);
+        for (unsigned i = 0; i < n; ++i)
+        {
+            extinction->setElement(i, lights[i].extinction);
+        }
+        ss.addUniform(extinction);
+    }
 }
 
 /// A pattern's warps: POV_WARPS (their count) and their arrays, under `prefix`. A turbulence

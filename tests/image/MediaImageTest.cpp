@@ -4,10 +4,10 @@
 // and by osgPov at 160×120: emission through patterned densities, absorption cut by an opaque
 // object inside the container, a spotlight scattered (Henyey-Greenstein) with the shadow of an
 // object in the beam, haze in a room, a camera inside a solid that is not hollow (no media at
-// all, as POV-Ray), and containers made of several solids (difference, intersection, merge,
-// union). The bound is the PSNR measured on the project's machine less 1.5 dB;
-// MediaBoundCatches renders each scene as a wrong implementation would, and the PSNR must fall
-// below the bound.
+// all, as POV-Ray), containers made of several solids (difference, intersection, merge,
+// union), and a light dimmed by the haze on its way (media_attenuation). The bound is the PSNR
+// measured on the project's machine less 1.5 dB; MediaBoundCatches renders each scene as a wrong
+// implementation would, and the PSNR must fall below the bound.
 
 #include "BoundedScenes.h"
 
@@ -26,6 +26,7 @@ const std::vector<BoundedScene> mediaScenes = {
     {"atmosphere", 35.1},   // 36.65 dB
     {"inside_solid", 68.4}, // 69.93 dB
     {"csg", 33.0},          // 34.58 dB
+    {"attenuation", 38.4},  // 39.94 dB
 };
 
 class MediaImage : public testing::TestWithParam<BoundedScene>
@@ -87,6 +88,12 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"csg", "merge {\n  box", "union {\n  box", "mergeAsUnion"},
         // a lens drawn as the two whole spheres (20.2 dB)
         SceneMistake{"csg", "intersection {", "merge {", "lensMerged"},
+        // the light the haze should dim reaches the room whole (18.3 dB)
+        SceneMistake{"attenuation", "rgb 2 media_attenuation on", "rgb 2 media_attenuation off",
+                     "attenuationIgnored"},
+        // every light dimmed, media_attenuation on or not (34.4 dB)
+        SceneMistake{"attenuation", "rgb 0.2 media_interaction off",
+                     "rgb 0.2 media_interaction off media_attenuation on", "everyLightDimmed"},
         // media drawn although the camera is inside a solid that is not hollow (18.1 dB)
         SceneMistake{"inside_solid", "plane { z, 3 pigment", "plane { z, 3 hollow pigment",
                      "insideSolidIgnored"}),

@@ -75,13 +75,15 @@ TEST(MediaParse, AtmosphericMediaAndLightsThatDoNotScatter)
 {
     const TestScene t("media { scattering { 1, rgb 0.1 } }\n"
                       "light_source { <0, 5, 0> rgb 1 media_interaction off }\n"
-                      "light_source { <0, 5, 0> rgb 1 media_interaction on }\n"
+                      "light_source { <0, 5, 0> rgb 1 media_interaction on media_attenuation }\n"
                       "light_source { <0, 5, 0> rgb 1 }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     ASSERT_EQ(t.scene->lights.size(), 3u);
     EXPECT_FALSE(t.scene->lights[0].mediaInteraction);
     EXPECT_TRUE(t.scene->lights[1].mediaInteraction);
     EXPECT_TRUE(t.scene->lights[2].mediaInteraction);
+    EXPECT_FALSE(t.scene->lights[0].mediaAttenuation);
+    EXPECT_TRUE(t.scene->lights[1].mediaAttenuation);
     std::vector<scene::Media> atmosphere;
     for (const scene::GenericItemRef& item : t.scene->unrendered)
     {

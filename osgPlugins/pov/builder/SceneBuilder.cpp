@@ -399,9 +399,19 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     const scene::OutputEncoding encoding = scene::outputEncodingFor(scene);
 
     osgPovMaterial::SceneShading shading;
+    const glm::dvec3 atmosphereExtinction = constantAtmosphereExtinction(scene);
     for (const scene::LightSource& light : scene.lights)
     {
         shading.lights.push_back(createLight(light));
+        if (light.mediaAttenuation)
+        {
+            // media_attenuation: the atmosphere on the light's way dims it (§4.8).
+            shading.lights.back().extinction = toOsg(atmosphereExtinction);
+            if (!scene.fogs.empty())
+            {
+                warnNotRendered("light_source media_attenuation through fog", light.loc);
+            }
+        }
     }
     shading.ambientLight = toOsg(scene.globals.ambientLight);
     shading.gammaHandling = encoding.gammaHandling;
@@ -1999,6 +2009,40 @@ bool insideSolid(const scene::Object& object, const glm::dvec3& point, bool holl
 }
 
 } // namespace
+
+glm::dvec3 SceneBuilder::constantAtmosphereExtinction(const scene::Scene& scene)
+{
+    std::vector<scene::Media> atmosphere;
+    for (const scene::GenericItemRef& item : scene.unrendered)
+    {
+        if (item->keyword == "media" && !item->supplementsTyped)
+        {
+            scene::addMedia(*item, atmosphere);
+        }
+    }
+    glm::dvec3 extinction(0.0);
+    if (atmosphere.empty() || cameraInsideSolid(scene))
+    {
+        return extinction; // no media, or none that POV-Ray's rays see
+    }
+    const bool lightsDimmed =
+        std::any_of(scene.lights.begin(), scene.lights.end(),
+                    [](const scene::LightSource& l) { return l.mediaAttenuation; });
+    for (const scene::Media& media : atmosphere)
+    {
+        if (!media.densities.empty())
+        {
+            if (lightsDimmed)
+            {
+                warnNotRendered("light_source media_attenuation through patterned media",
+                                scene.lights.front().loc);
+            }
+            continue;
+        }
+        extinction += media.absorption + media.extinction * media.scattering;
+    }
+    return extinction;
+}
 
 bool SceneBuilder::cameraInsideSolid(const scene::Scene& scene) const
 {

@@ -174,6 +174,10 @@ protected:
     /// Whether the camera lies inside a solid that is not hollow: POV-Ray then draws neither
     /// fog nor media.
     bool cameraInsideSolid(const scene::Scene& scene) const;
+    /// What the scene's atmospheric media of one density throughout take out of the light per
+    /// unit of length, for lights with media_attenuation (zero where the camera's rays see no
+    /// media); patterned ones are left out, with a warning.
+    glm::dvec3 constantAtmosphereExtinction(const scene::Scene& scene);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// `pattern` as `object`'s surface here can read it: a uv-mapped one where the geometry has

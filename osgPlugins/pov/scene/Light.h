@@ -45,6 +45,8 @@ struct LightSource
     bool shadowless = false;
     /// `media_interaction`: whether media scatter this light towards the eye.
     bool mediaInteraction = true;
+    /// `media_attenuation`: whether the media and fog on its way dim it.
+    bool mediaAttenuation = false;
     double fadeDistance = 0.0;
     double fadePower = 0.0;
     /// Spotlight: the hotspot and falloff half-angles in degrees (defaults 30 and 45).

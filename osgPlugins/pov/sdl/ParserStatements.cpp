@@ -17,8 +17,7 @@ const std::initializer_list<std::string_view> untypedCameraWords = {
     "aperture", "blur_samples", "bokeh",    "confidence", "focal_point", "mesh_camera",
     "normal",   "user_defined", "variance", "h_angle",    "v_angle",     "transform"};
 
-const std::initializer_list<std::string_view> untypedLightWords = {"media_attenuation", "photons",
-                                                                   "projected_through"};
+const std::initializer_list<std::string_view> untypedLightWords = {"photons", "projected_through"};
 const std::initializer_list<std::string_view> untypedGlobalWords = {
     "adc_bailout",       "charset",     "hf_gray_16", "irid_wavelength",
     "max_intersections", "mm_per_unit", "photons",    "radiosity",
@@ -334,6 +333,10 @@ ItemRef Parser::parseLightSourceStatement(bool declaring)
         else if (accept(Keyword::MediaInteraction))
         {
             light.mediaInteraction = parseOptionalBool();
+        }
+        else if (accept(Keyword::MediaAttenuation))
+        {
+            light.mediaAttenuation = parseOptionalBool();
         }
         else if (accept(Keyword::Spotlight))
         {
