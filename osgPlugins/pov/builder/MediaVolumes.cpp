@@ -91,25 +91,19 @@ bool containerOf(const scene::Object& object, const glm::dmat4& toWorld,
     return true;
 }
 
-bool acts(const scene::Interior& interior)
-{
-    return std::any_of(interior.media.begin(), interior.media.end(),
-                       [](const scene::Media& m) { return m.acts(); });
-}
-
 } // namespace
 
-void SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
+bool SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
                                 const std::optional<scene::Interior>& inherited,
                                 const std::vector<scene::LightSource>& lights, bool shadowed,
                                 std::vector<osg::ref_ptr<osg::Node>>& out)
 {
-    if (object.noImage)
-    {
-        return;
-    }
     const std::optional<scene::Interior> own = scene::interiorOf(object);
     const std::optional<scene::Interior>& interior = own ? own : inherited;
+    if (object.noImage)
+    {
+        return !interior || !interior->mediaAct(); // not drawn
+    }
     const glm::dmat4 toWorld = parentToWorld * object.transform.matrix;
     const auto* csg = std::get_if<scene::Csg>(&object.shape);
     if (csg && csg->kind == scene::CsgKind::Union && csg->children)
@@ -118,21 +112,22 @@ void SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& p
         bool all = true;
         for (const scene::Object& child : *csg->children)
         {
-            collectMedia(child, toWorld, interior, lights, shadowed, out);
-            const std::optional<scene::Interior> childOwn = scene::interiorOf(child);
-            const std::optional<scene::Interior>& worn = childOwn ? childOwn : interior;
-            all = all && (!worn || !acts(*worn) || _mediaDrawn.count(&child) != 0);
+            all = collectMedia(child, toWorld, interior, lights, shadowed, out) && all;
         }
         if (all)
         {
             _mediaDrawn.insert(&object);
         }
-        return;
+        return all;
+    }
+    if (!interior || !interior->mediaAct())
+    {
+        return true; // nothing to draw
     }
     osgPovMaterial::MediaVolumeParams volume;
-    if (!interior || !acts(*interior) || !containerOf(object, toWorld, volume))
+    if (!containerOf(object, toWorld, volume))
     {
-        return;
+        return false;
     }
     const bool dims =
         std::any_of(interior->media.begin(), interior->media.end(),
@@ -149,7 +144,9 @@ void SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& p
     {
         out.push_back(node);
         _mediaDrawn.insert(&object);
+        return true;
     }
+    return false;
 }
 
 osg::ref_ptr<osg::Node>

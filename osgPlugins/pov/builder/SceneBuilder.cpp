@@ -98,6 +98,22 @@ bool reflectsAnywhere(const scene::Object& object, const scene::Texture* inherit
     return textureReflects(*texture);
 }
 
+/// The atmospheric media: the `media {}` statements, in order, and the items they came from.
+std::vector<scene::Media> atmosphereOf(const scene::Scene& scene,
+                                       std::set<const scene::GenericItem*>& items)
+{
+    std::vector<scene::Media> atmosphere;
+    for (const scene::GenericItemRef& item : scene.unrendered)
+    {
+        if (item->keyword == "media" && !item->supplementsTyped)
+        {
+            scene::addMedia(*item, atmosphere);
+            items.insert(item.get());
+        }
+    }
+    return atmosphere;
+}
+
 /// Gives `object` and its CSG children `value` in `map`.
 template <typename T>
 void registerTree(const scene::Object& object, const T& value,
@@ -391,6 +407,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
     _rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
+    _cameraInSolid = cameraInsideSolid(scene);
     _noiseGenerator = static_cast<scene::NoiseGenerator>(scene.globals.noiseGenerator);
     _waveCount = scene.globals.numberOfWaves;
     _csgDeadline = std::chrono::steady_clock::now() +
@@ -399,7 +416,9 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     const scene::OutputEncoding encoding = scene::outputEncodingFor(scene);
 
     osgPovMaterial::SceneShading shading;
-    const glm::dvec3 atmosphereExtinction = constantAtmosphereExtinction(scene);
+    std::set<const scene::GenericItem*> atmosphereItems;
+    const std::vector<scene::Media> atmosphere = atmosphereOf(scene, atmosphereItems);
+    const glm::dvec3 atmosphereExtinction = constantAtmosphereExtinction(scene, atmosphere);
     for (const scene::LightSource& light : scene.lights)
     {
         shading.lights.push_back(createLight(light));
@@ -478,9 +497,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     // POV-Ray's media act only on rays that start outside every solid that is not hollow.
     _mediaDrawn.clear();
     std::vector<osg::ref_ptr<osg::Node>> mediaNodes;
-    const bool mediaSeen = !cameraInsideSolid(scene);
-    _mediaShown = mediaSeen;
-    if (mediaSeen)
+    if (!_cameraInSolid)
     {
         for (const scene::Object& object : scene.objects)
         {
@@ -519,17 +536,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         }
     }
     // Atmospheric media: the `media {}` statements, summed as one.
-    std::vector<scene::Media> atmosphere;
-    std::set<const scene::GenericItem*> atmosphereItems;
-    for (const scene::GenericItemRef& item : scene.unrendered)
-    {
-        if (item->keyword == "media" && !item->supplementsTyped)
-        {
-            scene::addMedia(*item, atmosphere);
-            atmosphereItems.insert(item.get());
-        }
-    }
-    if (!atmosphere.empty() && mediaSeen)
+    if (!atmosphere.empty() && !_cameraInSolid)
     {
         const scene::SourceLoc loc = (*atmosphereItems.begin())->loc;
         if (osg::ref_ptr<osg::Node> node =
@@ -747,9 +754,8 @@ void SceneBuilder::warnInterior(const scene::Object& object)
     {
         return;
     }
-    const bool mediaAct = std::any_of(interior->media.begin(), interior->media.end(),
-                                      [](const scene::Media& m) { return m.acts(); });
-    if (mediaAct && !object.noImage && _mediaShown && _mediaDrawn.count(&object) == 0)
+    if (interior->mediaAct() && !object.noImage && !_cameraInSolid &&
+        _mediaDrawn.count(&object) == 0)
     {
         warnNotRendered("interior media in a " + std::string(scene::shapeKeyword(object.shape)) +
                             " here (drawn in spheres, boxes, and CSG of up to 4 of them)",
@@ -1978,7 +1984,7 @@ std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Sce
                         scene.fogs.front().loc);
         fogs.resize(osgPovMaterial::SceneShading::maxFogs);
     }
-    if (!fogs.empty() && cameraInsideSolid(scene))
+    if (!fogs.empty() && _cameraInSolid)
     {
         fogs.clear();
     }
@@ -2010,18 +2016,11 @@ bool insideSolid(const scene::Object& object, const glm::dvec3& point, bool holl
 
 } // namespace
 
-glm::dvec3 SceneBuilder::constantAtmosphereExtinction(const scene::Scene& scene)
+glm::dvec3 SceneBuilder::constantAtmosphereExtinction(const scene::Scene& scene,
+                                                      const std::vector<scene::Media>& atmosphere)
 {
-    std::vector<scene::Media> atmosphere;
-    for (const scene::GenericItemRef& item : scene.unrendered)
-    {
-        if (item->keyword == "media" && !item->supplementsTyped)
-        {
-            scene::addMedia(*item, atmosphere);
-        }
-    }
     glm::dvec3 extinction(0.0);
-    if (atmosphere.empty() || cameraInsideSolid(scene))
+    if (atmosphere.empty() || _cameraInSolid)
     {
         return extinction; // no media, or none that POV-Ray's rays see
     }
@@ -2039,7 +2038,7 @@ glm::dvec3 SceneBuilder::constantAtmosphereExtinction(const scene::Scene& scene)
             }
             continue;
         }
-        extinction += media.absorption + media.extinction * media.scattering;
+        extinction += media.extinctionCoefficient();
     }
     return extinction;
 }

@@ -177,7 +177,8 @@ protected:
     /// What the scene's atmospheric media of one density throughout take out of the light per
     /// unit of length, for lights with media_attenuation (zero where the camera's rays see no
     /// media); patterned ones are left out, with a warning.
-    glm::dvec3 constantAtmosphereExtinction(const scene::Scene& scene);
+    glm::dvec3 constantAtmosphereExtinction(const scene::Scene& scene,
+                                            const std::vector<scene::Media>& atmosphere);
     /// The scene's fogs in the node kit's terms; none where POV-Ray would draw none.
     std::vector<osgPovMaterial::FogParams> createFogs(const scene::Scene& scene);
     /// `pattern` as `object`'s surface here can read it: a uv-mapped one where the geometry has
@@ -239,10 +240,11 @@ protected:
     /// a cube mirror, fade without refraction).
     void warnInterior(const scene::Object& object);
     /// The media volumes of `object` and, in a union, of its children (MediaVolumes.cpp):
-    /// each drawn object goes into _mediaDrawn. `inherited`: a union's interior, which its
+    /// each drawn object goes into _mediaDrawn. Returns whether all of its media (none
+    /// counts) are drawn. `inherited`: a union's interior, which its
     /// children without their own wear; `shadowed`: under the ShadowAtlas, whose shadows the
     /// scattered light gets.
-    void collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
+    bool collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
                       const std::optional<scene::Interior>& inherited,
                       const std::vector<scene::LightSource>& lights, bool shadowed,
                       std::vector<osg::ref_ptr<osg::Node>>& out);
@@ -297,8 +299,9 @@ private:
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
     /// The objects whose media are drawn (collectMedia).
     std::set<const scene::Object*> _mediaDrawn;
-    /// Whether the camera's rays see media at all (no solid that is not hollow holds it).
-    bool _mediaShown = true;
+    /// Whether the camera lies inside a solid that is not hollow (cameraInsideSolid), once per
+    /// build: then neither fog nor media are drawn.
+    bool _cameraInSolid = false;
     /// During build(): every object's interior (CSG children wear their parent's).
     std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>

@@ -29,6 +29,18 @@ struct Interior
     bool dispersion = false;
     bool caustics = false;
 
+    /// Whether some media of it does anything.
+    bool mediaAct() const
+    {
+        for (const Media& m : media)
+        {
+            if (m.acts())
+            {
+                return true;
+            }
+        }
+        return false;
+    }
     /// Whether a transmitted ray bends at the surface.
     bool refracts() const { return ior != 1.0; }
     /// The share of light left after `distance` inside (POV-Ray's fade; 1 without one).

@@ -49,6 +49,8 @@ struct Media
     /// drawn with the other densities only.
     GenericItemRef unrendered;
 
+    /// What it takes out of a ray per unit of length at density 1.
+    glm::dvec3 extinctionCoefficient() const { return absorption + extinction * scattering; }
     /// Whether anything happens in it at all.
     bool acts() const
     {
