@@ -22,7 +22,7 @@ osgpov_test(osgPov_scene_tests
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests
-    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/MediaParseTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp sdl/SweepParseTest.cpp
+    SOURCES sdl/BuiltinFunctionsTest.cpp sdl/CameraRayTest.cpp sdl/DirectivesTest.cpp sdl/FogParseTest.cpp sdl/TextureLayerParseTest.cpp sdl/InteriorParseTest.cpp sdl/MediaParseTest.cpp sdl/MeshCameraRayTest.cpp sdl/FuzzRegressionTest.cpp sdl/PolynomialParseTest.cpp sdl/SweepParseTest.cpp
             sdl/GenericStatementTest.cpp sdl/LexerTest.cpp sdl/MeshTest.cpp
             sdl/LightSourceTest.cpp sdl/NormalParseTest.cpp sdl/PatternParseTest.cpp sdl/ObjectStatementTest.cpp
             sdl/ParserTest.cpp sdl/ReflectionParseTest.cpp sdl/TraceTest.cpp sdl/UserFunctionTest.cpp

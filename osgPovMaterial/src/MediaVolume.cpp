@@ -3,6 +3,7 @@
 // over the screen whose fragments march each pixel's ray through the container
 // (shaders/pov_media.frag), composited over the framebuffer's copy.
 #include <osgPovMaterial/MaterialLibrary>
+#include <osgPovMaterial/ParamsRecord>
 
 #include "BackToFrontBin.h"
 #include "ScreenTriangle.h"
@@ -14,6 +15,7 @@
 #include <osg/Program>
 #include <osg/State>
 #include <osg/Viewport>
+#include <osgUtil/CullVisitor>
 
 #include <algorithm>
 
@@ -128,6 +130,26 @@ void addSolids(osg::StateSet& ss, const MediaVolumeParams& volume)
     ss.addUniform(lo.get());
     ss.addUniform(hi.get());
 }
+
+/// POV-Ray's radiosity rays pass through media (`radiosity { media off }`, its default): the
+/// gather's scene passes, which stand for those rays, do not draw them. A scene that hides a
+/// bright shell of media from the radiosity so (camera/mesh_camera/demo_common.inc) lit every
+/// surface with it instead.
+class SkipInRadiosityPasses : public osg::NodeCallback
+{
+public:
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        auto* cv = dynamic_cast<osgUtil::CullVisitor*>(nv);
+        const osg::Camera* camera = cv ? cv->getCurrentCamera() : nullptr;
+        bool radiosity = false;
+        if (camera && camera->getUserValue(radiosityPassKey, radiosity) && radiosity)
+        {
+            return;
+        }
+        traverse(node, nv);
+    }
+};
 
 } // namespace
 
@@ -293,6 +315,7 @@ osg::ref_ptr<osg::Geode> MaterialLibrary::createMedia(const MediaVolumeParams& v
     geode->setName("media");
     geode->addDrawable(triangle.get());
     geode->setCullingActive(!atmosphere);
+    geode->setCullCallback(new SkipInRadiosityPasses);
     return geode;
 }
 

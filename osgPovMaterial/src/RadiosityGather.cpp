@@ -7,6 +7,7 @@
 #include "ShaderSources.h"
 
 #include <osgPovMaterial/MaterialLibrary>
+#include <osgPovMaterial/ParamsRecord>
 
 #include <osg/Depth>
 #include <osg/Geode>
@@ -122,6 +123,7 @@ RadiosityGather::RadiosityGather(const osg::Vec3d& centre, double nearDistance, 
             osg::ref_ptr<osg::Camera> camera =
                 createCubeFaceCamera(*scene, f, centre, nearDistance, farDistance, sceneFaceSize);
             camera->setName("osgPovMaterial radiosity pass");
+            camera->setUserValue(radiosityPassKey, true);
             scenePasses->addChild(camera.get());
             _sceneCameras.push_back(camera);
         }

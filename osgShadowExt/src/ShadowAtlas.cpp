@@ -469,8 +469,9 @@ void ShadowAtlas::update(osg::NodeVisitor& nv)
 void ShadowAtlas::cull(osgUtil::CullVisitor& cv)
 {
     const osg::Viewport* viewport = cv.getViewport();
-    const unsigned screen =
-        viewport ? static_cast<unsigned>(std::max(viewport->width(), viewport->height())) : 512u;
+    const unsigned screen = std::max(
+        viewport ? static_cast<unsigned>(std::max(viewport->width(), viewport->height())) : 512u,
+        _settings->getViewEdge());
     // Four texels per pixel of the larger screen edge: measured on the shadow test scenes,
     // 2 → 4 gains 2–4 dB of PSNR against POV-Ray, 4 → 8 about 1 dB more.
     const unsigned edge = std::clamp(nextPowerOfTwo(4 * screen), 64u,

@@ -2,11 +2,13 @@
 // Camera image tests: POV-Ray's projections that form no plane image (fisheye,
 // ultra_wide_angle, omnimax, panoramic, cylinder 1 and 2, spherical), drawn through a cube map
 // around the eye that each pixel reads along POV-Ray's own ray for it (ProjectionCube), the
-// floor's reflection through a cube seen from the eye's mirror image; rendered by POV-Ray and by
-// osgPov at 160×120. Each bound is the PSNR measured on the project's machine less 1.5 dB
-// (a perspective view of the same room reaches 45.7 dB: the cube's sampling, 2 texels a pixel
-// by default, costs 12 to 15 dB on the aliased checker edges); CameraBoundCatches renders each
-// scene as a wrong implementation would, and the PSNR must fall below the bound.
+// floor's reflection through a cube seen from the eye's mirror image; mesh cameras (a pinhole
+// and an orthographic mesh drawn as those cameras, a bent mesh and two meshes side by side
+// drawn through cubes); rendered by POV-Ray and by osgPov at 160×120. Each bound is the PSNR
+// measured on the project's machine less 1.5 dB (a perspective view of the same room reaches 45.7
+// dB: the cube's sampling, 2 texels a pixel by default, costs 12 to 15 dB on the aliased checker
+// edges); CameraBoundCatches renders each scene as a wrong implementation would, and the PSNR must
+// fall below the bound.
 
 #include "BoundedScenes.h"
 
@@ -27,6 +29,11 @@ const std::vector<BoundedScene> cameraScenes = {
     {"cylinder1", 28.5},        // 30.03 dB
     {"cylinder2", 31.6},        // 33.15 dB
     {"spherical", 28.7},        // 30.20 dB
+    // mesh_camera (tests/image/cameras/mesh_camera.inc makes the meshes):
+    {"mesh_pinhole", 32.0}, // 33.57 dB: drawn as the perspective camera it makes up
+    {"mesh_ortho", 35.4},   // 36.96 dB: as the orthographic one
+    {"mesh_lens", 26.2},    // 27.77 dB: a cube around the rays' nearest point
+    {"mesh_stereo", 28.0},  // 29.58 dB: a cube for each half
 };
 
 class CameraImage : public testing::TestWithParam<BoundedScene>
@@ -65,7 +72,14 @@ INSTANTIATE_TEST_SUITE_P(
                      "cylinderAxisSwapped"},                                     // 10.74 dB
         SceneMistake{"cylinder2", "angle 150", "angle 140", "cylinderAngleOff"}, // 24.27 dB
         SceneMistake{"spherical", "angle 360, 160", "angle 360",
-                     "verticalAngleIgnored"}), // 16.92 dB
+                     "verticalAngleIgnored"}, // 16.92 dB
+        SceneMistake{"mesh_pinhole", "image_height, 64, 0)", "image_height, 60, 0)",
+                     "meshAngleOff"}, // 18.91 dB
+        SceneMistake{"mesh_ortho", "image_height, 5)", "image_height, 4.5)",
+                     "meshHeightOff"},                                   // 17.79 dB
+        SceneMistake{"mesh_lens", "80, 0.15)", "80, 0)", "lensIgnored"}, // 16.65 dB
+        SceneMistake{"mesh_stereo", "mesh_camera { 1 2", "mesh_camera { 1 0",
+                     "sideBySideAsOne"}), // 5.98 dB
     mistakeName);
 
 } // namespace

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Radiosity image tests: POV-Ray's gathered light (global_settings { radiosity {...} }) drawn by
 // a RadiosityGather, light gathered at one point of the scene: a ground and objects lit by an
-// emitting sky alone, and a room lit by one light bouncing twice, rendered by POV-Ray and by
-// osgPov at 160×120. The bound is the PSNR measured on the project's machine less 1.5 dB;
-// RadiosityBoundCatches renders each scene as a wrong implementation would, and the PSNR must
-// fall below the bound.
+// emitting sky alone, a room lit by one light bouncing twice, and the same room with glowing
+// media that radiosity does not see (POV-Ray's radiosity rays ignore media), and the room through
+// a fisheye (drawn through a cube of views), rendered by POV-Ray and by osgPov at 160×120. The
+// bound is the PSNR measured on the project's machine less 1.5 dB; RadiosityBoundCatches renders
+// each scene as a wrong implementation would, and the PSNR must fall below the bound.
 
 #include "BoundedScenes.h"
 
@@ -17,8 +18,10 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/radiosity/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> radiosityScenes = {
-    {"sky", 26.2},  // 27.77 dB
-    {"room", 24.0}, // 25.49 dB (a point's gather lights corners as much as the room's middle)
+    {"sky", 26.2},   // 27.77 dB
+    {"room", 24.0},  // 25.49 dB (a point's gather lights corners as much as the room's middle)
+    {"media", 24.4}, // 25.87 dB (20.45 while the gather drew the media and their glow lit the room)
+    {"fisheye", 22.5}, // 24.00 dB (14.06 while the shadow maps were laid out twice in a frame)
 };
 
 class RadiosityImage : public testing::TestWithParam<BoundedScene>
@@ -53,7 +56,14 @@ INSTANTIATE_TEST_SUITE_P(
         // nothing gathered in the room: its ambient dropped and nothing in its place (11.26 dB)
         SceneMistake{"room", "brightness 1", "brightness 0", "roomGatheredIgnored"},
         // recursion_limit ignored: bounces until the light settles (17.96 dB)
-        SceneMistake{"room", "recursion_limit 2 gray", "recursion_limit 5 gray", "extraBounces"}),
+        SceneMistake{"room", "recursion_limit 2 gray", "recursion_limit 5 gray", "extraBounces"},
+        // nothing gathered in the fisheye's cube faces (14.06 dB)
+        SceneMistake{"fisheye", "brightness 1", "brightness 0", "fisheyeGatheredIgnored"},
+        // the glow gathered, as from a glowing surface (20.91 dB)
+        SceneMistake{
+            "media",
+            "pigment { rgbt 1 } hollow\n  interior { media { emission rgb <2, 1.6, 0.6> } }",
+            "pigment { rgb <1, 0.8, 0.3> } finish { emission 1.4 diffuse 0 }", "mediaGathered"}),
     mistakeName);
 
 } // namespace

@@ -7,6 +7,7 @@
 #include "OffscreenRenderer.h"
 
 #include <osgPovMaterial/MaterialLibrary>
+#include <osgPovMaterial/ProjectionCube>
 
 #include <osg/ClearNode>
 #include <osg/Geode>
@@ -201,5 +202,83 @@ TEST(NodeKitRender, MediaInADifferenceSkipWhatIsTakenAway)
     {
         const double linear = clearColourLinear(c) * std::exp(-1.0 * media.absorption[c]);
         EXPECT_NEAR(level(*image, 32, 32, c), 255.0 * srgb(linear), 1.0) << "channel " << c;
+    }
+}
+
+namespace
+{
+
+/// An unlit sphere (ambient 1, diffuse 0) of `colour` under the scene's state.
+osg::ref_ptr<osg::Geode> glowingSphere(osgPovMaterial::MaterialLibrary& lib,
+                                       const osg::Vec3& centre, const osg::Vec3& colour)
+{
+    osg::ref_ptr<osg::ShapeDrawable> sphere = new osg::ShapeDrawable(new osg::Sphere(centre, 3.0f));
+    sphere->setUseDisplayList(false);
+    sphere->setUseVertexBufferObjects(true);
+    osgPovMaterial::MaterialParams m;
+    m.pigment = colour;
+    m.ambient.set(1.0f, 1.0f, 1.0f);
+    m.diffuse = 0.0f;
+    lib.applyMaterial(*sphere, m);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(sphere.get());
+    return geode;
+}
+
+} // namespace
+
+TEST(NodeKitRender, ProjectionCubeAveragesAPixelsRaysAndLeavesOtherPassesPixels)
+{
+    // Around the origin: a red sphere along +x and a blue one along −x. A 2 × 2 image of two
+    // rays a pixel (two layers, row 0 the image's bottom): top left both +x, top right +x and
+    // −x, bottom left another pass's pixel (alpha −1), bottom right no ray at all.
+    osg::ref_ptr<osgPovMaterial::MaterialLibrary> lib = new osgPovMaterial::MaterialLibrary;
+    osgPovMaterial::SceneShading shading;
+    osg::ref_ptr<osg::ClearNode> root = new osg::ClearNode;
+    root->setClearColor(osg::Vec4(0.2f, 0.4f, 0.6f, 1.0f));
+    root->setStateSet(lib->createSceneStateSet(shading).get());
+    osg::ref_ptr<osg::Image> rays = new osg::Image;
+    rays->allocateImage(2, 4, 1, GL_RGBA, GL_FLOAT);
+    const auto set = [&](int column, int row, int layer, const osg::Vec4& ray)
+    {
+        auto* texel = reinterpret_cast<float*>(rays->data(column, layer * 2 + (1 - row)));
+        for (int c = 0; c < 4; ++c)
+        {
+            texel[c] = ray[c];
+        }
+    };
+    const osg::Vec4 plusX(1, 0, 0, 1), minusX(-1, 0, 0, 1), elsewhere(0, 0, 0, -1),
+        none(0, 0, 0, 0);
+    for (int layer = 0; layer < 2; ++layer)
+    {
+        set(0, 0, layer, plusX);
+        set(1, 0, layer, layer == 0 ? plusX : minusX);
+        set(0, 1, layer, elsewhere);
+        set(1, 1, layer, none);
+    }
+    osg::ref_ptr<osgPovMaterial::ProjectionCube> cube = new osgPovMaterial::ProjectionCube(
+        osg::Vec3d(), rays.get(), 64, 0.1, 100.0, osg::Vec4(0, 0, 0, 1), false, 2);
+    const osg::ref_ptr<osg::Geode> red = glowingSphere(*lib, {8, 0, 0}, {1.0f, 0.0f, 0.0f});
+    const osg::ref_ptr<osg::Geode> blue = glowingSphere(*lib, {-8, 0, 0}, {0.0f, 0.0f, 1.0f});
+    for (const osg::ref_ptr<osg::Camera>& face : cube->cameras())
+    {
+        face->addChild(red.get());
+        face->addChild(blue.get());
+    }
+    // Only the two faces some ray reads are rendered.
+    EXPECT_EQ(cube->cameras().size(), 2u);
+    root->addChild(cube->passes());
+    root->addChild(cube->screen());
+    const osg::ref_ptr<osg::Image> image = renderRoot(root);
+    ASSERT_TRUE(image);
+    EXPECT_NEAR(level(*image, 16, 16, 0), 255.0, 1.0); // red
+    EXPECT_NEAR(level(*image, 16, 16, 2), 0.0, 1.0);
+    EXPECT_NEAR(level(*image, 48, 16, 0), 127.5, 1.0); // half red, half blue
+    EXPECT_NEAR(level(*image, 48, 16, 2), 127.5, 1.0);
+    EXPECT_NEAR(level(*image, 16, 48, 0), 0.2 * 255.0, 1.0); // left to the clear colour
+    EXPECT_NEAR(level(*image, 16, 48, 2), 0.6 * 255.0, 1.0);
+    for (int c = 0; c < 3; ++c)
+    {
+        EXPECT_NEAR(level(*image, 48, 48, c), 0.0, 1.0) << "no ray: black";
     }
 }

@@ -5,16 +5,12 @@
 // 16-bit file keeps, 1.5e-5, plus povray's single-precision colours). Pixels where POV-Ray casts
 // no ray are black in its image and must have none here.
 
+#include "DirectionProbe.h"
 #include "TestScene.h"
 
 #include "scene/CameraRay.h"
-#include "scene/PngFile.h"
 
 #include <glm/geometric.hpp>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 
 namespace osgPov::sdltest
 {
@@ -47,32 +43,11 @@ constexpr int height = 30;
 TEST_P(CameraRays, MatchPovRayPixelByPixel)
 {
     const CameraCase& c = GetParam();
-    const std::string sdl =
-        "#version 3.7;\n"
-        "global_settings { assumed_gamma 1.0 }\n"
-        "sky_sphere { pigment { average pigment_map {\n"
-        "  [1 function { x * 0.5 + 0.5 } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]\n"
-        "  [1 function { y * 0.5 + 0.5 } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]\n"
-        "  [1 function { z * 0.5 + 0.5 } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }] } } }\n"
-        "camera { " +
-        c.camera + " }\n";
-    const std::filesystem::path dir =
-        std::filesystem::path(OSGPOV_BINARY_DIR) / "tests" / "camera_rays" / c.name;
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "probe.pov") << sdl;
-    const std::string command = "cd '" + dir.string() +
-                                "' && povray -D -GA +Iprobe.pov +Oprobe.png +FN16 File_Gamma=1.0 "
-                                "+W" +
-                                std::to_string(width) + " +H" + std::to_string(height) +
-                                " > povray.log 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << "povray failed: see " << dir / "povray.log";
-    scene::PngPixels pov;
-    std::string error;
-    ASSERT_TRUE(
-        scene::readPngPixels((dir / "probe.png").string(), scene::PngExpansion::Rgba, pov, error))
-        << error;
-    ASSERT_EQ(pov.width, width);
-    ASSERT_EQ(pov.height, height);
+    const std::string sdl = std::string(directionSky) + "camera { " + c.camera + " }\n";
+    const std::optional<scene::PngPixels> probe =
+        renderDirectionProbe("camera_rays", c.name, sdl, width, height);
+    ASSERT_TRUE(probe);
+    const scene::PngPixels& pov = *probe;
 
     TestScene parsed(sdl);
     ASSERT_TRUE(parsed.scene && parsed.scene->camera) << parsed.diagnostics();
@@ -83,10 +58,7 @@ TEST_P(CameraRays, MatchPovRayPixelByPixel)
     {
         for (int column = 0; column < width; ++column)
         {
-            const double scale = pov.sixteen ? 65535.0 : 255.0;
-            const glm::dvec3 colour(pov.sample(column, row, 0) / scale,
-                                    pov.sample(column, row, 1) / scale,
-                                    pov.sample(column, row, 2) / scale);
+            const glm::dvec3 colour = probeColour(pov, column, row);
             const std::optional<scene::Ray> ray =
                 scene::primaryRay(rays, column, row, width, height);
             if (!ray)

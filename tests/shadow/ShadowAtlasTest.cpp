@@ -64,6 +64,9 @@ render(const std::string& lightModifiers, int frames, builder::BuildOptions opti
     {
         return r;
     }
+    // The image the builder sizes things for (the shadow maps' view edge) is the one rendered.
+    options.imageWidth = 64;
+    options.imageHeight = 48;
     builder::SceneBuilder builder(options, r->diagnostics);
     r->result = builder.build(*s);
     if (auto* shadowed = dynamic_cast<osgShadow::ShadowedScene*>(r->result.objects))
@@ -97,8 +100,8 @@ TEST(ShadowAtlas, StaticSceneRendersItsMapsOnce)
 
 TEST(ShadowAtlas, ReflectionPassesDoNotLayTheMapsOutAgain)
 {
-    // The cube's faces (256² for the default 240-pixel image) are larger than this 64×48 view:
-    // the atlas grows to them once in the first frame and keeps its maps after.
+    // The cube's six views cull the shadowed scene too: the atlas is laid out in the first
+    // frame and keeps its maps after.
     const auto once = render(outside, 0, {}, {}, mirrorSceneText);
     const auto later = render(outside, 3, {}, {}, mirrorSceneText);
     ASSERT_NE(once->atlas, nullptr);

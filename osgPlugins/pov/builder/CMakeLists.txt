@@ -11,6 +11,7 @@ add_library(osgPov_builder STATIC
     ImplicitSurface.cpp
     JuliaFractalMesh.cpp
     MediaVolumes.cpp
+    MeshCameraView.cpp
     ParametricMesh.cpp
     PolynomialMesh.cpp
     ProjectionRays.cpp

@@ -15,21 +15,6 @@ namespace osgPov::builder
 namespace
 {
 
-/// The cube face a direction reads: its largest component's axis and sign, in GL's order.
-unsigned cubeFace(const glm::dvec3& d)
-{
-    const glm::dvec3 a = glm::abs(d);
-    if (a.x >= a.y && a.x >= a.z)
-    {
-        return d.x >= 0.0 ? 0u : 1u;
-    }
-    if (a.y >= a.z)
-    {
-        return d.y >= 0.0 ? 2u : 3u;
-    }
-    return d.z >= 0.0 ? 4u : 5u;
-}
-
 double angleBetween(const glm::dvec3& a, const glm::dvec3& b)
 {
     return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
@@ -54,11 +39,33 @@ double median(std::vector<double>& angles)
 ProjectionRays projectionRays(const scene::CameraRays& camera, int width, int height,
                               double texelsPerPixel)
 {
+    const RayDirection direction = [&](int column, int row, int) -> std::optional<glm::dvec3>
+    {
+        const std::optional<scene::Ray> ray = scene::primaryRay(camera, column, row, width, height);
+        const double length = ray ? glm::length(ray->direction) : 0.0;
+        if (!(length > 0.0) || !std::isfinite(length))
+        {
+            return std::nullopt;
+        }
+        return ray->direction / length;
+    };
+    return projectionRays(direction, 1, width, height, texelsPerPixel);
+}
+
+ProjectionRays projectionRays(const RayDirection& direction, int raysPerPixel, int width,
+                              int height, double texelsPerPixel, const PixelOwned& owned)
+{
     ProjectionRays out;
+    out.raysPerPixel = std::max(raysPerPixel, 1);
     out.image = new osg::Image;
-    out.image->allocateImage(width, height, 1, GL_RGBA, GL_FLOAT);
+    out.image->allocateImage(width, height * out.raysPerPixel, 1, GL_RGBA, GL_FLOAT);
     out.image->setInternalTextureFormat(GL_RGBA32F_ARB);
     auto* texels = reinterpret_cast<float*>(out.image->data());
+    const auto texelOf = [&](int column, int row, int k)
+    {
+        const std::size_t layerRow = static_cast<std::size_t>(k) * height + (height - 1 - row);
+        return texels + (layerRow * width + column) * 4;
+    };
     // The directions of the row above (zero where it casts none), for the vertical spacing.
     std::vector<glm::dvec3> above(static_cast<std::size_t>(width), glm::dvec3(0.0));
     std::vector<double> across; // angles between horizontal neighbours' rays
@@ -67,25 +74,47 @@ ProjectionRays projectionRays(const scene::CameraRays& camera, int width, int he
     {
         glm::dvec3 left(0.0);
         bool leftTraced = false;
-        float* texel = texels + static_cast<std::size_t>(height - 1 - row) * width * 4;
-        for (int column = 0; column < width; ++column, texel += 4)
+        for (int column = 0; column < width; ++column)
         {
-            const std::optional<scene::Ray> ray =
-                scene::primaryRay(camera, column, row, width, height);
-            const double length = ray ? glm::length(ray->direction) : 0.0;
-            if (!(length > 0.0) || !std::isfinite(length))
+            if (owned && !owned(column, row))
             {
-                std::fill(texel, texel + 4, 0.0f);
+                for (int k = 0; k < out.raysPerPixel; ++k)
+                {
+                    float* texel = texelOf(column, row, k);
+                    std::fill(texel, texel + 3, 0.0f);
+                    texel[3] = -1.0f;
+                }
                 above[static_cast<std::size_t>(column)] = glm::dvec3(0.0);
                 leftTraced = false;
                 continue;
             }
-            const glm::dvec3 d = ray->direction / length;
-            texel[0] = static_cast<float>(d.x);
-            texel[1] = static_cast<float>(d.y);
-            texel[2] = static_cast<float>(d.z);
-            texel[3] = 1.0f;
-            out.faces |= 1u << cubeFace(d);
+            std::optional<glm::dvec3> first;
+            for (int k = 0; k < out.raysPerPixel; ++k)
+            {
+                float* texel = texelOf(column, row, k);
+                const std::optional<glm::dvec3> ray = direction(column, row, k);
+                if (k == 0)
+                {
+                    first = ray;
+                }
+                if (!ray)
+                {
+                    std::fill(texel, texel + 4, 0.0f);
+                    continue;
+                }
+                texel[0] = static_cast<float>(ray->x);
+                texel[1] = static_cast<float>(ray->y);
+                texel[2] = static_cast<float>(ray->z);
+                texel[3] = 1.0f;
+            }
+            // The spacing is measured on each pixel's first ray.
+            if (!first)
+            {
+                above[static_cast<std::size_t>(column)] = glm::dvec3(0.0);
+                leftTraced = false;
+                continue;
+            }
+            const glm::dvec3 d = *first;
             if (leftTraced)
             {
                 across.push_back(angleBetween(d, left));

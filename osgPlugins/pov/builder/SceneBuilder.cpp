@@ -160,6 +160,8 @@ std::string projectionKeyword(scene::Camera::Type type)
         return "cylinder 4";
     case Type::Spherical:
         return "spherical";
+    case Type::Mesh:
+        return "mesh_camera";
     case Type::Perspective:
         return "perspective";
     case Type::Orthographic:
@@ -407,6 +409,8 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
     _rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
+    resolveMeshCamera(scene);
+    _shadowSettings = nullptr;
     _cameraInSolid = cameraInsideSolid(scene);
     _noiseGenerator = static_cast<scene::NoiseGenerator>(scene.globals.noiseGenerator);
     _waveCount = scene.globals.numberOfWaves;
@@ -664,6 +668,11 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     return result;
 }
 
+double SceneBuilder::nearestObjectFrom(const scene::Scene& scene, const glm::dvec3& eye)
+{
+    return nearestObject(scene, eye);
+}
+
 void SceneBuilder::addRadiosity(const scene::Scene& scene, BuildResult& result,
                                 const std::function<void(osg::Camera&)>& showScene)
 {
@@ -694,7 +703,7 @@ void SceneBuilder::addRadiosity(const scene::Scene& scene, BuildResult& result,
 
 CameraMatrices SceneBuilder::createCamera(const scene::Scene& scene, const osg::Node& root)
 {
-    const scene::CameraRays rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
+    const scene::CameraRays& rays = _rays;
     // What was built is what the near and far planes must hold (planes count with the small
     // box at their centre point).
     const osg::BoundingSphere& bound = root.getBound();
@@ -718,7 +727,8 @@ void SceneBuilder::projectThroughCube(BuildResult& result,
                                       const std::vector<osg::ref_ptr<osg::Node>>& viewed,
                                       const scene::SourceLoc& loc)
 {
-    if (!scene::raysShareOneOrigin(_rays.type))
+    if (_rays.type == scene::Camera::Type::Cylinder3 ||
+        _rays.type == scene::Camera::Type::Cylinder4)
     {
         const bool three = _rays.type == scene::Camera::Type::Cylinder3;
         warnNotRendered(std::string("camera cylinder ") +
@@ -726,22 +736,42 @@ void SceneBuilder::projectThroughCube(BuildResult& result,
                             ": every ray from the location)",
                         loc);
     }
-    const ProjectionRays rays = projectionRays(_rays, _options.imageWidth, _options.imageHeight,
-                                               _options.projectionTexelsPerPixel);
+    if (_rays.type == scene::Camera::Type::Mesh)
+    {
+        projectMeshCamera(result, viewed, loc);
+    }
+    else
+    {
+        addProjectionCube(result, viewed, _rays.location,
+                          projectionRays(_rays, _options.imageWidth, _options.imageHeight,
+                                         _options.projectionTexelsPerPixel));
+    }
+    for (const osg::ref_ptr<osg::Node>& node : viewed)
+    {
+        result.root->removeChild(node.get());
+    }
+}
+
+void SceneBuilder::addProjectionCube(BuildResult& result,
+                                     const std::vector<osg::ref_ptr<osg::Node>>& viewed,
+                                     const glm::dvec3& eye, const ProjectionRays& rays)
+{
     // Anything drawn lies within 10^7 of the eye (POV-Ray's longest ray; planes end there).
     osg::ref_ptr<osgPovMaterial::ProjectionCube> cube = new osgPovMaterial::ProjectionCube(
-        toOsgd(_rays.location), rays.image.get(), rays.faces, rays.faceSize,
-        result.camera.nearDistance, 2e7, result.root->getClearColor(), _options.rawOutput);
+        toOsgd(eye), rays.image.get(), rays.faceSize, result.camera.nearDistance, 2e7,
+        result.root->getClearColor(), _options.rawOutput, rays.raysPerPixel);
+    if (_shadowSettings)
+    {
+        // The maps serve the faces: sized for a whole one from the first view culled.
+        _shadowSettings->setViewEdge(
+            std::max(_shadowSettings->getViewEdge(), static_cast<unsigned>(rays.faceSize)));
+    }
     for (const osg::ref_ptr<osg::Camera>& face : cube->cameras())
     {
         for (const osg::ref_ptr<osg::Node>& node : viewed)
         {
             face->addChild(node.get());
         }
-    }
-    for (const osg::ref_ptr<osg::Node>& node : viewed)
-    {
-        result.root->removeChild(node.get());
     }
     result.root->addChild(cube->passes());
     result.root->addChild(cube->screen());
@@ -2278,6 +2308,10 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
         _options.filteredLargeAreas ? osgShadowExt::ShadowSettings::LargeAreaMethod::Filtered
                                     : osgShadowExt::ShadowSettings::LargeAreaMethod::CoarseGrid);
     atlas->getSettings()->setStaticScene(!_options.shadowsEveryFrame);
+    // Sized for the main view from the first view culled, which may be a radiosity pass.
+    atlas->getSettings()->setViewEdge(
+        static_cast<unsigned>(std::max(_options.imageWidth, _options.imageHeight)));
+    _shadowSettings = atlas->getSettings();
     atlas->setLights(lights);
     atlas->setCasterBounds(casters);
     shadowed->setShadowTechnique(atlas.get());

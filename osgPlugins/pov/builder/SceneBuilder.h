@@ -3,6 +3,7 @@
 
 #include "CameraMatrices.h"
 #include "CsgMesh.h"
+#include "ProjectionRays.h"
 #include "ShapeGeometry.h"
 #include "scene/Diagnostics.h"
 #include "scene/Scene.h"
@@ -12,10 +13,12 @@
 
 #include "scene/ImageMap.h"
 #include "scene/Interior.h"
+#include "scene/MeshCameraRays.h"
 #include <osgPovMaterial/MaterialLibrary>
 #include <osgPovMaterial/PlanarMirror>
 #include <osgPovMaterial/ProjectionCube>
 #include <osgShadowExt/ShadowLight>
+#include <osgShadowExt/ShadowSettings>
 
 #include <osg/ClearNode>
 #include <osg/ref_ptr>
@@ -267,6 +270,17 @@ private:
     /// nodes move from the root into a ProjectionCube's faces, and the root draws its screen.
     void projectThroughCube(BuildResult& result, const std::vector<osg::ref_ptr<osg::Node>>& viewed,
                             const scene::SourceLoc& loc);
+    /// One ProjectionCube around `eye` drawing `rays`, its faces showing the `viewed` nodes.
+    void addProjectionCube(BuildResult& result, const std::vector<osg::ref_ptr<osg::Node>>& viewed,
+                           const glm::dvec3& eye, const ProjectionRays& rays);
+    /// mesh_camera (builder/MeshCameraView.cpp): a perspective or orthographic camera in
+    /// disguise becomes that camera (drawn exactly); any other is drawn through cubes around
+    /// the point its rays meet, one per side-by-side camera of distribution 2.
+    void resolveMeshCamera(const scene::Scene& scene);
+    /// The distance from `eye` to the nearest object not around it (infinity when none).
+    static double nearestObjectFrom(const scene::Scene& scene, const glm::dvec3& eye);
+    void projectMeshCamera(BuildResult& result, const std::vector<osg::ref_ptr<osg::Node>>& viewed,
+                           const scene::SourceLoc& loc);
 
     /// A built CSG (null when nothing of it is drawn), for the instances that share its
     /// children and texture.
@@ -279,6 +293,10 @@ private:
     std::vector<SharedCsg> _csgs;
     bool _shadows = false;
     scene::CameraRays _rays;
+    /// The mesh camera's rays, when they are drawn through cubes (_rays.type Mesh).
+    std::shared_ptr<const scene::MeshCameraRays> _meshRays;
+    /// The shadow maps' settings, whose view edge the projection cubes raise.
+    osg::ref_ptr<osgShadowExt::ShadowSettings> _shadowSettings;
     /// global_settings' noise_generator, for patterns that name none.
     scene::NoiseGenerator _noiseGenerator = scene::NoiseGenerator::RangeCorrected;
     int _waveCount = 10; ///< global_settings' number_of_waves

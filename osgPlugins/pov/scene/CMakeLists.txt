@@ -9,6 +9,8 @@ add_library(osgPov_scene STATIC
     BezierPatch.cpp
     Camera.cpp
     CameraRay.cpp
+    MeshCameraFit.cpp
+    MeshCameraRays.cpp
     CracklePattern.cpp
     FractalPattern.cpp
     Diagnostics.cpp

@@ -17,7 +17,7 @@ bool isPlanarProjection(Camera::Type type)
 bool raysShareOneOrigin(Camera::Type type)
 {
     return type != Camera::Type::Orthographic && type != Camera::Type::Cylinder3 &&
-           type != Camera::Type::Cylinder4;
+           type != Camera::Type::Cylinder4 && type != Camera::Type::Mesh;
 }
 
 CameraRays resolveCamera(const Camera& camera, bool* skyParallel)

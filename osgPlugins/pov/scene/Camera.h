@@ -6,10 +6,29 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <optional>
+#include <vector>
 
 namespace osgPov::scene
 {
+
+struct Object;
+
+/// `mesh_camera { rays distribution [max_distance] MESH... [smooth] }`: every pixel's rays leave
+/// faces of these meshes along their normals (docs/cameras.md, scene/MeshCameraRays.h).
+struct MeshCamera
+{
+    int raysPerPixel = 1;
+    /// 0: ray k of a pixel from mesh k's face at the pixel's index; 1: the meshes' faces counted
+    /// as one list; 2: the meshes side by side, one per vertical band; 3: the face whose uv
+    /// triangle holds the pixel's uv.
+    int distribution = 0;
+    double maxDistance = 0.0; ///< 0: rays go as far as any other
+    /// Each a mesh object, its transforms included.
+    std::vector<std::shared_ptr<const Object>> meshes;
+    bool smooth = false; ///< distribution 3: the normal interpolated across the face
+};
 
 /// `camera { ... }` as written (pov-model.md §7.1, defaults §2.4). resolveCamera() turns it into
 /// the four vectors POV-Ray traces with.
@@ -29,7 +48,8 @@ struct Camera
         Cylinder2, ///< axis along right
         Cylinder3, ///< axis along up, orthographic along it
         Cylinder4, ///< axis along right, orthographic along it
-        Spherical
+        Spherical,
+        Mesh ///< mesh_camera: `mesh` holds the faces the rays leave
     };
 
     Type type = Type::Perspective;
@@ -43,7 +63,8 @@ struct Camera
     std::optional<double> verticalAngle; // degrees: `angle H, V` of a spherical camera
     bool upGiven = false;
     bool rightGiven = false;
-    Transform transform; // the camera's own transforms, applied last
+    Transform transform;                    // the camera's own transforms, applied last
+    std::shared_ptr<const MeshCamera> mesh; ///< set for Type::Mesh
     SourceLoc loc;
 };
 
@@ -64,7 +85,8 @@ struct CameraRays
 
 /// Perspective and orthographic cameras form a plane image, which a projection matrix draws.
 bool isPlanarProjection(Camera::Type type);
-/// Whether every ray of the camera leaves `location` (all but orthographic, cylinder 3 and 4).
+/// Whether every ray of the camera leaves `location` (all but orthographic, cylinder 3 and 4
+/// and the mesh camera).
 bool raysShareOneOrigin(Camera::Type type);
 
 /// POV-Ray's fixed set-up order: angle, look_at (sky), orthographic rescale, own transforms.

@@ -163,6 +163,8 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
         ray.direction = turned(turned(direction, right, -latitude), up, longitude);
         return ray;
     }
+    case Type::Mesh:
+        return std::nullopt; // its rays come from its faces (MeshCameraRays)
     }
     return ray;
 }

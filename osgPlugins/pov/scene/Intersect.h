@@ -5,6 +5,7 @@
 // max_extent() answer them in POV-Ray 3.7: its normals, its inside rules and its bounding boxes
 // (tests/scene/IntersectTest.cpp holds the values POV-Ray printed).
 
+#include "Ray.h"
 #include "Object.h"
 
 #include <glm/vec3.hpp>
@@ -14,13 +15,6 @@
 
 namespace osgPov::scene
 {
-
-/// A ray from `origin` along `direction` (any length but zero), in world space.
-struct Ray
-{
-    glm::dvec3 origin{0.0};
-    glm::dvec3 direction{0.0, 0.0, 1.0};
-};
 
 /// Where a ray meets a surface.
 struct Hit

@@ -50,6 +50,7 @@ private:
     void parseCamera();
     /// camera { ... } after the word: typed parts returned, the rest added to `untyped`.
     scene::Camera parseCameraBlock(scene::GenericItem& untyped);
+    std::shared_ptr<const scene::MeshCamera> parseMeshCamera();
     scene::RadiositySettings radiositySettings(const scene::GenericEntry& entry,
                                                const scene::SourceLoc& loc);
     void parseLightSource();

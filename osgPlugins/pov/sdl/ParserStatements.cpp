@@ -14,8 +14,8 @@ namespace
 
 /// What POV-Ray 3.7 accepts in these statements beyond what their typed form holds.
 const std::initializer_list<std::string_view> untypedCameraWords = {
-    "aperture", "blur_samples", "bokeh",    "confidence", "focal_point", "mesh_camera",
-    "normal",   "user_defined", "variance", "h_angle",    "v_angle",     "transform"};
+    "aperture",     "blur_samples", "bokeh",   "confidence", "focal_point", "normal",
+    "user_defined", "variance",     "h_angle", "v_angle",    "transform"};
 
 const std::initializer_list<std::string_view> untypedLightWords = {"photons", "projected_through"};
 const std::initializer_list<std::string_view> untypedGlobalWords = {
@@ -157,6 +157,11 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
                     static_cast<int>(scene::Camera::Type::Cylinder1) + static_cast<int>(n) - 1);
             }
         }
+        else if (t.is(Keyword::MeshCamera))
+        {
+            camera.type = scene::Camera::Type::Mesh;
+            camera.mesh = parseMeshCamera();
+        }
         else if (accept(Keyword::Location))
         {
             camera.location = parseVector3();
@@ -204,8 +209,7 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
     const bool planarProjection =
         scene::isPlanarProjection(camera.type) &&
         std::none_of(untyped.entries.begin(), untyped.entries.end(),
-                     [](const scene::GenericEntry& e)
-                     { return e.keyword == "mesh_camera" || e.keyword == "user_defined"; });
+                     [](const scene::GenericEntry& e) { return e.keyword == "user_defined"; });
     if (camera.angle && planarProjection && !(*camera.angle > 0.0 && *camera.angle < 180.0))
     {
         fail(angleLoc, "camera angle must be more than 0 and less than 180 degrees");
@@ -220,6 +224,73 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
     {
         warn(camera.loc, "camera sky vector is parallel to the viewing direction; the right "
                          "vector is kept as written");
+    }
+    return camera;
+}
+
+/// mesh_camera { RAYS [,] DISTRIBUTION [,] [MAX_DISTANCE] (MESH | MESH2)... [smooth] }, with
+/// POV-Ray's checks of what goes together.
+std::shared_ptr<const scene::MeshCamera> Parser::parseMeshCamera()
+{
+    const Token keyword = next();
+    const Token open = expect(TokenKind::LBrace, "'{' after mesh_camera");
+    auto camera = std::make_shared<scene::MeshCamera>();
+    const scene::SourceLoc raysLoc = peek().loc;
+    const double rays = parseFloat();
+    if (!(rays >= 1.0))
+    {
+        fail(raysLoc, "mesh_camera: rays per pixel may not be 0");
+    }
+    camera->raysPerPixel = static_cast<int>(std::min(rays, 1e6));
+    accept(TokenKind::Comma);
+    const scene::SourceLoc distributionLoc = peek().loc;
+    const double distribution = parseFloat();
+    if (!(distribution >= 0.0 && distribution < 4.0))
+    {
+        fail(distributionLoc, "mesh_camera: unrecognized distribution method (0 to 3)");
+    }
+    camera->distribution = static_cast<int>(distribution);
+    if (camera->distribution >= 2 && camera->raysPerPixel != 1)
+    {
+        fail(raysLoc, "mesh_camera: rays per pixel must be 1 for distribution method 2 or 3");
+    }
+    accept(TokenKind::Comma);
+    if (startsExpression(peek()))
+    {
+        camera->maxDistance = parseFloat();
+    }
+    while (peek().is(Keyword::Mesh) || peek().is(Keyword::Mesh2))
+    {
+        scene::Object mesh = peek().is(Keyword::Mesh) ? parseMesh() : parseMesh2();
+        camera->meshes.push_back(std::make_shared<const scene::Object>(std::move(mesh)));
+    }
+    const scene::SourceLoc smoothLoc = peek().loc;
+    camera->smooth = accept(Keyword::Smooth);
+    if (camera->smooth && camera->distribution != 3)
+    {
+        fail(smoothLoc, "mesh_camera: smooth can only be used with distribution method 3");
+    }
+    if (camera->meshes.empty())
+    {
+        unexpected(peek(), "mesh_camera (a mesh or mesh2 was expected)");
+    }
+    if (!peek().is(TokenKind::RBrace))
+    {
+        fail(peek().loc, "'}' expected to close 'mesh_camera {' at line " +
+                             std::to_string(open.loc.line) + ", found " + describeToken(peek()));
+    }
+    next();
+    if (camera->distribution == 0 &&
+        static_cast<std::size_t>(camera->raysPerPixel) > camera->meshes.size())
+    {
+        fail(raysLoc, "mesh_camera: rays per pixel (" + std::to_string(camera->raysPerPixel) +
+                          ") must not exceed the number of meshes (" +
+                          std::to_string(camera->meshes.size()) + ") for distribution method 0");
+    }
+    if (camera->distribution == 3 && camera->meshes.size() > 1)
+    {
+        warn(keyword.loc, "mesh_camera: the meshes after the first are not used by "
+                          "distribution method 3");
     }
     return camera;
 }
