@@ -23,17 +23,17 @@ namespace
 // Measured with `build/bin/povcompare tests/image/cameras/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> cameraScenes = {
     {"fisheye", 30.1},          // 31.62 dB
-    {"ultra_wide_angle", 29.2}, // 30.74 dB
-    {"omnimax", 30.4},          // 31.96 dB
-    {"panoramic", 29.9},        // 31.46 dB
-    {"cylinder1", 28.5},        // 30.03 dB
-    {"cylinder2", 31.6},        // 33.15 dB
-    {"spherical", 28.7},        // 30.20 dB
+    {"ultra_wide_angle", 30.5}, // 32.06 dB
+    {"omnimax", 30.8},          // 32.35 dB
+    {"panoramic", 30.7},        // 32.21 dB
+    {"cylinder1", 28.7},        // 30.27 dB
+    {"cylinder2", 32.5},        // 34.05 dB
+    {"spherical", 28.9},        // 30.46 dB
     // mesh_camera (tests/image/cameras/mesh_camera.inc makes the meshes):
     {"mesh_pinhole", 32.0}, // 33.57 dB: drawn as the perspective camera it makes up
     {"mesh_ortho", 35.4},   // 36.96 dB: as the orthographic one
-    {"mesh_lens", 26.2},    // 27.77 dB: a cube around the rays' nearest point
-    {"mesh_stereo", 28.0},  // 29.58 dB: a cube for each half
+    {"mesh_lens", 26.7},    // 28.23 dB: a cube around the rays' nearest point
+    {"mesh_stereo", 29.2},  // 30.76 dB: a cube for each half
 };
 
 class CameraImage : public testing::TestWithParam<BoundedScene>

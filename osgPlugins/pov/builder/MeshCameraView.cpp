@@ -21,13 +21,18 @@ namespace
 /// said to be drawn approximately.
 constexpr double missPixels = 0.5;
 
-/// Every ray of the given meshes (all when `mesh` is negative).
+/// The rays of the given meshes (all when `mesh` is negative): every pixel's, or every n-th
+/// pixel's where there would be more than 2^20 of them (ess-ortho-camera.pov casts 100 a
+/// pixel), which is plenty to find where they meet.
 std::vector<scene::Ray> raysOf(const scene::MeshCameraRays& rays, int width, int height, int mesh)
 {
+    const std::size_t all = static_cast<std::size_t>(width) * height * rays.raysPerPixel();
+    const std::size_t stride = std::max<std::size_t>(1, (all + (1u << 20) - 1) >> 20);
     std::vector<scene::Ray> out;
-    for (int row = 0; row < height; ++row)
+    for (std::size_t pixel = 0; pixel < static_cast<std::size_t>(width) * height; pixel += stride)
     {
-        for (int column = 0; column < width; ++column)
+        const int row = static_cast<int>(pixel / width);
+        const int column = static_cast<int>(pixel % width);
         {
             for (int k = 0; k < rays.raysPerPixel(); ++k)
             {
@@ -103,9 +108,10 @@ void SceneBuilder::resolveMeshCamera(const scene::Scene& scene)
         warnNotRendered("camera mesh_camera max distance (rays go as far as any other)",
                         camera.loc);
     }
-    const std::optional<scene::RayCentre> centre =
-        scene::rayCentre(raysOf(*rays, width, height, -1));
+    const std::vector<scene::Ray> all = raysOf(*rays, width, height, -1);
+    const std::optional<scene::RayCentre> centre = scene::rayCentre(all);
     const double nearest = centre ? nearestObjectFrom(scene, centre->point) : 0.0;
+    _meshNearest = nearest;
     if (const std::optional<scene::CameraRays> planar =
             scene::planarCameraOf(*rays, width, height, nearest))
     {
@@ -133,7 +139,7 @@ void SceneBuilder::resolveMeshCamera(const scene::Scene& scene)
     _meshRays = rays;
     _rays.type = scene::Camera::Type::Mesh;
     _rays.location = centre->point; // what the near plane and the eye's mirror images start from
-    enclosingView(raysOf(*rays, width, height, -1), _rays); // and the radiosity's aim
+    enclosingView(all, _rays);      // and the radiosity's aim
 }
 
 void SceneBuilder::projectMeshCamera(BuildResult& result,
@@ -146,7 +152,7 @@ void SceneBuilder::projectMeshCamera(BuildResult& result,
     // Distribution 2 sets cameras side by side, each its own point of view: one cube each.
     // Any other distribution reads one cube around the point all rays meet.
     const int views = rays.distribution() == 2 ? rays.meshCount() : 1;
-    double worstMiss = 0.0; // in pixels' angle at the faces' distance
+    double worstMiss = 0.0; // in pixels' angle where the nearest object is
     for (int view = 0; view < views; ++view)
     {
         const int only = views > 1 ? view : -1;
@@ -174,7 +180,7 @@ void SceneBuilder::projectMeshCamera(BuildResult& result,
         addProjectionCube(result, viewed, eye, projection);
         if (centre)
         {
-            // The angle a miss makes seen from the faces, against the pixels' own spacing.
+            // The angle a miss makes, against the pixels' own spacing.
             double reach = 0.0;
             for (const scene::Ray& ray : own)
             {
@@ -182,9 +188,13 @@ void SceneBuilder::projectMeshCamera(BuildResult& result,
             }
             const double pixelAngle =
                 2.0 / std::max(projection.faceSize, 1) * _options.projectionTexelsPerPixel;
-            if (reach > 0.0)
+            // A miss makes an angle of miss / distance where the nearest object is (or at the
+            // faces, if they are farther).
+            const double distance =
+                std::max(reach, std::isfinite(_meshNearest) ? _meshNearest : reach);
+            if (distance > 0.0)
             {
-                worstMiss = std::max(worstMiss, centre->miss / reach / pixelAngle);
+                worstMiss = std::max(worstMiss, centre->miss / distance / pixelAngle);
             }
         }
     }
@@ -194,7 +204,7 @@ void SceneBuilder::projectMeshCamera(BuildResult& result,
         text.precision(2);
         text << "camera mesh_camera rays that do not meet in one point (read from the point "
                 "nearest them all: up to "
-             << worstMiss << " pixels off at the faces' distance)";
+             << worstMiss << " pixels off at the nearest object)";
         warnNotRendered(text.str(), loc);
     }
 }

@@ -295,6 +295,8 @@ private:
     scene::CameraRays _rays;
     /// The mesh camera's rays, when they are drawn through cubes (_rays.type Mesh).
     std::shared_ptr<const scene::MeshCameraRays> _meshRays;
+    /// How far the nearest object is from where the mesh camera's rays meet.
+    double _meshNearest = 0.0;
     /// The shadow maps' settings, whose view edge the projection cubes raise.
     osg::ref_ptr<osgShadowExt::ShadowSettings> _shadowSettings;
     /// global_settings' noise_generator, for patterns that name none.
