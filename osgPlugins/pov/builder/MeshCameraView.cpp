@@ -65,9 +65,8 @@ bool enclosingView(const std::vector<scene::Ray>& rays, scene::CameraRays& view)
         return false;
     }
     const glm::dvec3 axis = glm::normalize(mean);
-    const glm::dvec3 helper = std::abs(axis.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-    const glm::dvec3 e1 = glm::normalize(glm::cross(helper, axis));
-    const glm::dvec3 e2 = glm::cross(axis, e1);
+    glm::dvec3 e1, e2;
+    scene::frameAround(axis, e1, e2);
     glm::dvec2 lo(std::numeric_limits<double>::infinity());
     glm::dvec2 hi(-std::numeric_limits<double>::infinity());
     for (const scene::Ray& ray : rays)

@@ -92,15 +92,14 @@ std::optional<PlaneFit> fitPlane(const std::vector<glm::dvec2>& at,
     return out;
 }
 
-/// Two unit vectors that make a right-handed frame with `d`.
+} // namespace
+
 void frameAround(const glm::dvec3& d, glm::dvec3& e1, glm::dvec3& e2)
 {
     const glm::dvec3 helper = std::abs(d.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
     e1 = glm::normalize(glm::cross(helper, d));
     e2 = glm::cross(d, e1);
 }
-
-} // namespace
 
 std::optional<RayCentre> rayCentre(const std::vector<Ray>& rays)
 {

@@ -29,4 +29,7 @@ struct RayCentre
 };
 std::optional<RayCentre> rayCentre(const std::vector<Ray>& rays);
 
+/// Two unit vectors that make a right-handed frame with the unit vector `d`.
+void frameAround(const glm::dvec3& d, glm::dvec3& e1, glm::dvec3& e2);
+
 } // namespace osgPov::scene
