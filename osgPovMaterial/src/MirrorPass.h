@@ -75,4 +75,26 @@ private:
     std::vector<const osg::Camera*> _only;
 };
 
+/// Skips its node while a pass that culls with a bit of `viewMask` is culled, unless that pass
+/// is a reflection pass.
+class ShownOnlyInMirrorsCallback : public osg::NodeCallback
+{
+public:
+    explicit ShownOnlyInMirrorsCallback(osg::Node::NodeMask viewMask) : _viewMask(viewMask) {}
+
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        auto* cv = dynamic_cast<osgUtil::CullVisitor*>(nv);
+        const osg::Camera* camera = cv ? cv->getCurrentCamera() : nullptr;
+        const bool viewed = cv && (cv->getTraversalMask() & _viewMask) != 0;
+        if (!viewed || (camera && camera->getName() == mirrorPassName))
+        {
+            traverse(node, nv);
+        }
+    }
+
+private:
+    osg::Node::NodeMask _viewMask;
+};
+
 } // namespace osgPovMaterial

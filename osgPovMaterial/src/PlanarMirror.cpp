@@ -96,6 +96,11 @@ void PlanarMirror::hideInMirrors(osg::Node& node)
     node.addCullCallback(new HiddenInMirrorsCallback);
 }
 
+void PlanarMirror::showOnlyInMirrors(osg::Node& node, osg::Node::NodeMask viewMask)
+{
+    node.addCullCallback(new ShownOnlyInMirrorsCallback(viewMask));
+}
+
 void PlanarMirror::hideInThisMirror(osg::Node& node)
 {
     node.addCullCallback(new HiddenInMirrorsCallback({_camera.get()}));

@@ -9,6 +9,7 @@
 #include <osg/MatrixTransform>
 #include <osg/Program>
 #include <osgShadow/ShadowedScene>
+#include <osgShadowExt/ShadowAtlas>
 
 #include <gtest/gtest.h>
 
@@ -212,6 +213,50 @@ TEST(SceneBuilder, ShadowCastingLightsPutTheObjectsUnderAShadowedScene)
     auto shadowless = buildText("light_source { <0,5,0> rgb 1 shadowless } sphere { 0, 1 }");
     EXPECT_EQ(shadowless->result.objects, shadowless->result.root.get());
     EXPECT_TRUE(shadowless->diagnostics.diagnostics().empty());
+}
+
+TEST(SceneBuilder, ShadowMapsFitTheBoxAScaledIntersectionOfPlanesCloses)
+{
+    // POV-Ray's box of an intersection of planes is infinite; scaled by 0.4 it reads 4·10^9
+    // units, which the maps fitted before: every shadow was lost (objectmods/no_image.pov).
+    auto b = buildText("light_source { <40, 50, 13> rgb 1 }\n"
+                       "intersection { plane { x, 1 } plane { -x, 1 } plane { y, 2 }\n"
+                       "  plane { -y, 0 } plane { z, 1 } plane { -z, 1 } scale 0.4 }\n"
+                       "sphere { <3, 1, 0>, 1 }");
+    auto* shadowed = dynamic_cast<osgShadow::ShadowedScene*>(b->result.objects);
+    ASSERT_NE(shadowed, nullptr);
+    auto* atlas = dynamic_cast<osgShadowExt::ShadowAtlas*>(shadowed->getShadowTechnique());
+    ASSERT_NE(atlas, nullptr);
+    const osg::BoundingBox box = atlas->casterBounds();
+    EXPECT_NEAR(box.xMin(), -0.4, 1e-6);
+    EXPECT_NEAR(box.yMin(), 0.0, 1e-6);
+    EXPECT_NEAR(box.zMin(), -1.0, 1e-6); // the sphere's
+    EXPECT_NEAR(box.xMax(), 4.0, 1e-6);
+    EXPECT_NEAR(box.yMax(), 2.0, 1e-6);
+    EXPECT_NEAR(box.zMax(), 1.0, 1e-6);
+}
+
+TEST(SceneBuilder, NoImageObjectsStayInMirrors)
+{
+    // With a mirror, a no_image object is drawn for it and for the shadow maps; a cull callback
+    // keeps it out of the camera's own view.
+    auto b = buildText("global_settings { max_trace_level 5 }\n"
+                       "camera { location <0, 2, -5> look_at 0 } light_source { <0,5,0> rgb 1 }\n"
+                       "plane { z, 3 finish { reflection 0.5 } }\n"
+                       "sphere { 0, 1 no_image }");
+    auto* shadowed = dynamic_cast<osgShadow::ShadowedScene*>(b->result.objects);
+    ASSERT_NE(shadowed, nullptr);
+    const osg::Node* hidden = nullptr;
+    for (unsigned i = 0; i < shadowed->getNumChildren(); ++i)
+    {
+        if (shadowed->getChild(i)->getCullCallback())
+        {
+            hidden = shadowed->getChild(i);
+        }
+    }
+    ASSERT_NE(hidden, nullptr);
+    EXPECT_NE(hidden->getNodeMask() & shadowed->getCastsShadowTraversalMask(), 0u);
+    EXPECT_NE(hidden->getNodeMask() & shadowed->getReceivesShadowTraversalMask(), 0u);
 }
 
 TEST(SceneBuilder, CountsTriangles)

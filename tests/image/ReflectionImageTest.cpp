@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Reflection image tests: POV-Ray's reflected rays (trace level 2) off a plane, drawn by a
 // PlanarMirror pass: variable reflection with falloff, exponent and metallic, shadows and the
-// sky seen in the mirror, no_reflection objects left out of it, rendered by POV-Ray and by
-// osgPov at 160×120. The bound is the PSNR measured on the project's machine less 1.5 dB;
-// ReflectionBoundCatches renders the scene as a wrong implementation would, and the PSNR must
-// fall below the bound.
+// sky seen in the mirror, no_reflection objects left out of it, no_image ones kept in it, rendered
+// by POV-Ray and by osgPov at 160×120. The bound is the PSNR measured on the project's machine
+// less 1.5 dB; ReflectionBoundCatches renders the scene as a wrong implementation would, and the
+// PSNR must fall below the bound.
 
 #include "BoundedScenes.h"
 
@@ -17,10 +17,11 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
-    {"floor", 49.8},   // 51.37 dB
-    {"curved", 31.9},  // 33.44 dB (33.11 before the shadow atlas kept its layout)
-    {"fresnel", 34.8}, // 36.32 dB (34.62 before)
-    {"bumped", 23.4},  // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
+    {"floor", 49.8},    // 51.37 dB
+    {"curved", 31.9},   // 33.44 dB (33.11 before the shadow atlas kept its layout)
+    {"fresnel", 34.8},  // 36.32 dB (34.62 before)
+    {"bumped", 23.4},   // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
+    {"no_image", 44.0}, // 45.53 dB
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
@@ -82,7 +83,13 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"bumped", "normal { ripples 0.5 frequency 4 translate <0.5, 0, -2> }", "",
                      "mirrorBumpsIgnored"},
         // the ripples' centre ignored (19.82 dB)
-        SceneMistake{"bumped", " translate <0.5, 0, -2> }", " }", "mirrorBumpTransformIgnored"}),
+        SceneMistake{"bumped", " translate <0.5, 0, -2> }", " }", "mirrorBumpTransformIgnored"},
+        // the no_image pyramid left out of the mirror, as before (35.97 dB)
+        SceneMistake{"no_image", " no_image }", " no_image no_reflection }", "noImageNotReflected"},
+        // its shadow lost, as when the maps fitted its 4·10^9-unit box (25.97 dB)
+        SceneMistake{"no_image", " no_image }", " no_image no_shadow }", "noImageCastsNothing"},
+        // the camera's rays meet it (21.51 dB)
+        SceneMistake{"no_image", " no_image }", " }", "noImageSeen"}),
     mistakeName);
 
 } // namespace

@@ -2,6 +2,7 @@
 #include "SceneBuilder.h"
 
 #include "ClipMesh.h"
+#include "CsgExtent.h"
 #include "CsgClassify.h"
 #include "Convert.h"
 #include "CsgMesh.h"
@@ -27,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <variant>
 
 namespace osgPov::builder
@@ -196,11 +198,34 @@ glm::dvec4 worldPlane(const scene::Object& object, const scene::Plane& plane)
     return glm::dvec4(n, glm::dot(n, onPlane));
 }
 
-/// Whether a box lies within POV-Ray's infinite bounds on every axis.
-bool boundsFinite(const scene::Bounds& b)
+/// The world box of what `object` draws, nullopt where it reaches infinity. POV-Ray bounds an
+/// intersection of planes (objectmods/thingy.inc's pyramid) by an infinite box, and a scale
+/// of 0.4 leaves that box "finite" at 4·10^9: a CSG's box that large is the one its planes
+/// and children close, or infinite.
+std::optional<scene::Bounds> drawnBox(const scene::Object& object)
 {
-    return glm::all(glm::lessThan(b.max, glm::dvec3(scene::infiniteBound))) &&
-           glm::all(glm::greaterThan(b.min, glm::dvec3(-scene::infiniteBound)));
+    constexpr double farthest = 1e7; // POV-Ray's rays end there
+    const scene::Bounds b = scene::worldBounds(object);
+    double reach = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+        reach = std::max({reach, std::abs(b.min[a]), std::abs(b.max[a])});
+    }
+    if (scene::isFinite(b) &&
+        (reach < farthest || !std::holds_alternative<scene::Csg>(object.shape)))
+    {
+        return b;
+    }
+    if (!std::holds_alternative<scene::Csg>(object.shape))
+    {
+        return std::nullopt;
+    }
+    const std::optional<GridBox> closed = csgExtent(object, glm::dmat4(1.0), farthest);
+    if (!closed)
+    {
+        return std::nullopt;
+    }
+    return scene::Bounds{closed->lo, closed->hi};
 }
 
 /// How far `light` is from an unbounded caster: from a plane, from the nearest part of a union
@@ -223,10 +248,9 @@ double unboundedCasterDistance(const scene::Object& object, const glm::dvec3& li
     {
         scene::Object placed = child;
         placed.transform.append(object.transform);
-        const scene::Bounds b = scene::worldBounds(placed);
-        nearest =
-            std::min(nearest, boundsFinite(b) ? glm::length(light - glm::clamp(light, b.min, b.max))
-                                              : unboundedCasterDistance(placed, light));
+        const std::optional<scene::Bounds> b = drawnBox(placed);
+        nearest = std::min(nearest, b ? glm::length(light - glm::clamp(light, b->min, b->max))
+                                      : unboundedCasterDistance(placed, light));
     }
     return nearest;
 }
@@ -866,9 +890,10 @@ void SceneBuilder::warnUntypedPattern(const char* block, bool typed,
 osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
                                                    const scene::Texture* inherited)
 {
-    if (object.noImage && (object.noShadow || !_shadows))
+    const bool reflected = !object.noReflection && !(_mirrors.empty() && _cubeMirrors.empty());
+    if (object.noImage && (object.noShadow || !_shadows) && !reflected)
     {
-        return nullptr; // neither seen nor casting
+        return nullptr; // neither seen, reflected nor casting
     }
     warnUntyped(object.unrendered);
     warnInterior(object);
@@ -951,7 +976,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     {
         parent = new osg::MatrixTransform(toOsg(object.transform.matrix));
     }
-    else if ((object.noImage || object.noShadow) && _shadows)
+    else if (object.noImage || (object.noShadow && _shadows))
     {
         parent = new osg::Group; // the mask must not reach other users of a shared node
     }
@@ -964,17 +989,21 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     {
         parent->setCullingActive(false);
     }
-    if (_shadows)
+    // no_image: only shadow cameras and mirrors see it; no_shadow: no shadow camera (§5).
+    if (object.noImage)
     {
-        // no_image: only shadow cameras see it; no_shadow: only the camera (§5).
-        if (object.noImage)
+        const bool casts = _shadows && !object.noShadow;
+        parent->setNodeMask(reflected ? (casts ? ~0u : receivesShadowMask)
+                                      : castsShadowMask | transmitsShadowMask);
+        if (reflected)
         {
-            parent->setNodeMask(castsShadowMask | transmitsShadowMask);
+            osgPovMaterial::PlanarMirror::showOnlyInMirrors(*parent,
+                                                            _shadows ? receivesShadowMask : ~0u);
         }
-        else if (object.noShadow)
-        {
-            parent->setNodeMask(receivesShadowMask);
-        }
+    }
+    else if (object.noShadow && _shadows)
+    {
+        parent->setNodeMask(receivesShadowMask);
     }
     return parent;
 }
@@ -2271,12 +2300,12 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
         {
             continue;
         }
-        const scene::Bounds b = scene::worldBounds(object);
-        if (glm::length(b.max - b.min) <= 0.0)
+        const std::optional<scene::Bounds> b = drawnBox(object);
+        if (b && glm::length(b->max - b->min) <= 0.0)
         {
             continue;
         }
-        if (!boundsFinite(b))
+        if (!b)
         {
             const auto* plane = std::get_if<scene::Plane>(&object.shape);
             const glm::dvec4 p = plane ? worldPlane(object, *plane) : glm::dvec4(0.0);
@@ -2294,8 +2323,8 @@ osg::ref_ptr<osg::Group> SceneBuilder::createShadowedScene(const scene::Scene& s
             }
             continue;
         }
-        casters.expandBy(toOsg(b.min));
-        casters.expandBy(toOsg(b.max));
+        casters.expandBy(toOsg(b->min));
+        casters.expandBy(toOsg(b->max));
     }
     osg::ref_ptr<osgShadow::ShadowedScene> shadowed = new osgShadow::ShadowedScene;
     shadowed->setName("povShadows");
