@@ -34,6 +34,7 @@ set(OSGPOV_SHADOW_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_caster.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_distance.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_transmit.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_shadow_transmit_stubs.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_impostor.glsl

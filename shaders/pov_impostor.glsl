@@ -52,18 +52,20 @@ bool povImpostorKept(vec3 eyePoint)
 }
 
 // The camera's ray through this fragment against the sphere: false where it shows nothing here.
-// Rays start at the eye, or with `orthographic` on its plane and run along its z axis the way
-// `forward` (±1) says. The box's near faces show the sphere's near side. Its far faces show the
+// Rays start at `viewer` (eye coordinates: the eye, or a shadow map's light sample), or with
+// `orthographic` on its plane and run along its z axis the way `forward` (±1) says. The box's near faces show the sphere's near side. Its far faces show the
 // sphere where no near face is drawn (the eye within the box, or the near plane through it),
 // and with `bothSides` also its far side (see-through surfaces, shadows filtered twice).
 // Returns the point in the geometry's coordinates, its outward unit normal there and the
 // point in eye coordinates.
-bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 point,
-                    out vec3 normal, out vec4 eyePoint)
+bool povImpostorHit(bool orthographic, float forward, bool bothSides, vec3 viewer,
+                    out vec3 point, out vec3 normal, out vec4 eyePoint)
 {
     vec3 e = povImpostorEye.xyz / povImpostorEye.w;
-    vec3 eyeOrigin = orthographic ? vec3(e.xy, 0.0) : vec3(0.0);
-    vec3 eyeDirection = orthographic ? vec3(0.0, 0.0, forward) : e;
+    // The ray is taken through the box's point, which lies near the sphere: a viewer far off
+    // (a shadow map's light, 10^5 units away) enters only its direction.
+    vec3 eyeOrigin = e;
+    vec3 eyeDirection = orthographic ? vec3(0.0, 0.0, forward) : e - viewer;
     // The same ray in the geometry's coordinates, relative to the sphere's centre (the ray's
     // parameter t is the same in both spaces: the model-view matrix is affine).
     vec3 centre = povImpostorSphere.xyz;
@@ -127,7 +129,7 @@ bool povImpostorCameraHit(bool bothSides, out vec3 point, out vec3 normal, out v
 {
     bool orthographic = gl_ProjectionMatrix[3][3] == 1.0;
     float forward = gl_ProjectionMatrix[2][2] > 0.0 ? 1.0 : -1.0;
-    if (!povImpostorHit(orthographic, forward, bothSides, point, normal, eyePoint))
+    if (!povImpostorHit(orthographic, forward, bothSides, vec3(0.0), point, normal, eyePoint))
         return false;
     vec4 clip = gl_ProjectionMatrix * eyePoint;
     depth = 0.5 * (gl_DepthRange.diff * clip.z / clip.w + gl_DepthRange.near + gl_DepthRange.far);

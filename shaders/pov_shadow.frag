@@ -18,11 +18,13 @@ uniform vec4 povShadowLight[POV_LIGHT_COUNT];
 uniform vec4 povShadowRight[POV_LIGHT_COUNT];
 uniform vec4 povShadowUp[POV_LIGHT_COUNT];
 uniform vec4 povShadowForward[POV_LIGHT_COUNT];
-// Orthographic window centre in (right, up) coordinates, relative to the sample.
-uniform vec2 povShadowCentre[POV_LIGHT_COUNT];
-// Sample positions (world), grid order (u fastest), and their weights in POV-Ray's average
-// when every sample counts (§4.7).
+// Per sample, in grid order (u fastest): the point its map measures from, `reach` units along
+// the map's axis from the sample (from its window's centre for an orthographic map, on whose
+// axis it lies), and the sample's weight in POV-Ray's average when every sample counts
+// (§4.7). Distances are compared less the reach, from positions relative to that point:
+// exact to float precision of the scene's size even where the light is 10^5 units away.
 uniform vec4 povShadowSample[POV_SHADOW_SAMPLES];
+uniform float povShadowReach[POV_SHADOW_SAMPLES];
 // Area lights: grid sizes n1, n2, POV-Ray's `adaptive`, and w = 1 where `adaptive` is below the
 // grid's depth, so that POV-Ray may skip samples (samples are in grid order).
 uniform vec4 povShadowGrid[POV_LIGHT_COUNT];
@@ -101,8 +103,9 @@ float povShadowPlaneDepth(vec2 uv, float toUv, vec3 Q, vec3 Nl, vec3 F, vec3 R, 
     return facing < -1e-4 ? dot(Q, Nl) / facing : depth;
 }
 
-vec3 povShadowSoft(float tile, vec2 uv, float depth, float bias, float radius, float toUv,
-                   vec3 Q, vec3 Nl, vec3 F, vec3 R, vec3 U)
+// Distances here are from the sample (`depth`, Q); the map stores them less `reach`.
+vec3 povShadowSoft(float tile, vec2 uv, float depth, float reach, float bias, float radius,
+                   float toUv, vec3 Q, vec3 Nl, vec3 F, vec3 R, vec3 U)
 {
     vec2 lo;
     vec2 hi;
@@ -115,7 +118,8 @@ vec3 povShadowSoft(float tile, vec2 uv, float depth, float bias, float radius, f
         {
             vec2 at = uv + (vec2(float(i), float(j)) - 1.5) / 1.5 * search;
             vec2 texel = povShadowTexelOf(tile, at, lo, hi);
-            float stored = texture2D(povShadowAtlas, clamp(texel, lo, hi) * povShadowLayout.zw).r;
+            float stored =
+                texture2D(povShadowAtlas, clamp(texel, lo, hi) * povShadowLayout.zw).r + reach;
             if (stored < povShadowPlaneDepth(at, toUv, Q, Nl, F, R, U, depth) - bias)
             {
                 blockers += stored;
@@ -124,7 +128,7 @@ vec3 povShadowSoft(float tile, vec2 uv, float depth, float bias, float radius, f
         }
     }
     if (count == 0.0)
-        return povShadowLookup(tile, uv, depth - bias);
+        return povShadowLookup(tile, uv, depth - reach - bias);
     float blocker = blockers / count;
     float penumbra = max(radius * (depth - blocker) / (blocker * depth) * toUv,
                          1.0 / povShadowLayout.x);
@@ -135,7 +139,7 @@ vec3 povShadowSoft(float tile, vec2 uv, float depth, float bias, float radius, f
         {
             vec2 at = uv + (vec2(float(i), float(j)) - 1.5) / 1.5 * penumbra;
             sum += povShadowLookup(tile, at, povShadowPlaneDepth(at, toUv, Q, Nl, F, R, U, depth) -
-                                                 bias);
+                                                 reach - bias);
         }
     }
     return sum / 16.0;
@@ -193,20 +197,20 @@ vec3 povShadowVisibility(int light, int s, vec3 P, vec3 N)
     int first = int(info.y);
     float n = povShadowLayout.x;
     float tolerance = povShadowForward[light].w;
-    vec3 S = povShadowSample[s].xyz;
+    float reach = povShadowReach[s];
     float tile = info.w + float(s - first) * (info.x < 1.5 ? 6.0 : 1.0);
-    vec3 toP = P - S;
-    // The side of the surface the light sees, for the normal offset.
-    vec3 Nl = dot(N, toP) > 0.0 ? -N : N;
+    // From the point the map measures from: small and exact where the sample is far.
+    vec3 fromOrigin = P - povShadowSample[s].xyz;
     vec3 lit;
     if (info.x > 2.5)
     {
         vec3 F = povShadowForward[light].xyz;
+        // The side of the surface the light sees, for the normal offset.
+        vec3 Nl = dot(N, F) > 0.0 ? -N : N;
         float texelSize = 2.0 * povShadowRight[light].w / (n - 2.0);
-        vec3 Q = toP + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
+        vec3 Q = fromOrigin + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
         float bias = tolerance + texelSize * povShadowSlope(dot(Nl, -F));
-        vec2 local = vec2(dot(Q, povShadowRight[light].xyz), dot(Q, povShadowUp[light].xyz)) -
-                     povShadowCentre[light];
+        vec2 local = vec2(dot(Q, povShadowRight[light].xyz), dot(Q, povShadowUp[light].xyz));
         vec2 uv = 0.5 + 0.5 * local / vec2(povShadowRight[light].w, povShadowUp[light].w);
         if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
             lit = vec3(1.0); // outside the window no caster can be in front
@@ -215,6 +219,10 @@ vec3 povShadowVisibility(int light, int s, vec3 P, vec3 N)
     }
     else
     {
+        // A cube's maps have no reach; a perspective map's axis is povShadowForward.
+        vec3 axis = povShadowForward[light].xyz;
+        vec3 toP = fromOrigin + axis * reach;
+        vec3 Nl = dot(N, toP) > 0.0 ? -N : N;
         float dist = length(toP);
         vec3 F;
         vec3 U;
@@ -232,15 +240,21 @@ vec3 povShadowVisibility(int light, int s, vec3 P, vec3 N)
             tanHalf = povShadowRight[light].w;
         }
         float texelSize = dist * 2.0 * tanHalf / (n - 2.0);
-        vec3 Q = toP + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
+        // Q from the map's origin; from the sample it is Q + axis·reach. Across the axis the
+        // two agree (a cube face's axis has no reach).
+        vec3 Q = fromOrigin + Nl * (POV_SHADOW_NORMAL_OFFSET * texelSize);
         float bias = tolerance + texelSize * povShadowSlope(dot(Nl, -toP) / max(dist, 1e-30));
         vec3 R = cross(F, U);
-        float z = dot(Q, F);
+        float along = dot(Q, axis);
+        float z = dot(Q, F) + reach;
         if (z <= 0.0)
             lit = vec3(1.0); // behind a perspective map: outside its cone
         else
         {
             vec2 uv = 0.5 + 0.5 * vec2(dot(Q, R), dot(Q, U)) / (z * tanHalf);
+            // |Q + axis·reach| − reach, as pov_shadow_distance.glsl takes it.
+            float fromSample = length(Q + axis * reach);
+            float depth = (dot(Q, Q) + 2.0 * reach * along) / (fromSample + reach);
             if (info.x > 1.5 && (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))))
                 lit = vec3(1.0);
             else
@@ -248,11 +262,11 @@ vec3 povShadowVisibility(int light, int s, vec3 P, vec3 N)
 #ifdef POV_SHADOW_FILTERED
                 float radius = povShadowArea[light].x;
                 if (radius > 0.0)
-                    lit = povShadowSoft(tile, uv, length(Q), bias, radius, 0.5 / tanHalf, Q,
-                                        Nl, F, R, U);
+                    lit = povShadowSoft(tile, uv, fromSample, reach, bias, radius, 0.5 / tanHalf,
+                                        Q + axis * reach, Nl, F, R, U);
                 else
 #endif
-                    lit = povShadowLookup(tile, uv, length(Q) - bias);
+                    lit = povShadowLookup(tile, uv, depth - bias);
             }
         }
     }

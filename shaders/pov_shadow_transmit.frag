@@ -16,11 +16,14 @@ void povPatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);
 uniform mat4 povPatternMatrix;
 #endif
 #ifdef POV_IMPOSTOR_SPHERE
-bool povImpostorHit(bool orthographic, float forward, bool bothSides, out vec3 point,
-                    out vec3 normal, out vec4 eyePoint);
+bool povImpostorHit(bool orthographic, float forward, bool bothSides, vec3 viewer,
+                    out vec3 point, out vec3 normal, out vec4 eyePoint);
 #endif
+// pov_shadow_caster.frag's: the distance from the light sample less the map's reach.
+float povCasterDistance(vec3 eye, bool orthographic, float reach);
 
 uniform float povCasterOrthographic;
+uniform float povCasterReach;
 uniform vec3 povPigment;
 uniform vec2 povFilterTransmit;
 
@@ -33,13 +36,14 @@ void main()
     // along −z).
     vec3 point, normal;
     vec4 hit;
-    if (!povImpostorHit(povCasterOrthographic > 0.5, -1.0, true, point, normal, hit))
+    if (!povImpostorHit(povCasterOrthographic > 0.5, -1.0, true, vec3(0.0, 0.0, povCasterReach),
+                        point, normal, hit))
         discard;
     vec3 eye = hit.xyz;
 #else
     vec3 eye = povCasterEye.xyz / povCasterEye.w;
 #endif
-    float d = povCasterOrthographic > 0.5 ? -eye.z : length(eye);
+    float d = povCasterDistance(eye, povCasterOrthographic > 0.5, povCasterReach);
 #ifdef POV_TRANSMIT_PATTERN
     vec3 rgb;
     vec2 ft;

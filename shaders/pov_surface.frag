@@ -240,6 +240,15 @@ vec3 povRefracted(vec3 P, vec3 D, vec3 N, out vec3 T, out vec3 Q, out vec3 inwar
     T = refract(D, N, 1.0 / povIor);
     vec3 direction = povImpostorWalk(povInsideCube, P - povReflectionCubeCentre, T);
     vec4 exit = textureCube(povInsideCube, direction);
+    if (exit.a <= 0.0 || dot(exit.xyz, exit.xyz) == 0.0)
+    {
+        // The cube's centre sees no far side there (a holed or folded object, its centre
+        // outside it): drawn straight through, as without the cube.
+        Q = P;
+        inward = -N;
+        fade = vec3(1.0);
+        return povCubeReflected(P, D);
+    }
     Q = povReflectionCubeCentre + direction;
     inward = -normalize(exit.xyz);
     vec3 leaving = refract(T, inward, povIor);

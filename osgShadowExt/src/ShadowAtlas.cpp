@@ -156,6 +156,8 @@ void ShadowAtlas::createCasterStates()
         p->addShader(new osg::Shader(osg::Shader::FRAGMENT, fragment));
         p->addShader(
             new osg::Shader(osg::Shader::FRAGMENT, osgPovMaterial::shaders::pov_impostor_glsl));
+        p->addShader(new osg::Shader(osg::Shader::FRAGMENT,
+                                     osgPovMaterial::shaders::pov_shadow_distance_glsl));
         // The same attribute slots as osgPovMaterial's surface program (infinite planes,
         // spheres' boxes).
         p->addBindAttribLocation("povVertexW", 6);
@@ -275,8 +277,8 @@ void ShadowAtlas::init()
     array("povShadowRight", osg::Uniform::FLOAT_VEC4, n);
     array("povShadowUp", osg::Uniform::FLOAT_VEC4, n);
     array("povShadowForward", osg::Uniform::FLOAT_VEC4, n);
-    array("povShadowCentre", osg::Uniform::FLOAT_VEC2, n);
     array("povShadowSample", osg::Uniform::FLOAT_VEC4, samples);
+    array("povShadowReach", osg::Uniform::FLOAT, samples);
     array("povShadowGrid", osg::Uniform::FLOAT_VEC4, n);
     for (unsigned i = 0; i < n; ++i)
     {
@@ -351,16 +353,20 @@ void ShadowAtlas::layout(unsigned tileEdge)
         {
             const osg::Vec4d& sample = _samples[i][s];
             const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+            // Where the sample's map measures from (the sample itself without a map).
+            const osg::Vec4d origin = s < m.origins.size() ? m.origins[s] : osg::Vec4d(p, 0.0);
             ss.getUniform("povShadowSample")
                 ->setElement(firstSample + s,
-                             osg::Vec4(osg::Vec3(p), static_cast<float>(sample.w())));
+                             osg::Vec4(osg::Vec3(origin.x(), origin.y(), origin.z()),
+                                       static_cast<float>(sample.w())));
+            ss.getUniform("povShadowReach")
+                ->setElement(firstSample + s, static_cast<float>(origin.w()));
         }
         firstSample += static_cast<unsigned>(_samples[i].size());
         setVec4(ss, "povShadowLight", i, m.info);
         setVec4(ss, "povShadowRight", i, m.right);
         setVec4(ss, "povShadowUp", i, m.up);
         setVec4(ss, "povShadowForward", i, m.forward);
-        ss.getUniform("povShadowCentre")->setElement(i, m.centre);
         tiles.insert(tiles.end(), m.tiles.begin(), m.tiles.end());
     }
     _tileCount = static_cast<unsigned>(tiles.size());
@@ -445,6 +451,7 @@ void ShadowAtlas::layout(unsigned tileEdge)
                                 static_cast<int>(_tileSize), static_cast<int>(_tileSize));
             camera->setViewMatrix(t.view);
             camera->setProjectionMatrix(t.projection);
+            camera->getOrCreateStateSet()->addUniform(new osg::Uniform("povCasterReach", t.reach));
             camera->attach(osg::Camera::COLOR_BUFFER,
                            transmit ? _transmitAtlas.get() : _atlas.get());
             // No implicit depth buffer: it would be sized to the tile, not the atlas, and clip

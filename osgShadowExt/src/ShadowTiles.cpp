@@ -33,6 +33,26 @@ struct PerspectiveFrame
     double halfAngle;
 };
 
+/// How far along `forward` from `eye` the box's centre lies: where a map's distances start.
+double reachOf(const osg::Vec3d& eye, const osg::Vec3d& forward, const osg::BoundingBox& box)
+{
+    return box.valid() ? std::max(0.0, (osg::Vec3d(box.center()) - eye) * forward) : 0.0;
+}
+
+/// A map's camera at `eye` looking along `forward`, its eye moved `reach` units ahead.
+ShadowTile tileAt(const osg::Vec3d& eye, const osg::Vec3d& forward, const osg::Vec3d& up,
+                  double reach, const osg::Matrixd& projection)
+{
+    ShadowTile t;
+    // Rounded to float first: the caster and the receiver must read the same reach.
+    t.reach = static_cast<float>(reach);
+    const osg::Vec3d ahead = eye + forward * double(t.reach);
+    t.view = osg::Matrixd::lookAt(ahead, ahead + forward, up);
+    // Eye coordinates from `ahead` are those from `eye` plus (0, 0, reach).
+    t.projection = osg::Matrixd::translate(0.0, 0.0, -double(t.reach)) * projection;
+    return t;
+}
+
 osg::Vec3d perpendicular(const osg::Vec3d& d)
 {
     const osg::Vec3d helper = std::abs(d.y()) < 0.9 ? osg::Vec3d(0, 1, 0) : osg::Vec3d(1, 0, 0);
@@ -207,14 +227,15 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
             {
                 const osg::Vec3d p =
                     light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
+                // A cube's light lies amid its casters: no reach is needed.
                 for (const CubeFace& face : cubeFaces)
                 {
-                    ShadowTile t;
-                    t.view = osg::Matrixd::lookAt(p, p + face.forward, face.up);
                     const double e = k * nearPlane;
-                    t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
-                    tiles.push_back(t);
+                    tiles.push_back(
+                        tileAt(p, face.forward, face.up, 0.0,
+                               osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane)));
                 }
+                maps.origins.emplace_back(p.x(), p.y(), p.z(), 0.0);
             }
             maps.info = osg::Vec4(1.0f, first, float(samples.size()), tile0);
             maps.forward = osg::Vec4(0, 0, 1, tolerance);
@@ -228,11 +249,11 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
         for (const osg::Vec4d& sample : samples)
         {
             const osg::Vec3d p = light.position + osg::Vec3d(sample.x(), sample.y(), sample.z());
-            ShadowTile t;
-            t.view = osg::Matrixd::lookAt(p, p + forward, up);
             const double e = k * tanHalf * nearPlane;
-            t.projection = osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane);
-            tiles.push_back(t);
+            tiles.push_back(tileAt(p, forward, up, reachOf(p, forward, box),
+                                   osg::Matrixd::frustum(-e, e, -e, e, nearPlane, farPlane)));
+            const osg::Vec3d origin = p + forward * double(tiles.back().reach);
+            maps.origins.emplace_back(origin.x(), origin.y(), origin.z(), tiles.back().reach);
         }
         maps.info = osg::Vec4(2.0f, first, float(samples.size()), tile0);
         maps.right = osg::Vec4(osg::Vec3(right), float(tanHalf));
@@ -278,18 +299,19 @@ LightMaps planLightMaps(const ShadowLight& light, const std::vector<osg::Vec4d>&
     const double cx = 0.5 * (lo[0] + hi[0]);
     const double cy = 0.5 * (lo[1] + hi[1]);
     const double half = std::max({0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]), 1e-9}) * 1.001;
-    ShadowTile t;
-    t.orthographic = true;
     const osg::Vec3d eye = p + right * cx + up * cy;
-    t.view = osg::Matrixd::lookAt(eye, eye + forward, up);
-    t.projection =
-        osg::Matrixd::ortho(-k * half, k * half, -k * half, k * half, 0.0, deepest * 1.01);
+    ShadowTile t =
+        tileAt(eye, forward, up, reachOf(eye, forward, box),
+               osg::Matrixd::ortho(-k * half, k * half, -k * half, k * half, 0.0, deepest * 1.01));
+    t.orthographic = true;
     tiles.push_back(t);
+    // The window's centre lies on the origin's axis: receivers read (right, up) from it.
+    const osg::Vec3d origin = eye + forward * double(t.reach);
+    maps.origins.assign(samples.size(), osg::Vec4d(origin, t.reach));
     maps.info = osg::Vec4(3.0f, first, 1.0f, tile0);
     maps.right = osg::Vec4(osg::Vec3(right), float(half));
     maps.up = osg::Vec4(osg::Vec3(up), float(half));
     maps.forward = osg::Vec4(osg::Vec3(forward), tolerance);
-    maps.centre = osg::Vec2(float(cx), float(cy));
     return maps;
 }
 

@@ -16,11 +16,17 @@ namespace osgShadowExt
 {
 
 /// One map of the atlas: the camera that renders it.
+/// One map's camera. Its eye sits `reach` units ahead of the light sample along the map's axis,
+/// near the casters, and the projection moves it back: eye coordinates stay small, so a sun
+/// 10^5 units away keeps distances exact to float precision of the scene's size rather than of
+/// the light's distance (advanced/landscape.pov). pov_shadow_caster.frag stores distances less
+/// `reach`, as the receiver computes them.
 struct ShadowTile
 {
     osg::Matrixd view;
     osg::Matrixd projection;
     bool orthographic = false;
+    float reach = 0.0f;
 };
 
 /// One light's maps and the values of its uniforms in pov_shadow.frag.
@@ -32,7 +38,10 @@ struct LightMaps
     osg::Vec4 right;   ///< perspective/orthographic frame; w: tan of the half-angle or half extent
     osg::Vec4 up;      ///< w: as right's
     osg::Vec4 forward; ///< w: the shadow tolerance
-    osg::Vec2 centre;  ///< orthographic window centre in (right, up)
+    /// povShadowSample's position and povShadowReach, per sample: the point `reach` units
+    /// along the axis from the sample that its map's distances are relative to (for an
+    /// orthographic map, from the centre of its window on the light's plane).
+    std::vector<osg::Vec4d> origins;
     std::vector<ShadowTile> tiles;
 };
 

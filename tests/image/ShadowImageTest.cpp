@@ -45,6 +45,8 @@ const ShadowScene shadowScenes[] = {
     {"far_light", 41.0},     // 42.51 dB: a light 1400 units from its casters (20.46 without
                              // shadows, which its map's depth range from 10^-3 units gave)
     {"planes", 36.8},        // 38.35 dB: infinite planes cast, a see-through one by its pattern
+    {"sun", 44.1},           // 45.64 dB: a light 4·10^5 units off (22.84 dB while its maps
+                             // measured from the light: acne over the terrain and sphere)
 };
 
 class ShadowImage : public testing::TestWithParam<ShadowScene>
@@ -162,6 +164,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "rayLengthUnlimited"},
         // the far light's shadows lost (20.46 dB)
         ShadowMistake{"far_light", nullptr, nullptr, "--shadows off", "farLightShadowsLost"},
+        // the sun's shadows lost (29.43 dB)
+        ShadowMistake{"sun", nullptr, nullptr, "--shadows off", "sunShadowsLost"},
         // a see-through plane filtering by one colour for all its cells (its stand-in)
         ShadowMistake{"planes", "rgbf <0.6, 0.8, 1, 0.5>", "rgbt <0.6, 0.8, 1, 1>", nullptr,
                       "planePatternIgnored"},

@@ -18,14 +18,15 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/transparency/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> transparencyScenes = {
-    {"see_through", 41.6},     // 43.12 dB
-    {"layers", 38.6},          // 40.11 dB
-    {"layered_plane", 49.1},   // 50.62 dB
-    {"refraction", 32.5},      // 34.07 dB
-    {"conserve_energy", 31.2}, // 32.72 dB: reflecting see-through surfaces, coloured, variable
-    {"materials", 31.1},       // 32.66 dB: material { } with textures, interiors, layers
-    {"merge", 33.1},           // 34.64 dB: see-through merges without their inner surfaces
-    {"around_eye", 36.7},      // 38.29 dB: transmit 3 in a sphere of radius 0.001 around the eye
+    {"see_through", 41.6},      // 43.12 dB
+    {"layers", 38.6},           // 40.11 dB
+    {"layered_plane", 49.1},    // 50.62 dB
+    {"refraction", 32.5},       // 34.07 dB
+    {"refraction_holed", 20.4}, // 21.96 dB (12.80 while rays its cube misses came out black)
+    {"conserve_energy", 31.2},  // 32.72 dB: reflecting see-through surfaces, coloured, variable
+    {"materials", 31.1},        // 32.66 dB: material { } with textures, interiors, layers
+    {"merge", 33.1},            // 34.64 dB: see-through merges without their inner surfaces
+    {"around_eye", 36.7},       // 38.29 dB: transmit 3 in a sphere of radius 0.001 around the eye
 };
 
 class TransparencyImage : public testing::TestWithParam<BoundedScene>
@@ -113,7 +114,10 @@ INSTANTIATE_TEST_SUITE_P(
         // a lower ior
         SceneMistake{"refraction", "interior { ior 1.5 }", "interior { ior 1.2 }", "iorOff"},
         // the interior's fade left out
-        SceneMistake{"refraction", "fade_distance 0.5 fade_power 2", "", "fadeIgnored"}),
+        SceneMistake{"refraction", "fade_distance 0.5 fade_power 2", "", "fadeIgnored"},
+        // the torus drawn opaque (17.50 dB)
+        SceneMistake{"refraction_holed", "rgbf <1, 0.9, 0.7, 0.9>", "rgb <1, 0.9, 0.7>",
+                     "holedDrawnOpaque"}),
     mistakeName);
 
 } // namespace

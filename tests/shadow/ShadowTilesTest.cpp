@@ -35,6 +35,33 @@ TEST(ShadowTiles, PointLightOutsideItsCastersGetsOneMapAimedAtThem)
     EXPECT_EQ(m.forward.w(), 1e-3f);
 }
 
+TEST(ShadowTiles, FarLightsMapMeasuresFromNearItsCasters)
+{
+    // A sun 10^5 units off: the map's eye sits at the casters, the projection takes it back.
+    const osg::Vec3d sun(2e4, 1e5, -3e4);
+    const LightMaps m = planLightMaps(lightAt(sun), centre, unitBox, 256, 1e-3f, 0, 0);
+    ASSERT_EQ(m.tiles.size(), 1u);
+    ASSERT_EQ(m.origins.size(), 1u);
+    const ShadowTile& t = m.tiles[0];
+    EXPECT_NEAR(t.reach, sun.length(), 0.02);
+    EXPECT_FLOAT_EQ(float(m.origins[0].w()), t.reach);
+    const osg::Vec3d origin(m.origins[0].x(), m.origins[0].y(), m.origins[0].z());
+    EXPECT_LT(origin.length(), 0.02);
+    // The eye's own coordinates are small: the origin is its eye point.
+    EXPECT_LT((osg::Vec3d(0, 0, 0) * t.view).length(), 0.02);
+    // Seen from the light: distances and the perspective divide are the sample's.
+    for (const osg::Vec3d& p : {osg::Vec3d(1, 1, 1), osg::Vec3d(-1, 0.5, -1)})
+    {
+        const osg::Vec4d clip = osg::Vec4d(p, 1.0) * t.view * t.projection;
+        const osg::Vec4d eye = osg::Vec4d(p, 1.0) * t.view;
+        // Eye distance from the sample, by the way pov_shadow_distance.glsl takes it.
+        const osg::Vec3d e(eye.x(), eye.y(), eye.z());
+        const double fromSample = (e - osg::Vec3d(0, 0, t.reach)).length();
+        EXPECT_NEAR(fromSample, (p - sun).length(), 1e-6);
+        EXPECT_NEAR(clip.w(), -(e.z() - t.reach), 1e-6);
+    }
+}
+
 TEST(ShadowTiles, PointLightAmidItsCastersGetsACube)
 {
     const LightMaps m = planLightMaps(lightAt({0, 0.5, 0}), centre, unitBox, 256, 1e-3f, 3, 7);
@@ -50,7 +77,13 @@ TEST(ShadowTiles, ParallelLightWindowFitsTheCastersAndTheCylinder)
     EXPECT_TRUE(m.tiles[0].orthographic);
     EXPECT_EQ(m.info.x(), 3.0f);
     EXPECT_NEAR(m.right.w(), 1.001f, 1e-5);
-    EXPECT_NEAR(m.centre.x(), 0.0f, 1e-6);
+    // Distances are measured from the window's centre on the casters' depth.
+    ASSERT_EQ(m.origins.size(), 1u);
+    EXPECT_NEAR(
+        (osg::Vec3d(m.origins[0].x(), m.origins[0].y(), m.origins[0].z()) - osg::Vec3d(0, 0, 0))
+            .length(),
+        0.0, 1e-6);
+    EXPECT_NEAR(m.origins[0].w(), 10.0, 1e-6);
 
     ShadowLight cylinder = lightAt({0.25, 10, 0}, ShadowLight::Kind::Parallel);
     cylinder.cylinderRadius = 0.5;
