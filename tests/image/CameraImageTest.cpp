@@ -34,6 +34,8 @@ const std::vector<BoundedScene> cameraScenes = {
     {"mesh_ortho", 35.4},   // 36.96 dB: as the orthographic one
     {"mesh_lens", 26.7},    // 28.23 dB: a cube around the rays' nearest point
     {"mesh_stereo", 29.2},  // 30.76 dB: a cube for each half
+    {"lens_normal", 30.2},  // 31.71 dB: a lens tilted by waves, through a cube
+    {"lens_crackle", 30.3}, // 31.81 dB: by crackle's slope
 };
 
 class CameraImage : public testing::TestWithParam<BoundedScene>
@@ -79,7 +81,12 @@ INSTANTIATE_TEST_SUITE_P(
                      "meshHeightOff"},                                   // 17.79 dB
         SceneMistake{"mesh_lens", "80, 0.15)", "80, 0)", "lensIgnored"}, // 16.65 dB
         SceneMistake{"mesh_stereo", "mesh_camera { 1 2", "mesh_camera { 1 0",
-                     "sideBySideAsOne"}), // 5.98 dB
+                     "sideBySideAsOne"}, // 5.98 dB
+        SceneMistake{"lens_normal", "    normal { waves 0.2 frequency 6 phase 0.3 }\n", "",
+                     "lensNormalIgnored"},                                      // 14.47 dB
+        SceneMistake{"lens_normal", " phase 0.3", "", "lensWavesPhaseIgnored"}, // 13.80 dB
+        SceneMistake{"lens_crackle", "    normal { crackle 0.1 scale 0.2 }\n", "",
+                     "lensCrackleIgnored"}), // 21.62 dB
     mistakeName);
 
 } // namespace

@@ -106,6 +106,32 @@ const CameraCase cameraCases[] = {
     {"sphericalAngle", "spherical location <1, 2, 3> right x*4/3 look_at <2, 1, 5> angle 200"},
     {"sphericalAngles", "spherical location <1, 2, 3> look_at <2, 1, 5> angle 300, 100"},
     {"sphericalTransformed", "spherical location <1, 2, 3> look_at <2, 1, 5> rotate <10, 20, 30>"},
+    // A lens `normal`: each unit direction tilted by the pattern at the lens coordinates.
+    {"normalWaves", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> angle 70 "
+                    "normal { waves 0.3 frequency 5 phase 0.2 }"},
+    {"normalRipplesScaled", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> "
+                            "normal { ripples 0.4 scale 0.3 rotate z*30 translate x*0.1 }"},
+    {"normalBumps", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> normal { bumps 0.5 "
+                    "scale 0.05 }"},
+    {"normalDents", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> normal { dents 0.8 "
+                    "scale 0.1 }"},
+    {"normalWrinkles", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> normal { wrinkles "
+                       "0.3 scale 0.1 }"},
+    {"normalCrackle", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> "
+                      "normal { crackle 0.2 scale 0.1 }"},
+    {"normalGradientSlopeMap",
+     "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> normal { gradient x 0.5 "
+     "slope_map { [0 <0, 1>] [0.5 <1, 0>] [1 <0, -1>] } scale 0.25 }"},
+    {"normalTurbulence", "location <1, 2, 3> right x*4/3 look_at <2, 1, 5> "
+                         "normal { marble 0.4 turbulence 0.5 scale 0.3 }"},
+    {"fisheyeNormal", "fisheye location <1, 2, 3> right x*4/3 look_at <2, 1, 5> angle 200 "
+                      "normal { waves 0.2 frequency 2 }"},
+    {"panoramicNormal", "panoramic location <1, 2, 3> right x*4/3 look_at <2, 1, 5> "
+                        "normal { bumps 0.3 scale 0.2 }"},
+    {"cylinder2Normal", "cylinder 2 location <1, 2, 3> right x*4/3 look_at <2, 1, 5> "
+                        "normal { ripples 0.3 }"},
+    {"orthographicNormal", "orthographic location <1, 2, 3> right x*4/3 look_at <2, 1, 5> "
+                           "normal { waves 0.3 frequency 3 }"},
 };
 
 INSTANTIATE_TEST_SUITE_P(CameraRayTest, CameraRays, testing::ValuesIn(cameraCases), caseName);

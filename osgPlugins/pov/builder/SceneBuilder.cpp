@@ -433,6 +433,8 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
 {
     BuildResult result;
     _rays = scene::resolveCamera(scene.camera.value_or(scene::Camera{}));
+    _rays.noiseGenerator = scene.globals.noiseGenerator;
+    _rays.waveCount = scene.globals.numberOfWaves;
     resolveMeshCamera(scene);
     _shadowSettings = nullptr;
     _cameraInSolid = cameraInsideSolid(scene);
@@ -666,7 +668,14 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         }
     }
     result.camera = createCamera(scene, *result.root);
-    if (!scene::isPlanarProjection(_rays.type))
+    if (_rays.normal && (_rays.type == scene::Camera::Type::Orthographic ||
+                         _rays.type == scene::Camera::Type::Mesh))
+    {
+        warnNotRendered("camera normal on a camera whose rays leave different points (drawn "
+                        "without it)",
+                        scene.camera ? scene.camera->loc : scene::SourceLoc{});
+    }
+    if (!drawsPlaneImage())
     {
         // What the main camera would draw is drawn around the eye instead.
         projectThroughCube(result, viewed, scene.camera ? scene.camera->loc : scene::SourceLoc{});
@@ -1517,12 +1526,19 @@ bool SceneBuilder::needsRayLengthCut(const scene::Object& object) const
     return !(height / 1e7 < 0.01 * pixelAngle);
 }
 
+bool SceneBuilder::drawsPlaneImage() const
+{
+    // A tilted lens bends each ray its own way: drawn through a cube when they share an origin.
+    return scene::isPlanarProjection(_rays.type) &&
+           !(_rays.normal && scene::raysShareOneOrigin(_rays.type));
+}
+
 std::optional<double> SceneBuilder::pixelsPerUnitAt(const glm::dvec3& centre, double radius) const
 {
     const double rightLength = glm::length(_rays.right);
     const double directionLength = glm::length(_rays.direction);
-    if (!scene::isPlanarProjection(_rays.type) || !(radius < scene::infiniteBound) ||
-        !(rightLength > 0.0) || !(directionLength > 0.0))
+    if (!drawsPlaneImage() || !(radius < scene::infiniteBound) || !(rightLength > 0.0) ||
+        !(directionLength > 0.0))
     {
         return std::nullopt;
     }
@@ -1879,7 +1895,7 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
     {
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
         if (!plane || !textureReflects(object.texture) || object.noImage ||
-            scene.globals.maxTraceLevel < 2 || !scene::isPlanarProjection(_rays.type))
+            scene.globals.maxTraceLevel < 2 || !drawsPlaneImage())
         {
             continue; // other projections see planes in cube mirrors (createCubeMirrors)
         }
@@ -1926,8 +1942,8 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
                               pigmentSeeThrough(object.texture.pigment);
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
         // Planes have their own mirror pass, unless the projection forms no plane image.
-        const bool planeCube = plane && !scene::isPlanarProjection(_rays.type) &&
-                               textureReflects(object.texture) && !object.noImage;
+        const bool planeCube =
+            plane && !drawsPlaneImage() && textureReflects(object.texture) && !object.noImage;
         if (!planeCube && (plane || object.noImage || !(reflectsAnywhere(object) || refracts)))
         {
             continue;

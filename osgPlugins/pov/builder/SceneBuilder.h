@@ -145,6 +145,9 @@ protected:
     /// How many pixels of the image one scene unit covers at a sphere (centre, radius) the
     /// camera sees whole; none for a wide projection or a sphere around or behind the eye.
     std::optional<double> pixelsPerUnitAt(const glm::dvec3& centre, double radius) const;
+    /// Whether the camera's rays form a plane image a projection matrix draws: a perspective
+    /// or orthographic camera whose lens `normal` (if any) cannot be drawn otherwise.
+    bool drawsPlaneImage() const;
     /// Whether a plane can be seen beyond POV-Ray's 10^7 ray length at some pixel centre (true
     /// for anything that is not a plane seen through a perspective camera).
     bool needsRayLengthCut(const scene::Object& object) const;

@@ -9,6 +9,7 @@ add_library(osgPov_scene STATIC
     BezierPatch.cpp
     Camera.cpp
     CameraRay.cpp
+    NormalPerturbation.cpp
     MeshCameraFit.cpp
     MeshCameraRays.cpp
     CracklePattern.cpp

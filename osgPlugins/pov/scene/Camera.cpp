@@ -25,6 +25,7 @@ CameraRays resolveCamera(const Camera& camera, bool* skyParallel)
     CameraRays rays;
     rays.type = camera.type;
     rays.location = camera.location;
+    rays.normal = camera.normal;
     glm::dvec3 direction = camera.direction;
     glm::dvec3 up = camera.up;
     glm::dvec3 right = camera.right;

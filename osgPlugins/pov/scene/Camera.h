@@ -30,6 +30,8 @@ struct MeshCamera
     bool smooth = false; ///< distribution 3: the normal interpolated across the face
 };
 
+struct NormalPattern;
+
 /// `camera { ... }` as written (pov-model.md §7.1, defaults §2.4). resolveCamera() turns it into
 /// the four vectors POV-Ray traces with.
 struct Camera
@@ -65,6 +67,8 @@ struct Camera
     bool rightGiven = false;
     Transform transform;                    // the camera's own transforms, applied last
     std::shared_ptr<const MeshCamera> mesh; ///< set for Type::Mesh
+    /// `normal { ... }`: every ray's direction tilted by it at its lens coordinates.
+    std::shared_ptr<const NormalPattern> normal;
     SourceLoc loc;
 };
 
@@ -81,6 +85,10 @@ struct CameraRays
     glm::dvec3 right{1.33, 0.0, 0.0};
     double angle = 90.0;          ///< degrees; a spherical camera's horizontal angle
     double verticalAngle = 180.0; ///< degrees; a spherical camera's only
+    /// The camera's `normal { }` (null: none) and what it reads noise and waves with.
+    std::shared_ptr<const NormalPattern> normal;
+    int noiseGenerator = 2; ///< global_settings' noise_generator (scene::NoiseGenerator)
+    int waveCount = 10;     ///< global_settings' number_of_waves
 };
 
 /// Perspective and orthographic cameras form a plane image, which a projection matrix draws.

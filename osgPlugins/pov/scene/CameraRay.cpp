@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "CameraRay.h"
 
+#include "NormalPerturbation.h"
+
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -37,9 +40,9 @@ double aroundCentre(double x, double y, double radius)
     return x < 0.0 ? pi - phi : phi;
 }
 
-} // namespace
-
-std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int width, int height)
+/// The ray without the camera's normal, and POV-Ray's lens coordinates x0, y0 of the pixel.
+std::optional<Ray> projectedRay(const CameraRays& camera, int column, int row, int width,
+                                int height, glm::dvec2& lens)
 {
     using Type = Camera::Type;
     const double w = width;
@@ -67,10 +70,12 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
     {
     case Type::Perspective:
         ray.direction = direction + centredX * right + centredY * up;
+        lens = {centredX, centredY};
         return ray;
     case Type::Orthographic:
         ray.direction = direction;
         ray.origin += centredX * right + centredY * up;
+        lens = {centredX, centredY};
         return ray;
     case Type::Fisheye:
     case Type::Omnimax:
@@ -119,6 +124,7 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
         }
         ray.direction = std::cos(around) * sinPolar * right + std::sin(around) * sinPolar * up +
                         std::cos(polar) * direction;
+        lens = {around, polar};
         return ray;
     }
     case Type::Panoramic:
@@ -131,6 +137,7 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
             height = latitude > 0.0 ? 2e10 : -2e10; // POV-Ray's huge bound at the poles
         }
         ray.direction = std::cos(longitude) * right + height * up + std::sin(longitude) * direction;
+        lens = {longitude, latitude};
         return ray;
     }
     case Type::UltraWideAngle:
@@ -139,6 +146,7 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
         const double along = centredY * camera.angle * (lengthUp / lengthRight) * degrees;
         ray.direction = std::sin(across) * right + std::sin(along) * up +
                         std::cos(across) * std::cos(along) * direction;
+        lens = {across, along};
         return ray;
     }
     case Type::Cylinder1:
@@ -154,6 +162,7 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
         const double offset = aroundUp ? centredY * lengthUp : centredX * lengthRight;
         ray.direction = std::sin(arc) * (aroundUp ? right : up) + std::cos(arc) * direction;
         (movesOrigin ? ray.origin : ray.direction) += offset * (aroundUp ? up : right);
+        lens = aroundUp ? glm::dvec2(arc, offset) : glm::dvec2(offset, arc);
         return ray;
     }
     case Type::Spherical:
@@ -161,10 +170,27 @@ std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int
         const double latitude = centredY * camera.verticalAngle * degrees;
         const double longitude = centredX * camera.angle * degrees;
         ray.direction = turned(turned(direction, right, -latitude), up, longitude);
+        lens = {longitude, latitude};
         return ray;
     }
     case Type::Mesh:
         return std::nullopt; // its rays come from its faces (MeshCameraRays)
+    }
+    return ray;
+}
+
+} // namespace
+
+std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int width, int height)
+{
+    glm::dvec2 lens(0.0);
+    std::optional<Ray> ray = projectedRay(camera, column, row, width, height, lens);
+    if (ray && camera.normal)
+    {
+        // POV-Ray tilts the unit direction as a surface's normal, at <x0, y0, 0>.
+        ray->direction =
+            perturbedNormal(*camera.normal, unit(ray->direction), glm::dvec3(lens, 0.0),
+                            static_cast<NoiseGenerator>(camera.noiseGenerator), camera.waveCount);
     }
     return ray;
 }

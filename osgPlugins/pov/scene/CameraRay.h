@@ -14,6 +14,9 @@ namespace osgPov::scene
 /// (docs/cameras.md); nothing where the projection casts none (outside a fisheye's or an omnimax's
 /// circle): such a pixel stays black. A mesh camera's rays come from its faces instead
 /// (MeshCameraRays): nothing here.
+/// A camera's `normal { }` tilts the direction (then of unit length) at the projection's lens
+/// coordinates: POV-Ray's x0, y0 (perspective: −0.5 .. 0.5 across the image; fisheye: the angle
+/// around the centre and from the axis; ...), z 0.
 std::optional<Ray> primaryRay(const CameraRays& camera, int column, int row, int width, int height);
 
 } // namespace osgPov::scene

@@ -424,6 +424,17 @@ double patternValue(const Pattern& pattern, const glm::dvec3& point, NoiseGenera
     return warpedPatternValue(pattern, pattern.turbulenceWarped(point), sceneGenerator);
 }
 
+double mapValueAtWarped(const Pattern& pattern, const glm::dvec3& warped,
+                        NoiseGenerator sceneGenerator)
+{
+    return warpedMapValue(pattern, warped, sceneGenerator);
+}
+
+glm::dvec3 quiltedTilt(const Pattern& pattern, const glm::dvec3& warped)
+{
+    return quiltedOffset(pattern, warped);
+}
+
 double mapInput(const Pattern& pattern, double raw)
 {
     double v = raw;

@@ -217,6 +217,14 @@ double fractalPatternValue(const FractalParams& fractal, bool julia, double x, d
 /// reads.
 double mapInput(const Pattern& pattern, double raw);
 
+/// What the colour map reads at a point already through the classic turbulence warp (a list
+/// pattern: the entry's index): the values a normal's slope is taken from.
+double mapValueAtWarped(const Pattern& pattern, const glm::dvec3& warped,
+                        NoiseGenerator sceneGenerator);
+
+/// quilted's shaped offset from the centre of the point's cell: its normal's tilt.
+glm::dvec3 quiltedTilt(const Pattern& pattern, const glm::dvec3& warped);
+
 /// `[value color C]` of a colour map.
 struct ColorMapEntry
 {

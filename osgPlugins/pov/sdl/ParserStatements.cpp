@@ -14,7 +14,7 @@ namespace
 
 /// What POV-Ray 3.7 accepts in these statements beyond what their typed form holds.
 const std::initializer_list<std::string_view> untypedCameraWords = {
-    "aperture",     "blur_samples", "bokeh",   "confidence", "focal_point", "normal",
+    "aperture",     "blur_samples", "bokeh",   "confidence", "focal_point",
     "user_defined", "variance",     "h_angle", "v_angle",    "transform"};
 
 const std::initializer_list<std::string_view> untypedLightWords = {"photons", "projected_through"};
@@ -198,6 +198,21 @@ scene::Camera Parser::parseCameraBlock(scene::GenericItem& untyped)
         else if (accept(Keyword::Direction))
         {
             camera.direction = parseVector3();
+        }
+        else if (t.is(Keyword::Normal))
+        {
+            // The lens's perturbation: a normal as a surface takes it; what its typed form
+            // lacks (a normal_map, ...) stays untyped, warned where the camera is drawn.
+            const scene::SourceLoc loc = t.loc;
+            const scene::Normal normal = parseNormal(scene::Normal{});
+            camera.normal = normal.pattern;
+            if (normal.unrendered)
+            {
+                scene::GenericEntry entry;
+                entry.keyword = "normal";
+                entry.loc = loc;
+                untyped.entries.push_back(std::move(entry));
+            }
         }
         else if (!parseTransform(camera.transform) &&
                  !parseUntypedEntry(t, untyped, untypedCameraWords))
