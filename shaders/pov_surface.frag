@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN, POV_RADIOSITY)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN, POV_RADIOSITY, POV_RADIOSITY_PROBES)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -179,9 +179,74 @@ uniform mat4 povNPatternMatrix;
 #endif
 #endif
 #ifdef POV_RADIOSITY
-// The light gathered at the scene's radiosity point along each normal, brightness included
-// (RadiosityGather): the mean of a cosine-weighted hemisphere of radiosity rays.
-uniform samplerCube povRadiosity;
+#ifndef POV_RADIOSITY_PROBES
+#define POV_RADIOSITY_PROBES 1
+#endif
+// The light gathered at the scene's radiosity probes along each normal, brightness included
+// (RadiosityGather): the mean of a cosine-weighted hemisphere of radiosity rays. One row of six
+// 8×8 faces per probe; the texel at (s, t) of face k lies along axis + (2s − 1)·S + (2t − 1)·T
+// of the frame pov_radiosity_gather.frag writes it with.
+uniform sampler2D povRadiosity;
+// Each probe's place and, in w, the distance the probes blend over.
+uniform vec4 povRadiosityProbe[POV_RADIOSITY_PROBES];
+
+// What probe `probe` gathered along unit direction N.
+vec3 povRadiosityOf(int probe, vec3 N)
+{
+    vec3 a = abs(N);
+    float face;
+    vec3 S;
+    vec3 T;
+    float along;
+    if (a.x >= a.y && a.x >= a.z)
+    {
+        face = N.x > 0.0 ? 0.0 : 1.0;
+        along = a.x;
+        S = vec3(0.0, 0.0, N.x > 0.0 ? -1.0 : 1.0);
+        T = vec3(0.0, -1.0, 0.0);
+    }
+    else if (a.y >= a.z)
+    {
+        face = N.y > 0.0 ? 2.0 : 3.0;
+        along = a.y;
+        S = vec3(1.0, 0.0, 0.0);
+        T = vec3(0.0, 0.0, N.y > 0.0 ? 1.0 : -1.0);
+    }
+    else
+    {
+        face = N.z > 0.0 ? 4.0 : 5.0;
+        along = a.z;
+        S = vec3(N.z > 0.0 ? 1.0 : -1.0, 0.0, 0.0);
+        T = vec3(0.0, -1.0, 0.0);
+    }
+    vec2 st = 0.5 + 0.5 * vec2(dot(N, S), dot(N, T)) / along;
+    // Within the face's texel centres: linear filtering never reads a neighbouring face.
+    vec2 texel = clamp(st * 8.0, vec2(0.5), vec2(7.5)) + vec2(face, float(probe)) * 8.0;
+    return texture2D(povRadiosity, texel / vec2(48.0, 8.0 * float(POV_RADIOSITY_PROBES))).rgb;
+}
+
+// The probes' light at P along N, each weighted by its nearness (over the blending distance)
+// and by the side of the surface it lies on (a probe behind it sees what P cannot).
+vec3 povRadiosityAt(vec3 P, vec3 N)
+{
+#if POV_RADIOSITY_PROBES == 1
+    return povRadiosityOf(0, N);
+#else
+    vec3 sum = vec3(0.0);
+    float total = 0.0;
+    for (int k = 0; k < POV_RADIOSITY_PROBES; ++k)
+    {
+        vec3 toProbe = povRadiosityProbe[k].xyz - P;
+        float d2 = dot(toProbe, toProbe);
+        float blend = povRadiosityProbe[k].w;
+        float side = 0.5 + 0.5 * dot(toProbe, N) / max(sqrt(d2), 1e-30);
+        float w = (side * side + 0.05) / (d2 + 0.0625 * blend * blend);
+        sum += w * povRadiosityOf(k, N);
+        total += w;
+    }
+    return sum / max(total, 1e-30);
+#endif
+}
 #endif
 #ifdef POV_MIRROR
 // The mirror (unit normal, d): n·p = d, reflecting towards n·p > d (PlanarMirror).
@@ -577,7 +642,7 @@ void main()
 #endif
 #ifdef POV_RADIOSITY
     // In place of ambient (3.7 scenes) or beside it: P ⊙ gathered · att · raw diffuse (§1.3).
-    color += povSurfacePigment * textureCube(povRadiosity, N).rgb * (povDiffuse * att);
+    color += povSurfacePigment * povRadiosityAt(P, N) * (povDiffuse * att);
 #endif
 #if POV_LIGHT_COUNT > 0
     for (int i = 0; i < POV_LIGHT_COUNT; ++i)

@@ -55,6 +55,7 @@ const char* povviewUsage()
            "               [--backend osmesa|egl] [--parse-only] [--limit NAME=VALUE]...\n"
            "               [--shadows on|off|dynamic] [--shadow-map-size N]\n"
            "               [--shadow-area-samples N] [--shadow-area-method grid|filtered]\n"
+           "               [--radiosity-probes N]\n"
            "               [--tessellation-tolerance PX] [--projection-texels N]\n"
            "               [--sphere-impostors on|off]\n"
            "               [--raw] [--float-check]\n"
@@ -125,13 +126,15 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
             }
             options.shadowAreaFiltered = v == "filtered";
         }
-        else if (a == "--shadow-map-size" || a == "--shadow-area-samples")
+        else if (a == "--shadow-map-size" || a == "--shadow-area-samples" ||
+                 a == "--radiosity-probes")
         {
             if (!value(v))
                 return false;
             const bool mapSize = a == "--shadow-map-size";
+            const bool probes = a == "--radiosity-probes";
             const double lo = mapSize ? 64 : 1;
-            const double hi = mapSize ? 16384 : 4096;
+            const double hi = mapSize ? 16384 : (probes ? 8 : 4096);
             double number = 0.0;
             if (!scene::parseNumber(v, number) || number < lo || number > hi)
             {
@@ -139,7 +142,8 @@ bool parsePovviewOptions(const std::vector<std::string>& args, PovviewOptions& o
                     a + " expects " + std::to_string(int(lo)) + " to " + std::to_string(int(hi));
                 return false;
             }
-            (mapSize ? options.shadowMapSize : options.shadowAreaSamples) =
+            (mapSize ? options.shadowMapSize
+                     : (probes ? options.radiosityProbes : options.shadowAreaSamples)) =
                 static_cast<unsigned>(number);
         }
         else if (a == "--tessellation-tolerance")

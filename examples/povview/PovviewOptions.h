@@ -32,6 +32,7 @@ struct PovviewOptions
     bool shadowsEveryFrame = false;  ///< --shadows dynamic: maps rendered every frame (benchmarks)
     unsigned shadowMapSize = 2048;   ///< --shadow-map-size N: the largest shadow map edge
     unsigned shadowAreaSamples = 64; ///< --shadow-area-samples N: exact area grids up to N
+    unsigned radiosityProbes = 8;    ///< --radiosity-probes N: radiosity gathered at up to N
     bool shadowAreaFiltered = false; ///< --shadow-area-method grid|filtered
     double tessellationTolerance = 0.01; ///< --tessellation-tolerance PX (BuildOptions)
     double projectionTexels = 2.0;       ///< --projection-texels N (BuildOptions)

@@ -165,6 +165,7 @@ int run(const povview::PovviewOptions& options)
     buildOptions.shadowsEveryFrame = options.shadowsEveryFrame;
     buildOptions.shadowMapSize = options.shadowMapSize;
     buildOptions.maxAreaSamples = options.shadowAreaSamples;
+    buildOptions.radiosityProbes = static_cast<int>(options.radiosityProbes);
     buildOptions.filteredLargeAreas = options.shadowAreaFiltered;
     buildOptions.rawOutput = options.floatCheck;
     builder::SceneBuilder builder(buildOptions, sink);

@@ -34,6 +34,7 @@ inline constexpr const char* shadows = "shadows";
 inline constexpr const char* shadowMapSize = "shadow_map_size";
 /// `shadow_area_samples=N`: area lights with more samples get a coarser grid (default 64).
 inline constexpr const char* shadowAreaSamples = "shadow_area_samples";
+inline constexpr const char* radiosityProbes = "radiosity_probes";
 /// `shadow_area_method=grid|filtered`: how larger area lights are drawn (default grid).
 inline constexpr const char* shadowAreaMethod = "shadow_area_method";
 } // namespace osgPov::optionKeys

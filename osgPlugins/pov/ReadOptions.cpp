@@ -154,6 +154,13 @@ ReadOptions parseReadOptions(const osgDB::Options* options, scene::DiagnosticSin
                 out.build.filteredLargeAreas = value == "filtered";
             }
         }
+        else if (key == optionKeys::radiosityProbes)
+        {
+            if (inRange(1, 8))
+            {
+                out.build.radiosityProbes = static_cast<int>(number);
+            }
+        }
         else if (key == optionKeys::shadowAreaSamples)
         {
             if (inRange(1, 4096))

@@ -88,6 +88,8 @@ public:
                        "Largest edge of one shadow map in texels (default 2048)");
         supportsOption("shadow_area_samples=<n>",
                        "Area lights up to n samples get one map per sample (default 64)");
+        supportsOption("radiosity_probes=<n>",
+                       "Radiosity gathers light at up to n points, 1 to 8 (default 8)");
         supportsOption("shadow_area_method=<grid|filtered>",
                        "Larger area lights: a coarser grid of maps, or one map with soft "
                        "filtering (default grid)");

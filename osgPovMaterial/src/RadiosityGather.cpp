@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace osgPovMaterial
 {
@@ -34,25 +35,33 @@ osg::ref_ptr<osg::TextureCubeMap> createFloatCube(int size)
 }
 
 /// What the first bounce's surfaces gather: nothing.
-osg::ref_ptr<osg::TextureCubeMap> createBlackCube()
+osg::ref_ptr<osg::Texture2D> createBlackAtlas()
 {
-    osg::ref_ptr<osg::TextureCubeMap> cube = new osg::TextureCubeMap;
-    for (unsigned face = 0; face < 6; ++face)
-    {
-        osg::ref_ptr<osg::Image> image = new osg::Image;
-        image->allocateImage(1, 1, 1, GL_RGBA, GL_FLOAT);
-        std::fill_n(reinterpret_cast<float*>(image->data()), 4, 0.0f);
-        cube->setImage(face, image.get());
-    }
-    cube->setInternalFormat(GL_RGBA16F_ARB);
-    cube->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
-    cube->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
-    return cube;
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(1, 1, 1, GL_RGBA, GL_FLOAT);
+    std::fill_n(reinterpret_cast<float*>(image->data()), 4, 0.0f);
+    osg::ref_ptr<osg::Texture2D> atlas = new osg::Texture2D(image.get());
+    atlas->setInternalFormat(GL_RGBA16F_ARB);
+    atlas->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    atlas->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    return atlas;
+}
+
+/// A bounce's irradiance: a row of six faces per probe, half floats, linear within a face (the
+/// reader keeps to a face's texel centres).
+osg::ref_ptr<osg::Texture2D> createIrradianceAtlas(int probes)
+{
+    osg::ref_ptr<osg::Texture2D> atlas = new osg::Texture2D;
+    atlas->setTextureSize(6 * RadiosityGather::irradianceFaceSize,
+                          probes * RadiosityGather::irradianceFaceSize);
+    setReflectionTarget(*atlas);
+    atlas->setResizeNonPowerOfTwoHint(false);
+    return atlas;
 }
 
 /// A pass that writes face `k` of `target`: each texel the gathered light along its direction
 /// from the scene cube bound on unit 0.
-osg::ref_ptr<osg::Camera> createGatherCamera(osg::TextureCubeMap& target, unsigned k,
+osg::ref_ptr<osg::Camera> createGatherCamera(osg::Texture2D& target, int probe, unsigned k,
                                              osg::Program& program, osg::TextureCubeMap& source,
                                              const RadiosityGather::Settings& settings)
 {
@@ -60,9 +69,11 @@ osg::ref_ptr<osg::Camera> createGatherCamera(osg::TextureCubeMap& target, unsign
     camera->setName("osgPovMaterial radiosity gather");
     camera->setRenderOrder(osg::Camera::PRE_RENDER);
     camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
-    camera->attach(osg::Camera::COLOR_BUFFER, &target, 0, cubeFaces[k].face);
-    camera->setViewport(0, 0, RadiosityGather::irradianceFaceSize,
-                        RadiosityGather::irradianceFaceSize);
+    camera->attach(osg::Camera::COLOR_BUFFER, &target);
+    // No implicit depth buffer: it would be sized to the viewport and clip the atlas.
+    camera->setImplicitBufferAttachmentMask(0, 0);
+    const int size = RadiosityGather::irradianceFaceSize;
+    camera->setViewport(static_cast<int>(k) * size, probe * size, size, size);
     camera->setClearMask(0); // every texel is written
     camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
     camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
@@ -91,10 +102,34 @@ osg::ref_ptr<osg::Camera> createGatherCamera(osg::TextureCubeMap& target, unsign
 
 } // namespace
 
-RadiosityGather::RadiosityGather(const osg::Vec3d& centre, double nearDistance, double farDistance,
-                                 const Settings& settings)
-    : _centre(centre)
+RadiosityGather::RadiosityGather(const std::vector<osg::Vec3d>& centres, double nearDistance,
+                                 double farDistance, const Settings& settings)
+    : _centres(centres)
 {
+    if (_centres.empty())
+    {
+        _centres.emplace_back(0.0, 0.0, 0.0);
+    }
+    if (_centres.size() > static_cast<std::size_t>(maxProbes))
+    {
+        _centres.resize(maxProbes);
+    }
+    // The probes blend over their mean distance to the nearest other probe.
+    double spacing = 0.0;
+    for (std::size_t i = 0; i < _centres.size() && _centres.size() > 1; ++i)
+    {
+        double nearest = HUGE_VAL;
+        for (std::size_t j = 0; j < _centres.size(); ++j)
+        {
+            if (i != j)
+            {
+                nearest = std::min(nearest, (_centres[i] - _centres[j]).length());
+            }
+        }
+        spacing += nearest / static_cast<double>(_centres.size());
+    }
+    _blend = static_cast<float>(spacing > 0.0 ? spacing : 1.0);
+
     _passes = new osg::Group;
     _passes->setName("osgPovMaterial radiosity");
     _once = new FirstFrameOnly;
@@ -109,42 +144,66 @@ RadiosityGather::RadiosityGather(const osg::Vec3d& centre, double nearDistance, 
     gather->addShader(new osg::Shader(osg::Shader::VERTEX, shaders::pov_projection_vert));
     gather->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_radiosity_gather_frag));
 
-    osg::ref_ptr<osg::TextureCubeMap> previous = createBlackCube();
+    const int probes = static_cast<int>(_centres.size());
+    osg::ref_ptr<osg::Texture2D> previous = createBlackAtlas();
     const int bounces = std::clamp(settings.bounces, 1, 20);
     for (int bounce = 0; bounce < bounces; ++bounce)
     {
-        // The scene as a radiosity ray sees it, lit by the previous bounce.
-        osg::ref_ptr<osg::TextureCubeMap> scene = createFloatCube(sceneFaceSize);
+        // The scene as a radiosity ray sees it from each probe, lit by the previous bounce.
         osg::ref_ptr<osg::Group> scenePasses = new osg::Group;
-        scenePasses->getOrCreateStateSet()->setTextureAttribute(MaterialLibrary::radiosityUnit,
-                                                                previous.get());
-        for (const CubeFace& f : cubeFaces)
+        bind(*scenePasses->getOrCreateStateSet(), previous.get());
+        osg::ref_ptr<osg::Texture2D> irradiance = createIrradianceAtlas(probes);
+        std::vector<osg::ref_ptr<osg::Camera>> gathers;
+        for (int probe = 0; probe < probes; ++probe)
         {
-            osg::ref_ptr<osg::Camera> camera =
-                createCubeFaceCamera(*scene, f, centre, nearDistance, farDistance, sceneFaceSize);
-            camera->setName("osgPovMaterial radiosity pass");
-            camera->setUserValue(radiosityPassKey, true);
-            scenePasses->addChild(camera.get());
-            _sceneCameras.push_back(camera);
+            osg::ref_ptr<osg::TextureCubeMap> scene = createFloatCube(sceneFaceSize);
+            for (const CubeFace& f : cubeFaces)
+            {
+                osg::ref_ptr<osg::Camera> camera = createCubeFaceCamera(
+                    *scene, f, _centres[probe], nearDistance, farDistance, sceneFaceSize);
+                camera->setName("osgPovMaterial radiosity pass");
+                camera->setUserValue(radiosityPassKey, true);
+                scenePasses->addChild(camera.get());
+                _sceneCameras.push_back(camera);
+            }
+            // Its light gathered along every direction.
+            for (unsigned k = 0; k < 6; ++k)
+            {
+                gathers.push_back(
+                    createGatherCamera(*irradiance, probe, k, *gather, *scene, settings));
+            }
         }
         _passes->addChild(scenePasses.get());
-        // Its light gathered along every direction.
-        osg::ref_ptr<osg::TextureCubeMap> irradiance = createFloatCube(irradianceFaceSize);
-        for (unsigned k = 0; k < 6; ++k)
+        for (const osg::ref_ptr<osg::Camera>& camera : gathers)
         {
-            _passes->addChild(createGatherCamera(*irradiance, k, *gather, *scene, settings));
+            _passes->addChild(camera.get());
         }
         _irradiance.push_back(irradiance);
         previous = irradiance;
     }
 }
 
+void RadiosityGather::bind(osg::StateSet& ss, osg::Texture2D* irradiance) const
+{
+    ss.setTextureAttribute(MaterialLibrary::radiosityUnit, irradiance, osg::StateAttribute::ON);
+    ss.removeUniform("povRadiosity");
+    ss.addUniform(
+        new osg::Uniform("povRadiosity", static_cast<int>(MaterialLibrary::radiosityUnit)));
+    ss.removeUniform("povRadiosityProbe");
+    osg::ref_ptr<osg::Uniform> probes = new osg::Uniform(
+        osg::Uniform::FLOAT_VEC4, "povRadiosityProbe", static_cast<int>(_centres.size()));
+    for (std::size_t i = 0; i < _centres.size(); ++i)
+    {
+        probes->setElement(static_cast<unsigned>(i), osg::Vec4(osg::Vec3(_centres[i]), _blend));
+    }
+    ss.addUniform(probes.get());
+}
+
 void RadiosityGather::applyTo(osg::StateSet& ss) const
 {
     ss.setDefine("POV_RADIOSITY");
-    ss.setTextureAttribute(MaterialLibrary::radiosityUnit, irradiance(), osg::StateAttribute::ON);
-    ss.addUniform(
-        new osg::Uniform("povRadiosity", static_cast<int>(MaterialLibrary::radiosityUnit)));
+    ss.setDefine("POV_RADIOSITY_PROBES", std::to_string(_centres.size()));
+    bind(ss, irradiance());
 }
 
 void RadiosityGather::setDynamic(bool dynamic)

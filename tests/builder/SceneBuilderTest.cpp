@@ -259,6 +259,38 @@ TEST(SceneBuilder, NoImageObjectsStayInMirrors)
     EXPECT_NE(hidden->getNodeMask() & shadowed->getReceivesShadowTraversalMask(), 0u);
 }
 
+TEST(SceneBuilder, RadiosityGathersAtSeveralProbesOfTheView)
+{
+    const std::string room = "global_settings { radiosity { brightness 1 } }\n"
+                             "camera { location <0, 2, -5> look_at <0, 1, 0> }\n"
+                             "light_source { <0, 5, 0> rgb 1 }\n"
+                             "plane { y, 0 } box { <-4, 0, 3>, <4, 4, 3.5> }\n"
+                             "sphere { <-2, 1, 0>, 1 } box { <1, 0, -1>, <3, 2, 1> }\n";
+    auto b = buildText(room);
+    const osg::StateSet* ss = b->result.root->getStateSet();
+    ASSERT_NE(ss, nullptr);
+    const int probes = std::stoi(defineValue(ss, "POV_RADIOSITY_PROBES"));
+    EXPECT_GE(probes, 2);
+    EXPECT_LE(probes, 8);
+    const osg::Uniform* places = ss->getUniform("povRadiosityProbe");
+    ASSERT_NE(places, nullptr);
+    EXPECT_EQ(places->getNumElements(), static_cast<unsigned>(probes));
+    // Each probe in the room, off its surfaces: above the floor, before the back wall.
+    for (unsigned i = 0; i < places->getNumElements(); ++i)
+    {
+        osg::Vec4 p;
+        places->getElement(i, p);
+        EXPECT_GT(p.y(), 0.0f);
+        EXPECT_LT(p.z(), 3.0f);
+        EXPECT_GT(p.w(), 0.0f); // the blending distance
+    }
+
+    builder::BuildOptions one;
+    one.radiosityProbes = 1;
+    auto single = buildText(room, one);
+    EXPECT_EQ(defineValue(single->result.root->getStateSet(), "POV_RADIOSITY_PROBES"), "1");
+}
+
 TEST(SceneBuilder, CountsTriangles)
 {
     auto b = buildText("box { 0, 1 } plane { y, 0 }");

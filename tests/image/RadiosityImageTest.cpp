@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Radiosity image tests: POV-Ray's gathered light (global_settings { radiosity {...} }) drawn by
-// a RadiosityGather, light gathered at one point of the scene: a ground and objects lit by an
+// a RadiosityGather, light gathered at up to 8 probes off what the camera sees and blended by
+// nearness: a ground and objects lit by an
 // emitting sky alone, a room lit by one light bouncing twice, and the same room with glowing
 // media that radiosity does not see (POV-Ray's radiosity rays ignore media), and the room through
 // a fisheye (drawn through a cube of views), rendered by POV-Ray and by osgPov at 160×120. The
@@ -18,11 +19,33 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/radiosity/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> radiosityScenes = {
-    {"sky", 26.2},   // 27.77 dB
-    {"room", 24.0},  // 25.49 dB (a point's gather lights corners as much as the room's middle)
-    {"media", 24.4}, // 25.87 dB (20.45 while the gather drew the media and their glow lit the room)
-    {"fisheye", 22.5}, // 24.00 dB (14.06 while the shadow maps were laid out twice in a frame)
+    {"sky", 26.2},     // 27.77 dB
+    {"room", 29.9},    // 31.46 dB (25.50 gathered at one point: the red wall's light everywhere)
+    {"media", 29.8},   // 31.32 dB (25.86 at one point; 20.45 while the gather drew the media)
+    {"fisheye", 24.4}, // 25.93 dB (23.98 at one point; 14.06 while the shadow maps were laid
+                       // out twice in a frame)
 };
+
+double boundOf(const char* name)
+{
+    for (const BoundedScene& s : radiosityScenes)
+    {
+        if (std::string(s.name) == name)
+        {
+            return s.bound;
+        }
+    }
+    return 0.0;
+}
+
+// Gathered at one point, as before the probes, the room falls below its bound (25.50 dB).
+TEST(RadiosityImage, OneProbeMissesTheBound)
+{
+    const osgPov::compare::ComparisonReport r =
+        compare("radiosity/room.pov", "radiosity-room-one-probe", {}, {"--radiosity-probes", "1"});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_LT(r.metrics.psnr, boundOf("room"));
+}
 
 class RadiosityImage : public testing::TestWithParam<BoundedScene>
 {
@@ -55,11 +78,11 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"sky", "brightness 1", "brightness 1 gray_threshold 1", "alwaysGrey"},
         // nothing gathered in the room: its ambient dropped and nothing in its place (11.26 dB)
         SceneMistake{"room", "brightness 1", "brightness 0", "roomGatheredIgnored"},
-        // recursion_limit ignored: bounces until the light settles (17.96 dB)
+        // recursion_limit ignored: bounces until the light settles (20.85 dB)
         SceneMistake{"room", "recursion_limit 2 gray", "recursion_limit 5 gray", "extraBounces"},
         // nothing gathered in the fisheye's cube faces (14.06 dB)
         SceneMistake{"fisheye", "brightness 1", "brightness 0", "fisheyeGatheredIgnored"},
-        // the glow gathered, as from a glowing surface (20.91 dB)
+        // the glow gathered, as from a glowing surface (20.44 dB)
         SceneMistake{
             "media",
             "pigment { rgbt 1 } hollow\n  interior { media { emission rgb <2, 1.6, 0.6> } }",

@@ -300,19 +300,10 @@ double nearestObject(const scene::Scene& scene, const glm::dvec3& eye)
     return nearest;
 }
 
-/// Where a scene's radiosity is gathered (osgPovMaterial::RadiosityGather): off the surfaces
-/// the camera sees, as near as one point can be to all of them. A grid of 16 × 12 rays through
-/// the view (as a perspective camera casts them) finds where each first meets an object; each
-/// such point is lifted off its surface, along the normal turned to the ray, by a quarter of
-/// the middle of the three sizes of what was hit (10th to 90th percentile, axis by axis); the
-/// point is the median, axis by axis, of the lifted points (a sky sphere's far hits are left
-/// out while fewer than half the rays reach it). It then moves towards the eye while it lies
-/// inside a solid object that does not hold the eye. Also the distance to the nearest object's
-/// box from there (infinity when none).
-glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& rays,
-                           double& nearest)
+/// The first hits of a grid of 16 × 12 rays through the view (as a perspective camera casts
+/// them), each normal turned to its ray.
+std::vector<scene::Hit> viewHits(const scene::Scene& scene, const scene::CameraRays& rays)
 {
-    const glm::dvec3 eye = rays.location;
     std::vector<const scene::Object*> traced;
     for (const scene::Object& object : scene.objects)
     {
@@ -329,7 +320,7 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
         for (int column = 0; column < columns; ++column)
         {
             scene::Ray ray;
-            ray.origin = eye;
+            ray.origin = rays.location;
             ray.direction = rays.direction + ((column + 0.5) / columns - 0.5) * rays.right +
                             (0.5 - (row + 0.5) / rows) * rays.up;
             std::optional<scene::Hit> first;
@@ -351,38 +342,155 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
             }
         }
     }
-    // The value at `share` of the way through `values` (reordered).
-    const auto quantile = [](std::vector<double>& values, double share)
+    return hits;
+}
+
+/// The value at `share` of the way through `values` (reordered).
+double quantileOf(std::vector<double>& values, double share)
+{
+    const auto at = values.begin() + static_cast<std::ptrdiff_t>(share * (values.size() - 1));
+    std::nth_element(values.begin(), at, values.end());
+    return *at;
+}
+
+/// How far a probe sits off the surfaces of `hits`: a quarter of the middle of their three
+/// sizes (10th to 90th percentile, axis by axis).
+double liftOf(const std::vector<const scene::Hit*>& hits)
+{
+    std::vector<double> values(hits.size());
+    glm::dvec3 size{0.0};
+    for (int axis = 0; axis < 3; ++axis)
     {
-        const auto at = values.begin() + static_cast<std::ptrdiff_t>(share * (values.size() - 1));
-        std::nth_element(values.begin(), at, values.end());
-        return *at;
-    };
-    glm::dvec3 centre = eye + rays.direction;
-    if (!hits.empty())
-    {
-        std::vector<double> values(hits.size());
-        glm::dvec3 size{0.0};
-        for (int axis = 0; axis < 3; ++axis)
+        for (std::size_t i = 0; i < hits.size(); ++i)
         {
-            for (std::size_t i = 0; i < hits.size(); ++i)
-            {
-                values[i] = hits[i].point[axis];
-            }
-            size[axis] = quantile(values, 0.9) - quantile(values, 0.1);
+            values[i] = hits[i]->point[axis];
         }
-        const double lift =
-            0.25 * std::max(std::min(size.x, size.y), std::min(std::max(size.x, size.y), size.z));
-        for (int axis = 0; axis < 3; ++axis)
+        size[axis] = quantileOf(values, 0.9) - quantileOf(values, 0.1);
+    }
+    return 0.25 * std::max(std::min(size.x, size.y), std::min(std::max(size.x, size.y), size.z));
+}
+
+/// The point of `hits` a probe gathers from: each point lifted off its surface, along its
+/// normal, by `lift`; the median, axis by axis, of the lifted points (a sky sphere's far hits
+/// are left out while fewer than half the rays reach it).
+glm::dvec3 liftedMedian(const std::vector<const scene::Hit*>& hits, double lift)
+{
+    std::vector<double> values(hits.size());
+    glm::dvec3 centre(0.0);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        for (std::size_t i = 0; i < hits.size(); ++i)
         {
-            for (std::size_t i = 0; i < hits.size(); ++i)
+            values[i] = hits[i]->point[axis] + lift * hits[i]->normal[axis];
+        }
+        centre[axis] = quantileOf(values, 0.5);
+    }
+    return centre;
+}
+
+/// The hits split into up to `count` groups of nearby points (k-means from the farthest-point
+/// seeds, ten rounds); every group holds at least 16 hits.
+std::vector<std::vector<const scene::Hit*>> hitGroups(const std::vector<scene::Hit>& hits,
+                                                      int count)
+{
+    const int k = std::clamp(static_cast<int>(hits.size() / 16), 1, std::max(count, 1));
+    std::vector<glm::dvec3> seeds{hits[hits.size() / 2].point};
+    while (static_cast<int>(seeds.size()) < k)
+    {
+        double farthest = -1.0;
+        glm::dvec3 next = seeds.front();
+        for (const scene::Hit& h : hits)
+        {
+            double nearest = HUGE_VAL;
+            for (const glm::dvec3& s : seeds)
             {
-                values[i] = hits[i].point[axis] + lift * hits[i].normal[axis];
+                nearest = std::min(nearest, glm::length(h.point - s));
             }
-            centre[axis] = quantile(values, 0.5);
+            if (nearest > farthest)
+            {
+                farthest = nearest;
+                next = h.point;
+            }
+        }
+        seeds.push_back(next);
+    }
+    std::vector<std::vector<const scene::Hit*>> groups;
+    for (int round = 0; round < 10; ++round)
+    {
+        groups.assign(seeds.size(), {});
+        for (const scene::Hit& h : hits)
+        {
+            std::size_t best = 0;
+            for (std::size_t s = 1; s < seeds.size(); ++s)
+            {
+                if (glm::length(h.point - seeds[s]) < glm::length(h.point - seeds[best]))
+                {
+                    best = s;
+                }
+            }
+            groups[best].push_back(&h);
+        }
+        for (std::size_t s = 0; s < seeds.size(); ++s)
+        {
+            if (!groups[s].empty())
+            {
+                glm::dvec3 mean(0.0);
+                for (const scene::Hit* h : groups[s])
+                {
+                    mean += h->point / static_cast<double>(groups[s].size());
+                }
+                seeds[s] = mean;
+            }
         }
     }
-    // The solids that could hold the point: those with an inside to ask, not around the eye.
+    // Small groups join the nearest large one: a probe needs surroundings to gather over.
+    std::vector<std::vector<const scene::Hit*>> kept;
+    for (std::vector<const scene::Hit*>& g : groups)
+    {
+        if (g.size() >= 16 || kept.empty())
+        {
+            kept.push_back(std::move(g));
+        }
+        else
+        {
+            kept.front().insert(kept.front().end(), g.begin(), g.end());
+        }
+    }
+    return kept;
+}
+
+/// Where a scene's radiosity is gathered (osgPovMaterial::RadiosityGather): up to `count`
+/// probes off the surfaces the camera sees, one for each group of nearby hits of a grid of
+/// rays through the view (viewHits, hitGroups, liftOf, liftedMedian). Each then moves towards the
+/// eye while it lies inside a solid object that does not hold the eye. Also the distance to the
+/// nearest object's box from the probes (infinity when none).
+std::vector<glm::dvec3> radiosityCentres(const scene::Scene& scene, const scene::CameraRays& rays,
+                                         int count, double& nearest)
+{
+    const glm::dvec3 eye = rays.location;
+    const std::vector<scene::Hit> hits = viewHits(scene, rays);
+    std::vector<glm::dvec3> centres;
+    if (hits.empty())
+    {
+        centres.push_back(eye + rays.direction);
+    }
+    else
+    {
+        std::vector<const scene::Hit*> all;
+        for (const scene::Hit& h : hits)
+        {
+            all.push_back(&h);
+        }
+        // A group's probe sits at least half the whole view's lift off its surfaces: nearer,
+        // the surface it rose from fills half its sky (radiosity/rad_def_test_37: 31.88 dB at
+        // the group's own lift, 33.80 at this, 35.57 at one probe; cornell 30.11, 30.10).
+        const double viewLift = liftOf(all);
+        for (const std::vector<const scene::Hit*>& group : hitGroups(hits, count))
+        {
+            centres.push_back(liftedMedian(group, std::max(liftOf(group), 0.5 * viewLift)));
+        }
+    }
+    // The solids that could hold a probe: those with an inside to ask, not around the eye.
     std::vector<const scene::Object*> solids;
     for (const scene::Object& object : scene.objects)
     {
@@ -397,13 +505,17 @@ glm::dvec3 radiosityCentre(const scene::Scene& scene, const scene::CameraRays& r
         return std::any_of(solids.begin(), solids.end(),
                            [&](const scene::Object* object) { return scene::inside(*object, p); });
     };
-    const glm::dvec3 start = centre;
-    for (int k = 1; k < 16 && insideSolid(centre); ++k)
+    nearest = std::numeric_limits<double>::infinity();
+    for (glm::dvec3& centre : centres)
     {
-        centre = glm::mix(start, eye, k / 16.0);
+        const glm::dvec3 start = centre;
+        for (int k = 1; k < 16 && insideSolid(centre); ++k)
+        {
+            centre = glm::mix(start, eye, k / 16.0);
+        }
+        nearest = std::min(nearest, nearestObject(scene, centre));
     }
-    nearest = nearestObject(scene, centre);
-    return centre;
+    return centres;
 }
 
 /// Whether some object other than a plane has a point farther than POV-Ray's maximum ray
@@ -710,8 +822,13 @@ void SceneBuilder::addRadiosity(const scene::Scene& scene, BuildResult& result,
                                 const std::function<void(osg::Camera&)>& showScene)
 {
     const scene::RadiositySettings& r = *scene.globals.radiosity;
+    // Probes as the triangles allow: each renders the scene six times a bounce.
+    const double renders = std::max(1.0, double(_triangles)) * std::clamp(r.recursionLimit, 1, 20);
+    const int probes = std::clamp(
+        static_cast<int>(4e6 / renders), 1,
+        std::clamp(_options.radiosityProbes, 1, osgPovMaterial::RadiosityGather::maxProbes));
     double nearest = 0.0;
-    const glm::dvec3 centre = radiosityCentre(scene, _rays, nearest);
+    const std::vector<glm::dvec3> centres = radiosityCentres(scene, _rays, probes, nearest);
     // Near enough for the nearest object, far enough for POV-Ray's longest ray.
     const osg::BoundingSphere& bound = result.root->getBound();
     double nearDistance = bound.valid() ? 1e-3 * bound.radius() : 1e-3;
@@ -723,8 +840,13 @@ void SceneBuilder::addRadiosity(const scene::Scene& scene, BuildResult& result,
     settings.brightness = static_cast<float>(r.brightness);
     settings.bounces = r.recursionLimit;
     settings.grayThreshold = static_cast<float>(r.grayThreshold);
-    osg::ref_ptr<osgPovMaterial::RadiosityGather> gather = new osgPovMaterial::RadiosityGather(
-        toOsgd(centre), std::max(nearDistance, 1e-6), 2e7, settings);
+    std::vector<osg::Vec3d> places;
+    for (const glm::dvec3& c : centres)
+    {
+        places.push_back(toOsgd(c));
+    }
+    osg::ref_ptr<osgPovMaterial::RadiosityGather> gather =
+        new osgPovMaterial::RadiosityGather(places, std::max(nearDistance, 1e-6), 2e7, settings);
     gather->setDynamic(_options.shadowsEveryFrame); // as the shadow maps and cube mirrors
     for (const osg::ref_ptr<osg::Camera>& face : gather->sceneCameras())
     {

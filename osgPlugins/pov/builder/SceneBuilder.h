@@ -48,6 +48,8 @@ struct BuildOptions
     unsigned shadowMapSize = 2048;
     /// Area lights up to this many samples get one map per sample (ShadowSettings).
     unsigned maxAreaSamples = 64;
+    /// Radiosity gathers at up to this many probes (1 to 8), as the scene's triangles allow.
+    int radiosityProbes = 8;
     /// Larger ones: one map, filtered (true), or a coarser grid of maps (false).
     bool filteredLargeAreas = false;
     Tessellation tessellation;
