@@ -37,6 +37,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"long_map", 71.0},           // 72.53 dB: colour maps of 200 and 90 entries
     {"pigment_map", 37.7},        // 39.20 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},    // 43.45 dB: a checker of whole textures
+    {"texture_tiles", 46.9},      // 48.41 dB: tiles, the old checker of textures
     {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
     {"function", 51.3},           // 52.82 dB: function patterns, pigment and pattern functions
     {"function_transform", 69.8}, // 71.31 dB: a transform function's component
@@ -315,6 +316,16 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",
             "checker texture { pigment { rgb 0.8 } } texture { Striped }", "textureEntriesSwapped"},
+        // tiles read as checker reads its textures: the tiles swapped (11.06 dB)
+        SceneMistake{
+            "texture_tiles", "texture { Marble } tile2 texture { Granite } texture { Stripes }",
+            "texture { Granite } texture { Stripes } tile2 texture { Marble }", "tilesSwapped"},
+        // a tile's second texture not layered (21.70 dB)
+        SceneMistake{"texture_tiles", "texture { Granite } texture { Stripes }",
+                     "texture { Granite }", "tileLayerIgnored"},
+        // the tiles' transform ignored (13.58 dB)
+        SceneMistake{"texture_tiles", "scale <1.5, 1, 1.5> rotate y*20", "",
+                     "tilesTransformIgnored"},
         // the checker's own transform ignored (25.21 dB)
         SceneMistake{"texture_checker", "scale 0.5 rotate <20, 30, 0>", "",
                      "textureCheckerTransformIgnored"},

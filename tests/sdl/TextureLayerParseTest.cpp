@@ -86,6 +86,32 @@ TEST(TextureLayerParse, CheckerOfTexturesKeepsBothEntriesAndMovesWithTheTexture)
     EXPECT_EQ(t.object(1).texture.list->entries[1]->pigment.color.rgb, glm::dvec3(0.0));
 }
 
+// tiles { TEXTURE... tile2 TEXTURE... }: a checker of textures, the first tile where checker
+// puts its second entry, a tile's textures layered.
+TEST(TextureLayerParse, TilesAreACheckerOfTexturesWithTheTilesSwapped)
+{
+    const TestScene t(
+        "#declare A = texture { pigment { rgb <1, 0, 0> } finish { phong 1 } }\n"
+        "sphere { 0, 1 texture { tiles { texture { A } tile2 texture { pigment { rgb 1 } }\n"
+        "  texture { pigment { rgbt <0, 0, 1, 0.5> } } } scale 0.5 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Texture& texture = t.object(0).texture;
+    ASSERT_TRUE(texture.list);
+    ASSERT_EQ(texture.list->entries.size(), 2u);
+    EXPECT_EQ(texture.list->entries[1]->finish.phong, 1.0);
+    EXPECT_EQ(texture.list->entries[0]->pigment.color.rgb, glm::dvec3(1.0));
+    ASSERT_EQ(texture.list->entries[0]->layers.size(), 1u);
+    EXPECT_EQ(texture.list->entries[0]->layers[0]->pigment.color.transmit, 0.5);
+    EXPECT_DOUBLE_EQ(texture.list->transform.inverse[0][0], 2.0);
+    EXPECT_FALSE(texture.unrendered) << "typed";
+
+    const TestScene missing("sphere { 0, 1 texture { tiles { texture { pigment { rgb 1 } } } } }");
+    EXPECT_FALSE(missing.scene);
+    EXPECT_NE(missing.diagnostics().find("tiles needs a texture before and after tile2"),
+              std::string::npos)
+        << missing.diagnostics();
+}
+
 // texture { PATTERN texture_map {...} }: the pattern, each entry's value and texture; the
 // entries lie in the pattern's space, moved by its transforms before and after the map.
 TEST(TextureLayerParse, TextureMapsKeepPatternValuesAndEntries)

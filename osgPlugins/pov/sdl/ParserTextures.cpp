@@ -711,6 +711,55 @@ scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
             }
             texture.list = list;
         }
+        else if (t.is(Keyword::Tiles))
+        {
+            // tiles { TEXTURE... tile2 TEXTURE... }: POV-Ray's old checker of textures, each
+            // tile's textures layered in the order written. povray 3.7 puts the first tile
+            // where checker puts its second texture (checked: swapped, the two images match).
+            const Token word = next();
+            const Token tilesOpen = expect(TokenKind::LBrace, "'{' after tiles");
+            auto list = std::make_shared<scene::TextureList>();
+            std::vector<scene::Texture> tiles(1);
+            std::vector<int> counts(1, 0);
+            while (!accept(TokenKind::RBrace))
+            {
+                const Token& inner = peek();
+                if (inner.is(TokenKind::End))
+                {
+                    fail(tilesOpen.loc, "'}' expected to close 'tiles {'");
+                }
+                if (inner.is(Keyword::Tile2) && tiles.size() == 1)
+                {
+                    next();
+                    tiles.emplace_back();
+                    counts.push_back(0);
+                }
+                else if (inner.is(Keyword::Texture))
+                {
+                    scene::Texture layer = parseTexture();
+                    if (counts.back()++ == 0)
+                    {
+                        tiles.back() = std::move(layer);
+                    }
+                    else
+                    {
+                        tiles.back().layers.push_back(
+                            std::make_shared<const scene::Texture>(std::move(layer)));
+                    }
+                }
+                else
+                {
+                    unexpected(inner, "tiles");
+                }
+            }
+            if (tiles.size() != 2 || counts[0] == 0 || counts[1] == 0)
+            {
+                fail(word.loc, "tiles needs a texture before and after tile2");
+            }
+            list->entries.push_back(std::make_shared<const scene::Texture>(tiles[1]));
+            list->entries.push_back(std::make_shared<const scene::Texture>(tiles[0]));
+            texture.list = list;
+        }
         else if (close == TokenKind::RBrace && !texture.list && parsePatternStart(pattern))
         {
             parseTextureMap(texture, std::move(*pattern), open);
