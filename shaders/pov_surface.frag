@@ -307,12 +307,18 @@ vec3 povRefracted(vec3 P, vec3 D, vec3 N, out vec3 T, out vec3 Q, out vec3 inwar
     vec4 exit = textureCube(povInsideCube, direction);
     if (exit.a <= 0.0 || dot(exit.xyz, exit.xyz) == 0.0)
     {
+        // The walk left the surfaces the cube holds: the cube's own distance along T.
+        direction = T * textureCube(povInsideCube, T).a;
+        exit = textureCube(povInsideCube, T);
+    }
+    if (exit.a <= 0.0 || dot(exit.xyz, exit.xyz) == 0.0)
+    {
         // The cube's centre sees no far side there (a holed or folded object, its centre
-        // outside it): drawn straight through, as without the cube.
+        // outside it): the refracted ray goes on from P, not bent again.
         Q = P;
         inward = -N;
         fade = vec3(1.0);
-        return povCubeReflected(P, D);
+        return povCubeReflected(P, T);
     }
     Q = povReflectionCubeCentre + direction;
     inward = -normalize(exit.xyz);

@@ -22,7 +22,7 @@ const std::vector<BoundedScene> transparencyScenes = {
     {"layers", 38.6},           // 40.11 dB
     {"layered_plane", 49.1},    // 50.62 dB
     {"refraction", 32.5},       // 34.07 dB
-    {"refraction_holed", 20.4}, // 21.96 dB (12.80 while rays its cube misses came out black)
+    {"refraction_holed", 20.9}, // 22.42 dB (12.80 while rays its cube misses came out black)
     {"conserve_energy", 31.2},  // 32.72 dB: reflecting see-through surfaces, coloured, variable
     {"materials", 31.1},        // 32.66 dB: material { } with textures, interiors, layers
     {"merge", 33.1},            // 34.64 dB: see-through merges without their inner surfaces

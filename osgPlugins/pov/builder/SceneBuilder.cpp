@@ -201,7 +201,9 @@ glm::dvec4 worldPlane(const scene::Object& object, const scene::Plane& plane)
 /// The world box of what `object` draws, nullopt where it reaches infinity. POV-Ray bounds an
 /// intersection of planes (objectmods/thingy.inc's pyramid) by an infinite box, and a scale
 /// of 0.4 leaves that box "finite" at 4·10^9: a CSG's box that large is the one its planes
-/// and children close, or infinite.
+/// and children close, or infinite. A box POV-Ray calls infinite stays so (the unbounded
+/// casters' path): closing it by tessellating its polynomials lost objects/quartic/helix's
+/// shadows (43.63 → 29.06 dB).
 std::optional<scene::Bounds> drawnBox(const scene::Object& object)
 {
     constexpr double farthest = 1e7; // POV-Ray's rays end there
@@ -216,7 +218,7 @@ std::optional<scene::Bounds> drawnBox(const scene::Object& object)
     {
         return b;
     }
-    if (!std::holds_alternative<scene::Csg>(object.shape))
+    if (!scene::isFinite(b) || !std::holds_alternative<scene::Csg>(object.shape))
     {
         return std::nullopt;
     }

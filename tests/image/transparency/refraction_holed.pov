@@ -1,8 +1,8 @@
 // Refraction test: a glass torus seen from above. Its distance cube sits at its centre, in the
-// hole, outside the glass: looking up or down it sees no far side. Those rays are drawn
-// straight through; they were black (12.80 dB), the normal of the empty cube's zero vector.
-// The fallback is no better than no refraction at all here (22.47 dB against 21.96): a cube
-// from one point cannot hold a holed object's far side.
+// hole, outside the glass: looking up or down it sees no far side. Those rays go on along
+// the refracted ray from the surface, not bent again; they were black (12.80 dB), the normal of
+// the empty cube's zero vector. The fallback is no better than no refraction at all here
+// (22.47 dB against 22.42): a cube from one point cannot hold a holed object's far side.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 5 }
 camera { location <0, 4, -3.5> look_at <0, 0.4, 0> angle 45 }
