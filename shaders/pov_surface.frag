@@ -10,6 +10,8 @@
 
 uniform mat4 osg_ViewMatrix;
 uniform mat4 osg_ViewMatrixInverse;
+// MaterialParams::drawSide: 1 the outside only, −1 the inside only, 0 both.
+uniform float povDrawSide;
 
 // Scene
 
@@ -557,6 +559,10 @@ void main()
                                osg_ViewMatrixInverse[3].xyz));
     return;
 #endif
+    // interior_texture: the outside's material and the inside's each draw their own side.
+    if (povDrawSide != 0.0 &&
+        (dot(normalize(povWorldNormal), povRayDirection()) > 0.0) == (povDrawSide > 0.0))
+        discard;
 #ifdef POV_SELECT
 #ifdef POV_SELECT_MAP
     // POV-Ray blends the shaded colours of the two entries around the pattern's value.

@@ -664,6 +664,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     slot->addUniform(new osg::Uniform("povSpecular", p.specular));
     slot->addUniform(new osg::Uniform("povSpecularExponent", p.specularExponent));
     slot->addUniform(new osg::Uniform("povMetallic", p.metallic));
+    slot->addUniform(new osg::Uniform("povDrawSide", p.drawSide));
     if (key.has(MaterialKey::Crand))
     {
         slot->addUniform(new osg::Uniform("povCrand", p.crand));
@@ -727,7 +728,9 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         slot->addUniform(new osg::Uniform("povBehindMap", static_cast<int>(behindUnit)));
         if (p.layer == 0)
         {
-            slot->setRenderBinDetails(transparentBin, backToFrontBinName());
+            // A see-through inside (interior_texture) lies behind the outsides of its bin.
+            slot->setRenderBinDetails(p.drawSide < 0.0f ? transparentBin - 1 : transparentBin,
+                                      backToFrontBinName());
         }
         else
         {

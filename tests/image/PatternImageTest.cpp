@@ -38,6 +38,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"pigment_map", 37.7},        // 39.20 dB: pigment maps, nested, average, a checker of pigments
     {"texture_checker", 41.9},    // 43.45 dB: a checker of whole textures
     {"texture_tiles", 46.9},      // 48.41 dB: tiles, the old checker of textures
+    {"interior_texture", 39.0},   // 40.51 dB: the inside's own texture, seen and casting
     {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
     {"function", 51.3},           // 52.82 dB: function patterns, pigment and pattern functions
     {"function_transform", 69.8}, // 71.31 dB: a transform function's component
@@ -316,6 +317,12 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{
             "texture_checker", "checker texture { Striped } texture { pigment { rgb 0.8 } }",
             "checker texture { pigment { rgb 0.8 } } texture { Striped }", "textureEntriesSwapped"},
+        // the see-through sphere's inside drawn with its outside's texture (21.13 dB)
+        SceneMistake{"interior_texture", "  interior_texture { pigment { rgb <1, 0.6, 0.1> } }\n",
+                     "", "seeThroughInsideIgnored"},
+        // the clipped sphere's interior texture read as a layer over its outside (33.80 dB)
+        SceneMistake{"interior_texture", "  interior_texture { pigment { gradient y",
+                     "  texture { pigment { gradient y", "clippedInsideIgnored"},
         // tiles read as checker reads its textures: the tiles swapped (11.06 dB)
         SceneMistake{
             "texture_tiles", "texture { Marble } tile2 texture { Granite } texture { Stripes }",

@@ -86,6 +86,24 @@ TEST(TextureLayerParse, CheckerOfTexturesKeepsBothEntriesAndMovesWithTheTexture)
     EXPECT_EQ(t.object(1).texture.list->entries[1]->pigment.color.rgb, glm::dvec3(0.0));
 }
 
+// interior_texture { ... }: a texture for the surface's inside, typed, not moved by the object's
+// transforms written before it (as a texture is not).
+TEST(TextureLayerParse, InteriorTextureIsTypedAndPlacedAsATexture)
+{
+    const TestScene t("sphere { 0, 1 scale 4 pigment { rgb 1 }\n"
+                      "  interior_texture { pigment { checker rgb 0 rgb 1 scale 2 } } }\n"
+                      "sphere { 0, 1 }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Object& open = t.object(0);
+    ASSERT_TRUE(open.interiorTexture);
+    ASSERT_TRUE(open.interiorTexture->pigment.pattern);
+    // pattern → object space: its own scale 2, then the inverse of the object's scale 4.
+    EXPECT_DOUBLE_EQ(open.interiorTexture->pigment.pattern->transform.inverse[0][0], 2.0);
+    EXPECT_EQ(open.texture.pigment.color.rgb, glm::dvec3(1.0));
+    EXPECT_FALSE(t.object(1).interiorTexture);
+    EXPECT_EQ(t.diagnostics().find("interior_texture"), std::string::npos) << t.diagnostics();
+}
+
 // tiles { TEXTURE... tile2 TEXTURE... }: a checker of textures, the first tile where checker
 // puts its second entry, a tile's textures layered.
 TEST(TextureLayerParse, TilesAreACheckerOfTexturesWithTheTilesSwapped)

@@ -1028,6 +1028,31 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     {
         return nullptr; // neither seen, reflected nor casting
     }
+    if (object.interiorTexture && _drawSide == 0.0f)
+    {
+        // Drawn twice: its texture where rays meet the outside, the interior texture where
+        // they meet the inside. Both cast: a shadow ray that crosses the outside's clear parts
+        // meets the inside's surface (povray: the opened sphere's inside lies in its shadow).
+        _insideCopies.push_back(object);
+        scene::Object& inside = _insideCopies.back();
+        inside.texture = *object.interiorTexture;
+        inside.textured = true;
+        inside.interiorTexture.reset();
+        _drawSide = 1.0f;
+        osg::ref_ptr<osg::Node> outer = createObject(object, inherited);
+        _drawSide = -1.0f;
+        osg::ref_ptr<osg::Node> inner = createObject(inside, inherited);
+        _drawSide = 0.0f;
+        osg::ref_ptr<osg::Group> both = new osg::Group;
+        for (const osg::ref_ptr<osg::Node>& node : {inner, outer})
+        {
+            if (node)
+            {
+                both->addChild(node.get());
+            }
+        }
+        return both->getNumChildren() > 0 ? both : nullptr;
+    }
     warnUntyped(object.unrendered);
     warnInterior(object);
     // Inside CSG, a child without a texture of its own wears its parent's, whose pattern is
@@ -1495,9 +1520,10 @@ osg::ref_ptr<osg::Geometry> SceneBuilder::impostorFor(const scene::Object& objec
 {
     const auto* sphere = std::get_if<scene::Sphere>(&object.shape);
     // Layers and texture maps draw the same surface again at its own depth, which a second
-    // program's ray might miss by a rounding: those stay meshes.
+    // program's ray might miss by a rounding: those stay meshes. So does an interior texture's
+    // copy, which shows the far side a ray-cast sphere does not give.
     if (!sphere || !_options.sphereImpostors || object.clippedBy || texture.list ||
-        !texture.layers.empty())
+        !texture.layers.empty() || _drawSide != 0.0f)
     {
         return nullptr;
     }
@@ -2414,6 +2440,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
         m.fadePower = static_cast<float>(interior->second.fadePower);
     }
     m.doubleIlluminate = object.doubleIlluminate;
+    m.drawSide = _drawSide;
     return m;
 }
 

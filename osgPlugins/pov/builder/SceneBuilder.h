@@ -25,6 +25,7 @@
 
 #include <chrono>
 #include <functional>
+#include <deque>
 #include <map>
 #include <set>
 #include <string>
@@ -327,6 +328,11 @@ private:
     /// Whether the camera lies inside a solid that is not hollow (cameraInsideSolid), once per
     /// build: then neither fog nor media are drawn.
     bool _cameraInSolid = false;
+    /// The side the materials being made draw (MaterialParams::drawSide): 1 the outside, −1 the
+    /// inside (an interior_texture's copy), 0 both.
+    float _drawSide = 0.0f;
+    /// The inside copies of objects with an interior_texture, kept while the graph is built.
+    std::deque<scene::Object> _insideCopies;
     /// During build(): every object's interior (CSG children wear their parent's).
     std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>

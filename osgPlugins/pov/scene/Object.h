@@ -359,6 +359,9 @@ struct Object
 {
     Shape shape;
     Texture texture;
+    /// `interior_texture { ... }`: what the surface wears where a ray meets it from inside
+    /// (its raw normal facing away from the ray); null: `texture` on both sides.
+    std::shared_ptr<const Texture> interiorTexture;
     /// Object space → world space, in the order the modifiers were written.
     Transform transform;
     /// A pigment, finish or texture was written on this object: inside CSG, a child without one

@@ -26,7 +26,7 @@ const scene::Object* looksLikeOf(const scene::GenericEntry& entry)
 
 /// Modifiers every object accepts that have no typed form yet.
 const std::initializer_list<std::string_view> untypedModifiers = {
-    "cutaway_textures", "hierarchy", "interior",  "interior_texture", "no_radiosity",
+    "cutaway_textures", "hierarchy", "interior",  "no_radiosity",
     "normal",           "photons",   "radiosity", "split_union"};
 
 /// Statement words that make an object without a typed form yet; the other generic
@@ -495,6 +495,21 @@ bool Parser::parseObjectModifier(scene::Object& object, scene::GenericItem& unty
     else if (t.is(Keyword::Texture))
     {
         putTexture(object, parseTexture());
+    }
+    else if (t.is(Keyword::InteriorTexture))
+    {
+        // The same body as a texture, on the surface's inside; placed as a texture is.
+        next();
+        const Token open = expect(TokenKind::LBrace, "'{' after interior_texture");
+        const bool uv = accept(Keyword::UvMapping);
+        scene::Texture inside = parseTextureBody(TokenKind::RBrace, open);
+        if (uv || object.uvMapping)
+        {
+            scene::uvMapTexture(inside);
+        }
+        scene::transformTexture(inside, object.transform.inverted(),
+                                scene::TextureMove::OntoSurface);
+        object.interiorTexture = std::make_shared<const scene::Texture>(std::move(inside));
     }
     else if (t.is(Keyword::Material))
     {
