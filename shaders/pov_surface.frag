@@ -310,8 +310,8 @@ vec3 povRefracted(vec3 P, vec3 D, vec3 N, out vec3 T, out vec3 Q, out vec3 inwar
     if (exit.a <= 0.0 || dot(exit.xyz, exit.xyz) == 0.0)
     {
         // The walk left the surfaces the cube holds: the cube's own distance along T.
-        direction = T * textureCube(povInsideCube, T).a;
         exit = textureCube(povInsideCube, T);
+        direction = T * exit.a;
     }
     if (exit.a <= 0.0 || dot(exit.xyz, exit.xyz) == 0.0)
     {

@@ -391,7 +391,7 @@ glm::dvec3 liftedMedian(const std::vector<const scene::Hit*>& hits, double lift)
 }
 
 /// The hits split into up to `count` groups of nearby points (k-means from the farthest-point
-/// seeds, ten rounds); every group holds at least 16 hits.
+/// seeds, ten rounds); every group but the first holds at least 16 hits.
 std::vector<std::vector<const scene::Hit*>> hitGroups(const std::vector<scene::Hit>& hits,
                                                       int count)
 {
@@ -445,7 +445,8 @@ std::vector<std::vector<const scene::Hit*>> hitGroups(const std::vector<scene::H
             }
         }
     }
-    // Small groups join the nearest large one: a probe needs surroundings to gather over.
+    // A group of fewer than 16 hits joins the first group kept (which is kept whatever its
+    // size): a probe needs surroundings to gather over.
     std::vector<std::vector<const scene::Hit*>> kept;
     for (std::vector<const scene::Hit*>& g : groups)
     {
