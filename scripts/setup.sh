@@ -8,7 +8,7 @@ packages=(
     build-essential cmake pkg-config
     libopenscenegraph-dev openscenegraph
     libglm-dev libosmesa6-dev libegl-dev libgl-dev
-    libcgal-dev libgmp-dev libmpfr-dev libfreetype-dev libpng-dev libjpeg-dev
+    libcgal-dev libgmp-dev libmpfr-dev libfreetype-dev libpng-dev libjpeg-dev libgif-dev
     libgtest-dev nlohmann-json3-dev
     povray povray-includes povray-examples
     xvfb xauth xdotool imagemagick gnuplot-nox

@@ -384,18 +384,7 @@ std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
     {
         bindImage(ss, pattern, prefix);
     }
-    std::vector<std::string> sources;
-    if (pattern.kind == PatternParams::Kind::Function)
-    {
-        // The function's code, and a copy of the pattern code for each pattern it reads.
-        for (std::size_t i = 0; i < pattern.functionPatterns.size(); ++i)
-        {
-            const std::vector<std::string> callee =
-                addPatternCopy(ss, pattern.functionPatterns[i], prefix + "C" + std::to_string(i));
-            sources.insert(sources.end(), callee.begin(), callee.end());
-        }
-        sources.push_back(withPrefix(pattern.function, prefix));
-    }
+    std::vector<std::string> sources = addFunction(ss, pattern, prefix);
     if (pattern.pigmentMap.empty())
     {
         return sources;
@@ -410,6 +399,26 @@ std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
         }
     }
     sources.push_back(pigmentMapDispatcher(pattern, prefix));
+    return sources;
+}
+
+std::vector<std::string> MaterialLibrary::addFunction(osg::StateSet& ss,
+                                                      const PatternParams& pattern,
+                                                      const std::string& prefix)
+{
+    std::vector<std::string> sources;
+    if (pattern.kind != PatternParams::Kind::Function)
+    {
+        return sources;
+    }
+    // The function's code, and a copy of the pattern code for each pattern it reads.
+    for (std::size_t i = 0; i < pattern.functionPatterns.size(); ++i)
+    {
+        const std::vector<std::string> callee =
+            addPatternCopy(ss, pattern.functionPatterns[i], prefix + "C" + std::to_string(i));
+        sources.insert(sources.end(), callee.begin(), callee.end());
+    }
+    sources.push_back(withPrefix(pattern.function, prefix));
     return sources;
 }
 
@@ -684,6 +693,12 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     {
         const std::vector<std::string> gate = addPatternCopy(*slot, p.selectGate, "povG");
         moreSources.insert(moreSources.end(), gate.begin(), gate.end());
+    }
+    if (key.normal() != 0)
+    {
+        // A function normal's code and callees (the normal's pattern copy is in every program).
+        const std::vector<std::string> normal = addFunction(*slot, p.normal.pattern, "povN");
+        moreSources.insert(moreSources.end(), normal.begin(), normal.end());
     }
     if (!moreSources.empty())
     {

@@ -613,7 +613,6 @@ TEST(SceneBuilder, FunctionPatternsGetTheirCodeAndOneCopyPerPatternRead)
 
     auto unsupported = buildText("#include \"functions.inc\"\n"
                                  "sphere { 0, 1 pigment { function { f_sphere(x, y, z, 1) } } }\n"
-                                 "sphere { 0, 1 normal { function { x } } }\n"
                                  "sphere { 0, 1 pigment { function { Nowhere(x) } } }\n");
     std::vector<std::string> messages;
     for (const scene::Diagnostic& d : unsupported->diagnostics.diagnostics())
@@ -623,9 +622,65 @@ TEST(SceneBuilder, FunctionPatternsGetTheirCodeAndOneCopyPerPatternRead)
     EXPECT_EQ(messages,
               (std::vector<std::string>{
                   "not rendered yet: pigment function (internal function f_sphere)",
-                  "not rendered yet: normal function",
                   "not rendered yet: pigment function ('Nowhere' is not a function here)"}))
         << unsupported->diagnostics.diagnostics().size();
+}
+
+// pigment_pattern is a function of its pigment: its program reads the pigment's pattern through
+// a copy of the pattern code. A normal's function or pigment_pattern gets its code too, in the
+// normal's names (povN...), with the copies of what it reads.
+TEST(SceneBuilder, PigmentPatternsAndFunctionNormalsGetTheirCode)
+{
+    auto b = buildText("light_source { <0, 5, -5> rgb 1 }\n"
+                       "sphere { 0, 1 pigment { pigment_pattern { onion scale 0.5 } } }\n"
+                       "sphere { 0, 1 normal { pigment_pattern { crackle } 2 } }\n"
+                       "sphere { 0, 1 normal { function { sin(x * 9) } } }\n"
+                       "sphere { 0, 1 pigment { pigment_pattern { rgb <1, 0.5, 0> } } }\n");
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        ADD_FAILURE() << d.message;
+    }
+    const auto shaderHolding = [](const osg::StateSet* ss, const std::string& text)
+    {
+        const auto* program =
+            dynamic_cast<const osg::Program*>(ss->getAttribute(osg::StateAttribute::PROGRAM));
+        for (unsigned i = 0; program && i < program->getNumShaders(); ++i)
+        {
+            if (program->getShader(i)->getShaderSource().find(text) != std::string::npos)
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+    const auto stateOf = [](osg::Node* node) -> const osg::StateSet*
+    {
+        const osg::Geometry* g = geometryOf(node);
+        EXPECT_NE(g, nullptr);
+        static const osg::ref_ptr<osg::StateSet> none = new osg::StateSet;
+        return g && g->getStateSet() ? g->getStateSet() : none.get();
+    };
+    const osg::StateSet* pigment = stateOf(b->result.objects->getChild(0));
+    EXPECT_EQ(defineValue(pigment, "POV_PATTERN_FUNCTION"), "");
+    EXPECT_EQ(defineValue(pigment, "POVC0_PATTERN_ONION"), "");
+    EXPECT_NE(pigment->getUniform("povC0PatternMatrix"), nullptr);
+    EXPECT_TRUE(shaderHolding(pigment, "float povFunctionPattern(vec3 p)"));
+
+    const osg::StateSet* normal = stateOf(b->result.objects->getChild(1));
+    EXPECT_EQ(defineValue(normal, "POVN_PATTERN_FUNCTION"), "");
+    EXPECT_EQ(defineValue(normal, "POVNC0_PATTERN_CRACKLE"), "");
+    EXPECT_NE(normal->getUniform("povNC0PatternMatrix"), nullptr);
+    EXPECT_TRUE(shaderHolding(normal, "float povNFunctionPattern(vec3 p)"));
+    EXPECT_TRUE(shaderHolding(normal, "povNC0PatternPigmentAt"));
+
+    const osg::StateSet* function = stateOf(b->result.objects->getChild(2));
+    EXPECT_EQ(defineValue(function, "POVN_PATTERN_FUNCTION"), "");
+    EXPECT_TRUE(shaderHolding(function, "float povNFunctionPattern(vec3 p)"));
+
+    // A solid pigment's grey is a constant: no copy of the pattern code.
+    const osg::StateSet* solid = stateOf(b->result.objects->getChild(3));
+    EXPECT_EQ(defineValue(solid, "POVC0_PATTERN"), "<unset>");
+    EXPECT_TRUE(shaderHolding(solid, "return 0.5915;"));
 }
 
 namespace

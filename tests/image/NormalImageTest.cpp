@@ -20,11 +20,12 @@ namespace
 // Measured with `build/bin/povcompare tests/image/normals/X.pov -W 160 -H 120`: what is left
 // lies on silhouettes and where a highlight's edge falls between float and double.
 const std::vector<BoundedScene> normalScenes = {
-    {"bumps", 38.7},       // 40.26 dB
-    {"slopes", 38.4},      // 39.94 dB
-    {"back_side", 37.5},   // 39.02 dB: bumped surfaces seen from their back
-    {"slope_map", 59.1},   // 60.69 dB: slope maps on onion, gradient, bozo; bumps ignores its own
-    {"waves_count", 50.7}, // 52.26 dB: ripples and waves over number_of_waves 3
+    {"bumps", 38.7},         // 40.26 dB
+    {"slopes", 38.4},        // 39.94 dB
+    {"back_side", 37.5},     // 39.02 dB: bumped surfaces seen from their back
+    {"slope_map", 59.1},     // 60.69 dB: slope maps on onion, gradient, bozo; bumps ignores its own
+    {"waves_count", 50.7},   // 52.26 dB: ripples and waves over number_of_waves 3
+    {"list_patterns", 38.6}, // 40.16 dB: checker, hexagon and brick normals without entries
 };
 
 class NormalImage : public testing::TestWithParam<BoundedScene>
@@ -52,6 +53,15 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         // number_of_waves ignored: POV-Ray's ten sources summed (25.58 dB)
         SceneMistake{"waves_count", " number_of_waves 3", "", "waveCountIgnored"},
+        // a list pattern's normal dropped (21.02 dB)
+        SceneMistake{"list_patterns", "normal { hexagon 1.6 accuracy 0.12 rotate y*15 }", "",
+                     "listNormalDropped"},
+        // brick's size and mortar ignored in a normal (25.36 dB)
+        SceneMistake{"list_patterns", "brick_size <1, 0.5, 0.8> mortar 0.1 ", "",
+                     "brickSizeIgnoredInNormal"},
+        // hexagon's index through frequency 1: its third cell reads 0.99998 (25.82 dB)
+        SceneMistake{"list_patterns", "hexagon 1.6 accuracy 0.12",
+                     "hexagon 1.6 frequency 1 accuracy 0.12", "listIndexWrapped"},
         // the slope map left out (33.00 dB); its slopes taken as 0, the Hermite cubic's tangents
         // ignored (36.14 dB); a float entry read as a height with slope 0 (57.72 dB); a new
         // word in a normal from #default dropping the default's scale (30.93 dB)

@@ -42,9 +42,11 @@ const std::vector<BoundedScene> patternScenes = {
     {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
     {"function", 51.3},           // 52.82 dB: function patterns, pigment and pattern functions
     {"function_transform", 69.8}, // 71.31 dB: a transform function's component
+    {"pigment_pattern", 43.2},    // 44.75 dB: a pigment's grey as pattern, in pigments and normals
     {"warps", 50.1},              // 51.67 dB: repeat and turbulence warps among transforms
     {"warps_mapping", 42.5},      // 44.05 dB: black hole, spherical, toroidal, cylindrical, cubic
     {"image_map", 31.5},          // 33.09 dB: every image mapping, once, alpha, interpolation
+    {"image_formats", 32.9},      // 34.42 dB: GIF, Targa, PPM maps; GIF and POT height fields
     {"spirals", 48.1},            // 49.67 dB: spiral1 and spiral2, a spiral normal, turbulence
     {"noise", 45.4},              // 46.98 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 42.8},         // 44.34 dB
@@ -323,6 +325,27 @@ INSTANTIATE_TEST_SUITE_P(
         // the clipped sphere's interior texture read as a layer over its outside (33.80 dB)
         SceneMistake{"interior_texture", "  interior_texture { pigment { gradient y",
                      "  texture { pigment { gradient y", "clippedInsideIgnored"},
+        // a GIF height field read as another picture (24.19 dB)
+        SceneMistake{"image_formats", "gif \"image_formats.gif\" smooth",
+                     "png \"image_rgb.png\" smooth", "gifHeightsIgnored"},
+        // a POT file read as a plain GIF: its two halves side by side (22.26 dB)
+        SceneMistake{"image_formats", "pot \"mtmand.pot\"", "gif \"mtmand.pot\"",
+                     "potHalvesIgnored"},
+        // the PPM's linear values read as another file's sRGB ones (27.18 dB)
+        SceneMistake{"image_formats", "ppm \"image_formats.ppm\"", "tga \"image_formats.tga\"",
+                     "ppmReadAsTarga"},
+        // pigment_pattern's inner pigment without its own transforms (34.15 dB)
+        SceneMistake{"pigment_pattern", "scale 0.4 rotate y*30 ", "", "innerPigmentNotMoved"},
+        // a pigment_pattern normal left flat (34.11 dB)
+        SceneMistake{"pigment_pattern", "normal { pigment_pattern { Mixed } 4 }", "",
+                     "pigmentPatternNormalFlat"},
+        // the outer frequency not applied to the grey (37.04 dB)
+        SceneMistake{"pigment_pattern", "frequency 2", "", "greyFrequencyIgnored"},
+        // the outer turbulence not moving the inner pigment (35.95 dB)
+        SceneMistake{"pigment_pattern", "turbulence 0.3", "", "innerPigmentNotWarped"},
+        // a function of a pigment_pattern pigment read as a constant (33.59 dB)
+        SceneMistake{"pigment_pattern", "Grey(x, y, z).red * 0.7", "0.5",
+                     "pigmentPatternFunctionConstant"},
         // tiles read as checker reads its textures: the tiles swapped (11.06 dB)
         SceneMistake{
             "texture_tiles", "texture { Marble } tile2 texture { Granite } texture { Stripes }",

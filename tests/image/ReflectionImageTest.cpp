@@ -17,11 +17,14 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
-    {"floor", 49.8},    // 51.37 dB
-    {"curved", 31.9},   // 33.44 dB (33.11 before the shadow atlas kept its layout)
-    {"fresnel", 34.8},  // 36.32 dB (34.62 before)
-    {"bumped", 23.4},   // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
-    {"no_image", 44.0}, // 45.53 dB
+    {"floor", 49.8},       // 51.37 dB
+    {"curved", 31.9},      // 33.44 dB (33.11 before the shadow atlas kept its layout)
+    {"fresnel", 34.8},     // 36.32 dB (34.62 before)
+    {"bumped", 23.4},      // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
+    {"no_image", 44.0},    // 45.53 dB
+    {"union_floor", 26.4}, // 27.99 dB: the children of a union without bounds (16.08 while
+                           // they had no mirrors; ours 50.35 dB from the same objects placed
+                           // one by one)
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
@@ -86,6 +89,15 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"bumped", " translate <0.5, 0, -2> }", " }", "mirrorBumpTransformIgnored"},
         // the no_image pyramid left out of the mirror, as before (35.97 dB)
         SceneMistake{"no_image", " no_image }", " no_image no_reflection }", "noImageNotReflected"},
+        // a union's floor not reflecting (21.14 dB)
+        SceneMistake{"union_floor",
+                     "checker rgb 0.9 rgb <0.2, 0.4, 0.2> } finish { reflection 0.3 }",
+                     "checker rgb 0.9 rgb <0.2, 0.4, 0.2> }", "unionFloorNotReflecting"},
+        // a union's sphere not reflecting (17.60 dB)
+        SceneMistake{"union_floor", "finish { reflection 0.6 phong 0.8 }", "finish { phong 0.8 }",
+                     "unionSphereNotReflecting"},
+        // the nested union's sphere not reflecting (25.70 dB)
+        SceneMistake{"union_floor", "finish { reflection 0.5 }", "", "nestedUnionNotReflecting"},
         // its shadow lost, as when the maps fitted its 4·10^9-unit box (25.97 dB)
         SceneMistake{"no_image", " no_image }", " no_image no_shadow }", "noImageCastsNothing"},
         // the camera's rays meet it (21.51 dB)

@@ -23,6 +23,7 @@ const std::vector<BoundedScene> transparencyScenes = {
     {"layered_plane", 49.1},    // 50.62 dB
     {"refraction", 32.5},       // 34.07 dB
     {"refraction_holed", 20.9}, // 22.42 dB (12.80 while rays its cube misses came out black)
+    {"union_refraction", 34.0}, // 35.46 dB: refracting children of unions (22.26 before)
     {"conserve_energy", 31.2},  // 32.72 dB: reflecting see-through surfaces, coloured, variable
     {"materials", 31.1},        // 32.66 dB: material { } with textures, interiors, layers
     {"merge", 33.1},            // 34.64 dB: see-through merges without their inner surfaces
@@ -110,6 +111,17 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"layered_plane", "  texture { Raster(0.5, 0.08) rotate y * 90 } }", "  }",
                      "planeLayerLeftOut"},
         // the glass drawn straight through, without refraction
+        // a union child's own interior ignored: it wears the union's ior 1.33 (19.65 dB)
+        SceneMistake{"union_refraction", "finish { phong 0.9 phong_size 80 } interior { ior 1.5 }",
+                     "finish { phong 0.9 phong_size 80 }", "childInteriorIgnored"},
+        // the union's interior not worn by a child without one (26.70 dB)
+        SceneMistake{"union_refraction",
+                     "  interior { ior 1.33 fade_distance 0.5 fade_power 2 fade_color <0.2, 0.6, "
+                     "0.3> }",
+                     "", "unionInteriorNotInherited"},
+        // a union child drawn straight through (23.88 dB)
+        SceneMistake{"union_refraction", "interior { ior 1.5 }", "interior { ior 1 }",
+                     "unionChildNotBent"},
         SceneMistake{"refraction", "interior { ior 1.5 }", "", "iorIgnored"},
         // a lower ior
         SceneMistake{"refraction", "interior { ior 1.5 }", "interior { ior 1.2 }", "iorOff"},

@@ -30,10 +30,10 @@ inline const char* const directionSky =
 
 /// `sdl` rendered by povray at width × height in build/tests/FOLDER/NAME; nothing (and a test
 /// failure) when povray fails or the image is not that size.
-inline std::optional<scene::PngPixels> renderDirectionProbe(const std::string& folder,
-                                                            const std::string& name,
-                                                            const std::string& sdl, int width,
-                                                            int height)
+inline std::optional<scene::ImagePixels> renderDirectionProbe(const std::string& folder,
+                                                              const std::string& name,
+                                                              const std::string& sdl, int width,
+                                                              int height)
 {
     const std::filesystem::path dir =
         std::filesystem::path(OSGPOV_BINARY_DIR) / "tests" / folder / name;
@@ -49,9 +49,10 @@ inline std::optional<scene::PngPixels> renderDirectionProbe(const std::string& f
         ADD_FAILURE() << "povray failed: see " << dir / "povray.log";
         return std::nullopt;
     }
-    scene::PngPixels pov;
+    scene::ImagePixels pov;
     std::string error;
-    if (!scene::readPngPixels((dir / "probe.png").string(), scene::PngExpansion::Rgba, pov, error))
+    if (!scene::readPngPixels((dir / "probe.png").string(), scene::PixelExpansion::Rgba, pov,
+                              error))
     {
         ADD_FAILURE() << error;
         return std::nullopt;
@@ -65,7 +66,7 @@ inline std::optional<scene::PngPixels> renderDirectionProbe(const std::string& f
 }
 
 /// Pixel (column, row) of the probe as a colour in 0 .. 1.
-inline glm::dvec3 probeColour(const scene::PngPixels& pov, int column, int row)
+inline glm::dvec3 probeColour(const scene::ImagePixels& pov, int column, int row)
 {
     const double scale = pov.sixteen ? 65535.0 : 255.0;
     return {pov.sample(column, row, 0) / scale, pov.sample(column, row, 1) / scale,

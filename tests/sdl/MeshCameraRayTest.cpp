@@ -93,10 +93,10 @@ TEST_P(MeshCameraRays, MatchPovRayPixelByPixel)
     const MeshCameraCase& c = GetParam();
     const std::string sdl =
         std::string(directionSky) + meshMacros + "camera { " + c.camera + " }\n";
-    const std::optional<scene::PngPixels> probe =
+    const std::optional<scene::ImagePixels> probe =
         renderDirectionProbe("mesh_camera_rays", c.name, sdl, width, height);
     ASSERT_TRUE(probe);
-    const scene::PngPixels& pov = *probe;
+    const scene::ImagePixels& pov = *probe;
 
     TestScene parsed(sdl);
     ASSERT_TRUE(parsed.scene && parsed.scene->camera) << parsed.diagnostics();

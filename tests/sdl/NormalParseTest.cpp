@@ -91,6 +91,34 @@ TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
     EXPECT_EQ(t.object(3).texture.normal.unrendered->entries.at(0).keyword, "no_bump_scale");
 }
 
+TEST(NormalParse, ListPatternsWithoutNormalEntriesTakeTheSlopeOfTheirIndex)
+{
+    // `brick 0.75`, `hexagon 1.6` (advanced/mist.pov, textures/patterns/hexagon.pov): typed,
+    // with their modifiers; followed by normals they stay untyped (the normals are entries).
+    const TestScene t("#declare A = 0.4;\n"
+                      "sphere { 0, 1 normal { brick 0.75 brick_size <2, 1, 1> mortar 0.1 "
+                      "scale 0.1 } }\n"
+                      "sphere { 0, 1 normal { hexagon A } }\n"
+                      "sphere { 0, 1 normal { checker } }\n"
+                      "#declare N = normal { bumps }\n"
+                      "sphere { 0, 1 normal { checker N, normal { dents } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(normalOf(t, 0).pattern.pattern.kind, scene::PatternKind::Brick);
+    EXPECT_EQ(normalOf(t, 0).amount, 0.75);
+    EXPECT_EQ(normalOf(t, 0).pattern.pattern.brickSize, glm::dvec3(2, 1, 1));
+    EXPECT_EQ(normalOf(t, 0).pattern.pattern.mortar, 0.1);
+    EXPECT_DOUBLE_EQ(normalOf(t, 0).pattern.transform.matrix[0][0], 0.1);
+    EXPECT_EQ(normalOf(t, 1).pattern.pattern.kind, scene::PatternKind::Hexagon);
+    EXPECT_EQ(normalOf(t, 1).amount, 0.4);
+    EXPECT_EQ(normalOf(t, 2).pattern.pattern.kind, scene::PatternKind::Checker);
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        EXPECT_FALSE(t.object(i).texture.normal.unrendered) << i;
+    }
+    EXPECT_FALSE(t.object(3).texture.normal.pattern);
+    EXPECT_TRUE(t.object(3).texture.normal.unrendered);
+}
+
 TEST(NormalParse, SlopeMapsAsPovRayReadsThem)
 {
     // Entries with and without commas, a float for both height and slope, and a slope map on

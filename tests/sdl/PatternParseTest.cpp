@@ -379,6 +379,36 @@ TEST(PatternParse, FunctionPatternsAsPovRay)
     }
 }
 
+TEST(PatternParse, PigmentPatternsReadTheirPigmentsGreyAsPovRay)
+{
+    // What povray 3.7.0.10 printed through `function { pigment {} }`: the inner pigment lies in
+    // the outer pattern's space with its own transforms, and frequency, the colour map and the
+    // outer turbulence apply to its grey (0.297 r + 0.589 g + 0.114 b) as to any pattern's.
+    const TestScene t(
+        "sphere { 0, 1 pigment { pigment_pattern { onion color_map { [0 rgb <0.9, 0.7, 0.2>] "
+        "[1 rgb <0.2, 0.1, 0.6>] } scale 0.4 rotate z*30 } color_map { [0 rgb 0] "
+        "[1 rgb <1, 0.5, 0.25>] } scale 1.5 } }\n"
+        "sphere { 0, 1 pigment { pigment_pattern { rgb <1.5, 1.2, 0.9> } color_map { [0 rgb 0] "
+        "[1 rgb 1] } frequency 2 } }\n"
+        "sphere { 0, 1 pigment { pigment_pattern { checker rgb 0.2, rgb 0.9 scale 0.5 } "
+        "turbulence 0.3 color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    ASSERT_EQ(patternOf(t).pattern.kind, scene::PatternKind::PigmentPattern);
+    ASSERT_NE(patternOf(t).pattern.pigment, nullptr);
+    const glm::dvec3 points[] = {{0.1, 0.2, 0.3},
+                                 {-0.4, 0.35, 0.1},
+                                 {0.7, -0.2, 0.45},
+                                 {1.3, 0.6, -0.8},
+                                 {-0.05, -0.9, 0.2}};
+    const double expected[3][5] = {
+        {0.380804539, 0.237554312, 0.482486516, 0.324115187, 0.424515694},
+        {0.509779930, 0.509779930, 0.509779930, 0.509779930, 0.509779930},
+        {0.200000003, 0.200000003, 0.200000003, 0.899999976, 0.899999976}};
+    expectRedAt(
+        t, 3, points, [&](std::size_t o, std::size_t i) { return expected[o][i]; }, 2e-6);
+    EXPECT_NEAR(patternOf(t, 0).at(points[0]).rgb.g, 0.190402269, 2e-6);
+}
+
 TEST(PatternParse, FunctionPatternsThatCannotCompileSayWhy)
 {
     // The pattern stays typed (its colour map and modifiers read on) with no code and the

@@ -313,12 +313,14 @@ TEST(HeightFieldParse, ImagesFunctionsAndTheirModifiers)
 
 TEST(HeightFieldParse, UnreadImagesAreUnrenderedAndMissingOnesAreErrors)
 {
-    const TestScene t("height_field { tga \"plasma2.png\" }\n"
+    const TestScene t("height_field { iff \"plasma2.png\" }\n"
                       "height_field { function 8, 8 { pattern { tiling 3 } } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
-    const auto& tga = std::get<scene::HeightField>(t.object(0).shape);
-    EXPECT_FALSE(tga.grid);
-    EXPECT_NE(tga.unsupported.find("tga images"), std::string::npos) << tga.unsupported;
+    const auto& iff = std::get<scene::HeightField>(t.object(0).shape);
+    EXPECT_FALSE(iff.grid);
+    EXPECT_NE(iff.unsupported.find("iff images"), std::string::npos) << iff.unsupported;
+    // A file that is not of the kind named is an error where it is named.
+    TestScene("height_field { tga \"plasma2.png\" }").expectFirstError("1:20", "is no Targa image");
     EXPECT_FALSE(std::get<scene::HeightField>(t.object(1).shape).grid);
     TestScene("height_field { png \"no_such_file.png\" }")
         .expectFirstError("1:20", "cannot find height field image");

@@ -175,6 +175,17 @@ TEST(UserFunction, CallChainsTooDeepAreErrorsNotStackOverflows)
               std::string::npos);
 }
 
+TEST(UserFunction, AFunctionCallsWhatItsNamesHoldWhereItIsWritten)
+{
+    // math.inc's Gradient_Length passes `function { __Gradient_Fn(x, y, z) }` to vGradient,
+    // whose own parameter is __Gradient_Fn: the body calls the outer one (povray: 4), not
+    // itself.
+    const std::string decl = "#macro Inner(F, V) F(V, 0, 0) #end\n"
+                             "#macro Outer(F, V) Inner(function { F(x, y, z) * 2 }, V) #end\n"
+                             "#declare G = function { x + 1 }\n";
+    EXPECT_DOUBLE_EQ(radiusOf(decl, "Outer(G, 1)"), 4.0);
+}
+
 TEST(UserFunction, NoiseReadsTheScenesGenerator)
 {
     // povray 3.7.0.10 prints 1.710621975176 and 0.855310987588 (generator 1, not 2).

@@ -251,9 +251,7 @@ private:
                 return "0.0";
             }
             const scene::Color& c = pigment.color;
-            const double channels[6] = {
-                c.rgb.r,  c.rgb.g,    c.rgb.b,
-                c.filter, c.transmit, 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b};
+            const double channels[6] = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit, c.grey()};
             return literal(channels[channel]);
         }
         auto [at, added] = _patterns.try_emplace(&f, static_cast<int>(_out.patterns.size()));
@@ -391,6 +389,29 @@ private:
 FunctionShader functionShader(const scene::FunctionCode& function)
 {
     return Translator().run(function);
+}
+
+FunctionShader pigmentPatternShader(const scene::Pigment& pigment)
+{
+    FunctionShader out;
+    std::string value = literal(pigment.color.grey());
+    out.source = "#version 120\n";
+    if (pigment.pattern)
+    {
+        out.patterns.push_back(pigment.pattern.get());
+        out.source += "uniform mat4 povC0PatternMatrix;\n"
+                      "void povC0PatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);\n";
+        value = "dot(rgb, vec3(0.297, 0.589, 0.114))";
+    }
+    out.source += "float povFunctionPattern(vec3 p)\n{\n";
+    if (pigment.pattern)
+    {
+        out.source +=
+            "    vec3 rgb;\n    vec2 ft;\n"
+            "    povC0PatternPigmentAt((povC0PatternMatrix * vec4(p, 1.0)).xyz, rgb, ft);\n";
+    }
+    out.source += "    return " + value + ";\n}\n";
+    return out;
 }
 
 } // namespace osgPov::builder

@@ -6,6 +6,7 @@
 // per pixel as POV-Ray evaluates it per ray. Knows the scene model, not OSG.
 
 #include "scene/Function.h"
+#include "scene/Texture.h"
 
 #include <string>
 #include <vector>
@@ -29,5 +30,9 @@ struct FunctionShader
 
 /// The GLSL of a function pattern's code.
 FunctionShader functionShader(const scene::FunctionCode& function);
+
+/// `pigment_pattern { P }` as a function pattern: P's grey at the point (P's pattern the one
+/// callee; a solid P, its colour's grey). Not wrapped above 1, as POV-Ray does not.
+FunctionShader pigmentPatternShader(const scene::Pigment& pigment);
 
 } // namespace osgPov::builder

@@ -131,6 +131,120 @@ void registerTree(const scene::Object& object, const T& value,
     }
 }
 
+/// Gives `object`'s interior to it and its CSG children, whose own interiors replace it in
+/// their trees.
+void registerInteriors(const scene::Object& object,
+                       std::map<const scene::Object*, scene::Interior>& interiors)
+{
+    if (const std::optional<scene::Interior> interior = scene::interiorOf(object))
+    {
+        registerTree(object, *interior, interiors);
+    }
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+    {
+        for (const scene::Object& child : *csg->children)
+        {
+            registerInteriors(child, interiors);
+        }
+    }
+}
+
+/// An object that gets cube mirrors of its own: a top-level one, or a refracting child of a
+/// top-level union, placed in world space.
+struct CubeUnit
+{
+    const scene::Object* object = nullptr;
+    scene::Object placed; ///< with its world transform
+    const scene::Texture* texture = nullptr;
+    bool child = false;
+    scene::Transform parent; ///< a child's parent's world transform
+};
+
+/// The objects that get mirrors of their own (CubeUnit), in the scene's order.
+std::vector<CubeUnit>
+mirrorUnits(const scene::Scene& scene,
+            const std::function<bool(const scene::Object&, const scene::Texture&)>& refracting)
+{
+    // Each top-level object, then the refracting children of its unions: a glass inside a
+    // union bends through its own cubes. A union without bounds (a floor among its children)
+    // gets no cube: each of its children is one then. Only through unions whose children no
+    // other instance shares, placed in world space.
+    std::vector<CubeUnit> units;
+    // How many placed objects share each list of children (`object { Declared }` copies do).
+    std::map<const std::vector<scene::Object>*, int> instances;
+    const std::function<void(const scene::Object&)> countInstances =
+        [&](const scene::Object& object)
+    {
+        if (const auto* csg = std::get_if<scene::Csg>(&object.shape))
+        {
+            if (++instances[csg->children.get()] == 1)
+            {
+                for (const scene::Object& child : *csg->children)
+                {
+                    countInstances(child);
+                }
+            }
+        }
+    };
+    for (const scene::Object& object : scene.objects)
+    {
+        countInstances(object);
+    }
+    const auto openUnion = [&](const scene::Object& object)
+    {
+        const auto* csg = std::get_if<scene::Csg>(&object.shape);
+        return csg && csg->kind == scene::CsgKind::Union && instances[csg->children.get()] == 1;
+    };
+    const auto unbounded = [](const scene::Object& placed)
+    {
+        const scene::Bounds b = scene::worldBounds(placed);
+        return !(glm::length(0.5 * (b.max - b.min)) < scene::infiniteBound);
+    };
+    const std::function<void(const scene::Object&, const scene::Transform&, const scene::Texture&,
+                             bool)>
+        addChildren = [&](const scene::Object& parent, const scene::Transform& placed,
+                          const scene::Texture& texture, bool every)
+    {
+        for (const scene::Object& child : *std::get<scene::Csg>(parent.shape).children)
+        {
+            const scene::Texture& worn = child.textured ? child.texture : texture;
+            scene::Transform world = child.transform;
+            world.append(placed);
+            CubeUnit unit{&child, child, &worn, true, placed};
+            unit.placed.transform = world;
+            const bool refracts = refracting(child, worn);
+            const bool open = openUnion(child);
+            if (!child.noImage && (refracts || (every && !(open && unbounded(unit.placed)))))
+            {
+                units.push_back(std::move(unit));
+                if (!refracts && open)
+                {
+                    addChildren(child, world, worn, false);
+                }
+            }
+            else if (open)
+            {
+                addChildren(child, world, worn, every);
+            }
+        }
+    };
+    for (const scene::Object& object : scene.objects)
+    {
+        const bool open = openUnion(object);
+        if (open && unbounded(object))
+        {
+            addChildren(object, object.transform, object.texture, true);
+            continue;
+        }
+        units.push_back({&object, scene::Object{}, &object.texture, false, {}});
+        if (open && !refracting(object, object.texture))
+        {
+            addChildren(object, object.transform, object.texture, false);
+        }
+    }
+    return units;
+}
+
 } // namespace
 
 using scene::Overloaded;
@@ -633,10 +747,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     _objectInteriors.clear();
     for (const scene::Object& object : scene.objects)
     {
-        if (const std::optional<scene::Interior> interior = scene::interiorOf(object))
-        {
-            registerTree(object, *interior, _objectInteriors); // CSG children share it
-        }
+        registerInteriors(object, _objectInteriors);
     }
     // Media inside the top-level spheres and boxes, drawn after the opaque surfaces. Like fog,
     // POV-Ray's media act only on rays that start outside every solid that is not hollow.
@@ -679,6 +790,22 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             topNodes[&object] = node;
             objects->addChild(node.get());
         }
+    }
+    for (const auto& [child, node] : _cubeChildNodes)
+    {
+        if (const auto own = _cubeMirrors.find(child); own != _cubeMirrors.end())
+        {
+            own->second->hideInThisMirror(*node);
+        }
+        if (const auto own = _mirrors.find(child); own != _mirrors.end())
+        {
+            own->second->hideInThisMirror(*node);
+        }
+        // What its inside cube shows: the child where its parents place it.
+        osg::ref_ptr<osg::MatrixTransform> placed =
+            new osg::MatrixTransform(toOsg(_cubeChildren[child].matrix));
+        placed->addChild(node.get());
+        topNodes[child] = placed;
     }
     // Atmospheric media: the `media {}` statements, summed as one.
     if (!atmosphere.empty() && !_cameraInSolid)
@@ -756,6 +883,8 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     _cubeMirrors.clear();
     _insideCubes.clear();
     _insideCubeOwners.clear();
+    _cubeChildren.clear();
+    _cubeChildNodes.clear();
     if (_anyTransparent)
     {
         auto* shadowed = static_cast<osgShadow::ShadowedScene*>(objects.get());
@@ -1141,7 +1270,7 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     }
     if (!parent)
     {
-        return node;
+        return rememberCubeChild(object, node);
     }
     parent->addChild(node.get());
     if (!node->getCullingActive())
@@ -1164,7 +1293,17 @@ osg::ref_ptr<osg::Node> SceneBuilder::createObject(const scene::Object& object,
     {
         parent->setNodeMask(receivesShadowMask);
     }
-    return parent;
+    return rememberCubeChild(object, parent);
+}
+
+osg::ref_ptr<osg::Node> SceneBuilder::rememberCubeChild(const scene::Object& object,
+                                                        osg::ref_ptr<osg::Node> node)
+{
+    if (_cubeChildren.count(&object) != 0)
+    {
+        _cubeChildNodes[&object] = node;
+    }
+    return node;
 }
 
 osg::ref_ptr<osg::Node> SceneBuilder::createGroup(const scene::Object& object,
@@ -1865,7 +2004,9 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         }
         p.warps.push_back(createWarp(w));
     }
-    if (shape.kind == scene::PatternKind::Function && !functionPattern(p, shape, withColours, loc))
+    if ((shape.kind == scene::PatternKind::Function ||
+         shape.kind == scene::PatternKind::PigmentPattern) &&
+        !functionPattern(p, shape, withColours, loc))
     {
         return {}; // drawn as the pigment's one colour
     }
@@ -2003,28 +2144,42 @@ osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& m
 bool SceneBuilder::functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,
                                    bool pigment, const scene::SourceLoc& loc)
 {
-    const std::string block = pigment ? "pigment function" : "normal function";
-    if (!shape.function)
+    FunctionShader glsl;
+    if (shape.kind == scene::PatternKind::PigmentPattern)
     {
-        warnNotRendered(block + " (" + shape.functionProblem + ")", loc);
-        return false;
+        if (!shape.pigment)
+        {
+            return false;
+        }
+        warnUntypedPattern("pigment", shape.pigment->pattern != nullptr, shape.pigment->unrendered);
+        glsl = pigmentPatternShader(*shape.pigment);
     }
-    if (!pigment)
+    else
     {
-        warnNotRendered(block, loc); // the normal's copy of the pattern code has no callees
-        return false;
+        const std::string block = pigment ? "pigment function" : "normal function";
+        if (!shape.function)
+        {
+            warnNotRendered(block + " (" + shape.functionProblem + ")", loc);
+            return false;
+        }
+        glsl = functionShader(*shape.function);
+        if (!glsl.unsupported.empty())
+        {
+            warnNotRendered(block + " (" + glsl.unsupported + ")", loc);
+            return false;
+        }
     }
-    const FunctionShader glsl = functionShader(*shape.function);
-    if (!glsl.unsupported.empty())
-    {
-        warnNotRendered(block + " (" + glsl.unsupported + ")", loc);
-        return false;
-    }
+    // pigment_pattern is a function of its pigment: the same code reads it.
+    p.kind = osgPovMaterial::PatternParams::Kind::Function;
     p.function = glsl.source;
     for (const scene::PigmentPattern* callee : glsl.patterns)
     {
         // Evaluated at the function's arguments: the callee's transform alone places it.
         osgPovMaterial::PatternParams c = createPattern(*callee, glm::dmat4(1.0), loc);
+        if (c.kind == osgPovMaterial::PatternParams::Kind::None)
+        {
+            return false; // the callee has no code here (it warned): neither has the caller
+        }
         c.toPattern = toOsg(callee->transform.inverse);
         p.functionPatterns.push_back(c);
     }
@@ -2037,15 +2192,27 @@ glm::dvec4 SceneBuilder::mirrorPlane(const scene::Object& object, const scene::P
     return glm::dot(glm::dvec3(p), _rays.location) < p.w ? -p : p;
 }
 
+bool SceneBuilder::refracts(const scene::Object& object, const scene::Texture& texture) const
+{
+    const auto interior = _objectInteriors.find(&object);
+    return interior != _objectInteriors.end() && interior->second.refracts() &&
+           pigmentSeeThrough(texture.pigment);
+}
+
 std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
 SceneBuilder::createMirrors(const scene::Scene& scene)
 {
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors;
     _mirrors.clear();
-    for (const scene::Object& object : scene.objects)
+    _cubeChildren.clear();
+    _cubeChildNodes.clear();
+    const auto refracting = [this](const scene::Object& object, const scene::Texture& texture)
+    { return refracts(object, texture); };
+    for (const CubeUnit& unit : mirrorUnits(scene, refracting))
     {
+        const scene::Object& object = *unit.object;
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
-        if (!plane || !textureReflects(object.texture) || object.noImage ||
+        if (!plane || !textureReflects(*unit.texture) || object.noImage ||
             scene.globals.maxTraceLevel < 2 || !drawsPlaneImage())
         {
             continue; // other projections see planes in cube mirrors (createCubeMirrors)
@@ -2057,11 +2224,15 @@ SceneBuilder::createMirrors(const scene::Scene& scene)
                             object.loc);
             break;
         }
-        const glm::dvec4 p = mirrorPlane(object, *plane);
+        const glm::dvec4 p = mirrorPlane(unit.child ? unit.placed : object, *plane);
         osg::ref_ptr<osgPovMaterial::PlanarMirror> mirror = new osgPovMaterial::PlanarMirror(
             osg::Vec4d(p.x, p.y, p.z, p.w), _options.imageWidth, _options.imageHeight);
         _mirrors[&object] = mirror.get();
         mirrors.push_back(mirror);
+        if (unit.child)
+        {
+            _cubeChildren[&object] = unit.parent; // it hides in its own mirror
+        }
     }
     return mirrors;
 }
@@ -2086,20 +2257,23 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
     // All the cubes together hold no more than eight of the largest would.
     constexpr std::size_t texelBudget = 8 * 6 * 512 * 512;
     std::size_t texels = 0;
-    for (const scene::Object& object : scene.objects)
+    const auto refracting = [this](const scene::Object& object, const scene::Texture& texture)
+    { return refracts(object, texture); };
+    const std::vector<CubeUnit> units = mirrorUnits(scene, refracting);
+    for (const CubeUnit& unit : units)
     {
-        const auto interior = _objectInteriors.find(&object);
-        const bool refracts = interior != _objectInteriors.end() && interior->second.refracts() &&
-                              pigmentSeeThrough(object.texture.pigment);
+        const scene::Object& object = *unit.object;
+        const bool refracts = refracting(object, *unit.texture);
         const auto* plane = std::get_if<scene::Plane>(&object.shape);
         // Planes have their own mirror pass, unless the projection forms no plane image.
-        const bool planeCube =
-            plane && !drawsPlaneImage() && textureReflects(object.texture) && !object.noImage;
-        if (!planeCube && (plane || object.noImage || !(reflectsAnywhere(object) || refracts)))
+        const bool planeCube = plane && !unit.child && !drawsPlaneImage() &&
+                               textureReflects(object.texture) && !object.noImage;
+        const bool reflects = reflectsAnywhere(object, unit.child ? unit.texture : nullptr);
+        if (!planeCube && (plane || object.noImage || !(reflects || refracts)))
         {
             continue;
         }
-        const scene::Bounds b = scene::worldBounds(object);
+        const scene::Bounds b = scene::worldBounds(unit.child ? unit.placed : object);
         const glm::dvec3 half = 0.5 * (b.max - b.min);
         if (!planeCube && !(glm::length(half) < scene::infiniteBound))
         {
@@ -2165,6 +2339,10 @@ SceneBuilder::createCubeMirrors(const scene::Scene& scene)
             registerTree(object, inside.get(), _insideCubes);
             _insideCubeOwners.emplace_back(&object, inside);
             cubes.push_back(inside);
+        }
+        if (unit.child)
+        {
+            _cubeChildren[&object] = unit.parent;
         }
     }
     return cubes;

@@ -163,8 +163,8 @@ protected:
     /// over black); null when it has nothing to draw.
     virtual osg::ref_ptr<osg::Node> createSky(const scene::SkySphere& sky,
                                               const glm::dvec3& background, int version);
-    /// A PlanarMirror for each reflecting plane (up to maxMirrors), their textures in
-    /// _mirrors for the planes' materials and nodes.
+    /// A PlanarMirror for each reflecting plane (up to maxMirrors; planes inside unions without
+    /// bounds too), their textures in _mirrors for the planes' materials and nodes.
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>>
     createMirrors(const scene::Scene& scene);
     /// A reflecting plane in world space as (unit normal, d), n·p = d, its normal towards the
@@ -173,9 +173,13 @@ protected:
     /// A CubeMirror for each other reflecting object of finite size (up to maxCubeMirrors),
     /// centred on it, and, for a projection that forms no plane image, for each reflecting
     /// plane, seen from the eye's mirror image; in _cubeMirrors for its own and its CSG
-    /// children's materials.
+    /// children's materials. A refracting object gets its inside cube too; so does each
+    /// refracting child of a top-level union (through unions), with its own surroundings.
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
     createCubeMirrors(const scene::Scene& scene);
+    /// Whether `object`, wearing `texture`, bends the rays through it: an interior with an
+    /// ior, and a pigment that shows through.
+    bool refracts(const scene::Object& object, const scene::Texture& texture) const;
     /// The scene's radiosity (global_settings { radiosity {...} }): a RadiosityGather at
     /// radiosityCentre() whose passes `showScene` fills, bound on the root for every surface.
     void addRadiosity(const scene::Scene& scene, BuildResult& result,
@@ -201,8 +205,9 @@ protected:
                                                 const glm::dmat4& textureToGeometry,
                                                 const scene::SourceLoc& loc,
                                                 bool withColours = true);
-    /// Kind Function's GLSL and the patterns it reads into `p`; false (and a warning) when the
-    /// function has none here: not compiled, with a part of no GLSL form, or in a normal.
+    /// The GLSL of a function or pigment_pattern and the patterns it reads into `p` (kind
+    /// Function); false (and a warning) when a function has none here: not compiled, or with
+    /// a part of no GLSL form.
     bool functionPattern(osgPovMaterial::PatternParams& p, const scene::Pattern& shape,
                          bool pigment, const scene::SourceLoc& loc);
     /// A warp in the node kit's terms.
@@ -333,10 +338,19 @@ private:
     float _drawSide = 0.0f;
     /// The inside copies of objects with an interior_texture, kept while the graph is built.
     std::deque<scene::Object> _insideCopies;
-    /// During build(): every object's interior (CSG children wear their parent's).
+    /// During build(): every object's interior (CSG children wear their parent's, unless they
+    /// have their own).
     std::map<const scene::Object*, scene::Interior> _objectInteriors;
     std::vector<std::pair<const scene::Object*, osg::ref_ptr<osgPovMaterial::CubeMirror>>>
         _insideCubeOwners;
+    /// During build(): the refracting children of top-level unions that have cubes of their
+    /// own, and the nodes createObject made for them (their cubes hide or show them).
+    /// Each with its parent's world transform.
+    std::map<const scene::Object*, scene::Transform> _cubeChildren;
+    std::map<const scene::Object*, osg::ref_ptr<osg::Node>> _cubeChildNodes;
+    /// `node`, remembered when `object` is one of _cubeChildren.
+    osg::ref_ptr<osg::Node> rememberCubeChild(const scene::Object& object,
+                                              osg::ref_ptr<osg::Node> node);
     /// Built meshes, keyed by their MeshData: `object { Declared }` copies share them.
     std::vector<SharedCsg> _meshes;
     std::chrono::steady_clock::time_point _csgDeadline;

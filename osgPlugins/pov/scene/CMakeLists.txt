@@ -34,6 +34,10 @@ add_library(osgPov_scene STATIC
     NoisePattern.cpp
     Pattern.cpp
     PngFile.cpp
+    GifFile.cpp
+    ImageFile.cpp
+    NetpbmFile.cpp
+    TgaFile.cpp
     Polynomial.cpp
     PolynomialShape.cpp
     RasterImage.cpp
@@ -46,10 +50,12 @@ add_library(osgPov_scene STATIC
     Utf8.cpp)
 target_include_directories(osgPov_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(osgPov_scene PUBLIC glm::glm osgPov_noise)
-# libpng and libjpeg read height fields' images (HeightGrid.cpp).
+# libpng, libjpeg and giflib read the images of height fields and image maps (ImageFile.cpp,
+# HeightGrid.cpp).
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
-target_link_libraries(osgPov_scene PRIVATE PNG::PNG JPEG::JPEG)
+find_package(GIF REQUIRED)
+target_link_libraries(osgPov_scene PRIVATE PNG::PNG JPEG::JPEG GIF::GIF)
 # FreeType reads the glyphs of text {} (TextLayout.cpp).
 find_package(Freetype REQUIRED)
 target_link_libraries(osgPov_scene PRIVATE Freetype::Freetype)

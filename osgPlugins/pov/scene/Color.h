@@ -18,6 +18,8 @@ struct Color
     double opacity() const { return 1.0 - filter - transmit; }
     /// Per-channel see-through factor: rgb·f + t.
     glm::dvec3 rgbTransm() const { return rgb * filter + glm::dvec3(transmit); }
+    /// POV-Ray's grey of the colour (`.gray`, pigment_pattern, height fields' pigments).
+    double grey() const { return 0.297 * rgb.r + 0.589 * rgb.g + 0.114 * rgb.b; }
 
     bool operator==(const Color& o) const
     {

@@ -197,9 +197,8 @@ double FunctionCode::evaluate(const double* args) const
             if (i.op == Op::Call && _callees[i.index]->isColor())
             {
                 const Color c = _callees[i.index]->color(a);
-                const double channels[6] = {
-                    c.rgb.r,  c.rgb.g,    c.rgb.b,
-                    c.filter, c.transmit, 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b};
+                const double channels[6] = {c.rgb.r,  c.rgb.g,    c.rgb.b,
+                                            c.filter, c.transmit, c.grey()};
                 *a = channels[std::clamp(static_cast<int>(i.number), 0, 5)];
                 break;
             }

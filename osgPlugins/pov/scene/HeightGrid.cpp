@@ -3,7 +3,8 @@
 
 #include "Function.h"
 
-#include "PngFile.h"
+#include "GifFile.h"
+#include "ImageFile.h"
 
 // jpeglib.h needs size_t and FILE declared first.
 #include <cstddef>
@@ -56,10 +57,11 @@ void keepRange(HeightGrid& grid)
 
 } // namespace
 
-bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& error)
+bool readImageHeights(const std::string& path, const std::string& kind, HeightGrid& grid,
+                      std::string& error)
 {
-    PngPixels png;
-    if (!readPngPixels(path, PngExpansion::Indices, png, error))
+    ImagePixels png;
+    if (!readImagePixels(path, kind, PixelExpansion::Indices, png, error))
     {
         return false;
     }
@@ -86,6 +88,38 @@ bool readPngHeights(const std::string& path, HeightGrid& grid, std::string& erro
             }
             grid.heights[z * static_cast<std::size_t>(png.width) + static_cast<std::size_t>(x)] =
                 heightOf(c, png.channels, png.palette, png.sixteen);
+        }
+    }
+    keepRange(grid);
+    return true;
+}
+
+bool readPotHeights(const std::string& path, HeightGrid& grid, std::string& error)
+{
+    ImagePixels gif;
+    if (!readGifPixels(path, PixelExpansion::Indices, gif, error))
+    {
+        return false;
+    }
+    const int width = gif.width / 2;
+    if (!gif.palette || width < 2 || gif.height < 2)
+    {
+        error = "'" + path +
+                "' is no POT file of 2 × 2 samples or more (a palette GIF twice "
+                "as wide as the field)";
+        return false;
+    }
+    grid.width = width;
+    grid.depth = gif.height;
+    grid.heights.assign(static_cast<std::size_t>(width) * gif.height, 0);
+    for (int y = 0; y < gif.height; ++y)
+    {
+        const std::size_t z = static_cast<std::size_t>(gif.height - 1 - y); // bottom row first
+        for (int x = 0; x < width; ++x)
+        {
+            grid.heights[z * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] =
+                static_cast<std::uint16_t>((gif.sample(x, y, 0) << 8) |
+                                           gif.sample(x + width, y, 0));
         }
     }
     keepRange(grid);
@@ -190,7 +224,7 @@ HeightGrid heightsFromFunction(const FunctionCode& function, int width, int heig
             if (function.isColor())
             {
                 const Color c = function.color(args);
-                v = 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b;
+                v = c.grey();
             }
             else
             {

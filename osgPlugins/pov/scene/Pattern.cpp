@@ -397,6 +397,15 @@ double warpedPatternValue(const Pattern& pattern, const glm::dvec3& p,
         return fractalPatternValue(pattern.fractal, pattern.kind == PatternKind::Julia, p.x, p.y);
     case PatternKind::Slope:
         return 0.0; // no surface at a point alone: povray's pattern functions give 0 too
+    case PatternKind::PigmentPattern:
+    {
+        const Pigment* pigment = pattern.pigment.get();
+        if (!pigment)
+        {
+            return 0.0;
+        }
+        return (pigment->pattern ? pigment->pattern->at(p, sceneGenerator) : pigment->color).grey();
+    }
     case PatternKind::Function:
     {
         // POV-Ray keeps the fraction of values above 1 (povray 3.7: 1 → 1, 1.25 → 0.25, 2 → 0);

@@ -18,42 +18,45 @@ namespace osgPov::scene
 
 class FunctionCode;
 struct ImageMap;
+struct Pigment;
 
 /// POV-Ray 3.7's pigment patterns, as it evaluates them (the noise ones through scene/Noise.h).
 enum class PatternKind
 {
-    Checker,     ///< list pattern, 2 entries
-    Hexagon,     ///< list pattern, 3 entries
-    Brick,       ///< list pattern, 2 entries (mortar, brick)
-    Gradient,    ///< map pattern along `gradient`'s vector
-    Radial,      ///< map pattern: the angle around y
-    Onion,       ///< map pattern: distance from the origin
-    Spherical,   ///< map pattern: 1 − distance, 0 beyond 1
-    Cylindrical, ///< map pattern: 1 − distance from the y axis, 0 beyond 1
-    Boxed,       ///< map pattern: 1 − the largest |coordinate|, 0 beyond 1
-    Planar,      ///< map pattern: 1 − |y|, 0 beyond 1
-    Bozo,        ///< noise (bozo's own default map)
-    Spotted,     ///< noise (the grey ramp)
-    Bumps,       ///< noise, as a pigment
-    Dents,       ///< noise cubed, as a pigment
-    Granite,     ///< six octaves of |1 − 2·noise| at 4× the point
-    Leopard,     ///< ((sin x + sin y + sin z) / 3)²
-    Marble,      ///< x plus turbulence (triangle wave by default)
-    Wood,        ///< distance from the z axis, rings disturbed by turbulence (triangle wave)
-    Agate,       ///< a sine of z and turbulence, to the power 0.77
-    Wrinkles,    ///< ten octaves of noise
-    Ripples,     ///< sines of the distances to POV-Ray's wave sources, averaged
-    Waves,       ///< the same, each source's wave at its own frequency and amplitude
-    Crackle,     ///< cellular: a blend of the distances to the 3 nearest cell points
-    Average,     ///< its pigment map's entries, each weighted by its value
-    Function,    ///< `function { ... }`: the user function's value (above 1: its fraction)
-    ImageMap,    ///< `image_map { ... }`: a picture's colours (no colour map)
-    Spiral1,     ///< z + distance from the z axis + arms · the angle around it (in turns)
-    Spiral2,     ///< the same through a triangle wave, plus a triangle wave of the distance
-    Quilted,     ///< each unit cell's centre offset shaped by a cubic (control0, control1)
-    Mandel,      ///< the Mandelbrot set in x, y (or a magnet one): escape time or orbit value
-    Julia,       ///< a Julia set in x, y (or a magnet one) for `fractal.juliaPoint`
-    Slope,       ///< the surface's slope against a direction, and its altitude (`slope`)
+    Checker,        ///< list pattern, 2 entries
+    Hexagon,        ///< list pattern, 3 entries
+    Brick,          ///< list pattern, 2 entries (mortar, brick)
+    Gradient,       ///< map pattern along `gradient`'s vector
+    Radial,         ///< map pattern: the angle around y
+    Onion,          ///< map pattern: distance from the origin
+    Spherical,      ///< map pattern: 1 − distance, 0 beyond 1
+    Cylindrical,    ///< map pattern: 1 − distance from the y axis, 0 beyond 1
+    Boxed,          ///< map pattern: 1 − the largest |coordinate|, 0 beyond 1
+    Planar,         ///< map pattern: 1 − |y|, 0 beyond 1
+    Bozo,           ///< noise (bozo's own default map)
+    Spotted,        ///< noise (the grey ramp)
+    Bumps,          ///< noise, as a pigment
+    Dents,          ///< noise cubed, as a pigment
+    Granite,        ///< six octaves of |1 − 2·noise| at 4× the point
+    Leopard,        ///< ((sin x + sin y + sin z) / 3)²
+    Marble,         ///< x plus turbulence (triangle wave by default)
+    Wood,           ///< distance from the z axis, rings disturbed by turbulence (triangle wave)
+    Agate,          ///< a sine of z and turbulence, to the power 0.77
+    Wrinkles,       ///< ten octaves of noise
+    Ripples,        ///< sines of the distances to POV-Ray's wave sources, averaged
+    Waves,          ///< the same, each source's wave at its own frequency and amplitude
+    Crackle,        ///< cellular: a blend of the distances to the 3 nearest cell points
+    Average,        ///< its pigment map's entries, each weighted by its value
+    Function,       ///< `function { ... }`: the user function's value (above 1: its fraction)
+    ImageMap,       ///< `image_map { ... }`: a picture's colours (no colour map)
+    Spiral1,        ///< z + distance from the z axis + arms · the angle around it (in turns)
+    Spiral2,        ///< the same through a triangle wave, plus a triangle wave of the distance
+    Quilted,        ///< each unit cell's centre offset shaped by a cubic (control0, control1)
+    Mandel,         ///< the Mandelbrot set in x, y (or a magnet one): escape time or orbit value
+    Julia,          ///< a Julia set in x, y (or a magnet one) for `fractal.juliaPoint`
+    Slope,          ///< the surface's slope against a direction, and its altitude (`slope`)
+    PigmentPattern, ///< `pigment_pattern { P }`: the grey of pigment P (0.297 r + 0.589 g + 0.114
+                    ///< b)
 };
 
 /// Whether `kind` reads noise (and so needs the noise tables).
@@ -165,6 +168,9 @@ struct Pattern
     FractalParams fractal;
     /// slope: it reads the surface, so a point alone gives 0 (as povray's pattern functions).
     SlopeParams slope;
+    /// pigment_pattern: the pigment whose grey is the value, evaluated at the point this
+    /// pattern reads (after its transforms and warps) through its own transforms.
+    std::shared_ptr<const Pigment> pigment;
 
     bool operator==(const Pattern& o) const
     {
@@ -177,7 +183,7 @@ struct Pattern
                crackleSolid == o.crackleSolid && function == o.function &&
                functionProblem == o.functionProblem && imageMap == o.imageMap && arms == o.arms &&
                control0 == o.control0 && control1 == o.control1 && fractal == o.fractal &&
-               slope == o.slope;
+               slope == o.slope && pigment == o.pigment;
     }
     /// Whether the point is moved by the turbulence warp before the pattern reads it.
     bool displacedByTurbulence() const;
@@ -266,8 +272,6 @@ template <class ValueAt> MapBlend mapBlendAt(std::size_t count, ValueAt valueAt,
     }
     return {next - 1, next, (valueAt(next) - input) / (valueAt(next) - valueAt(next - 1))};
 }
-
-struct Pigment;
 
 /// One entry of a `pigment_map`: the pigment that lies at `value` of the map's pattern. Its
 /// pattern's transform is, like the map's own, pattern space → the object's own space.

@@ -21,7 +21,7 @@ struct PngReader
 
 } // namespace
 
-bool readPngPixels(const std::string& path, PngExpansion expansion, PngPixels& pixels,
+bool readPngPixels(const std::string& path, PixelExpansion expansion, ImagePixels& pixels,
                    std::string& error)
 {
     const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
@@ -75,7 +75,7 @@ bool readPngPixels(const std::string& path, PngExpansion expansion, PngPixels& p
     {
         pixels.fileGamma = 1.0 / stored;
     }
-    if (expansion == PngExpansion::Rgba)
+    if (expansion == PixelExpansion::Rgba)
     {
         png_set_expand(r.png); // palette → RGB, grey < 8 bits → 8 bits, tRNS → alpha
         png_set_gray_to_rgb(r.png);

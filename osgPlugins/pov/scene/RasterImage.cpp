@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "RasterImage.h"
 
-#include "PngFile.h"
+#include "ImageFile.h"
 
 #include <cmath>
 
@@ -18,15 +18,15 @@ double srgbToLinear(double v)
 
 } // namespace
 
-bool readPngImage(const std::string& path, const ImageDecoding& decoding, RasterImage& image,
-                  std::string& error)
+bool readImage(const std::string& path, const std::string& kind, const ImageDecoding& decoding,
+               RasterImage& image, std::string& error)
 {
-    PngPixels png;
-    if (!readPngPixels(path, PngExpansion::Rgba, png, error))
+    ImagePixels png;
+    if (!readImagePixels(path, kind, PixelExpansion::Rgba, png, error))
     {
         return false;
     }
-    // The file's encoding: its gAMA or sRGB chunk, else sRGB (POV-Ray 3.7's default for PNG).
+    // The file's encoding: a PNG's gAMA or sRGB chunk, else sRGB (POV-Ray 3.7's default).
     const double fileGamma = decoding.fileGammaGiven ? decoding.fileGamma : png.fileGamma;
     image.hasAlpha = png.hasAlpha;
     image.width = png.width;

@@ -31,9 +31,9 @@ struct ImageDecoding
     double workingGamma = 1.0;
 };
 
-/// A PNG file (any bit depth, grey, palette, alpha). False with `error` set when it cannot be
-/// read.
-bool readPngImage(const std::string& path, const ImageDecoding& decoding, RasterImage& image,
-                  std::string& error);
+/// An image file of `kind` (scene/ImageFile.h: PNG of any bit depth, grey, palette, alpha;
+/// GIF, Targa, PPM, PGM). False with `error` set when it cannot be read.
+bool readImage(const std::string& path, const std::string& kind, const ImageDecoding& decoding,
+               RasterImage& image, std::string& error);
 
 } // namespace osgPov::scene

@@ -149,11 +149,16 @@ private:
                                                                std::string& why);
     /// After the name of a declared function: '(' ARGUMENTS ')', evaluated.
     Value parseUserFunctionCall(const Token& name, const ItemRef& item);
+    /// A compiled function, and the noise generator it was compiled with (f_noise3d reads it).
+    struct CompiledFunction
+    {
+        ItemRef item;
+        std::shared_ptr<const scene::FunctionCode> code;
+        int noiseGenerator = 2;
+    };
     /// Keyed by the item, which each entry keeps alive: a function written in a macro's
     /// argument lives only for that call, and a later one at the same address is another.
-    std::map<const scene::GenericItem*,
-             std::pair<ItemRef, std::shared_ptr<const scene::FunctionCode>>>
-        _functions;
+    std::map<const scene::GenericItem*, CompiledFunction> _functions;
     /// The functions being compiled now: one met again calls itself.
     std::vector<const scene::GenericItem*> _compiling;
 
@@ -323,6 +328,8 @@ private:
                                     const Token& open);
     scene::Finish parseFinish(const scene::Finish& base);
     scene::Normal parseNormal(const scene::Normal& base);
+    /// Whether a list pattern word of a normal (next) is followed by normals as its entries.
+    bool listOfNormalsAfterWord();
     void parseReflection(scene::Finish& finish);
     /// The rest of a `KEYWORD { ... }` block (up to its '}') kept generically after the
     /// entries `before` held, for a pattern or map without a typed form starting at `loc`.

@@ -60,14 +60,22 @@ std::optional<double> Parser::cachedFloat()
 std::shared_ptr<const scene::FunctionCode> Parser::compiledFunction(const ItemRef& item,
                                                                     std::string& why)
 {
-    if (const auto it = _functions.find(item.get()); it != _functions.end())
+    const auto it = _functions.find(item.get());
+    if (it != _functions.end() && it->second.noiseGenerator == _globals.noiseGenerator)
     {
-        return it->second.second;
+        return it->second.code;
     }
+    // Compiled again where global_settings has changed the noise generator since; what does
+    // not compile here keeps its first code.
     auto code = compileFunction(*item, why);
     if (code)
     {
-        _functions[item.get()] = {item, code};
+        _functions[item.get()] = {item, code, _globals.noiseGenerator};
+    }
+    else if (it != _functions.end())
+    {
+        why.clear();
+        return it->second.code;
     }
     return code;
 }

@@ -143,6 +143,17 @@ scene::GenericItemRef Parser::parseGenericBlock(const Token& word)
     if (item->keyword == "function")
     {
         parseFunctionBody(*item);
+        // POV-Ray compiles a function where it is written: the names it calls are those in
+        // scope here (a macro's parameter may later share a callee's name, as math.inc's
+        // vGradient of `function { __Gradient_Fn(x, y, z) }` does). One that cannot compile
+        // yet says why when it is called. An internal one calls no names; it is compiled
+        // when called, with the noise generator global_settings has set by then (f_noise3d).
+        const std::size_t start = item->text.find_first_not_of(" \t\r\n");
+        if (start == std::string::npos || item->text.compare(start, 8, "internal") != 0)
+        {
+            std::string why;
+            compiledFunction(item, why);
+        }
         return item;
     }
     const Token open = expect(TokenKind::LBrace, ("'{' after " + item->keyword).c_str());

@@ -105,6 +105,20 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         }
         const bool listPattern =
             t.is(Keyword::Checker) || t.is(Keyword::Hexagon) || t.is(Keyword::Brick);
+        if (listPattern && !listOfNormalsAfterWord())
+        {
+            // `brick 0.75`: no normals as entries. POV-Ray takes the slope of the entry index,
+            // 0 to 2: its list patterns start with frequency 0, which leaves the value whole
+            // (checked with povray: hexagon's edges between its second and third cells show).
+            scene::PigmentPattern started;
+            started.pattern.kind = t.is(Keyword::Checker)   ? scene::PatternKind::Checker
+                                   : t.is(Keyword::Hexagon) ? scene::PatternKind::Hexagon
+                                                            : scene::PatternKind::Brick;
+            next();
+            start(std::move(started));
+            pattern->pattern.pattern.frequency = 0.0;
+            continue;
+        }
         std::optional<scene::PigmentPattern> started;
         if (!listPattern && parsePatternStart(started))
         {
@@ -152,6 +166,23 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         pattern.reset();
         return finish();
     }
+}
+
+bool Parser::listOfNormalsAfterWord()
+{
+    // After the pattern word: `normal { ... }` or a declared normal starts the entries; a
+    // number (the amount), a modifier or the closing brace does not.
+    const Token& after = _tokens.peekSecond();
+    if (after.is(Keyword::Normal))
+    {
+        return true;
+    }
+    if (!after.is(TokenKind::Identifier))
+    {
+        return false;
+    }
+    const Value* v = _symbols.find(std::string(after.text));
+    return !(v && (std::holds_alternative<double>(*v) || std::holds_alternative<Vector>(*v)));
 }
 
 /// slope_map { [VALUE[,] <HEIGHT, SLOPE>] ... } (the keyword is next); a float for the vector

@@ -2,6 +2,7 @@
 // Pigment patterns: the pattern word with its list entries, and the pattern modifiers.
 #include "Parser.h"
 
+#include "scene/ImageFile.h"
 #include "scene/ImageMap.h"
 
 #include <glm/geometric.hpp>
@@ -156,6 +157,19 @@ bool Parser::parsePatternStart(std::optional<scene::PigmentPattern>& pattern)
         scene::PigmentPattern p;
         p.pattern.kind = scene::PatternKind::Slope;
         p.pattern.slope = parseSlope();
+        pattern = std::move(p);
+        return true;
+    }
+    if (t.is(Keyword::PigmentPattern))
+    {
+        // `pigment_pattern { PIGMENT_BODY }`: the pigment's grey. POV-Ray starts it from a new
+        // (black) pigment, not the #default one.
+        next();
+        const Token open = expect(TokenKind::LBrace, "'{' after pigment_pattern");
+        const scene::Pigment pigment = parsePigmentBody(scene::Pigment{}, TokenKind::RBrace, open);
+        scene::PigmentPattern p;
+        p.pattern.kind = scene::PatternKind::PigmentPattern;
+        p.pattern.pigment = std::make_shared<const scene::Pigment>(pigment);
         pattern = std::move(p);
         return true;
     }
@@ -587,11 +601,11 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
     {
         fail(nameLoc, "cannot find image_map image \"" + file + "\"");
     }
-    if (kind != "png")
+    if (!scene::readsImageKind(kind))
     {
         map->problem =
             (kind.empty() ? std::string("an image of no known kind") : kind + " images") +
-            " (PNG is read)";
+            " (PNG, GIF, TGA, PPM and PGM are read)";
         return map;
     }
     // One picture per file and decoding, however often the scene maps it.
@@ -603,7 +617,7 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
     {
         auto read = std::make_shared<scene::RasterImage>();
         std::string error;
-        if (!scene::readPngImage(path, decoding, *read, error))
+        if (!scene::readImage(path, kind, decoding, *read, error))
         {
             fail(nameLoc, "image_map: " + error);
         }

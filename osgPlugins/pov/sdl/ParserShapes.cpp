@@ -3,6 +3,7 @@
 #include "Parser.h"
 
 #include "scene/BezierPatch.h"
+#include "scene/ImageFile.h"
 #include "scene/Math.h"
 #include "scene/PolynomialShape.h"
 #include "scene/SphereSweep.h"
@@ -934,18 +935,19 @@ scene::HeightField Parser::parseHeightField()
             fail(nameLoc, "cannot find height field image \"" + file + "\"");
         }
         const bool jpeg = kind == "jpeg" || kind == "jpg";
-        if (kind != "png" && !jpeg)
+        if (!scene::readsImageKind(kind) && !jpeg && kind != "pot")
         {
             field.unsupported =
                 (kind.empty() ? std::string("an image of no known kind") : kind + " images") +
-                " (PNG, JPEG and functions are read)";
+                " (PNG, GIF, POT, TGA, PPM, PGM, JPEG and functions are read)";
         }
         else
         {
             auto grid = std::make_shared<scene::HeightGrid>();
             std::string error;
-            if (!(jpeg ? scene::readJpegHeights(path, *grid, error)
-                       : scene::readPngHeights(path, *grid, error)))
+            if (!(jpeg            ? scene::readJpegHeights(path, *grid, error)
+                  : kind == "pot" ? scene::readPotHeights(path, *grid, error)
+                                  : scene::readImageHeights(path, kind, *grid, error)))
             {
                 fail(nameLoc, "height_field: " + error);
             }
