@@ -4,7 +4,7 @@
 // there, and brought back: bumps, dents, wrinkles, ripples and waves by their own vector
 // formulas, every other pattern by the slope of its value at four points `accuracy` apart.
 // The pattern code is pov_normal_pattern.frag, the POVN_ copy of pov_pattern.frag.
-#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_SLOPE_MAP)
+#pragma import_defines(POV_NORMAL, POVN_PATTERN_BUMPS, POVN_PATTERN_DENTS, POVN_PATTERN_WRINKLES, POVN_PATTERN_RIPPLES, POVN_PATTERN_WAVES, POVN_PATTERN_QUILTED, POVN_PATTERN_IMAGE, POVN_SLOPE_MAP)
 
 #ifdef POV_NORMAL
 uniform mat4 osg_ViewMatrix;
@@ -60,6 +60,54 @@ float povSlopeMapped(float v)
 
 #if defined(POVN_PATTERN_RIPPLES) || defined(POVN_PATTERN_WAVES)
 vec3 povNWavesTilt(vec3 p); // the POVN_ copy of pov_pattern.frag's
+#endif
+
+#ifdef POVN_PATTERN_IMAGE
+// The POVN_ copy of pov_pattern.frag's image lookup.
+uniform vec4 povNImageSizeFT;
+uniform vec4 povNImageParams; // w: the texels hold palette indices
+bool povNImagePixel(vec3 p, out vec2 xy);
+vec4 povNImageColourAt(vec2 xy);
+
+// The height at pixel coordinates xy: the colour's grey, or a palette picture's index
+// (interpolated, then truncated as POV-Ray's int conversion does).
+float povBumpHeight(vec2 xy)
+{
+    vec4 c = povNImageColourAt(xy);
+    return povNImageParams.w > 0.5 ? floor(c.r + 1e-4) : dot(c.rgb, vec3(0.297, 0.589, 0.114));
+}
+
+// POV-Ray's bump_map: heights amount · povBumpHeight at the point's pixel and one pixel to the left and
+// right on the next row (wrapped around the image), the normal of the triangle through them,
+// laid in the frame of the normal n (its y; n × y its x). Off a `once` image: n.
+vec3 povBumpMapped(vec3 p, vec3 n)
+{
+    vec2 xy;
+    if (!povNImagePixel(p, xy))
+        return n;
+    vec2 size = povNImageSizeFT.xy;
+    float amount = povNormalAmount.x;
+    vec2 left = xy + vec2(-1.0, 1.0);
+    left -= size * floor(left / size);
+    vec2 right = vec2(left.x + 2.0, left.y);
+    right.x -= size.x * floor(right.x / size.x);
+    vec3 p1 = vec3(0.0, amount * povBumpHeight(xy), 0.0);
+    vec3 p2 = vec3(-1.0, amount * povBumpHeight(left), 1.0);
+    vec3 p3 = vec3(1.0, amount * povBumpHeight(right), 1.0);
+    vec3 bump = normalize(cross(p3 - p2, p1 - p2));
+    vec3 up = n;
+    vec3 across = cross(up, vec3(0.0, 1.0, 0.0));
+    float len = length(across);
+    if (len < 1e-6)
+    {
+        up = vec3(0.0, n.y > 0.0 ? 1.0 : -1.0, 0.0);
+        across = vec3(1.0, 0.0, 0.0);
+        len = 1.0;
+    }
+    across /= len;
+    vec3 depth = normalize(cross(across, up));
+    return across * bump.x + up * bump.y - depth * bump.z;
+}
 #endif
 
 // The tilt of a unit pattern-space normal at pattern point p (already warped).
@@ -120,7 +168,11 @@ vec3 povPerturbedNormalAt(bool back, vec3 localNormal, vec4 patternPosition)
     if (back)
         n = -n;
     vec3 p = povNPatternWarp(patternPosition.xyz / patternPosition.w);
+#ifdef POVN_PATTERN_IMAGE
+    n = povBumpMapped(p, n);
+#else
     n += povNormalTilt(p);
+#endif
     // Pattern space → the geometry's (transpose of the point map) → world, as the vertex stage
     // takes normals to world space.
     vec3 local = transpose(mat3(povNPatternMatrix)) * n;

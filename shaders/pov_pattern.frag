@@ -757,15 +757,9 @@ vec4 povImageTexel(vec2 ij)
     return texture2D(povImage, (ij + 0.5) / povImageSizeFT.xy);
 }
 
-void povImagePigment(vec3 p, out vec3 rgb, out vec2 ft)
+// The colour at pixel coordinates xy, through the image's interpolation.
+vec4 povImageColourAt(vec2 xy)
 {
-    vec2 xy;
-    if (!povImagePixel(p, xy))
-    {
-        rgb = vec3(1.0); // off the image: clear
-        ft = vec2(0.0, 1.0);
-        return;
-    }
     vec4 c;
     if (povImageParams.z < 0.5)
     {
@@ -789,6 +783,19 @@ void povImagePigment(vec3 p, out vec3 rgb, out vec2 ft)
         c = povImageTexel(i) * w.x + povImageTexel(i - vec2(1.0, 0.0)) * w.y +
             povImageTexel(i - vec2(0.0, 1.0)) * w.z + povImageTexel(i - 1.0) * w.w;
     }
+    return c;
+}
+
+void povImagePigment(vec3 p, out vec3 rgb, out vec2 ft)
+{
+    vec2 xy;
+    if (!povImagePixel(p, xy))
+    {
+        rgb = vec3(1.0); // off the image: clear
+        ft = vec2(0.0, 1.0);
+        return;
+    }
+    vec4 c = povImageColourAt(xy);
     rgb = c.rgb;
     ft = vec2(povImageSizeFT.z, 1.0 - c.a + povImageSizeFT.w);
 }

@@ -197,8 +197,8 @@ std::vector<std::string> MaterialKey::defines() const
         "CHECKER",     "HEXAGON", "BRICK",   "GRADIENT", "RADIAL", "ONION",    "SPHERICAL",
         "CYLINDRICAL", "BOXED",   "PLANAR",  "BOZO",     "BOZO",   "BUMPS",    "DENTS",
         "GRANITE",     "LEOPARD", "MARBLE",  "WOOD",     "AGATE",  "WRINKLES", "RIPPLES",
-        "WAVES",       "CRACKLE", "AVERAGE", "FUNCTION", "",       "SPIRAL1",  "SPIRAL2",
-        "QUILTED",     "MANDEL",  "JULIA",   "SLOPE"}; // image maps: no normal
+        "WAVES",       "CRACKLE", "AVERAGE", "FUNCTION", "IMAGE",  "SPIRAL1",  "SPIRAL2",
+        "QUILTED",     "MANDEL",  "JULIA",   "SLOPE"}; // IMAGE: a bump_map
     const unsigned n = normal();
     if (n > 0 && n <= sizeof(normals) / sizeof(normals[0]) && *normals[n - 1])
     {

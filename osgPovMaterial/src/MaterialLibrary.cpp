@@ -149,10 +149,10 @@ void bindImage(osg::StateSet& ss, const PatternParams& p, const std::string& pre
     }
     ss.setTextureAttribute(unit, p.image.get(), osg::StateAttribute::ON);
     ss.addUniform(new osg::Uniform((prefix + "Image").c_str(), static_cast<int>(unit)));
-    ss.addUniform(
-        new osg::Uniform((prefix + "ImageParams").c_str(),
-                         osg::Vec4(static_cast<float>(p.imageMapping), p.imageOnce ? 1.0f : 0.0f,
-                                   static_cast<float>(p.imageInterpolate), 0.0f)));
+    ss.addUniform(new osg::Uniform(
+        (prefix + "ImageParams").c_str(),
+        osg::Vec4(static_cast<float>(p.imageMapping), p.imageOnce ? 1.0f : 0.0f,
+                  static_cast<float>(p.imageInterpolate), p.imageIndexHeights ? 1.0f : 0.0f)));
     const osg::Image* picture = p.image->getImage();
     ss.addUniform(new osg::Uniform((prefix + "ImageSizeFT").c_str(),
                                    osg::Vec4(picture ? static_cast<float>(picture->s()) : 1.0f,
@@ -771,6 +771,10 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         if (key.normalNeedsNoise() || p.normal.pattern.warpsReadNoise())
         {
             bindNoise(*slot, "povN");
+        }
+        if (p.normal.pattern.kind == PatternParams::Kind::Image && p.normal.pattern.image)
+        {
+            bindImage(*slot, p.normal.pattern, "povN"); // a bump_map's picture
         }
     }
     return slot.get();

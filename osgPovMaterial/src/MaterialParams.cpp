@@ -23,15 +23,15 @@ auto tie(const MaterialParams& p)
 
 auto tie(const PatternParams& p)
 {
-    return std::tie(p.kind, p.uvMapping, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency,
-                    p.phase, p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb,
-                    p.noiseGenerator, p.crackleMetric, p.crackleOffset, p.crackleSolid,
-                    p.fractalIterations, p.fractalExponent, p.fractalMagnet, p.interiorType,
-                    p.interiorFactor, p.exteriorType, p.exteriorFactor, p.slopeLow, p.slopeRange,
-                    p.slopeWeight, p.slopePointAt, p.altitude, p.altitudeLow, p.altitudeRange,
-                    p.altitudeWeight, p.waveCount, p.colors, p.transmits, p.values, p.pigmentMap,
-                    p.function, p.functionPatterns, p.warps, p.image, p.imageMapping, p.imageOnce,
-                    p.imageInterpolate, p.imageFilter, p.imageTransmit, p.imageSeeThrough);
+    return std::tie(
+        p.kind, p.uvMapping, p.vector, p.mortar, p.wave, p.waveExponent, p.frequency, p.phase,
+        p.turbulence, p.octaves, p.lambda, p.omega, p.agateTurb, p.noiseGenerator, p.crackleMetric,
+        p.crackleOffset, p.crackleSolid, p.fractalIterations, p.fractalExponent, p.fractalMagnet,
+        p.interiorType, p.interiorFactor, p.exteriorType, p.exteriorFactor, p.slopeLow,
+        p.slopeRange, p.slopeWeight, p.slopePointAt, p.altitude, p.altitudeLow, p.altitudeRange,
+        p.altitudeWeight, p.waveCount, p.colors, p.transmits, p.values, p.pigmentMap, p.function,
+        p.functionPatterns, p.warps, p.image, p.imageMapping, p.imageOnce, p.imageInterpolate,
+        p.imageFilter, p.imageTransmit, p.imageSeeThrough, p.imageIndexHeights);
 }
 } // namespace
 

@@ -683,6 +683,20 @@ TEST(SceneBuilder, PigmentPatternsAndFunctionNormalsGetTheirCode)
     EXPECT_TRUE(shaderHolding(solid, "return 0.5915;"));
 }
 
+// A lens perturbed by a bump_map is not drawn yet: said, not silently flat.
+TEST(SceneBuilder, ACameraBumpMapWarns)
+{
+    auto b = buildText("camera { location -5*z look_at 0 normal { bump_map { png \"plasma2.png\" "
+                       "bump_size 2 } } }\nsphere { 0, 1 pigment { rgb 1 } }\n");
+    std::vector<std::string> messages;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        messages.push_back(d.message);
+    }
+    EXPECT_EQ(messages, std::vector<std::string>{
+                            "not rendered yet: camera normal bump_map (drawn without it)"});
+}
+
 namespace
 {
 

@@ -26,6 +26,7 @@ const std::vector<BoundedScene> normalScenes = {
     {"slope_map", 59.1},     // 60.69 dB: slope maps on onion, gradient, bozo; bumps ignores its own
     {"waves_count", 50.7},   // 52.26 dB: ripples and waves over number_of_waves 3
     {"list_patterns", 38.6}, // 40.16 dB: checker, hexagon and brick normals without entries
+    {"bump_map", 33.5},      // 35.00 dB: bump maps by grey and by index, interpolated, spherical
 };
 
 class NormalImage : public testing::TestWithParam<BoundedScene>
@@ -53,6 +54,13 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         // number_of_waves ignored: POV-Ray's ten sources summed (25.58 dB)
         SceneMistake{"waves_count", " number_of_waves 3", "", "waveCountIgnored"},
+        // a bump map's use_index ignored: heights by grey (25.38 dB)
+        SceneMistake{"bump_map", "bump_size 0.2 use_index", "bump_size 0.2", "useIndexIgnored"},
+        // a bump map's interpolation ignored (32.98 dB)
+        SceneMistake{"bump_map", "bump_size 4 interpolate 2", "bump_size 4",
+                     "bumpInterpolationIgnored"},
+        // a bump map's map_type ignored (32.29 dB)
+        SceneMistake{"bump_map", "map_type 1 bump_size 3", "bump_size 3", "bumpMappingIgnored"},
         // a list pattern's normal dropped (21.02 dB)
         SceneMistake{"list_patterns", "normal { hexagon 1.6 accuracy 0.12 rotate y*15 }", "",
                      "listNormalDropped"},

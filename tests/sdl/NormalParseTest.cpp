@@ -2,6 +2,7 @@
 // normal { ... } into the scene model: the pattern, its amount in each spelling, accuracy,
 // modifiers and transforms, where textures and objects move it, and what stays untyped.
 #include "TestScene.h"
+#include "scene/ImageMap.h"
 
 #include <gtest/gtest.h>
 
@@ -117,6 +118,28 @@ TEST(NormalParse, ListPatternsWithoutNormalEntriesTakeTheSlopeOfTheirIndex)
     }
     EXPECT_FALSE(t.object(3).texture.normal.pattern);
     EXPECT_TRUE(t.object(3).texture.normal.unrendered);
+}
+
+TEST(NormalParse, BumpMapsAreImagesWithTheirSizeAsAmount)
+{
+    const TestScene t(
+        "sphere { 0, 1 normal { bump_map { png \"plasma2.png\" bump_size 2 "
+        "use_index interpolate 2 } scale 3 } }\n"
+        "sphere { 0, 1 normal { bump_map { png \"plasma2.png\" map_type 1 } 0.7 } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::NormalPattern& a = normalOf(t, 0);
+    EXPECT_EQ(a.pattern.pattern.kind, scene::PatternKind::ImageMap);
+    EXPECT_EQ(a.amount, 2.0);
+    ASSERT_TRUE(a.pattern.pattern.imageMap);
+    EXPECT_TRUE(a.pattern.pattern.imageMap->useIndex);
+    EXPECT_EQ(a.pattern.pattern.imageMap->interpolate, 2);
+    EXPECT_TRUE(a.pattern.pattern.imageMap->image);
+    EXPECT_FALSE(a.pattern.pattern.imageMap->image->indices.empty()); // a palette file
+    EXPECT_DOUBLE_EQ(a.pattern.transform.matrix[0][0], 3.0);
+    const scene::NormalPattern& b = normalOf(t, 1);
+    EXPECT_EQ(b.amount, 0.7);
+    EXPECT_FALSE(b.pattern.pattern.imageMap->useIndex);
+    EXPECT_EQ(b.pattern.pattern.imageMap->mapping, scene::ImageMap::Mapping::Spherical);
 }
 
 TEST(NormalParse, SlopeMapsAsPovRayReadsThem)

@@ -919,6 +919,11 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
                         "without it)",
                         scene.camera ? scene.camera->loc : scene::SourceLoc{});
     }
+    else if (_rays.normal && _rays.normal->pattern.pattern.kind == scene::PatternKind::ImageMap)
+    {
+        warnNotRendered("camera normal bump_map (drawn without it)",
+                        scene.camera ? scene.camera->loc : scene::SourceLoc{});
+    }
     if (!drawsPlaneImage())
     {
         // What the main camera would draw is drawn around the eye instead.
@@ -2013,14 +2018,16 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     if (shape.kind == scene::PatternKind::ImageMap)
     {
         const scene::ImageMap* map = shape.imageMap.get();
-        if (!map || !map->image || !withColours)
+        if (!map || !map->image)
         {
-            warnNotRendered(std::string(withColours ? "pigment" : "normal") + " image_map" +
+            warnNotRendered(std::string(withColours ? "pigment image_map" : "normal bump_map") +
                                 (map && !map->problem.empty() ? " (" + map->problem + ")" : ""),
                             loc);
             return {};
         }
-        p.image = imageTexture(*map);
+        // A bump map told `use_index` reads a palette picture's indices.
+        p.imageIndexHeights = !withColours && map->useIndex && !map->image->indices.empty();
+        p.image = imageTexture(*map, p.imageIndexHeights);
         p.imageMapping = static_cast<int>(map->mapping);
         p.imageOnce = map->once;
         p.imageInterpolate = map->interpolate;
@@ -2117,9 +2124,10 @@ osgPovMaterial::WarpParams SceneBuilder::createWarp(const scene::Warp& w)
     return warp;
 }
 
-osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& map)
+osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& map, bool indices)
 {
-    osg::ref_ptr<osg::Texture2D>& texture = _imageTextures[{map.image.get(), map.once}];
+    osg::ref_ptr<osg::Texture2D>& texture =
+        _imageTextures[std::make_tuple(map.image.get(), map.once, indices)];
     if (texture)
     {
         return texture;
@@ -2128,7 +2136,20 @@ osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& m
     osg::ref_ptr<osg::Image> image = new osg::Image;
     image->allocateImage(picture.width, picture.height, 1, GL_RGBA, GL_FLOAT);
     image->setInternalTextureFormat(GL_RGBA32F_ARB);
-    std::copy(picture.rgba.begin(), picture.rgba.end(), reinterpret_cast<float*>(image->data()));
+    float* texels = reinterpret_cast<float*>(image->data());
+    if (indices)
+    {
+        for (std::size_t i = 0; i < picture.indices.size(); ++i)
+        {
+            const float index = static_cast<float>(picture.indices[i]);
+            texels[4 * i] = texels[4 * i + 1] = texels[4 * i + 2] = index;
+            texels[4 * i + 3] = 1.0f;
+        }
+    }
+    else
+    {
+        std::copy(picture.rgba.begin(), picture.rgba.end(), texels);
+    }
     texture = new osg::Texture2D(image.get());
     // POV-Ray's own lookup and interpolation run in the shader: nearest texels, no mipmaps.
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);

@@ -28,6 +28,7 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -212,9 +213,10 @@ protected:
                          bool pigment, const scene::SourceLoc& loc);
     /// A warp in the node kit's terms.
     static osgPovMaterial::WarpParams createWarp(const scene::Warp& w);
-    /// An image map's picture as a texture, one per picture and wrap mode.
-    osg::ref_ptr<osg::Texture2D> imageTexture(const scene::ImageMap& map);
-    std::map<std::pair<const scene::RasterImage*, bool>, osg::ref_ptr<osg::Texture2D>>
+    /// An image map's picture as a texture, one per picture and wrap mode; with `indices`, a
+    /// palette picture's index in each colour channel (a bump map's heights).
+    osg::ref_ptr<osg::Texture2D> imageTexture(const scene::ImageMap& map, bool indices = false);
+    std::map<std::tuple<const scene::RasterImage*, bool, bool>, osg::ref_ptr<osg::Texture2D>>
         _imageTextures;
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// Adds the geometry to the geode with its material and shadow role (transparent

@@ -71,10 +71,11 @@ bool readGifPixels(const std::string& path, PixelExpansion expansion, ImagePixel
     GraphicsControlBlock control{};
     control.TransparentColor = NO_TRANSPARENT_COLOR;
     DGifSavedExtensionToGCB(gif.get(), 0, &control);
-    pixels.palette = expansion == PixelExpansion::Indices;
+    const bool indices = expansion == PixelExpansion::Indices;
+    pixels.palette = true;
     pixels.hasAlpha = control.TransparentColor != NO_TRANSPARENT_COLOR;
     pixels.fileGamma = 0.0; // sRGB
-    pixels.allocate(width, height, pixels.palette ? 1 : 4, false);
+    pixels.allocate(width, height, indices ? 1 : 4, false);
     // DGifSlurp puts interlaced rows in their places; POV-Ray shows them as stored: row y
     // shows the image row stored y-th.
     std::vector<int> shownRow(static_cast<std::size_t>(height));
@@ -91,7 +92,7 @@ bool readGifPixels(const std::string& path, PixelExpansion expansion, ImagePixel
         for (int x = 0; x < width; ++x)
         {
             const int index = row[x];
-            if (pixels.palette)
+            if (indices)
             {
                 pixels.set(x, y, 0, static_cast<unsigned>(index));
                 continue;

@@ -37,6 +37,9 @@ struct ImageMap
     int interpolate = 0;
     double filterAll = 0.0;
     double transmitAll = 0.0;
+    /// `use_index`: a palette bump_map's heights are its indices, not its colours' grey (the
+    /// default, checked with povray).
+    bool useIndex = false;
 
     /// The pixel coordinates (column, row from the top, in pixels) at pattern-space point p,
     /// or none off the image (`once`, or where the mapping has no point).
@@ -50,7 +53,7 @@ struct ImageMap
     {
         return image == o.image && problem == o.problem && mapping == o.mapping && once == o.once &&
                interpolate == o.interpolate && filterAll == o.filterAll &&
-               transmitAll == o.transmitAll;
+               transmitAll == o.transmitAll && useIndex == o.useIndex;
     }
 };
 

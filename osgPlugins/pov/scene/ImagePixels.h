@@ -17,7 +17,7 @@ struct ImagePixels
     int height = 0;
     int channels = 0;
     bool sixteen = false; ///< 16 bits a channel, else 8
-    bool palette = false; ///< the file's colours are palette indices
+    bool palette = false; ///< the file's colours are palette indices (however expanded)
     bool hasAlpha = false;
     /// The decoding exponent its gAMA chunk gives (1 / stored gamma); 0 without one or with an
     /// sRGB chunk (sRGB).

@@ -29,6 +29,24 @@ bool readImage(const std::string& path, const std::string& kind, const ImageDeco
     // The file's encoding: a PNG's gAMA or sRGB chunk, else sRGB (POV-Ray 3.7's default).
     const double fileGamma = decoding.fileGammaGiven ? decoding.fileGamma : png.fileGamma;
     image.hasAlpha = png.hasAlpha;
+    // A palette file's indices too, which a bump_map with use_index reads.
+    if (png.palette)
+    {
+        ImagePixels indices;
+        if (!readImagePixels(path, kind, PixelExpansion::Indices, indices, error))
+        {
+            return false;
+        }
+        image.indices.resize(static_cast<std::size_t>(indices.width) * indices.height);
+        for (int y = 0; y < indices.height; ++y)
+        {
+            for (int x = 0; x < indices.width; ++x)
+            {
+                image.indices[static_cast<std::size_t>(y) * indices.width + x] =
+                    static_cast<std::uint8_t>(indices.sample(x, y, 0));
+            }
+        }
+    }
     image.width = png.width;
     image.height = png.height;
     image.rgba.assign(static_cast<std::size_t>(png.width) * png.height * 4, 0.0f);

@@ -4,6 +4,7 @@
 // An image_map's picture as POV-Ray 3.7 reads it: RGBA, each channel 0 .. 1, the colour
 // decoded from the file's gamma to the scene's working gamma, row 0 the image's top row.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ struct RasterImage
     /// 1 − alpha).
     std::vector<float> rgba;
     bool hasAlpha = false;
+    /// A palette file's index of each pixel (row · width + column); empty for other files.
+    std::vector<std::uint8_t> indices;
 };
 
 /// How an image's stored values become the scene's: decoded from the file's encoding (the PNG's

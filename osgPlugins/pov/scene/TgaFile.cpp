@@ -138,7 +138,7 @@ bool readTgaPixels(const std::string& path, PixelExpansion expansion, ImagePixel
                       b.begin() + static_cast<std::ptrdiff_t>(at + count * pixelBytes));
     }
     const bool indices = expansion == PixelExpansion::Indices;
-    pixels.palette = indices && mapped;
+    pixels.palette = mapped;
     pixels.hasAlpha = mapped ? mapBits == 32 || mapBits == 16 : alphaBits;
     pixels.fileGamma = 0.0; // sRGB
     pixels.allocate(width, height, indices ? (mapped || grey ? 1 : 3) : 4, false);

@@ -371,7 +371,9 @@ private:
                    const char* block);
     /// image_map { [TYPE] "file" | function W, H {...} { map_type N | once | interpolate N |
     /// gamma G | filter all F | transmit all F | ... } } (the keyword is next).
-    std::shared_ptr<const scene::ImageMap> parseImageMap();
+    /// `image_map { ... }`, or with `bumpSize` `bump_map { ... bump_size F }` (the size, when
+    /// written, into *bumpSize).
+    std::shared_ptr<const scene::ImageMap> parseImageMap(double* bumpSize = nullptr);
     /// An image file's kind keyword (png, jpeg, ...) if one is next, else "".
     std::string parseImageKind();
     /// The pictures read, by path and decoding.

@@ -2,6 +2,9 @@
 // normal { ... }: the pattern that tilts the shading normal, its amount and modifiers.
 #include "Parser.h"
 
+#include <cmath>
+#include <limits>
+
 namespace osgPov::sdl
 {
 
@@ -105,6 +108,21 @@ scene::Normal Parser::parseNormal(const scene::Normal& base)
         }
         const bool listPattern =
             t.is(Keyword::Checker) || t.is(Keyword::Hexagon) || t.is(Keyword::Brick);
+        if (t.is(Keyword::BumpMap))
+        {
+            // `bump_map { IMAGE ... bump_size F }`: the image's grey as heights (POV-Ray's
+            // bump_map); the size written inside is the amount.
+            double size = std::numeric_limits<double>::quiet_NaN();
+            scene::PigmentPattern started;
+            started.pattern.kind = scene::PatternKind::ImageMap;
+            started.pattern.imageMap = parseImageMap(&size);
+            start(std::move(started));
+            if (!std::isnan(size))
+            {
+                pattern->amount = size;
+            }
+            continue;
+        }
         if (listPattern && !listOfNormalsAfterWord())
         {
             // `brick 0.75`: no normals as entries. POV-Ray takes the slope of the entry index,

@@ -492,10 +492,11 @@ std::string imageKindOf(const std::string& file)
     return kind;
 }
 
-std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
+std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
 {
     next();
-    const Token open = expect(TokenKind::LBrace, "'{' after image_map");
+    const std::string block = bumpSize ? "bump_map" : "image_map";
+    const Token open = expect(TokenKind::LBrace, ("'{' after " + block).c_str());
     auto map = std::make_shared<scene::ImageMap>();
     std::string kind = parseImageKind();
     std::string file;
@@ -513,7 +514,7 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
         const Value name = parseAdditive();
         if (!std::holds_alternative<std::string>(name))
         {
-            fail(nameLoc, "image_map: the image file name must be a string");
+            fail(nameLoc, block + ": the image file name must be a string");
         }
         file = std::get<std::string>(name);
     }
@@ -535,7 +536,12 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
         }
         if (t.is(TokenKind::End))
         {
-            fail(open.loc, "'}' expected to close 'image_map {'");
+            fail(open.loc, "'}' expected to close '" + block + " {'");
+        }
+        if (bumpSize && accept(Keyword::BumpSize))
+        {
+            *bumpSize = parseFloat();
+            continue;
         }
         if (accept(Keyword::MapType))
         {
@@ -585,11 +591,12 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
         else if (peek().is(Keyword::UseColor) || peek().is(Keyword::UseColour) ||
                  peek().is(Keyword::UseIndex) || peek().is(Keyword::UseAlpha))
         {
-            next(); // what an image pattern reads; the pigment takes the colours
+            // What a bump map's heights read (an image_map pigment takes the colours).
+            map->useIndex = next().is(Keyword::UseIndex);
         }
         else
         {
-            fail(t.loc, "unexpected " + describeToken(t) + " in image_map");
+            fail(t.loc, "unexpected " + describeToken(t) + " in " + block);
         }
     }
     if (!map->problem.empty() || file.empty())
@@ -599,7 +606,7 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
     const std::string path = findIncludeFile(file, nameLoc.fileId);
     if (path.empty())
     {
-        fail(nameLoc, "cannot find image_map image \"" + file + "\"");
+        fail(nameLoc, "cannot find " + block + " image \"" + file + "\"");
     }
     if (!scene::readsImageKind(kind))
     {
@@ -619,7 +626,7 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap()
         std::string error;
         if (!scene::readImage(path, kind, decoding, *read, error))
         {
-            fail(nameLoc, "image_map: " + error);
+            fail(nameLoc, block + ": " + error);
         }
         image = std::move(read);
     }
