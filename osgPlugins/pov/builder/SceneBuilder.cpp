@@ -228,18 +228,38 @@ mirrorUnits(const scene::Scene& scene,
             }
         }
     };
-    for (const scene::Object& object : scene.objects)
+    // Each child's cubes render the whole scene again: past a few of them (a stack of glass
+    // blocks, advanced/blocks/stackertransp, took more than 120 s to build) the unions stay
+    // whole, as top-level objects.
+    constexpr std::size_t maxChildUnits = 8;
+    for (const bool split : {true, false})
     {
-        const bool open = openUnion(object);
-        if (open && unbounded(object))
+        units.clear();
+        for (const scene::Object& object : scene.objects)
         {
-            addChildren(object, object.transform, object.texture, true);
-            continue;
+            const bool open = split && openUnion(object);
+            if (open && unbounded(object))
+            {
+                addChildren(object, object.transform, object.texture, true);
+                continue;
+            }
+            units.push_back({&object, scene::Object{}, &object.texture, false, {}});
+            if (open && !refracting(object, object.texture))
+            {
+                addChildren(object, object.transform, object.texture, false);
+            }
         }
-        units.push_back({&object, scene::Object{}, &object.texture, false, {}});
-        if (open && !refracting(object, object.texture))
+        const auto children =
+            std::count_if(units.begin(), units.end(),
+                          [&](const CubeUnit& u)
+                          {
+                              // the children that get mirrors of their own
+                              return u.child && (reflectsAnywhere(*u.object, u.texture) ||
+                                                 refracting(*u.object, *u.texture));
+                          });
+        if (static_cast<std::size_t>(children) <= maxChildUnits)
         {
-            addChildren(object, object.transform, object.texture, false);
+            break;
         }
     }
     return units;
