@@ -5,8 +5,23 @@
 #include "PngFile.h"
 #include "TgaFile.h"
 
+#include <fstream>
+#include <iterator>
+
 namespace osgPov::scene
 {
+
+bool readFileBytes(const std::string& path, std::string& bytes, std::string& error)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+    {
+        error = "cannot open '" + path + "'";
+        return false;
+    }
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+}
 
 bool readsImageKind(const std::string& kind)
 {

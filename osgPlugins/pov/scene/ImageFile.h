@@ -11,6 +11,10 @@
 namespace osgPov::scene
 {
 
+/// The whole file in `bytes`; false with `error` set when it cannot be opened (the readers of
+/// the formats without a library share it).
+bool readFileBytes(const std::string& path, std::string& bytes, std::string& error);
+
 /// Whether files of `kind` are read (png, gif, tga, ppm, pgm).
 bool readsImageKind(const std::string& kind);
 

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "NetpbmFile.h"
+#include "ImageFile.h"
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <iterator>
 
 namespace osgPov::scene
 {
@@ -59,13 +58,11 @@ struct NetpbmHeader
 bool readNetpbmPixels(const std::string& path, PixelExpansion expansion, ImagePixels& pixels,
                       std::string& error)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
+    std::string bytes;
+    if (!readFileBytes(path, bytes, error))
     {
-        error = "cannot open '" + path + "'";
         return false;
     }
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const char kind = bytes.size() >= 2 && bytes[0] == 'P' ? bytes[1] : '\0';
     if (kind != '2' && kind != '3' && kind != '5' && kind != '6')
     {

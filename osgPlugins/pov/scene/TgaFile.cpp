@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "TgaFile.h"
+#include "ImageFile.h"
 
 #include <array>
-#include <fstream>
-#include <iterator>
 
 namespace osgPov::scene
 {
@@ -38,13 +37,11 @@ std::array<unsigned, 4> colourOf(const unsigned char* p, int bytes, bool alpha)
 bool readTgaPixels(const std::string& path, PixelExpansion expansion, ImagePixels& pixels,
                    std::string& error)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
+    std::string b;
+    if (!readFileBytes(path, b, error))
     {
-        error = "cannot open '" + path + "'";
         return false;
     }
-    const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const auto damaged = [&](const char* why)
     {
         error = "'" + path + "' " + why;
