@@ -65,7 +65,7 @@ vec3 povNWavesTilt(vec3 p); // the POVN_ copy of pov_pattern.frag's
 #ifdef POVN_PATTERN_IMAGE
 // The POVN_ copy of pov_pattern.frag's image lookup.
 uniform vec4 povNImageSizeFT;
-uniform vec4 povNImageParams; // w: the texels hold palette indices
+uniform vec4 povNImageParams; // w: 1 the texels hold palette indices
 bool povNImagePixel(vec3 p, out vec2 xy);
 vec4 povNImageColourAt(vec2 xy);
 
@@ -74,7 +74,7 @@ vec4 povNImageColourAt(vec2 xy);
 float povBumpHeight(vec2 xy)
 {
     vec4 c = povNImageColourAt(xy);
-    return povNImageParams.w > 0.5 ? floor(c.r + 1e-4) : dot(c.rgb, vec3(0.297, 0.589, 0.114));
+    return abs(povNImageParams.w - 1.0) < 0.5 ? floor(c.r + 1e-4) : dot(c.rgb, vec3(0.297, 0.589, 0.114));
 }
 
 // POV-Ray's bump_map: heights amount · povBumpHeight at the point's pixel and one pixel to the left and

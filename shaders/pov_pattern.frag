@@ -694,7 +694,8 @@ vec3 povPatternWarp(vec3 p)
 // float texels, nearest, repeated (clamped with `once`); interpolation by four fetches.
 uniform sampler2D povImage;
 uniform vec4 povImageParams; // mapping (0 planar, 1 spherical, 2 cylindrical, 5 torus), once,
-                             // interpolate
+                             // interpolate; w: 1 the texels hold palette indices, 2 the
+                             // texture's lower half of rows holds each pixel's filter (in r)
 uniform vec4 povImageSizeFT; // width, height, filter all, transmit all
 
 // The pixel (column, row from the top) at pattern-space point p; false off the image.
@@ -751,19 +752,25 @@ bool povImagePixel(vec3 p, out vec2 xy)
     return true;
 }
 
-// Pixel ij, wrapped or clamped by the texture's own wrap mode.
-vec4 povImageTexel(vec2 ij)
+// Pixel ij's colour (lower 0) or filter (lower 1: the texture's lower half), wrapped, or
+// clamped with `once`.
+vec4 povImageTexel(vec2 ij, float lower)
 {
-    return texture2D(povImage, (ij + 0.5) / povImageSizeFT.xy);
+    vec2 size = povImageSizeFT.xy;
+    ij = povImageParams.y > 0.5 ? clamp(ij, vec2(0.0), size - 1.0) : ij - size * floor(ij / size);
+    ij = min(ij, size - 1.0); // the division's rounding
+    float rows = povImageParams.w > 1.5 ? 2.0 : 1.0;
+    return texture2D(povImage, (ij + vec2(0.0, lower * size.y) + 0.5) / vec2(size.x, size.y * rows));
 }
 
-// The colour at pixel coordinates xy, through the image's interpolation.
-vec4 povImageColourAt(vec2 xy)
+// The colour (lower 0) or the filter (lower 1) at pixel coordinates xy, through the image's
+// interpolation (POV-Ray blends each corner's filter and transmit with its colour).
+vec4 povImageBlendAt(vec2 xy, float lower)
 {
     vec4 c;
     if (povImageParams.z < 0.5)
     {
-        c = povImageTexel(floor(xy));
+        c = povImageTexel(floor(xy), lower);
     }
     else
     {
@@ -780,10 +787,16 @@ vec4 povImageColourAt(vec2 xy)
                           vec4(1e-30));
             w /= w.x + w.y + w.z + w.w;
         }
-        c = povImageTexel(i) * w.x + povImageTexel(i - vec2(1.0, 0.0)) * w.y +
-            povImageTexel(i - vec2(0.0, 1.0)) * w.z + povImageTexel(i - 1.0) * w.w;
+        c = povImageTexel(i, lower) * w.x + povImageTexel(i - vec2(1.0, 0.0), lower) * w.y +
+            povImageTexel(i - vec2(0.0, 1.0), lower) * w.z + povImageTexel(i - 1.0, lower) * w.w;
     }
     return c;
+}
+
+// The colour at pixel coordinates xy, through the image's interpolation.
+vec4 povImageColourAt(vec2 xy)
+{
+    return povImageBlendAt(xy, 0.0);
 }
 
 void povImagePigment(vec3 p, out vec3 rgb, out vec2 ft)
@@ -797,7 +810,8 @@ void povImagePigment(vec3 p, out vec3 rgb, out vec2 ft)
     }
     vec4 c = povImageColourAt(xy);
     rgb = c.rgb;
-    ft = vec2(povImageSizeFT.z, 1.0 - c.a + povImageSizeFT.w);
+    float entryFilter = povImageParams.w > 1.5 ? povImageBlendAt(xy, 1.0).r : 0.0;
+    ft = vec2(povImageSizeFT.z + entryFilter, 1.0 - c.a + povImageSizeFT.w);
 }
 #endif
 

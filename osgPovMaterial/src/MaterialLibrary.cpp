@@ -149,15 +149,19 @@ void bindImage(osg::StateSet& ss, const PatternParams& p, const std::string& pre
     }
     ss.setTextureAttribute(unit, p.image.get(), osg::StateAttribute::ON);
     ss.addUniform(new osg::Uniform((prefix + "Image").c_str(), static_cast<int>(unit)));
-    ss.addUniform(new osg::Uniform(
-        (prefix + "ImageParams").c_str(),
-        osg::Vec4(static_cast<float>(p.imageMapping), p.imageOnce ? 1.0f : 0.0f,
-                  static_cast<float>(p.imageInterpolate), p.imageIndexHeights ? 1.0f : 0.0f)));
+    ss.addUniform(
+        new osg::Uniform((prefix + "ImageParams").c_str(),
+                         osg::Vec4(static_cast<float>(p.imageMapping), p.imageOnce ? 1.0f : 0.0f,
+                                   static_cast<float>(p.imageInterpolate),
+                                   p.imageIndexHeights ? 1.0f
+                                   : p.imageFilterRows ? 2.0f
+                                                       : 0.0f)));
     const osg::Image* picture = p.image->getImage();
-    ss.addUniform(new osg::Uniform((prefix + "ImageSizeFT").c_str(),
-                                   osg::Vec4(picture ? static_cast<float>(picture->s()) : 1.0f,
-                                             picture ? static_cast<float>(picture->t()) : 1.0f,
-                                             p.imageFilter, p.imageTransmit)));
+    const int rows = picture ? (p.imageFilterRows ? picture->t() / 2 : picture->t()) : 1;
+    ss.addUniform(
+        new osg::Uniform((prefix + "ImageSizeFT").c_str(),
+                         osg::Vec4(picture ? static_cast<float>(picture->s()) : 1.0f,
+                                   static_cast<float>(rows), p.imageFilter, p.imageTransmit)));
 }
 
 /// The uniforms of pov_pattern.frag (prefix "pov") or of its normal copy ("povN").

@@ -31,7 +31,7 @@ auto tie(const PatternParams& p)
         p.slopeRange, p.slopeWeight, p.slopePointAt, p.altitude, p.altitudeLow, p.altitudeRange,
         p.altitudeWeight, p.waveCount, p.colors, p.transmits, p.values, p.pigmentMap, p.function,
         p.functionPatterns, p.warps, p.image, p.imageMapping, p.imageOnce, p.imageInterpolate,
-        p.imageFilter, p.imageTransmit, p.imageSeeThrough, p.imageIndexHeights);
+        p.imageFilter, p.imageTransmit, p.imageSeeThrough, p.imageIndexHeights, p.imageFilterRows);
 }
 } // namespace
 

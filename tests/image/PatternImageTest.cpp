@@ -47,6 +47,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"warps_mapping", 42.5},      // 44.05 dB: black hole, spherical, toroidal, cylindrical, cubic
     {"image_map", 31.5},          // 33.09 dB: every image mapping, once, alpha, interpolation
     {"image_formats", 32.9},      // 34.42 dB: GIF, Targa, PPM maps; GIF and POT height fields
+    {"palette_entries", 46.2},    // 47.79 dB: palette entries' filter and transmit, cast too
     {"spirals", 48.1},            // 49.67 dB: spiral1 and spiral2, a spiral normal, turbulence
     {"noise", 45.4},              // 46.98 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 42.8},         // 44.34 dB
@@ -334,6 +335,18 @@ INSTANTIATE_TEST_SUITE_P(
         // the PPM's linear values read as another file's sRGB ones (27.18 dB)
         SceneMistake{"image_formats", "ppm \"image_formats.ppm\"", "tga \"image_formats.tga\"",
                      "ppmReadAsTarga"},
+        // a palette's `transmit all` added to the clear entry's alpha, not set (35.94 dB)
+        SceneMistake{"palette_entries", "transmit all 0.2 transmit 1, 0.9",
+                     "transmit all 0.2 transmit 0, 1.2 transmit 1, 0.9", "paletteAllAddedToAlpha"},
+        // the assignments taken in the wrong order: `all` last (24.21 dB)
+        SceneMistake{"palette_entries", "transmit all 0.2 transmit 1, 0.9",
+                     "transmit 1, 0.9 transmit all 0.2", "paletteAssignmentsReordered"},
+        // the entries' filters ignored (29.10 dB)
+        SceneMistake{"palette_entries", " filter 2, 0.8 filter 3, 0.5", "",
+                     "paletteFiltersIgnored"},
+        // the entries' own transmits ignored (23.16 dB)
+        SceneMistake{"palette_entries", "transmit 1, 0.9 transmit 4, 0.6", "",
+                     "paletteTransmitsIgnored"},
         // pigment_pattern's inner pigment without its own transforms (34.15 dB)
         SceneMistake{"pigment_pattern", "scale 0.4 rotate y*30 ", "", "innerPigmentNotMoved"},
         // a pigment_pattern normal left flat (34.11 dB)

@@ -778,10 +778,64 @@ TEST(PatternParse, ImageMapsAsPovRay)
     // What cannot be drawn says why; a missing file is an error.
     const TestScene gif("sphere { 0, 1 pigment { image_map { gif \"x.gif\" } } }\n");
     EXPECT_NE(gif.diagnostics().find("cannot find image_map image \"x.gif\""), std::string::npos);
-    const TestScene palette("sphere { 0, 1 pigment { image_map { png " + rgb +
-                            " transmit 3, 0.5 } } }\n");
-    ASSERT_TRUE(palette.scene) << palette.diagnostics();
-    EXPECT_EQ(patternOf(palette).pattern.imageMap->problem, "transmit of one palette entry");
+}
+
+TEST(PatternParse, PaletteEntriesFilterAndTransmitAsPovRay)
+{
+    // What povray 3.7.0.10 printed through `function { pigment {} }` for a 4 × 2 palette PNG
+    // (entry 0 white and clear by its tRNS chunk): on a palette, `transmit all` sets each
+    // entry's transmit in place of its alpha, and later assignments win; interpolation blends
+    // the corners' filter and transmit.
+    const std::string dir = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/patterns/";
+    const std::string palette = "\"" + dir + "image_palette.png\"";
+    const std::string entries =
+        " transmit all 0.2 transmit 1, 0.5 filter 2, 0.6 filter 3, 0.3 transmit 3, 0.3";
+    const TestScene t("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      palette + entries +
+                      " } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png " +
+                      palette + entries + " interpolate 2 } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    struct Expected
+    {
+        std::size_t object;
+        glm::dvec3 point;
+        double rgbft[5];
+    };
+    const Expected expected[] = {
+        {0, {0.1, 0.9, 0}, {1, 1, 1, 0, 0.2}},
+        {0, {0.4, 0.9, 0}, {1, 0.090842, 1, 0, 0.5}},
+        {0, {0.6, 0.9, 0}, {1, 1, 0.090842, 0.6, 0.2}},
+        {0, {0.9, 0.9, 0}, {0.090842, 1, 1, 0.3, 0.3}},
+        {0, {0.1, 0.2, 0}, {0, 0, 0, 0, 0.2}},
+        {1, {0.3, 0.6, 0}, {0.719077, 0.464512, 0.91, 0.063, 0.368}},
+        {1, {0.55, 0.45, 0}, {0.836352, 0.890901, 0.363589, 0.474, 0.254}},
+    };
+    for (const Expected& e : expected)
+    {
+        const scene::Color c = patternOf(t, e.object).at(e.point);
+        const double got[5] = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+        for (int k = 0; k < 5; ++k)
+        {
+            EXPECT_NEAR(got[k], e.rgbft[k], 1.5e-6)
+                << "object " << e.object << ", x " << e.point.x << ", channel " << k;
+        }
+    }
+    // As POV-Ray: an entry of a picture without a palette, or past the palette, is an error.
+    const TestScene rgb("sphere { 0, 1 pigment { image_map { png \"" + dir +
+                        "image_rgb.png\" transmit 3, 0.5 } } }\n");
+    EXPECT_FALSE(rgb.scene);
+    EXPECT_NE(rgb.firstError().find("test.pov:1:"), std::string::npos) << rgb.firstError();
+    EXPECT_NE(rgb.firstError().find("has no palette"), std::string::npos) << rgb.firstError();
+    const TestScene past("sphere { 0, 1 pigment { image_map { png " + palette +
+                         " filter 5, 0.5 } } }\n");
+    EXPECT_FALSE(past.scene);
+    EXPECT_NE(past.firstError().find("palette entry 5 is out of range"), std::string::npos)
+        << past.firstError();
+    const TestScene below("sphere { 0, 1 pigment { image_map { png " + palette +
+                          " filter -1, 0.5 } } }\n");
+    EXPECT_TRUE(below.scene) << below.diagnostics(); // -0.99 truncates to entry 0
 }
 
 TEST(PatternParse, MappingWarpsAndBlackHolesAsPovRay)

@@ -2047,7 +2047,8 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
         }
         // A bump map told `use_index` reads a palette picture's indices.
         p.imageIndexHeights = !withColours && map->useIndex && !map->image->indices.empty();
-        p.image = imageTexture(*map, p.imageIndexHeights);
+        p.image = imageTexture(*map, p.imageIndexHeights, withColours);
+        p.imageFilterRows = withColours && map->filtersEntries();
         p.imageMapping = static_cast<int>(map->mapping);
         p.imageOnce = map->once;
         p.imageInterpolate = map->interpolate;
@@ -2144,19 +2145,24 @@ osgPovMaterial::WarpParams SceneBuilder::createWarp(const scene::Warp& w)
     return warp;
 }
 
-osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& map, bool indices)
+osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& map, bool indices,
+                                                        bool entries)
 {
-    osg::ref_ptr<osg::Texture2D>& texture =
-        _imageTextures[std::make_tuple(map.image.get(), map.once, indices)];
+    const bool ownEntries = entries && !indices && !map.palette.empty();
+    const bool filterRows = ownEntries && map.filtersEntries();
+    osg::ref_ptr<osg::Texture2D>& texture = _imageTextures[std::make_tuple(
+        map.image.get(), map.once, indices, ownEntries ? &map : nullptr)];
     if (texture)
     {
         return texture;
     }
     const scene::RasterImage& picture = *map.image;
     osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(picture.width, picture.height, 1, GL_RGBA, GL_FLOAT);
+    image->allocateImage(picture.width, filterRows ? 2 * picture.height : picture.height, 1,
+                         GL_RGBA, GL_FLOAT);
     image->setInternalTextureFormat(GL_RGBA32F_ARB);
     float* texels = reinterpret_cast<float*>(image->data());
+    std::fill(texels, texels + 4 * std::size_t(image->s()) * image->t(), 0.0f);
     if (indices)
     {
         for (std::size_t i = 0; i < picture.indices.size(); ++i)
@@ -2169,6 +2175,20 @@ osg::ref_ptr<osg::Texture2D> SceneBuilder::imageTexture(const scene::ImageMap& m
     else
     {
         std::copy(picture.rgba.begin(), picture.rgba.end(), texels);
+    }
+    if (ownEntries)
+    {
+        // Each pixel's palette entry: its transmit as 1 − alpha, its filter in the rows below.
+        const std::size_t count = std::size_t(picture.width) * picture.height;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            const glm::dvec2 ft = map.pixelFilterTransmit(i);
+            texels[4 * i + 3] = static_cast<float>(1.0 - ft.y);
+            if (filterRows)
+            {
+                texels[4 * (count + i)] = static_cast<float>(ft.x);
+            }
+        }
     }
     texture = new osg::Texture2D(image.get());
     // POV-Ray's own lookup and interpolation run in the shader: nearest texels, no mipmaps.

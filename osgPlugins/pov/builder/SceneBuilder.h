@@ -214,9 +214,13 @@ protected:
     /// A warp in the node kit's terms.
     static osgPovMaterial::WarpParams createWarp(const scene::Warp& w);
     /// An image map's picture as a texture, one per picture and wrap mode; with `indices`, a
-    /// palette picture's index in each colour channel (a bump map's heights).
-    osg::ref_ptr<osg::Texture2D> imageTexture(const scene::ImageMap& map, bool indices = false);
-    std::map<std::tuple<const scene::RasterImage*, bool, bool>, osg::ref_ptr<osg::Texture2D>>
+    /// palette picture's index in each colour channel (a bump map's heights). A pigment's
+    /// (`entries`) holds its palette entries' transmit in alpha and, when some entry has a
+    /// filter, the filters in a second half of rows (PatternParams::imageFilterRows).
+    osg::ref_ptr<osg::Texture2D> imageTexture(const scene::ImageMap& map, bool indices,
+                                              bool entries);
+    std::map<std::tuple<const scene::RasterImage*, bool, bool, const scene::ImageMap*>,
+             osg::ref_ptr<osg::Texture2D>>
         _imageTextures;
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// Adds the geometry to the geode with its material and shadow role (transparent

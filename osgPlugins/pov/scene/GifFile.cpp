@@ -73,6 +73,7 @@ bool readGifPixels(const std::string& path, PixelExpansion expansion, ImagePixel
     DGifSavedExtensionToGCB(gif.get(), 0, &control);
     const bool indices = expansion == PixelExpansion::Indices;
     pixels.palette = true;
+    pixels.paletteSize = colours ? colours->ColorCount : 0;
     pixels.hasAlpha = control.TransparentColor != NO_TRANSPARENT_COLOR;
     pixels.fileGamma = 0.0; // sRGB
     pixels.allocate(width, height, indices ? 1 : 4, false);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace osgPov::scene
 {
@@ -143,13 +144,15 @@ Color ImageMap::colorAt(const glm::dvec3& p) const
             ix = ((ix % w) + w) % w;
             iy = ((iy % h) + h) % h;
         }
-        const float* t = &image->rgba[(static_cast<std::size_t>(iy) * w + ix) * 4];
-        return glm::dvec4(t[0], t[1], t[2], t[3]);
+        const std::size_t pixel = static_cast<std::size_t>(iy) * w + ix;
+        const float* t = &image->rgba[pixel * 4];
+        const glm::dvec2 ft = pixelFilterTransmit(pixel);
+        return std::make_pair(glm::dvec3(t[0], t[1], t[2]), ft);
     };
-    glm::dvec4 rgba;
+    std::pair<glm::dvec3, glm::dvec2> rgbFT{glm::dvec3(0.0), glm::dvec2(0.0)};
     if (interpolate == 0)
     {
-        rgba = texel(at->x, at->y);
+        rgbFT = texel(at->x, at->y);
     }
     else
     {
@@ -160,18 +163,50 @@ Color ImageMap::colorAt(const glm::dvec3& p) const
         const double ix = std::floor(x);
         const double iy = std::floor(y);
         const glm::dvec4 w = cornerWeights(x - ix, y - iy, interpolate == 4);
-        rgba = texel(ix, iy) * w[0] + texel(ix - 1, iy) * w[1] + texel(ix, iy - 1) * w[2] +
-               texel(ix - 1, iy - 1) * w[3];
+        // POV-Ray blends the corners' filter and transmit with their colours.
+        const std::pair<glm::dvec3, glm::dvec2> corners[4] = {
+            texel(ix, iy), texel(ix - 1, iy), texel(ix, iy - 1), texel(ix - 1, iy - 1)};
+        for (int k = 0; k < 4; ++k)
+        {
+            rgbFT.first += corners[k].first * w[k];
+            rgbFT.second += corners[k].second * w[k];
+        }
     }
-    c.rgb = glm::dvec3(rgba);
-    c.filter = filterAll;
-    c.transmit = (1.0 - rgba.a) + transmitAll;
+    c.rgb = rgbFT.first;
+    c.filter = rgbFT.second.x + filterAll;
+    c.transmit = rgbFT.second.y + transmitAll;
     return c;
+}
+
+glm::dvec2 ImageMap::pixelFilterTransmit(std::size_t pixel) const
+{
+    const double fileTransmit = 1.0 - image->rgba[pixel * 4 + 3];
+    if (palette.empty() || pixel >= image->indices.size())
+    {
+        return glm::dvec2(0.0, fileTransmit);
+    }
+    const std::size_t index = image->indices[pixel];
+    if (index >= palette.size())
+    {
+        return glm::dvec2(0.0, fileTransmit);
+    }
+    const PaletteEntry& entry = palette[index];
+    return glm::dvec2(entry.filter.value_or(0.0), entry.transmit.value_or(fileTransmit));
+}
+
+bool ImageMap::filtersEntries() const
+{
+    return std::any_of(palette.begin(), palette.end(),
+                       [](const PaletteEntry& e) { return e.filter.value_or(0.0) != 0.0; });
 }
 
 bool ImageMap::seeThrough() const
 {
-    return once || filterAll != 0.0 || transmitAll != 0.0 || (image && image->hasAlpha);
+    const bool entries =
+        std::any_of(palette.begin(), palette.end(),
+                    [](const PaletteEntry& e)
+                    { return e.filter.value_or(0.0) != 0.0 || e.transmit.value_or(0.0) != 0.0; });
+    return once || filterAll != 0.0 || transmitAll != 0.0 || entries || (image && image->hasAlpha);
 }
 
 } // namespace osgPov::scene

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace osgPov::scene
 {
@@ -35,8 +36,22 @@ struct ImageMap
     bool once = false;
     /// 0 none, 2 bilinear, 3 bicubic, 4 normalised distance (POV-Ray's numbers).
     int interpolate = 0;
+    /// `filter all F`, `transmit all F`: added to every pixel of a picture without a palette.
     double filterAll = 0.0;
     double transmitAll = 0.0;
+    /// A palette picture's filter and transmit per entry (`filter N, F`, `transmit N, F`;
+    /// `filter all` and `transmit all` set every entry), in the order written. An entry left
+    /// unset has filter 0 and the file's transmit (1 − alpha). Checked with povray renders.
+    struct PaletteEntry
+    {
+        std::optional<double> filter;
+        std::optional<double> transmit;
+        bool operator==(const PaletteEntry& o) const
+        {
+            return filter == o.filter && transmit == o.transmit;
+        }
+    };
+    std::vector<PaletteEntry> palette;
     /// `use_index`: a palette bump_map's heights are its indices, not its colours' grey (the
     /// default, checked with povray).
     bool useIndex = false;
@@ -46,14 +61,18 @@ struct ImageMap
     std::optional<glm::dvec2> pixelAt(const glm::dvec3& p) const;
     /// The colour at pattern-space point p; off the image clear (white, transmit 1).
     Color colorAt(const glm::dvec3& p) const;
-    /// Whether some point shows through (alpha, filter or transmit all, `once`).
+    /// Pixel `pixel`'s (row · width + column) own filter and transmit, before the `all` sums.
+    glm::dvec2 pixelFilterTransmit(std::size_t pixel) const;
+    /// Whether some palette entry has a filter.
+    bool filtersEntries() const;
+    /// Whether some point shows through (alpha, filter or transmit, `once`).
     bool seeThrough() const;
 
     bool operator==(const ImageMap& o) const
     {
         return image == o.image && problem == o.problem && mapping == o.mapping && once == o.once &&
                interpolate == o.interpolate && filterAll == o.filterAll &&
-               transmitAll == o.transmitAll && useIndex == o.useIndex;
+               transmitAll == o.transmitAll && palette == o.palette && useIndex == o.useIndex;
     }
 };
 

@@ -18,6 +18,7 @@ struct ImagePixels
     int channels = 0;
     bool sixteen = false; ///< 16 bits a channel, else 8
     bool palette = false; ///< the file's colours are palette indices (however expanded)
+    int paletteSize = 0;  ///< the palette's entries (0 without one)
     bool hasAlpha = false;
     /// The decoding exponent its gAMA chunk gives (1 / stored gamma); 0 without one or with an
     /// sRGB chunk (sRGB).

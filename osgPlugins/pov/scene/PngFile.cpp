@@ -65,6 +65,12 @@ bool readPngPixels(const std::string& path, PixelExpansion expansion, ImagePixel
     }
     const int colorType = png_get_color_type(r.png, r.info);
     pixels.palette = colorType == PNG_COLOR_TYPE_PALETTE;
+    pixels.paletteSize = 0;
+    png_colorp entries = nullptr;
+    if (pixels.palette && png_get_PLTE(r.png, r.info, &entries, &pixels.paletteSize) == 0)
+    {
+        pixels.paletteSize = 0;
+    }
     pixels.hasAlpha =
         (colorType & PNG_COLOR_MASK_ALPHA) != 0 || png_get_valid(r.png, r.info, PNG_INFO_tRNS) != 0;
     int intent = 0;

@@ -37,6 +37,7 @@ bool readImage(const std::string& path, const std::string& kind, const ImageDeco
         {
             return false;
         }
+        image.paletteSize = png.paletteSize;
         image.indices.resize(static_cast<std::size_t>(indices.width) * indices.height);
         for (int y = 0; y < indices.height; ++y)
         {

@@ -21,6 +21,8 @@ struct RasterImage
     bool hasAlpha = false;
     /// A palette file's index of each pixel (row · width + column); empty for other files.
     std::vector<std::uint8_t> indices;
+    /// A palette file's number of entries (0 for other files).
+    int paletteSize = 0;
 };
 
 /// How an image's stored values become the scene's: decoded from the file's encoding (the PNG's

@@ -136,6 +136,7 @@ bool readTgaPixels(const std::string& path, PixelExpansion expansion, ImagePixel
     }
     const bool indices = expansion == PixelExpansion::Indices;
     pixels.palette = mapped;
+    pixels.paletteSize = mapped ? static_cast<int>(palette.size()) : 0;
     pixels.hasAlpha = mapped ? mapBits == 32 || mapBits == 16 : alphaBits;
     pixels.fileGamma = 0.0; // sRGB
     pixels.allocate(width, height, indices ? (mapped || grey ? 1 : 3) : 4, false);

@@ -15,6 +15,7 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -370,10 +371,26 @@ private:
     bool parseWarp(scene::PigmentPattern& pattern, scene::GenericItemRef& untyped,
                    const char* block);
     /// image_map { [TYPE] "file" | function W, H {...} { map_type N | once | interpolate N |
-    /// gamma G | filter all F | transmit all F | ... } } (the keyword is next).
+    /// gamma G | filter all F | transmit all F | filter N, F | transmit N, F | ... } } (the
+    /// keyword is next).
     /// `image_map { ... }`, or with `bumpSize` `bump_map { ... bump_size F }` (the size, when
     /// written, into *bumpSize).
     std::shared_ptr<const scene::ImageMap> parseImageMap(double* bumpSize = nullptr);
+    /// One `filter` or `transmit` of an image map, kept until its picture is read.
+    struct PaletteAssignment
+    {
+        bool filter = false;
+        std::optional<double> entry; ///< none: `all`
+        double value = 0.0;
+        scene::SourceLoc loc;
+        scene::SourceLoc entryLoc;
+    };
+    /// Gives the map its filters and transmits, in the order written: per palette entry (an
+    /// error for a picture without a palette, or past its entries, as in POV-Ray), `all` to
+    /// each entry of a palette or to every pixel of another picture.
+    void assignFilterTransmit(scene::ImageMap& map,
+                              const std::vector<PaletteAssignment>& assignments,
+                              const std::string& file);
     /// An image file's kind keyword (png, jpeg, ...) if one is next, else "".
     std::string parseImageKind();
     /// The pictures read, by path and decoding.

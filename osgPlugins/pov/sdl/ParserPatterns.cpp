@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <iterator>
 #include <optional>
+#include <sstream>
 #include <string_view>
 
 namespace osgPov::sdl
@@ -522,6 +523,7 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
     {
         kind = imageKindOf(file);
     }
+    std::vector<PaletteAssignment> assignments;
     scene::ImageDecoding decoding;
     // POV-Ray 3.7 decodes the picture to the working gamma; older scenes only with assumed_gamma.
     decoding.workingGamma = _globals.assumedGamma   ? *_globals.assumedGamma
@@ -574,19 +576,18 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
         }
         else if (peek().is(Keyword::Filter) || peek().is(Keyword::Transmit))
         {
-            const bool filter = next().is(Keyword::Filter);
-            if (accept(Keyword::All))
+            const Token word = next();
+            PaletteAssignment a;
+            a.filter = word.is(Keyword::Filter);
+            a.loc = word.loc;
+            if (!accept(Keyword::All))
             {
-                (filter ? map->filterAll : map->transmitAll) = parseFloat();
-            }
-            else
-            {
-                parseFloat();
+                a.entryLoc = peek().loc;
+                a.entry = parseFloat();
                 accept(TokenKind::Comma);
-                parseFloat();
-                map->problem =
-                    std::string(filter ? "filter" : "transmit") + " of one palette entry";
             }
+            a.value = parseFloat();
+            assignments.push_back(a);
         }
         else if (peek().is(Keyword::UseColor) || peek().is(Keyword::UseColour) ||
                  peek().is(Keyword::UseIndex) || peek().is(Keyword::UseAlpha))
@@ -631,7 +632,53 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
         image = std::move(read);
     }
     map->image = image;
+    assignFilterTransmit(*map, assignments, file);
     return map;
+}
+
+void Parser::assignFilterTransmit(scene::ImageMap& map,
+                                  const std::vector<PaletteAssignment>& assignments,
+                                  const std::string& file)
+{
+    const int entries = map.image->indices.empty() ? 0 : map.image->paletteSize;
+    if (entries > 0)
+    {
+        map.palette.assign(static_cast<std::size_t>(entries), scene::ImageMap::PaletteEntry{});
+    }
+    for (const PaletteAssignment& a : assignments)
+    {
+        const char* word = a.filter ? "filter" : "transmit";
+        if (!a.entry)
+        {
+            if (entries == 0)
+            {
+                (a.filter ? map.filterAll : map.transmitAll) = a.value;
+            }
+            for (scene::ImageMap::PaletteEntry& e : map.palette)
+            {
+                (a.filter ? e.filter : e.transmit) = a.value; // a palette's `all` sets each
+            }
+            continue;
+        }
+        if (entries == 0)
+        {
+            fail(a.loc, std::string(word) + " of a palette entry: \"" + file +
+                            "\" has no palette (as in POV-Ray, only palette images have one)");
+        }
+        // POV-Ray's register: the number + 0.01, truncated towards zero.
+        const double entry = *a.entry + 0.01;
+        if (!(entry > -1.0 && entry < static_cast<double>(entries)))
+        {
+            std::ostringstream number;
+            number << *a.entry;
+            fail(a.entryLoc, std::string(word) + ": palette entry " + number.str() +
+                                 " is out of range (\"" + file + "\" has " +
+                                 std::to_string(entries) + ")");
+        }
+        scene::ImageMap::PaletteEntry& e =
+            map.palette[static_cast<std::size_t>(static_cast<int>(entry))];
+        (a.filter ? e.filter : e.transmit) = a.value;
+    }
 }
 
 bool Parser::parseWarp(scene::PigmentPattern& p, scene::GenericItemRef& untyped, const char* block)

@@ -276,12 +276,13 @@ osg::ref_ptr<osg::Image> pictureOf(const osg::Image& texels)
     return out;
 }
 
-/// `image_map { … }` text, or "" when the picture cannot be saved.
+/// `image_map { … }` text, or "" when the picture cannot be saved (nor a PNG say each pixel's
+/// own filter: imageFilterRows).
 std::string imageMapText(const PatternParams& p, ExportContext& context)
 {
     const osg::Image* texels = p.image && p.image->getImage() ? p.image->getImage() : nullptr;
     if (!texels || texels->getPixelFormat() != GL_RGBA || texels->getDataType() != GL_FLOAT ||
-        !context.saveImage)
+        !context.saveImage || p.imageFilterRows)
     {
         return {};
     }
