@@ -10,6 +10,7 @@ add_library(osgPovMaterial SHARED
     src/MaterialKey.cpp
     src/MaterialLibrary.cpp
     src/MaterialParams.cpp
+    src/MediaShadows.cpp
     src/MediaVolume.cpp
     src/NoiseTextures.cpp
     src/PigmentMapCode.cpp

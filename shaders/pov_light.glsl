@@ -1,9 +1,10 @@
 #version 120
-// osgPovMaterial lights: what of light i arrives at a point before shadows (pov-model.md §4):
-// its colour through a spotlight's or cylinder light's cone, its fade_distance and fade_power,
-// and the constant media it crosses (media_attenuation). Linked into the surface program and the media program (pov_media.frag), so both
-// see a light alike.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_LIGHT_EXTINCTION)
+// osgPovMaterial lights: what of light i arrives at a point before shadow maps (pov-model.md
+// §4): its colour through a spotlight's or cylinder light's cone, its fade_distance and
+// fade_power, the constant media it crosses (media_attenuation), and the media of the containers
+// its shadow ray crosses (docs/media.md). Linked into the surface program and the media program
+// (pov_media.frag), so both see a light alike.
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_LIGHT_EXTINCTION, POV_MEDIA_SHADOWS, POV_MEDIA_SHADOW_SOLIDS)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -69,6 +70,143 @@ float povConeAttenuation(int i, vec3 P, vec3 L)
 }
 #endif
 
+#ifdef POV_MEDIA_SHADOWS
+// MaterialLibrary::addMediaShadows: per container its extinction and how its solids combine
+// (w: 0 merge, 1 intersection, 2 difference), its first solid and their count; per solid three
+// rows of world → its own coordinates, its sphere (centre, radius) or box minimum, and its box
+// maximum (w: 1 box, 0 sphere).
+uniform vec4 povMediaShadowVolume[POV_MEDIA_SHADOWS];
+uniform vec2 povMediaShadowParts[POV_MEDIA_SHADOWS];
+uniform vec4 povMediaShadowToLocal[3 * POV_MEDIA_SHADOW_SOLIDS];
+uniform vec4 povMediaShadowShape[2 * POV_MEDIA_SHADOW_SOLIDS];
+
+// Where the segment P + t·L, t in [0, reach], lies inside solid s (x ≥ y: nowhere).
+vec2 povMediaShadowSpan(int s, vec3 P, vec3 L, float reach)
+{
+    vec4 p = vec4(P, 1.0);
+    vec4 l = vec4(L, 0.0);
+    vec4 r0 = povMediaShadowToLocal[3 * s];
+    vec4 r1 = povMediaShadowToLocal[3 * s + 1];
+    vec4 r2 = povMediaShadowToLocal[3 * s + 2];
+    vec3 o = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
+    vec3 d = vec3(dot(r0, l), dot(r1, l), dot(r2, l));
+    vec4 a = povMediaShadowShape[2 * s];
+    vec4 b = povMediaShadowShape[2 * s + 1];
+    vec2 span;
+    if (b.w > 0.5)
+    {
+        d += vec3(equal(d, vec3(0.0))) * 1e-30; // a slab the ray runs along: no division by 0
+        vec3 lo = (a.xyz - o) / d;
+        vec3 hi = (b.xyz - o) / d;
+        vec3 near = min(lo, hi);
+        vec3 far = max(lo, hi);
+        span = vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
+    }
+    else
+    {
+        vec3 oc = o - a.xyz;
+        float qa = dot(d, d);
+        float qb = dot(oc, d);
+        float disc = qb * qb - qa * (dot(oc, oc) - a.w * a.w);
+        if (disc < 0.0 || qa <= 0.0)
+            return vec2(1.0, -1.0);
+        float root = sqrt(disc);
+        span = vec2(-qb - root, -qb + root) / qa;
+    }
+    return vec2(max(span.x, 0.0), min(span.y, reach));
+}
+
+// The length of the union of the first n (≤ 4) spans: the sum, by inclusion and exclusion, of
+// their intersections (each an interval).
+float povMediaShadowUnion(vec2 spans[4], int n)
+{
+    float total = 0.0;
+    for (int mask = 1; mask < 16; ++mask)
+    {
+        vec2 r = vec2(-1e30, 1e30);
+        float count = 0.0;
+        bool used = true;
+        int m = mask;
+        for (int k = 0; k < 4; ++k)
+        {
+            if (m - 2 * (m / 2) == 1)
+            {
+                used = used && k < n;
+                r = vec2(max(r.x, spans[k].x), min(r.y, spans[k].y));
+                count += 1.0;
+            }
+            m /= 2;
+        }
+        if (used)
+            total += (mod(count, 2.0) > 0.5 ? 1.0 : -1.0) * max(r.y - r.x, 0.0);
+    }
+    return total;
+}
+
+// What the containers' media let through of light on its way from P towards L over `reach`.
+// POV-Ray counts them only up to the ray's last crossing of a container's surface: the part
+// from there on to a light inside a container is left out (checked with povray: a light and a
+// point inside one box of media, or a light inside it and a point outside, are not dimmed).
+vec3 povMediaShadow(vec3 P, vec3 L, float reach)
+{
+    vec2 every[POV_MEDIA_SHADOW_SOLIDS];
+    float last = 0.0;
+    for (int s = 0; s < POV_MEDIA_SHADOW_SOLIDS; ++s)
+    {
+        vec2 span = povMediaShadowSpan(s, P, L, reach);
+        every[s] = span;
+        if (span.x < span.y)
+        {
+            if (span.x > 0.0)
+                last = max(last, span.x);
+            if (span.y < reach)
+                last = max(last, span.y);
+        }
+    }
+    vec3 depth = vec3(0.0);
+#if POV_MEDIA_SHADOW_SOLIDS == POV_MEDIA_SHADOWS
+    // Each container one solid.
+    for (int c = 0; c < POV_MEDIA_SHADOWS; ++c)
+        depth += povMediaShadowVolume[c].xyz * max(min(every[c].y, last) - every[c].x, 0.0);
+#else
+    for (int c = 0; c < POV_MEDIA_SHADOWS; ++c)
+    {
+        int first = int(povMediaShadowParts[c].x);
+        int n = int(povMediaShadowParts[c].y);
+        float combine = povMediaShadowVolume[c].w;
+        vec2 spans[4];
+        vec2 all = vec2(-1e30, 1e30);
+        for (int k = 0; k < 4; ++k)
+        {
+            spans[k] = vec2(1.0, -1.0);
+            if (k < n)
+            {
+                vec2 span = every[first + k];
+                spans[k] = vec2(span.x, min(span.y, last));
+                all = vec2(max(all.x, spans[k].x), min(all.y, spans[k].y));
+            }
+        }
+        float inside = max(spans[0].y - spans[0].x, 0.0);
+        if (n > 1 && combine > 1.5)
+        {
+            // The first solid less the others: less each other's part within the first.
+            vec2 cut[4];
+            cut[3] = vec2(1.0, -1.0);
+            for (int k = 0; k < 3; ++k)
+                cut[k] = vec2(max(spans[0].x, spans[k + 1].x), min(spans[0].y, spans[k + 1].y));
+            inside -= n == 2 ? max(cut[0].y - cut[0].x, 0.0) : povMediaShadowUnion(cut, n - 1);
+        }
+        else if (n > 1 && combine > 0.5)
+            inside = max(all.y - all.x, 0.0);
+        else if (n > 1)
+            inside = povMediaShadowUnion(spans, n);
+        depth += povMediaShadowVolume[c].xyz * max(inside, 0.0);
+    }
+#endif
+    return exp(-depth);
+}
+#endif
+
 // Light i's colour arriving at P before shadows, with the unit direction L towards it and its
 // distance (a parallel light's along its axis); black where none arrives.
 vec3 povLightArriving(int i, vec3 P, out vec3 L, out float dist)
@@ -103,6 +241,11 @@ vec3 povLightArriving(int i, vec3 P, out vec3 L, out float dist)
 #endif
 #ifdef POV_LIGHT_EXTINCTION
     lightColor *= exp(-povLightExtinction[i] * max(dist, 0.0));
+#endif
+#ifdef POV_MEDIA_SHADOWS
+    // A light that casts shadows: its shadow ray loses what the containers' media take out.
+    if (povLightParams[i].y > 0.5)
+        lightColor *= povMediaShadow(P, L, max(dist, 0.0));
 #endif
     return lightColor;
 }

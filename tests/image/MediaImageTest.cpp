@@ -27,6 +27,7 @@ const std::vector<BoundedScene> mediaScenes = {
     {"inside_solid", 68.4}, // 69.93 dB
     {"csg", 33.0},          // 34.58 dB
     {"attenuation", 38.4},  // 39.94 dB
+    {"shadow_rays", 44.5},  // 46.04 dB: shadow rays through boxes, a sphere and a shell
 };
 
 class MediaImage : public testing::TestWithParam<BoundedScene>
@@ -88,6 +89,19 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"csg", "merge {\n  box", "union {\n  box", "mergeAsUnion"},
         // a lens drawn as the two whole spheres (20.2 dB)
         SceneMistake{"csg", "intersection {", "merge {", "lensMerged"},
+        // the box of coloured absorption casting nothing (28.10 dB)
+        SceneMistake{"shadow_rays", "<-0.8, 1.9, 1.2> hollow", "<-0.8, 1.9, 1.2> hollow no_shadow",
+                     "shadowRaysUndimmed"},
+        // the floor inside the sphere lit undimmed (28.70 dB)
+        SceneMistake{"shadow_rays", "<0.6, 0.3, -0.4>, 1.1 hollow",
+                     "<0.6, 0.3, -0.4>, 1.1 hollow no_shadow", "insideUndimmed"},
+        // the shell's shadow taken for a whole sphere's (29.65 dB)
+        SceneMistake{"shadow_rays", "difference {", "merge {", "shellShadowAsSphere"},
+        // the box that holds the second light cut just below it, so that its shadow rays
+        // cross the box's top: the floor inside dimmed nearly all the way to the light, as
+        // if the part past the last crossing counted (28.18 dB)
+        SceneMistake{"shadow_rays", "<3.6, 1.6, -0.4> hollow", "<3.6, 0.75, -0.4> hollow",
+                     "lastSegmentCounted"},
         // the light the haze should dim reaches the room whole (18.3 dB)
         SceneMistake{"attenuation", "rgb 2 media_attenuation on", "rgb 2 media_attenuation off",
                      "attenuationIgnored"},

@@ -780,6 +780,38 @@ TEST(PatternParse, ImageMapsAsPovRay)
     EXPECT_NE(gif.diagnostics().find("cannot find image_map image \"x.gif\""), std::string::npos);
 }
 
+TEST(PatternParse, LegacyScenesReadPicturesThatSayNoEncodingAsStored)
+{
+    // What povray 3.7.0.10 printed for a #version 3.6 scene with assumed_gamma 1.5: a palette
+    // PNG without gAMA or sRGB chunk gives its stored 85 as the working 1/3, a PNG with gAMA
+    // 1/2.2 is decoded by it to the working gamma.
+    const std::string patterns = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/patterns/";
+    const std::string images = std::string(OSGPOV_SOURCE_DIR) + "/tests/scene/images/";
+    const TestScene t("#version 3.6;\nglobal_settings { assumed_gamma 1.5 }\n"
+                      "sphere { 0, 1 pigment { image_map { png \"" +
+                      patterns +
+                      "image_palette.png\" } } }\n"
+                      "sphere { 0, 1 pigment { image_map { png \"" +
+                      images + "formats.png\" } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const struct
+    {
+        std::size_t object;
+        glm::dvec3 point;
+        glm::dvec3 rgb;
+    } expected[] = {{0, {0.4, 0.9, 0}, {1, 0.333333, 1}},
+                    {1, {0.1, 0.9, 0}, {0.570886, 0.116860, 0.150162}},
+                    {1, {0.6, 0.3, 0}, {0.049840, 0.220635, 0.186006}}};
+    for (const auto& e : expected)
+    {
+        const glm::dvec3 got = patternOf(t, e.object).at(e.point).rgb;
+        for (int k = 0; k < 3; ++k)
+        {
+            EXPECT_NEAR(got[k], e.rgb[k], 1.5e-6) << "object " << e.object << ", channel " << k;
+        }
+    }
+}
+
 TEST(PatternParse, PaletteEntriesFilterAndTransmitAsPovRay)
 {
     // What povray 3.7.0.10 printed through `function { pigment {} }` for a 4 × 2 palette PNG

@@ -8,9 +8,13 @@
 
 #include <osgShadowExt/ShadowAtlas>
 
+#include <glm/matrix.hpp>
+#include <osg/BoundingBox>
+#include <osg/Matrixd>
 #include <osg/Program>
 
 #include <algorithm>
+#include <cstdint>
 
 namespace osgPov::builder
 {
@@ -91,7 +95,140 @@ bool containerOf(const scene::Object& object, const glm::dmat4& toWorld,
     return true;
 }
 
+/// Whether world point p lies inside `solid`.
+bool insideSolid(const osgPovMaterial::MediaSolid& solid, const osg::Matrixd& toLocal,
+                 const osg::Vec3d& p)
+{
+    const osg::Vec3d q = p * toLocal;
+    if (solid.shape == osgPovMaterial::MediaSolid::Shape::Sphere)
+    {
+        return (q - osg::Vec3d(solid.centre)).length2() <= double(solid.radius) * solid.radius;
+    }
+    return q.x() >= solid.boxMin.x() && q.y() >= solid.boxMin.y() && q.z() >= solid.boxMin.z() &&
+           q.x() <= solid.boxMax.x() && q.y() <= solid.boxMax.y() && q.z() <= solid.boxMax.z();
+}
+
+/// The world bounds of `solid`.
+osg::BoundingBoxd boundsOf(const osgPovMaterial::MediaSolid& solid)
+{
+    const bool sphere = solid.shape == osgPovMaterial::MediaSolid::Shape::Sphere;
+    const osg::Vec3d r(solid.radius, solid.radius, solid.radius);
+    const osg::Vec3d lo = sphere ? osg::Vec3d(solid.centre) - r : osg::Vec3d(solid.boxMin);
+    const osg::Vec3d hi = sphere ? osg::Vec3d(solid.centre) + r : osg::Vec3d(solid.boxMax);
+    osg::BoundingBoxd box;
+    for (int c = 0; c < 8; ++c)
+    {
+        box.expandBy(osg::Vec3d((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                (c & 4) ? hi.z() : lo.z()) *
+                     solid.toWorld);
+    }
+    return box;
+}
+
+/// Points spread over the container (`objectToWorld` its own coordinates → world), in its own
+/// coordinates: a fixed sequence, so that each build sees the same. Empty when none of the
+/// tries falls inside (a shell thinner than the tries can find).
+std::vector<glm::dvec3> pointsInside(const osgPovMaterial::MediaVolumeParams& volume,
+                                     const glm::dmat4& objectToWorld)
+{
+    using Combine = osgPovMaterial::MediaVolumeParams::Combine;
+    std::vector<osg::Matrixd> toLocal;
+    osg::BoundingBoxd box;
+    for (const osgPovMaterial::MediaSolid& s : volume.solids)
+    {
+        toLocal.push_back(osg::Matrixd::inverse(s.toWorld));
+        if (volume.combine == Combine::Merge || !box.valid())
+        {
+            box.expandBy(boundsOf(s)); // the first solid bounds an intersection or difference
+        }
+    }
+    const glm::dmat4 toObject = glm::inverse(objectToWorld);
+    std::vector<glm::dvec3> points;
+    constexpr std::size_t wanted = 512;
+    constexpr int tries = 1 << 16;
+    std::uint32_t state = 12345u;
+    auto next = [&state]()
+    {
+        state = state * 1664525u + 1013904223u; // Numerical Recipes' LCG
+        return (state >> 8) / double(1u << 24);
+    };
+    for (int t = 0; t < tries && points.size() < wanted; ++t)
+    {
+        const osg::Vec3d p(box.xMin() + next() * (box.xMax() - box.xMin()),
+                           box.yMin() + next() * (box.yMax() - box.yMin()),
+                           box.zMin() + next() * (box.zMax() - box.zMin()));
+        bool inside = volume.combine != Combine::Merge;
+        for (std::size_t i = 0; i < volume.solids.size(); ++i)
+        {
+            const bool in = insideSolid(volume.solids[i], toLocal[i], p);
+            switch (volume.combine)
+            {
+            case Combine::Merge:
+                inside = inside || in;
+                break;
+            case Combine::Intersection:
+                inside = inside && in;
+                break;
+            default:
+                inside = inside && (i == 0 ? in : !in);
+                break;
+            }
+        }
+        if (inside)
+        {
+            points.emplace_back(toObject * glm::dvec4(p.x(), p.y(), p.z(), 1.0));
+        }
+    }
+    return points;
+}
+
 } // namespace
+
+glm::dvec3 SceneBuilder::meanExtinction(const std::vector<scene::Media>& all,
+                                        const std::vector<glm::dvec3>& points,
+                                        bool& patterned) const
+{
+    glm::dvec3 sigma(0.0);
+    patterned = false;
+    for (const scene::Media& media : all)
+    {
+        const auto untyped = [](const scene::Pigment& d) { return d.unrendered && !d.pattern; };
+        if (!media.acts() || std::any_of(media.densities.begin(), media.densities.end(), untyped))
+        {
+            continue; // not drawn either (createMediaNode)
+        }
+        const glm::dvec3 perDensity = media.absorption + media.extinction * media.scattering;
+        glm::dvec3 mean(1.0);
+        const bool varies = std::any_of(media.densities.begin(), media.densities.end(),
+                                        [](const scene::Pigment& d) { return d.pattern; });
+        if (varies && !points.empty())
+        {
+            patterned = true;
+            glm::dvec3 sum(0.0);
+            for (const glm::dvec3& q : points)
+            {
+                glm::dvec3 d(1.0);
+                for (const scene::Pigment& density : media.densities)
+                {
+                    d *= density.pattern ? density.pattern->at(q, _noiseGenerator).rgb
+                                         : density.color.rgb;
+                }
+                sum += d;
+            }
+            mean = sum / double(points.size());
+        }
+        else
+        {
+            for (const scene::Pigment& density : media.densities)
+            {
+                mean *= density.pattern ? density.pattern->at(glm::dvec3(0.0), _noiseGenerator).rgb
+                                        : density.color.rgb;
+            }
+        }
+        sigma += mean * perDensity;
+    }
+    return sigma;
+}
 
 bool SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& parentToWorld,
                                 const std::optional<scene::Interior>& inherited,
@@ -135,9 +272,25 @@ bool SceneBuilder::collectMedia(const scene::Object& object, const glm::dmat4& p
                     { return m.absorption != glm::dvec3(0.0) || m.scattering != glm::dvec3(0.0); });
     if (dims && shadowed && !object.noShadow)
     {
-        // POV-Ray's shadow rays that cross the container lose what its media take out.
-        warnNotRendered("light dimmed by the media it crosses (shadow rays through media)",
-                        object.loc);
+        // POV-Ray's shadow rays that cross the container lose what its media take out (its
+        // no_shadow leaves it out of them).
+        bool patterned = false;
+        const glm::dvec3 sigma =
+            meanExtinction(interior->media, pointsInside(volume, toWorld), patterned);
+        if (sigma != glm::dvec3(0.0))
+        {
+            osgPovMaterial::MediaShadowParams shadow;
+            shadow.solids = volume.solids;
+            shadow.combine = volume.combine;
+            shadow.extinction = toOsg(sigma);
+            _mediaShadows.push_back({shadow, object.loc});
+            if (patterned)
+            {
+                warnNotRendered("shadow rays through patterned media (dimmed by the media's "
+                                "mean density)",
+                                object.loc);
+            }
+        }
     }
     if (osg::ref_ptr<osg::Node> node =
             createMediaNode(volume, interior->media, lights, shadowed, object.loc))

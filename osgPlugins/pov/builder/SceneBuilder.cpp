@@ -772,6 +772,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     // Media inside the top-level spheres and boxes, drawn after the opaque surfaces. Like fog,
     // POV-Ray's media act only on rays that start outside every solid that is not hollow.
     _mediaDrawn.clear();
+    _mediaShadows.clear();
     std::vector<osg::ref_ptr<osg::Node>> mediaNodes;
     if (!_cameraInSolid)
     {
@@ -784,6 +785,23 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
             {
                 mediaNodes[i]->setNodeMask(~(castsShadowMask | transmitsShadowMask));
             }
+        }
+    }
+    if (!_mediaShadows.empty())
+    {
+        std::vector<osgPovMaterial::MediaShadowParams> shadows;
+        for (const auto& [params, loc] : _mediaShadows)
+        {
+            shadows.push_back(params);
+        }
+        const unsigned kept = osgPovMaterial::MaterialLibrary::addMediaShadows(
+            *result.root->getOrCreateStateSet(), shadows);
+        for (std::size_t i = kept; i < _mediaShadows.size(); ++i)
+        {
+            warnNotRendered("light dimmed by the media of more than " +
+                                std::to_string(osgPovMaterial::MaterialLibrary::maxMediaShadows) +
+                                " containers (shadow rays through the first)",
+                            _mediaShadows[i].second);
         }
     }
     std::vector<osg::ref_ptr<osgPovMaterial::PlanarMirror>> mirrors = createMirrors(scene);

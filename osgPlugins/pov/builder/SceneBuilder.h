@@ -336,6 +336,12 @@ private:
     std::map<const scene::Object*, osgPovMaterial::CubeMirror*> _insideCubes;
     /// The objects whose media are drawn (collectMedia).
     std::set<const scene::Object*> _mediaDrawn;
+    /// The containers whose media dim shadow rays (collectMedia), with where each was written.
+    std::vector<std::pair<osgPovMaterial::MediaShadowParams, scene::SourceLoc>> _mediaShadows;
+    /// What the media take out of a ray per unit of length, each density its mean over
+    /// `points` (the container's own coordinates; `patterned` where one varies).
+    glm::dvec3 meanExtinction(const std::vector<scene::Media>& media,
+                              const std::vector<glm::dvec3>& points, bool& patterned) const;
     /// Whether the camera lies inside a solid that is not hollow (cameraInsideSolid), once per
     /// build: then neither fog nor media are drawn.
     bool _cameraInSolid = false;

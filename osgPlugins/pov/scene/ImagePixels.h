@@ -23,6 +23,8 @@ struct ImagePixels
     /// The decoding exponent its gAMA chunk gives (1 / stored gamma); 0 without one or with an
     /// sRGB chunk (sRGB).
     double fileGamma = 0.0;
+    /// The file says its encoding (a PNG's gAMA or sRGB chunk).
+    bool encodingGiven = false;
     std::size_t rowBytes = 0;
     std::vector<std::uint8_t> data;
 

@@ -76,11 +76,12 @@ bool readPngPixels(const std::string& path, PixelExpansion expansion, ImagePixel
     int intent = 0;
     double stored = 0.0;
     pixels.fileGamma = 0.0;
-    if (!png_get_sRGB(r.png, r.info, &intent) && png_get_gAMA(r.png, r.info, &stored) &&
-        stored > 0.0)
+    const bool srgb = png_get_sRGB(r.png, r.info, &intent) != 0;
+    if (!srgb && png_get_gAMA(r.png, r.info, &stored) && stored > 0.0)
     {
         pixels.fileGamma = 1.0 / stored;
     }
+    pixels.encodingGiven = srgb || pixels.fileGamma > 0.0;
     if (expansion == PixelExpansion::Rgba)
     {
         png_set_expand(r.png); // palette → RGB, grey < 8 bits → 8 bits, tRNS → alpha

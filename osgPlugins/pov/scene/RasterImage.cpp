@@ -52,9 +52,11 @@ bool readImage(const std::string& path, const std::string& kind, const ImageDeco
     image.height = png.height;
     image.rgba.assign(static_cast<std::size_t>(png.width) * png.height * 4, 0.0f);
     const double maxValue = png.sixteen ? 65535.0 : 255.0;
+    const bool asStored = decoding.workingGamma <= 0.0 ||
+                          (decoding.legacy && !decoding.fileGammaGiven && !png.encodingGiven);
     const auto decode = [&](double v)
     {
-        if (decoding.workingGamma <= 0.0)
+        if (asStored)
         {
             return v;
         }

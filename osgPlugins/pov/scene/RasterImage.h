@@ -34,6 +34,11 @@ struct ImageDecoding
     double fileGamma = 0.0;
     bool fileGammaGiven = false;
     double workingGamma = 1.0;
+    /// A scene before 3.7: a picture that does not say its encoding (no `gamma`, no gAMA or
+    /// sRGB chunk: GIF, Targa, Netpbm, most palette PNGs) holds working values as stored,
+    /// whatever the assumed_gamma (checked with povray: with #version 3.6 and assumed_gamma
+    /// 1.5, a stored 85 of a GIF, a Targa and a chunkless PNG shows as the working 1/3).
+    bool legacy = false;
 };
 
 /// An image file of `kind` (scene/ImageFile.h: PNG of any bit depth, grey, palette, alpha;

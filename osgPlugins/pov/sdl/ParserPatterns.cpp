@@ -529,6 +529,7 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
     decoding.workingGamma = _globals.assumedGamma   ? *_globals.assumedGamma
                             : _version.value >= 370 ? 1.0
                                                     : 0.0;
+    decoding.legacy = _version.value < 370;
     for (;;)
     {
         const Token& t = peek();
@@ -619,7 +620,8 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
     // One picture per file and decoding, however often the scene maps it.
     const std::string key = path + "|" + std::to_string(decoding.fileGammaGiven) + "|" +
                             std::to_string(decoding.fileGamma) + "|" +
-                            std::to_string(decoding.workingGamma);
+                            std::to_string(decoding.workingGamma) + "|" +
+                            std::to_string(decoding.legacy);
     std::shared_ptr<const scene::RasterImage>& image = _images[key];
     if (!image)
     {
