@@ -17,14 +17,15 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/reflection/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> reflectionScenes = {
-    {"floor", 49.8},       // 51.37 dB
-    {"curved", 31.9},      // 33.44 dB (33.11 before the shadow atlas kept its layout)
-    {"fresnel", 34.8},     // 36.32 dB (34.62 before)
-    {"bumped", 23.4},      // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
-    {"no_image", 44.0},    // 45.53 dB
-    {"union_floor", 26.4}, // 27.99 dB: the children of a union without bounds (16.08 while
-                           // they had no mirrors; ours 50.35 dB from the same objects placed
-                           // one by one)
+    {"floor", 49.8},         // 51.37 dB
+    {"curved", 31.9},        // 33.44 dB (33.11 before the shadow atlas kept its layout)
+    {"fresnel", 34.8},       // 36.32 dB (34.62 before)
+    {"bumped", 23.4},        // 24.89 dB (21.76 as a flat mirror, the bumps in its shading only)
+    {"no_image", 44.0},      // 45.53 dB
+    {"union_floor", 26.4},   // 27.99 dB: the children of a union without bounds (16.08 while
+                             // they had no mirrors; ours 50.35 dB from the same objects placed
+                             // one by one)
+    {"mesh_textures", 45.1}, // 46.69 dB: a mesh2 mirror by its texture_list
 };
 
 class ReflectionImage : public testing::TestWithParam<BoundedScene>
@@ -101,7 +102,11 @@ INSTANTIATE_TEST_SUITE_P(
         // its shadow lost, as when the maps fitted its 4·10^9-unit box (25.97 dB)
         SceneMistake{"no_image", " no_image }", " no_image no_shadow }", "noImageCastsNothing"},
         // the camera's rays meet it (21.51 dB)
-        SceneMistake{"no_image", " no_image }", " }", "noImageSeen"}),
+        SceneMistake{"no_image", " no_image }", " }", "noImageSeen"},
+        // the mesh's mirror faces left without their reflection, as when only the object's
+        // own texture asked for a mirror (25.65 dB)
+        SceneMistake{"mesh_textures", "finish { reflection 0.7 phong 0.6 }", "finish { phong 0.6 }",
+                     "meshListMirrorIgnored"}),
     mistakeName);
 
 } // namespace

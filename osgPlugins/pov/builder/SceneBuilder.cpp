@@ -97,6 +97,14 @@ bool reflectsAnywhere(const scene::Object& object, const scene::Texture* inherit
                            [&](const scene::Object& child)
                            { return reflectsAnywhere(child, texture); });
     }
+    // A mesh's triangles may wear textures of their own (mesh2's texture_list).
+    const auto* mesh = std::get_if<scene::Mesh>(&object.shape);
+    if (mesh && mesh->data &&
+        std::any_of(mesh->data->textures.begin(), mesh->data->textures.end(),
+                    [](const scene::Texture& t) { return textureReflects(t); }))
+    {
+        return true;
+    }
     return textureReflects(*texture);
 }
 
