@@ -697,6 +697,24 @@ TEST(SceneBuilder, ACameraBumpMapWarns)
                             "not rendered yet: camera normal bump_map (drawn without it)"});
 }
 
+TEST(SceneBuilder, AGlassTorusIsDrawnStraightThroughAndSaysSo)
+{
+    // Its cubes would sit in its hole, outside it; a sphere beside it bends the rays through
+    // its own.
+    auto b = buildText("#version 3.7;\nglobal_settings { max_trace_level 5 }\n"
+                       "camera { location -5*z look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\n"
+                       "torus { 1, 0.2 pigment { rgbf 1 } interior { ior 1.3 } }\n"
+                       "sphere { 2*x, 0.5 pigment { rgbf 1 } interior { ior 1.3 } }\n");
+    std::vector<std::string> messages;
+    for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
+    {
+        messages.push_back(d.message);
+    }
+    EXPECT_EQ(messages, std::vector<std::string>{
+                            "not rendered yet: refraction through a torus (drawn straight "
+                            "through: cubes in its hole see neither side of its tube)"});
+}
+
 namespace
 {
 

@@ -179,7 +179,7 @@ protected:
     std::vector<osg::ref_ptr<osgPovMaterial::CubeMirror>>
     createCubeMirrors(const scene::Scene& scene);
     /// Whether `object`, wearing `texture`, bends the rays through it: an interior with an
-    /// ior, and a pigment that shows through.
+    /// ior, a pigment that shows through, and a shape other than a torus.
     bool refracts(const scene::Object& object, const scene::Texture& texture) const;
     /// The scene's radiosity (global_settings { radiosity {...} }): a RadiosityGather at
     /// radiosityCentre() whose passes `showScene` fills, bound on the root for every surface.
