@@ -48,6 +48,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"image_map", 31.5},          // 33.09 dB: every image mapping, once, alpha, interpolation
     {"image_formats", 32.9},      // 34.42 dB: GIF, Targa, PPM maps; GIF and POT height fields
     {"palette_entries", 46.2},    // 47.79 dB: palette entries' filter and transmit, cast too
+    {"material_map", 41.7},       // 43.26 dB: palette indices and stored reds pick textures
     {"spirals", 48.1},            // 49.67 dB: spiral1 and spiral2, a spiral normal, turbulence
     {"noise", 45.4},              // 46.98 dB: POV-Ray's noise, float on the GPU, double in povray
     {"turbulence", 42.8},         // 44.34 dB
@@ -347,6 +348,19 @@ INSTANTIATE_TEST_SUITE_P(
         // the entries' own transmits ignored (23.16 dB)
         SceneMistake{"palette_entries", "transmit 1, 0.9 transmit 4, 0.6", "",
                      "paletteTransmitsIgnored"},
+        // a material_map's first two textures swapped (20.16 dB)
+        SceneMistake{"material_map",
+                     "png \"image_palette.png\" texture { T_Red } texture { T_Blue }",
+                     "png \"image_palette.png\" texture { T_Blue } texture { T_Red }",
+                     "materialEntriesSwapped"},
+        // the sphere's material_map not turned with its texture (22.69 dB)
+        SceneMistake{"material_map", "} rotate y*30 } }", "} } }", "materialMapNotMoved"},
+        // the floor's picture read by its decoded red, which picks the first texture
+        // everywhere (12.31 dB)
+        SceneMistake{"material_map",
+                     "texture { T_Red } texture { T_Blue } texture { T_Check }\n"
+                     "            texture { pigment { rgb 0.8 } } }",
+                     "texture { T_Red } }", "materialDecodedRed"},
         // pigment_pattern's inner pigment without its own transforms (34.15 dB)
         SceneMistake{"pigment_pattern", "scale 0.4 rotate y*30 ", "", "innerPigmentNotMoved"},
         // a pigment_pattern normal left flat (34.11 dB)

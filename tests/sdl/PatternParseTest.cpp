@@ -812,6 +812,38 @@ TEST(PatternParse, LegacyScenesReadPicturesThatSayNoEncodingAsStored)
     }
 }
 
+TEST(PatternParse, MaterialMapPixelsPickTexturesAsPovRay)
+{
+    // povray renders of three textures: a palette picture's indices 0 1 2 3 / 4 3 2 1 pick
+    // 0 1 2 2 / 1 2 2 1 (3 the last, 4 modulo three); a picture without a palette picks by
+    // its stored red, 1 2 130 200 picking 1 2 1 2.
+    const std::string dir = std::string(OSGPOV_SOURCE_DIR) + "/tests/image/patterns/";
+    const std::string textures = " texture { pigment { rgb 1 } } texture { pigment { rgb 2 } }"
+                                 " texture { pigment { rgb 3 } } } } }\n";
+    const TestScene t("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+                      "sphere { 0, 1 texture { material_map { png \"" +
+                      dir + "image_palette.png\"" + textures +
+                      "sphere { 0, 1 texture { material_map { png \"" + dir +
+                      "material_reds.png\"" + textures);
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const auto entries = [&](std::size_t o)
+    {
+        const scene::TextureList* list = t.object(o).texture.list.get();
+        return list && list->materialEntries ? *list->materialEntries
+                                             : std::vector<std::uint16_t>{};
+    };
+    EXPECT_EQ(entries(0), (std::vector<std::uint16_t>{0, 1, 2, 2, 1, 2, 2, 1}));
+    EXPECT_EQ(entries(1), (std::vector<std::uint16_t>{1, 2, 1, 2}));
+    ASSERT_NE(t.object(0).texture.list, nullptr);
+    EXPECT_EQ(t.object(0).texture.list->entries.size(), 3u);
+    // As in POV-Ray, a material_map needs its textures, each in `texture { }`.
+    const TestScene none("sphere { 0, 1 texture { material_map { png \"" + dir +
+                         "image_palette.png\" } } }\n");
+    EXPECT_FALSE(none.scene);
+    EXPECT_NE(none.firstError().find("material_map needs its textures"), std::string::npos)
+        << none.firstError();
+}
+
 TEST(PatternParse, PaletteEntriesFilterAndTransmitAsPovRay)
 {
     // What povray 3.7.0.10 printed through `function { pigment {} }` for a 4 × 2 palette PNG

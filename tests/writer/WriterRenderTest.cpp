@@ -193,6 +193,7 @@ const RoundTrip roundTrips[] = {
     {"shapes/triangle.pov", 60.0},
     {"stability/chaos.pov", 60.0},
     {"transparency/materials.pov", 32.5},
+    {"patterns/material_map.pov", 43.6}, // 45.12 dB: exported as material_map
 };
 
 void PrintTo(const RoundTrip& c, std::ostream* os)

@@ -1437,6 +1437,11 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
                               const scene::Object& object, const scene::Texture& texture,
                               const glm::dmat4& textureToGeometry, const SelectedCell* cell)
 {
+    if (texture.list && texture.list->materialMap)
+    {
+        addMaterialMap(geode, geometry, object, texture, textureToGeometry, cell);
+        return;
+    }
     if (texture.list && texture.list->pattern)
     {
         addTextureMap(geode, geometry, object, texture, textureToGeometry, cell);
@@ -1524,6 +1529,78 @@ void SceneBuilder::addSurface(osg::Geode& geode, osg::Geometry& geometry,
     else
     {
         geometry.setNodeMask(~transmitsShadowMask);
+    }
+}
+
+void SceneBuilder::addMaterialMap(osg::Geode& geode, osg::Geometry& geometry,
+                                  const scene::Object& object, const scene::Texture& texture,
+                                  const glm::dmat4& textureToGeometry, const SelectedCell* cell)
+{
+    const scene::TextureList& list = *texture.list;
+    const scene::ImageMap& map = *list.materialMap;
+    if (!map.image || !list.materialEntries || cell)
+    {
+        warnNotRendered(cell
+                            ? std::string("a material_map inside a map of textures (its first "
+                                          "texture drawn)")
+                            : "texture material_map (" + map.problem + "; its first texture drawn)",
+                        object.loc);
+        addSurface(geode, geometry, object, *list.entries.front(), textureToGeometry, cell);
+        return;
+    }
+    if (!texture.layers.empty())
+    {
+        warnNotRendered("layers over a material_map", object.loc);
+    }
+    if (map.once)
+    {
+        warnNotRendered("material_map once (drawn repeated: off the picture POV-Ray draws the "
+                        "first texture)",
+                        object.loc);
+    }
+    if (map.interpolate != 0)
+    {
+        warnNotRendered("material_map interpolate (each pixel picks one texture)", object.loc);
+    }
+    const std::vector<std::uint16_t>& entries = *list.materialEntries;
+    bool firstDrawn = false;
+    for (std::size_t k = 0; k < list.entries.size(); ++k)
+    {
+        if (std::find(entries.begin(), entries.end(), k) == entries.end())
+        {
+            continue; // no pixel picks it
+        }
+        // The picture of where entry k lies (red 1), laid as the map lays its picture: the
+        // same vertices drawn again for each entry, as a texture_map's (addTextureMap).
+        auto weights = std::make_shared<scene::RasterImage>();
+        weights->width = map.image->width;
+        weights->height = map.image->height;
+        weights->rgba.assign(entries.size() * 4, 0.0f);
+        for (std::size_t i = 0; i < entries.size(); ++i)
+        {
+            weights->rgba[4 * i] = entries[i] == k ? 1.0f : 0.0f;
+            weights->rgba[4 * i + 3] = 1.0f;
+        }
+        _madePictures.push_back(weights); // imageTexture's cache knows it by its address
+        auto weightsMap = std::make_shared<scene::ImageMap>();
+        weightsMap->image = weights;
+        weightsMap->mapping = map.mapping;
+        scene::PigmentPattern pattern;
+        pattern.pattern.kind = scene::PatternKind::ImageMap;
+        pattern.pattern.imageMap = weightsMap;
+        pattern.transform = list.transform;
+        SelectedCell entry;
+        entry.map = createPattern(pattern, textureToGeometry, object.loc);
+        entry.toPattern = entry.map.toPattern;
+        entry.map.toPattern = osg::Matrixf();
+        osg::ref_ptr<osg::Geometry> copy =
+            !firstDrawn ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
+        addSurface(geode, *copy, object, *list.entries[k], textureToGeometry, &entry);
+        if (firstDrawn && _shadows)
+        {
+            copy->setNodeMask(copy->getNodeMask() & ~(castsShadowMask | transmitsShadowMask));
+        }
+        firstDrawn = true;
     }
 }
 

@@ -222,6 +222,9 @@ protected:
     std::map<std::tuple<const scene::RasterImage*, bool, bool, const scene::ImageMap*>,
              osg::ref_ptr<osg::Texture2D>>
         _imageTextures;
+    /// Pictures the builder makes (a material_map's entries), alive as long as the cache that
+    /// knows them by their address.
+    std::vector<std::shared_ptr<const scene::RasterImage>> _madePictures;
     virtual osgPovMaterial::LightParams createLight(const scene::LightSource& light);
     /// Adds the geometry to the geode with its material and shadow role (transparent
     /// materials filter the light instead of blocking it), and one more drawable sharing its
@@ -246,6 +249,11 @@ protected:
     void addTextureMap(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
                        const scene::Texture& texture, const glm::dmat4& textureToGeometry,
                        const SelectedCell* cell);
+    /// `texture { material_map { "file" TEXTURE... } }`: each texture a pixel picks is the same
+    /// vertices drawn again where its pixels lie (a picture of them, read as an image map).
+    void addMaterialMap(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
+                        const scene::Texture& texture, const glm::dmat4& textureToGeometry,
+                        const SelectedCell* cell);
     /// What osgShadowExt needs of a light to give it shadows (Kind::None for shadowless).
     virtual osgShadowExt::ShadowLight createShadowLight(const scene::LightSource& light);
     /// The ShadowedScene the objects go under when any light casts shadows; null otherwise.

@@ -3,9 +3,11 @@
 
 #include "Color.h"
 #include "GenericItem.h"
+#include "ImageMap.h"
 #include "Pattern.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -163,6 +165,11 @@ struct TextureList
     /// `average`, the entries' weights. Null for checker.
     std::shared_ptr<const PigmentPattern> pattern;
     std::vector<double> values;
+    /// material_map: the picture laid on the map's space (`transform` maps it as checker's),
+    /// and for each pixel (row · width + column) the entry it picks (materialEntryOf). Off a
+    /// `once` picture the first entry. Null otherwise.
+    std::shared_ptr<const ImageMap> materialMap;
+    std::shared_ptr<const std::vector<std::uint16_t>> materialEntries;
 
     /// Equal contents: a declared texture map put in two entries of another is copied by each
     /// entry's transform, and still one texture.
@@ -212,7 +219,25 @@ struct Material
 inline bool TextureList::operator==(const TextureList& o) const
 {
     return transform.matrix == o.transform.matrix && values == o.values &&
-           sameValue(pattern, o.pattern) && sameValues(entries, o.entries);
+           sameValue(pattern, o.pattern) && sameValues(entries, o.entries) &&
+           sameValue(materialMap, o.materialMap) && materialEntries == o.materialEntries;
+}
+
+/// The entry of a material_map of `count` textures that a pixel's number picks (its palette
+/// index, or its stored red × 255): POV-Ray 3.7 takes a number past the count modulo it, and
+/// one equal to it as the last (checked with povray renders: of three, 3 picks the third and
+/// 4 the second).
+inline int materialEntryOf(int number, int count)
+{
+    if (count <= 0)
+    {
+        return 0;
+    }
+    if (number > count)
+    {
+        number %= count;
+    }
+    return std::clamp(number, 0, count - 1);
 }
 
 /// How a move reaches a texture's patterns.

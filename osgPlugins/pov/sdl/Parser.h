@@ -375,7 +375,19 @@ private:
     /// keyword is next).
     /// `image_map { ... }`, or with `bumpSize` `bump_map { ... bump_size F }` (the size, when
     /// written, into *bumpSize).
-    std::shared_ptr<const scene::ImageMap> parseImageMap(double* bumpSize = nullptr);
+    /// What a material_map holds beside its picture: its textures, and per pixel the number
+    /// that picks one (the palette index, else the stored red × 255, as POV-Ray reads it).
+    struct MaterialMapParts
+    {
+        std::vector<scene::TextureRef> textures;
+        std::vector<int> numbers;
+    };
+    /// With `material`, `material_map { ... }`: its textures and numbers into *material.
+    std::shared_ptr<const scene::ImageMap> parseImageMap(double* bumpSize = nullptr,
+                                                         MaterialMapParts* material = nullptr);
+    /// material_map { [TYPE] "file" { map_type N | once | interpolate N | TEXTURE } } (the
+    /// keyword is next): the texture's list, drawn where the picture picks each entry.
+    void parseMaterialMap(scene::Texture& texture);
     /// One `filter` or `transmit` of an image map, kept until its picture is read.
     struct PaletteAssignment
     {

@@ -493,10 +493,11 @@ std::string imageKindOf(const std::string& file)
     return kind;
 }
 
-std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
+std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize,
+                                                             MaterialMapParts* material)
 {
     next();
-    const std::string block = bumpSize ? "bump_map" : "image_map";
+    const std::string block = bumpSize ? "bump_map" : material ? "material_map" : "image_map";
     const Token open = expect(TokenKind::LBrace, ("'{' after " + block).c_str());
     auto map = std::make_shared<scene::ImageMap>();
     std::string kind = parseImageKind();
@@ -544,6 +545,11 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
         if (bumpSize && accept(Keyword::BumpSize))
         {
             *bumpSize = parseFloat();
+            continue;
+        }
+        if (material && t.is(Keyword::Texture))
+        {
+            material->textures.push_back(std::make_shared<const scene::Texture>(parseTexture()));
             continue;
         }
         if (accept(Keyword::MapType))
@@ -635,7 +641,60 @@ std::shared_ptr<const scene::ImageMap> Parser::parseImageMap(double* bumpSize)
     }
     map->image = image;
     assignFilterTransmit(*map, assignments, file);
+    if (material)
+    {
+        // What picks each pixel's texture: its palette index, else its red as stored.
+        const scene::RasterImage& picture = *image;
+        material->numbers.assign(static_cast<std::size_t>(picture.width) * picture.height, 0);
+        if (!picture.indices.empty())
+        {
+            std::copy(picture.indices.begin(), picture.indices.end(), material->numbers.begin());
+        }
+        else
+        {
+            scene::ImagePixels stored;
+            std::string error;
+            if (!scene::readImagePixels(path, kind, scene::PixelExpansion::Rgba, stored, error))
+            {
+                fail(nameLoc, block + ": " + error);
+            }
+            const double top = stored.sixteen ? 65535.0 : 255.0;
+            for (int y = 0; y < stored.height; ++y)
+            {
+                for (int x = 0; x < stored.width; ++x)
+                {
+                    material->numbers[static_cast<std::size_t>(y) * stored.width + x] =
+                        static_cast<int>(stored.sample(x, y, 0) / top * 255.0);
+                }
+            }
+        }
+    }
     return map;
+}
+
+void Parser::parseMaterialMap(scene::Texture& texture)
+{
+    const Token word = peek();
+    MaterialMapParts parts;
+    std::shared_ptr<const scene::ImageMap> map = parseImageMap(nullptr, &parts);
+    if (parts.textures.empty())
+    {
+        fail(word.loc, "material_map needs its textures");
+    }
+    auto list = std::make_shared<scene::TextureList>();
+    list->entries = parts.textures;
+    list->materialMap = map;
+    if (map->image)
+    {
+        auto entries = std::make_shared<std::vector<std::uint16_t>>();
+        const int count = static_cast<int>(parts.textures.size());
+        for (const int number : parts.numbers)
+        {
+            entries->push_back(static_cast<std::uint16_t>(scene::materialEntryOf(number, count)));
+        }
+        list->materialEntries = entries;
+    }
+    texture.list = list;
 }
 
 void Parser::assignFilterTransmit(scene::ImageMap& map,

@@ -695,6 +695,10 @@ scene::Texture Parser::parseTextureBody(TokenKind close, const Token& open)
         {
             texture.normal = parseNormal(texture.normal);
         }
+        else if (t.is(Keyword::MaterialMap))
+        {
+            parseMaterialMap(texture);
+        }
         else if (t.is(Keyword::Checker) && _tokens.peekSecond().is(Keyword::Texture))
         {
             // checker texture {A} [texture {B}]: a missing entry is the default texture (black

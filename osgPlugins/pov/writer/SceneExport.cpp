@@ -673,6 +673,11 @@ private:
     std::string textureMap(const std::vector<const MaterialParams*>& runs)
     {
         const MaterialParams& first = *runs.front();
+        if (first.selectWeight < 0.0f &&
+            first.selectMap.kind == osgPovMaterial::PatternParams::Kind::Image)
+        {
+            return materialMap(runs);
+        }
         if (first.selectWeight >= 0.0f)
         {
             // Each run weighs weight / (the weights so far): the weights again, up to scale.
@@ -724,6 +729,57 @@ private:
         }
         const std::vector<std::pair<float, std::string>> entries = mapEntries(outer, gated);
         return textureMapText(map, geometryToMap, entries);
+    }
+
+    /// The material_map the runs were drawn from, each run's picture red where it lies: one
+    /// picture whose stored red is the index of the run there (POV-Ray reads a picture
+    /// without a palette so), the runs' textures in that order.
+    std::string materialMap(const std::vector<const MaterialParams*>& runs)
+    {
+        const MaterialParams& first = *runs.front();
+        const osg::Image* picture =
+            first.selectMap.image ? first.selectMap.image->getImage() : nullptr;
+        if (!picture || !_context.saveImage || runs.size() > 256)
+        {
+            return textureText(unselected(first, osg::Matrixf()), _context);
+        }
+        const int w = picture->s();
+        const int h = picture->t();
+        osg::ref_ptr<osg::Image> indices = new osg::Image;
+        indices->allocateImage(w, h, 1, GL_RGB, GL_UNSIGNED_BYTE);
+        std::fill(indices->data(), indices->data() + indices->getTotalSizeInBytes(), 0);
+        for (std::size_t k = 0; k < runs.size(); ++k)
+        {
+            const osg::Image* weights =
+                runs[k]->selectMap.image ? runs[k]->selectMap.image->getImage() : nullptr;
+            if (!weights || weights->s() != w || weights->t() != h)
+            {
+                continue;
+            }
+            for (int row = 0; row < h; ++row)
+            {
+                // The node kit's texels start with the picture's top row; OSG writes the
+                // bottom row first.
+                const auto* from = reinterpret_cast<const float*>(weights->data(0, row));
+                unsigned char* to = indices->data(0, h - 1 - row);
+                for (int x = 0; x < w; ++x)
+                {
+                    if (from[4 * x] > 0.5f)
+                    {
+                        to[3 * x] = static_cast<unsigned char>(k);
+                    }
+                }
+            }
+        }
+        const osg::Matrixf& toMap = first.selectMatrix;
+        const osg::Matrixf toGeometry = osg::Matrixf::inverse(toMap);
+        std::string text = "texture { material_map { png \"" + _context.saveImage(*indices) +
+                           "\" map_type " + std::to_string(first.selectMap.imageMapping);
+        for (const MaterialParams* run : runs)
+        {
+            text += "\n    " + textureText(unselected(*run, toGeometry), _context);
+        }
+        return text + " }" + checkerTransform(toMap) + " }";
     }
 
     /// Each entry of the map the runs were drawn from: its value, and the texture of the run
