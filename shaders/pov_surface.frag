@@ -2,7 +2,7 @@
 // osgPovMaterial surface fragment stage: POV-Ray 3.7's finish model for one plain layer and
 // its lights, per pixel, in POV-Ray's world space (shared/docs/pov-model.md §1, §4, §3).
 // Each #define switches on a term only the materials that use it pay for.
-#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN, POV_RADIOSITY, POV_RADIOSITY_PROBES)
+#pragma import_defines(POV_IMPOSTOR_SPHERE, POV_MIRROR, POV_REFLECTION, POV_CONSERVE_ENERGY, POV_FOG_COUNT, POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_SHADOWS, POV_FAR_CUT, POV_PATTERN, POV_NORMAL, POV_DIFFUSE, POV_BACK_DIFFUSE, POV_BRILLIANCE, POV_PHONG, POV_SPECULAR, POV_METALLIC, POV_DOUBLE_ILLUMINATE, POV_TRANSPARENT, POV_CRAND, POV_REFLECTION_CUBE, POV_REFRACTION, POV_CUBE_INSIDE, POV_SELECT, POV_SELECT_MAP, POVS_PATTERN, POVG_PATTERN, POV_RADIOSITY, POV_RADIOSITY_PROBES, POV_IRID, POV_IRID_TURBULENCE)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -99,6 +99,42 @@ vec3 povHighlightColor(vec3 lightColor, float cosAngle)
 #endif
 }
 
+#ifdef POV_IRID
+// finish irid (pov-model.md §1.9): amount, film thickness, the thickness's turbulence.
+uniform vec4 povIrid;
+uniform vec3 povIridWavelength; // global_settings irid_wavelength
+#ifdef POV_IRID_TURBULENCE
+uniform vec4 povFNoiseParams; // (w) the scene's noise generator
+float povFNoise(vec3 p);
+#endif
+
+// POV-Ray's thin-film tint of light that arrives along L and leaves along the ray D at world
+// point P: per channel 1 + amount · cos(2π · thickness · (|N·L| + |N·D|) / wavelength), the
+// thickness varied by 1 + (2·Turbulence(P) − 1) · turbulence (five octaves, lambda 2, omega
+// 0.5, as fog's turbulence sums them).
+vec3 povIridTint(vec3 N, vec3 L, vec3 D, vec3 P)
+{
+    float film = povIrid.y;
+#ifdef POV_IRID_TURBULENCE
+    bool corrected = povFNoiseParams.w > 1.5;
+    float n = povFNoise(P);
+    float value = corrected ? clamp(2.0 * n - 0.5, 0.0, 1.0) : n;
+    float l = 2.0;
+    float o = 0.5;
+    for (int k = 2; k <= 5; ++k)
+    {
+        n = povFNoise(P * l);
+        value += o * (corrected ? 2.0 * n - 0.5 : n);
+        l *= 2.0;
+        o *= 0.5;
+    }
+    film *= 1.0 + (2.0 * value - 1.0) * povIrid.z;
+#endif
+    float phase = 6.283185307179586 * film * (abs(dot(N, L)) + abs(dot(N, D)));
+    return vec3(1.0) + povIrid.x * cos(phase / povIridWavelength);
+}
+#endif
+
 // One light's contribution (§1.4–§1.7): diffuse with brilliance, phong, specular.
 vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
 {
@@ -166,6 +202,9 @@ vec3 povShadeLight(int i, vec3 P, vec3 N, vec3 D, float att)
         }
 #endif
     }
+#ifdef POV_IRID
+    result *= povIridTint(N, L, D, P);
+#endif
     return result;
 }
 #endif
@@ -662,7 +701,12 @@ void main()
 #endif
 #if defined(POV_REFLECTION) && !defined(POV_MIRROR)
     vec3 reflectivity;
+#ifdef POV_IRID
+    // The reflected ray's colour is tinted as light arriving along it (POV-Ray's trace).
+    color += povReflected(D, N, reflectivity) * povIridTint(N, reflect(D, N), D, P);
+#else
     color += povReflected(D, N, reflectivity);
+#endif
 #endif
 #ifdef POV_TRANSPARENT
     // What lies behind (or the layers below) shows through the pigment's filter and transmit

@@ -49,6 +49,10 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= Crand;
     }
+    if (p.irid > 0.0f)
+    {
+        bits |= Irid;
+    }
     if (p.doubleIlluminate)
     {
         bits |= DoubleIlluminate;
@@ -133,7 +137,7 @@ MaterialKey MaterialKey::forLightCount(int lightCount) const
                ? *this
                : MaterialKey(_bits & (patternMask | Turbulence | LongMap | PigmentMap | UvMapping |
                                       Reflection | ReflectionCube | Transparent | Refraction |
-                                      Select | ConserveEnergy | SelectMap));
+                                      Select | ConserveEnergy | SelectMap | Irid));
 }
 
 std::vector<std::string> MaterialKey::defines() const
@@ -184,7 +188,8 @@ std::vector<std::string> MaterialKey::defines() const
                                                            {LongMap, "POV_LONG_MAP"},
                                                            {PigmentMap, "POV_PIGMENT_MAP"},
                                                            {UvMapping, "POV_UV_MAPPING"},
-                                                           {ConserveEnergy, "POV_CONSERVE_ENERGY"}};
+                                                           {ConserveEnergy, "POV_CONSERVE_ENERGY"},
+                                                           {Irid, "POV_IRID"}};
     for (const auto& [bit, name] : switches)
     {
         if (has(bit))

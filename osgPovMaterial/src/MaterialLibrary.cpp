@@ -682,6 +682,25 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     {
         slot->addUniform(new osg::Uniform("povCrand", p.crand));
     }
+    if (key.has(MaterialKey::Irid))
+    {
+        slot->addUniform(new osg::Uniform(
+            "povIrid", osg::Vec4(p.irid, p.iridThickness, p.iridTurbulence, 0.0f)));
+        slot->addUniform(new osg::Uniform("povIridWavelength", p.iridWavelength));
+        if (p.iridTurbulence != 0.0f)
+        {
+            // The film's thickness varies by the noise: the pattern code's povF copy, as fog's.
+            slot->setDefine("POV_IRID_TURBULENCE");
+            for (const char* define : {"POVF_PATTERN", "POVF_NOISE", "POVF_NO_VARYING"})
+            {
+                slot->setDefine(define);
+            }
+            slot->addUniform(new osg::Uniform(
+                "povFNoiseParams",
+                osg::Vec4(2.0f, 0.5f, 1.0f, p.iridNoiseGenerator == 1 ? 1.0f : 2.0f)));
+            bindNoise(*slot, "povF");
+        }
+    }
     // Code beyond the surface program's: a pigment map's entries, a texture map's pattern.
     std::vector<std::string> moreSources;
     if (p.pattern.kind != PatternParams::Kind::None)

@@ -14,6 +14,7 @@ auto tie(const MaterialParams& p)
     return std::tie(
         p.pigment, p.filter, p.transmit, p.ambient, p.emission, p.diffuse, p.backDiffuse,
         p.brilliance, p.phong, p.phongSize, p.specular, p.specularExponent, p.metallic, p.crand,
+        p.irid, p.iridThickness, p.iridTurbulence, p.iridWavelength, p.iridNoiseGenerator,
         p.doubleIlluminate, p.drawSide, p.pattern, p.normal, p.reflectionMin, p.reflectionMax,
         p.reflectionFalloff, p.reflectionPower, p.reflectionMetallic, p.reflectionFresnelIor,
         p.conserveEnergy, p.mirror, p.mirrorCube, p.mirrorCubeCentre, p.ior, p.insideCube,

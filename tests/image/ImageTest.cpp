@@ -48,6 +48,8 @@ constexpr double heightFieldLitBound = 53.8;
 // impostor_lit.pov 41.45 dB, >8/255 0.38 %: ray-cast spheres; what is left lies on the
 // shadows' edges (shadow-map texels) and the horizon.
 constexpr double impostorLitBound = 39.9;
+// irid_lit.pov 51.28 dB, >8/255 0.11 %: thin films on three spheres and a reflecting floor.
+constexpr double iridLitBound = 49.8;
 constexpr double maxShareOver8 = 0.005;
 
 } // namespace
@@ -91,7 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Bounded{"height_field_lit.pov", heightFieldLitBound, "LitHeightFields"},
                     Bounded{"isosurface_lit.pov", isosurfaceLitBound, "LitIsosurfaces"},
                     Bounded{"crackle_lit.pov", crackleLitBound, "LitCrackle"},
-                    Bounded{"impostor_lit.pov", impostorLitBound, "RayCastSpheres"}),
+                    Bounded{"impostor_lit.pov", impostorLitBound, "RayCastSpheres"},
+                    Bounded{"irid_lit.pov", iridLitBound, "IridescentFilms"}),
     [](const testing::TestParamInfo<Bounded>& info) { return std::string(info.param.what); });
 
 struct Mistake
@@ -133,6 +136,18 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"ambient.pov", "assumed_gamma 1.0", "assumed_gamma 2.2", ambientBound,
                 "wrongGamma"},
         // phong exponent halved, e.g. Blinn's half-angle exponent used for phong (39.83 dB)
+        // irid at the wavelengths POV-Ray's comment names, not its default (21.80 dB)
+        Mistake{"irid_lit.pov", "max_trace_level 3 }",
+                "max_trace_level 3 irid_wavelength <0.25, 0.18, 0.14> }", iridLitBound,
+                "iridOldWavelengths"},
+        // the film's thickness not varied by its turbulence (31.77 dB)
+        Mistake{"irid_lit.pov", " turbulence 0.7", "", iridLitBound, "iridTurbulenceIgnored"},
+        // the floor's film ignored, its reflection and diffuse untinted (26.51 dB)
+        Mistake{"irid_lit.pov", "reflection 0.35 irid { 0.5 thickness 0.4 }", "reflection 0.35",
+                iridLitBound, "iridReflectionUntinted"},
+        // the amount doubled (30.20 dB)
+        Mistake{"irid_lit.pov", "irid { 0.6 thickness 0.8 }", "irid { 1.2 thickness 0.8 }",
+                iridLitBound, "iridAmountDoubled"},
         Mistake{"lit.pov", "phong_size 40", "phong_size 20", litBound, "phongExponentHalved"},
         // roughness taken as twice the exponent's inverse (38.04 dB)
         Mistake{"lit.pov", "roughness 0.03", "roughness 0.06", litBound, "specularExponent"},

@@ -71,3 +71,25 @@ TEST(ReflectionParse, AnUnclosedBlockNamesItsBrace)
 {
     TestScene("sphere { 0, 1 finish { reflection { 0.5 ").expectFirstError("1:35", "'}' expected");
 }
+
+TEST(ReflectionParse, IridAndItsWavelengthsAsPovRayStoresThem)
+{
+    // POV-Ray reads irid's turbulence as a vector and keeps its x (pov-model.md §1.1); the
+    // wavelengths default to <0.70, 0.52, 0.48>.
+    const TestScene t(
+        "sphere { 0, 1 finish { irid { 0.3 thickness 0.5 turbulence <0.7, 1, 1> } } }\n"
+        "sphere { 0, 1 finish { irid { 0.2 } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::Finish& f = t.object(0).texture.finish;
+    EXPECT_EQ(f.irid, 0.3);
+    EXPECT_EQ(f.iridThickness, 0.5);
+    EXPECT_EQ(f.iridTurbulence, 0.7);
+    EXPECT_EQ(t.object(1).texture.finish.iridThickness, 0.0);
+    EXPECT_EQ(t.scene->globals.iridWavelength, glm::dvec3(0.70, 0.52, 0.48));
+    const TestScene w("global_settings { irid_wavelength <0.6, 0.5, 0.4> }\n");
+    ASSERT_TRUE(w.scene) << w.diagnostics();
+    EXPECT_EQ(w.scene->globals.iridWavelength, glm::dvec3(0.6, 0.5, 0.4));
+    const TestScene bad("sphere { 0, 1 finish { irid { 0.3 thickness 0.5 phong 1 } } }\n");
+    EXPECT_FALSE(bad.scene);
+    EXPECT_NE(bad.firstError().find("test.pov:1:"), std::string::npos) << bad.firstError();
+}

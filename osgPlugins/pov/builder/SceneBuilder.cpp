@@ -696,6 +696,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     _shadowSettings = nullptr;
     _cameraInSolid = cameraInsideSolid(scene);
     _noiseGenerator = static_cast<scene::NoiseGenerator>(scene.globals.noiseGenerator);
+    _iridWavelength = scene.globals.iridWavelength;
     _waveCount = scene.globals.numberOfWaves;
     _csgDeadline = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -2739,6 +2740,11 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.specularExponent = static_cast<float>(t.finish.roughnessExponent);
     m.metallic = static_cast<float>(t.finish.metallic);
     m.crand = static_cast<float>(t.finish.crand);
+    m.irid = static_cast<float>(t.finish.irid);
+    m.iridThickness = static_cast<float>(t.finish.iridThickness);
+    m.iridTurbulence = static_cast<float>(t.finish.iridTurbulence);
+    m.iridWavelength = toOsg(_iridWavelength);
+    m.iridNoiseGenerator = _noiseGenerator == scene::NoiseGenerator::Original ? 1 : 2;
     m.conserveEnergy = t.finish.conserveEnergy;
     // With max_trace_level 1 POV-Ray traces no reflected ray either.
     if (t.finish.reflects() && _maxTraceLevel >= 2)

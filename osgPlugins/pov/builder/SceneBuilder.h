@@ -326,7 +326,8 @@ private:
     osg::ref_ptr<osgShadowExt::ShadowSettings> _shadowSettings;
     /// global_settings' noise_generator, for patterns that name none.
     scene::NoiseGenerator _noiseGenerator = scene::NoiseGenerator::RangeCorrected;
-    int _waveCount = 10; ///< global_settings' number_of_waves
+    glm::dvec3 _iridWavelength{0.70, 0.52, 0.48}; ///< global_settings irid_wavelength
+    int _waveCount = 10;                          ///< global_settings' number_of_waves
     bool _anyTransparent = false;
     /// Each mirror pass draws the whole scene again: a bound on the cost.
     static constexpr std::size_t maxMirrors = 2;

@@ -33,6 +33,9 @@ struct GlobalSettings
     int noiseGenerator = 2; ///< `noise_generator N`: 1, 2 or 3 (scene::NoiseGenerator)
     /// `number_of_waves N`: how many of POV-Ray's wave sources ripples and waves sum.
     int numberOfWaves = 10;
+    /// `irid_wavelength`: the wavelengths irid's film interferes at, POV-Ray 3.7's default <0.70,
+    /// 0.52, 0.48> (checked with povray renders).
+    glm::dvec3 iridWavelength{0.70, 0.52, 0.48};
     /// Set when the scene turns radiosity on.
     std::optional<RadiositySettings> radiosity;
 };

@@ -80,7 +80,12 @@ struct Finish
     /// `conserve_energy`: what shows through the surface is dimmed by what it reflects
     /// (pov-model.md §1.10; nothing changes on an opaque surface).
     bool conserveEnergy = false;
-    /// Finish terms without a typed form yet (irid, ...).
+    /// `irid { amount thickness T turbulence U }` (pov-model.md §1.9): each light's diffuse and
+    /// highlights, and the reflection, tinted by a thin film's interference.
+    double irid = 0.0;
+    double iridThickness = 0.0;
+    double iridTurbulence = 0.0;
+    /// Finish terms without a typed form yet.
     GenericItemRef unrendered;
 
     bool reflects() const
@@ -97,7 +102,9 @@ struct Finish
                crand == o.crand && reflectionMin == o.reflectionMin &&
                reflectionMax == o.reflectionMax && reflectionFalloff == o.reflectionFalloff &&
                reflectionPower == o.reflectionPower && reflectionMetallic == o.reflectionMetallic &&
-               reflectionFresnel == o.reflectionFresnel && conserveEnergy == o.conserveEnergy;
+               reflectionFresnel == o.reflectionFresnel && conserveEnergy == o.conserveEnergy &&
+               irid == o.irid && iridThickness == o.iridThickness &&
+               iridTurbulence == o.iridTurbulence;
     }
 };
 

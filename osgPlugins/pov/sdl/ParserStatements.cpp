@@ -19,9 +19,9 @@ const std::initializer_list<std::string_view> untypedCameraWords = {
 
 const std::initializer_list<std::string_view> untypedLightWords = {"photons", "projected_through"};
 const std::initializer_list<std::string_view> untypedGlobalWords = {
-    "adc_bailout",       "charset",     "hf_gray_16", "irid_wavelength",
-    "max_intersections", "mm_per_unit", "photons",    "radiosity",
-    "subsurface",        "ascii",       "sys",        "utf8"};
+    "adc_bailout", "charset", "hf_gray_16", "max_intersections",
+    "mm_per_unit", "photons", "radiosity",  "subsurface",
+    "ascii",       "sys",     "utf8"};
 
 /// The projection a camera keyword names (`cylinder` takes its number after it).
 std::optional<scene::Camera::Type> cameraType(const Token& t)
@@ -665,6 +665,10 @@ void Parser::parseGlobalSettings()
         else if (t.is(Keyword::NoiseGenerator))
         {
             _globals.noiseGenerator = parseNoiseGenerator();
+        }
+        else if (accept(Keyword::IridWavelength))
+        {
+            _globals.iridWavelength = parseColor().rgb;
         }
         else if (t.is(Keyword::NumberOfWaves))
         {

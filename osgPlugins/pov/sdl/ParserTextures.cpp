@@ -377,6 +377,32 @@ scene::Finish Parser::parseFinish(const scene::Finish& base)
         {
             finish.crand = parseFloat();
         }
+        else if (t.is(Keyword::Irid))
+        {
+            // irid { AMOUNT [thickness F] [turbulence F] }
+            next();
+            const Token iridOpen = expect(TokenKind::LBrace, "'{' after irid");
+            finish.irid = parseFloat();
+            while (!accept(TokenKind::RBrace))
+            {
+                if (accept(Keyword::Thickness))
+                {
+                    finish.iridThickness = parseFloat();
+                }
+                else if (accept(Keyword::Turbulence))
+                {
+                    finish.iridTurbulence = parseVector3().x; // POV-Ray reads a vector's x
+                }
+                else if (peek().is(TokenKind::End))
+                {
+                    fail(iridOpen.loc, "'}' expected to close 'irid {'");
+                }
+                else
+                {
+                    unexpected(peek(), "irid");
+                }
+            }
+        }
         else if (accept(Keyword::ConserveEnergy))
         {
             finish.conserveEnergy = !startsExpression(peek()) || parseFloat() != 0.0;

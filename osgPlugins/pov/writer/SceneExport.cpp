@@ -453,6 +453,12 @@ public:
         {
             out.main += objects;
         }
+        const osg::Vec3 povWavelength(0.70f, 0.52f, 0.48f); // POV-Ray 3.7's default
+        if (_context.iridWavelength && *_context.iridWavelength != povWavelength)
+        {
+            out.main += "global_settings { irid_wavelength " +
+                        colour(osg::Vec3d(*_context.iridWavelength)) + " }\n";
+        }
         if (_context.waveCount != 0 && _context.waveCount != 10)
         {
             // povray counts the sources when it renders, so a second block after the objects

@@ -507,7 +507,7 @@ std::string reflectionText(const MaterialParams& m)
     return text + " }";
 }
 
-std::string finishText(const MaterialParams& m)
+std::string finishText(const MaterialParams& m, ExportContext& context)
 {
     // Every value written out, so no #default of the reading scene changes it.
     std::string text = " finish { ambient " + colour(toD(m.ambient)) + " emission " +
@@ -529,6 +529,19 @@ std::string finishText(const MaterialParams& m)
     if (m.crand != 0.0f)
     {
         text += " crand " + number(m.crand);
+    }
+    if (m.irid > 0.0f)
+    {
+        text += " irid { " + number(m.irid) + " thickness " + number(m.iridThickness) +
+                " turbulence " + number(m.iridTurbulence) + " }";
+        if (!context.iridWavelength)
+        {
+            context.iridWavelength = m.iridWavelength;
+        }
+        else if (*context.iridWavelength != m.iridWavelength)
+        {
+            context.warnings.add("films of two irid_wavelength (the first written)");
+        }
     }
     if (m.conserveEnergy)
     {
@@ -591,7 +604,7 @@ std::string pigmentText(const osg::Vec3& rgb, float filter, float transmit,
 std::string textureText(const MaterialParams& m, ExportContext& context)
 {
     return "texture { " + pigmentText(m.pigment, m.filter, m.transmit, m.pattern, context) +
-           normalText(m.normal, context) + finishText(m) + " }";
+           normalText(m.normal, context) + finishText(m, context) + " }";
 }
 
 namespace

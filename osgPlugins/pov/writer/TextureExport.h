@@ -10,6 +10,7 @@
 #include <osg/Vec4>
 
 #include <functional>
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -48,6 +49,9 @@ struct ExportContext
     /// The `number_of_waves` of the ripples and waves written (0: none written yet), which the
     /// scene's global_settings then say.
     int waveCount = 0;
+    /// The `irid_wavelength` of the films written (none: no irid written yet), which the
+    /// scene's global_settings then say.
+    std::optional<osg::Vec3> iridWavelength;
 };
 
 /// `pigment { … }` of a pattern (or of the solid colour when it has none).
