@@ -375,6 +375,17 @@ void MaterialLibrary::bindNoise(osg::StateSet& ss, const std::string& prefix)
     _noise->bind(ss, prefix);
 }
 
+void MaterialLibrary::bindPlainNoise(osg::StateSet& ss, int noiseGenerator)
+{
+    for (const char* define : {"POVF_PATTERN", "POVF_NOISE", "POVF_NO_VARYING"})
+    {
+        ss.setDefine(define);
+    }
+    ss.addUniform(new osg::Uniform("povFNoiseParams",
+                                   osg::Vec4(2.0f, 0.5f, 1.0f, noiseGenerator == 1 ? 1.0f : 2.0f)));
+    bindNoise(ss, "povF");
+}
+
 std::vector<std::string> MaterialLibrary::addPattern(osg::StateSet& ss,
                                                      const PatternParams& pattern,
                                                      const std::string& prefix)
@@ -594,15 +605,7 @@ osg::ref_ptr<osg::StateSet> MaterialLibrary::createSceneStateSet(const SceneShad
         addFogUniforms(*ss, shading.fogs);
         if (ss->getDefineList().count("POV_FOG_TURBULENCE"))
         {
-            // The fog's noise: the pattern code's povF copy, noise only.
-            for (const char* define : {"POVF_PATTERN", "POVF_NOISE", "POVF_NO_VARYING"})
-            {
-                ss->setDefine(define);
-            }
-            ss->addUniform(new osg::Uniform(
-                "povFNoiseParams",
-                osg::Vec4(2.0f, 0.5f, 1.0f, shading.noiseGenerator == 1 ? 1.0f : 2.0f)));
-            bindNoise(*ss, "povF");
+            bindPlainNoise(*ss, shading.noiseGenerator); // the fog's noise
         }
     }
     if (shading.legacyTransparency)
@@ -689,16 +692,9 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         slot->addUniform(new osg::Uniform("povIridWavelength", p.iridWavelength));
         if (p.iridTurbulence != 0.0f)
         {
-            // The film's thickness varies by the noise: the pattern code's povF copy, as fog's.
+            // The film's thickness varies by the noise, as the fog's density does.
             slot->setDefine("POV_IRID_TURBULENCE");
-            for (const char* define : {"POVF_PATTERN", "POVF_NOISE", "POVF_NO_VARYING"})
-            {
-                slot->setDefine(define);
-            }
-            slot->addUniform(new osg::Uniform(
-                "povFNoiseParams",
-                osg::Vec4(2.0f, 0.5f, 1.0f, p.iridNoiseGenerator == 1 ? 1.0f : 2.0f)));
-            bindNoise(*slot, "povF");
+            bindPlainNoise(*slot, p.iridNoiseGenerator);
         }
     }
     // Code beyond the surface program's: a pigment map's entries, a texture map's pattern.
