@@ -179,3 +179,27 @@ vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
     return added + through * c;
 }
 #endif
+
+// Where the ray o + t·d, in a solid's own coordinates, lies inside a box (lo to hi) or a sphere
+// (centre, radius): t0 ≥ t1 where it misses. What media containers and the shadow rays through
+// them cast against (pov_media.frag, pov_light.glsl).
+vec2 povSolidSpan(vec3 o, vec3 d, bool box, vec3 lo, vec3 hi, vec4 sphere)
+{
+    if (box)
+    {
+        d += vec3(equal(d, vec3(0.0))) * 1e-30; // a slab the ray runs along: no division by 0
+        vec3 a = (lo - o) / d;
+        vec3 b = (hi - o) / d;
+        vec3 near = min(a, b);
+        vec3 far = max(a, b);
+        return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
+    }
+    vec3 oc = o - sphere.xyz;
+    float qa = dot(d, d);
+    float qb = dot(oc, d);
+    float disc = qb * qb - qa * (dot(oc, oc) - sphere.w * sphere.w);
+    if (disc < 0.0 || qa <= 0.0)
+        return vec2(1.0, -1.0);
+    float root = sqrt(disc);
+    return vec2(-qb - root, -qb + root) / qa;
+}

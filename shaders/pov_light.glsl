@@ -79,6 +79,7 @@ uniform vec4 povMediaShadowVolume[POV_MEDIA_SHADOWS];
 uniform vec2 povMediaShadowParts[POV_MEDIA_SHADOWS];
 uniform vec4 povMediaShadowToLocal[3 * POV_MEDIA_SHADOW_SOLIDS];
 uniform vec4 povMediaShadowShape[2 * POV_MEDIA_SHADOW_SOLIDS];
+vec2 povSolidSpan(vec3 o, vec3 d, bool box, vec3 lo, vec3 hi, vec4 sphere); // pov_common.glsl
 
 // Where the segment P + t·L, t in [0, reach], lies inside solid s (x ≥ y: nowhere).
 vec2 povMediaShadowSpan(int s, vec3 P, vec3 L, float reach)
@@ -92,27 +93,7 @@ vec2 povMediaShadowSpan(int s, vec3 P, vec3 L, float reach)
     vec3 d = vec3(dot(r0, l), dot(r1, l), dot(r2, l));
     vec4 a = povMediaShadowShape[2 * s];
     vec4 b = povMediaShadowShape[2 * s + 1];
-    vec2 span;
-    if (b.w > 0.5)
-    {
-        d += vec3(equal(d, vec3(0.0))) * 1e-30; // a slab the ray runs along: no division by 0
-        vec3 lo = (a.xyz - o) / d;
-        vec3 hi = (b.xyz - o) / d;
-        vec3 near = min(lo, hi);
-        vec3 far = max(lo, hi);
-        span = vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
-    }
-    else
-    {
-        vec3 oc = o - a.xyz;
-        float qa = dot(d, d);
-        float qb = dot(oc, d);
-        float disc = qb * qb - qa * (dot(oc, oc) - a.w * a.w);
-        if (disc < 0.0 || qa <= 0.0)
-            return vec2(1.0, -1.0);
-        float root = sqrt(disc);
-        span = vec2(-qb - root, -qb + root) / qa;
-    }
+    vec2 span = povSolidSpan(o, d, b.w > 0.5, a.xyz, b.xyz, a);
     return vec2(max(span.x, 0.0), min(span.y, reach));
 }
 

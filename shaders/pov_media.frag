@@ -52,6 +52,7 @@ varying vec2 povMediaNdc;
 vec3 povMediaDensity(int m, vec3 p);
 vec3 povDecodeOutput(vec3 c);
 vec3 povEncodeOutput(vec3 c);
+vec2 povSolidSpan(vec3 o, vec3 d, bool box, vec3 lo, vec3 hi, vec4 sphere); // pov_common.glsl
 
 #if POV_LIGHT_COUNT > 0 && defined(POV_MEDIA_SCATTERING)
 #define POV_MEDIA_LIT
@@ -92,24 +93,8 @@ vec2 povMediaSolidSpan(int i, vec3 origin, vec3 D)
 {
     vec3 o = (povMediaSolidToLocal[i] * vec4(origin, 1.0)).xyz;
     vec3 d = mat3(povMediaSolidToLocal[i]) * D;
-    if (povMediaSolidMin[i].w > 0.5)
-    {
-        vec3 inv = 1.0 / d;
-        vec3 a = (povMediaSolidMin[i].xyz - o) * inv;
-        vec3 b = (povMediaSolidMax[i] - o) * inv;
-        vec3 lo = min(a, b);
-        vec3 hi = max(a, b);
-        return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
-    }
-    vec3 oc = o - povMediaSolidSphere[i].xyz;
-    float a = dot(d, d);
-    float b = dot(oc, d);
-    float c = dot(oc, oc) - povMediaSolidSphere[i].w * povMediaSolidSphere[i].w;
-    float disc = b * b - a * c;
-    if (disc < 0.0)
-        return vec2(1.0, -1.0);
-    float root = sqrt(disc);
-    return vec2((-b - root) / a, (-b + root) / a);
+    return povSolidSpan(o, d, povMediaSolidMin[i].w > 0.5, povMediaSolidMin[i].xyz,
+                        povMediaSolidMax[i], povMediaSolidSphere[i]);
 }
 
 // The ray's spans inside the container, in order along it; returns how many.

@@ -71,29 +71,6 @@ struct ContainerBound : osg::Drawable::ComputeBoundingBoxCallback
     osg::BoundingBox box;
 };
 
-osg::BoundingBox worldBound(const MediaVolumeParams& volume)
-{
-    osg::BoundingBox box;
-    for (const MediaSolid& solid : volume.solids)
-    {
-        const osg::Vec3 r(solid.radius, solid.radius, solid.radius);
-        const bool sphere = solid.shape == MediaSolid::Shape::Sphere;
-        const osg::Vec3 lo = sphere ? solid.centre - r : solid.boxMin;
-        const osg::Vec3 hi = sphere ? solid.centre + r : solid.boxMax;
-        for (int i = 0; i < 8; ++i)
-        {
-            const osg::Vec3d corner(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
-                                    i & 4 ? hi.z() : lo.z());
-            box.expandBy(corner * solid.toWorld);
-        }
-        if (volume.combine == MediaVolumeParams::Combine::Difference)
-        {
-            break; // inside the first solid
-        }
-    }
-    return box;
-}
-
 /// The solids' uniforms (world → each solid's coordinates, its sphere or box) and defines.
 void addSolids(osg::StateSet& ss, const MediaVolumeParams& volume)
 {
@@ -152,6 +129,29 @@ public:
 };
 
 } // namespace
+
+osg::BoundingBox worldBound(const MediaVolumeParams& volume)
+{
+    osg::BoundingBox box;
+    for (const MediaSolid& solid : volume.solids)
+    {
+        const osg::Vec3 r(solid.radius, solid.radius, solid.radius);
+        const bool sphere = solid.shape == MediaSolid::Shape::Sphere;
+        const osg::Vec3 lo = sphere ? solid.centre - r : solid.boxMin;
+        const osg::Vec3 hi = sphere ? solid.centre + r : solid.boxMax;
+        for (int i = 0; i < 8; ++i)
+        {
+            const osg::Vec3d corner(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                                    i & 4 ? hi.z() : lo.z());
+            box.expandBy(corner * solid.toWorld);
+        }
+        if (volume.combine == MediaVolumeParams::Combine::Difference)
+        {
+            break; // inside the first solid
+        }
+    }
+    return box;
+}
 
 void MaterialLibrary::addMediaDensities(osg::StateSet& ss, osg::Program& program,
                                         const std::vector<MediaParams>& all)

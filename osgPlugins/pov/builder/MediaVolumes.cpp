@@ -22,6 +22,15 @@ namespace osgPov::builder
 namespace
 {
 
+/// Whether a media is drawn: it acts, and no density is untyped (density_file ...), which
+/// would leave it filling the whole container.
+bool mediaDrawable(const scene::Media& media)
+{
+    return media.acts() &&
+           std::none_of(media.densities.begin(), media.densities.end(),
+                        [](const scene::Pigment& d) { return d.unrendered && !d.pattern; });
+}
+
 /// A sphere or a box as a media solid placed by `toWorld`; false for other shapes.
 bool solidOf(const scene::Shape& shape, const glm::dmat4& toWorld,
              osgPovMaterial::MediaSolid& solid)
@@ -108,23 +117,6 @@ bool insideSolid(const osgPovMaterial::MediaSolid& solid, const osg::Matrixd& to
            q.x() <= solid.boxMax.x() && q.y() <= solid.boxMax.y() && q.z() <= solid.boxMax.z();
 }
 
-/// The world bounds of `solid`.
-osg::BoundingBoxd boundsOf(const osgPovMaterial::MediaSolid& solid)
-{
-    const bool sphere = solid.shape == osgPovMaterial::MediaSolid::Shape::Sphere;
-    const osg::Vec3d r(solid.radius, solid.radius, solid.radius);
-    const osg::Vec3d lo = sphere ? osg::Vec3d(solid.centre) - r : osg::Vec3d(solid.boxMin);
-    const osg::Vec3d hi = sphere ? osg::Vec3d(solid.centre) + r : osg::Vec3d(solid.boxMax);
-    osg::BoundingBoxd box;
-    for (int c = 0; c < 8; ++c)
-    {
-        box.expandBy(osg::Vec3d((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
-                                (c & 4) ? hi.z() : lo.z()) *
-                     solid.toWorld);
-    }
-    return box;
-}
-
 /// Points spread over the container (`objectToWorld` its own coordinates → world), in its own
 /// coordinates: a fixed sequence, so that each build sees the same. Empty when none of the
 /// tries falls inside (a shell thinner than the tries can find).
@@ -133,15 +125,11 @@ std::vector<glm::dvec3> pointsInside(const osgPovMaterial::MediaVolumeParams& vo
 {
     using Combine = osgPovMaterial::MediaVolumeParams::Combine;
     std::vector<osg::Matrixd> toLocal;
-    osg::BoundingBoxd box;
     for (const osgPovMaterial::MediaSolid& s : volume.solids)
     {
         toLocal.push_back(osg::Matrixd::inverse(s.toWorld));
-        if (volume.combine == Combine::Merge || !box.valid())
-        {
-            box.expandBy(boundsOf(s)); // the first solid bounds an intersection or difference
-        }
     }
+    const osg::BoundingBox box = osgPovMaterial::worldBound(volume);
     const glm::dmat4 toObject = glm::inverse(objectToWorld);
     std::vector<glm::dvec3> points;
     constexpr std::size_t wanted = 512;
@@ -190,42 +178,32 @@ glm::dvec3 SceneBuilder::meanExtinction(const std::vector<scene::Media>& all,
 {
     glm::dvec3 sigma(0.0);
     patterned = false;
+    // Constant densities (or no point found inside: a shell too thin for the tries) are read
+    // once, at the container's origin.
+    const std::vector<glm::dvec3> origin{glm::dvec3(0.0)};
     for (const scene::Media& media : all)
     {
-        const auto untyped = [](const scene::Pigment& d) { return d.unrendered && !d.pattern; };
-        if (!media.acts() || std::any_of(media.densities.begin(), media.densities.end(), untyped))
+        if (!mediaDrawable(media))
         {
             continue; // not drawn either (createMediaNode)
         }
-        const glm::dvec3 perDensity = media.absorption + media.extinction * media.scattering;
-        glm::dvec3 mean(1.0);
-        const bool varies = std::any_of(media.densities.begin(), media.densities.end(),
-                                        [](const scene::Pigment& d) { return d.pattern; });
-        if (varies && !points.empty())
+        const bool varies =
+            !points.empty() && std::any_of(media.densities.begin(), media.densities.end(),
+                                           [](const scene::Pigment& d) { return d.pattern; });
+        patterned = patterned || varies;
+        const std::vector<glm::dvec3>& at = varies ? points : origin;
+        glm::dvec3 sum(0.0);
+        for (const glm::dvec3& q : at)
         {
-            patterned = true;
-            glm::dvec3 sum(0.0);
-            for (const glm::dvec3& q : points)
-            {
-                glm::dvec3 d(1.0);
-                for (const scene::Pigment& density : media.densities)
-                {
-                    d *= density.pattern ? density.pattern->at(q, _noiseGenerator).rgb
-                                         : density.color.rgb;
-                }
-                sum += d;
-            }
-            mean = sum / double(points.size());
-        }
-        else
-        {
+            glm::dvec3 d(1.0);
             for (const scene::Pigment& density : media.densities)
             {
-                mean *= density.pattern ? density.pattern->at(glm::dvec3(0.0), _noiseGenerator).rgb
-                                        : density.color.rgb;
+                d *= density.pattern ? density.pattern->at(q, _noiseGenerator).rgb
+                                     : density.color.rgb;
             }
+            sum += d;
         }
-        sigma += mean * perDensity;
+        sigma += sum / double(at.size()) * (media.absorption + media.extinction * media.scattering);
     }
     return sigma;
 }
@@ -331,11 +309,9 @@ osg::ref_ptr<osg::Node> SceneBuilder::createMediaNode(osgPovMaterial::MediaVolum
         p.scatteringType = static_cast<int>(media.scatteringType);
         p.eccentricity = static_cast<float>(media.eccentricity);
         p.extinction = static_cast<float>(media.extinction);
-        const auto untyped = [](const scene::Pigment& d) { return d.unrendered && !d.pattern; };
-        if (std::any_of(media.densities.begin(), media.densities.end(), untyped))
+        if (!mediaDrawable(media))
         {
-            // An untyped density (density_file ...) leaves the media out: drawn without it, it
-            // would fill the whole container.
+            // An untyped density leaves the media out (mediaDrawable).
             for (const scene::Pigment& density : media.densities)
             {
                 warnUntypedPattern("density", density.pattern != nullptr, density.unrendered);

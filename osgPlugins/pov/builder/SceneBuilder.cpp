@@ -1594,14 +1594,22 @@ void SceneBuilder::addMaterialMap(osg::Geode& geode, osg::Geometry& geometry,
         entry.map = createPattern(pattern, textureToGeometry, object.loc);
         entry.toPattern = entry.map.toPattern;
         entry.map.toPattern = osg::Matrixf();
-        osg::ref_ptr<osg::Geometry> copy =
-            !firstDrawn ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
-        addSurface(geode, *copy, object, *list.entries[k], textureToGeometry, &entry);
-        if (firstDrawn && _shadows)
-        {
-            copy->setNodeMask(copy->getNodeMask() & ~(castsShadowMask | transmitsShadowMask));
-        }
+        addEntrySurface(geode, geometry, !firstDrawn, object, *list.entries[k], textureToGeometry,
+                        entry);
         firstDrawn = true;
+    }
+}
+
+void SceneBuilder::addEntrySurface(osg::Geode& geode, osg::Geometry& geometry, bool first,
+                                   const scene::Object& object, const scene::Texture& texture,
+                                   const glm::dmat4& textureToGeometry, const SelectedCell& entry)
+{
+    osg::ref_ptr<osg::Geometry> copy =
+        first ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
+    addSurface(geode, *copy, object, texture, textureToGeometry, &entry);
+    if (!first && _shadows)
+    {
+        copy->setNodeMask(copy->getNodeMask() & ~(castsShadowMask | transmitsShadowMask));
     }
 }
 
@@ -1704,13 +1712,8 @@ void SceneBuilder::addTextureMap(osg::Geode& geode, osg::Geometry& geometry,
             entry.gate = cell->map;
             entry.gate.toPattern = osg::Matrixf::inverse(entry.toPattern) * cell->toPattern;
         }
-        osg::ref_ptr<osg::Geometry> copy =
-            !firstDrawn ? &geometry : new osg::Geometry(geometry, osg::CopyOp::SHALLOW_COPY);
-        addSurface(geode, *copy, object, *map.entries[first], textureToGeometry, &entry);
-        if (firstDrawn && _shadows)
-        {
-            copy->setNodeMask(copy->getNodeMask() & ~(castsShadowMask | transmitsShadowMask));
-        }
+        addEntrySurface(geode, geometry, !firstDrawn, object, *map.entries[first],
+                        textureToGeometry, entry);
         firstDrawn = true;
         first = last + 1;
     }

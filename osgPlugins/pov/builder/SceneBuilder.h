@@ -249,6 +249,12 @@ protected:
     void addTextureMap(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
                        const scene::Texture& texture, const glm::dmat4& textureToGeometry,
                        const SelectedCell* cell);
+    /// One entry of a map of textures, drawn where `entry` selects: on the geometry itself for
+    /// the `first` drawn, else on a copy sharing its vertices, which casts no shadow (the
+    /// first does for the whole surface).
+    void addEntrySurface(osg::Geode& geode, osg::Geometry& geometry, bool first,
+                         const scene::Object& object, const scene::Texture& texture,
+                         const glm::dmat4& textureToGeometry, const SelectedCell& entry);
     /// `texture { material_map { "file" TEXTURE... } }`: each texture a pixel picks is the same
     /// vertices drawn again where its pixels lie (a picture of them, read as an image map).
     void addMaterialMap(osg::Geode& geode, osg::Geometry& geometry, const scene::Object& object,
