@@ -13,6 +13,7 @@ add_library(osgPovMaterial SHARED
     src/MediaShadows.cpp
     src/MediaVolume.cpp
     src/NoiseTextures.cpp
+    src/NormalMapCode.cpp
     src/PigmentMapCode.cpp
     src/PlanarMirror.cpp
     src/ProgramStats.cpp

@@ -19,6 +19,7 @@ set(OSGPOV_SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_impostor.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_pattern.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_normal.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/pov_normal_tilt.frag
     ${normal_pattern}
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_transparency.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/pov_sky.vert

@@ -18,7 +18,7 @@ endfunction()
 osgpov_test(osgPov_scene_tests
     SOURCES scene/CameraTest.cpp scene/InternalFunctionsTest.cpp scene/IntersectTest.cpp scene/NoiseTest.cpp scene/NumberTextTest.cpp scene/OvusTest.cpp
             scene/OutputEncodingTest.cpp scene/PatternTest.cpp scene/PolynomialTest.cpp scene/PolynomialShapeTest.cpp
-            scene/TransformTest.cpp scene/ImageFileTest.cpp
+            scene/TransformTest.cpp scene/ImageFileTest.cpp scene/NormalPerturbationTest.cpp
     LIBS osgPov_scene)
 
 osgpov_test(osgPov_sdl_tests

@@ -78,7 +78,16 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= UvMapping;
     }
-    if (p.normal.pattern.kind != Kind::None && p.normal.amount != 0.0f)
+    if (p.normal.tilts() && !p.normal.map.empty())
+    {
+        // A normal map: the pattern only picks the entries (its amount is unused).
+        bits |= static_cast<std::uint64_t>(p.normal.pattern.kind) << normalShift | NormalMap;
+        if (p.normal.pattern.displacedByTurbulence())
+        {
+            bits |= NormalTurbulence;
+        }
+    }
+    else if (p.normal.tilts())
     {
         bits |= static_cast<std::uint64_t>(p.normal.pattern.kind) << normalShift;
         if (p.normal.pattern.displacedByTurbulence())
@@ -221,6 +230,10 @@ std::vector<std::string> MaterialKey::defines() const
         if (has(SlopeMap))
         {
             out.emplace_back("POVN_SLOPE_MAP");
+        }
+        if (has(NormalMap))
+        {
+            out.emplace_back("POVN_NORMAL_MAP");
         }
     }
     return out;

@@ -4,6 +4,7 @@
 
 #include "BackToFrontBin.h"
 #include "NoiseTextures.h"
+#include "NormalMapCode.h"
 #include "PigmentMapCode.h"
 #include "ScreenTriangle.h"
 #include "ShaderPrefix.h"
@@ -40,6 +41,8 @@ osg::ref_ptr<osg::Program> createSurfaceProgram()
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_pattern_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_frag));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_normal_pattern_frag));
+    program->addShader(
+        new osg::Shader(osg::Shader::FRAGMENT, withPrefix(shaders::pov_normal_tilt_frag, "povN")));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, shaders::pov_transparency_frag));
     program->addShader(fogNoiseShader());
     program->addBindAttribLocation("povVertexW", MaterialLibrary::vertexWAttribute);
@@ -313,39 +316,49 @@ void addFogUniforms(osg::StateSet& ss, const std::vector<FogParams>& fogs)
     ss.addUniform(vector.get());
 }
 
-/// pov_normal.frag's uniforms: the pattern's (in its "povN" copy), the inverse transpose of its
-/// matrix for normals, and the amount and accuracy.
-void addNormalUniforms(osg::StateSet& ss, const NormalParams& n)
+/// A normal's uniforms under `prefix` ("povN" for pov_normal.frag's, normalMapEntryPrefix for a
+/// map's entry): its pattern's, the inverse transpose of its matrix for normals, and the amount
+/// and accuracy of pov_normal_tilt.frag. A slope map, or a normal map's values, ride in the
+/// pattern copy's colour map arrays.
+void addNormalUniforms(osg::StateSet& ss, const NormalParams& n, const std::string& prefix)
 {
-    if (n.slopeMap.empty() || !n.takesSlope())
+    PatternParams withMap = n.pattern;
+    const auto addEntry = [&](float value, const osg::Vec4& colour)
     {
-        addPatternUniforms(ss, n.pattern, "povN");
+        withMap.values.push_back(value);
+        withMap.colors.push_back(colour);
+        withMap.transmits.push_back(0.0f);
+    };
+    if (!n.map.empty())
+    {
+        // The entries' values (pov_pattern.frag's povMapBlend picks between them).
+        for (std::size_t i = 0; i < n.map.size() && i < NormalParams::maxMapEntries; ++i)
+        {
+            addEntry(n.mapValues[i], osg::Vec4());
+        }
     }
-    else
+    else if (!n.slopeMap.empty() && n.takesSlope())
     {
-        // The slope map rides in the copy's colour map arrays: value, and height and slope as
-        // the colour's red and green (pov_normal.frag's povSlopeMapped).
-        PatternParams withMap = n.pattern;
+        // Value, and height and slope as the colour's red and green (povSlopeMapped).
         const std::size_t count =
             std::min<std::size_t>(n.slopeMap.size(), PatternParams::shortMapEntries);
         for (std::size_t i = 0; i < count; ++i)
         {
             const osg::Vec3& e = n.slopeMap[i];
-            withMap.values.push_back(e.x());
-            withMap.colors.emplace_back(e.y(), e.z(), 0.0f, 0.0f);
-            withMap.transmits.push_back(0.0f);
+            addEntry(e.x(), osg::Vec4(e.y(), e.z(), 0.0f, 0.0f));
         }
-        addPatternUniforms(ss, withMap, "povN");
     }
+    addPatternUniforms(ss, withMap, prefix);
     const osg::Matrixf& m = n.pattern.toPattern;
-    // GLSL reads OSG's row-vector matrices transposed: povNPatternMatrix is mᵀ, so the inverse
-    // transpose GLSL needs is m⁻¹, stored so that GLSL reads it untransposed.
+    // GLSL reads OSG's row-vector matrices transposed: PREFIXPatternMatrix is mᵀ, so the
+    // inverse transpose GLSL needs is m⁻¹, stored so that GLSL reads it untransposed.
     osg::Matrixf inverse = osg::Matrixf::inverse(m);
-    ss.addUniform(new osg::Uniform("povNormalToPattern",
+    ss.addUniform(new osg::Uniform((prefix + "NormalToPattern").c_str(),
                                    osg::Matrix3(inverse(0, 0), inverse(1, 0), inverse(2, 0),
                                                 inverse(0, 1), inverse(1, 1), inverse(2, 1),
                                                 inverse(0, 2), inverse(1, 2), inverse(2, 2))));
-    ss.addUniform(new osg::Uniform("povNormalAmount", osg::Vec2(n.amount, n.accuracy)));
+    ss.addUniform(
+        new osg::Uniform((prefix + "TiltAmount").c_str(), osg::Vec2(n.amount, n.accuracy)));
 }
 
 bool anyLight(const std::vector<LightParams>& lights, bool (*test)(const LightParams&))
@@ -451,6 +464,51 @@ std::vector<std::string> MaterialLibrary::addPatternCopy(osg::StateSet& ss,
     }
     const std::vector<std::string> more = addPattern(ss, pattern, prefix);
     sources.insert(sources.end(), more.begin(), more.end());
+    return sources;
+}
+
+std::vector<std::string> MaterialLibrary::addNormalMap(osg::StateSet& ss,
+                                                       const NormalParams& normal)
+{
+    std::vector<std::string> sources;
+    for (std::size_t i = 0; i < normal.map.size() && i < NormalParams::maxMapEntries; ++i)
+    {
+        const NormalParams& entry = normal.map[i];
+        if (!entry.tilts())
+        {
+            continue;
+        }
+        // The entry's copies of the pattern and tilt code, switched on by the defines a
+        // material's normal would have, under the entry's prefix.
+        const std::string prefix = normalMapEntryPrefix(i);
+        const std::string upper = "POVN" + std::to_string(i) + "_";
+        sources.push_back(withPrefix(shaders::pov_pattern_frag, prefix));
+        sources.push_back(withPrefix(shaders::pov_normal_tilt_frag, prefix));
+        ss.setDefine(upper + "NO_VARYING");
+        MaterialParams alone;
+        alone.normal = entry;
+        alone.normal.map.clear();
+        const MaterialKey key = MaterialKey::fromParams(alone);
+        for (const std::string& define : key.defines())
+        {
+            if (define.rfind("POVN_", 0) == 0)
+            {
+                ss.setDefine(upper + define.substr(5));
+            }
+        }
+        addNormalUniforms(ss, alone.normal, prefix);
+        if (key.normalNeedsNoise() || entry.pattern.warpsReadNoise())
+        {
+            bindNoise(ss, prefix);
+        }
+        if (entry.pattern.kind == PatternParams::Kind::Image && entry.pattern.image)
+        {
+            bindImage(ss, entry.pattern, prefix);
+        }
+        const std::vector<std::string> function = addFunction(ss, entry.pattern, prefix);
+        sources.insert(sources.end(), function.begin(), function.end());
+    }
+    sources.push_back(normalMapDispatcher(normal));
     return sources;
 }
 
@@ -718,6 +776,11 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
         // A function normal's code and callees (the normal's pattern copy is in every program).
         const std::vector<std::string> normal = addFunction(*slot, p.normal.pattern, "povN");
         moreSources.insert(moreSources.end(), normal.begin(), normal.end());
+        if (key.has(MaterialKey::NormalMap))
+        {
+            const std::vector<std::string> map = addNormalMap(*slot, p.normal);
+            moreSources.insert(moreSources.end(), map.begin(), map.end());
+        }
     }
     if (!moreSources.empty())
     {
@@ -786,7 +849,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     }
     if (key.normal() != 0)
     {
-        addNormalUniforms(*slot, p.normal);
+        addNormalUniforms(*slot, p.normal, "povN");
         if (key.normalNeedsNoise() || p.normal.pattern.warpsReadNoise())
         {
             bindNoise(*slot, "povN");

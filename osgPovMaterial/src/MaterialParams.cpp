@@ -79,8 +79,8 @@ bool PatternParams::operator<(const PatternParams& o) const
 
 bool NormalParams::operator<(const NormalParams& o) const
 {
-    return std::tie(pattern, amount, accuracy, slopeMap) <
-           std::tie(o.pattern, o.amount, o.accuracy, o.slopeMap);
+    return std::tie(pattern, amount, accuracy, slopeMap, map, mapValues) <
+           std::tie(o.pattern, o.amount, o.accuracy, o.slopeMap, o.map, o.mapValues);
 }
 
 bool MaterialParams::operator<(const MaterialParams& o) const

@@ -27,6 +27,7 @@ const std::vector<BoundedScene> normalScenes = {
     {"waves_count", 50.7},   // 52.26 dB: ripples and waves over number_of_waves 3
     {"list_patterns", 38.6}, // 40.16 dB: checker, hexagon and brick normals without entries
     {"bump_map", 33.5},      // 35.00 dB: bump maps by grey and by index, interpolated, spherical
+    {"normal_maps", 34.0},   // 35.59 dB: normal_map, a list pattern's normals, average
 };
 
 class NormalImage : public testing::TestWithParam<BoundedScene>
@@ -87,6 +88,20 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"back_side", "bumps 0.8 scale 0.3", "bumps -0.8 scale 0.3",
                      "tiltedBeforeTurned"},
         SceneMistake{"bumps", "normal { bumps 1.6 scale 0.2 }", "", "bumpsIgnored"},
+        // a normal map's entries started from the plain default, not #default's bump_size
+        // (30.34 dB); average's weights taken as equal (32.73 dB); the map's entries not
+        // blended between their values (32.85 dB); checker's two normals swapped (29.97 dB);
+        // hexagon's third normal left flat (33.39 dB)
+        SceneMistake{"normal_maps", "#default { normal { bump_size 1.5 } }", "",
+                     "mapDefaultBumpSizeIgnored"},
+        SceneMistake{"normal_maps", "[2 ripples", "[1 ripples", "averageWeightsIgnored"},
+        SceneMistake{"normal_maps", "[0.2 marble turbulence 0.5 scale 0.5] [0.8 gradient",
+                     "[0.5 marble turbulence 0.5 scale 0.5] [0.5 gradient", "mapNotBlended"},
+        SceneMistake{"normal_maps",
+                     "normal { bumps 0.8 scale 0.2 } normal { wrinkles 0.6 scale 0.3 rotate y*30 }",
+                     "normal { wrinkles 0.6 scale 0.3 rotate y*30 } normal { bumps 0.8 scale 0.2 }",
+                     "listNormalsSwapped"},
+        SceneMistake{"normal_maps", " normal { marble 3 scale 0.3 }", "", "hexagonThirdFlat"},
         // the amount after the pattern word ignored: the default 0.5 (34.05 dB)
         SceneMistake{"bumps", "bumps 1.6 scale 0.2", "bumps scale 0.2", "amountIgnored"},
         // the normal's own scale dropped (30.25 dB)

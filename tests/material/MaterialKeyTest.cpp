@@ -271,3 +271,30 @@ TEST(MaterialKey, TextureMapEntriesSelectTheirOwnDefines)
     EXPECT_TRUE(has(MaterialKey::fromParams(cell), "POV_SELECT"));
     EXPECT_FALSE(has(MaterialKey::fromParams(cell), "POV_SELECT_MAP"));
 }
+
+TEST(MaterialKey, ANormalMapIsItsOwnCodeWhateverTheMapsAmount)
+{
+    using Kind = osgPovMaterial::PatternParams::Kind;
+    MaterialParams mapped;
+    mapped.normal.pattern.kind = Kind::Gradient;
+    mapped.normal.amount = 0.0f; // unused by a map
+    osgPovMaterial::NormalParams entry;
+    entry.pattern.kind = Kind::Bumps;
+    mapped.normal.map = {entry, entry};
+    mapped.normal.mapValues = {0.0f, 1.0f};
+    const MaterialKey key = MaterialKey::fromParams(mapped);
+    EXPECT_TRUE(key.has(MaterialKey::NormalMap));
+    EXPECT_EQ(key.normal(), static_cast<unsigned>(Kind::Gradient));
+    const std::vector<std::string> defines = key.defines();
+    EXPECT_NE(std::find(defines.begin(), defines.end(), "POVN_NORMAL_MAP"), defines.end());
+    // Without lights no normal is drawn; an entry's values make another material.
+    EXPECT_FALSE(key.forLightCount(0).has(MaterialKey::NormalMap));
+    MaterialParams moved = mapped;
+    moved.normal.mapValues[1] = 0.5f;
+    EXPECT_TRUE(mapped < moved || moved < mapped);
+    // A plain normal of amount 0 tilts nothing: no normal code.
+    MaterialParams flat;
+    flat.normal.pattern.kind = Kind::Bumps;
+    flat.normal.amount = 0.0f;
+    EXPECT_EQ(MaterialKey::fromParams(flat).normal(), 0u);
+}

@@ -33,9 +33,9 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
     osg::ref_ptr<MaterialLibrary> lib = new MaterialLibrary;
     const osg::Program* program = lib->program();
     // surface, common and sphere impostors in each stage, the lights, patterns, normals, the
-    // normals' copy of the patterns, what lies behind see-through surfaces and the fog
-    // turbulence's copy of the patterns
-    ASSERT_EQ(program->getNumShaders(), 12u);
+    // normals' copies of the patterns and of the tilts, what lies behind see-through surfaces
+    // and the fog turbulence's copy of the patterns
+    ASSERT_EQ(program->getNumShaders(), 13u);
     const std::regex tested(
         R"((?:#\s*ifn?def|defined\s*\(|#\s*(?:el)?if)\s*(POV[NF]?_[A-Z0-9_]+))");
     const std::regex localDefine(R"(#\s*define\s+(POV[NF]?_[A-Z0-9_]+))");
@@ -80,6 +80,8 @@ TEST(MaterialLibrary, ShadersDeclareEveryDefineTheyUse)
                                "POVN_PATTERN_BUMPS",
                                "POVN_NOISE",
                                "POVN_TURBULENCE",
+                               "POVN_NORMAL_MAP",
+                               "POVN_SLOPE_MAP",
                                "POV_GAMMA",
                                "POV_GAMMA_NEUTRAL",
                                "POV_WORKING_GAMMA_ONE",

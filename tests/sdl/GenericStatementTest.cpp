@@ -288,14 +288,12 @@ TEST(GenericStatement, DeclaredGenericShapesAreCopiedAndExtended)
     EXPECT_EQ(sweep.item->entries.size(), 1u); // the declared item itself is unchanged
     EXPECT_DOUBLE_EQ(moved.transform.point(glm::dvec3(0.0)).x, 1.0);
     EXPECT_EQ(moved.texture.pigment.color.rgb.g, 1.0);
-    // A declared normal has no typed form yet: the texture's normal keeps the block untyped.
+    // A declared normal is typed: the texture's normal is its copy.
     EXPECT_FALSE(moved.unrendered);
-    ASSERT_TRUE(moved.texture.normal.unrendered);
-    const scene::GenericItem& normal = *moved.texture.normal.unrendered;
-    ASSERT_EQ(normal.entries.size(), 1u);
-    const auto* declared = std::get_if<scene::GenericItemRef>(&normal.entries[0].values.at(0));
-    ASSERT_NE(declared, nullptr);
-    EXPECT_EQ((*declared)->keyword, "normal");
+    EXPECT_FALSE(moved.texture.normal.unrendered);
+    ASSERT_TRUE(moved.texture.normal.pattern);
+    EXPECT_EQ(moved.texture.normal.pattern->pattern.pattern.kind, scene::PatternKind::Bumps);
+    EXPECT_EQ(moved.texture.normal.pattern->amount, 0.4);
     const scene::Object& plain = p.scene->objects[1];
     EXPECT_EQ(std::get<scene::UnrenderedShape>(plain.shape).item, sweep.item); // shared
     EXPECT_FALSE(plain.unrendered);

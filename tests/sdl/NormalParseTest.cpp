@@ -74,10 +74,10 @@ TEST(NormalParse, TexturesAndLaterObjectTransformsMoveIt)
 
 TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
 {
-    const TestScene t("#declare N = normal { bumps 0.4 }\n"
-                      "sphere { 0, 1 normal { N } }\n"
-                      "sphere { 0, 1 normal { checker normal { bumps }, normal { dents } } }\n"
+    const TestScene t("#declare C = normal { cells 0.5 }\n"
                       "sphere { 0, 1 normal { cells 0.5 } }\n"
+                      "sphere { 0, 1 normal { C } }\n"
+                      "sphere { 0, 1 normal { gradient x normal_map { [0 bumps] [1 C] } } }\n"
                       "sphere { 0, 1 normal { granite no_bump_scale } }\n");
     ASSERT_TRUE(t.scene) << t.diagnostics();
     for (std::size_t i = 0; i < 3; ++i)
@@ -85,17 +85,82 @@ TEST(NormalParse, WhatHasNoTypedFormStaysUntyped)
         EXPECT_FALSE(t.object(i).texture.normal.pattern) << i;
         ASSERT_TRUE(t.object(i).texture.normal.unrendered) << i;
     }
-    EXPECT_EQ(t.object(2).texture.normal.unrendered->entries.at(0).keyword, "cells");
+    EXPECT_EQ(t.object(0).texture.normal.unrendered->entries.at(0).keyword, "cells");
+    // A map with an untyped entry is untyped whole: the rest would not be the normal.
+    EXPECT_EQ(t.object(2).texture.normal.unrendered->entries.at(0).keyword.rfind("normal_map", 0),
+              0u);
     // A typed pattern keeps what it cannot type beside it.
     EXPECT_TRUE(t.object(3).texture.normal.pattern);
     ASSERT_TRUE(t.object(3).texture.normal.unrendered);
     EXPECT_EQ(t.object(3).texture.normal.unrendered->entries.at(0).keyword, "no_bump_scale");
 }
 
+TEST(NormalParse, DeclaredNormalsAreTyped)
+{
+    // `normal { N ... }` starts from a copy of N, which later modifiers change; a declared
+    // normal starts from the default one (its bump_size here).
+    const TestScene t("#default { normal { bump_size 0.7 } }\n"
+                      "#declare N = normal { bumps scale 0.2 }\n"
+                      "sphere { 0, 1 normal { N } }\n"
+                      "sphere { 0, 1 normal { N bump_size 2 translate x } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    EXPECT_EQ(normalOf(t, 0).pattern.pattern.kind, scene::PatternKind::Bumps);
+    EXPECT_EQ(normalOf(t, 0).amount, 0.7);
+    EXPECT_DOUBLE_EQ(normalOf(t, 0).pattern.transform.matrix[0][0], 0.2);
+    EXPECT_EQ(normalOf(t, 1).amount, 2.0);
+    EXPECT_DOUBLE_EQ(normalOf(t, 1).pattern.transform.point(glm::dvec3(0.0)).x, 1.0);
+    EXPECT_FALSE(t.object(0).texture.normal.unrendered);
+}
+
+TEST(NormalParse, NormalMapsListsAndAverages)
+{
+    // Entries start from the default normal (bump_size 1.5 without a pattern); a list
+    // pattern's normals are its entries by index, declared ones among them; average's weights
+    // default to 1; each entry's transforms are its own, in the map pattern's space.
+    const TestScene t("#default { normal { bump_size 1.5 } }\n"
+                      "#declare D = normal { dents 0.3 }\n"
+                      "sphere { 0, 1 normal { gradient x normal_map { [0.3 marble scale 2] "
+                      "[0.7, bumps 0.2] } scale 3 } }\n"
+                      "sphere { 0, 1 normal { checker normal { granite }, D } }\n"
+                      "sphere { 0, 1 normal { hexagon D normal { wrinkles } } }\n"
+                      "sphere { 0, 1 normal { average normal_map { [2 bumps] [ripples] } } }\n");
+    ASSERT_TRUE(t.scene) << t.diagnostics();
+    const scene::NormalPattern& map = normalOf(t, 0);
+    ASSERT_EQ(map.normalMap.size(), 2u);
+    EXPECT_EQ(map.normalMap[0].value, 0.3);
+    EXPECT_EQ(map.normalMap[0].normal->pattern.pattern.kind, scene::PatternKind::Marble);
+    EXPECT_EQ(map.normalMap[0].normal->amount, 1.5);
+    EXPECT_DOUBLE_EQ(map.normalMap[0].normal->pattern.transform.matrix[0][0], 2.0);
+    EXPECT_EQ(map.normalMap[1].value, 0.7);
+    EXPECT_EQ(map.normalMap[1].normal->amount, 0.2);
+    EXPECT_DOUBLE_EQ(map.pattern.transform.matrix[0][0], 3.0);
+    const scene::NormalPattern& checker = normalOf(t, 1);
+    EXPECT_EQ(checker.pattern.pattern.kind, scene::PatternKind::Checker);
+    ASSERT_EQ(checker.normalMap.size(), 2u);
+    EXPECT_EQ(checker.normalMap[0].normal->pattern.pattern.kind, scene::PatternKind::Granite);
+    EXPECT_EQ(checker.normalMap[1].normal->pattern.pattern.kind, scene::PatternKind::Dents);
+    EXPECT_EQ(checker.normalMap[1].normal->amount, 0.3);
+    EXPECT_EQ(checker.normalMap[1].value, 1.0);
+    // hexagon's third, left out, is the default normal's: it has no pattern, so it tilts
+    // nothing (bumps of amount 0).
+    const scene::NormalPattern& hexagon = normalOf(t, 2);
+    ASSERT_EQ(hexagon.normalMap.size(), 3u);
+    ASSERT_TRUE(hexagon.normalMap[2].normal);
+    EXPECT_EQ(hexagon.normalMap[2].normal->amount, 0.0);
+    const scene::NormalPattern& average = normalOf(t, 3);
+    ASSERT_EQ(average.normalMap.size(), 2u);
+    EXPECT_EQ(average.normalMap[0].value, 2.0);
+    EXPECT_EQ(average.normalMap[1].value, 1.0);
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+        EXPECT_FALSE(t.object(i).texture.normal.unrendered) << i;
+    }
+}
+
 TEST(NormalParse, ListPatternsWithoutNormalEntriesTakeTheSlopeOfTheirIndex)
 {
     // `brick 0.75`, `hexagon 1.6` (advanced/mist.pov, textures/patterns/hexagon.pov): typed,
-    // with their modifiers; followed by normals they stay untyped (the normals are entries).
+    // with their modifiers; followed by normals those are the entries.
     const TestScene t("#declare A = 0.4;\n"
                       "sphere { 0, 1 normal { brick 0.75 brick_size <2, 1, 1> mortar 0.1 "
                       "scale 0.1 } }\n"
@@ -116,8 +181,7 @@ TEST(NormalParse, ListPatternsWithoutNormalEntriesTakeTheSlopeOfTheirIndex)
     {
         EXPECT_FALSE(t.object(i).texture.normal.unrendered) << i;
     }
-    EXPECT_FALSE(t.object(3).texture.normal.pattern);
-    EXPECT_TRUE(t.object(3).texture.normal.unrendered);
+    EXPECT_EQ(normalOf(t, 3).normalMap.size(), 2u);
 }
 
 TEST(NormalParse, BumpMapsAreImagesWithTheirSizeAsAmount)
@@ -181,4 +245,14 @@ TEST(NormalParse, MistakesAreErrorsWithTheirPlace)
         .expectFirstError("1:40", "empty slope map");
     TestScene("sphere { 0, 1 normal { bumps slope_map { [0 <1, 2>] 0.5 } } }")
         .expectFirstError("1:53", "'[' to start a slope map entry");
+    TestScene("sphere { 0, 1 normal { average } }")
+        .expectFirstError("1:22", "average needs a normal_map");
+    TestScene("sphere { 0, 1 normal { gradient x normal_map { } } }")
+        .expectFirstError("1:46", "empty normal map");
+    TestScene("sphere { 0, 1 normal { gradient x normal_map { [0.5 ] } } }")
+        .expectFirstError("1:48", "no normal type given");
+    TestScene("sphere { 0, 1 normal { gradient x normal_map { [0.5 bumps } } }")
+        .expectFirstError("1:48", "']' expected to close the normal map entry");
+    TestScene("sphere { 0, 1 normal { checker normal { bumps } } }")
+        .expectFirstError("1:49", "second normal expected");
 }

@@ -195,6 +195,7 @@ const RoundTrip roundTrips[] = {
     {"transparency/materials.pov", 32.5},
     {"patterns/material_map.pov", 43.6}, // 45.12 dB: exported as material_map
     {"scenes/irid_lit.pov", 60.0},
+    {"normals/normal_maps.pov", 60.0},
 };
 
 void PrintTo(const RoundTrip& c, std::ostream* os)

@@ -2077,6 +2077,52 @@ glm::dvec3 shapeVector(const scene::Pattern& shape)
 
 } // namespace
 
+osgPovMaterial::NormalParams SceneBuilder::createNormal(const scene::NormalPattern& normal,
+                                                        const scene::PigmentPattern& pattern,
+                                                        const glm::dmat4& textureToGeometry,
+                                                        const scene::SourceLoc& loc)
+{
+    osgPovMaterial::NormalParams n;
+    n.pattern = createPattern(pattern, textureToGeometry, loc, false);
+    n.amount = static_cast<float>(normal.amount);
+    n.accuracy = static_cast<float>(normal.accuracy);
+    for (const scene::SlopeMapEntry& e : normal.slopeMap)
+    {
+        n.slopeMap.emplace_back(static_cast<float>(e.value), static_cast<float>(e.height),
+                                static_cast<float>(e.slope));
+    }
+    if (normal.normalMap.size() > osgPovMaterial::NormalParams::maxMapEntries)
+    {
+        warnNotRendered("a normal map of more than " +
+                            std::to_string(osgPovMaterial::NormalParams::maxMapEntries) +
+                            " entries (the rest are left out)",
+                        loc);
+    }
+    for (const scene::NormalMapEntry& entry : normal.normalMap)
+    {
+        if (n.map.size() == osgPovMaterial::NormalParams::maxMapEntries)
+        {
+            break;
+        }
+        osgPovMaterial::NormalParams e;
+        if (entry.normal && !entry.normal->normalMap.empty())
+        {
+            warnNotRendered("a normal map in a normal map's entry (the entry is left flat)", loc);
+        }
+        else if (entry.normal)
+        {
+            scene::PigmentPattern points = entry.normal->pattern;
+            points.uvMapping = false; // the entry reads the map's point
+            e = createNormal(*entry.normal, points, textureToGeometry, loc);
+            // The entry lies in this pattern's space, at the point it reads.
+            e.pattern.toPattern = toOsg(entry.normal->pattern.transform.inverse);
+        }
+        n.map.push_back(e);
+        n.mapValues.push_back(static_cast<float>(entry.value));
+    }
+    return n;
+}
+
 osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPattern& pattern,
                                                           const glm::dmat4& textureToGeometry,
                                                           const scene::SourceLoc& loc,
@@ -2718,16 +2764,9 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     }
     if (t.normal.pattern)
     {
-        m.normal.pattern = createPattern(readableOn(object, t.normal.pattern->pattern, "normal"),
-                                         textureToGeometry, object.loc, false);
-        m.normal.amount = static_cast<float>(t.normal.pattern->amount);
-        m.normal.accuracy = static_cast<float>(t.normal.pattern->accuracy);
-        for (const scene::SlopeMapEntry& e : t.normal.pattern->slopeMap)
-        {
-            m.normal.slopeMap.emplace_back(static_cast<float>(e.value),
-                                           static_cast<float>(e.height),
-                                           static_cast<float>(e.slope));
-        }
+        m.normal =
+            createNormal(*t.normal.pattern, readableOn(object, t.normal.pattern->pattern, "normal"),
+                         textureToGeometry, object.loc);
     }
     m.pigment = toOsg(t.pigment.color.rgb);
     m.filter = static_cast<float>(t.pigment.color.filter);

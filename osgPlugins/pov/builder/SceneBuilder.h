@@ -206,6 +206,12 @@ protected:
                                                 const glm::dmat4& textureToGeometry,
                                                 const scene::SourceLoc& loc,
                                                 bool withColours = true);
+    /// A normal's pattern in the node kit's terms, its normal map's entries (one level) among
+    /// them; `pattern` already readable on the surface (readableOn).
+    osgPovMaterial::NormalParams createNormal(const scene::NormalPattern& normal,
+                                              const scene::PigmentPattern& pattern,
+                                              const glm::dmat4& textureToGeometry,
+                                              const scene::SourceLoc& loc);
     /// The GLSL of a function or pigment_pattern and the patterns it reads into `p` (kind
     /// Function); false (and a warning) when a function has none here: not compiled, or with
     /// a part of no GLSL form.

@@ -19,6 +19,7 @@ namespace osgPov::scene
 struct Finish;
 struct GenericItem;
 struct LightSource;
+struct Normal;
 struct Object;
 struct Pigment;
 struct Texture;
@@ -38,9 +39,10 @@ struct GenericVector
 
 /// One evaluated value inside a generic item: a number, vector or colour, a string, a nested
 /// block, or a declared typed value (`object { S }`, `texture { T }`), shared rather than copied.
-using GenericValue = std::variant<double, GenericVector, std::string, GenericItemRef,
-                                  std::shared_ptr<const Object>, std::shared_ptr<const Pigment>,
-                                  std::shared_ptr<const Finish>, std::shared_ptr<const Texture>>;
+using GenericValue =
+    std::variant<double, GenericVector, std::string, GenericItemRef, std::shared_ptr<const Object>,
+                 std::shared_ptr<const Pigment>, std::shared_ptr<const Finish>,
+                 std::shared_ptr<const Texture>, std::shared_ptr<const Normal>>;
 
 /// One entry of a block, in the order written. Three shapes:
 ///  - a keyword and the values that follow it: `scale 2`, `hollow`, `ttf "a.ttf"`,

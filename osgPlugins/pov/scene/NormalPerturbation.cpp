@@ -113,6 +113,65 @@ glm::dvec3 tiltAt(const NormalPattern& n, const glm::dvec3& p, NoiseGenerator sc
     return tilt;
 }
 
+/// The normal `n` (unit, in the pattern's space) tilted at `p` (the point the pattern reads,
+/// warped), unnormalised: by the pattern's own tilt, or by its normal map's entries.
+glm::dvec3 tiltedInPatternSpace(const NormalPattern& pattern, const glm::dvec3& n,
+                                const glm::dvec3& p, NoiseGenerator sceneGenerator, int waveCount);
+
+/// A normal map entry's tilted normal at the map pattern's point p, its normal n taken into
+/// the entry's space and back (unnormalised, as POV-Ray blends them).
+glm::dvec3 entryTilted(const NormalMapEntry& entry, const glm::dvec3& n, const glm::dvec3& p,
+                       NoiseGenerator sceneGenerator, int waveCount)
+{
+    if (!entry.normal)
+    {
+        return n; // no pattern: the normal as it came
+    }
+    const NormalPattern& e = *entry.normal;
+    const glm::dmat3 toParent(e.pattern.transform.matrix);
+    const glm::dvec3 inEntry = glm::normalize(glm::transpose(toParent) * n);
+    return glm::inverse(glm::transpose(toParent)) *
+           tiltedInPatternSpace(e, inEntry, e.pattern.warpedPoint(p), sceneGenerator, waveCount);
+}
+
+glm::dvec3 tiltedInPatternSpace(const NormalPattern& pattern, const glm::dvec3& n,
+                                const glm::dvec3& p, NoiseGenerator sceneGenerator, int waveCount)
+{
+    const std::vector<NormalMapEntry>& map = pattern.normalMap;
+    if (map.empty())
+    {
+        return n + tiltAt(pattern, p, sceneGenerator, waveCount);
+    }
+    const auto tilted = [&](std::size_t i)
+    { return entryTilted(map[i], n, p, sceneGenerator, waveCount); };
+    const Pattern& shape = pattern.pattern.pattern;
+    if (shape.kind == PatternKind::Average)
+    {
+        glm::dvec3 sum(0.0);
+        double total = 0.0;
+        for (std::size_t i = 0; i < map.size(); ++i)
+        {
+            sum += map[i].value * tilted(i);
+            total += map[i].value;
+        }
+        return total != 0.0 ? sum / total : n;
+    }
+    const double value = mapValueAtWarped(shape, p, sceneGenerator);
+    if (listSize(shape.kind) > 0)
+    {
+        const auto index = static_cast<std::size_t>(std::max(0.0, std::floor(value + 0.5)));
+        return tilted(std::min(index, map.size() - 1));
+    }
+    const MapBlend blend = mapBlendAt(
+        map.size(), [&](std::size_t i) { return asStoredFloat(map[i].value); }, value);
+    const glm::dvec3 next = tilted(blend.next);
+    if (blend.previous == blend.next)
+    {
+        return next;
+    }
+    return blend.weightPrevious * tilted(blend.previous) + (1.0 - blend.weightPrevious) * next;
+}
+
 } // namespace
 
 glm::dvec3 perturbedNormal(const NormalPattern& pattern, const glm::dvec3& normal,
@@ -120,8 +179,9 @@ glm::dvec3 perturbedNormal(const NormalPattern& pattern, const glm::dvec3& norma
 {
     // The pattern's space maps to the parent's by `transform`: normals go by its transpose.
     const glm::dmat3 toParent(pattern.pattern.transform.matrix);
-    glm::dvec3 n = glm::normalize(glm::transpose(toParent) * normal);
-    n += tiltAt(pattern, pattern.pattern.warpedPoint(point), sceneGenerator, waveCount);
+    const glm::dvec3 n =
+        tiltedInPatternSpace(pattern, glm::normalize(glm::transpose(toParent) * normal),
+                             pattern.pattern.warpedPoint(point), sceneGenerator, waveCount);
     const glm::dvec3 back = glm::inverse(glm::transpose(toParent)) * n;
     const double length = glm::length(back);
     return length > 0.0 ? back / length : normal;

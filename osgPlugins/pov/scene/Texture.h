@@ -123,6 +123,18 @@ struct SlopeMapEntry
     }
 };
 
+struct NormalPattern;
+
+/// One entry of a normal map: the normal that the pattern's value `value` picks (a list
+/// pattern's: its index; average's: its weight).
+struct NormalMapEntry
+{
+    double value = 0.0;
+    std::shared_ptr<const NormalPattern> normal;
+
+    bool operator==(const NormalMapEntry& o) const;
+};
+
 /// `normal { PATTERN [AMOUNT] ... }`: a pattern that tilts the shading normal (docs/
 /// noise-patterns.md §4). Bumps, dents, wrinkles, ripples and waves tilt it by their own vector
 /// formulas; any other pattern by the slope of its value, sampled `accuracy` apart.
@@ -135,25 +147,41 @@ struct NormalPattern
     /// `slope_map { [VALUE <HEIGHT, SLOPE>] ... }`: what the sampled values become before
     /// their slope is taken (empty: the values themselves).
     std::vector<SlopeMapEntry> slopeMap;
+    /// `normal_map { [VALUE NORMAL] ... }`, a list pattern's normals (`checker normal {A}
+    /// normal {B}`) or average's: POV-Ray tilts the normal by each of the entries around the
+    /// pattern's value (by every entry, for average) and blends the tilted normals by the
+    /// weights a colour map's colours would have; this normal's own amount is unused. The
+    /// entries lie in this pattern's space, evaluated at the point it reads, as a pigment
+    /// map's do (pov-model of POV-Ray's Perturb_Normal).
+    std::vector<NormalMapEntry> normalMap;
 
     bool operator==(const NormalPattern& o) const
     {
         return pattern == o.pattern && amount == o.amount && accuracy == o.accuracy &&
-               slopeMap == o.slopeMap;
+               slopeMap == o.slopeMap && normalMap == o.normalMap;
     }
 };
+
+inline bool NormalMapEntry::operator==(const NormalMapEntry& o) const
+{
+    return value == o.value && sameValue(normal, o.normal);
+}
 
 /// `normal { ... }`: none by default.
 struct Normal
 {
     std::shared_ptr<const NormalPattern> pattern; ///< null: the surface's own normal
-    /// What the typed form does not hold (normal maps, bump maps, ...); with an
-    /// untyped pattern, the whole block.
+    /// Without a pattern, the amount that a pattern started from this normal takes: POV-Ray
+    /// keeps `#default { normal { bump_size F } }` for every normal written after it.
+    double unpatternedAmount = 0.5;
+    /// What the typed form does not hold (declared normals, ...); with an untyped pattern, the
+    /// whole block.
     GenericItemRef unrendered;
 
     bool operator==(const Normal& o) const
     {
-        return sameValue(pattern, o.pattern) && unrendered == o.unrendered;
+        return sameValue(pattern, o.pattern) && unpatternedAmount == o.unpatternedAmount &&
+               unrendered == o.unrendered;
     }
 };
 

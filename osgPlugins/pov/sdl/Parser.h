@@ -329,6 +329,18 @@ private:
                                     const Token& open);
     scene::Finish parseFinish(const scene::Finish& base);
     scene::Normal parseNormal(const scene::Normal& base);
+    /// What a normal block holds, after its opening `open`, up to `closer` (consumed): '}' of
+    /// `normal {`, or ']' of a normal map's entry.
+    scene::Normal parseNormalBody(const scene::Normal& base, TokenKind closer, const Token& open);
+    /// The normal a declared identifier (the token) holds; null for anything else.
+    const scene::Normal* declaredNormal(const Token& t);
+    std::vector<scene::NormalMapEntry> parseNormalMap(bool average);
+    std::vector<scene::NormalMapEntry> parseNormalList(int size);
+    std::shared_ptr<const scene::NormalPattern> typedEntry(const scene::Normal& normal,
+                                                           const scene::SourceLoc& loc);
+    void keepUntypedIfAnyEntryIs(scene::Normal& normal,
+                                 std::unique_ptr<scene::NormalPattern>& pattern,
+                                 const scene::SourceLoc& loc);
     /// Whether a list pattern word of a normal (next) is followed by normals as its entries.
     bool listOfNormalsAfterWord();
     void parseReflection(scene::Finish& finish);

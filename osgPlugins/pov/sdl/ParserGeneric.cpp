@@ -546,6 +546,17 @@ Value Parser::parseItemForDeclare()
     {
         return parseFinish(_defaultTexture.finish);
     }
+    if (t.is(Keyword::Normal))
+    {
+        // Typed where its pattern is; kept generically where it has none typed (as before).
+        scene::Normal normal = parseNormal(_defaultTexture.normal);
+        if (!normal.pattern && normal.unrendered)
+        {
+            auto item = std::make_shared<scene::GenericItem>(*normal.unrendered);
+            return ItemRef(item);
+        }
+        return normal;
+    }
     if (t.is(Keyword::Texture))
     {
         // `#declare T = texture {...} texture {...}`: a layered texture, the last on top.

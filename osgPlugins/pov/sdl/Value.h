@@ -49,7 +49,8 @@ using ItemRef = std::shared_ptr<const scene::GenericItem>;
 /// Everything an SDL identifier or expression can hold.
 using Value = std::variant<double, Vector, std::string, Boxed<scene::Pigment>, Boxed<scene::Finish>,
                            Boxed<scene::Texture>, ArrayRef, ItemRef, Boxed<scene::Object>,
-                           Boxed<scene::Camera>, Boxed<scene::SkySphere>, Boxed<scene::Material>>;
+                           Boxed<scene::Camera>, Boxed<scene::SkySphere>, Boxed<scene::Material>,
+                           Boxed<scene::Normal>>;
 
 /// `array[N][M]...`: dimensions and the elements in row-major order; an element that was never
 /// assigned is empty (`defined(A[i])` is false).

@@ -452,17 +452,40 @@ std::string patternBody(const PatternParams& p, ExportContext& context)
     return text + valueModifiers(p) + warpsText(p);
 }
 
-std::string normalText(const NormalParams& n, ExportContext& context)
+/// What a normal block holds (its pattern, amount, modifiers and transform), or empty where the
+/// normal cannot be said; a normal map's entries each as such a body.
+std::string normalBody(const NormalParams& n, ExportContext& context)
 {
     const PatternParams& p = n.pattern;
     if (p.kind == Kind::None)
     {
         return {};
     }
-    if (!sayable(p, context) || p.isList() || p.kind == Kind::Average)
+    const bool map = !n.map.empty();
+    if (!sayable(p, context) || (!map && (p.isList() || p.kind == Kind::Average)))
     {
         context.warnings.add("normals of list, average, image or function patterns");
         return {};
+    }
+    // A map's entries: a list pattern's as normal blocks after its word, the rest in a map. An
+    // entry that tilts nothing is a bump of no size.
+    std::string entries;
+    for (std::size_t i = 0; i < n.map.size(); ++i)
+    {
+        std::string body = n.map[i].tilts() ? normalBody(n.map[i], context) : "";
+        if (body.empty())
+        {
+            body = "bumps 0";
+        }
+        entries += p.isList() ? " normal { " + body + " }"
+                              : " [" + number(n.mapValues[i]) + " " + body + "]";
+    }
+    if (map)
+    {
+        const std::string transform = patternTransform(p.toPattern);
+        return p.isList() ? patternHead(p) + entries + warpsText(p) + transform
+                          : patternHead(p) + valueModifiers(p) + warpsText(p) + " normal_map {" +
+                                entries + " }" + transform;
     }
     std::string slopeMap;
     if (!n.slopeMap.empty())
@@ -474,8 +497,14 @@ std::string normalText(const NormalParams& n, ExportContext& context)
         }
         slopeMap += " }";
     }
-    return " normal { " + patternHead(p) + " " + number(n.amount) + valueModifiers(p) + slopeMap +
-           warpsText(p) + " accuracy " + number(n.accuracy) + patternTransform(p.toPattern) + " }";
+    return patternHead(p) + " " + number(n.amount) + valueModifiers(p) + slopeMap + warpsText(p) +
+           " accuracy " + number(n.accuracy) + patternTransform(p.toPattern);
+}
+
+std::string normalText(const NormalParams& n, ExportContext& context)
+{
+    const std::string body = normalBody(n, context);
+    return body.empty() ? body : " normal { " + body + " }";
 }
 
 std::string reflectionText(const MaterialParams& m)
