@@ -132,6 +132,7 @@ const Shape shapes[] = {{"sphere.pov", 0.0},
                         {"polygon.pov", 0.0},
                         {"clipped_plane.pov", 0.0},
                         {"isosurface.pov", 0.000326},
+                        {"isosurface_thin.pov", 0.000807}, // before thin boxes: 0.0574
                         {"height_field.pov", 0.000026},
                         {"bicubic_patch.pov", 0.000052},
                         {"julia.pov", 0.001159},

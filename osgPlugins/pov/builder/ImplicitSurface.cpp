@@ -26,18 +26,18 @@ constexpr std::array<std::array<int, 4>, 6> tetrahedra = {
 class Grid
 {
 public:
-    Grid(const ImplicitFunction& f, const GridBox& box, int cells) : _f(f), _lo(box.lo)
+    Grid(const ImplicitFunction& f, const GridBox& box, int cells)
+        : Grid(f, box, gridCells(box, cells))
+    {
+    }
+
+    Grid(const ImplicitFunction& f, const GridBox& box, const glm::ivec3& cells)
+        : _f(f), _lo(box.lo)
     {
         const glm::dvec3 size = glm::max(box.hi - box.lo, glm::dvec3(0.0));
-        const double longest = std::max({size.x, size.y, size.z, 1e-300});
-        const double step = longest / std::max(1, cells);
-        // Cells about as long as wide, but at least four across a thin box (abyss.pov's cable
-        // is 0.06 by 100 units): a grid one cell thick would see nothing in it.
-        const int fewest = std::min(4, std::max(1, cells));
         for (int a = 0; a < 3; ++a)
         {
-            _n[a] = std::max(size[a] > 0.0 ? fewest : 1,
-                             static_cast<int>(std::ceil(size[a] / step - 1e-9)));
+            _n[a] = std::max(1, cells[a]);
             _step[a] = size[a] > 0.0 ? size[a] / _n[a] : 0.0;
         }
         _values.resize(nodeCount());
@@ -345,7 +345,29 @@ private:
 
 } // namespace
 
+glm::ivec3 gridCells(const GridBox& box, int cells, int fewestAcross)
+{
+    const glm::dvec3 size = glm::max(box.hi - box.lo, glm::dvec3(0.0));
+    const double longest = std::max({size.x, size.y, size.z, 1e-300});
+    const double step = longest / std::max(1, cells);
+    const int fewest = std::min(fewestAcross, std::max(1, cells));
+    glm::ivec3 n;
+    for (int a = 0; a < 3; ++a)
+    {
+        n[a] = std::max(size[a] > 0.0 ? fewest : 1,
+                        static_cast<int>(std::ceil(size[a] / step - 1e-9)));
+    }
+    return n;
+}
+
 TriangleMesh meshImplicit(const ImplicitFunction& f, const GridBox& box, int cells, bool closed)
+{
+    const Grid grid(f, box, cells);
+    return Mesher(grid, closed).run();
+}
+
+TriangleMesh meshImplicit(const ImplicitFunction& f, const GridBox& box, const glm::ivec3& cells,
+                          bool closed)
 {
     const Grid grid(f, box, cells);
     return Mesher(grid, closed).run();

@@ -41,6 +41,14 @@ GridBox movedBox(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dmat4& m
 /// faces where f < 0 reaches them (what CSG needs); otherwise it is left open where it leaves the
 /// box.
 TriangleMesh meshImplicit(const ImplicitFunction& f, const GridBox& box, int cells, bool closed);
+/// The same on a grid of `cells` cells along each axis.
+TriangleMesh meshImplicit(const ImplicitFunction& f, const GridBox& box, const glm::ivec3& cells,
+                          bool closed);
+
+/// How many cells a `cells` grid over `box` has along each axis: about cubes, `cells` along the
+/// longest side, but at least `fewestAcross` across every side (abyss.pov's cable is 0.06 by 100
+/// units: a grid one cell thick would see nothing in it).
+glm::ivec3 gridCells(const GridBox& box, int cells, int fewestAcross = 4);
 
 /// The smallest box, made of whole cells of a `cells` grid over `box`, that holds every cell
 /// the surface crosses (sign changes at its corners), grown by one cell on each side and kept

@@ -226,10 +226,11 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
         }
         return d;
     };
+    const double hair = 1e-9 * std::max({half.x, half.y, half.z});
     const ImplicitFunction f{[&](const glm::dvec3& p)
                              {
                                  const double v = code.at(p) - iso.threshold;
-                                 return iso.open ? v : std::max(v, container(p, nullptr));
+                                 return iso.open ? v : std::max(v, container(p, nullptr) - hair);
                              },
                              [&](const glm::dvec3& p)
                              {
@@ -240,9 +241,27 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
                                  }
                                  return code.gradient(p, h);
                              }};
+    // A thin container (benchmark.pov's floor: 30 by 30 by 0.2, a surface 0.01 to 0.04 above
+    // its bottom; thinner than an eighth of its longest side) gets finer cells across its thin
+    // sides: at least 32 (or `cells`).
+    const double longest = std::max({half.x, half.y, half.z});
+    const bool thin = !c.sphere && std::min({half.x, half.y, half.z}) < longest / 8.0;
+    const int fewestAcross = thin ? std::max(4, std::min(cells, 32)) : 4;
     if (iso.open && !c.sphere)
     {
-        return meshImplicit(f, {c.lo, c.hi}, cells, false);
+        return meshImplicit(f, {c.lo, c.hi}, gridCells({c.lo, c.hi}, cells, fewestAcross), false);
+    }
+    if (thin)
+    {
+        // A thin box: its cells and two more on each side, its faces on nodes, which count
+        // inside where the function is (the hair), so that a surface closer to a face than a
+        // cell still has inside nodes under it.
+        const glm::ivec3 inner = gridCells({c.lo, c.hi}, cells, fewestAcross);
+        const glm::dvec3 step = (c.hi - c.lo) / glm::dvec3(inner);
+        TriangleMesh mesh =
+            meshImplicit(f, {c.lo - 2.0 * step, c.hi + 2.0 * step}, inner + glm::ivec3(4), false);
+        mesh.solid = true;
+        return mesh;
     }
     const double margin = 2.0 * std::max({half.x, half.y, half.z}) / cells;
     TriangleMesh mesh =
