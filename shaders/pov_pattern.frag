@@ -385,8 +385,9 @@ vec3 povCornerOffset(vec3 f, int corner)
     return f - vec3(corner & 1, (corner >> 1) & 1, corner >> 2);
 }
 
-// POV-Ray's Noise(), generators 1 and 2: in [0, 1].
-float povNoise(vec3 p)
+// POV-Ray's Noise() by generator (below 1.5: the original range; else the corrected one,
+// generator 3's Perlin noise drawn as 2's): in [0, 1].
+float povNoiseBy(vec3 p, float generator)
 {
     ivec3 c;
     vec3 f;
@@ -400,8 +401,14 @@ float povNoise(vec3 p)
         vec4 t = povNoiseEntry(e[k]);
         sum += povCornerWeight(s, k) * (t.x + dot(t.yzw, povCornerOffset(f, k)));
     }
-    float n = povNoiseParams.w < 1.5 ? sum + 0.5 : (sum + 1.05242) * 0.48985582;
+    float n = generator < 1.5 ? sum + 0.5 : (sum + 1.05242) * 0.48985582;
     return clamp(n, 0.0, 1.0);
+}
+
+// The same by the pattern's generator (noise_generator, 1 or 2).
+float povNoise(vec3 p)
+{
+    return povNoiseBy(p, povNoiseParams.w);
 }
 
 // POV-Ray's DNoise(): components from table entries k, k + 4 and k + 8.

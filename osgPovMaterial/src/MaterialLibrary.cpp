@@ -190,6 +190,10 @@ void addWaveSources(osg::StateSet& ss, int count, const std::string& prefix)
 
 void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::string& prefix)
 {
+    if (p.kind == PatternParams::Kind::Function && p.functionReadsNoise)
+    {
+        ss.setDefine(defineWithPrefix("POV_NOISE", prefix)); // the function's noise calls
+    }
     ss.addUniform(new osg::Uniform((prefix + "PatternMatrix").c_str(), p.toPattern));
     ss.addUniform(new osg::Uniform(
         (prefix + "PatternWave").c_str(),
@@ -497,7 +501,7 @@ std::vector<std::string> MaterialLibrary::addNormalMap(osg::StateSet& ss,
             }
         }
         addNormalUniforms(ss, alone.normal, prefix);
-        if (key.normalNeedsNoise() || entry.pattern.warpsReadNoise())
+        if (key.normalNeedsNoise() || entry.pattern.needsNoise())
         {
             bindNoise(ss, prefix);
         }
@@ -850,7 +854,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     if (key.normal() != 0)
     {
         addNormalUniforms(*slot, p.normal, "povN");
-        if (key.normalNeedsNoise() || p.normal.pattern.warpsReadNoise())
+        if (key.normalNeedsNoise() || p.normal.pattern.needsNoise())
         {
             bindNoise(*slot, "povN");
         }

@@ -41,6 +41,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"interior_texture", 39.0},   // 40.51 dB: the inside's own texture, seen and casting
     {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
     {"function", 51.3},           // 52.82 dB: function patterns, pigment and pattern functions
+    {"function_noise", 42.5},     // 44.09 dB: f_ridged_mf, f_ridge, f_noise3d, f_noise_generator
     {"function_transform", 69.8}, // 71.31 dB: a transform function's component
     {"pigment_pattern", 43.2},    // 44.75 dB: a pigment's grey as pattern, in pigments and normals
     {"warps", 50.1},              // 51.67 dB: repeat and turbulence warps among transforms
@@ -208,6 +209,14 @@ INSTANTIATE_TEST_SUITE_P(
                      "patternFunctionIgnored"},
         // the comparison in the sky's function taken as false (37.86 dB)
         SceneMistake{"function", "abs(y) * 2 + 0.1 * (x > 0)", "abs(y) * 2", "comparisonIgnored"},
+        // f_ridged_mf's offset misread (32.02 dB), its octaves ignored (39.19 dB); the
+        // generator argument of f_noise_generator ignored (35.42 dB); f_ridge's part octave
+        // dropped (36.24 dB)
+        SceneMistake{"function_noise", "3.1, 8, 0.7, 0.8, 2", "3.1, 8, 0.8, 0.8, 2",
+                     "ridgedOffsetOff"},
+        SceneMistake{"function_noise", "0.1, 3.1, 8,", "0.1, 3.1, 1,", "ridgedOctavesIgnored"},
+        SceneMistake{"function_noise", "z * 4, 1)", "z * 4, 2)", "noiseGeneratorIgnored"},
+        SceneMistake{"function_noise", "2.2, 3.5, 0.5", "2.2, 3, 0.5", "ridgePartOctaveDropped"},
         // the repeat's flip ignored (20.12 dB)
         SceneMistake{"warps", "offset <0.4, 0, 0> flip x", "offset <0, 0, 0.4>",
                      "repeatFlipIgnored"},

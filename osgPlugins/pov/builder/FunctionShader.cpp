@@ -188,6 +188,71 @@ std::string mathCall(MathFunction f, const std::vector<std::string>& a)
     }
 }
 
+/// functions.inc's noise functions as GLSL, on the pattern code's noise by generator
+/// (povNoiseBy): f_noise3d, f_noise_generator, f_ridge and f_ridged_mf, as
+/// scene/InternalFunctions.cpp computes them (the octave loops stop at 64). Their last
+/// argument picks the generator: 0 or 1 the original, 2 and 3 the corrected (3's Perlin noise
+/// drawn as 2's).
+const char* const noiseHelpers = R"(
+float povNoiseBy(vec3 p, float generator);
+float povFnGenerator(float g)
+{
+    float k = mod(povFnInt(g), 4.0);
+    return k < 1.5 ? 1.0 : 2.0;
+}
+float povFnRidge(float x, float y, float z, float lambda, float octaves, float omega,
+                 float offset, float ridge, float g)
+{
+    vec3 p = vec3(x, y, z);
+    float generator = povFnGenerator(g);
+    float rscale = 1.0 / max(ridge, 1.0 - ridge);
+    float scale = 1.0 / max(offset, 1.0 - offset);
+    float whole = povFnInt(octaves);
+    float value = abs(povNoiseBy(p, generator) - ridge) * rscale - offset;
+    float total = 1.0;
+    float l = lambda;
+    float o = omega;
+    for (int i = 2; i <= 64; ++i)
+    {
+        if (float(i) > whole)
+            break;
+        value += o * (abs(povNoiseBy(p * l, generator) - ridge) * rscale - offset);
+        total += o;
+        l *= lambda;
+        o *= omega;
+    }
+    float resid = octaves - whole;
+    if (resid != 0.0)
+    {
+        value += o * (abs(povNoiseBy(p * l, generator) - ridge) * rscale - offset) * resid;
+        total += o * resid;
+    }
+    return value * scale / total;
+}
+float povFnRidgedMf(float x, float y, float z, float h, float lacunarity, float octaves,
+                    float offset, float gain, float g)
+{
+    vec3 v = vec3(x, y, z);
+    float generator = povFnGenerator(g);
+    float s = offset - abs(2.0 * povNoiseBy(v, generator) - 1.0);
+    float signal = s * s;
+    float result = signal;
+    float freq = 1.0;
+    for (int i = 1; i < 64; ++i)
+    {
+        if (float(i) >= octaves)
+            break;
+        freq *= lacunarity;
+        v *= lacunarity;
+        float weight = clamp(signal * gain, 0.0, 1.0);
+        s = offset - abs(2.0 * povNoiseBy(v, generator) - 1.0);
+        signal = s * s * weight;
+        result += signal * povFnPow(freq, -h);
+    }
+    return result;
+}
+)";
+
 class Translator
 {
 public:
@@ -207,7 +272,12 @@ public:
                     "PatternPigmentAt(vec3 p, out vec3 rgb, out vec2 ft);\nfloat " + c +
                     "PatternFunctionValue(vec3 p);\n";
         }
-        code += helpers + _definitions;
+        code += helpers;
+        if (_out.readsNoise)
+        {
+            code += noiseHelpers;
+        }
+        code += _definitions;
         code += "float povFunctionPattern(vec3 p)\n{\n    float v = " + value +
                 ";\n    return v > 1.0 ? povFnMod(v, 1.0) : v;\n}\n";
         _out.source = code;
@@ -282,6 +352,43 @@ private:
                            : "povFnPattern" + i + "(" + point + ")";
     }
 
+    /// An internal function's call: the noise functions have GLSL; any other leaves the
+    /// function unsupported.
+    std::string internalCall(int index, std::vector<std::string> args)
+    {
+        const std::string name(scene::internalFunctionName(index));
+        const auto arguments = [&](std::size_t count)
+        {
+            args.resize(count, "0.0");
+            std::string list;
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                list += (k ? ", " : "") + args[k];
+            }
+            return list;
+        };
+        if (name == "f_noise3d")
+        {
+            _out.readsNoise = true;
+            args.resize(3, "0.0");
+            return "povNoiseBy(vec3(" + arguments(3) + "), 2.0)";
+        }
+        if (name == "f_noise_generator")
+        {
+            _out.readsNoise = true;
+            args.resize(4, "0.0");
+            return "povNoiseBy(vec3(" + args[0] + ", " + args[1] + ", " + args[2] +
+                   "), povFnGenerator(" + args[3] + "))";
+        }
+        if (name == "f_ridge" || name == "f_ridged_mf")
+        {
+            _out.readsNoise = true;
+            return (name == "f_ridge" ? "povFnRidge(" : "povFnRidgedMf(") + arguments(9) + ")";
+        }
+        _out.unsupported = "internal function " + name;
+        return "0.0";
+    }
+
     /// The GLSL function of code `f`, defined (after its callees) the first time it is met.
     std::string name(const scene::FunctionCode& f)
     {
@@ -342,10 +449,7 @@ private:
                 break;
             }
             case Op::Internal:
-                _out.unsupported =
-                    "internal function " + std::string(scene::internalFunctionName(int(i.index)));
-                popArgs(i.count);
-                stack.push_back("0.0");
+                stack.push_back(internalCall(int(i.index), popArgs(i.count)));
                 break;
             default:
             {

@@ -26,6 +26,8 @@ struct FunctionShader
     std::vector<const scene::PigmentPattern*> patterns;
     /// Non-empty when some part has no GLSL form here (then `source` is empty): what it is.
     std::string unsupported;
+    /// It calls functions.inc's noise functions, which read the pattern code's noise tables.
+    bool readsNoise = false;
 };
 
 /// The GLSL of a function pattern's code.

@@ -2389,6 +2389,7 @@ bool SceneBuilder::functionPattern(osgPovMaterial::PatternParams& p, const scene
     // pigment_pattern is a function of its pigment: the same code reads it.
     p.kind = osgPovMaterial::PatternParams::Kind::Function;
     p.function = glsl.source;
+    p.functionReadsNoise = glsl.readsNoise;
     for (const scene::PigmentPattern* callee : glsl.patterns)
     {
         // Evaluated at the function's arguments: the callee's transform alone places it.
