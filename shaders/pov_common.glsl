@@ -160,6 +160,13 @@ float povFogDepth(int i, vec3 origin, vec3 dir, float depth)
     return opticalDepth;
 }
 
+// What fog i lets through along the ray: max(e^−depth, transmit). A negative distance
+// brightens (POV-Ray then clips); kept finite for floats.
+float povFogAttenuation(int i, vec3 origin, vec3 dir, float depth)
+{
+    return max(exp(clamp(-povFogDepth(i, origin, dir, depth), -80.0, 80.0)), povFogParams[i].z);
+}
+
 // The ray's colour seen through every fog, in linear working colour: each fog lets
 // max(e^−depth, transmit) through, tinted by its filter, and adds its colour for the rest.
 vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
@@ -168,15 +175,28 @@ vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
     vec3 added = vec3(0.0);
     for (int i = 0; i < POV_FOG_COUNT; ++i)
     {
-        // A negative distance brightens (POV-Ray then clips); kept finite for floats.
-        float att = max(exp(clamp(-povFogDepth(i, origin, dir, depth), -80.0, 80.0)),
-                        povFogParams[i].z);
+        float att = povFogAttenuation(i, origin, dir, depth);
         vec3 rgb = povFogColor[i].rgb;
         float filter = povFogColor[i].a;
         through *= att * ((1.0 - filter) + filter * rgb);
         added += (1.0 - att) * rgb;
     }
     return added + through * c;
+}
+
+// What of a light's colour comes through every fog on its way (media_attenuation): the same
+// share and tint as of a ray's colour, and none of the fogs' own colour (checked with povray:
+// a light 50 units away through a fog of distance 20 arrives at e^−2.5, tinted by its filter).
+vec3 povFogThrough(vec3 origin, vec3 dir, float depth)
+{
+    vec3 through = vec3(1.0);
+    for (int i = 0; i < POV_FOG_COUNT; ++i)
+    {
+        float filter = povFogColor[i].a;
+        through *= povFogAttenuation(i, origin, dir, depth) *
+                   ((1.0 - filter) + filter * povFogColor[i].rgb);
+    }
+    return through;
 }
 #endif
 

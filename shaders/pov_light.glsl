@@ -1,10 +1,10 @@
 #version 120
 // osgPovMaterial lights: what of light i arrives at a point before shadow maps (pov-model.md
 // §4): its colour through a spotlight's or cylinder light's cone, its fade_distance and
-// fade_power, the constant media it crosses (media_attenuation), and the media of the containers
+// fade_power, the constant media and the fogs it crosses (media_attenuation), and the media of the containers
 // its shadow ray crosses (docs/media.md). Linked into the surface program and the media program
 // (pov_media.frag), so both see a light alike.
-#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_LIGHT_EXTINCTION, POV_MEDIA_SHADOWS, POV_MEDIA_SHADOW_SOLIDS)
+#pragma import_defines(POV_LIGHT_COUNT, POV_LIGHT_PARALLEL, POV_LIGHT_SPOT, POV_LIGHT_CYLINDER, POV_LIGHT_FADE, POV_LIGHT_EXTINCTION, POV_MEDIA_SHADOWS, POV_MEDIA_SHADOW_SOLIDS, POV_LIGHT_FOG, POV_FOG_COUNT)
 
 #ifndef POV_LIGHT_COUNT
 #define POV_LIGHT_COUNT 0
@@ -19,6 +19,11 @@ uniform vec4 povLightParams[POV_LIGHT_COUNT];
 #ifdef POV_LIGHT_EXTINCTION
 // What constant media take out of light i per unit of length (media_attenuation).
 uniform vec3 povLightExtinction[POV_LIGHT_COUNT];
+#endif
+#if defined(POV_LIGHT_FOG) && defined(POV_FOG_COUNT)
+// 1 for a light that the fogs dim on its way (media_attenuation), 0 for the others.
+uniform float povLightFog[POV_LIGHT_COUNT];
+vec3 povFogThrough(vec3 origin, vec3 dir, float depth); // pov_common.glsl
 #endif
 #if defined(POV_LIGHT_SPOT) || defined(POV_LIGHT_CYLINDER)
 // x: 0 none, 1 spotlight, 2 cylinder; y, z: radius and falloff (cosines for a spotlight);
@@ -222,6 +227,10 @@ vec3 povLightArriving(int i, vec3 P, out vec3 L, out float dist)
 #endif
 #ifdef POV_LIGHT_EXTINCTION
     lightColor *= exp(-povLightExtinction[i] * max(dist, 0.0));
+#endif
+#if defined(POV_LIGHT_FOG) && defined(POV_FOG_COUNT)
+    if (povLightFog[i] > 0.5)
+        lightColor *= povFogThrough(P, L, max(dist, 0.0));
 #endif
 #ifdef POV_MEDIA_SHADOWS
     // A light that casts shadows: its shadow ray loses what the containers' media take out.

@@ -103,6 +103,17 @@ void addLightUniforms(osg::StateSet& ss, const std::vector<LightParams>& lights)
         }
         ss.addUniform(extinction);
     }
+    if (std::any_of(lights.begin(), lights.end(),
+                    [](const LightParams& l) { return l.fogAttenuation; }))
+    {
+        ss.setDefine("POV_LIGHT_FOG");
+        osg::ref_ptr<osg::Uniform> fog = new osg::Uniform(osg::Uniform::FLOAT, "povLightFog", n);
+        for (unsigned i = 0; i < n; ++i)
+        {
+            fog->setElement(i, lights[i].fogAttenuation ? 1.0f : 0.0f);
+        }
+        ss.addUniform(fog);
+    }
 }
 
 /// A pattern's warps: POV_WARPS (their count) and their arrays, under `prefix`. A turbulence

@@ -18,9 +18,10 @@ namespace
 
 // Measured with `build/bin/povcompare tests/image/fog/X.pov -W 160 -H 120`.
 const std::vector<BoundedScene> fogScenes = {
-    {"constant", 63.1},   // 64.64 dB
-    {"ground", 66.5},     // 68.09 dB
-    {"turbulence", 70.5}, // 72.02 dB: a constant and a ground fog, each with turbulence
+    {"constant", 63.1},          // 64.64 dB
+    {"ground", 66.5},            // 68.09 dB
+    {"turbulence", 70.5},        // 72.02 dB: a constant and a ground fog, each with turbulence
+    {"light_attenuation", 70.5}, // 72.02 dB: a light dimmed by the fogs (media_attenuation)
 };
 
 class FogImage : public testing::TestWithParam<BoundedScene>
@@ -46,6 +47,12 @@ TEST_P(FogBoundCatches, WrongFog)
 INSTANTIATE_TEST_SUITE_P(
     ImageTest, FogBoundCatches,
     testing::Values(
+        // media_attenuation ignored with fog: the light not dimmed (20.83 dB); every light
+        // dimmed, media_attenuation or not (47.10 dB)
+        SceneMistake{"light_attenuation", "rgb 4 media_attenuation on", "rgb 4",
+                     "lightNotDimmedByFog"},
+        SceneMistake{"light_attenuation", "color rgb <0.3, 0.25, 0.2> }",
+                     "color rgb <0.3, 0.25, 0.2> media_attenuation on }", "everyLightDimmedByFog"},
         // the first fog left out (10.15 dB)
         SceneMistake{"constant", "fog { distance 12 color rgb <0.8, 0.75, 0.7> }", "",
                      "fogIgnored"},

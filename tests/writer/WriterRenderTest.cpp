@@ -196,6 +196,7 @@ const RoundTrip roundTrips[] = {
     {"patterns/material_map.pov", 43.6}, // 45.12 dB: exported as material_map
     {"scenes/irid_lit.pov", 60.0},
     {"normals/normal_maps.pov", 60.0},
+    {"fog/light_attenuation.pov", 60.0},
 };
 
 void PrintTo(const RoundTrip& c, std::ostream* os)

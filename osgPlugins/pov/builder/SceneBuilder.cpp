@@ -712,12 +712,9 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
         shading.lights.push_back(createLight(light));
         if (light.mediaAttenuation)
         {
-            // media_attenuation: the atmosphere on the light's way dims it (§4.8).
+            // media_attenuation: the atmosphere and the fogs on the light's way dim it (§4.8).
             shading.lights.back().extinction = toOsg(atmosphereExtinction);
-            if (!scene.fogs.empty())
-            {
-                warnNotRendered("light_source media_attenuation through fog", light.loc);
-            }
+            shading.lights.back().fogAttenuation = !scene.fogs.empty();
         }
     }
     shading.ambientLight = toOsg(scene.globals.ambientLight);

@@ -59,6 +59,10 @@ std::string lightText(const osgPovMaterial::LightParams& light,
     {
         text += " shadowless";
     }
+    if (light.fogAttenuation || light.extinction != osg::Vec3())
+    {
+        text += " media_attenuation on"; // the fogs and media on its way dim it
+    }
     if (area && (area->size1 > 1 || area->size2 > 1))
     {
         text += " area_light " + vec3(area->axis1) + ", " + vec3(area->axis2) + ", " +
