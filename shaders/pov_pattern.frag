@@ -332,6 +332,9 @@ float povBrick(vec3 point)
 // corner's half value and gradient in one fetch.
 uniform sampler1D povNoiseHash;
 uniform sampler1D povNoiseValues;
+// crackle's cell points (texels 0 to 4095), then generator 3's Perlin tables: texel 4096 + k
+// holds gradient k (rgb) and permutation value k (a), k up to 4097 (NoiseTextures.cpp).
+uniform sampler1D povCrackleCells;
 // (lambda, omega, agate_turb, generator); turbulence's amount and (w) octaves.
 uniform vec4 povNoiseParams;
 uniform vec4 povTurbulence;
@@ -385,10 +388,56 @@ vec3 povCornerOffset(vec3 f, int corner)
     return f - vec3(corner & 1, (corner >> 1) & 1, corner >> 2);
 }
 
-// POV-Ray's Noise() by generator (below 1.5: the original range; else the corrected one,
-// generator 3's Perlin noise drawn as 2's): in [0, 1].
+int povPerlinPermutation(int k)
+{
+    return int(texelFetch(povCrackleCells, 4096 + k, 0).a);
+}
+
+// Generator 3: Perlin's gradient noise over 2048 unit gradients (scene/Noise.cpp). POV-Ray adds
+// 10000000.023157213 to each coordinate before it takes the lattice cell; a float cannot hold
+// that sum, so its whole part (10000000, 1664 modulo 2048) goes to the cell index instead.
+float povPerlinNoise(vec3 p)
+{
+    vec3 q = p + vec3(0.023157213);
+    vec3 fl = floor(q);
+    vec3 r = q - fl;
+    ivec3 b0 = (ivec3(fl) + ivec3(1664)) & ivec3(2047);
+    ivec3 b1 = (b0 + ivec3(1)) & ivec3(2047);
+    int i = povPerlinPermutation(b0.x);
+    int j = povPerlinPermutation(b1.x);
+    int rows[4];
+    rows[0] = povPerlinPermutation(i + b0.y);
+    rows[1] = povPerlinPermutation(j + b0.y);
+    rows[2] = povPerlinPermutation(i + b1.y);
+    rows[3] = povPerlinPermutation(j + b1.y);
+    vec3 s = r * r * (3.0 - 2.0 * r);
+    float planes[2];
+    for (int cz = 0; cz < 2; ++cz)
+    {
+        int bz = cz == 0 ? b0.z : b1.z;
+        float lines[2];
+        for (int cy = 0; cy < 2; ++cy)
+        {
+            float ends[2];
+            for (int cx = 0; cx < 2; ++cx)
+            {
+                vec3 d = r - vec3(float(cx), float(cy), float(cz));
+                vec3 g = texelFetch(povCrackleCells, 4096 + rows[2 * cy + cx] + bz, 0).rgb;
+                ends[cx] = dot(g, d);
+            }
+            lines[cy] = ends[0] + s.x * (ends[1] - ends[0]);
+        }
+        planes[cz] = lines[0] + s.y * (lines[1] - lines[0]);
+    }
+    return planes[0] + s.z * (planes[1] - planes[0]);
+}
+
+// POV-Ray's Noise() by generator (below 1.5: the original range; 2: the corrected one; 3:
+// Perlin's, with POV-Ray's correction of its bias and range): in [0, 1].
 float povNoiseBy(vec3 p, float generator)
 {
+    if (generator > 2.5)
+        return clamp(0.5 * (1.59 * povPerlinNoise(p) + 0.985), 0.0, 1.0);
     ivec3 c;
     vec3 f;
     povLatticeCell(p, c, f);
@@ -492,8 +541,8 @@ float povCycloidal(float v)
 
 #ifdef POV_PATTERN_CRACKLE
 // crackle (scene/CracklePattern.cpp): one point per unit cell, at the cell's corner plus the
-// texel of the cell's hash (POV-Ray's pattern random table entries s, s + 1, s + 2).
-uniform sampler1D povCrackleCells;
+// texel of the cell's hash (POV-Ray's pattern random table entries s, s + 1, s + 2), in
+// povCrackleCells.
 // metric, offset, solid (0 or 1)
 uniform vec4 povPatternCrackle;
 

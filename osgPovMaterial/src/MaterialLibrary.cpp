@@ -251,7 +251,7 @@ void addPatternUniforms(osg::StateSet& ss, const PatternParams& p, const std::st
         ss.addUniform(
             new osg::Uniform((prefix + "NoiseParams").c_str(),
                              osg::Vec4(p.lambda, p.omega, p.agateTurb,
-                                       static_cast<float>(p.noiseGenerator == 1 ? 1 : 2))));
+                                       static_cast<float>(std::clamp(p.noiseGenerator, 1, 3)))));
         ss.addUniform(new osg::Uniform((prefix + "Turbulence").c_str(),
                                        osg::Vec4(p.turbulence, static_cast<float>(p.octaves))));
     }
@@ -409,8 +409,9 @@ void MaterialLibrary::bindPlainNoise(osg::StateSet& ss, int noiseGenerator)
     {
         ss.setDefine(define);
     }
-    ss.addUniform(new osg::Uniform("povFNoiseParams",
-                                   osg::Vec4(2.0f, 0.5f, 1.0f, noiseGenerator == 1 ? 1.0f : 2.0f)));
+    ss.addUniform(new osg::Uniform(
+        "povFNoiseParams",
+        osg::Vec4(2.0f, 0.5f, 1.0f, static_cast<float>(std::clamp(noiseGenerator, 1, 3)))));
     bindNoise(ss, "povF");
 }
 

@@ -58,21 +58,33 @@ osg::ref_ptr<osg::Texture1D> valuesTexture()
 }
 
 /// crackle's cell points: texel s holds the point's offset in its cell for a cell whose hash
-/// is s (scene::patternRandomTable entries s, s + 1, s + 2).
+/// is s (scene::patternRandomTable entries s, s + 1, s + 2); then generator 3's tables: texel
+/// 4096 + k holds Perlin gradient k (rgb) and permutation value k (a).
 osg::ref_ptr<osg::Texture1D> crackleTexture()
 {
     const auto& random = osgPov::scene::patternRandomTable();
-    const int n = 4096;
+    const int cells = 4096;
+    const int perlin = static_cast<int>(osgPov::scene::perlinTableSize());
     osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(n, 1, 1, GL_RGB, GL_FLOAT);
-    image->setInternalTextureFormat(GL_RGB32F_ARB);
+    image->allocateImage(cells + perlin, 1, 1, GL_RGBA, GL_FLOAT);
+    image->setInternalTextureFormat(GL_RGBA32F_ARB);
     auto* texels = reinterpret_cast<float*>(image->data());
-    for (int s = 0; s < n; ++s)
+    for (int s = 0; s < cells; ++s)
     {
         for (int c = 0; c < 3; ++c)
         {
-            texels[3 * s + c] = static_cast<float>(random[s + c]);
+            texels[4 * s + c] = static_cast<float>(random[s + c]);
         }
+        texels[4 * s + 3] = 0.0f;
+    }
+    for (int k = 0; k < perlin; ++k)
+    {
+        const glm::dvec3 g = osgPov::scene::perlinGradient(static_cast<std::size_t>(k));
+        float* t = texels + 4 * (cells + k);
+        t[0] = static_cast<float>(g.x);
+        t[1] = static_cast<float>(g.y);
+        t[2] = static_cast<float>(g.z);
+        t[3] = static_cast<float>(osgPov::scene::perlinPermutation(static_cast<std::size_t>(k)));
     }
     return lookupTexture(image.get());
 }

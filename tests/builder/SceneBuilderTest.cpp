@@ -484,13 +484,15 @@ TEST(SceneBuilder, NormalsAndNoisePatternsBindOnlyWhatTheyRead)
     // A zero amount tilts nothing: no normal code.
     const osg::StateSet* flat = geometryOf(b->result.objects->getChild(2))->getStateSet();
     EXPECT_EQ(defineValue(flat, "POV_NORMAL"), "<unset>");
-    // Generator 3 is drawn as generator 2, and said so.
-    bool warned = false;
+    // Generator 3 is drawn as itself (Perlin's noise, povNoiseParams.w 3), not warned.
+    ASSERT_NE(bumpy->getUniform("povNNoiseParams"), nullptr);
+    osg::Vec4 noiseParams;
+    bumpy->getUniform("povNNoiseParams")->get(noiseParams);
+    EXPECT_EQ(noiseParams.w(), 3.0f);
     for (const scene::Diagnostic& d : b->diagnostics.diagnostics())
     {
-        warned = warned || d.message.find("noise_generator 3") != std::string::npos;
+        EXPECT_EQ(d.message.find("noise_generator 3"), std::string::npos) << d.message;
     }
-    EXPECT_TRUE(warned);
 }
 
 TEST(SceneBuilder, FogOnlyWherePovRayDrawsIt)

@@ -42,6 +42,7 @@ const std::vector<BoundedScene> patternScenes = {
     {"texture_map", 43.5},        // 45.08 dB: texture maps, nested, average, hexagon of textures
     {"function", 51.3},           // 52.82 dB: function patterns, pigment and pattern functions
     {"function_noise", 42.5},     // 44.09 dB: f_ridged_mf, f_ridge, f_noise3d, f_noise_generator
+    {"noise_perlin", 49.7},       // 51.25 dB: noise_generator 3 (Perlin's gradient noise)
     {"function_transform", 69.8}, // 71.31 dB: a transform function's component
     {"pigment_pattern", 43.2},    // 44.75 dB: a pigment's grey as pattern, in pigments and normals
     {"warps", 50.1},              // 51.67 dB: repeat and turbulence warps among transforms
@@ -217,6 +218,11 @@ INSTANTIATE_TEST_SUITE_P(
         SceneMistake{"function_noise", "0.1, 3.1, 8,", "0.1, 3.1, 1,", "ridgedOctavesIgnored"},
         SceneMistake{"function_noise", "z * 4, 1)", "z * 4, 2)", "noiseGeneratorIgnored"},
         SceneMistake{"function_noise", "2.2, 3.5, 0.5", "2.2, 3, 0.5", "ridgePartOctaveDropped"},
+        // noise_generator 3 drawn as 2, as before (22.16 dB); a pattern's own generator
+        // ignored for the scene's (38.71 dB)
+        SceneMistake{"noise_perlin", "noise_generator 3 }", "noise_generator 2 }",
+                     "perlinDrawnAsGenerator2"},
+        SceneMistake{"noise_perlin", "bozo noise_generator 1", "bozo", "ownGeneratorIgnored"},
         // the repeat's flip ignored (20.12 dB)
         SceneMistake{"warps", "offset <0.4, 0, 0> flip x", "offset <0, 0, 0.4>",
                      "repeatFlipIgnored"},

@@ -191,14 +191,13 @@ std::string mathCall(MathFunction f, const std::vector<std::string>& a)
 /// functions.inc's noise functions as GLSL, on the pattern code's noise by generator
 /// (povNoiseBy): f_noise3d, f_noise_generator, f_ridge and f_ridged_mf, as
 /// scene/InternalFunctions.cpp computes them (the octave loops stop at 64). Their last
-/// argument picks the generator: 0 or 1 the original, 2 and 3 the corrected (3's Perlin noise
-/// drawn as 2's).
+/// argument picks the generator: 0 or 1 the original, 2 the corrected, 3 Perlin's.
 const char* const noiseHelpers = R"(
 float povNoiseBy(vec3 p, float generator);
 float povFnGenerator(float g)
 {
     float k = mod(povFnInt(g), 4.0);
-    return k < 1.5 ? 1.0 : 2.0;
+    return max(k, 1.0);
 }
 float povFnRidge(float x, float y, float z, float lambda, float octaves, float omega,
                  float offset, float ridge, float g)

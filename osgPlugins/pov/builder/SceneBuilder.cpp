@@ -725,7 +725,7 @@ BuildResult SceneBuilder::build(const scene::Scene& scene)
     shading.rawOutput = _options.rawOutput;
     shading.farGeometry = reachesMaxRayLength(scene, _rays.location);
     shading.fogs = createFogs(scene);
-    shading.noiseGenerator = _noiseGenerator == scene::NoiseGenerator::Original ? 1 : 2;
+    shading.noiseGenerator = static_cast<int>(_noiseGenerator);
 
     result.root = new osg::ClearNode;
     result.root->setName("povScene");
@@ -2166,11 +2166,7 @@ osgPovMaterial::PatternParams SceneBuilder::createPattern(const scene::PigmentPa
     p.omega = static_cast<float>(shape.turbulenceParams.omega);
     p.agateTurb = static_cast<float>(shape.agateTurb);
     const scene::NoiseGenerator generator = shape.generator(_noiseGenerator);
-    if (generator == scene::NoiseGenerator::Perlin && shape.needsNoise())
-    {
-        warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", loc);
-    }
-    p.noiseGenerator = generator == scene::NoiseGenerator::Original ? 1 : 2;
+    p.noiseGenerator = static_cast<int>(generator);
     for (const scene::Warp& w : pattern.warps)
     {
         if (p.warps.size() == osgPovMaterial::PatternParams::maxWarps)
@@ -2581,10 +2577,6 @@ std::vector<osgPovMaterial::FogParams> SceneBuilder::createFogs(const scene::Sce
         osgPovMaterial::FogParams f;
         if (fog.turbulent)
         {
-            if (_noiseGenerator == scene::NoiseGenerator::Perlin)
-            {
-                warnNotRendered("noise_generator 3 (generator 2's noise is drawn)", fog.loc);
-            }
             f.turbulent = true;
             f.turbulence = toOsg(fog.turbulence);
             f.octaves = fog.turbulenceParams.octaves;
@@ -2784,7 +2776,7 @@ osgPovMaterial::MaterialParams SceneBuilder::createMaterial(const scene::Object&
     m.iridThickness = static_cast<float>(t.finish.iridThickness);
     m.iridTurbulence = static_cast<float>(t.finish.iridTurbulence);
     m.iridWavelength = toOsg(_iridWavelength);
-    m.iridNoiseGenerator = _noiseGenerator == scene::NoiseGenerator::Original ? 1 : 2;
+    m.iridNoiseGenerator = static_cast<int>(_noiseGenerator);
     m.conserveEnergy = t.finish.conserveEnergy;
     // With max_trace_level 1 POV-Ray traces no reflected ray either.
     if (t.finish.reflects() && _maxTraceLevel >= 2)

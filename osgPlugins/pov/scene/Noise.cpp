@@ -170,9 +170,15 @@ PerlinTables makePerlinTables()
     return t;
 }
 
-double perlinNoise(const glm::dvec3& p)
+const PerlinTables& perlinTables()
 {
     static const PerlinTables tables = makePerlinTables();
+    return tables;
+}
+
+double perlinNoise(const glm::dvec3& p)
+{
+    const PerlinTables& tables = perlinTables();
     int b0[3], b1[3];
     double r0[3];
     for (int i = 0; i < 3; ++i)
@@ -257,6 +263,21 @@ const std::array<std::uint16_t, 8192>& noiseHashTable()
 const std::array<double, 267>& noiseValueTable()
 {
     return kValues;
+}
+
+std::size_t perlinTableSize()
+{
+    return kPerlinTableSize;
+}
+
+glm::dvec3 perlinGradient(std::size_t k)
+{
+    return perlinTables().gradients[k];
+}
+
+int perlinPermutation(std::size_t k)
+{
+    return perlinTables().permutation[k];
 }
 
 const std::array<double, 4098>& patternRandomTable()

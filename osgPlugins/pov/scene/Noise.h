@@ -67,6 +67,13 @@ std::vector<WaveSource> waveSources(int count = 10);
 const std::array<std::uint16_t, 8192>& noiseHashTable();
 const std::array<double, 267>& noiseValueTable();
 
+/// Generator 3's tables (Perlin's gradient noise over 2048 unit gradients), for a shader: entry
+/// k's gradient and its permutation value, k up to 2 · 2048 + 1 (the second half repeats the
+/// first, so that sums of two need no wrap).
+std::size_t perlinTableSize();
+glm::dvec3 perlinGradient(std::size_t k);
+int perlinPermutation(std::size_t k);
+
 /// The start of POV-Ray's pattern random table (`gPatternRands`, 32768 uniform doubles in
 /// [0, 1) from a Mersenne twister with its default seed), which the crackle and cells patterns
 /// index by a cell's hash (at most 4095, plus 2 for the third coordinate): all they ever read.
