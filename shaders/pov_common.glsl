@@ -167,6 +167,13 @@ float povFogAttenuation(int i, vec3 origin, vec3 dir, float depth)
     return max(exp(clamp(-povFogDepth(i, origin, dir, depth), -80.0, 80.0)), povFogParams[i].z);
 }
 
+// Fog i's tint of what it lets through: its filter share of its colour.
+vec3 povFogTint(int i)
+{
+    float filter = povFogColor[i].a;
+    return vec3(1.0 - filter) + filter * povFogColor[i].rgb;
+}
+
 // The ray's colour seen through every fog, in linear working colour: each fog lets
 // max(e^−depth, transmit) through, tinted by its filter, and adds its colour for the rest.
 vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
@@ -176,10 +183,8 @@ vec3 povApplyFog(vec3 c, vec3 origin, vec3 dir, float depth)
     for (int i = 0; i < POV_FOG_COUNT; ++i)
     {
         float att = povFogAttenuation(i, origin, dir, depth);
-        vec3 rgb = povFogColor[i].rgb;
-        float filter = povFogColor[i].a;
-        through *= att * ((1.0 - filter) + filter * rgb);
-        added += (1.0 - att) * rgb;
+        through *= att * povFogTint(i);
+        added += (1.0 - att) * povFogColor[i].rgb;
     }
     return added + through * c;
 }
@@ -192,9 +197,7 @@ vec3 povFogThrough(vec3 origin, vec3 dir, float depth)
     vec3 through = vec3(1.0);
     for (int i = 0; i < POV_FOG_COUNT; ++i)
     {
-        float filter = povFogColor[i].a;
-        through *= povFogAttenuation(i, origin, dir, depth) *
-                   ((1.0 - filter) + filter * povFogColor[i].rgb);
+        through *= povFogAttenuation(i, origin, dir, depth) * povFogTint(i);
     }
     return through;
 }

@@ -78,23 +78,18 @@ MaterialKey MaterialKey::fromParams(const MaterialParams& p)
     {
         bits |= UvMapping;
     }
-    if (p.normal.tilts() && !p.normal.map.empty())
-    {
-        // A normal map: the pattern only picks the entries (its amount is unused).
-        bits |= static_cast<std::uint64_t>(p.normal.pattern.kind) << normalShift | NormalMap;
-        if (p.normal.pattern.displacedByTurbulence())
-        {
-            bits |= NormalTurbulence;
-        }
-    }
-    else if (p.normal.tilts())
+    if (p.normal.tilts())
     {
         bits |= static_cast<std::uint64_t>(p.normal.pattern.kind) << normalShift;
         if (p.normal.pattern.displacedByTurbulence())
         {
             bits |= NormalTurbulence;
         }
-        if (!p.normal.slopeMap.empty() && p.normal.takesSlope())
+        if (!p.normal.map.empty())
+        {
+            bits |= NormalMap; // the pattern only picks the entries: no slope map of its own
+        }
+        else if (!p.normal.slopeMap.empty() && p.normal.takesSlope())
         {
             bits |= SlopeMap;
         }

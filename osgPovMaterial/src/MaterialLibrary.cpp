@@ -513,7 +513,7 @@ std::vector<std::string> MaterialLibrary::addNormalMap(osg::StateSet& ss,
             }
         }
         addNormalUniforms(ss, alone.normal, prefix);
-        if (key.normalNeedsNoise() || entry.pattern.needsNoise())
+        if (entry.pattern.needsNoise())
         {
             bindNoise(ss, prefix);
         }
@@ -866,7 +866,7 @@ osg::StateSet* MaterialLibrary::getOrCreateMaterialStateSet(const MaterialParams
     if (key.normal() != 0)
     {
         addNormalUniforms(*slot, p.normal, "povN");
-        if (key.normalNeedsNoise() || p.normal.pattern.needsNoise())
+        if (p.normal.pattern.needsNoise())
         {
             bindNoise(*slot, "povN");
         }

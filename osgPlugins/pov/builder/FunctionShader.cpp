@@ -369,15 +369,14 @@ private:
         if (name == "f_noise3d")
         {
             _out.readsNoise = true;
-            args.resize(3, "0.0");
             return "povNoiseBy(vec3(" + arguments(3) + "), 2.0)";
         }
         if (name == "f_noise_generator")
         {
             _out.readsNoise = true;
             args.resize(4, "0.0");
-            return "povNoiseBy(vec3(" + args[0] + ", " + args[1] + ", " + args[2] +
-                   "), povFnGenerator(" + args[3] + "))";
+            const std::string generator = args[3];
+            return "povNoiseBy(vec3(" + arguments(3) + "), povFnGenerator(" + generator + "))";
         }
         if (name == "f_ridge" || name == "f_ridged_mf")
         {

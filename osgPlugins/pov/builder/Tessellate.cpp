@@ -196,6 +196,7 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
     const int cells = std::max(1, t.implicitCells);
     const glm::dvec3 centre = c.sphere ? c.center : 0.5 * (c.lo + c.hi);
     const glm::dvec3 half = c.sphere ? glm::dvec3(c.radius) : 0.5 * (c.hi - c.lo);
+    const double longest = std::max({half.x, half.y, half.z});
     // The container's field, and its gradient (the outward normal of the nearest face).
     const auto container = [&](const glm::dvec3& p, glm::dvec3* normal)
     {
@@ -226,7 +227,7 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
         }
         return d;
     };
-    const double hair = 1e-9 * std::max({half.x, half.y, half.z});
+    const double hair = 1e-9 * longest;
     const ImplicitFunction f{[&](const glm::dvec3& p)
                              {
                                  const double v = code.at(p) - iso.threshold;
@@ -244,7 +245,6 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
     // A thin container (benchmark.pov's floor: 30 by 30 by 0.2, a surface 0.01 to 0.04 above
     // its bottom; thinner than an eighth of its longest side) gets finer cells across its thin
     // sides: at least 32 (or `cells`).
-    const double longest = std::max({half.x, half.y, half.z});
     const bool thin = !c.sphere && std::min({half.x, half.y, half.z}) < longest / 8.0;
     const int fewestAcross = thin ? std::max(4, std::min(cells, 32)) : 4;
     if (iso.open && !c.sphere)
@@ -263,7 +263,7 @@ TriangleMesh isosurfaceMesh(const scene::Isosurface& iso, const Tessellation& t)
         mesh.solid = true;
         return mesh;
     }
-    const double margin = 2.0 * std::max({half.x, half.y, half.z}) / cells;
+    const double margin = 2.0 * longest / cells;
     TriangleMesh mesh =
         meshImplicit(f, {centre - half - margin, centre + half + margin}, cells, false);
     if (iso.open)
